@@ -1,0 +1,296 @@
+//! The airframe: mass properties, rotors and collision geometry of one rigid quadrotor.
+//!
+//! An [`Airframe`] is read once from URDF ([`urdf`], the only module that sees XML) and every
+//! model is built from it. Rotor positions are relative to the centre of mass, in body axes.
+
+pub mod urdf;
+
+use nalgebra::{Isometry3, Matrix3, Matrix4, Vector3, Vector4};
+use std::path::PathBuf;
+
+/// Number of rotors of a quadrotor.
+pub const N_ROTORS: usize = 4;
+
+/// Standard gravity used by every model, m/s² (model notes: g = 9.81).
+pub const STANDARD_GRAVITY_MPS2: f64 = 9.81;
+
+/// One rotor: where it is, which way its reaction torque acts, and its coefficients.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rotor {
+    /// Name of the URDF link the rotor sits on.
+    pub link: String,
+    /// Hub position relative to the centre of mass, body axes, m.
+    pub position_body_m: Vector3<f64>,
+    /// Sign `s_i` of the reaction torque about body +z per unit throttle (eq 35): +1 or -1.
+    /// A rotor spinning clockwise seen from above has `s_i = +1`.
+    pub yaw_sign: f64,
+    /// Thrust per unit throttle `f_tδ`, N (thrust along body +z).
+    pub thrust_per_throttle_n: f64,
+    /// Reaction-torque magnitude per unit throttle `τ_zδ`, N·m.
+    pub yaw_torque_per_throttle_nm: f64,
+    /// Inflow thrust coefficient `f_w`, N/(m/s): thrust changes by `f_w` times the hub's
+    /// velocity along body z. Negative: climbing lowers thrust.
+    pub inflow_coeff_n_per_mps: f64,
+}
+
+/// A collision primitive, in URDF conventions (cylinder and capsule along the shape's z).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// Box with full side lengths, m.
+    Box { size_m: Vector3<f64> },
+    /// Cylinder along its local z, m.
+    Cylinder { radius_m: f64, length_m: f64 },
+    /// Sphere, m.
+    Sphere { radius_m: f64 },
+    /// Capsule along its local z; `length_m` is the cylindrical part, m.
+    Capsule { radius_m: f64, length_m: f64 },
+}
+
+/// A collision primitive placed in the base-link frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CollisionShape {
+    /// Name of the `<collision>` element, or of its link when it has none.
+    pub name: String,
+    /// The primitive.
+    pub shape: Shape,
+    /// Pose of the primitive's frame in the base-link frame.
+    pub pose_base: Isometry3<f64>,
+}
+
+/// One rigid quadrotor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Airframe {
+    /// Robot name from the URDF.
+    pub name: String,
+    /// File it was read from, if any.
+    pub source: Option<PathBuf>,
+    /// Total mass, kg.
+    pub mass_kg: f64,
+    /// Centre of mass in the base-link frame, m.
+    pub com_base_m: Vector3<f64>,
+    /// Inertia tensor about the centre of mass, body (base-link) axes, kg·m².
+    pub inertia_body_kgm2: Matrix3<f64>,
+    /// The four rotors, in quadsim's numbering (rotor 1 first).
+    pub rotors: [Rotor; N_ROTORS],
+    /// Collision geometry, in the base-link frame.
+    pub collision: Vec<CollisionShape>,
+    /// Gravity, m/s² (default [`STANDARD_GRAVITY_MPS2`]).
+    pub gravity_mps2: f64,
+    /// What was read but not used (for example mesh collision shapes).
+    pub warnings: Vec<String>,
+}
+
+/// Why an airframe was refused. Every variant names the file and, where there is one, the field.
+#[derive(Debug, thiserror::Error)]
+pub enum AirframeError {
+    #[error("{path}: cannot read: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}:{line}:{column}: malformed XML: {message}")]
+    Xml {
+        path: PathBuf,
+        line: u32,
+        column: u32,
+        message: String,
+    },
+    #[error("{path}: not a valid URDF: {message}")]
+    Urdf { path: PathBuf, message: String },
+    #[error("{path}: {field}: {problem}")]
+    Field {
+        path: PathBuf,
+        field: String,
+        problem: String,
+    },
+    #[error("{path}: no <inertial> element in any link: quadsim needs the mass and inertia")]
+    NoInertial { path: PathBuf },
+    #[error(
+        "{path}: no rotors: describe them with <quadsim_rotor> elements (README, 'Describing an airframe') \
+         or use the gym-pybullet-drones <properties> dialect"
+    )]
+    NoRotors { path: PathBuf },
+}
+
+impl AirframeError {
+    pub(crate) fn field(
+        path: &std::path::Path,
+        field: impl Into<String>,
+        problem: impl Into<String>,
+    ) -> Self {
+        Self::Field {
+            path: path.to_path_buf(),
+            field: field.into(),
+            problem: problem.into(),
+        }
+    }
+}
+
+/// Checks that an inertia tensor is symmetric, positive definite and obeys the triangle
+/// inequality on its principal moments. Returns the reason when it does not.
+pub fn check_inertia(inertia: &Matrix3<f64>) -> Result<(), String> {
+    if inertia.iter().any(|v| !v.is_finite()) {
+        return Err("has a non-finite entry".into());
+    }
+    let scale = inertia.abs().max();
+    if (inertia - inertia.transpose()).abs().max() > 1e-12 * scale {
+        return Err("is not symmetric".into());
+    }
+    let eig = inertia.symmetric_eigenvalues();
+    let (a, b, c) = (eig[0], eig[1], eig[2]);
+    if eig.min() <= 0.0 {
+        return Err(format!(
+            "is not positive definite (principal moments {a:.6e}, {b:.6e}, {c:.6e} kg·m²)"
+        ));
+    }
+    let tol = 1e-9 * (a + b + c);
+    if a > b + c + tol || b > a + c + tol || c > a + b + tol {
+        return Err(format!(
+            "breaks the triangle inequality (principal moments {a:.6e}, {b:.6e}, {c:.6e} kg·m²: \
+             each must be at most the sum of the other two)"
+        ));
+    }
+    Ok(())
+}
+
+impl Airframe {
+    /// Where an error about this airframe should point.
+    fn label(&self) -> PathBuf {
+        self.source
+            .clone()
+            .unwrap_or_else(|| PathBuf::from(format!("<airframe {}>", self.name)))
+    }
+
+    /// Checks every number: finite, mass > 0, inertia physical, rotors usable.
+    pub fn validate(&self) -> Result<(), AirframeError> {
+        let path = self.label();
+        let bad = |field: &str, problem: String| Err(AirframeError::field(&path, field, problem));
+        if !(self.mass_kg.is_finite() && self.mass_kg > 0.0) {
+            return bad(
+                "mass",
+                format!("must be a finite number > 0 kg, got {}", self.mass_kg),
+            );
+        }
+        if self.com_base_m.iter().any(|v| !v.is_finite()) {
+            return bad("centre of mass", "has a non-finite coordinate".into());
+        }
+        if let Err(why) = check_inertia(&self.inertia_body_kgm2) {
+            return bad("inertia (merged, about the centre of mass)", why);
+        }
+        if !(self.gravity_mps2.is_finite() && self.gravity_mps2 >= 0.0) {
+            return bad(
+                "gravity",
+                format!("must be finite and >= 0, got {}", self.gravity_mps2),
+            );
+        }
+        for (i, r) in self.rotors.iter().enumerate() {
+            let f = |what: &str| format!("rotor {} ({}) {what}", i + 1, r.link);
+            if r.position_body_m.iter().any(|v| !v.is_finite()) {
+                return bad(&f("position"), "has a non-finite coordinate".into());
+            }
+            if r.yaw_sign != 1.0 && r.yaw_sign != -1.0 {
+                return bad(
+                    &f("yaw sign"),
+                    format!("must be +1 or -1, got {}", r.yaw_sign),
+                );
+            }
+            if !(r.thrust_per_throttle_n.is_finite() && r.thrust_per_throttle_n > 0.0) {
+                return bad(
+                    &f("thrust per throttle"),
+                    format!("must be finite and > 0 N, got {}", r.thrust_per_throttle_n),
+                );
+            }
+            if !(r.yaw_torque_per_throttle_nm.is_finite() && r.yaw_torque_per_throttle_nm >= 0.0) {
+                return bad(
+                    &f("yaw torque per throttle"),
+                    format!(
+                        "must be finite and >= 0 N·m, got {}",
+                        r.yaw_torque_per_throttle_nm
+                    ),
+                );
+            }
+            if !r.inflow_coeff_n_per_mps.is_finite() {
+                return bad(&f("inflow coefficient"), "must be finite".into());
+            }
+        }
+        if self.allocation_matrix().try_inverse().is_none() {
+            return bad(
+                "rotors",
+                "their layout cannot produce independent roll, pitch and yaw torques and thrust"
+                    .into(),
+            );
+        }
+        if self.maneuver_matrix().try_inverse().is_none() {
+            return bad(
+                "rotors",
+                "the maneuver matrix of eq 62 is singular for this layout".into(),
+            );
+        }
+        Ok(())
+    }
+
+    /// Principal-axis moments `(I_x, I_y, I_z)`: the diagonal of the inertia tensor, kg·m².
+    pub fn inertia_diagonal_kgm2(&self) -> Vector3<f64> {
+        self.inertia_body_kgm2.diagonal()
+    }
+
+    /// Maps throttles to `[τ_x, τ_y, τ_z, f_t]` at zero velocity (eqs 33-36):
+    /// row i of column j is rotor j's contribution per unit throttle.
+    pub fn allocation_matrix(&self) -> Matrix4<f64> {
+        let mut g = Matrix4::zeros();
+        for (j, r) in self.rotors.iter().enumerate() {
+            let f = r.thrust_per_throttle_n;
+            g[(0, j)] = f * r.position_body_m.y;
+            g[(1, j)] = -f * r.position_body_m.x;
+            g[(2, j)] = r.yaw_sign * r.yaw_torque_per_throttle_nm;
+            g[(3, j)] = f;
+        }
+        g
+    }
+
+    /// Hover trim `δ_0`: the throttles that balance weight with zero torque. For the reference
+    /// airframe it is `m g / (4 f_tδ)` on every rotor.
+    pub fn hover_trim(&self) -> [f64; N_ROTORS] {
+        let weight = Vector4::new(0.0, 0.0, 0.0, self.mass_kg * self.gravity_mps2);
+        let d = self
+            .allocation_matrix()
+            .try_inverse()
+            .map(|inv| inv * weight)
+            .unwrap_or_else(|| Vector4::repeat(f64::NAN));
+        [d[0], d[1], d[2], d[3]]
+    }
+
+    /// The maneuver matrix `M` of eq 62: `[δ_r δ_p δ_y δ_H] = M [δ_1..δ_4]`.
+    ///
+    /// Built from the layout: the roll row is `y_i / max|y|`, the pitch row `-x_i / max|x|`, the
+    /// yaw row `s_i` and the heave row 1, which gives eq 62 exactly for the reference airframe.
+    pub fn maneuver_matrix(&self) -> Matrix4<f64> {
+        let max_x = self
+            .rotors
+            .iter()
+            .map(|r| r.position_body_m.x.abs())
+            .fold(0.0, f64::max);
+        let max_y = self
+            .rotors
+            .iter()
+            .map(|r| r.position_body_m.y.abs())
+            .fold(0.0, f64::max);
+        let mut m = Matrix4::zeros();
+        for (j, r) in self.rotors.iter().enumerate() {
+            m[(0, j)] = if max_y > 0.0 {
+                r.position_body_m.y / max_y
+            } else {
+                0.0
+            };
+            m[(1, j)] = if max_x > 0.0 {
+                -r.position_body_m.x / max_x
+            } else {
+                0.0
+            };
+            m[(2, j)] = r.yaw_sign;
+            m[(3, j)] = 1.0;
+        }
+        m
+    }
+}

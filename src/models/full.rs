@@ -1,0 +1,154 @@
+//! The exact rigid-body model (paper eqs 2-36, corrected), quaternion attitude.
+//!
+//! `ṗ_earth = R v_body`, `q̇ = ½ q ⊗ ω`, `m (v̇ + ω × v) = F_B` (eq 11 corrected),
+//! `I ω̇ + ω × I ω = M_B` (eq 12 corrected), with the full inertia tensor, gravity
+//! `-m g` along earth z, and per-rotor thrust with the induced inflow ([`crate::rotor`]).
+
+use super::{Analytic, ModelKind};
+use crate::airframe::Airframe;
+use crate::frames::{EulerZyx, State, StateVector};
+use crate::integrate::OdeSystem;
+use crate::rotor::{rotor_wrench, Throttles};
+use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
+
+/// `[x y z | q_w q_i q_j q_k | u v w | p q r]`.
+pub type FullVector = SVector<f64, 13>;
+
+/// The exact model.
+#[derive(Debug, Clone)]
+pub struct FullModel {
+    airframe: Airframe,
+    inertia: Matrix3<f64>,
+    inertia_inv: Matrix3<f64>,
+}
+
+/// Accelerations of the exact equations, body axes.
+#[derive(Debug, Clone, Copy)]
+pub struct BodyAccelerations {
+    /// `[u̇ v̇ ẇ]`, m/s².
+    pub velocity_dot_body: Vector3<f64>,
+    /// `[ṗ q̇ ṙ]`, rad/s².
+    pub rates_dot_body: Vector3<f64>,
+}
+
+impl FullModel {
+    /// The model of `airframe`.
+    pub fn new(airframe: &Airframe) -> Self {
+        let inertia = airframe.inertia_body_kgm2;
+        Self {
+            airframe: airframe.clone(),
+            inertia,
+            // Validated airframes have a positive-definite tensor, so this inverse exists.
+            inertia_inv: inertia.try_inverse().unwrap_or_else(Matrix3::zeros),
+        }
+    }
+
+    /// Newton-Euler in body axes (eqs 11-25 corrected), given the rotation body → earth.
+    #[inline]
+    pub fn accelerations(
+        &self,
+        r_earth_body: &Matrix3<f64>,
+        velocity_body_mps: &Vector3<f64>,
+        rates_body_radps: &Vector3<f64>,
+        throttles: &Throttles,
+    ) -> BodyAccelerations {
+        let af = &self.airframe;
+        let wrench = rotor_wrench(af, throttles, velocity_body_mps, rates_body_radps);
+        // Gravity in body axes: R^T (0, 0, -g) = (g sθ, -g cθ sφ, -g cθ cφ) (eqs 20-22).
+        let g_body = r_earth_body.row(2).transpose() * -af.gravity_mps2;
+        let w = rates_body_radps;
+        BodyAccelerations {
+            velocity_dot_body: wrench.force_body_n / af.mass_kg + g_body
+                - w.cross(velocity_body_mps),
+            rates_dot_body: self.inertia_inv
+                * (wrench.torque_body_nm - w.cross(&(self.inertia * w))),
+        }
+    }
+
+    /// The exact equations in Euler-angle form (eqs 5-10 with 14-36), on the flat
+    /// `x y z φ θ ψ u v w p q r` vector: what the linear model's `A` and `B` linearise.
+    pub fn derivative_euler(&self, x: &StateVector, throttles: &Throttles) -> StateVector {
+        let s = State::from_vector(x);
+        let r = s.attitude.r_earth_body();
+        let acc = self.accelerations(&r, &s.velocity_body_mps, &s.rates_body_radps, throttles);
+        let pos_dot = r * s.velocity_body_mps;
+        let euler_dot = s.attitude.rate_matrix() * s.rates_body_radps;
+        let mut d = StateVector::zeros();
+        d.fixed_rows_mut::<3>(0).copy_from(&pos_dot);
+        d.fixed_rows_mut::<3>(3).copy_from(&euler_dot);
+        d.fixed_rows_mut::<3>(6).copy_from(&acc.velocity_dot_body);
+        d.fixed_rows_mut::<3>(9).copy_from(&acc.rates_dot_body);
+        d
+    }
+
+    /// The airframe this model was built from.
+    pub fn airframe(&self) -> &Airframe {
+        &self.airframe
+    }
+}
+
+fn quat_of(x: &FullVector) -> Quaternion<f64> {
+    Quaternion::new(x[3], x[4], x[5], x[6])
+}
+
+impl OdeSystem for FullModel {
+    type Vector = FullVector;
+    type Input = Throttles;
+
+    #[inline]
+    fn derivative(&self, x: &FullVector, throttles: &Throttles) -> FullVector {
+        let q = quat_of(x);
+        // Between RK4 stages q is slightly off unit length; normalising here keeps R a rotation.
+        let q_earth_body = UnitQuaternion::new_normalize(q);
+        let r = *q_earth_body.to_rotation_matrix().matrix();
+        let v = x.fixed_rows::<3>(7).into_owned();
+        let w = x.fixed_rows::<3>(10).into_owned();
+        let acc = self.accelerations(&r, &v, &w, throttles);
+        let q_dot = q * Quaternion::from_imag(w) * 0.5;
+        let pos_dot = r * v;
+        let mut d = FullVector::zeros();
+        d.fixed_rows_mut::<3>(0).copy_from(&pos_dot);
+        d[3] = q_dot.w;
+        d[4] = q_dot.i;
+        d[5] = q_dot.j;
+        d[6] = q_dot.k;
+        d.fixed_rows_mut::<3>(7).copy_from(&acc.velocity_dot_body);
+        d.fixed_rows_mut::<3>(10).copy_from(&acc.rates_dot_body);
+        d
+    }
+
+    fn project(&self, x: &mut FullVector) {
+        let n = quat_of(x).norm();
+        for i in 3..7 {
+            x[i] /= n;
+        }
+    }
+}
+
+impl Analytic for FullModel {
+    fn kind(&self) -> ModelKind {
+        ModelKind::Full
+    }
+
+    fn from_state(&self, s: &State) -> FullVector {
+        let q = s.attitude.q_earth_body();
+        let mut x = FullVector::zeros();
+        x.fixed_rows_mut::<3>(0).copy_from(&s.position_earth_m);
+        x[3] = q.w;
+        x[4] = q.i;
+        x[5] = q.j;
+        x[6] = q.k;
+        x.fixed_rows_mut::<3>(7).copy_from(&s.velocity_body_mps);
+        x.fixed_rows_mut::<3>(10).copy_from(&s.rates_body_radps);
+        x
+    }
+
+    fn to_state(&self, x: &FullVector) -> State {
+        State {
+            position_earth_m: x.fixed_rows::<3>(0).into_owned(),
+            attitude: EulerZyx::from_q_earth_body(&UnitQuaternion::new_normalize(quat_of(x))),
+            velocity_body_mps: x.fixed_rows::<3>(7).into_owned(),
+            rates_body_radps: x.fixed_rows::<3>(10).into_owned(),
+        }
+    }
+}

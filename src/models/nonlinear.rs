@@ -1,0 +1,80 @@
+//! The paper's small-angle nonlinear model (eqs 37-48), with the corrections of the model notes.
+//!
+//! Small angles (`c(β) = 1`, `s(β) = β`), diagonal inertia (eq 13), and the rotor forces and
+//! torques of eqs 26-36 summed per rotor ([`crate::rotor`]). Corrected: eq 44 has `-gφ`,
+//! eq 45 has `-g` (z up).
+
+use super::{Analytic, ModelKind};
+use crate::airframe::Airframe;
+use crate::frames::{idx, State, StateVector};
+use crate::integrate::OdeSystem;
+use crate::rotor::{rotor_wrench, Throttles};
+use nalgebra::Vector3;
+
+/// The small-angle nonlinear model on `x y z φ θ ψ u v w p q r`.
+#[derive(Debug, Clone)]
+pub struct NonlinearModel {
+    airframe: Airframe,
+    inertia: Vector3<f64>,
+}
+
+impl NonlinearModel {
+    /// The model of `airframe`; off-diagonal inertia products are dropped (eq 13).
+    pub fn new(airframe: &Airframe) -> Self {
+        Self {
+            airframe: airframe.clone(),
+            inertia: airframe.inertia_diagonal_kgm2(),
+        }
+    }
+}
+
+impl OdeSystem for NonlinearModel {
+    type Vector = StateVector;
+    type Input = Throttles;
+
+    #[inline]
+    fn derivative(&self, x: &StateVector, throttles: &Throttles) -> StateVector {
+        let (phi, theta, psi) = (x[idx::ROLL], x[idx::PITCH], x[idx::YAW]);
+        let (u, v, w) = (x[idx::U], x[idx::V], x[idx::W]);
+        let (p, q, r) = (x[idx::P], x[idx::Q], x[idx::R]);
+        let af = &self.airframe;
+        let (ix, iy, iz) = (self.inertia.x, self.inertia.y, self.inertia.z);
+        let m = af.mass_kg;
+        let g = af.gravity_mps2;
+        // τ + τ_w and f_t + f_wz (eqs 26-29, 33-36), f_wx = f_wy = 0.
+        let wrench = rotor_wrench(
+            af,
+            throttles,
+            &Vector3::new(u, v, w),
+            &Vector3::new(p, q, r),
+        );
+        let tau = wrench.torque_body_nm;
+        let fz = wrench.force_body_n.z;
+        let mut d = StateVector::zeros();
+        d[idx::ROLL] = p + r * theta + q * phi * theta; // eq 37
+        d[idx::PITCH] = q - r * phi; // eq 38
+        d[idx::YAW] = r + q * phi; // eq 39
+        d[idx::P] = (iy - iz) / ix * r * q + tau.x / ix; // eq 40
+        d[idx::Q] = (iz - ix) / iy * p * r + tau.y / iy; // eq 41
+        d[idx::R] = (ix - iy) / iz * p * q + tau.z / iz; // eq 42
+        d[idx::U] = r * v - q * w + g * theta; // eq 43
+        d[idx::V] = p * w - r * u - g * phi; // eq 44, corrected
+        d[idx::W] = q * u - p * v - g + fz / m; // eq 45, corrected
+        d[idx::X] = w * (phi * psi + theta) - v * (psi - phi * theta) + u; // eq 46
+        d[idx::Y] = v * (1.0 + phi * psi * theta) - w * (phi - psi * theta) + u * psi; // eq 47
+        d[idx::Z] = w - u * theta + v * phi; // eq 48
+        d
+    }
+}
+
+impl Analytic for NonlinearModel {
+    fn kind(&self) -> ModelKind {
+        ModelKind::Nonlinear
+    }
+    fn from_state(&self, s: &State) -> StateVector {
+        s.to_vector()
+    }
+    fn to_state(&self, x: &StateVector) -> State {
+        State::from_vector(x)
+    }
+}

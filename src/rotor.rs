@@ -1,0 +1,86 @@
+//! Rotor forces with the induced disturbance: the one place where throttles become forces.
+//!
+//! Rotor i makes thrust `F_i = f_tδ δ_i + f_w (w + p y_i - q x_i)` along body +z at its hub
+//! (the inflow is the body-z component of the hub velocity `v + ω × r_i`, eq 32), and a
+//! reaction torque `s_i τ_zδ δ_i` about body +z. Summing gives eqs 26-28 and 33-36.
+
+use crate::airframe::{Airframe, N_ROTORS};
+use nalgebra::Vector3;
+
+/// Absolute rotor throttles `δ_1..δ_4` (0 = off, 1 = full), in quadsim's rotor numbering.
+pub type Throttles = [f64; N_ROTORS];
+
+/// Force and torque about the centre of mass, body axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyWrench {
+    /// Force, body axes, N.
+    pub force_body_n: Vector3<f64>,
+    /// Torque about the centre of mass, body axes, N·m.
+    pub torque_body_nm: Vector3<f64>,
+}
+
+/// Velocity of each hub along body z: `w + p y_i - q x_i` (eq 32), m/s.
+#[inline]
+pub fn hub_inflow_mps(
+    airframe: &Airframe,
+    velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+) -> [f64; N_ROTORS] {
+    airframe.rotors.each_ref().map(|r| {
+        velocity_body_mps.z + rates_body_radps.x * r.position_body_m.y
+            - rates_body_radps.y * r.position_body_m.x
+    })
+}
+
+/// Thrust of each rotor along body +z, N.
+#[inline]
+pub fn rotor_thrusts_n(
+    airframe: &Airframe,
+    throttles: &Throttles,
+    velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+) -> [f64; N_ROTORS] {
+    let inflow = hub_inflow_mps(airframe, velocity_body_mps, rates_body_radps);
+    let mut out = [0.0; N_ROTORS];
+    for (i, r) in airframe.rotors.iter().enumerate() {
+        out[i] = r.thrust_per_throttle_n * throttles[i] + r.inflow_coeff_n_per_mps * inflow[i];
+    }
+    out
+}
+
+/// Reaction torque of each rotor about body +z, N·m.
+#[inline]
+pub fn rotor_yaw_torques_nm(airframe: &Airframe, throttles: &Throttles) -> [f64; N_ROTORS] {
+    let mut out = [0.0; N_ROTORS];
+    for (i, r) in airframe.rotors.iter().enumerate() {
+        out[i] = r.yaw_sign * r.yaw_torque_per_throttle_nm * throttles[i];
+    }
+    out
+}
+
+/// Total rotor force and torque about the centre of mass (no gravity).
+#[inline]
+pub fn rotor_wrench(
+    airframe: &Airframe,
+    throttles: &Throttles,
+    velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+) -> BodyWrench {
+    let thrust = rotor_thrusts_n(airframe, throttles, velocity_body_mps, rates_body_radps);
+    let yaw = rotor_yaw_torques_nm(airframe, throttles);
+    let mut force = 0.0;
+    let mut torque = Vector3::zeros();
+    for (i, r) in airframe.rotors.iter().enumerate() {
+        force += thrust[i];
+        // r × (0, 0, F) = (y F, -x F, 0), plus the reaction torque about z.
+        torque += Vector3::new(
+            r.position_body_m.y * thrust[i],
+            -r.position_body_m.x * thrust[i],
+            yaw[i],
+        );
+    }
+    BodyWrench {
+        force_body_n: Vector3::new(0.0, 0.0, force),
+        torque_body_nm: torque,
+    }
+}
