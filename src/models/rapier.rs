@@ -172,6 +172,10 @@ impl RapierModel {
             let collider = builder.density(0.0).position(pose_to_rapier(&pose)).build();
             world.insert_collider(collider, Some(body));
         }
+        // rapier folds the additional mass properties in lazily; do it now so the body is
+        // complete before the first step.
+        let PhysicsWorld { bodies, colliders, .. } = &mut world;
+        bodies[body].recompute_mass_properties_from_colliders(colliders);
         let mut model = Self {
             airframe: airframe.clone(),
             options,

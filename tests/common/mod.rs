@@ -1,0 +1,96 @@
+//! Shared helpers: the reference airframe, the paper's experiments, and trajectory differences.
+#![allow(dead_code)]
+
+use nalgebra::Vector3;
+use quadsim::models::{build, ModelKind};
+use quadsim::{airframe, run, Airframe, Channel, InputSchedule, Pulse, RunOptions, State, Trajectory};
+use std::path::PathBuf;
+
+/// A file in `models/`.
+pub fn model_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models").join(name)
+}
+
+/// The reference airframe of the model notes.
+pub fn reference() -> Airframe {
+    airframe::urdf::load(&model_path("quadrotor.urdf")).expect("models/quadrotor.urdf loads")
+}
+
+/// Start of every paper experiment: at rest, level, 10 m up.
+pub fn paper_start() -> State {
+    State::at_rest(Vector3::new(0.0, 0.0, 10.0))
+}
+
+/// The paper's experiments (model notes): impulse at 5 s for 0.1 s; 0.02 on roll, pitch and
+/// yaw, 0.04 on heave.
+pub fn experiments() -> Vec<(&'static str, Vec<Pulse>)> {
+    let p = |channel, amplitude| Pulse {
+        channel,
+        start_s: 5.0,
+        duration_s: 0.1,
+        amplitude,
+    };
+    vec![
+        ("roll", vec![p(Channel::Roll, 0.02)]),
+        ("pitch", vec![p(Channel::Pitch, 0.02)]),
+        ("yaw", vec![p(Channel::Yaw, 0.02)]),
+        ("elevation", vec![p(Channel::Heave, 0.04)]),
+        (
+            "attitude",
+            vec![p(Channel::Roll, 0.02), p(Channel::Pitch, 0.02), p(Channel::Yaw, 0.02)],
+        ),
+    ]
+}
+
+/// Runs one model of `airframe` through `pulses`.
+pub fn fly(airframe: &Airframe, kind: ModelKind, pulses: &[Pulse], options: &RunOptions) -> Trajectory {
+    let schedule = InputSchedule::new(airframe, pulses, options.dt_s).expect("valid pulses");
+    let mut model = build(kind, airframe, &paper_start());
+    run(model.as_mut(), &schedule, options).expect("run completes")
+}
+
+/// Paper run: 20 s, sampled every 10 ms, at step `dt_s`.
+pub fn paper_options(dt_s: f64) -> RunOptions {
+    RunOptions {
+        dt_s,
+        duration_s: 20.0,
+        sample_s: 0.01,
+    }
+}
+
+/// Largest |a - b| over the common samples, per quantity: roll, pitch, yaw (rad), elevation (m).
+pub fn max_diff(a: &Trajectory, b: &Trajectory) -> Diff {
+    assert_eq!(a.samples.len(), b.samples.len(), "trajectories sampled alike");
+    let mut d = Diff::default();
+    for (x, y) in a.samples.iter().zip(&b.samples) {
+        assert!((x.t_s - y.t_s).abs() < 1e-9);
+        let (s, r) = (&x.state, &y.state);
+        d.roll = d.roll.max((s.attitude.roll_rad - r.attitude.roll_rad).abs());
+        d.pitch = d.pitch.max((s.attitude.pitch_rad - r.attitude.pitch_rad).abs());
+        d.yaw = d.yaw.max((s.attitude.yaw_rad - r.attitude.yaw_rad).abs());
+        d.elevation = d.elevation.max((s.position_earth_m.z - r.position_earth_m.z).abs());
+        d.rates = d.rates.max((s.rates_body_radps - r.rates_body_radps).amax());
+    }
+    d
+}
+
+/// Largest differences between two trajectories.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct Diff {
+    pub roll: f64,
+    pub pitch: f64,
+    pub yaw: f64,
+    pub elevation: f64,
+    pub rates: f64,
+}
+
+impl Diff {
+    pub fn attitude(&self) -> f64 {
+        self.roll.max(self.pitch).max(self.yaw)
+    }
+}
+
+/// Largest |value| of a quantity over a trajectory.
+pub fn peak(t: &Trajectory, f: impl Fn(&State) -> f64) -> f64 {
+    t.samples.iter().map(|s| f(&s.state).abs()).fold(0.0, f64::max)
+}
