@@ -12,12 +12,30 @@ fn main() {
         let non = fly(&af, ModelKind::Nonlinear, att, &o);
         let lin = fly(&af, ModelKind::Linear, att, &o);
         let rap = fly(&af, ModelKind::Rapier, att, &o);
-        println!("full-nonl {:?}", max_diff(&full,&non));
-        println!("nonl-lin {:?}", max_diff(&non,&lin));
-        println!("rap-full {:?}", max_diff(&rap,&full));
-        for t in [&full,&non,&lin,&rap] { let l=t.samples.last().unwrap().state; println!("{} final {:?} z {}", t.model, l.attitude, l.position_earth_m.z); }
-        for t in [&full,&non,&lin] { let l=&t.samples[1000]; println!("{} t={} {:?}", t.model, l.t_s, l.state.attitude); }
+        println!("full-nonl {:?}", max_diff(&full, &non));
+        println!("nonl-lin {:?}", max_diff(&non, &lin));
+        println!("rap-full {:?}", max_diff(&rap, &full));
+        for t in [&full, &non, &lin, &rap] {
+            let l = t.samples.last().unwrap().state;
+            println!(
+                "{} final {:?} z {}",
+                t.model, l.attitude, l.position_earth_m.z
+            );
+        }
+        for t in [&full, &non, &lin] {
+            let l = &t.samples[1000];
+            println!("{} t={} {:?}", t.model, l.t_s, l.state.attitude);
+        }
     }
     // hover drift
-    for k in ModelKind::ALL { let t = fly(&af, k, &[], &paper_options(0.001)); let l = t.samples.last().unwrap().state; println!("hover {k} {:?} {:?} {:?}", l.position_earth_m - paper_start().position_earth_m, l.attitude, l.velocity_body_mps); }
+    for k in ModelKind::ALL {
+        let t = fly(&af, k, &[], &paper_options(0.001));
+        let l = t.samples.last().unwrap().state;
+        println!(
+            "hover {k} {:?} {:?} {:?}",
+            l.position_earth_m - paper_start().position_earth_m,
+            l.attitude,
+            l.velocity_body_mps
+        );
+    }
 }

@@ -20,14 +20,34 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 fn reference_airframe_has_the_model_notes_values() {
     let af = reference();
     assert_eq!(af.mass_kg, 1.2, "mass {}", af.mass_kg);
-    assert_eq!(af.com_base_m, Vector3::zeros(), "centre of mass {:?}", af.com_base_m);
+    assert_eq!(
+        af.com_base_m,
+        Vector3::zeros(),
+        "centre of mass {:?}",
+        af.com_base_m
+    );
     let expected_i = Matrix3::from_diagonal(&Vector3::new(0.0105, 0.0175, 0.026));
-    assert_eq!(af.inertia_body_kgm2, expected_i, "inertia {:?}", af.inertia_body_kgm2);
+    assert_eq!(
+        af.inertia_body_kgm2, expected_i,
+        "inertia {:?}",
+        af.inertia_body_kgm2
+    );
     // Rotor table of the notes: positions (x_i, y_i) and yaw signs s_i.
     let (lx, ly) = (0.16, 0.12);
-    let table = [(-lx, -ly, -1.0), (lx, -ly, 1.0), (lx, ly, -1.0), (-lx, ly, 1.0)];
+    let table = [
+        (-lx, -ly, -1.0),
+        (lx, -ly, 1.0),
+        (lx, ly, -1.0),
+        (-lx, ly, 1.0),
+    ];
     for (r, (x, y, s)) in af.rotors.iter().zip(table) {
-        assert_eq!(r.position_body_m, Vector3::new(x, y, 0.0), "{} at {:?}", r.link, r.position_body_m);
+        assert_eq!(
+            r.position_body_m,
+            Vector3::new(x, y, 0.0),
+            "{} at {:?}",
+            r.link,
+            r.position_body_m
+        );
         assert_eq!(r.yaw_sign, s, "{} yaw sign {}", r.link, r.yaw_sign);
         assert_eq!(r.thrust_per_throttle_n, 8.0);
         assert_eq!(r.yaw_torque_per_throttle_nm, 0.128);
@@ -54,7 +74,12 @@ fn reference_airframe_has_the_model_notes_values() {
     }
     // Collision: body box and four feet.
     assert_eq!(af.collision.len(), 5, "{:?}", af.collision);
-    assert_eq!(af.collision[0].shape, Shape::Box { size_m: Vector3::new(0.24, 0.18, 0.05) });
+    assert_eq!(
+        af.collision[0].shape,
+        Shape::Box {
+            size_m: Vector3::new(0.24, 0.18, 0.05)
+        }
+    );
     let mut feet: Vec<_> = af.collision[1..]
         .iter()
         .map(|c| {
@@ -66,7 +91,12 @@ fn reference_airframe_has_the_model_notes_values() {
     feet.sort_by(|a, b| a.partial_cmp(b).expect("finite"));
     assert_eq!(
         feet,
-        vec![(-0.1, -0.08, -0.1), (-0.1, 0.08, -0.1), (0.1, -0.08, -0.1), (0.1, 0.08, -0.1)]
+        vec![
+            (-0.1, -0.08, -0.1),
+            (-0.1, 0.08, -0.1),
+            (0.1, -0.08, -0.1),
+            (0.1, 0.08, -0.1)
+        ]
     );
 }
 
@@ -82,23 +112,45 @@ fn fixed_links_merge_by_the_parallel_axis_theorem() {
         + (Matrix3::identity() * s.norm_squared() - s * s.transpose()) * mu;
     assert!(close(af.mass_kg, 1.5, EXACT), "mass {}", af.mass_kg);
     let com = s * (0.5 / 1.5);
-    assert!((af.com_base_m - com).amax() < 1e-16, "com {:?} vs {:?}", af.com_base_m, com);
+    assert!(
+        (af.com_base_m - com).amax() < 1e-16,
+        "com {:?} vs {:?}",
+        af.com_base_m,
+        com
+    );
     // Rotated inertia carries cos(π/2) ≈ 6e-17 rounding: 1e-12 of the largest entry.
     let err = (af.inertia_body_kgm2 - expected).amax();
-    assert!(err < 1e-12 * expected.amax(), "inertia {:?} vs {:?} (err {err:e})", af.inertia_body_kgm2, expected);
-    assert!(af.inertia_body_kgm2[(0, 2)] > 1e-3, "product of inertia I_xz = {}", af.inertia_body_kgm2[(0, 2)]);
+    assert!(
+        err < 1e-12 * expected.amax(),
+        "inertia {:?} vs {:?} (err {err:e})",
+        af.inertia_body_kgm2,
+        expected
+    );
+    assert!(
+        af.inertia_body_kgm2[(0, 2)] > 1e-3,
+        "product of inertia I_xz = {}",
+        af.inertia_body_kgm2[(0, 2)]
+    );
     // Rotor positions are relative to the centre of mass.
     let r1 = af.rotors[0].position_body_m;
-    assert!((r1 - (Vector3::new(-0.15, -0.15, 0.02) - com)).amax() < 1e-16, "rotor 1 at {r1:?}");
+    assert!(
+        (r1 - (Vector3::new(-0.15, -0.15, 0.02) - com)).amax() < 1e-16,
+        "rotor 1 at {r1:?}"
+    );
     // Capsule collision on the payload, placed by the joint.
-    let capsule = af.collision.iter().find(|c| matches!(c.shape, Shape::Capsule { .. })).expect("capsule");
+    let capsule = af
+        .collision
+        .iter()
+        .find(|c| matches!(c.shape, Shape::Capsule { .. }))
+        .expect("capsule");
     assert!((capsule.pose_base.translation.vector - s).amax() < 1e-16);
 }
 
 #[test]
 fn gym_pybullet_drones_dialect_maps_as_the_notes_say() {
     let af = airframe::urdf::load(&model_path("gym_x.urdf")).expect("gym_x loads");
-    let (m, g, kf, km, t2w, dz): (f64, f64, f64, f64, f64, f64) = (0.5, 9.81, 2.0e-9, 4.0e-11, 2.0, 2.0e-6);
+    let (m, g, kf, km, t2w, dz): (f64, f64, f64, f64, f64, f64) =
+        (0.5, 9.81, 2.0e-9, 4.0e-11, 2.0, 2.0e-6);
     // Full throttle = max thrust: kf * max_rpm², max_rpm² = t2w m g / (4 kf).
     let f = kf * (t2w * m * g / (4.0 * kf));
     let hover_rpm = (m * g / (4.0 * kf)).sqrt();
@@ -107,21 +159,47 @@ fn gym_pybullet_drones_dialect_maps_as_the_notes_say() {
     let xy = [(0.07, -0.07), (-0.07, -0.07), (-0.07, 0.07), (0.07, 0.07)];
     for (i, r) in af.rotors.iter().enumerate() {
         assert_eq!(r.link, format!("prop{i}_link"));
-        assert!(close(r.thrust_per_throttle_n, f, 1e-14), "f_tδ {} vs {f}", r.thrust_per_throttle_n);
-        assert!(close(r.yaw_torque_per_throttle_nm, km / kf * f, 1e-14), "τ_zδ {}", r.yaw_torque_per_throttle_nm);
-        assert!(close(r.inflow_coeff_n_per_mps, fw, 1e-14), "f_w {} vs {fw}", r.inflow_coeff_n_per_mps);
+        assert!(
+            close(r.thrust_per_throttle_n, f, 1e-14),
+            "f_tδ {} vs {f}",
+            r.thrust_per_throttle_n
+        );
+        assert!(
+            close(r.yaw_torque_per_throttle_nm, km / kf * f, 1e-14),
+            "τ_zδ {}",
+            r.yaw_torque_per_throttle_nm
+        );
+        assert!(
+            close(r.inflow_coeff_n_per_mps, fw, 1e-14),
+            "f_w {} vs {fw}",
+            r.inflow_coeff_n_per_mps
+        );
         assert_eq!(r.yaw_sign, signs[i], "prop{i} sign");
-        assert_eq!(r.position_body_m, Vector3::new(xy[i].0, xy[i].1, 0.0), "prop{i} at {:?}", r.position_body_m);
+        assert_eq!(
+            r.position_body_m,
+            Vector3::new(xy[i].0, xy[i].1, 0.0),
+            "prop{i} at {:?}",
+            r.position_body_m
+        );
     }
     // Hover trim is 1 / thrust2weight of full throttle.
     for d in af.hover_trim() {
         assert!(close(d, 1.0 / t2w, 1e-12), "trim {d}");
     }
-    assert_eq!(af.collision[0].shape, Shape::Cylinder { radius_m: 0.12, length_m: 0.04 });
+    assert_eq!(
+        af.collision[0].shape,
+        Shape::Cylinder {
+            radius_m: 0.12,
+            length_m: 0.04
+        }
+    );
     // The robot named "racer" has its spin signs reversed.
     let text = std::fs::read_to_string(model_path("gym_x.urdf")).expect("readable");
-    let racer = airframe::urdf::parse(&text.replace("name=\"gym_x\"", "name=\"racer\""), &model_path("gym_x.urdf"))
-        .expect("racer variant parses");
+    let racer = airframe::urdf::parse(
+        &text.replace("name=\"gym_x\"", "name=\"racer\""),
+        &model_path("gym_x.urdf"),
+    )
+    .expect("racer variant parses");
     for (r, s) in racer.rotors.iter().zip(signs) {
         assert_eq!(r.yaw_sign, -s, "racer {} sign", r.link);
     }
@@ -131,19 +209,31 @@ fn gym_pybullet_drones_dialect_maps_as_the_notes_say() {
 fn shared_gym_pybullet_drones_files_load_unmodified() {
     // The real files sit in ../shared beside the checkout (CI copies it there). They are not
     // the project's own, so a checkout without them has nothing to check here.
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/urdf/gym-pybullet-drones");
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/urdf/gym-pybullet-drones");
     if !dir.is_dir() {
         eprintln!("{} not present: nothing to check", dir.display());
         return;
     }
-    for (file, mass, arm) in [("cf2x.urdf", 0.027, 0.028), ("cf2p.urdf", 0.027, 0.0397), ("racer.urdf", 0.830, 0.085)] {
+    for (file, mass, arm) in [
+        ("cf2x.urdf", 0.027, 0.028),
+        ("cf2p.urdf", 0.027, 0.0397),
+        ("racer.urdf", 0.830, 0.085),
+    ] {
         let af = airframe::urdf::load(&dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
         assert_eq!(af.mass_kg, mass, "{file} mass");
-        let max_x = af.rotors.iter().map(|r| r.position_body_m.x.abs()).fold(0.0, f64::max);
+        let max_x = af
+            .rotors
+            .iter()
+            .map(|r| r.position_body_m.x.abs())
+            .fold(0.0, f64::max);
         assert_eq!(max_x, arm, "{file} rotor x extent");
         // Hover trim 1 / thrust2weight, and a valid hover equilibrium.
         let trim = af.hover_trim();
-        assert!(trim.iter().all(|d| *d > 0.0 && *d < 1.0), "{file} trim {trim:?}");
+        assert!(
+            trim.iter().all(|d| *d > 0.0 && *d < 1.0),
+            "{file} trim {trim:?}"
+        );
     }
 }
 
@@ -153,14 +243,32 @@ fn rapier_body_carries_the_airframe_mass_properties() {
         let af = airframe::urdf::load(&model_path(file)).expect("loads");
         let model = RapierModel::new(&af, &paper_start(), RapierOptions::default());
         // Mass is stored as its inverse: one rounding, 1e-15 relative.
-        assert!(close(model.body_mass_kg(), af.mass_kg, 1e-15), "{file}: rapier mass {} vs {}", model.body_mass_kg(), af.mass_kg);
+        assert!(
+            close(model.body_mass_kg(), af.mass_kg, 1e-15),
+            "{file}: rapier mass {} vs {}",
+            model.body_mass_kg(),
+            af.mass_kg
+        );
         // The inertia goes through rapier's eigen-decomposition and back: 1e-12 of its largest
         // entry covers the f64 rounding of a 3×3 symmetric eigen-solve.
         let err = (model.body_inertia_kgm2() - af.inertia_body_kgm2).amax();
-        assert!(err < 1e-12 * af.inertia_body_kgm2.amax(), "{file}: rapier inertia {:?} vs {:?}", model.body_inertia_kgm2(), af.inertia_body_kgm2);
+        assert!(
+            err < 1e-12 * af.inertia_body_kgm2.amax(),
+            "{file}: rapier inertia {:?} vs {:?}",
+            model.body_inertia_kgm2(),
+            af.inertia_body_kgm2
+        );
         let com_err = (model.body_local_com_m() - af.com_base_m).amax();
-        assert!(com_err < 1e-16, "{file}: rapier com {:?}", model.body_local_com_m());
+        assert!(
+            com_err < 1e-16,
+            "{file}: rapier com {:?}",
+            model.body_local_com_m()
+        );
         // Colliders are massless: the body has no mass but the airframe's.
-        assert_eq!(model.world().colliders.len(), af.collision.len(), "{file} colliders");
+        assert_eq!(
+            model.world().colliders.len(),
+            af.collision.len(),
+            "{file} colliders"
+        );
     }
 }

@@ -10,7 +10,10 @@ const FILE: &str = "models/broken.urdf";
 /// The reference airframe's text with one substitution.
 fn reference_with(from: &str, to: &str) -> String {
     let text = std::fs::read_to_string(common::model_path("quadrotor.urdf")).expect("readable");
-    assert!(text.contains(from), "fixture text '{from}' is in the reference airframe");
+    assert!(
+        text.contains(from),
+        "fixture text '{from}' is in the reference airframe"
+    );
     text.replacen(from, to, 1)
 }
 
@@ -42,41 +45,78 @@ fn no_inertial_is_refused() {
 #[test]
 fn non_positive_mass_is_refused() {
     for (value, needle) in [("0", "total mass must be > 0"), ("-1.2", "must be >= 0")] {
-        let text = reference_with("<mass value=\"1.2\"/>", &format!("<mass value=\"{value}\"/>"));
+        let text = reference_with(
+            "<mass value=\"1.2\"/>",
+            &format!("<mass value=\"{value}\"/>"),
+        );
         let text = if value == "0" {
-            text.replace("ixx=\"0.0105\" ixy=\"0\" ixz=\"0\" iyy=\"0.0175\" iyz=\"0\" izz=\"0.026\"", "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"")
+            text.replace(
+                "ixx=\"0.0105\" ixy=\"0\" ixz=\"0\" iyy=\"0.0175\" iyz=\"0\" izz=\"0.026\"",
+                "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"",
+            )
         } else {
             text
         };
         let (_, msg) = refuse(&text);
-        assert!(msg.contains("mass value") && msg.contains(needle), "mass {value}: {msg}");
+        assert!(
+            msg.contains("mass value") && msg.contains(needle),
+            "mass {value}: {msg}"
+        );
     }
 }
 
 #[test]
 fn unphysical_inertia_is_refused() {
     for (inertia, needle) in [
-        ("ixx=\"-0.0105\" ixy=\"0\" ixz=\"0\" iyy=\"0.0175\" iyz=\"0\" izz=\"0.026\"", "not positive definite"),
-        ("ixx=\"0.01\" ixy=\"0.02\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.026\"", "not positive definite"),
-        ("ixx=\"0.0105\" ixy=\"0\" ixz=\"0\" iyy=\"0.0175\" iyz=\"0\" izz=\"0.05\"", "triangle inequality"),
+        (
+            "ixx=\"-0.0105\" ixy=\"0\" ixz=\"0\" iyy=\"0.0175\" iyz=\"0\" izz=\"0.026\"",
+            "not positive definite",
+        ),
+        (
+            "ixx=\"0.01\" ixy=\"0.02\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.026\"",
+            "not positive definite",
+        ),
+        (
+            "ixx=\"0.0105\" ixy=\"0\" ixz=\"0\" iyy=\"0.0175\" iyz=\"0\" izz=\"0.05\"",
+            "triangle inequality",
+        ),
     ] {
         let text = reference_with(
             "ixx=\"0.0105\" ixy=\"0\" ixz=\"0\" iyy=\"0.0175\" iyz=\"0\" izz=\"0.026\"",
             inertia,
         );
         let (_, msg) = refuse(&text);
-        assert!(msg.contains("link 'base_link' <inertial> <inertia>") && msg.contains(needle), "{inertia}: {msg}");
+        assert!(
+            msg.contains("link 'base_link' <inertial> <inertia>") && msg.contains(needle),
+            "{inertia}: {msg}"
+        );
     }
 }
 
 #[test]
 fn nan_is_refused_wherever_it_appears() {
     for (from, to, field) in [
-        ("<mass value=\"1.2\"/>", "<mass value=\"NaN\"/>", "<mass value>"),
+        (
+            "<mass value=\"1.2\"/>",
+            "<mass value=\"NaN\"/>",
+            "<mass value>",
+        ),
         ("izz=\"0.026\"", "izz=\"nan\"", "<inertia>"),
-        ("<origin xyz=\"-0.16 -0.12 0\"", "<origin xyz=\"-0.16 NaN 0\"", "joint 'rotor1_joint' <origin xyz>"),
-        ("thrust_per_throttle_n=\"8.0\"", "thrust_per_throttle_n=\"NaN\"", "thrust_per_throttle_n"),
-        ("<sphere radius=\"0.01\"/>", "<sphere radius=\"inf\"/>", "<sphere radius>"),
+        (
+            "<origin xyz=\"-0.16 -0.12 0\"",
+            "<origin xyz=\"-0.16 NaN 0\"",
+            "joint 'rotor1_joint' <origin xyz>",
+        ),
+        (
+            "thrust_per_throttle_n=\"8.0\"",
+            "thrust_per_throttle_n=\"NaN\"",
+            "thrust_per_throttle_n",
+        ),
+        (
+            "<sphere radius=\"0.01\"/>",
+            "<sphere radius=\"inf\"/>",
+            "<sphere radius>",
+        ),
     ] {
         let (_, msg) = refuse(&reference_with(from, to));
         assert!(msg.contains(field) && msg.contains("finite"), "{to}: {msg}");
@@ -86,24 +126,54 @@ fn nan_is_refused_wherever_it_appears() {
 #[test]
 fn missing_or_bad_rotors_are_refused() {
     let text = std::fs::read_to_string(common::model_path("quadrotor.urdf")).expect("readable");
-    let no_rotors: String = text.lines().filter(|l| !l.contains("<quadsim_rotor")).collect::<Vec<_>>().join("\n");
+    let no_rotors: String = text
+        .lines()
+        .filter(|l| !l.contains("<quadsim_rotor"))
+        .collect::<Vec<_>>()
+        .join("\n");
     let (err, msg) = refuse(&no_rotors);
     assert!(matches!(err, AirframeError::NoRotors { .. }), "{msg}");
-    let three: String = text.lines().filter(|l| !l.contains("number=\"4\"")).collect::<Vec<_>>().join("\n");
+    let three: String = text
+        .lines()
+        .filter(|l| !l.contains("number=\"4\""))
+        .collect::<Vec<_>>()
+        .join("\n");
     let (_, msg) = refuse(&three);
     assert!(msg.contains("missing [4]"), "{msg}");
     let (_, msg) = refuse(&reference_with("spin=\"ccw\"", "spin=\"left\""));
-    assert!(msg.contains("spin") && msg.contains("'cw' or 'ccw'"), "{msg}");
-    let (_, msg) = refuse(&reference_with("link=\"rotor1\" number=\"1\"", "link=\"rotor9\" number=\"1\""));
+    assert!(
+        msg.contains("spin") && msg.contains("'cw' or 'ccw'"),
+        "{msg}"
+    );
+    let (_, msg) = refuse(&reference_with(
+        "link=\"rotor1\" number=\"1\"",
+        "link=\"rotor9\" number=\"1\"",
+    ));
     assert!(msg.contains("rotor9"), "{msg}");
-    let (_, msg) = refuse(&reference_with("number=\"1\" spin", "number=\"1\" colour=\"red\" spin"));
-    assert!(msg.contains("colour") && msg.contains("not a known attribute"), "{msg}");
+    let (_, msg) = refuse(&reference_with(
+        "number=\"1\" spin",
+        "number=\"1\" colour=\"red\" spin",
+    ));
+    assert!(
+        msg.contains("colour") && msg.contains("not a known attribute"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn moving_joints_and_missing_files_are_refused() {
-    let (_, msg) = refuse(&reference_with("name=\"rotor1_joint\" type=\"fixed\"", "name=\"rotor1_joint\" type=\"continuous\""));
-    assert!(msg.contains("joint 'rotor1_joint' type") && msg.contains("only fixed joints"), "{msg}");
-    let err = airframe::urdf::load(Path::new("models/does_not_exist.urdf")).expect_err("missing file");
-    assert!(matches!(err, AirframeError::Io { .. }) && err.to_string().contains("does_not_exist.urdf"), "{err}");
+    let (_, msg) = refuse(&reference_with(
+        "name=\"rotor1_joint\" type=\"fixed\"",
+        "name=\"rotor1_joint\" type=\"continuous\"",
+    ));
+    assert!(
+        msg.contains("joint 'rotor1_joint' type") && msg.contains("only fixed joints"),
+        "{msg}"
+    );
+    let err =
+        airframe::urdf::load(Path::new("models/does_not_exist.urdf")).expect_err("missing file");
+    assert!(
+        matches!(err, AirframeError::Io { .. }) && err.to_string().contains("does_not_exist.urdf"),
+        "{err}"
+    );
 }

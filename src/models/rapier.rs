@@ -174,7 +174,9 @@ impl RapierModel {
         }
         // rapier folds the additional mass properties in lazily; do it now so the body is
         // complete before the first step.
-        let PhysicsWorld { bodies, colliders, .. } = &mut world;
+        let PhysicsWorld {
+            bodies, colliders, ..
+        } = &mut world;
         bodies[body].recompute_mass_properties_from_colliders(colliders);
         let mut model = Self {
             airframe: airframe.clone(),

@@ -3,12 +3,16 @@
 
 use nalgebra::Vector3;
 use quadsim::models::{build, ModelKind};
-use quadsim::{airframe, run, Airframe, Channel, InputSchedule, Pulse, RunOptions, State, Trajectory};
+use quadsim::{
+    airframe, run, Airframe, Channel, InputSchedule, Pulse, RunOptions, State, Trajectory,
+};
 use std::path::PathBuf;
 
 /// A file in `models/`.
 pub fn model_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("models")
+        .join(name)
 }
 
 /// The reference airframe of the model notes.
@@ -37,13 +41,22 @@ pub fn experiments() -> Vec<(&'static str, Vec<Pulse>)> {
         ("elevation", vec![p(Channel::Heave, 0.04)]),
         (
             "attitude",
-            vec![p(Channel::Roll, 0.02), p(Channel::Pitch, 0.02), p(Channel::Yaw, 0.02)],
+            vec![
+                p(Channel::Roll, 0.02),
+                p(Channel::Pitch, 0.02),
+                p(Channel::Yaw, 0.02),
+            ],
         ),
     ]
 }
 
 /// Runs one model of `airframe` through `pulses`.
-pub fn fly(airframe: &Airframe, kind: ModelKind, pulses: &[Pulse], options: &RunOptions) -> Trajectory {
+pub fn fly(
+    airframe: &Airframe,
+    kind: ModelKind,
+    pulses: &[Pulse],
+    options: &RunOptions,
+) -> Trajectory {
     let schedule = InputSchedule::new(airframe, pulses, options.dt_s).expect("valid pulses");
     let mut model = build(kind, airframe, &paper_start());
     run(model.as_mut(), &schedule, options).expect("run completes")
@@ -60,16 +73,28 @@ pub fn paper_options(dt_s: f64) -> RunOptions {
 
 /// Largest |a - b| over the common samples, per quantity: roll, pitch, yaw (rad), elevation (m).
 pub fn max_diff(a: &Trajectory, b: &Trajectory) -> Diff {
-    assert_eq!(a.samples.len(), b.samples.len(), "trajectories sampled alike");
+    assert_eq!(
+        a.samples.len(),
+        b.samples.len(),
+        "trajectories sampled alike"
+    );
     let mut d = Diff::default();
     for (x, y) in a.samples.iter().zip(&b.samples) {
         assert!((x.t_s - y.t_s).abs() < 1e-9);
         let (s, r) = (&x.state, &y.state);
-        d.roll = d.roll.max((s.attitude.roll_rad - r.attitude.roll_rad).abs());
-        d.pitch = d.pitch.max((s.attitude.pitch_rad - r.attitude.pitch_rad).abs());
+        d.roll = d
+            .roll
+            .max((s.attitude.roll_rad - r.attitude.roll_rad).abs());
+        d.pitch = d
+            .pitch
+            .max((s.attitude.pitch_rad - r.attitude.pitch_rad).abs());
         d.yaw = d.yaw.max((s.attitude.yaw_rad - r.attitude.yaw_rad).abs());
-        d.elevation = d.elevation.max((s.position_earth_m.z - r.position_earth_m.z).abs());
-        d.rates = d.rates.max((s.rates_body_radps - r.rates_body_radps).amax());
+        d.elevation = d
+            .elevation
+            .max((s.position_earth_m.z - r.position_earth_m.z).abs());
+        d.rates = d
+            .rates
+            .max((s.rates_body_radps - r.rates_body_radps).amax());
     }
     d
 }
@@ -92,5 +117,8 @@ impl Diff {
 
 /// Largest |value| of a quantity over a trajectory.
 pub fn peak(t: &Trajectory, f: impl Fn(&State) -> f64) -> f64 {
-    t.samples.iter().map(|s| f(&s.state).abs()).fold(0.0, f64::max)
+    t.samples
+        .iter()
+        .map(|s| f(&s.state).abs())
+        .fold(0.0, f64::max)
 }

@@ -1,0 +1,63 @@
+//! Every model holds hover at trim for 20 s.
+//!
+//! At trim the thrust balances the weight and the torques cancel, so every derivative is zero
+//! up to the rounding of the trim itself (about 1e-16 relative). Over 20 000 steps that rounding
+//! can move the vehicle by at most ~½·(1e-15 m/s²)·(20 s)² plus the same in the attitude
+//! channels amplified by g·t²: we allow 1e-8 m and 1e-10 rad, far below anything physical and
+//! far above rounding, so a wrong sign or a missing gravity term (metres) cannot pass.
+
+mod common;
+
+use common::*;
+use quadsim::airframe;
+use quadsim::models::{build, ModelKind};
+use quadsim::{run, InputSchedule};
+
+fn holds_hover(file: &str) {
+    let af = airframe::urdf::load(&model_path(file)).expect("loads");
+    let options = paper_options(0.001);
+    let schedule = InputSchedule::new(&af, &[], options.dt_s).expect("no pulses");
+    for kind in ModelKind::ALL {
+        let start = paper_start();
+        let mut model = build(kind, &af, &start);
+        let t = run(model.as_mut(), &schedule, &options).expect("runs");
+        let worst_pos = t
+            .samples
+            .iter()
+            .map(|s| (s.state.position_earth_m - start.position_earth_m).amax())
+            .fold(0.0, f64::max);
+        let worst_att = peak(&t, |s| {
+            s.attitude
+                .roll_rad
+                .abs()
+                .max(s.attitude.pitch_rad.abs())
+                .max(s.attitude.yaw_rad.abs())
+        });
+        println!("{file} {kind}: drift {worst_pos:.3e} m, {worst_att:.3e} rad");
+        assert!(
+            worst_pos < 1e-8,
+            "{file} {kind}: position drifted {worst_pos:e} m in 20 s"
+        );
+        assert!(
+            worst_att < 1e-10,
+            "{file} {kind}: attitude drifted {worst_att:e} rad in 20 s"
+        );
+        assert_eq!(t.samples.len(), 2001, "{kind}: 0..20 s every 10 ms");
+    }
+}
+
+#[test]
+fn every_model_holds_hover_on_the_reference_airframe() {
+    holds_hover("quadrotor.urdf");
+}
+
+#[test]
+fn every_model_holds_hover_with_an_offset_centre_of_mass() {
+    // Uneven trim: the rotors must balance the payload's moment about the centre of mass.
+    holds_hover("offset_body.urdf");
+}
+
+#[test]
+fn every_model_holds_hover_on_the_gym_dialect_airframe() {
+    holds_hover("gym_x.urdf");
+}
