@@ -16,7 +16,9 @@ pub mod frames;
 pub mod input;
 pub mod integrate;
 pub mod models;
+pub mod report;
 pub mod rotor;
+pub mod scenario;
 pub mod sim;
 
 pub use airframe::{Airframe, AirframeError, Rotor};

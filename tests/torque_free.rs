@@ -99,18 +99,19 @@ fn rapier_conserves_energy_and_momentum_within_its_first_order_error_and_flips()
     );
     // rapier's documented error: its explicit gyroscopic step rescales the body momentum to keep
     // |I ω| (rapier's `gyroscopic_corrected_angvel`), so the momentum direction carries a
-    // first-order error of about half a step's rotation, dt·|ω|/2 = 1e-3 at 1 ms; we allow dt·|ω|.
-    // Energy moves only through that direction error shifting momentum between axes: measured
-    // 3e-7; we allow 1e-6, which an integrator without the cap (error ~dt·|ω|) would not meet.
-    // Both are first order: they halve with dt (0.35..0.65).
-    let w_dt = 0.001 * 2.0;
+    // first-order error of about half a substep's rotation, dt·|ω|/(2·4 substeps) = 2.5e-4 at
+    // 1 ms; we allow twice that. Energy moves only through that direction error shifting
+    // momentum between axes: measured 8e-8; we allow 3e-7, which an integrator without the cap
+    // (error ~dt·|ω| = 2e-3) would not meet. Both are first order: they halve with dt (0.35..0.65).
+    let substeps = quadsim::models::RapierOptions::default().substeps as f64;
+    let bound = 0.001 * 2.0 / substeps;
     assert!(
-        t1.momentum_drift < w_dt,
-        "momentum drifted {:e} at 1 ms",
+        t1.momentum_drift < bound,
+        "momentum drifted {:e} at 1 ms (bound {bound:e})",
         t1.momentum_drift
     );
     assert!(
-        t1.energy_drift < 1e-6,
+        t1.energy_drift < 3e-7,
         "energy drifted {:e} at 1 ms",
         t1.energy_drift
     );

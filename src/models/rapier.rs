@@ -72,9 +72,11 @@ use convert::*;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RapierOptions {
     /// Solver substeps per step (`IntegrationParameters::num_solver_iterations`); each substep
-    /// integrates velocity and pose with `dt / substeps`. Default 1: in free flight the error is
-    /// dominated by the rotor forces being held over the whole step, which substeps do not
-    /// change (README, "rapier").
+    /// integrates velocity and pose with `dt / substeps`, the rotor forces held over the whole
+    /// step. Default 4 (rapier's own default): it shrinks the pose's half-step lag, e.g. 2x in
+    /// attitude and 4x in elevation on the combined impulse, at no measurable cost for one body;
+    /// the rate error, from holding the inflow-dependent forces over the step, is unchanged
+    /// (README, "rapier").
     pub substeps: usize,
     /// Gyroscopic term `ω × Iω` (default on; off only for tests that show its effect).
     pub gyroscopic: bool,
@@ -85,7 +87,7 @@ pub struct RapierOptions {
 impl Default for RapierOptions {
     fn default() -> Self {
         Self {
-            substeps: 1,
+            substeps: 4,
             gyroscopic: true,
             rotor_forces: true,
         }

@@ -1,0 +1,169 @@
+//! Four-panel figures like the paper's: roll, pitch and yaw in degrees and elevation in metres
+//! against time, one line per model. Text is drawn with the embedded DejaVu Sans font, so the
+//! PNG renders on a machine with no system fonts.
+
+use crate::models::ModelKind;
+use crate::scenario::Outcome;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::sync::Once;
+
+/// Figure size, pixels.
+pub const SIZE: (u32, u32) = (1400, 1000);
+
+const FONT: &str = "sans-serif";
+
+fn register_font() -> Result<(), String> {
+    static ONCE: Once = Once::new();
+    let mut result = Ok(());
+    ONCE.call_once(|| {
+        result = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular())
+            .map_err(|_| "the embedded DejaVu Sans font did not load".to_string());
+    });
+    result
+}
+
+fn color(kind: ModelKind) -> RGBColor {
+    match kind {
+        ModelKind::Rapier => RGBColor(230, 120, 20),
+        ModelKind::Full => RGBColor(20, 20, 20),
+        ModelKind::Nonlinear => RGBColor(30, 110, 220),
+        ModelKind::Linear => RGBColor(200, 30, 60),
+    }
+}
+
+/// (panel title, y label, value of a sample).
+type Panel = (&'static str, &'static str, fn(&crate::State) -> f64);
+
+const PANELS: [Panel; 4] = [
+    ("Roll φ", "roll (deg)", |s| {
+        s.attitude.roll_rad.to_degrees()
+    }),
+    ("Pitch θ", "pitch (deg)", |s| {
+        s.attitude.pitch_rad.to_degrees()
+    }),
+    ("Yaw ψ", "yaw (deg)", |s| s.attitude.yaw_rad.to_degrees()),
+    ("Elevation z", "elevation (m)", |s| s.position_earth_m.z),
+];
+
+fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, outcome: &Outcome) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| err.to_string();
+    root.fill(&WHITE).map_err(e)?;
+    let sc = &outcome.scenario;
+    let title = if sc.description.is_empty() {
+        sc.name.clone()
+    } else {
+        format!("{}: {}", sc.name, sc.description)
+    };
+    let root = root.titled(&title, (FONT, 26)).map_err(e)?;
+    let t_end = sc.run.duration_s.max(sc.run.dt_s);
+    for (area, (panel_title, y_label, value)) in root.split_evenly((2, 2)).into_iter().zip(PANELS) {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for t in &outcome.trajectories {
+            for s in &t.samples {
+                let v = value(&s.state);
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+        }
+        if !lo.is_finite() || !hi.is_finite() {
+            lo = -1.0;
+            hi = 1.0;
+        }
+        // A flat line (say roll in a pitch experiment, moving by 1e-12 deg) gets a span of
+        // ±0.5 so that rounding noise is not blown up to fill the panel.
+        if hi - lo < 1e-6 {
+            let mid = 0.5 * (hi + lo);
+            lo = mid - 0.5;
+            hi = mid + 0.5;
+        }
+        let pad = (hi - lo) * 0.08;
+        let span = hi - lo + 2.0 * pad;
+        let decimals = (-(span / 5.0).log10().floor()).max(0.0) as usize + 1;
+        let mut chart = ChartBuilder::on(&area)
+            .caption(panel_title, (FONT, 22))
+            .margin(12)
+            .x_label_area_size(45)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad))
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc("t (s)")
+            .y_desc(y_label)
+            .x_label_formatter(&|t| format!("{t:.0}"))
+            .y_label_formatter(&|v| format!("{v:.decimals$}"))
+            .light_line_style(RGBColor(238, 238, 238))
+            .label_style((FONT, 15))
+            .axis_desc_style((FONT, 17))
+            .draw()
+            .map_err(e)?;
+        for t in &outcome.trajectories {
+            let c = color(t.model);
+            // Models that agree overlap exactly: draw the later ones thinner, linear dashed.
+            let width = match t.model {
+                ModelKind::Rapier => 5,
+                ModelKind::Full => 3,
+                _ => 2,
+            };
+            let points: Vec<(f64, f64)> =
+                t.samples.iter().map(|s| (s.t_s, value(&s.state))).collect();
+            let style = c.stroke_width(width);
+            let series = if t.model == ModelKind::Linear {
+                chart.draw_series(DashedLineSeries::new(points, 10, 6, style))
+            } else {
+                chart.draw_series(LineSeries::new(points, style))
+            };
+            series
+                .map_err(e)?
+                .label(t.model.name())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font((FONT, 15))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(e)?;
+    }
+    root.present().map_err(e)?;
+    Ok(())
+}
+
+/// The figure as SVG text.
+pub fn svg(outcome: &Outcome) -> Result<String, String> {
+    register_font()?;
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, SIZE).into_drawing_area();
+        draw(root, outcome)?;
+    }
+    Ok(out)
+}
+
+/// The figure as PNG bytes.
+pub fn png(outcome: &Outcome) -> Result<Vec<u8>, String> {
+    register_font()?;
+    let (w, h) = SIZE;
+    let mut rgb = vec![0u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
+        draw(root, outcome)?;
+    }
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = png::Encoder::new(&mut bytes, w, h);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+        writer.write_image_data(&rgb).map_err(|e| e.to_string())?;
+    }
+    Ok(bytes)
+}

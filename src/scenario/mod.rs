@@ -1,0 +1,376 @@
+//! Scenario files: typed TOML, unknown keys rejected, units in key names.
+//!
+//! ```toml
+//! description = "Pitch impulse at t = 5 s (paper, Fig. 5)"
+//! airframe = "../models/quadrotor.urdf"   # relative to this file
+//! duration_s = 20.0
+//! dt_s = 0.001
+//! sample_s = 0.01
+//! initial_position_m = [0.0, 0.0, 10.0]
+//! models = ["rapier", "full", "nonlinear", "linear"]
+//!
+//! [[pulse]]
+//! channel = "pitch"
+//! start_s = 5.0
+//! duration_s = 0.1
+//! amplitude = 0.02
+//! ```
+
+use crate::airframe::{self, Airframe, AirframeError};
+use crate::frames::{EulerZyx, State};
+use crate::input::{Channel, InputError, InputSchedule, Pulse};
+use crate::models::{build, ModelKind};
+use crate::sim::{run, RunError, RunOptions, Trajectory};
+use nalgebra::Vector3;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// The folder of the built-in scenarios (the project's `scenarios/`).
+pub fn builtin_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios")
+}
+
+/// The reference airframe, used when a scenario names none.
+pub fn reference_airframe_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("models")
+        .join("quadrotor.urdf")
+}
+
+fn default_duration() -> f64 {
+    20.0
+}
+fn default_dt() -> f64 {
+    0.001
+}
+fn default_sample() -> f64 {
+    0.01
+}
+fn default_position() -> [f64; 3] {
+    [0.0, 0.0, 10.0]
+}
+
+/// Initial attitude by name, degrees.
+#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AttitudeDeg {
+    /// Roll φ, deg (default 0).
+    #[serde(default)]
+    pub roll: f64,
+    /// Pitch θ, deg (default 0).
+    #[serde(default)]
+    pub pitch: f64,
+    /// Yaw ψ, deg (default 0).
+    #[serde(default)]
+    pub yaw: f64,
+}
+
+/// One `[[pulse]]` table.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PulseSpec {
+    /// `roll | pitch | yaw | heave` (eq 62 maneuver units) or `rotor1 .. rotor4` (throttle).
+    pub channel: Channel,
+    /// Start, s.
+    pub start_s: f64,
+    /// Length, s.
+    pub duration_s: f64,
+    /// Height, maneuver units or throttle.
+    pub amplitude: f64,
+}
+
+/// A scenario file as written.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// One line shown by `scenario --list` and on the figure (default empty).
+    #[serde(default)]
+    pub description: String,
+    /// Airframe URDF, relative to the scenario file (default: the reference airframe).
+    pub airframe: Option<PathBuf>,
+    /// Simulated time, s (default 20).
+    #[serde(default = "default_duration")]
+    pub duration_s: f64,
+    /// Integration step, s (default 0.001).
+    #[serde(default = "default_dt")]
+    pub dt_s: f64,
+    /// Output period, s, a whole number of steps (default 0.01).
+    #[serde(default = "default_sample")]
+    pub sample_s: f64,
+    /// Initial centre-of-mass position, earth frame, m (default [0, 0, 10]).
+    #[serde(default = "default_position")]
+    pub initial_position_m: [f64; 3],
+    /// Initial attitude, deg (default level, yaw 0).
+    #[serde(default)]
+    pub initial_attitude_deg: AttitudeDeg,
+    /// Initial body velocity `[u, v, w]`, m/s (default 0).
+    #[serde(default)]
+    pub initial_velocity_body_mps: [f64; 3],
+    /// Initial body rates `[p, q, r]`, rad/s (default 0).
+    #[serde(default)]
+    pub initial_rates_body_radps: [f64; 3],
+    /// Models to run (default all four).
+    pub models: Option<Vec<ModelKind>>,
+    /// Rectangular pulses on top of hover trim.
+    #[serde(default, rename = "pulse")]
+    pub pulses: Vec<PulseSpec>,
+}
+
+/// A scenario ready to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// Name: the file stem.
+    pub name: String,
+    /// File it came from.
+    pub source: PathBuf,
+    /// One-line description.
+    pub description: String,
+    /// Airframe file.
+    pub airframe: PathBuf,
+    /// Step, duration and output period.
+    pub run: RunOptions,
+    /// Initial state.
+    pub initial: State,
+    /// Models to run, in report order.
+    pub models: Vec<ModelKind>,
+    /// Pulses.
+    pub pulses: Vec<Pulse>,
+}
+
+/// Why a scenario was refused or failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error("{path}: cannot read: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}: {message}")]
+    Parse { path: PathBuf, message: String },
+    #[error("{path}: {key}: {problem}")]
+    Invalid {
+        path: PathBuf,
+        key: String,
+        problem: String,
+    },
+    #[error(transparent)]
+    Airframe(#[from] AirframeError),
+    #[error("{path}: {source}")]
+    Run {
+        path: PathBuf,
+        #[source]
+        source: RunError,
+    },
+}
+
+impl Scenario {
+    /// Reads and checks a scenario file.
+    pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses scenario text; `path` names the file in errors and anchors the airframe path.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, ScenarioError> {
+        let file: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string().trim_end().to_string(),
+        })?;
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scenario".into());
+        let airframe = match &file.airframe {
+            Some(p) if p.is_absolute() => p.clone(),
+            Some(p) => path.parent().unwrap_or(Path::new(".")).join(p),
+            None => reference_airframe_path(),
+        };
+        let a = file.initial_attitude_deg;
+        let scenario = Self {
+            name,
+            source: path.to_path_buf(),
+            description: file.description,
+            airframe,
+            run: RunOptions {
+                dt_s: file.dt_s,
+                duration_s: file.duration_s,
+                sample_s: file.sample_s,
+            },
+            initial: State {
+                position_earth_m: Vector3::from(file.initial_position_m),
+                attitude: EulerZyx {
+                    roll_rad: a.roll.to_radians(),
+                    pitch_rad: a.pitch.to_radians(),
+                    yaw_rad: a.yaw.to_radians(),
+                },
+                velocity_body_mps: Vector3::from(file.initial_velocity_body_mps),
+                rates_body_radps: Vector3::from(file.initial_rates_body_radps),
+            },
+            models: file.models.unwrap_or_else(|| ModelKind::ALL.to_vec()),
+            pulses: file
+                .pulses
+                .iter()
+                .map(|p| Pulse {
+                    channel: p.channel,
+                    start_s: p.start_s,
+                    duration_s: p.duration_s,
+                    amplitude: p.amplitude,
+                })
+                .collect(),
+        };
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    fn invalid(&self, key: impl Into<String>, problem: impl Into<String>) -> ScenarioError {
+        ScenarioError::Invalid {
+            path: self.source.clone(),
+            key: key.into(),
+            problem: problem.into(),
+        }
+    }
+
+    /// Checks every value; call again after changing fields (command-line overrides).
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let finite = |key: &str, v: &[f64]| {
+            if v.iter().all(|x| x.is_finite()) {
+                Ok(())
+            } else {
+                Err(self.invalid(key, format!("must be finite, got {v:?}")))
+            }
+        };
+        if !(self.run.dt_s.is_finite() && self.run.dt_s > 0.0) {
+            return Err(self.invalid(
+                "dt_s",
+                format!("must be a finite number > 0, got {}", self.run.dt_s),
+            ));
+        }
+        if !(self.run.duration_s.is_finite() && self.run.duration_s >= 0.0) {
+            return Err(self.invalid(
+                "duration_s",
+                format!("must be a finite number >= 0, got {}", self.run.duration_s),
+            ));
+        }
+        if let Err(e) = self.run.steps() {
+            return Err(self.invalid("sample_s", e.to_string()));
+        }
+        finite(
+            "initial_position_m",
+            self.initial.position_earth_m.as_slice(),
+        )?;
+        let a = &self.initial.attitude;
+        finite(
+            "initial_attitude_deg",
+            &[a.roll_rad, a.pitch_rad, a.yaw_rad],
+        )?;
+        if a.pitch_rad.abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(self.invalid(
+                "initial_attitude_deg.pitch",
+                "must lie strictly between -90 and 90 degrees",
+            ));
+        }
+        finite(
+            "initial_velocity_body_mps",
+            self.initial.velocity_body_mps.as_slice(),
+        )?;
+        finite(
+            "initial_rates_body_radps",
+            self.initial.rates_body_radps.as_slice(),
+        )?;
+        if self.models.is_empty() {
+            return Err(self.invalid(
+                "models",
+                "names no model; known: rapier, full, nonlinear, linear",
+            ));
+        }
+        for (i, m) in self.models.iter().enumerate() {
+            if self.models[..i].contains(m) {
+                return Err(self.invalid("models", format!("names '{m}' twice")));
+            }
+        }
+        for (i, p) in self.pulses.iter().enumerate() {
+            for (key, v, nonneg) in [
+                ("start_s", p.start_s, true),
+                ("duration_s", p.duration_s, true),
+                ("amplitude", p.amplitude, false),
+            ] {
+                if !v.is_finite() || (nonneg && v < 0.0) {
+                    let need = if nonneg {
+                        "a finite number >= 0"
+                    } else {
+                        "finite"
+                    };
+                    return Err(self.invalid(
+                        format!("pulse[{}].{key}", i + 1),
+                        format!("must be {need}, got {v}"),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Loads the airframe and runs every model.
+    pub fn simulate(&self) -> Result<Outcome, ScenarioError> {
+        self.validate()?;
+        let airframe = airframe::urdf::load(&self.airframe)?;
+        let schedule =
+            InputSchedule::new(&airframe, &self.pulses, self.run.dt_s).map_err(|e| match e {
+                InputError::BadPulse { index, field, .. } => {
+                    self.invalid(format!("pulse[{}].{field}", index + 1), e.to_string())
+                }
+                other => self.invalid("pulse", other.to_string()),
+            })?;
+        let mut trajectories = Vec::with_capacity(self.models.len());
+        let started = Instant::now();
+        for kind in &self.models {
+            let mut model = build(*kind, &airframe, &self.initial);
+            let t =
+                run(model.as_mut(), &schedule, &self.run).map_err(|source| ScenarioError::Run {
+                    path: self.source.clone(),
+                    source,
+                })?;
+            trajectories.push(t);
+        }
+        Ok(Outcome {
+            scenario: self.clone(),
+            airframe,
+            trajectories,
+            wall_time: started.elapsed(),
+        })
+    }
+}
+
+/// The result of running a scenario.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// What ran.
+    pub scenario: Scenario,
+    /// The airframe it ran on.
+    pub airframe: Airframe,
+    /// One trajectory per model, in the scenario's order.
+    pub trajectories: Vec<Trajectory>,
+    /// Wall-clock time of the simulation itself.
+    pub wall_time: Duration,
+}
+
+/// Built-in scenarios: every `.toml` in [`builtin_dir`], sorted by name.
+pub fn builtins() -> Result<Vec<(String, PathBuf)>, ScenarioError> {
+    let dir = builtin_dir();
+    let entries = std::fs::read_dir(&dir).map_err(|source| ScenarioError::Io {
+        path: dir.clone(),
+        source,
+    })?;
+    let mut out: Vec<(String, PathBuf)> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .filter_map(|p| Some((p.file_stem()?.to_string_lossy().into_owned(), p)))
+        .collect();
+    out.sort();
+    Ok(out)
+}
