@@ -83,11 +83,10 @@ pub struct Airframe {
 /// Why an airframe was refused. Every variant names the file and, where there is one, the field.
 #[derive(Debug, thiserror::Error)]
 pub enum AirframeError {
-    #[error("{path}: cannot read: {source}")]
+    #[error("{path}: cannot read: {error}")]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        error: std::io::Error,
     },
     #[error("{path}:{line}:{column}: malformed XML: {message}")]
     Xml {

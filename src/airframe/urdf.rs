@@ -22,9 +22,9 @@ use std::path::Path;
 
 /// Reads and checks an airframe file.
 pub fn load(path: &Path) -> Result<Airframe, AirframeError> {
-    let text = std::fs::read_to_string(path).map_err(|source| AirframeError::Io {
+    let text = std::fs::read_to_string(path).map_err(|error| AirframeError::Io {
         path: path.to_path_buf(),
-        source,
+        error,
     })?;
     let mut airframe = parse(&text, path)?;
     airframe.source = Some(path.to_path_buf());
@@ -113,11 +113,9 @@ impl Extras {
         };
         for child in root.children().filter(|n| n.is_element()) {
             match child.tag_name().name() {
-                "link" => {
-                    if child.children().any(|c| c.has_tag_name("inertial")) {
-                        if let Some(name) = child.attribute("name") {
-                            out.has_inertial.insert(name.to_string());
-                        }
+                "link" if child.children().any(|c| c.has_tag_name("inertial")) => {
+                    if let Some(name) = child.attribute("name") {
+                        out.has_inertial.insert(name.to_string());
                     }
                 }
                 "quadsim_rotor" => out.quadsim_rotors.push(RotorElement {

@@ -130,7 +130,7 @@ impl Analytic for FullModel {
         ModelKind::Full
     }
 
-    fn from_state(&self, s: &State) -> FullVector {
+    fn vector_of(&self, s: &State) -> FullVector {
         let q = s.attitude.q_earth_body();
         let mut x = FullVector::zeros();
         x.fixed_rows_mut::<3>(0).copy_from(&s.position_earth_m);

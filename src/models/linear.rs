@@ -127,7 +127,7 @@ impl Analytic for LinearModel {
     fn kind(&self) -> ModelKind {
         ModelKind::Linear
     }
-    fn from_state(&self, s: &State) -> StateVector {
+    fn vector_of(&self, s: &State) -> StateVector {
         s.to_vector() - self.operating_point
     }
     fn to_state(&self, dx: &StateVector) -> State {

@@ -107,7 +107,7 @@ pub trait Analytic: OdeSystem<Input = Throttles> {
     /// Which model this is.
     fn kind(&self) -> ModelKind;
     /// The model's vector for a state.
-    fn from_state(&self, state: &State) -> Self::Vector;
+    fn vector_of(&self, state: &State) -> Self::Vector;
     /// The state for a model vector (yaw may be wrapped; [`Integrated`] unwraps it).
     fn to_state(&self, x: &Self::Vector) -> State;
 }
@@ -125,7 +125,7 @@ pub struct Integrated<S: Analytic> {
 impl<S: Analytic> Integrated<S> {
     /// Starts `system` at `initial`.
     pub fn new(system: S, initial: &State) -> Self {
-        let x = system.from_state(initial);
+        let x = system.vector_of(initial);
         Self {
             reported: system.to_state(&x),
             yaw: YawUnwrap::new(initial.attitude.yaw_rad),

@@ -71,7 +71,7 @@ impl Analytic for NonlinearModel {
     fn kind(&self) -> ModelKind {
         ModelKind::Nonlinear
     }
-    fn from_state(&self, s: &State) -> StateVector {
+    fn vector_of(&self, s: &State) -> StateVector {
         s.to_vector()
     }
     fn to_state(&self, x: &StateVector) -> State {

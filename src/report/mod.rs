@@ -19,11 +19,10 @@ pub const CSV_HEADER: [&str; 18] = [
 /// Why an output could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    #[error("{path}: cannot write: {source}")]
+    #[error("{path}: cannot write: {error}")]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        error: std::io::Error,
     },
     #[error("{path}: cannot draw the figure: {message}")]
     Plot { path: PathBuf, message: String },
@@ -35,9 +34,9 @@ pub fn write_atomic(
     path: &Path,
     fill: impl FnOnce(&Path) -> Result<(), ReportError>,
 ) -> Result<(), ReportError> {
-    let io = |source| ReportError::Io {
+    let io = |error| ReportError::Io {
         path: path.to_path_buf(),
-        source,
+        error,
     };
     let dir = path
         .parent()
@@ -63,15 +62,15 @@ pub fn write_atomic(
 /// Writes bytes atomically.
 pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
     write_atomic(path, |tmp| {
-        let mut f = std::fs::File::create(tmp).map_err(|source| ReportError::Io {
+        let mut f = std::fs::File::create(tmp).map_err(|error| ReportError::Io {
             path: path.to_path_buf(),
-            source,
+            error,
         })?;
         f.write_all(bytes)
             .and_then(|()| f.sync_all())
-            .map_err(|source| ReportError::Io {
+            .map_err(|error| ReportError::Io {
                 path: path.to_path_buf(),
-                source,
+                error,
             })
     })
 }
@@ -205,9 +204,9 @@ pub fn output_paths(dir: &Path, name: &str) -> [PathBuf; 4] {
 /// Writes the CSV, SVG, PNG and summary of `outcome` into `dir` (created if missing) and
 /// returns their paths.
 pub fn write_all(outcome: &Outcome, dir: &Path) -> Result<[PathBuf; 4], ReportError> {
-    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io {
+    std::fs::create_dir_all(dir).map_err(|error| ReportError::Io {
         path: dir.to_path_buf(),
-        source,
+        error,
     })?;
     let paths = output_paths(dir, &outcome.scenario.name);
     // Draw everything before writing anything, so that a drawing error writes no file.

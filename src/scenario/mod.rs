@@ -141,11 +141,10 @@ pub struct Scenario {
 /// Why a scenario was refused or failed.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
-    #[error("{path}: cannot read: {source}")]
+    #[error("{path}: cannot read: {error}")]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        error: std::io::Error,
     },
     #[error("{path}: {message}")]
     Parse { path: PathBuf, message: String },
@@ -157,20 +156,16 @@ pub enum ScenarioError {
     },
     #[error(transparent)]
     Airframe(#[from] AirframeError),
-    #[error("{path}: {source}")]
-    Run {
-        path: PathBuf,
-        #[source]
-        source: RunError,
-    },
+    #[error("{path}: {error}")]
+    Run { path: PathBuf, error: RunError },
 }
 
 impl Scenario {
     /// Reads and checks a scenario file.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+        let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Io {
             path: path.to_path_buf(),
-            source,
+            error,
         })?;
         Self::parse(&text, path)
     }
@@ -331,9 +326,9 @@ impl Scenario {
         for kind in &self.models {
             let mut model = build(*kind, &airframe, &self.initial);
             let t =
-                run(model.as_mut(), &schedule, &self.run).map_err(|source| ScenarioError::Run {
+                run(model.as_mut(), &schedule, &self.run).map_err(|error| ScenarioError::Run {
                     path: self.source.clone(),
-                    source,
+                    error,
                 })?;
             trajectories.push(t);
         }
@@ -362,9 +357,9 @@ pub struct Outcome {
 /// Built-in scenarios: every `.toml` in [`builtin_dir`], sorted by name.
 pub fn builtins() -> Result<Vec<(String, PathBuf)>, ScenarioError> {
     let dir = builtin_dir();
-    let entries = std::fs::read_dir(&dir).map_err(|source| ScenarioError::Io {
+    let entries = std::fs::read_dir(&dir).map_err(|error| ScenarioError::Io {
         path: dir.clone(),
-        source,
+        error,
     })?;
     let mut out: Vec<(String, PathBuf)> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))

@@ -1,0 +1,289 @@
+//! The `scenario` command and scenario files: every built-in parses and runs, the CSV is tidy
+//! with the documented header and row count, figures and summaries are produced, and bad input
+//! gets a clear error, a non-zero exit status and no output file.
+
+mod common;
+
+use quadsim::models::ModelKind;
+use quadsim::report;
+use quadsim::scenario::{builtins, Scenario};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn scenario_cmd(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_scenario"))
+        .args(args)
+        .output()
+        .expect("the scenario binary runs")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+/// A fresh, empty folder under the target directory.
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn files_in(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .map(|r| {
+            r.filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_builtin_scenario_parses_and_runs() {
+    let known = builtins().expect("scenarios/ is readable");
+    let names: Vec<&str> = known.iter().map(|(n, _)| n.as_str()).collect();
+    for required in [
+        "hover",
+        "roll_impulse",
+        "pitch_impulse",
+        "yaw_impulse",
+        "elevation_impulse",
+        "attitude_impulse",
+    ] {
+        assert!(
+            names.contains(&required),
+            "built-in '{required}' missing from {names:?}"
+        );
+    }
+    for (name, path) in &known {
+        let mut sc = Scenario::load(path).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(!sc.description.is_empty(), "{name} has a description");
+        // Shortened: past the 5 s pulse and 0.4 s more.
+        sc.run.duration_s = sc.run.duration_s.min(5.5);
+        let out = sc.simulate().unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(out.trajectories.len(), sc.models.len(), "{name}");
+        for t in &out.trajectories {
+            let last = t.samples.last().expect("samples");
+            assert!(
+                (last.t_s - sc.run.duration_s).abs() < 1e-9,
+                "{name} {}: ends at {}",
+                t.model,
+                last.t_s
+            );
+            assert!(last.state.is_finite(), "{name} {}", t.model);
+        }
+    }
+}
+
+#[test]
+fn paper_scenarios_match_the_model_notes() {
+    // 20 s, 1 ms, start at rest at 10 m, impulse at 5 s for 0.1 s; 0.02 on roll, pitch and yaw,
+    // 0.04 on heave; all four models.
+    let expect = [
+        ("roll_impulse", vec![("roll", 0.02)]),
+        ("pitch_impulse", vec![("pitch", 0.02)]),
+        ("yaw_impulse", vec![("yaw", 0.02)]),
+        ("elevation_impulse", vec![("heave", 0.04)]),
+        (
+            "attitude_impulse",
+            vec![("roll", 0.02), ("pitch", 0.02), ("yaw", 0.02)],
+        ),
+    ];
+    let known = builtins().expect("readable");
+    for (name, pulses) in expect {
+        let path = &known.iter().find(|(n, _)| n == name).expect("built-in").1;
+        let sc = Scenario::load(path).expect("parses");
+        assert_eq!((sc.run.duration_s, sc.run.dt_s), (20.0, 0.001), "{name}");
+        assert_eq!(sc.initial, common::paper_start(), "{name}");
+        assert_eq!(sc.models, ModelKind::ALL.to_vec(), "{name}");
+        assert_eq!(sc.pulses.len(), pulses.len(), "{name}");
+        for (p, (channel, amp)) in sc.pulses.iter().zip(pulses) {
+            let ch = quadsim::Channel::ALL
+                .iter()
+                .find(|(_, n)| *n == channel)
+                .expect("channel")
+                .0;
+            assert_eq!(
+                (p.channel, p.start_s, p.duration_s, p.amplitude),
+                (ch, 5.0, 0.1, amp),
+                "{name}"
+            );
+        }
+    }
+}
+
+#[test]
+fn run_writes_tidy_csv_figures_and_summary() {
+    let dir = scratch("out_missing/nested");
+    assert!(!dir.exists());
+    let o = scenario_cmd(&[
+        "pitch_impulse",
+        "--out",
+        dir.to_str().expect("utf-8"),
+        "--duration",
+        "6",
+        "--models",
+        "full,linear",
+    ]);
+    assert!(
+        o.status.success(),
+        "exit {:?}: {}",
+        o.status,
+        text(&o.stderr)
+    );
+    assert_eq!(
+        files_in(&dir),
+        vec![
+            "pitch_impulse.csv",
+            "pitch_impulse.png",
+            "pitch_impulse.summary.md",
+            "pitch_impulse.svg"
+        ]
+    );
+    // CSV: documented header, one row per model per sample (6 s every 10 ms, t = 0 included).
+    let mut rd = csv::Reader::from_path(dir.join("pitch_impulse.csv")).expect("csv opens");
+    let header: Vec<String> = rd
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
+    assert_eq!(header, report::CSV_HEADER.map(String::from).to_vec());
+    let rows: Vec<csv::StringRecord> = rd.records().map(|r| r.expect("row")).collect();
+    assert_eq!(rows.len(), 2 * 601, "rows");
+    assert_eq!(
+        (&rows[0][0], &rows[0][1]),
+        ("full", "0"),
+        "first sample is t = 0"
+    );
+    assert_eq!(&rows[601][0], "linear");
+    let num = |r: &csv::StringRecord, k: usize| -> f64 { r[k].parse().expect("numeric") };
+    for r in &rows {
+        for k in 1..18 {
+            assert!(num(r, k).is_finite(), "row {r:?}");
+        }
+    }
+    // The pulse shows in the throttles at t = 5 s: δ_p = 0.02 is ±0.005 on each rotor (M^T/4).
+    let at5 = rows
+        .iter()
+        .find(|r| &r[0] == "full" && (num(r, 1) - 5.0).abs() < 1e-9)
+        .expect("t = 5 s row");
+    let trim = 1.2 * 9.81 / 32.0;
+    let signs = [1.0, -1.0, -1.0, 1.0];
+    for (k, s) in signs.iter().enumerate() {
+        assert!(
+            (num(at5, 14 + k) - (trim + s * 0.005)).abs() < 1e-12,
+            "delta{} at 5 s = {}",
+            k + 1,
+            &at5[14 + k]
+        );
+    }
+    // Figures: a real PNG and an SVG with the panel labels as text.
+    let png = std::fs::read(dir.join("pitch_impulse.png")).expect("png");
+    assert!(
+        png.len() > 10_000 && png.starts_with(b"\x89PNG\r\n\x1a\n"),
+        "PNG of {} bytes",
+        png.len()
+    );
+    let svg = std::fs::read_to_string(dir.join("pitch_impulse.svg")).expect("svg");
+    for label in [
+        "<svg",
+        "pitch (deg)",
+        "elevation (m)",
+        "t (s)",
+        "full",
+        "linear",
+    ] {
+        assert!(svg.contains(label), "SVG lacks '{label}'");
+    }
+    let summary = std::fs::read_to_string(dir.join("pitch_impulse.summary.md")).expect("summary");
+    assert!(
+        summary.contains("| full |") && summary.contains("| linear |"),
+        "{summary}"
+    );
+    assert!(
+        text(&o.stdout).contains("| linear |"),
+        "the table is printed too"
+    );
+}
+
+#[test]
+fn list_shows_builtins_with_descriptions() {
+    let o = scenario_cmd(&["--list"]);
+    assert!(o.status.success());
+    let out = text(&o.stdout);
+    assert!(
+        out.contains("pitch_impulse") && out.contains("paper, Fig. 5"),
+        "{out}"
+    );
+    assert_eq!(
+        out.lines().count(),
+        builtins().expect("readable").len(),
+        "{out}"
+    );
+}
+
+#[test]
+fn bad_input_fails_clearly_and_writes_nothing() {
+    let dir = scratch("bad_input");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let out = dir.join("out");
+    let out_s = out.to_str().expect("utf-8");
+    let write = |name: &str, body: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, body).expect("write fixture");
+        p.to_str().expect("utf-8").to_string()
+    };
+    let cases = [
+        (write("unknown_key.toml", "duration_s = 1.0\nwind_mps = 3.0\n"), vec!["unknown_key.toml", "line 2", "wind_mps"]),
+        (write("malformed.toml", "duration_s = 1.0\ndt_s = = 0.001\n"), vec!["malformed.toml", "line 2"]),
+        (write("nan.toml", "duration_s = nan\n"), vec!["nan.toml", "duration_s", "finite"]),
+        (write("zero_dt.toml", "dt_s = 0.0\n"), vec!["zero_dt.toml", "dt_s", "> 0"]),
+        (write("channel.toml", "[[pulse]]\nchannel = \"sideways\"\nstart_s = 1.0\nduration_s = 0.1\namplitude = 0.1\n"), vec!["channel.toml", "sideways", "pitch"]),
+        (write("pulse_key.toml", "[[pulse]]\nchannel = \"roll\"\nstart = 1.0\nduration_s = 0.1\namplitude = 0.1\n"), vec!["pulse_key.toml", "start"]),
+        (write("no_airframe.toml", "airframe = \"nowhere.urdf\"\n"), vec!["nowhere.urdf", "cannot read"]),
+        (write("bad_airframe.toml", &format!("airframe = \"{}\"\n", write("broken.urdf", "<robot name=\"x\"><link name=\"a\"></robot>"))), vec!["broken.urdf", "malformed XML"]),
+        ("no_such_scenario".to_string(), vec!["unknown scenario", "pitch_impulse", "hover"]),
+    ];
+    for (arg, needles) in cases {
+        let o = scenario_cmd(&[&arg, "--out", out_s]);
+        let err = text(&o.stderr);
+        assert!(!o.status.success(), "{arg}: exit status {:?}", o.status);
+        assert!(!err.contains("panicked"), "{arg}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{arg}: error lacks '{n}': {err}");
+        }
+        assert!(
+            files_in(&out).is_empty(),
+            "{arg}: left {:?}",
+            files_in(&out)
+        );
+    }
+    let o = scenario_cmd(&["hover", "--models", "full,warp"]);
+    assert!(
+        !o.status.success() && text(&o.stderr).contains("known models"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+#[test]
+fn failed_write_leaves_no_partial_file() {
+    let dir = scratch("atomic");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let target = dir.join("result.csv");
+    let r = report::write_atomic(&target, |tmp| {
+        std::fs::write(tmp, b"half a fi").expect("tmp write");
+        Err(report::ReportError::Plot {
+            path: target.clone(),
+            message: "simulated failure".into(),
+        })
+    });
+    assert!(r.is_err());
+    assert!(files_in(&dir).is_empty(), "left {:?}", files_in(&dir));
+    report::write_bytes_atomic(&target, b"whole").expect("writes");
+    assert_eq!(std::fs::read(&target).expect("read"), b"whole");
+    assert_eq!(files_in(&dir), vec!["result.csv"]);
+}
