@@ -2,7 +2,8 @@
 //!
 //! Rotor i makes thrust `F_i = f_tδ δ_i + f_w (w + p y_i - q x_i)` along body +z at its hub
 //! (the inflow is the body-z component of the hub velocity `v + ω × r_i`, eq 32), and a
-//! reaction torque `s_i τ_zδ δ_i` about body +z. Summing gives eqs 26-28 and 33-36.
+//! reaction torque `s_i (τ_zδ δ_i + τ_zw (w + p y_i - q x_i))` about body +z. Summing gives
+//! eqs 26-29 (eq 29 with the sign `s_i` the printed sum lacks) and 33-36.
 
 use crate::airframe::{Airframe, N_ROTORS};
 use nalgebra::Vector3;
@@ -50,10 +51,18 @@ pub fn rotor_thrusts_n(
 
 /// Reaction torque of each rotor about body +z, N·m.
 #[inline]
-pub fn rotor_yaw_torques_nm(airframe: &Airframe, throttles: &Throttles) -> [f64; N_ROTORS] {
+pub fn rotor_yaw_torques_nm(
+    airframe: &Airframe,
+    throttles: &Throttles,
+    velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+) -> [f64; N_ROTORS] {
+    let inflow = hub_inflow_mps(airframe, velocity_body_mps, rates_body_radps);
     let mut out = [0.0; N_ROTORS];
     for (i, r) in airframe.rotors.iter().enumerate() {
-        out[i] = r.yaw_sign * r.yaw_torque_per_throttle_nm * throttles[i];
+        out[i] = r.yaw_sign
+            * (r.yaw_torque_per_throttle_nm * throttles[i]
+                + r.inflow_yaw_torque_coeff_nm_per_mps * inflow[i]);
     }
     out
 }
@@ -67,7 +76,7 @@ pub fn rotor_wrench(
     rates_body_radps: &Vector3<f64>,
 ) -> BodyWrench {
     let thrust = rotor_thrusts_n(airframe, throttles, velocity_body_mps, rates_body_radps);
-    let yaw = rotor_yaw_torques_nm(airframe, throttles);
+    let yaw = rotor_yaw_torques_nm(airframe, throttles, velocity_body_mps, rates_body_radps);
     let mut force = 0.0;
     let mut torque = Vector3::zeros();
     for (i, r) in airframe.rotors.iter().enumerate() {

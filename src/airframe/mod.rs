@@ -31,6 +31,9 @@ pub struct Rotor {
     /// Inflow thrust coefficient `f_w`, N/(m/s): thrust changes by `f_w` times the hub's
     /// velocity along body z. Negative: climbing lowers thrust.
     pub inflow_coeff_n_per_mps: f64,
+    /// Inflow reaction-torque coefficient `τ_zw`, N·m/(m/s) (eq 29, default 0): the reaction
+    /// torque changes by `s_i τ_zw` times the hub's inflow, with the rotor's own sign `s_i`.
+    pub inflow_yaw_torque_coeff_nm_per_mps: f64,
 }
 
 /// A collision primitive, in URDF conventions (cylinder and capsule along the shape's z).
@@ -211,6 +214,9 @@ impl Airframe {
             }
             if !r.inflow_coeff_n_per_mps.is_finite() {
                 return bad(&f("inflow coefficient"), "must be finite".into());
+            }
+            if !r.inflow_yaw_torque_coeff_nm_per_mps.is_finite() {
+                return bad(&f("inflow yaw-torque coefficient"), "must be finite".into());
             }
         }
         if self.allocation_matrix().try_inverse().is_none() {

@@ -6,8 +6,8 @@
 //! gym-pybullet-drones `<properties>` element. Two dialects are understood:
 //!
 //! - **quadsim**: one `<quadsim_rotor link=".." number="1..4" spin="cw|ccw"
-//!   thrust_per_throttle_n=".." yaw_torque_per_throttle_nm=".." inflow_coeff_n_per_mps=".."/>`
-//!   per rotor, as a child of `<robot>`; the rotor sits at the origin of its link's frame,
+//!   thrust_per_throttle_n=".." yaw_torque_per_throttle_nm=".." inflow_coeff_n_per_mps=".."
+//!   [inflow_yaw_torque_coeff_nm_per_mps=".."]/>` per rotor, as a child of `<robot>`; the rotor sits at the origin of its link's frame,
 //!   placed by fixed joints.
 //! - **gym-pybullet-drones**: `<properties kf km thrust2weight drag_coeff_z ..>` and massless
 //!   links `prop0_link` .. `prop3_link` whose `<inertial><origin>` is the rotor position.
@@ -343,6 +343,7 @@ impl Ctx<'_> {
                         | "spin"
                         | "thrust_per_throttle_n"
                         | "yaw_torque_per_throttle_nm"
+                        | "inflow_yaw_torque_coeff_nm_per_mps"
                         | "inflow_coeff_n_per_mps"
                 ) {
                     return Err(self.err(field(key), "is not a known attribute"));
@@ -396,6 +397,14 @@ impl Ctx<'_> {
                 thrust_per_throttle_n: number("thrust_per_throttle_n")?,
                 yaw_torque_per_throttle_nm: number("yaw_torque_per_throttle_nm")?,
                 inflow_coeff_n_per_mps: number("inflow_coeff_n_per_mps")?,
+                inflow_yaw_torque_coeff_nm_per_mps: if el
+                    .attrs
+                    .contains_key("inflow_yaw_torque_coeff_nm_per_mps")
+                {
+                    number("inflow_yaw_torque_coeff_nm_per_mps")?
+                } else {
+                    0.0
+                },
             });
         }
         let missing: Vec<usize> = (0..N_ROTORS)
@@ -469,6 +478,7 @@ impl Ctx<'_> {
                 thrust_per_throttle_n,
                 yaw_torque_per_throttle_nm: km / kf * thrust_per_throttle_n,
                 inflow_coeff_n_per_mps,
+                inflow_yaw_torque_coeff_nm_per_mps: 0.0,
             });
         }
         Ok(rotors.try_into().expect("exactly four rotors were pushed"))

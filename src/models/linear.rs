@@ -12,6 +12,7 @@ use crate::frames::{idx, State, StateVector};
 use crate::integrate::OdeSystem;
 use crate::rotor::Throttles;
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
+use std::ops::AddAssign;
 
 /// State matrix, 12 × 12.
 pub type MatrixA = SMatrix<f64, 12, 12>;
@@ -45,7 +46,8 @@ pub fn hover_jacobians(airframe: &Airframe) -> (MatrixA, MatrixB) {
     // Gravity in body axes, first order in the angles.
     a[(idx::U, idx::PITCH)] = g;
     a[(idx::V, idx::ROLL)] = -g;
-    // Inflow: ∂F_i/∂(w, p, q) = f_w (1, y_i, -x_i); force along z, torque (y_i, -x_i, 0) F_i.
+    // Inflow: ∂F_i/∂(w, p, q) = f_w (1, y_i, -x_i); force along z, torque (y_i, -x_i, 0) F_i;
+    // reaction torque ∂τ_z,i/∂(w, p, q) = s_i τ_zw (1, y_i, -x_i).
     let mut d_force = Vector3::zeros(); // ∂F_z/∂(w, p, q)
     let mut d_torque = Matrix3::zeros(); // rows τ_x τ_y τ_z, columns w p q
     let mut b_force = Vector4::zeros();
@@ -56,6 +58,8 @@ pub fn hover_jacobians(airframe: &Airframe) -> (MatrixA, MatrixB) {
         let arm = Vector3::new(y, -x, 0.0);
         d_force += dfi;
         d_torque += arm * dfi.transpose();
+        let dyaw = Vector3::new(1.0, y, -x) * (r.yaw_sign * r.inflow_yaw_torque_coeff_nm_per_mps);
+        d_torque.row_mut(2).add_assign(&dyaw.transpose());
         b_force[j] = r.thrust_per_throttle_n;
         let col = arm * r.thrust_per_throttle_n
             + Vector3::new(0.0, 0.0, r.yaw_sign * r.yaw_torque_per_throttle_nm);

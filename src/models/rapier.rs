@@ -259,7 +259,12 @@ impl Model for RapierModel {
                 &s.velocity_body_mps,
                 &s.rates_body_radps,
             );
-            let yaw = rotor_yaw_torques_nm(&self.airframe, throttles);
+            let yaw = rotor_yaw_torques_nm(
+                &self.airframe,
+                throttles,
+                &s.velocity_body_mps,
+                &s.rates_body_radps,
+            );
             let z_earth = q_earth_body * Vector3::z();
             let mut yaw_total = 0.0;
             for (i, rotor) in self.airframe.rotors.iter().enumerate() {
