@@ -181,8 +181,7 @@ impl Scenario {
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "scenario".into());
         let airframe = match &file.airframe {
-            Some(p) if p.is_absolute() => p.clone(),
-            Some(p) => path.parent().unwrap_or(Path::new(".")).join(p),
+            Some(p) => resolve_airframe(p, path),
             None => reference_airframe_path(),
         };
         let a = file.initial_attitude_deg;
@@ -352,6 +351,28 @@ pub struct Outcome {
     pub trajectories: Vec<Trajectory>,
     /// Wall-clock time of the simulation itself.
     pub wall_time: Duration,
+}
+
+/// Where a scenario's `airframe` points: relative to the scenario file; if no file is there,
+/// relative to the current folder, then to the built-in scenarios' folder (so a copy of a
+/// built-in saved elsewhere still finds `../models/quadrotor.urdf`). When none exists the
+/// path relative to the file is returned, and loading it reports that path.
+pub fn resolve_airframe(airframe: &Path, scenario_file: &Path) -> PathBuf {
+    if airframe.is_absolute() {
+        return airframe.to_path_buf();
+    }
+    let beside = scenario_file
+        .parent()
+        .unwrap_or(Path::new("."))
+        .join(airframe);
+    [
+        beside.clone(),
+        airframe.to_path_buf(),
+        builtin_dir().join(airframe),
+    ]
+    .into_iter()
+    .find(|p| p.is_file())
+    .unwrap_or(beside)
 }
 
 /// Built-in scenarios: every `.toml` in [`builtin_dir`], sorted by name.
