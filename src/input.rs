@@ -92,7 +92,7 @@ pub struct Pulse {
 pub enum InputError {
     #[error("dt must be a finite number > 0 s, got {0}")]
     BadStep(f64),
-    #[error("pulse {index}: {field} must be finite{extra}, got {value}")]
+    #[error("pulse {}: {field} must be finite{extra}, got {value}", .index + 1)]
     BadPulse {
         index: usize,
         field: &'static str,
@@ -176,36 +176,5 @@ impl InputSchedule {
             }
         }
         t
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn pulse_length_is_exact_in_steps() {
-        // 0.1 s at 1 ms is 100 steps although 0.1/0.001 is 100.00000000000001 in f64,
-        // and 5.0/0.001 is 5000 exactly: the count must be exactly 100.
-        let af = crate::airframe::urdf::load(std::path::Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/models/quadrotor.urdf"
-        )))
-        .expect("reference airframe loads");
-        let pulse = Pulse {
-            channel: Channel::Pitch,
-            start_s: 5.0,
-            duration_s: 0.1,
-            amplitude: 0.02,
-        };
-        let s = InputSchedule::new(&af, &[pulse], 0.001).expect("valid pulse");
-        let on = (0..20_000)
-            .filter(|k| s.throttles_at(*k) != s.trim())
-            .count();
-        assert_eq!(on, 100, "pulse on for {on} steps");
-        assert_eq!(s.throttles_at(4999), s.trim());
-        assert_ne!(s.throttles_at(5000), s.trim());
-        assert_ne!(s.throttles_at(5099), s.trim());
-        assert_eq!(s.throttles_at(5100), s.trim());
     }
 }

@@ -10,6 +10,27 @@
 //!
 //! Conventions (earth and body z up, Z-Y-X Euler angles, rotor numbering) follow
 //! `docs/model-notes.md` of the project; see the README.
+//!
+//! ```
+//! use quadsim::models::{build, ModelKind};
+//! use quadsim::{airframe, run, Channel, InputSchedule, Pulse, RunOptions, State};
+//!
+//! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/quadrotor.urdf");
+//! let af = airframe::urdf::load(path.as_ref())?;
+//! // Hover trim m g / (4 f_tδ) = 1.2 * 9.81 / 32 on every rotor.
+//! assert!((af.hover_trim()[0] - 0.367875).abs() < 1e-12);
+//!
+//! let options = RunOptions { dt_s: 0.001, duration_s: 1.0, sample_s: 0.01 };
+//! let pulse = Pulse { channel: Channel::Yaw, start_s: 0.0, duration_s: 0.1, amplitude: 0.02 };
+//! let schedule = InputSchedule::new(&af, &[pulse], options.dt_s)?;
+//! let start = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 10.0));
+//! let mut model = build(ModelKind::Full, &af, &start);
+//! let trajectory = run(model.as_mut(), &schedule, &options)?;
+//! // No yaw damping: after the pulse r = τ_zδ δ_y T / I_z.
+//! let r = trajectory.samples[trajectory.samples.len() - 1].state.rates_body_radps.z;
+//! assert!((r - 0.128 * 0.02 * 0.1 / 0.026).abs() < 1e-12);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod airframe;
 pub mod frames;

@@ -407,17 +407,19 @@ impl Ctx<'_> {
                 },
             });
         }
-        let missing: Vec<usize> = (0..N_ROTORS)
-            .filter(|i| slots[*i].is_none())
-            .map(|i| i + 1)
-            .collect();
-        if !missing.is_empty() {
-            return Err(self.err(
-                "<quadsim_rotor>",
-                format!("a quadrotor needs rotors 1 to 4; missing {missing:?}"),
-            ));
+        match slots {
+            [Some(a), Some(b), Some(c), Some(d)] => Ok([a, b, c, d]),
+            slots => {
+                let missing: Vec<usize> = (0..N_ROTORS)
+                    .filter(|i| slots[*i].is_none())
+                    .map(|i| i + 1)
+                    .collect();
+                Err(self.err(
+                    "<quadsim_rotor>",
+                    format!("a quadrotor needs rotors 1 to 4; missing {missing:?}"),
+                ))
+            }
         }
-        Ok(slots.map(|s| s.expect("every slot was checked above")))
     }
 
     fn gym_rotors(
@@ -455,7 +457,7 @@ impl Ctx<'_> {
         // Axial drag -drag_coeff_z * Σ(2π rpm_i / 60) * w, shared out per rotor at hover RPM.
         let inflow_coeff_n_per_mps = -drag_z * 2.0 * std::f64::consts::PI * hover_rpm / 60.0;
         let spin_flip = if name == "racer" { -1.0 } else { 1.0 };
-        let mut rotors = Vec::with_capacity(N_ROTORS);
+        let mut rotors: [Option<Rotor>; N_ROTORS] = Default::default();
         for (i, sign) in [-1.0, 1.0, -1.0, 1.0].into_iter().enumerate() {
             let link_name = format!("prop{i}_link");
             let link = robot
@@ -471,7 +473,7 @@ impl Ctx<'_> {
             let field = format!("link '{link_name}' <inertial>");
             self.check_pose(&field, &link.inertial.origin)?;
             let at = poses[&link_name] * pose_of(&link.inertial.origin);
-            rotors.push(Rotor {
+            rotors[i] = Some(Rotor {
                 link: link_name,
                 position_body_m: at.translation.vector - com,
                 yaw_sign: sign * spin_flip,
@@ -481,7 +483,10 @@ impl Ctx<'_> {
                 inflow_yaw_torque_coeff_nm_per_mps: 0.0,
             });
         }
-        Ok(rotors.try_into().expect("exactly four rotors were pushed"))
+        match rotors {
+            [Some(a), Some(b), Some(c), Some(d)] => Ok([a, b, c, d]),
+            _ => Err(self.err("<properties>", "prop0_link..prop3_link were not all read")),
+        }
     }
 
     fn collision(
