@@ -33,36 +33,32 @@ pub fn hub_inflow_mps(
     })
 }
 
-/// Thrust of each rotor along body +z, N.
-#[inline]
-pub fn rotor_thrusts_n(
-    airframe: &Airframe,
-    throttles: &Throttles,
-    velocity_body_mps: &Vector3<f64>,
-    rates_body_radps: &Vector3<f64>,
-) -> [f64; N_ROTORS] {
-    let inflow = hub_inflow_mps(airframe, velocity_body_mps, rates_body_radps);
-    let mut out = [0.0; N_ROTORS];
-    for (i, r) in airframe.rotors.iter().enumerate() {
-        out[i] = r.thrust_per_throttle_n * throttles[i] + r.inflow_coeff_n_per_mps * inflow[i];
-    }
-    out
+/// What one rotor exerts: thrust along body +z at its hub, and reaction torque about body +z.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RotorLoad {
+    /// Thrust `f_tδ δ_i + f_w (w + p y_i - q x_i)`, N.
+    pub thrust_n: f64,
+    /// Reaction torque `s_i (τ_zδ δ_i + τ_zw (w + p y_i - q x_i))`, N·m.
+    pub yaw_torque_nm: f64,
 }
 
-/// Reaction torque of each rotor about body +z, N·m.
+/// Thrust and reaction torque of each rotor, with the induced inflow.
 #[inline]
-pub fn rotor_yaw_torques_nm(
+pub fn rotor_loads(
     airframe: &Airframe,
     throttles: &Throttles,
     velocity_body_mps: &Vector3<f64>,
     rates_body_radps: &Vector3<f64>,
-) -> [f64; N_ROTORS] {
+) -> [RotorLoad; N_ROTORS] {
     let inflow = hub_inflow_mps(airframe, velocity_body_mps, rates_body_radps);
-    let mut out = [0.0; N_ROTORS];
+    let mut out = [RotorLoad::default(); N_ROTORS];
     for (i, r) in airframe.rotors.iter().enumerate() {
-        out[i] = r.yaw_sign
-            * (r.yaw_torque_per_throttle_nm * throttles[i]
-                + r.inflow_yaw_torque_coeff_nm_per_mps * inflow[i]);
+        out[i] = RotorLoad {
+            thrust_n: r.thrust_per_throttle_n * throttles[i] + r.inflow_coeff_n_per_mps * inflow[i],
+            yaw_torque_nm: r.yaw_sign
+                * (r.yaw_torque_per_throttle_nm * throttles[i]
+                    + r.inflow_yaw_torque_coeff_nm_per_mps * inflow[i]),
+        };
     }
     out
 }
@@ -75,17 +71,16 @@ pub fn rotor_wrench(
     velocity_body_mps: &Vector3<f64>,
     rates_body_radps: &Vector3<f64>,
 ) -> BodyWrench {
-    let thrust = rotor_thrusts_n(airframe, throttles, velocity_body_mps, rates_body_radps);
-    let yaw = rotor_yaw_torques_nm(airframe, throttles, velocity_body_mps, rates_body_radps);
+    let loads = rotor_loads(airframe, throttles, velocity_body_mps, rates_body_radps);
     let mut force = 0.0;
     let mut torque = Vector3::zeros();
-    for (i, r) in airframe.rotors.iter().enumerate() {
-        force += thrust[i];
+    for (r, load) in airframe.rotors.iter().zip(loads) {
+        force += load.thrust_n;
         // r × (0, 0, F) = (y F, -x F, 0), plus the reaction torque about z.
         torque += Vector3::new(
-            r.position_body_m.y * thrust[i],
-            -r.position_body_m.x * thrust[i],
-            yaw[i],
+            r.position_body_m.y * load.thrust_n,
+            -r.position_body_m.x * load.thrust_n,
+            load.yaw_torque_nm,
         );
     }
     BodyWrench {

@@ -12,7 +12,7 @@
 use super::{Model, ModelKind};
 use crate::airframe::{Airframe, Shape};
 use crate::frames::{EulerZyx, State, YawUnwrap};
-use crate::rotor::{rotor_thrusts_n, rotor_yaw_torques_nm, Throttles};
+use crate::rotor::{rotor_loads, Throttles};
 use nalgebra::{UnitQuaternion, Vector3};
 use rapier3d::prelude::{
     ColliderBuilder, MassProperties, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
@@ -253,13 +253,7 @@ impl Model for RapierModel {
         if self.options.rotor_forces {
             let q_earth_body = rot_from_rapier(rb.rotation());
             let com_earth = s.position_earth_m;
-            let thrust = rotor_thrusts_n(
-                &self.airframe,
-                throttles,
-                &s.velocity_body_mps,
-                &s.rates_body_radps,
-            );
-            let yaw = rotor_yaw_torques_nm(
+            let loads = rotor_loads(
                 &self.airframe,
                 throttles,
                 &s.velocity_body_mps,
@@ -267,14 +261,14 @@ impl Model for RapierModel {
             );
             let z_earth = q_earth_body * Vector3::z();
             let mut yaw_total = 0.0;
-            for (i, rotor) in self.airframe.rotors.iter().enumerate() {
+            for (rotor, load) in self.airframe.rotors.iter().zip(loads) {
                 let hub_earth = com_earth + q_earth_body * rotor.position_body_m;
                 rb.add_force_at_point(
-                    vec_to_rapier(&(z_earth * thrust[i])),
+                    vec_to_rapier(&(z_earth * load.thrust_n)),
                     vec_to_rapier(&hub_earth),
                     false,
                 );
-                yaw_total += yaw[i];
+                yaw_total += load.yaw_torque_nm;
             }
             rb.add_torque(vec_to_rapier(&(z_earth * yaw_total)), false);
         }
