@@ -99,6 +99,8 @@ pub enum InputError {
         extra: &'static str,
         value: f64,
     },
+    #[error("base throttles must be finite, got {0:?}")]
+    BadBase(Throttles),
     #[error("the maneuver matrix of this airframe is singular")]
     SingularManeuverMatrix,
 }
@@ -125,6 +127,19 @@ pub fn steps_for(t_s: f64, dt_s: f64) -> u64 {
 impl InputSchedule {
     /// Schedule for `pulses` on top of the airframe's hover trim, at step `dt_s`.
     pub fn new(airframe: &Airframe, pulses: &[Pulse], dt_s: f64) -> Result<Self, InputError> {
+        Self::with_base(airframe, airframe.hover_trim(), pulses, dt_s)
+    }
+
+    /// Schedule for `pulses` on top of fixed `base` throttles (for example all zero: motors off).
+    pub fn with_base(
+        airframe: &Airframe,
+        base: Throttles,
+        pulses: &[Pulse],
+        dt_s: f64,
+    ) -> Result<Self, InputError> {
+        if base.iter().any(|b| !b.is_finite()) {
+            return Err(InputError::BadBase(base));
+        }
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(InputError::BadStep(dt_s));
         }
@@ -154,12 +169,27 @@ impl InputSchedule {
             });
         }
         Ok(Self {
-            trim: airframe.hover_trim(),
+            trim: base,
             pulses: active,
         })
     }
 
-    /// Hover trim `δ_0`.
+    /// The pulses alone at step `k`, without the base throttles: the disturbance added to a
+    /// controller's output in closed loop.
+    #[inline]
+    pub fn pulses_at(&self, k: u64) -> Throttles {
+        let mut t = [0.0; N_ROTORS];
+        for p in &self.pulses {
+            if (p.first_step..p.end_step).contains(&k) {
+                for (ti, di) in t.iter_mut().zip(p.delta) {
+                    *ti += di;
+                }
+            }
+        }
+        t
+    }
+
+    /// The base throttles: hover trim `δ_0` unless given.
     pub fn trim(&self) -> Throttles {
         self.trim
     }
@@ -167,13 +197,9 @@ impl InputSchedule {
     /// Throttles held over step `k` (from `k dt` to `(k+1) dt`).
     #[inline]
     pub fn throttles_at(&self, k: u64) -> Throttles {
-        let mut t = self.trim;
-        for p in &self.pulses {
-            if (p.first_step..p.end_step).contains(&k) {
-                for (ti, di) in t.iter_mut().zip(p.delta) {
-                    *ti += di;
-                }
-            }
+        let mut t = self.pulses_at(k);
+        for (ti, b) in t.iter_mut().zip(self.trim) {
+            *ti += b;
         }
         t
     }

@@ -33,6 +33,7 @@
 //! ```
 
 pub mod airframe;
+pub mod control;
 pub mod frames;
 pub mod input;
 pub mod integrate;
@@ -47,4 +48,6 @@ pub use frames::{EulerZyx, State};
 pub use input::{Channel, InputError, InputSchedule, Pulse};
 pub use models::{Model, ModelKind};
 pub use rotor::Throttles;
-pub use sim::{run, RunError, RunOptions, Sample, Trajectory};
+pub use sim::{
+    run, run_with, Contact, ContactStats, Drive, RunError, RunOptions, Sample, Trajectory,
+};

@@ -3,7 +3,9 @@
 //! Rotor i makes thrust `F_i = f_tδ δ_i + f_w (w + p y_i - q x_i)` along body +z at its hub
 //! (the inflow is the body-z component of the hub velocity `v + ω × r_i`, eq 32), and a
 //! reaction torque `s_i (τ_zδ δ_i + τ_zw (w + p y_i - q x_i))` about body +z. Summing gives
-//! eqs 26-29 (eq 29 with the sign `s_i` the printed sum lacks) and 33-36.
+//! eqs 26-29 (eq 29 with the sign `s_i` the printed sum lacks) and 33-36. A rotor at throttle
+//! 0 (or below) is stopped and exerts nothing: the inflow term is the sensitivity of a turning
+//! rotor's thrust, not a force on a stopped one.
 
 use crate::airframe::{Airframe, N_ROTORS};
 use nalgebra::Vector3;
@@ -53,6 +55,10 @@ pub fn rotor_loads(
     let inflow = hub_inflow_mps(airframe, velocity_body_mps, rates_body_radps);
     let mut out = [RotorLoad::default(); N_ROTORS];
     for (i, r) in airframe.rotors.iter().enumerate() {
+        if throttles[i] <= 0.0 {
+            // Throttle 0 is a stopped rotor: no thrust, no torque, no inflow term.
+            continue;
+        }
         out[i] = RotorLoad {
             thrust_n: r.thrust_per_throttle_n * throttles[i] + r.inflow_coeff_n_per_mps * inflow[i],
             yaw_torque_nm: r.yaw_sign

@@ -1,5 +1,6 @@
-//! Running a model through an input schedule and sampling its state.
+//! Running a model, open loop or under a controller, and sampling its state.
 
+use crate::control::{Controller, Measurement, ReferenceSchedule};
 use crate::frames::State;
 use crate::input::{steps_for, InputSchedule};
 use crate::models::{Model, ModelKind};
@@ -26,6 +27,17 @@ impl Default for RunOptions {
     }
 }
 
+/// Ground contact of a model that has a ground.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Contact {
+    /// Some collider touches the ground.
+    pub in_contact: bool,
+    /// Total normal force from the ground, N.
+    pub normal_force_n: f64,
+    /// Depth of the deepest collider point below the ground, m (0 when above).
+    pub penetration_m: f64,
+}
+
 /// Why a run was refused or stopped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RunError {
@@ -35,8 +47,18 @@ pub enum RunError {
     BadDuration(f64),
     #[error("sample_s must be a whole multiple (>= 1) of dt_s = {dt_s}, got {sample_s}")]
     BadSample { sample_s: f64, dt_s: f64 },
+    #[error(
+        "the controller period must be a whole multiple (>= 1) of dt_s = {dt_s}, got {period_s}"
+    )]
+    BadControllerPeriod { period_s: f64, dt_s: f64 },
     #[error("the {model} model's state is no longer finite at t = {t_s} s")]
     Diverged { model: ModelKind, t_s: f64 },
+    #[error("the controller returned throttles {throttles:?} at t = {t_s} s on the {model} model: each must be a finite number in [0, 1]")]
+    BadControllerOutput {
+        model: ModelKind,
+        t_s: f64,
+        throttles: Throttles,
+    },
 }
 
 /// One output sample.
@@ -48,6 +70,21 @@ pub struct Sample {
     pub state: State,
     /// Throttles applied from `t_s` on.
     pub throttles: Throttles,
+    /// Ground contact at `t_s`, for models with a ground.
+    pub contact: Option<Contact>,
+}
+
+/// Ground-contact figures gathered at every step (not only at samples).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactStats {
+    /// Time of the first step that ends in contact, s.
+    pub touchdown_t_s: Option<f64>,
+    /// Speed of the centre of mass at the step before that, m/s.
+    pub touchdown_speed_mps: Option<f64>,
+    /// Largest total normal force, N.
+    pub peak_force_n: f64,
+    /// Deepest penetration of any collider, m.
+    pub max_penetration_m: f64,
 }
 
 /// The samples of one model's run.
@@ -57,6 +94,10 @@ pub struct Trajectory {
     pub model: ModelKind,
     /// Samples, the first at t = 0.
     pub samples: Vec<Sample>,
+    /// Set when the run stopped early, with the reason (for example "ground contact").
+    pub stopped: Option<String>,
+    /// Ground-contact figures, for models with a ground.
+    pub contact: Option<ContactStats>,
 }
 
 impl RunOptions {
@@ -68,16 +109,40 @@ impl RunOptions {
         if !(self.duration_s.is_finite() && self.duration_s >= 0.0) {
             return Err(RunError::BadDuration(self.duration_s));
         }
-        let ratio = self.sample_s / self.dt_s;
-        let every = ratio.round();
-        if !(self.sample_s.is_finite() && every >= 1.0 && (ratio - every).abs() < 1e-6 * every) {
-            return Err(RunError::BadSample {
-                sample_s: self.sample_s,
-                dt_s: self.dt_s,
-            });
-        }
-        Ok((steps_for(self.duration_s, self.dt_s), every as u64))
+        let every = whole_steps(self.sample_s, self.dt_s).ok_or(RunError::BadSample {
+            sample_s: self.sample_s,
+            dt_s: self.dt_s,
+        })?;
+        Ok((steps_for(self.duration_s, self.dt_s), every))
     }
+}
+
+/// `period / dt` when it is a whole number >= 1.
+fn whole_steps(period_s: f64, dt_s: f64) -> Option<u64> {
+    let ratio = period_s / dt_s;
+    let n = ratio.round();
+    (period_s.is_finite() && n >= 1.0 && (ratio - n).abs() < 1e-6 * n).then_some(n as u64)
+}
+
+/// Time of step `k`, rounded to the nanosecond so that 350 steps of 1 ms print as 0.35.
+fn time_of(k: u64, dt_s: f64) -> f64 {
+    (k as f64 * dt_s * 1e9).round() / 1e9
+}
+
+/// What sets the throttles.
+pub enum Drive<'a> {
+    /// The schedule's throttles (trim or base plus pulses).
+    OpenLoop(&'a InputSchedule),
+    /// A controller, sampled and held at its own period, with the schedule's pulses added to
+    /// its output as a disturbance.
+    ClosedLoop {
+        /// The controller.
+        controller: &'a mut dyn Controller,
+        /// Its reference over time.
+        reference: &'a ReferenceSchedule,
+        /// Disturbance pulses (the schedule's base is ignored).
+        disturbance: &'a InputSchedule,
+    },
 }
 
 /// Steps `model` through `schedule` and samples it every `sample_s` (t = 0 first, and the
@@ -87,35 +152,121 @@ pub fn run(
     schedule: &InputSchedule,
     options: &RunOptions,
 ) -> Result<Trajectory, RunError> {
+    run_with(model, Drive::OpenLoop(schedule), options, None)
+}
+
+/// A state at which a run stops early, with the reason.
+pub type StopCondition<'a> = &'a dyn Fn(&State) -> Option<String>;
+
+/// Steps `model` under `drive`, sampling every `sample_s`; stops early at the first step where
+/// `stop` returns a reason (that sample is kept).
+pub fn run_with(
+    model: &mut dyn Model,
+    mut drive: Drive<'_>,
+    options: &RunOptions,
+    stop: Option<StopCondition<'_>>,
+) -> Result<Trajectory, RunError> {
     let (steps, every) = options.steps()?;
     let dt = options.dt_s;
+    let ctrl_every = match &drive {
+        Drive::ClosedLoop { controller, .. } => {
+            whole_steps(controller.period_s(), dt).ok_or(RunError::BadControllerPeriod {
+                period_s: controller.period_s(),
+                dt_s: dt,
+            })?
+        }
+        Drive::OpenLoop(_) => 1,
+    };
+    let kind = model.kind();
+    let mut held = [0.0; 4];
+    let mut throttles_for = |k: u64, model: &dyn Model| -> Result<Throttles, RunError> {
+        match &mut drive {
+            Drive::OpenLoop(s) => Ok(s.throttles_at(k)),
+            Drive::ClosedLoop {
+                controller,
+                reference,
+                disturbance,
+            } => {
+                if k % ctrl_every == 0 {
+                    let t_s = time_of(k, dt);
+                    let measured = Measurement {
+                        state: model.state(),
+                        contact: model.contact(),
+                    };
+                    let out = controller.update(t_s, &measured, &reference.at(t_s));
+                    if out
+                        .iter()
+                        .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
+                    {
+                        return Err(RunError::BadControllerOutput {
+                            model: kind,
+                            t_s,
+                            throttles: out,
+                        });
+                    }
+                    held = out;
+                }
+                let d = disturbance.pulses_at(k);
+                Ok([
+                    held[0] + d[0],
+                    held[1] + d[1],
+                    held[2] + d[2],
+                    held[3] + d[3],
+                ])
+            }
+        }
+    };
     let mut samples = Vec::with_capacity((steps / every + 2) as usize);
+    let mut u = throttles_for(0, model)?;
     samples.push(Sample {
         t_s: 0.0,
         state: model.state(),
-        throttles: schedule.throttles_at(0),
+        throttles: u,
+        contact: model.contact(),
     });
-    for k in 0..steps {
-        model.step(&schedule.throttles_at(k), dt);
-        let done = k + 1;
-        if done % every == 0 || done == steps {
-            let state = model.state();
-            let t_s = done as f64 * dt;
-            if !state.is_finite() {
-                return Err(RunError::Diverged {
-                    model: model.kind(),
-                    t_s,
-                });
+    let mut stopped = stop.and_then(|f| f(&model.state()));
+    let mut stats = model.contact().map(|c| ContactStats {
+        // Resting on the ground from the start: touch-down at t = 0.
+        touchdown_t_s: c.in_contact.then_some(0.0),
+        touchdown_speed_mps: c.in_contact.then(|| model.state().velocity_body_mps.norm()),
+        ..ContactStats::default()
+    });
+    let mut k = 0;
+    while k < steps && stopped.is_none() {
+        let before = model.state();
+        model.step(&u, dt);
+        k += 1;
+        let state = model.state();
+        if let (Some(st), Some(c)) = (stats.as_mut(), model.contact()) {
+            st.peak_force_n = st.peak_force_n.max(c.normal_force_n);
+            st.max_penetration_m = st.max_penetration_m.max(c.penetration_m);
+            if c.in_contact && st.touchdown_t_s.is_none() {
+                st.touchdown_t_s = Some(time_of(k, dt));
+                st.touchdown_speed_mps = Some(before.velocity_body_mps.norm());
             }
+        }
+        let t_s = time_of(k, dt);
+        if !state.is_finite() {
+            return Err(RunError::Diverged { model: kind, t_s });
+        }
+        stopped = stop.and_then(|f| f(&state));
+        let last = k == steps || stopped.is_some();
+        if k < steps {
+            u = throttles_for(k, model)?;
+        }
+        if k % every == 0 || last {
             samples.push(Sample {
                 t_s,
                 state,
-                throttles: schedule.throttles_at(done),
+                throttles: u,
+                contact: model.contact(),
             });
         }
     }
     Ok(Trajectory {
-        model: model.kind(),
+        model: kind,
         samples,
+        stopped,
+        contact: stats,
     })
 }

@@ -135,6 +135,12 @@ fn run() -> Result<()> {
             outcome.wall_time.as_secs_f64()
         );
         print!("{}", report::summary_table(&outcome.trajectories));
+        if sc.ground.is_some() {
+            print!("{}", report::contact_table(&outcome.trajectories));
+        }
+        for note in &outcome.notes {
+            println!("note: {note}");
+        }
         for p in &paths {
             println!("  wrote {}", p.display());
         }

@@ -9,7 +9,7 @@ pub mod linear;
 pub mod nonlinear;
 pub mod rapier;
 
-pub use self::rapier::{RapierModel, RapierOptions};
+pub use self::rapier::{lowest_point_m, GroundOptions, RapierModel, RapierOptions};
 use crate::airframe::Airframe;
 use crate::frames::{State, YawUnwrap};
 use crate::integrate::{Integrator, OdeSystem, Rk4};
@@ -25,6 +25,10 @@ pub trait Model {
     fn state(&self) -> State;
     /// Advance by `dt_s` seconds with `throttles` held constant.
     fn step(&mut self, throttles: &Throttles, dt_s: f64);
+    /// Ground contact after the last step; `None` for models without a ground.
+    fn contact(&self) -> Option<crate::sim::Contact> {
+        None
+    }
 }
 
 /// The four models.

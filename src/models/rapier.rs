@@ -10,12 +10,14 @@
 //! rapier 0.36 computes in glam; [`convert`] is the one boundary to nalgebra.
 
 use super::{Model, ModelKind};
-use crate::airframe::{Airframe, Shape};
+use crate::airframe::{Airframe, CollisionShape, Shape};
 use crate::frames::{EulerZyx, State, YawUnwrap};
 use crate::rotor::{rotor_loads, Throttles};
-use nalgebra::{UnitQuaternion, Vector3};
+use crate::sim::Contact;
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::{
-    ColliderBuilder, MassProperties, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
+    ColliderBuilder, ColliderHandle, MassProperties, PhysicsWorld, RigidBodyBuilder,
+    RigidBodyHandle, SharedShape,
 };
 
 /// The glam ↔ nalgebra boundary.
@@ -82,6 +84,66 @@ pub struct RapierOptions {
     pub gyroscopic: bool,
     /// Apply the rotor forces (default on; off for the bare-body benchmark).
     pub rotor_forces: bool,
+    /// A ground plane at z = 0 (default none: open air).
+    pub ground: Option<GroundOptions>,
+}
+
+/// The ground plane's contact coefficients; the airframe's colliders get the same ones, so
+/// rapier's averaging combine rule yields exactly these.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GroundOptions {
+    /// Coulomb friction coefficient (default 0.8).
+    pub friction: f64,
+    /// Restitution coefficient e in [0, 1] (default 0: no bounce).
+    pub restitution: f64,
+}
+
+impl Default for GroundOptions {
+    fn default() -> Self {
+        Self {
+            friction: 0.8,
+            restitution: 0.0,
+        }
+    }
+}
+
+/// A collision primitive as a parry shape, with its pose in the base-link frame (URDF
+/// cylinders run along z, parry's along y: the pose turns y onto z).
+fn collision_shape(c: &CollisionShape) -> (SharedShape, Isometry3<f64>) {
+    let turn = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    match c.shape {
+        Shape::Box { size_m } => (
+            SharedShape::cuboid(size_m.x / 2.0, size_m.y / 2.0, size_m.z / 2.0),
+            c.pose_base,
+        ),
+        Shape::Sphere { radius_m } => (SharedShape::ball(radius_m), c.pose_base),
+        Shape::Cylinder { radius_m, length_m } => (
+            SharedShape::cylinder(length_m / 2.0, radius_m),
+            c.pose_base * turn,
+        ),
+        Shape::Capsule { radius_m, length_m } => (
+            SharedShape::capsule_z(length_m / 2.0, radius_m),
+            c.pose_base,
+        ),
+    }
+}
+
+/// Elevation of the lowest point of the airframe's collision geometry in `state`, m
+/// (`None` without collision geometry). A model without a ground is valid while it is > 0.
+pub fn lowest_point_m(airframe: &Airframe, state: &State) -> Option<f64> {
+    let q = state.attitude.q_earth_body();
+    let base = Isometry3::from_parts(
+        Translation3::from(state.position_earth_m - q * airframe.com_base_m),
+        q,
+    );
+    airframe
+        .collision
+        .iter()
+        .map(|c| {
+            let (shape, pose) = collision_shape(c);
+            shape.compute_aabb(&pose_to_rapier(&(base * pose))).mins.z
+        })
+        .reduce(f64::min)
 }
 
 impl Default for RapierOptions {
@@ -90,6 +152,7 @@ impl Default for RapierOptions {
             substeps: 4,
             gyroscopic: true,
             rotor_forces: true,
+            ground: None,
         }
     }
 }
@@ -100,6 +163,9 @@ pub struct RapierModel {
     options: RapierOptions,
     world: PhysicsWorld,
     body: RigidBodyHandle,
+    body_colliders: Vec<ColliderHandle>,
+    ground: Option<ColliderHandle>,
+    contact: Option<Contact>,
     reported: State,
     yaw: YawUnwrap,
 }
@@ -110,6 +176,13 @@ impl RapierModel {
         let mut world = PhysicsWorld::new();
         world.gravity = vec_to_rapier(&Vector3::new(0.0, 0.0, -airframe.gravity_mps2));
         world.integration_parameters.num_solver_iterations = options.substeps.max(1);
+        if options.ground.is_some() {
+            // Speculative contacts 2 mm ahead instead of rapier's 20 mm: at touch-down speeds of
+            // metres per second the wide margin applies contact impulses early and unevenly across
+            // the feet (measured on a 0.5 m drop: 0.35 m/s spurious rebound and 3 rad/s spin with
+            // 20 mm, 0.11 m/s and 0.4 rad/s with 2 mm).
+            world.integration_parameters.normalized_prediction_distance = 0.002;
+        }
         let q_earth_body = initial.attitude.q_earth_body();
         let com_earth = initial.position_earth_m;
         let origin_earth = com_earth - q_earth_body * airframe.com_base_m;
@@ -147,33 +220,28 @@ impl RapierModel {
             .can_sleep(false)
             .build();
         let body = world.insert_body(body);
+        let friction = options.ground.map(|g| g.friction).unwrap_or(0.5);
+        let restitution = options.ground.map(|g| g.restitution).unwrap_or(0.0);
+        let mut body_colliders = Vec::with_capacity(airframe.collision.len());
         for c in &airframe.collision {
-            let (builder, align) = match c.shape {
-                Shape::Box { size_m } => (
-                    ColliderBuilder::cuboid(size_m.x / 2.0, size_m.y / 2.0, size_m.z / 2.0),
-                    false,
-                ),
-                Shape::Sphere { radius_m } => (ColliderBuilder::ball(radius_m), false),
-                // URDF cylinders run along z, parry's along y: turn y onto z.
-                Shape::Cylinder { radius_m, length_m } => {
-                    (ColliderBuilder::cylinder(length_m / 2.0, radius_m), true)
-                }
-                Shape::Capsule { radius_m, length_m } => {
-                    (ColliderBuilder::capsule_z(length_m / 2.0, radius_m), false)
-                }
-            };
-            let pose = if align {
-                c.pose_base
-                    * UnitQuaternion::from_axis_angle(
-                        &Vector3::x_axis(),
-                        std::f64::consts::FRAC_PI_2,
-                    )
-            } else {
-                c.pose_base
-            };
-            let collider = builder.density(0.0).position(pose_to_rapier(&pose)).build();
-            world.insert_collider(collider, Some(body));
+            let (shape, pose) = collision_shape(c);
+            let collider = ColliderBuilder::new(shape)
+                .density(0.0)
+                .friction(friction)
+                .restitution(restitution)
+                .position(pose_to_rapier(&pose))
+                .build();
+            body_colliders.push(world.insert_collider(collider, Some(body)));
         }
+        // The ground: the top face of a fixed slab at z = 0, 2 km across.
+        let ground = options.ground.map(|g| {
+            let slab = ColliderBuilder::cuboid(1000.0, 1000.0, 1.0)
+                .translation(vec_to_rapier(&Vector3::new(0.0, 0.0, -1.0)))
+                .friction(g.friction)
+                .restitution(g.restitution)
+                .build();
+            world.insert_collider(slab, None)
+        });
         // rapier folds the additional mass properties in lazily; do it now so the body is
         // complete before the first step.
         let PhysicsWorld {
@@ -185,11 +253,15 @@ impl RapierModel {
             options,
             world,
             body,
+            body_colliders,
+            ground,
+            contact: None,
             reported: *initial,
             yaw: YawUnwrap::new(initial.attitude.yaw_rad),
         };
         model.reported = model.read_state();
         model.reported.attitude.yaw_rad = model.yaw.unwrap(model.reported.attitude.yaw_rad);
+        model.contact = model.read_contact(0.0);
         model
     }
 
@@ -234,6 +306,35 @@ impl RapierModel {
     pub fn world(&self) -> &PhysicsWorld {
         &self.world
     }
+
+    /// The rapier world, to change its integration parameters.
+    pub fn world_mut(&mut self) -> &mut PhysicsWorld {
+        &mut self.world
+    }
+}
+
+impl RapierModel {
+    fn read_contact(&self, dt_s: f64) -> Option<Contact> {
+        let ground = self.ground?;
+        let impulse: f64 = self
+            .world
+            .narrow_phase
+            .contact_pairs_with(ground)
+            .map(|pair| pair.total_impulse_magnitude())
+            .sum();
+        let lowest = self
+            .body_colliders
+            .iter()
+            .filter_map(|h| self.world.colliders.get(*h))
+            .map(|c| c.compute_aabb().mins.z)
+            .fold(f64::INFINITY, f64::min);
+        let normal_force_n = if dt_s > 0.0 { impulse / dt_s } else { 0.0 };
+        Some(Contact {
+            in_contact: impulse > 0.0,
+            normal_force_n,
+            penetration_m: (-lowest).max(0.0),
+        })
+    }
 }
 
 impl Model for RapierModel {
@@ -277,5 +378,10 @@ impl Model for RapierModel {
         let mut next = self.read_state();
         next.attitude.yaw_rad = self.yaw.unwrap(next.attitude.yaw_rad);
         self.reported = next;
+        self.contact = self.read_contact(dt_s);
+    }
+
+    fn contact(&self) -> Option<Contact> {
+        self.contact
     }
 }

@@ -75,14 +75,23 @@ pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> 
     })
 }
 
-/// The tidy CSV of all trajectories: one row per model per sample.
-pub fn csv_bytes(trajectories: &[Trajectory]) -> Vec<u8> {
+/// Extra CSV columns of scenarios with a ground: contact (0/1) and total normal force (N);
+/// empty for models without a ground.
+pub const CSV_CONTACT_HEADER: [&str; 2] = ["in_contact", "normal_force"];
+
+/// The tidy CSV of all trajectories: one row per model per sample; with `contact_columns`,
+/// [`CSV_CONTACT_HEADER`] follows the throttles.
+pub fn csv_bytes(trajectories: &[Trajectory], contact_columns: bool) -> Vec<u8> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let mut push = |rec: &[String]| {
         // Writing to a Vec cannot fail.
         let _ = w.write_record(rec);
     };
-    push(&CSV_HEADER.map(String::from));
+    let mut header: Vec<String> = CSV_HEADER.map(String::from).to_vec();
+    if contact_columns {
+        header.extend(CSV_CONTACT_HEADER.map(String::from));
+    }
+    push(&header);
     for t in trajectories {
         for s in &t.samples {
             let x = s.state.to_vector();
@@ -91,6 +100,15 @@ pub fn csv_bytes(trajectories: &[Trajectory]) -> Vec<u8> {
             rec.push(format!("{}", s.t_s));
             rec.extend(x.iter().map(|v| format!("{v:e}")));
             rec.extend(s.throttles.iter().map(|v| format!("{v}")));
+            if contact_columns {
+                match s.contact {
+                    Some(c) => {
+                        rec.push(if c.in_contact { "1" } else { "0" }.into());
+                        rec.push(format!("{:e}", c.normal_force_n));
+                    }
+                    None => rec.extend([String::new(), String::new()]),
+                }
+            }
             push(&rec);
         }
     }
@@ -174,11 +192,61 @@ pub fn summary_table(trajectories: &[Trajectory]) -> String {
     s
 }
 
+/// Time after which the speed stays below `speed_mps`, s (`None` if it never settles).
+pub fn settling_time_s(t: &Trajectory, speed_mps: f64) -> Option<f64> {
+    let last_fast = t
+        .samples
+        .iter()
+        .rposition(|s| s.state.velocity_body_mps.norm() >= speed_mps);
+    match last_fast {
+        None => t.samples.first().map(|s| s.t_s),
+        Some(i) if i + 1 < t.samples.len() => Some(t.samples[i + 1].t_s),
+        Some(_) => None,
+    }
+}
+
+/// Ground contact per model with a ground: touch-down, peak force, penetration, settling.
+pub fn contact_table(trajectories: &[Trajectory]) -> String {
+    let mut s = String::from(
+        "| model | touch-down at (s) | touch-down speed (m/s) | peak contact force (N) | max penetration (mm) | settled below 1 mm/s at (s) |\n\
+         |---|---|---|---|---|---|\n",
+    );
+    let opt = |v: Option<f64>, prec: usize| {
+        v.map(|x| format!("{x:.prec$}"))
+            .unwrap_or_else(|| "-".into())
+    };
+    for t in trajectories {
+        if let Some(c) = t.contact {
+            s.push_str(&format!(
+                "| {} | {} | {} | {:.1} | {:.3} | {} |\n",
+                t.model,
+                opt(c.touchdown_t_s, 3),
+                opt(c.touchdown_speed_mps, 4),
+                c.peak_force_n,
+                c.max_penetration_m * 1e3,
+                opt(settling_time_s(t, 1e-3), 2)
+            ));
+        }
+    }
+    s
+}
+
 /// The summary file: scenario, airframe, run settings and the cross-model table.
 pub fn summary_markdown(outcome: &Outcome) -> String {
     let sc = &outcome.scenario;
+    let mut extra = String::new();
+    if sc.ground.is_some() {
+        extra.push_str("\n## Ground contact\n\n");
+        extra.push_str(&contact_table(&outcome.trajectories));
+    }
+    if !outcome.notes.is_empty() {
+        extra.push_str("\n## Notes\n\n");
+        for n in &outcome.notes {
+            extra.push_str(&format!("- {n}\n"));
+        }
+    }
     format!(
-        "# {}\n\n{}\n\nAirframe `{}` ({}), dt = {} s, {} s, sampled every {} s; simulated in {:.3} s.\n\n{}",
+        "# {}\n\n{}\n\nAirframe `{}` ({}), dt = {} s, {} s, sampled every {} s; simulated in {:.3} s.\n\n{}{extra}",
         sc.name,
         sc.description,
         outcome.airframe.name,
@@ -210,7 +278,7 @@ pub fn write_all(outcome: &Outcome, dir: &Path) -> Result<[PathBuf; 4], ReportEr
     })?;
     let paths = output_paths(dir, &outcome.scenario.name);
     // Draw everything before writing anything, so that a drawing error writes no file.
-    let csv = csv_bytes(&outcome.trajectories);
+    let csv = csv_bytes(&outcome.trajectories, outcome.scenario.ground.is_some());
     let svg = plot::svg(outcome).map_err(|message| ReportError::Plot {
         path: paths[1].clone(),
         message,

@@ -17,10 +17,11 @@
 //! ```
 
 use crate::airframe::{self, Airframe, AirframeError};
+use crate::control::{CascadedPid, PidGains, Reference, ReferenceSchedule, Setpoint};
 use crate::frames::{EulerZyx, State};
 use crate::input::{Channel, InputError, InputSchedule, Pulse};
-use crate::models::{build, ModelKind};
-use crate::sim::{run, RunError, RunOptions, Trajectory};
+use crate::models::{build, lowest_point_m, GroundOptions, ModelKind, RapierModel, RapierOptions};
+use crate::sim::{run_with, Drive, RunError, RunOptions, StopCondition, Trajectory};
 use nalgebra::Vector3;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -112,9 +113,82 @@ pub struct ScenarioFile {
     pub initial_rates_body_radps: [f64; 3],
     /// Models to run (default all four).
     pub models: Option<Vec<ModelKind>>,
-    /// Rectangular pulses on top of hover trim.
+    /// Rectangular pulses on top of hover trim (or of `base_throttles`; in closed loop, added
+    /// to the controller's output as a disturbance).
     #[serde(default, rename = "pulse")]
     pub pulses: Vec<PulseSpec>,
+    /// Throttles to hold instead of hover trim, e.g. `[0, 0, 0, 0]`: motors off (default trim).
+    pub base_throttles: Option<[f64; 4]>,
+    /// A ground plane at z = 0 for the rapier model (default none: open air).
+    pub ground: Option<GroundSpec>,
+    /// A controller in the loop (default none: open loop).
+    pub controller: Option<ControllerSpec>,
+}
+
+/// The `[ground]` table.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GroundSpec {
+    /// Coulomb friction coefficient (default 0.8).
+    #[serde(default = "default_friction")]
+    pub friction: f64,
+    /// Restitution coefficient in [0, 1] (default 0).
+    #[serde(default)]
+    pub restitution: f64,
+}
+
+fn default_friction() -> f64 {
+    0.8
+}
+
+/// The `[controller]` table: the cascaded PID and its reference.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerSpec {
+    /// Controller type; `"cascaded_pid"` is the one shipped (default).
+    #[serde(default = "default_controller_kind")]
+    pub kind: String,
+    /// Controller period, s, a whole number of steps (default 0.004: 250 Hz).
+    #[serde(default = "default_controller_period")]
+    pub period_s: f64,
+    /// Initial altitude reference, m (default: the initial elevation).
+    pub altitude_m: Option<f64>,
+    /// Initial heading reference, deg (default: the initial yaw).
+    pub yaw_deg: Option<f64>,
+    /// Changes of the reference over time.
+    #[serde(default, rename = "setpoint")]
+    pub setpoints: Vec<SetpointSpec>,
+}
+
+fn default_controller_kind() -> String {
+    "cascaded_pid".into()
+}
+fn default_controller_period() -> f64 {
+    0.004
+}
+
+/// One `[[controller.setpoint]]`: from `at_s` on, hold these (unset keys keep their value).
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SetpointSpec {
+    /// When it takes effect, s.
+    pub at_s: f64,
+    /// Altitude reference, m.
+    pub altitude_m: Option<f64>,
+    /// Heading reference, deg.
+    pub yaw_deg: Option<f64>,
+    /// Land: descend at the landing rate and cut the motors at touch-down (default false).
+    #[serde(default)]
+    pub land: bool,
+}
+
+/// A controller ready to build.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControllerPlan {
+    /// Gains (period included).
+    pub gains: PidGains,
+    /// Reference over time.
+    pub reference: ReferenceSchedule,
 }
 
 /// A scenario ready to run.
@@ -136,6 +210,12 @@ pub struct Scenario {
     pub models: Vec<ModelKind>,
     /// Pulses.
     pub pulses: Vec<Pulse>,
+    /// Throttles held instead of trim (open loop).
+    pub base_throttles: Option<[f64; 4]>,
+    /// Ground plane for the rapier model.
+    pub ground: Option<GroundOptions>,
+    /// Controller in the loop.
+    pub controller: Option<ControllerPlan>,
 }
 
 /// Why a scenario was refused or failed.
@@ -185,6 +265,46 @@ impl Scenario {
             None => reference_airframe_path(),
         };
         let a = file.initial_attitude_deg;
+        let controller = match &file.controller {
+            None => None,
+            Some(c) => {
+                if c.kind != "cascaded_pid" {
+                    return Err(ScenarioError::Invalid {
+                        path: path.to_path_buf(),
+                        key: "controller.kind".into(),
+                        problem: format!("unknown controller '{}'; known: cascaded_pid", c.kind),
+                    });
+                }
+                let mut current = Reference {
+                    altitude_m: c.altitude_m.unwrap_or(file.initial_position_m[2]),
+                    yaw_rad: c.yaw_deg.unwrap_or(a.yaw).to_radians(),
+                    land: false,
+                };
+                let initial = current;
+                let mut sorted = c.setpoints.clone();
+                sorted.sort_by(|x, y| x.at_s.total_cmp(&y.at_s));
+                let setpoints = sorted
+                    .iter()
+                    .map(|sp| {
+                        current.altitude_m = sp.altitude_m.unwrap_or(current.altitude_m);
+                        current.yaw_rad =
+                            sp.yaw_deg.map(f64::to_radians).unwrap_or(current.yaw_rad);
+                        current.land = sp.land;
+                        Setpoint {
+                            at_s: sp.at_s,
+                            reference: current,
+                        }
+                    })
+                    .collect();
+                Some(ControllerPlan {
+                    gains: PidGains {
+                        period_s: c.period_s,
+                        ..PidGains::default()
+                    },
+                    reference: ReferenceSchedule::new(initial, setpoints),
+                })
+            }
+        };
         let scenario = Self {
             name,
             source: path.to_path_buf(),
@@ -216,6 +336,12 @@ impl Scenario {
                     amplitude: p.amplitude,
                 })
                 .collect(),
+            base_throttles: file.base_throttles,
+            ground: file.ground.map(|g| GroundOptions {
+                friction: g.friction,
+                restitution: g.restitution,
+            }),
+            controller,
         };
         scenario.validate()?;
         Ok(scenario)
@@ -287,6 +413,63 @@ impl Scenario {
                 return Err(self.invalid("models", format!("names '{m}' twice")));
             }
         }
+        if let Some(b) = &self.base_throttles {
+            if b.iter()
+                .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
+            {
+                return Err(self.invalid(
+                    "base_throttles",
+                    format!("each must be a finite number in [0, 1], got {b:?}"),
+                ));
+            }
+        }
+        if let Some(g) = &self.ground {
+            if !(g.friction.is_finite() && g.friction >= 0.0) {
+                return Err(self.invalid(
+                    "ground.friction",
+                    format!("must be a finite number >= 0, got {}", g.friction),
+                ));
+            }
+            if !(g.restitution.is_finite() && (0.0..=1.0).contains(&g.restitution)) {
+                return Err(self.invalid(
+                    "ground.restitution",
+                    format!("must be a number in [0, 1], got {}", g.restitution),
+                ));
+            }
+        }
+        if let Some(c) = &self.controller {
+            let p = c.gains.period_s;
+            let ratio = p / self.run.dt_s;
+            if !(p.is_finite()
+                && ratio.round() >= 1.0
+                && (ratio - ratio.round()).abs() < 1e-6 * ratio.round())
+            {
+                return Err(self.invalid(
+                    "controller.period_s",
+                    format!(
+                        "must be a whole multiple of dt_s = {}, got {p}",
+                        self.run.dt_s
+                    ),
+                ));
+            }
+            let r = c.reference.at(0.0);
+            if !(r.altitude_m.is_finite() && r.yaw_rad.is_finite()) {
+                return Err(self.invalid("controller", "altitude_m and yaw_deg must be finite"));
+            }
+            for (i, sp) in c.reference.setpoints().iter().enumerate() {
+                let r = sp.reference;
+                if !(sp.at_s.is_finite()
+                    && sp.at_s >= 0.0
+                    && r.altitude_m.is_finite()
+                    && r.yaw_rad.is_finite())
+                {
+                    return Err(self.invalid(
+                        format!("controller.setpoint[{}]", i + 1),
+                        "at_s must be finite and >= 0, altitude_m and yaw_deg finite",
+                    ));
+                }
+            }
+        }
         for (i, p) in self.pulses.iter().enumerate() {
             for (key, v, nonneg) in [
                 ("start_s", p.start_s, true),
@@ -309,32 +492,81 @@ impl Scenario {
         Ok(())
     }
 
-    /// Loads the airframe and runs every model.
+    /// Loads the airframe and runs every model. With a ground, the analytic models (which have
+    /// none) run only until their collision geometry reaches z = 0, and not at all when they
+    /// start on the ground; `Outcome::notes` says so.
     pub fn simulate(&self) -> Result<Outcome, ScenarioError> {
         self.validate()?;
         let airframe = airframe::urdf::load(&self.airframe)?;
-        let schedule =
-            InputSchedule::new(&airframe, &self.pulses, self.run.dt_s).map_err(|e| match e {
+        let base = self.base_throttles.unwrap_or_else(|| airframe.hover_trim());
+        let schedule = InputSchedule::with_base(&airframe, base, &self.pulses, self.run.dt_s)
+            .map_err(|e| match e {
                 InputError::BadPulse { index, field, .. } => {
                     self.invalid(format!("pulse[{}].{field}", index + 1), e.to_string())
                 }
                 other => self.invalid("pulse", other.to_string()),
             })?;
         let mut trajectories = Vec::with_capacity(self.models.len());
+        let mut notes = Vec::new();
         let started = Instant::now();
+        let no_ground = |s: &State| {
+            lowest_point_m(&airframe, s)
+                .filter(|z| *z <= 0.0)
+                .map(|_| "reached the ground, which this model does not have".to_string())
+        };
         for kind in &self.models {
-            let mut model = build(*kind, &airframe, &self.initial);
-            let t =
-                run(model.as_mut(), &schedule, &self.run).map_err(|error| ScenarioError::Run {
+            let analytic_with_ground = self.ground.is_some() && *kind != ModelKind::Rapier;
+            if analytic_with_ground && no_ground(&self.initial).is_some() {
+                notes.push(format!(
+                    "{kind}: not run: it starts on the ground, and the {kind} model has no ground"
+                ));
+                continue;
+            }
+            let mut model: Box<dyn crate::models::Model> = if *kind == ModelKind::Rapier {
+                Box::new(RapierModel::new(
+                    &airframe,
+                    &self.initial,
+                    RapierOptions {
+                        ground: self.ground,
+                        ..RapierOptions::default()
+                    },
+                ))
+            } else {
+                build(*kind, &airframe, &self.initial)
+            };
+            let stop: Option<StopCondition<'_>> = if analytic_with_ground {
+                Some(&no_ground)
+            } else {
+                None
+            };
+            let mut pid = self
+                .controller
+                .as_ref()
+                .map(|c| (CascadedPid::new(&airframe, c.gains), &c.reference));
+            let drive = match pid.as_mut() {
+                Some((controller, reference)) => Drive::ClosedLoop {
+                    controller,
+                    reference,
+                    disturbance: &schedule,
+                },
+                None => Drive::OpenLoop(&schedule),
+            };
+            let t = run_with(model.as_mut(), drive, &self.run, stop).map_err(|error| {
+                ScenarioError::Run {
                     path: self.source.clone(),
                     error,
-                })?;
+                }
+            })?;
+            if let (Some(why), Some(last)) = (&t.stopped, t.samples.last()) {
+                notes.push(format!("{kind}: stopped at t = {} s: it {why}", last.t_s));
+            }
             trajectories.push(t);
         }
         Ok(Outcome {
             scenario: self.clone(),
             airframe,
             trajectories,
+            notes,
             wall_time: started.elapsed(),
         })
     }
@@ -347,8 +579,10 @@ pub struct Outcome {
     pub scenario: Scenario,
     /// The airframe it ran on.
     pub airframe: Airframe,
-    /// One trajectory per model, in the scenario's order.
+    /// One trajectory per model that ran, in the scenario's order.
     pub trajectories: Vec<Trajectory>,
+    /// What was not run, or stopped early, and why.
+    pub notes: Vec<String>,
     /// Wall-clock time of the simulation itself.
     pub wall_time: Duration,
 }

@@ -1,0 +1,165 @@
+//! A cascaded PID for the reference airframe: altitude (P on position → PI on climb rate),
+//! attitude (P on angle → PI on rate, roll and pitch held level) and yaw (P on heading → PI on
+//! yaw rate), mixed through the airframe's allocation matrix, saturated to [0, 1] with
+//! conditional-integration anti-windup.
+
+use super::{Controller, Measurement, Reference};
+use crate::airframe::{Airframe, N_ROTORS};
+use crate::rotor::Throttles;
+use nalgebra::{Matrix4, Vector3, Vector4};
+
+/// Gains and limits. Each loop is tuned for the reference airframe: rate loops at ~20 rad/s
+/// (well below the 250 Hz update), angle loops at ~6 rad/s, altitude at ~1.5 rad/s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PidGains {
+    /// Controller period, s (default 0.004: 250 Hz).
+    pub period_s: f64,
+    /// Altitude error → climb-rate setpoint, 1/s (default 1.5).
+    pub altitude_kp: f64,
+    /// Climb-rate error → vertical acceleration, 1/s (default 4.0).
+    pub climb_kp: f64,
+    /// Integral of climb-rate error → vertical acceleration, 1/s² (default 2.0).
+    pub climb_ki: f64,
+    /// Largest climb rate asked for, m/s (default 1.0).
+    pub max_climb_rate_mps: f64,
+    /// Descent rate when landing, m/s (default 0.3).
+    pub landing_rate_mps: f64,
+    /// Roll/pitch angle error → rate setpoint, 1/s (default 6.0).
+    pub attitude_kp: f64,
+    /// Roll/pitch rate error → angular acceleration, 1/s (default 20.0).
+    pub rate_kp: f64,
+    /// Integral of roll/pitch rate error → angular acceleration, 1/s² (default 10.0).
+    pub rate_ki: f64,
+    /// Heading error → yaw-rate setpoint, 1/s (default 3.0).
+    pub yaw_kp: f64,
+    /// Yaw-rate error → yaw acceleration, 1/s (default 8.0).
+    pub yaw_rate_kp: f64,
+    /// Integral of yaw-rate error → yaw acceleration, 1/s² (default 2.0).
+    pub yaw_rate_ki: f64,
+}
+
+impl Default for PidGains {
+    fn default() -> Self {
+        Self {
+            period_s: 0.004,
+            altitude_kp: 1.5,
+            climb_kp: 4.0,
+            climb_ki: 2.0,
+            max_climb_rate_mps: 1.0,
+            landing_rate_mps: 0.3,
+            attitude_kp: 6.0,
+            rate_kp: 20.0,
+            rate_ki: 10.0,
+            yaw_kp: 3.0,
+            yaw_rate_kp: 8.0,
+            yaw_rate_ki: 2.0,
+        }
+    }
+}
+
+/// The cascaded PID.
+#[derive(Debug, Clone)]
+pub struct CascadedPid {
+    gains: PidGains,
+    mass_kg: f64,
+    gravity_mps2: f64,
+    inertia: Vector3<f64>,
+    allocation_inv: Matrix4<f64>,
+    max_thrust_n: f64,
+    climb_integral: f64,
+    rate_integral: Vector3<f64>,
+    motors_cut: bool,
+}
+
+fn wrap_pi(a: f64) -> f64 {
+    let tau = std::f64::consts::TAU;
+    let w = (a + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
+    if w <= -std::f64::consts::PI {
+        w + tau
+    } else {
+        w
+    }
+}
+
+impl CascadedPid {
+    /// A controller for `airframe` with `gains`.
+    pub fn new(airframe: &Airframe, gains: PidGains) -> Self {
+        Self {
+            gains,
+            mass_kg: airframe.mass_kg,
+            gravity_mps2: airframe.gravity_mps2,
+            inertia: airframe.inertia_diagonal_kgm2(),
+            // Validated airframes have an invertible allocation matrix.
+            allocation_inv: airframe
+                .allocation_matrix()
+                .try_inverse()
+                .unwrap_or_else(Matrix4::zeros),
+            max_thrust_n: airframe
+                .rotors
+                .iter()
+                .map(|r| r.thrust_per_throttle_n)
+                .sum(),
+            climb_integral: 0.0,
+            rate_integral: Vector3::zeros(),
+            motors_cut: false,
+        }
+    }
+
+    /// True once the motors were cut at touch-down.
+    pub fn motors_cut(&self) -> bool {
+        self.motors_cut
+    }
+}
+
+impl Controller for CascadedPid {
+    fn period_s(&self) -> f64 {
+        self.gains.period_s
+    }
+
+    fn update(&mut self, _t_s: f64, measured: &Measurement, reference: &Reference) -> Throttles {
+        let g = &self.gains;
+        let s = &measured.state;
+        if reference.land && measured.contact.is_some_and(|c| c.in_contact) {
+            self.motors_cut = true;
+        }
+        if self.motors_cut {
+            return [0.0; N_ROTORS];
+        }
+        let dt = g.period_s;
+        let att = &s.attitude;
+        let rates = s.rates_body_radps;
+        // Altitude: position P → climb-rate PI → vertical acceleration → collective thrust.
+        let climb = (att.q_earth_body() * s.velocity_body_mps).z;
+        let climb_ref = if reference.land {
+            -g.landing_rate_mps
+        } else {
+            (g.altitude_kp * (reference.altitude_m - s.position_earth_m.z))
+                .clamp(-g.max_climb_rate_mps, g.max_climb_rate_mps)
+        };
+        let climb_err = climb_ref - climb;
+        let accel = g.climb_kp * climb_err + g.climb_ki * self.climb_integral;
+        let tilt = (att.roll_rad.cos() * att.pitch_rad.cos()).max(0.5);
+        let thrust =
+            (self.mass_kg * (self.gravity_mps2 + accel) / tilt).clamp(0.0, self.max_thrust_n);
+        // Attitude: angle P → rate PI → torque; level roll and pitch, heading from the reference.
+        let rate_ref = Vector3::new(
+            -g.attitude_kp * att.roll_rad,
+            -g.attitude_kp * att.pitch_rad,
+            g.yaw_kp * wrap_pi(reference.yaw_rad - att.yaw_rad),
+        );
+        let rate_err = rate_ref - rates;
+        let kp = Vector3::new(g.rate_kp, g.rate_kp, g.yaw_rate_kp);
+        let ki = Vector3::new(g.rate_ki, g.rate_ki, g.yaw_rate_ki);
+        let alpha = kp.component_mul(&rate_err) + ki.component_mul(&self.rate_integral);
+        let torque = self.inertia.component_mul(&alpha);
+        let raw = self.allocation_inv * Vector4::new(torque.x, torque.y, torque.z, thrust);
+        let saturated = raw.iter().any(|d| !(0.0..=1.0).contains(d));
+        // Conditional integration: integrate only while no rotor saturates.
+        if !saturated {
+            self.climb_integral += climb_err * dt;
+            self.rate_integral += rate_err * dt;
+        }
+        // A NaN (from a NaN state) passes through clamp and is caught by the run loop.
+        [raw[0], raw[1], raw[2], raw[3]].map(|d| d.clamp(0.0, 1.0))
+    }
+}
