@@ -179,7 +179,11 @@ pub fn run_with(
     };
     let kind = model.kind();
     let mut held = [0.0; 4];
+    // Contact seen at any step since the controller's last update: a touch shorter than the
+    // controller period is not missed.
+    let mut touched = false;
     let mut throttles_for = |k: u64, model: &dyn Model| -> Result<Throttles, RunError> {
+        touched |= model.contact().is_some_and(|c| c.in_contact);
         match &mut drive {
             Drive::OpenLoop(s) => Ok(s.throttles_at(k)),
             Drive::ClosedLoop {
@@ -187,12 +191,16 @@ pub fn run_with(
                 reference,
                 disturbance,
             } => {
-                if k % ctrl_every == 0 {
+                if k.is_multiple_of(ctrl_every) {
                     let t_s = time_of(k, dt);
                     let measured = Measurement {
                         state: model.state(),
-                        contact: model.contact(),
+                        contact: model.contact().map(|c| Contact {
+                            in_contact: touched,
+                            ..c
+                        }),
                     };
+                    touched = false;
                     let out = controller.update(t_s, &measured, &reference.at(t_s));
                     if out
                         .iter()
@@ -254,7 +262,7 @@ pub fn run_with(
         if k < steps {
             u = throttles_for(k, model)?;
         }
-        if k % every == 0 || last {
+        if k.is_multiple_of(every) || last {
             samples.push(Sample {
                 t_s,
                 state,

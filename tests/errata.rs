@@ -40,7 +40,13 @@ fn eq29_induced_yaw_torque_cancels_only_with_the_rotor_signs() {
         .zip(inflow)
         .map(|(r, i)| r.yaw_sign * tau_zw * i)
         .sum();
-    let model = rotor_wrench(&af, &[0.0; 4], &v, &w).torque_body_nm.z;
+    // quadsim's induced yaw torque: the wrench at trim with this motion minus at rest (a rotor at
+    // throttle 0 is stopped and has no inflow term, so the comparison is made at trim).
+    let trim = af.hover_trim();
+    let model = rotor_wrench(&af, &trim, &v, &w).torque_body_nm.z
+        - rotor_wrench(&af, &trim, &Vector3::zeros(), &Vector3::zeros())
+            .torque_body_nm
+            .z;
     println!("eq 29 at w = 1 m/s: printed sum {printed:.3e} N·m, with s_i {signed:.3e} N·m, quadsim {model:.3e} N·m");
     // The printed form gives 4 τ_zw w exactly (Σ y_i = Σ x_i = 0); the signed one 0 to rounding.
     assert!(
@@ -48,7 +54,7 @@ fn eq29_induced_yaw_torque_cancels_only_with_the_rotor_signs() {
         "printed sum {printed}"
     );
     assert!(
-        signed.abs() < 1e-15 && model.abs() < 1e-15,
+        signed.abs() < 1e-15 && model.abs() < 1e-12,
         "signed {signed}, model {model}"
     );
     // So the linearisation has no yaw row in w, p or q, and a heave pulse leaves r = 0 exactly.
@@ -89,14 +95,13 @@ fn eq29_signed_torque_still_acts_on_an_asymmetric_layout() {
         .map(|r| r.yaw_sign * r.position_body_m.x)
         .sum();
     let expected = -tau_zw * sum_sx;
-    let got = rotor_wrench(
-        &af,
-        &[0.0; 4],
-        &Vector3::zeros(),
-        &Vector3::new(0.0, 1.0, 0.0),
-    )
-    .torque_body_nm
-    .z;
+    let trim = af.hover_trim();
+    let got = rotor_wrench(&af, &trim, &Vector3::zeros(), &Vector3::new(0.0, 1.0, 0.0))
+        .torque_body_nm
+        .z
+        - rotor_wrench(&af, &trim, &Vector3::zeros(), &Vector3::zeros())
+            .torque_body_nm
+            .z;
     let model = quadsim::models::full::FullModel::new(&af);
     let x0 = paper_start().to_vector();
     let u0 = af.hover_trim();
@@ -110,7 +115,7 @@ fn eq29_signed_torque_still_acts_on_an_asymmetric_layout() {
     let linear = a[(idx::R, idx::Q)];
     println!("asymmetric layout: induced yaw torque per unit q {got:.6e} N·m (expected {expected:.6e}); ∂ṙ/∂q numeric {numeric:.6e}, A {linear:.6e}");
     assert!(
-        (got - expected).abs() < 1e-15 && expected.abs() > 1e-4,
+        (got - expected).abs() < 1e-12 && expected.abs() > 1e-4,
         "{got} vs {expected}"
     );
     assert!(

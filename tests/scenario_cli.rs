@@ -63,11 +63,18 @@ fn every_builtin_scenario_parses_and_runs() {
         // Shortened: past the 5 s pulse and 0.4 s more.
         sc.run.duration_s = sc.run.duration_s.min(5.5);
         let out = sc.simulate().unwrap_or_else(|e| panic!("{name}: {e}"));
-        assert_eq!(out.trajectories.len(), sc.models.len(), "{name}");
+        // Every model runs to the end, except analytic models in ground scenarios, which stop
+        // at the ground (or do not start on it) and say so in a note.
+        assert_eq!(
+            out.trajectories.len() + out.notes.iter().filter(|n| n.contains("not run")).count(),
+            sc.models.len(),
+            "{name}"
+        );
         for t in &out.trajectories {
             let last = t.samples.last().expect("samples");
+            let full_length = (last.t_s - sc.run.duration_s).abs() < 1e-9;
             assert!(
-                (last.t_s - sc.run.duration_s).abs() < 1e-9,
+                full_length || (sc.ground.is_some() && t.stopped.is_some()),
                 "{name} {}: ends at {}",
                 t.model,
                 last.t_s

@@ -25,7 +25,8 @@ pub struct Reference {
 pub struct Measurement {
     /// The model's state (perfect measurement).
     pub state: State,
-    /// Ground contact, where the model has a ground (rapier with `[ground]`).
+    /// Ground contact, where the model has a ground (rapier with `[ground]`); `in_contact` is
+    /// true when any step since the last update ended in contact.
     pub contact: Option<Contact>,
 }
 

@@ -1,0 +1,390 @@
+//! Ground contact, landing and closed-loop control (issue 4), on the scenarios in `scenarios/`.
+
+mod common;
+
+use common::*;
+use nalgebra::Vector3;
+use quadsim::control::{Controller, Measurement, Reference, ReferenceSchedule};
+use quadsim::models::{
+    build, lowest_point_m, GroundOptions, ModelKind, RapierModel, RapierOptions,
+};
+use quadsim::report::settling_time_s;
+use quadsim::scenario::{builtin_dir, Outcome, Scenario};
+use quadsim::{run_with, Drive, InputSchedule, RunError, State, Throttles, Trajectory};
+
+fn outcome(name: &str) -> Outcome {
+    let sc = Scenario::load(&builtin_dir().join(format!("{name}.toml"))).expect("built-in parses");
+    sc.simulate().unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn of(o: &Outcome, kind: ModelKind) -> &Trajectory {
+    o.trajectories
+        .iter()
+        .find(|t| t.model == kind)
+        .expect("model ran")
+}
+
+/// Kinetic plus potential energy, J.
+fn energy(af: &quadsim::Airframe, s: &State) -> f64 {
+    let w = s.rates_body_radps;
+    0.5 * af.mass_kg * s.velocity_body_mps.norm_squared()
+        + 0.5 * w.dot(&(af.inertia_body_kgm2 * w))
+        + af.mass_kg * af.gravity_mps2 * s.position_earth_m.z
+}
+
+#[test]
+fn drop_lands_at_free_fall_speed_without_sinking_and_rests_on_its_feet() {
+    let o = outcome("drop");
+    let af = &o.airframe;
+    let rapier = of(&o, ModelKind::Rapier);
+    let c = rapier.contact.expect("rapier has a ground");
+    let h = lowest_point_m(af, &o.scenario.initial).expect("collision geometry");
+    let expected = (2.0 * 9.81 * h).sqrt();
+    let speed = c.touchdown_speed_mps.expect("touches down");
+    let last = rapier.samples.last().expect("samples").state;
+    let settle = settling_time_s(rapier, 1e-3);
+    println!(
+        "drop from {h:.3} m: touch-down {speed:.4} m/s (sqrt(2gh) = {expected:.4}) at {:?} s, peak force {:.0} N, \
+         max penetration {:.3} mm, settled at {settle:?} s, final elevation {:.4} m, roll {:.3}°, pitch {:.3}°",
+        c.touchdown_t_s,
+        c.peak_force_n,
+        c.max_penetration_m * 1e3,
+        last.position_earth_m.z,
+        last.attitude.roll_rad.to_degrees(),
+        last.attitude.pitch_rad.to_degrees()
+    );
+    // Free fall from rest: v = sqrt(2 g h). The speed is read at the step before contact, so it
+    // is low by at most g·dt = 0.01 m/s (0.3%), and speculative contact may start up to 2 mm
+    // early (0.2%): 1% holds.
+    assert!(
+        (speed / expected - 1.0).abs() < 0.01,
+        "touch-down {speed} m/s vs {expected}"
+    );
+    assert!(
+        c.max_penetration_m < 2e-3,
+        "sank {} mm",
+        c.max_penetration_m * 1e3
+    );
+    // At rest on the feet: feet spheres (bottom 0.11 m below the centre of mass) on the
+    // ground, level, still.
+    assert!(
+        settle.is_some_and(|t| t < 2.0),
+        "not at rest below 1 mm/s: {settle:?}"
+    );
+    assert!(
+        (last.position_earth_m.z - 0.11).abs() < 1e-3,
+        "rests at {} m",
+        last.position_earth_m.z
+    );
+    assert!(
+        last.attitude.roll_rad.abs() < 0.01 && last.attitude.pitch_rad.abs() < 0.01,
+        "not level"
+    );
+    // The analytic models have no ground: they stop when the feet reach z = 0, as noted.
+    for kind in [ModelKind::Full, ModelKind::Nonlinear, ModelKind::Linear] {
+        let t = of(&o, kind);
+        assert!(
+            t.stopped.is_some() && t.samples.last().expect("samples").t_s < 0.4,
+            "{kind} did not stop at the ground"
+        );
+    }
+    assert_eq!(o.notes.len(), 3, "{:?}", o.notes);
+}
+
+#[test]
+fn energy_never_rises_through_a_landing() {
+    // Gravity and contact only: contact can only remove mechanical energy. rapier corrects
+    // penetration with a velocity bias, which may add a little: we allow 1% of the drop
+    // energy m g h (0.06 J) over any interval, and print the largest rise seen step by step.
+    let af = reference();
+    for restitution in [0.0, 0.5] {
+        let start = State::at_rest(Vector3::new(0.0, 0.0, 0.61));
+        let mut m = RapierModel::new(
+            &af,
+            &start,
+            RapierOptions {
+                ground: Some(GroundOptions {
+                    friction: 0.8,
+                    restitution,
+                }),
+                ..RapierOptions::default()
+            },
+        );
+        use quadsim::Model;
+        let e0 = energy(&af, &m.state());
+        let budget = 0.01 * af.mass_kg * 9.81 * 0.5;
+        let (mut lowest, mut worst_rise) = (e0, 0.0f64);
+        for _ in 0..3000 {
+            m.step(&[0.0; 4], 0.001);
+            let e = energy(&af, &m.state());
+            worst_rise = worst_rise.max(e - lowest);
+            lowest = lowest.min(e);
+        }
+        println!("restitution {restitution}: energy {e0:.3} J → {lowest:.3} J, largest rise above the running minimum {worst_rise:.2e} J");
+        assert!(
+            worst_rise < budget,
+            "restitution {restitution}: energy rose by {worst_rise} J"
+        );
+    }
+}
+
+#[test]
+fn tilted_drop_lands_on_one_foot_and_ends_upright() {
+    // 10° of roll, feet 0.3 m up: the right feet touch first, the vehicle pivots onto the left
+    // feet and stops there. (From 0.5 m a rigid vehicle with sticking, perfectly inelastic feet
+    // reaches the second impact with about 0.29 J of rotational energy against the 0.30 J that
+    // tipping over the far feet needs: a borderline case, and rapier tips it over. From 0.3 m
+    // the energy is 60% of that.)
+    let af = reference();
+    let mut start = State::at_rest(Vector3::new(0.0, 0.0, 0.41));
+    start.attitude.roll_rad = 10f64.to_radians();
+    let mut m = RapierModel::new(
+        &af,
+        &start,
+        RapierOptions {
+            ground: Some(GroundOptions {
+                friction: 0.8,
+                restitution: 0.0,
+            }),
+            ..RapierOptions::default()
+        },
+    );
+    use quadsim::Model;
+    let mut first_contact_lowest_feet = None;
+    for _ in 0..4000 {
+        m.step(&[0.0; 4], 0.001);
+        if first_contact_lowest_feet.is_none() && m.contact().is_some_and(|c| c.in_contact) {
+            first_contact_lowest_feet = Some(m.state().attitude.roll_rad);
+        }
+    }
+    let s = m.state();
+    println!(
+        "tilted drop: roll at first contact {:?}°, final roll {:.3}° pitch {:.3}°, elevation {:.4} m, speed {:.2e} m/s",
+        first_contact_lowest_feet.map(f64::to_degrees),
+        s.attitude.roll_rad.to_degrees(),
+        s.attitude.pitch_rad.to_degrees(),
+        s.position_earth_m.z,
+        s.velocity_body_mps.norm()
+    );
+    assert!(
+        first_contact_lowest_feet.is_some_and(|r| r > 5f64.to_radians()),
+        "first contact while still tilted (one side first)"
+    );
+    assert!(
+        s.attitude.roll_rad.abs() < 0.01 && s.attitude.pitch_rad.abs() < 0.01,
+        "not upright"
+    );
+    assert!(
+        (s.position_earth_m.z - 0.11).abs() < 1e-3 && s.velocity_body_mps.norm() < 1e-3,
+        "not at rest on its feet"
+    );
+}
+
+#[test]
+fn ground_idle_stays_put() {
+    let o = outcome("ground_idle");
+    let t = of(&o, ModelKind::Rapier);
+    let start = o.scenario.initial.position_earth_m;
+    let after: Vec<_> = t.samples.iter().filter(|s| s.t_s >= 0.5).collect();
+    let speed = after
+        .iter()
+        .map(|s| s.state.velocity_body_mps.norm())
+        .fold(0.0, f64::max);
+    let drift = t
+        .samples
+        .iter()
+        .map(|s| (s.state.position_earth_m - start).xy().norm())
+        .fold(0.0, f64::max);
+    let sink = t
+        .samples
+        .iter()
+        .map(|s| (s.state.position_earth_m.z - start.z).abs())
+        .fold(0.0, f64::max);
+    println!("ground_idle: speed after 0.5 s below {speed:.2e} m/s, horizontal drift {drift:.2e} m, vertical motion {sink:.2e} m");
+    // Rest: below 1 mm/s (issue 4) after settling; drift and jitter below 0.1 mm.
+    assert!(speed < 1e-3, "moves at {speed} m/s");
+    assert!(
+        drift < 1e-4 && sink < 1e-4,
+        "drifted {drift} m, moved vertically {sink} m"
+    );
+    assert_eq!(o.trajectories.len(), 1, "only rapier applies on the ground");
+}
+
+#[test]
+fn takeoff_hover_land_climbs_holds_and_lands_softly() {
+    let o = outcome("takeoff_hover_land");
+    let t = of(&o, ModelKind::Rapier);
+    let hold: Vec<_> = t
+        .samples
+        .iter()
+        .filter(|s| (4.0..7.0).contains(&s.t_s))
+        .collect();
+    let hold_err = hold
+        .iter()
+        .map(|s| (s.state.position_earth_m.z - 1.0).abs())
+        .fold(0.0, f64::max);
+    let c = t.contact.expect("ground");
+    // It lifts off at once (thrust above weight), so the first contact is the landing; its
+    // speed is read at the step before contact.
+    let landed_at = c.touchdown_t_s.expect("lands");
+    let speed = c.touchdown_speed_mps.expect("lands");
+    let after_cut: Vec<_> = t
+        .samples
+        .iter()
+        .filter(|s| s.t_s > landed_at + 0.01)
+        .collect();
+    let last = t.samples.last().expect("samples").state;
+    println!(
+        "takeoff_hover_land: altitude error while holding {hold_err:.4} m, touch-down at {} s at {speed:.3} m/s, \
+         peak contact force {:.0} N, final elevation {:.4} m, speed {:.2e} m/s",
+        landed_at, c.peak_force_n, last.position_earth_m.z, last.velocity_body_mps.norm()
+    );
+    assert!(hold_err < 0.02, "holds 1 m within {hold_err} m");
+    assert!(
+        landed_at > 7.0,
+        "first contact at {landed_at} s, before the landing was asked for"
+    );
+    assert!(speed < 0.5, "touch-down at {speed} m/s");
+    assert!(
+        after_cut.iter().all(|s| s.throttles == [0.0; 4]),
+        "motors not cut after touch-down"
+    );
+    assert!(
+        (last.position_earth_m.z - 0.11).abs() < 1e-3 && last.velocity_body_mps.norm() < 1e-3,
+        "not at rest"
+    );
+}
+
+/// In open air the controller keeps the angles small (here exactly zero: the references change
+/// only altitude and yaw, which do not tilt the vehicle), so the four models agree: rapier to
+/// its first-order error, dt · peak rate ≈ 1e-3 s · 0.6 rad/s = 6e-4 rad in yaw and as much in
+/// metres of elevation; the analytic ones to rounding, since the small-angle terms vanish.
+#[test]
+fn hover_step_agrees_across_models() {
+    let o = outcome("hover_step");
+    let full = of(&o, ModelKind::Full);
+    for t in &o.trajectories {
+        let d = max_diff(t, full);
+        let last = t.samples.last().expect("samples").state;
+        println!(
+            "hover_step {}: vs full yaw {:.2e} rad, elevation {:.2e} m; final elevation {:.4} m, yaw {:.3}°",
+            t.model, d.yaw, d.elevation, last.position_earth_m.z, last.attitude.yaw_rad.to_degrees()
+        );
+        let tol = if t.model == ModelKind::Rapier {
+            6e-4
+        } else {
+            1e-9
+        };
+        assert!(
+            d.attitude() < tol && d.elevation < tol,
+            "{}: yaw {} rad, elevation {} m from full",
+            t.model,
+            d.yaw,
+            d.elevation
+        );
+        // The steps are reached: 11 m within 1 cm and 10° within 0.1° by t = 10 s.
+        assert!(
+            (last.position_earth_m.z - 11.0).abs() < 0.01,
+            "{}: elevation {}",
+            t.model,
+            last.position_earth_m.z
+        );
+        assert!(
+            (last.attitude.yaw_rad.to_degrees() - 10.0).abs() < 0.1,
+            "{}: yaw {}",
+            t.model,
+            last.attitude.yaw_rad.to_degrees()
+        );
+    }
+}
+
+/// With the controller engaged the paper's impulses are rejected: by t = 20 s (15 s after the
+/// pulse) the angles are back within 0.01° and the elevation within 1 mm on every model, and
+/// the models agree within 1e-3 rad (the small-angle terms are second order in angles that stay
+/// below 1°).
+#[test]
+fn closed_loop_impulses_are_rejected_on_every_model() {
+    for name in ["roll", "pitch", "yaw", "elevation", "attitude"] {
+        let o = outcome(&format!("{name}_impulse_closed_loop"));
+        let full = of(&o, ModelKind::Full);
+        for t in &o.trajectories {
+            let last = t.samples.last().expect("samples").state;
+            let peak_angle = peak(t, |s| {
+                s.attitude
+                    .roll_rad
+                    .abs()
+                    .max(s.attitude.pitch_rad.abs())
+                    .max(s.attitude.yaw_rad.abs())
+            });
+            let d = max_diff(t, full);
+            let a = last.attitude;
+            let worst_final = a.roll_rad.abs().max(a.pitch_rad.abs()).max(a.yaw_rad.abs());
+            println!(
+                "{name}_impulse_closed_loop {}: peak angle {:.3}°, final {:.1e}°, elevation error {:.1e} m, vs full {:.1e} rad",
+                t.model,
+                peak_angle.to_degrees(),
+                worst_final.to_degrees(),
+                (last.position_earth_m.z - 10.0).abs(),
+                d.attitude()
+            );
+            assert!(
+                worst_final.to_degrees() < 0.01,
+                "{name} {}: final angle {}°",
+                t.model,
+                worst_final.to_degrees()
+            );
+            assert!(
+                (last.position_earth_m.z - 10.0).abs() < 1e-3,
+                "{name} {}: elevation {}",
+                t.model,
+                last.position_earth_m.z
+            );
+            assert!(
+                d.attitude() < 1e-3,
+                "{name} {}: {} rad from full",
+                t.model,
+                d.attitude()
+            );
+        }
+    }
+}
+
+/// A controller returning NaN or a throttle outside [0, 1] stops the run with a clear error.
+#[test]
+fn bad_controller_output_is_caught() {
+    struct Broken(f64);
+    impl Controller for Broken {
+        fn period_s(&self) -> f64 {
+            0.004
+        }
+        fn update(&mut self, t_s: f64, _: &Measurement, _: &Reference) -> Throttles {
+            if t_s < 0.1 {
+                [0.37; 4]
+            } else {
+                [0.37, self.0, 0.37, 0.37]
+            }
+        }
+    }
+    let af = reference();
+    let schedule = InputSchedule::new(&af, &[], 0.001).expect("schedule");
+    let reference = ReferenceSchedule::new(Reference::default(), vec![]);
+    for bad in [f64::NAN, 1.5, -0.1] {
+        for kind in ModelKind::ALL {
+            let mut model = build(kind, &af, &paper_start());
+            let mut ctrl = Broken(bad);
+            let drive = Drive::ClosedLoop {
+                controller: &mut ctrl,
+                reference: &reference,
+                disturbance: &schedule,
+            };
+            let err =
+                run_with(model.as_mut(), drive, &paper_options(0.001), None).expect_err("refused");
+            let msg = err.to_string();
+            assert!(
+                matches!(err, RunError::BadControllerOutput { t_s, .. } if (t_s - 0.1).abs() < 1e-9),
+                "{kind}: {msg}"
+            );
+            assert!(msg.contains("[0, 1]") && msg.contains(kind.name()), "{msg}");
+        }
+    }
+}
