@@ -264,11 +264,10 @@ fn rapier_body_carries_the_airframe_mass_properties() {
             "{file}: rapier com {:?}",
             model.body_local_com_m()
         );
-        // Colliders are massless: the body has no mass but the airframe's.
-        assert_eq!(
-            model.world().colliders.len(),
-            af.collision.len(),
-            "{file} colliders"
-        );
+        // Colliders are massless (density 0): the body has no mass but the airframe's. The
+        // URDF primitives form one compound collider, so rapier solves their ground contacts
+        // as one manifold.
+        let expected = usize::from(!af.collision.is_empty());
+        assert_eq!(model.world().colliders.len(), expected, "{file} colliders");
     }
 }

@@ -130,53 +130,147 @@ fn energy_never_rises_through_a_landing() {
 
 #[test]
 fn tilted_drop_lands_on_one_foot_and_ends_upright() {
-    // 10° of roll, feet 0.3 m up: the right feet touch first, the vehicle pivots onto the left
-    // feet and stops there. (From 0.5 m a rigid vehicle with sticking, perfectly inelastic feet
-    // reaches the second impact with about 0.29 J of rotational energy against the 0.30 J that
-    // tipping over the far feet needs: a borderline case, and rapier tips it over. From 0.3 m
-    // the energy is 60% of that.)
+    // Tilted by 5° to 20° in roll, feet 0.3 m up: the right feet touch first, the vehicle pivots
+    // onto the left feet and stops there, upright. (From 0.5 m a rigid vehicle with sticking,
+    // perfectly inelastic feet reaches the second impact with about 0.29 J of rotational energy
+    // against the 0.30 J that tipping over the far feet needs: a borderline case, in which rapier
+    // tips it over for some tilts. From 0.3 m the energy is 60% of that.)
     let af = reference();
-    let mut start = State::at_rest(Vector3::new(0.0, 0.0, 0.41));
-    start.attitude.roll_rad = 10f64.to_radians();
+    for tilt_deg in [5.0f64, 10.0, 15.0, 20.0] {
+        let mut start = State::at_rest(Vector3::new(0.0, 0.0, 0.41));
+        start.attitude.roll_rad = tilt_deg.to_radians();
+        let mut m = RapierModel::new(
+            &af,
+            &start,
+            RapierOptions {
+                ground: Some(GroundOptions {
+                    friction: 0.8,
+                    restitution: 0.0,
+                }),
+                ..RapierOptions::default()
+            },
+        );
+        use quadsim::Model;
+        let mut roll_at_contact = None;
+        for _ in 0..4000 {
+            m.step(&[0.0; 4], 0.001);
+            if roll_at_contact.is_none() && m.contact().is_some_and(|c| c.in_contact) {
+                roll_at_contact = Some(m.state().attitude.roll_rad);
+            }
+        }
+        let s = m.state();
+        println!(
+            "tilted drop {tilt_deg}°: roll at first contact {:?}°, final roll {:.3}° pitch {:.3}°, elevation {:.4} m, speed {:.2e} m/s",
+            roll_at_contact.map(f64::to_degrees),
+            s.attitude.roll_rad.to_degrees(),
+            s.attitude.pitch_rad.to_degrees(),
+            s.position_earth_m.z,
+            s.velocity_body_mps.norm()
+        );
+        // One foot pair first: still tilted by more than half the initial tilt at first contact.
+        assert!(
+            roll_at_contact.is_some_and(|r| r > 0.5 * tilt_deg.to_radians()),
+            "{tilt_deg}°: not one side first"
+        );
+        assert!(
+            s.attitude.roll_rad.abs() < 0.01 && s.attitude.pitch_rad.abs() < 0.01,
+            "{tilt_deg}°: not upright"
+        );
+        assert!(
+            (s.position_earth_m.z - 0.11).abs() < 1e-3 && s.velocity_body_mps.norm() < 1e-3,
+            "{tilt_deg}°: not at rest on its feet"
+        );
+    }
+}
+
+#[test]
+fn bounce_rises_to_e_squared_h_on_a_single_contact() {
+    // A body with one collision sphere at its centre of mass, dropped 0.5 m: rebound speed e·v,
+    // so the first bounce rises to e²·h. rapier's restitution is exact for one contact point; the
+    // rise is read at 1 ms samples, so the apex is low by at most g·dt²/2 and the touch-down and
+    // rebound are each smeared by a step (≈ 2 g dt / v = 0.6% of the speed): 3% on the height.
+    let mut af = reference();
+    af.collision = vec![quadsim::airframe::CollisionShape {
+        name: "ball".into(),
+        shape: quadsim::airframe::Shape::Sphere { radius_m: 0.05 },
+        pose_base: nalgebra::Isometry3::identity(),
+    }];
+    let h = 0.5;
+    for e in [0.3, 0.5, 0.8] {
+        let start = State::at_rest(Vector3::new(0.0, 0.0, 0.05 + h));
+        let mut m = RapierModel::new(
+            &af,
+            &start,
+            RapierOptions {
+                ground: Some(GroundOptions {
+                    friction: 0.8,
+                    restitution: e,
+                }),
+                ..RapierOptions::default()
+            },
+        );
+        use quadsim::Model;
+        let (mut touched, mut left, mut apex) = (false, false, 0.0f64);
+        for _ in 0..1500 {
+            m.step(&[0.0; 4], 0.001);
+            let c = m.contact().expect("ground");
+            let z = m.state().position_earth_m.z - 0.05;
+            touched |= c.in_contact;
+            if touched && !c.in_contact {
+                left = true;
+            }
+            if left {
+                if c.in_contact {
+                    break;
+                }
+                apex = apex.max(z);
+            }
+        }
+        println!(
+            "single contact, e = {e}: first bounce {apex:.4} m, e²h = {:.4} m",
+            e * e * h
+        );
+        assert!(
+            (apex / (e * e * h) - 1.0).abs() < 0.03,
+            "e = {e}: bounce {apex} m vs {} m",
+            e * e * h
+        );
+    }
+    // On the four feet of the reference airframe rapier's end-of-step restitution pass treats
+    // the contact points one after another, which sets the body spinning (about 2.8 rad/s
+    // here) and sends it up a little higher: the lowest point rises about 10% above e²h. We
+    // allow 15% for this multi-point case (README, "Ground contact").
+    let af = reference();
+    let start = State::at_rest(Vector3::new(0.0, 0.0, 0.61));
     let mut m = RapierModel::new(
         &af,
         &start,
         RapierOptions {
             ground: Some(GroundOptions {
                 friction: 0.8,
-                restitution: 0.0,
+                restitution: 0.5,
             }),
             ..RapierOptions::default()
         },
     );
     use quadsim::Model;
-    let mut first_contact_lowest_feet = None;
-    for _ in 0..4000 {
+    let (mut touched, mut left, mut apex) = (false, false, 0.0f64);
+    for _ in 0..1500 {
         m.step(&[0.0; 4], 0.001);
-        if first_contact_lowest_feet.is_none() && m.contact().is_some_and(|c| c.in_contact) {
-            first_contact_lowest_feet = Some(m.state().attitude.roll_rad);
+        let c = m.contact().expect("ground");
+        touched |= c.in_contact;
+        left |= touched && !c.in_contact;
+        if left && c.in_contact {
+            break;
+        }
+        if left {
+            apex = apex.max(lowest_point_m(&af, &m.state()).expect("geometry"));
         }
     }
-    let s = m.state();
-    println!(
-        "tilted drop: roll at first contact {:?}°, final roll {:.3}° pitch {:.3}°, elevation {:.4} m, speed {:.2e} m/s",
-        first_contact_lowest_feet.map(f64::to_degrees),
-        s.attitude.roll_rad.to_degrees(),
-        s.attitude.pitch_rad.to_degrees(),
-        s.position_earth_m.z,
-        s.velocity_body_mps.norm()
-    );
+    println!("four feet, e = 0.5: first bounce of the lowest point {apex:.4} m (e²h = 0.125 m)");
     assert!(
-        first_contact_lowest_feet.is_some_and(|r| r > 5f64.to_radians()),
-        "first contact while still tilted (one side first)"
-    );
-    assert!(
-        s.attitude.roll_rad.abs() < 0.01 && s.attitude.pitch_rad.abs() < 0.01,
-        "not upright"
-    );
-    assert!(
-        (s.position_earth_m.z - 0.11).abs() < 1e-3 && s.velocity_body_mps.norm() < 1e-3,
-        "not at rest on its feet"
+        (apex / 0.125 - 1.0).abs() < 0.15,
+        "four feet: bounce {apex} m vs 0.125 m"
     );
 }
 

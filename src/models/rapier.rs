@@ -177,11 +177,15 @@ impl RapierModel {
         world.gravity = vec_to_rapier(&Vector3::new(0.0, 0.0, -airframe.gravity_mps2));
         world.integration_parameters.num_solver_iterations = options.substeps.max(1);
         if options.ground.is_some() {
-            // Speculative contacts 2 mm ahead instead of rapier's 20 mm: at touch-down speeds of
-            // metres per second the wide margin applies contact impulses early and unevenly across
-            // the feet (measured on a 0.5 m drop: 0.35 m/s spurious rebound and 3 rad/s spin with
-            // 20 mm, 0.11 m/s and 0.4 rad/s with 2 mm).
+            // Speculative contacts 2 mm ahead instead of rapier's 20 mm, and no stabilisation
+            // pass: at touch-down speeds of metres per second the wide margin applies contact
+            // impulses early and unevenly across the feet. Measured on the 0.5 m drop with
+            // restitution 0: 0.10 m/s spurious rebound and 0.9 rad/s spin with rapier's
+            // defaults, 0.013 m/s and 0.19 rad/s with these.
             world.integration_parameters.normalized_prediction_distance = 0.002;
+            world
+                .integration_parameters
+                .num_internal_stabilization_iterations = 0;
         }
         let q_earth_body = initial.attitude.q_earth_body();
         let com_earth = initial.position_earth_m;
@@ -222,14 +226,20 @@ impl RapierModel {
         let body = world.insert_body(body);
         let friction = options.ground.map(|g| g.friction).unwrap_or(0.5);
         let restitution = options.ground.map(|g| g.restitution).unwrap_or(0.0);
-        let mut body_colliders = Vec::with_capacity(airframe.collision.len());
-        for c in &airframe.collision {
-            let (shape, pose) = collision_shape(c);
-            let collider = ColliderBuilder::new(shape)
+        let mut body_colliders = Vec::with_capacity(1);
+        if !airframe.collision.is_empty() {
+            let parts = airframe
+                .collision
+                .iter()
+                .map(|c| {
+                    let (shape, pose) = collision_shape(c);
+                    (pose_to_rapier(&pose), shape)
+                })
+                .collect();
+            let collider = ColliderBuilder::new(SharedShape::compound(parts))
                 .density(0.0)
                 .friction(friction)
                 .restitution(restitution)
-                .position(pose_to_rapier(&pose))
                 .build();
             body_colliders.push(world.insert_collider(collider, Some(body)));
         }
