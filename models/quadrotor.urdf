@@ -5,7 +5,8 @@
        1 rear right  (-0.16, -0.12)  s = -1 (spins ccw seen from above)
        2 front right (+0.16, -0.12)  s = +1 (cw)
        3 front left  (+0.16, +0.12)  s = -1 (ccw)
-       4 rear left   (-0.16, +0.12)  s = +1 (cw) -->
+       4 rear left   (-0.16, +0.12)  s = +1 (cw)
+     radius_m = 0.1 is not in the model notes: it is used only by the optional ground effect. -->
 <robot name="quadsim_reference">
   <link name="base_link">
     <inertial>
@@ -56,8 +57,8 @@
     <origin xyz="-0.16 0.12 0" rpy="0 0 0"/>
   </joint>
 
-  <quadsim_rotor link="rotor1" number="1" spin="ccw" thrust_per_throttle_n="8.0" yaw_torque_per_throttle_nm="0.128" inflow_coeff_n_per_mps="-0.25"/>
-  <quadsim_rotor link="rotor2" number="2" spin="cw"  thrust_per_throttle_n="8.0" yaw_torque_per_throttle_nm="0.128" inflow_coeff_n_per_mps="-0.25"/>
-  <quadsim_rotor link="rotor3" number="3" spin="ccw" thrust_per_throttle_n="8.0" yaw_torque_per_throttle_nm="0.128" inflow_coeff_n_per_mps="-0.25"/>
-  <quadsim_rotor link="rotor4" number="4" spin="cw"  thrust_per_throttle_n="8.0" yaw_torque_per_throttle_nm="0.128" inflow_coeff_n_per_mps="-0.25"/>
+  <quadsim_rotor link="rotor1" number="1" spin="ccw" thrust_per_throttle_n="8.0" yaw_torque_per_throttle_nm="0.128" inflow_coeff_n_per_mps="-0.25" radius_m="0.1"/>
+  <quadsim_rotor link="rotor2" number="2" spin="cw"  thrust_per_throttle_n="8.0" yaw_torque_per_throttle_nm="0.128" inflow_coeff_n_per_mps="-0.25" radius_m="0.1"/>
+  <quadsim_rotor link="rotor3" number="3" spin="ccw" thrust_per_throttle_n="8.0" yaw_torque_per_throttle_nm="0.128" inflow_coeff_n_per_mps="-0.25" radius_m="0.1"/>
+  <quadsim_rotor link="rotor4" number="4" spin="cw"  thrust_per_throttle_n="8.0" yaw_torque_per_throttle_nm="0.128" inflow_coeff_n_per_mps="-0.25" radius_m="0.1"/>
 </robot>

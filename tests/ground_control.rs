@@ -106,6 +106,7 @@ fn energy_never_rises_through_a_landing() {
                 ground: Some(GroundOptions {
                     friction: 0.8,
                     restitution,
+                    ground_effect: false,
                 }),
                 ..RapierOptions::default()
             },
@@ -146,6 +147,7 @@ fn tilted_drop_lands_on_one_foot_and_ends_upright() {
                 ground: Some(GroundOptions {
                     friction: 0.8,
                     restitution: 0.0,
+                    ground_effect: false,
                 }),
                 ..RapierOptions::default()
             },
@@ -205,6 +207,7 @@ fn bounce_rises_to_e_squared_h_on_a_single_contact() {
                 ground: Some(GroundOptions {
                     friction: 0.8,
                     restitution: e,
+                    ground_effect: false,
                 }),
                 ..RapierOptions::default()
             },
@@ -249,6 +252,7 @@ fn bounce_rises_to_e_squared_h_on_a_single_contact() {
             ground: Some(GroundOptions {
                 friction: 0.8,
                 restitution: 0.5,
+                ground_effect: false,
             }),
             ..RapierOptions::default()
         },
@@ -481,4 +485,66 @@ fn bad_controller_output_is_caught() {
             assert!(msg.contains("[0, 1]") && msg.contains(kind.name()), "{msg}");
         }
     }
+}
+
+#[test]
+fn ground_effect_cushions_the_landing_and_fades_with_height() {
+    // Cheeseman-Bennett: T/T∞ = 1 / (1 - (R/4z)²): 16/15 at z = R, 1.0006 at z = 10 R.
+    let r = 0.1;
+    assert!((quadsim::models::ground_effect_factor(r, r) - 16.0 / 15.0).abs() < 1e-15);
+    assert!(
+        (quadsim::models::ground_effect_factor(r, 10.0 * r) - 1.0 / (1.0 - 1.0 / 1600.0)).abs()
+            < 1e-15
+    );
+    assert!(
+        (quadsim::models::ground_effect_factor(r, 0.0) - 4.0 / 3.0).abs() < 1e-15,
+        "held at z = R/2"
+    );
+    // In takeoff_hover_land the extra thrust near the ground lifts the vehicle to 0.5 m sooner
+    // and slows the last centimetres of the descent: a later, softer touch-down. Far from the
+    // ground (the 1 m hold, rotors 0.9 m = 9 R up) the two runs agree within 1 mm.
+    let off = outcome("takeoff_hover_land");
+    let on = outcome("takeoff_hover_land_ground_effect");
+    let (t_off, t_on) = (of(&off, ModelKind::Rapier), of(&on, ModelKind::Rapier));
+    let reach = |t: &Trajectory| {
+        t.samples
+            .iter()
+            .find(|s| s.state.position_earth_m.z >= 0.5)
+            .map(|s| s.t_s)
+            .expect("climbs")
+    };
+    let (c_off, c_on) = (
+        t_off.contact.expect("ground"),
+        t_on.contact.expect("ground"),
+    );
+    let hold = |t: &Trajectory| {
+        t.samples
+            .iter()
+            .find(|s| (s.t_s - 6.0).abs() < 1e-9)
+            .expect("t = 6 s")
+            .state
+            .position_earth_m
+            .z
+    };
+    println!(
+        "ground effect off / on: 0.5 m reached at {} / {} s; touch-down {:?} / {:?} s at {:?} / {:?} m/s; peak contact force {:.0} / {:.0} N; elevation at 6 s {:.4} / {:.4} m",
+        reach(t_off), reach(t_on), c_off.touchdown_t_s, c_on.touchdown_t_s, c_off.touchdown_speed_mps, c_on.touchdown_speed_mps,
+        c_off.peak_force_n, c_on.peak_force_n, hold(t_off), hold(t_on)
+    );
+    assert!(
+        reach(t_on) < reach(t_off),
+        "ground effect does not speed the lift-off"
+    );
+    assert!(
+        c_on.touchdown_t_s > c_off.touchdown_t_s,
+        "ground effect does not delay the touch-down"
+    );
+    assert!(
+        c_on.touchdown_speed_mps < c_off.touchdown_speed_mps,
+        "ground effect does not soften the touch-down"
+    );
+    assert!(
+        (hold(t_on) - hold(t_off)).abs() < 1e-3,
+        "runs differ at 1 m"
+    );
 }

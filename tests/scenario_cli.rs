@@ -217,6 +217,61 @@ fn run_writes_tidy_csv_figures_and_summary() {
 }
 
 #[test]
+fn ground_scenarios_add_contact_columns() {
+    let dir = scratch("ground_csv");
+    let o = scenario_cmd(&["drop", "--out", dir.to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let mut rd = csv::Reader::from_path(dir.join("drop.csv")).expect("csv opens");
+    let header: Vec<String> = rd
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
+    assert_eq!(
+        &header[..18],
+        &report::CSV_HEADER.map(String::from)[..],
+        "the open-air columns come first"
+    );
+    assert_eq!(
+        &header[18..],
+        &report::CSV_CONTACT_HEADER.map(String::from)[..]
+    );
+    let rows: Vec<csv::StringRecord> = rd.records().map(|r| r.expect("row")).collect();
+    // rapier rows carry contact; the analytic models' rows (until they reach the ground) leave
+    // the columns empty. At rest on the ground (t = 3 s) the normal force equals the weight
+    // m g = 11.772 N to the solver's convergence (1e-6 relative).
+    let rapier_last = rows
+        .iter()
+        .rev()
+        .find(|r| &r[0] == "rapier")
+        .expect("rapier rows");
+    assert_eq!(&rapier_last[18], "1", "in contact at rest");
+    let force: f64 = rapier_last[19].parse().expect("number");
+    assert!(
+        (force / (1.2 * 9.81) - 1.0).abs() < 1e-6,
+        "normal force {force} N"
+    );
+    assert!(rows
+        .iter()
+        .filter(|r| &r[0] == "full")
+        .all(|r| r[18].is_empty() && r[19].is_empty()));
+    let summary = std::fs::read_to_string(dir.join("drop.summary.md")).expect("summary");
+    for needle in [
+        "touch-down speed (m/s)",
+        "peak contact force (N)",
+        "max penetration (mm)",
+        "settled",
+        "full: stopped at t = ",
+    ] {
+        assert!(
+            summary.contains(needle),
+            "summary lacks '{needle}':\n{summary}"
+        );
+    }
+}
+
+#[test]
 fn list_shows_builtins_with_descriptions() {
     let o = scenario_cmd(&["--list"]);
     assert!(o.status.success());
@@ -253,6 +308,19 @@ fn bad_input_fails_clearly_and_writes_nothing() {
         (write("no_airframe.toml", "airframe = \"nowhere.urdf\"\n"), vec!["nowhere.urdf", "cannot read"]),
         (write("bad_airframe.toml", &format!("airframe = \"{}\"\n", write("broken.urdf", "<robot name=\"x\"><link name=\"a\"></robot>"))), vec!["broken.urdf", "malformed XML"]),
         ("no_such_scenario".to_string(), vec!["unknown scenario", "pitch_impulse", "hover"]),
+        (
+            write(
+                "ground_effect_no_radius.toml",
+                &format!(
+                    "airframe = \"{}\"\n[ground]\nground_effect = true\n",
+                    common::model_path("offset_body.urdf").display()
+                ),
+            ),
+            vec!["ground.ground_effect", "radius_m", "rotor 1"],
+        ),
+        (write("bad_restitution.toml", "[ground]\nrestitution = 1.5\n"), vec!["ground.restitution", "[0, 1]"]),
+        (write("bad_controller.toml", "[controller]\nkind = \"lqr\"\n"), vec!["controller.kind", "cascaded_pid"]),
+        (write("bad_period.toml", "[controller]\nperiod_s = 0.0045\n"), vec!["controller.period_s", "whole multiple"]),
     ];
     for (arg, needles) in cases {
         let o = scenario_cmd(&[&arg, "--out", out_s]);

@@ -34,6 +34,8 @@ pub struct Rotor {
     /// Inflow reaction-torque coefficient `τ_zw`, N·m/(m/s) (eq 29, default 0): the reaction
     /// torque changes by `s_i τ_zw` times the hub's inflow, with the rotor's own sign `s_i`.
     pub inflow_yaw_torque_coeff_nm_per_mps: f64,
+    /// Rotor radius, m, if known: needed only for ground effect.
+    pub radius_m: Option<f64>,
 }
 
 /// A collision primitive, in URDF conventions (cylinder and capsule along the shape's z).
@@ -214,6 +216,12 @@ impl Airframe {
             }
             if !r.inflow_coeff_n_per_mps.is_finite() {
                 return bad(&f("inflow coefficient"), "must be finite".into());
+            }
+            if r.radius_m.is_some_and(|v| !(v.is_finite() && v > 0.0)) {
+                return bad(
+                    &f("radius"),
+                    format!("must be finite and > 0 m, got {:?}", r.radius_m),
+                );
             }
             if !r.inflow_yaw_torque_coeff_nm_per_mps.is_finite() {
                 return bad(&f("inflow yaw-torque coefficient"), "must be finite".into());

@@ -7,7 +7,7 @@
 //!
 //! - **quadsim**: one `<quadsim_rotor link=".." number="1..4" spin="cw|ccw"
 //!   thrust_per_throttle_n=".." yaw_torque_per_throttle_nm=".." inflow_coeff_n_per_mps=".."
-//!   [inflow_yaw_torque_coeff_nm_per_mps=".."]/>` per rotor, as a child of `<robot>`; the rotor sits at the origin of its link's frame,
+//!   [inflow_yaw_torque_coeff_nm_per_mps=".."] [radius_m=".."]/>` per rotor, as a child of `<robot>`; the rotor sits at the origin of its link's frame,
 //!   placed by fixed joints.
 //! - **gym-pybullet-drones**: `<properties kf km thrust2weight drag_coeff_z ..>` and massless
 //!   links `prop0_link` .. `prop3_link` whose `<inertial><origin>` is the rotor position.
@@ -344,6 +344,7 @@ impl Ctx<'_> {
                         | "thrust_per_throttle_n"
                         | "yaw_torque_per_throttle_nm"
                         | "inflow_yaw_torque_coeff_nm_per_mps"
+                        | "radius_m"
                         | "inflow_coeff_n_per_mps"
                 ) {
                     return Err(self.err(field(key), "is not a known attribute"));
@@ -404,6 +405,11 @@ impl Ctx<'_> {
                     number("inflow_yaw_torque_coeff_nm_per_mps")?
                 } else {
                     0.0
+                },
+                radius_m: if el.attrs.contains_key("radius_m") {
+                    Some(number("radius_m")?)
+                } else {
+                    None
                 },
             });
         }
@@ -481,6 +487,7 @@ impl Ctx<'_> {
                 yaw_torque_per_throttle_nm: km / kf * thrust_per_throttle_n,
                 inflow_coeff_n_per_mps,
                 inflow_yaw_torque_coeff_nm_per_mps: 0.0,
+                radius_m: props.get("prop_radius").and_then(|v| v.trim().parse().ok()),
             });
         }
         match rotors {

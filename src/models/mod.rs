@@ -9,7 +9,9 @@ pub mod linear;
 pub mod nonlinear;
 pub mod rapier;
 
-pub use self::rapier::{lowest_point_m, GroundOptions, RapierModel, RapierOptions};
+pub use self::rapier::{
+    ground_effect_factor, lowest_point_m, GroundOptions, RapierModel, RapierOptions,
+};
 use crate::airframe::Airframe;
 use crate::frames::{State, YawUnwrap};
 use crate::integrate::{Integrator, OdeSystem, Rk4};

@@ -96,6 +96,18 @@ pub struct GroundOptions {
     pub friction: f64,
     /// Restitution coefficient e in [0, 1] (default 0: no bounce).
     pub restitution: f64,
+    /// Ground effect on each rotor's thrust (default off; needs every rotor's radius).
+    pub ground_effect: bool,
+}
+
+/// Cheeseman-Bennett ground effect: thrust near the ground over thrust far from it,
+/// `1 / (1 - (R / 4z)²)` for a rotor of radius `R` at height `z`. The formula diverges as
+/// `z → R/4`; below `z = R/2` it is held at its value there (4/3), the usual limit of its
+/// validity. Far from the ground it tends to 1 (1.0006 at z = 10 R).
+pub fn ground_effect_factor(radius_m: f64, height_m: f64) -> f64 {
+    let z = height_m.max(0.5 * radius_m);
+    let k = radius_m / (4.0 * z);
+    1.0 / (1.0 - k * k)
 }
 
 impl Default for GroundOptions {
@@ -103,6 +115,7 @@ impl Default for GroundOptions {
         Self {
             friction: 0.8,
             restitution: 0.0,
+            ground_effect: false,
         }
     }
 }
@@ -372,10 +385,15 @@ impl Model for RapierModel {
             );
             let z_earth = q_earth_body * Vector3::z();
             let mut yaw_total = 0.0;
+            let ground_effect = self.options.ground.is_some_and(|g| g.ground_effect);
             for (rotor, load) in self.airframe.rotors.iter().zip(loads) {
                 let hub_earth = com_earth + q_earth_body * rotor.position_body_m;
+                let factor = match rotor.radius_m {
+                    Some(radius) if ground_effect => ground_effect_factor(radius, hub_earth.z),
+                    _ => 1.0,
+                };
                 rb.add_force_at_point(
-                    vec_to_rapier(&(z_earth * load.thrust_n)),
+                    vec_to_rapier(&(z_earth * (load.thrust_n * factor))),
                     vec_to_rapier(&hub_earth),
                     false,
                 );

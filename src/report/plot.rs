@@ -6,6 +6,7 @@ use crate::models::ModelKind;
 use crate::scenario::Outcome;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::sync::Once;
 
 /// Figure size, pixels.
@@ -60,6 +61,7 @@ where
     };
     let root = root.titled(&title, (FONT, 26)).map_err(e)?;
     let t_end = sc.run.duration_s.max(sc.run.dt_s);
+    let x_decimals = if t_end <= 5.0 { 1 } else { 0 };
     for (area, (panel_title, y_label, value)) in root.split_evenly((2, 2)).into_iter().zip(PANELS) {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for t in &outcome.trajectories {
@@ -94,7 +96,7 @@ where
             .configure_mesh()
             .x_desc("t (s)")
             .y_desc(y_label)
-            .x_label_formatter(&|t| format!("{t:.0}"))
+            .x_label_formatter(&|t| format!("{t:.x_decimals$}"))
             .y_label_formatter(&|v| format!("{v:.decimals$}"))
             .light_line_style(RGBColor(238, 238, 238))
             .label_style((FONT, 15))
@@ -104,10 +106,12 @@ where
         for t in &outcome.trajectories {
             let c = color(t.model);
             // Models that agree overlap exactly: draw the later ones thinner, linear dashed.
+            // (Thin strokes: the bitmap backend joins thick segments with unlimited miters,
+            // which draw long spikes at sharp corners such as a touch-down transient.)
             let width = match t.model {
-                ModelKind::Rapier => 5,
-                ModelKind::Full => 3,
-                _ => 2,
+                ModelKind::Rapier => 3,
+                ModelKind::Full => 2,
+                _ => 1,
             };
             let points: Vec<(f64, f64)> =
                 t.samples.iter().map(|s| (s.t_s, value(&s.state))).collect();
@@ -123,6 +127,44 @@ where
                 .legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3))
                 });
+        }
+        if panel_title.starts_with("Elevation") {
+            // Touch-down markers: where a model with a ground first touched it (after t = 0).
+            for t in &outcome.trajectories {
+                let Some(td) = t
+                    .contact
+                    .and_then(|c| c.touchdown_t_s)
+                    .filter(|td| *td > 0.0)
+                else {
+                    continue;
+                };
+                let c = color(t.model);
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        vec![(td, lo), (td, hi)],
+                        6,
+                        4,
+                        c.mix(0.8).stroke_width(2),
+                    ))
+                    .map_err(e)?;
+                // Label on the side of the marker with room for it.
+                let (anchor, label) = if td > 0.6 * t_end {
+                    (HPos::Right, format!("touch-down {td:.3} s ({}) ", t.model))
+                } else {
+                    (HPos::Left, format!(" touch-down {td:.3} s ({})", t.model))
+                };
+                let style = (FONT, 14)
+                    .into_font()
+                    .color(&c)
+                    .pos(Pos::new(anchor, VPos::Center));
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        label,
+                        (td, 0.5 * (lo + hi)),
+                        style,
+                    )))
+                    .map_err(e)?;
+            }
         }
         chart
             .configure_series_labels()

@@ -135,6 +135,9 @@ pub struct GroundSpec {
     /// Restitution coefficient in [0, 1] (default 0).
     #[serde(default)]
     pub restitution: f64,
+    /// Cheeseman-Bennett ground effect on each rotor (default false; needs rotor radii).
+    #[serde(default)]
+    pub ground_effect: bool,
 }
 
 fn default_friction() -> f64 {
@@ -340,6 +343,7 @@ impl Scenario {
             ground: file.ground.map(|g| GroundOptions {
                 friction: g.friction,
                 restitution: g.restitution,
+                ground_effect: g.ground_effect,
             }),
             controller,
         };
@@ -498,6 +502,24 @@ impl Scenario {
     pub fn simulate(&self) -> Result<Outcome, ScenarioError> {
         self.validate()?;
         let airframe = airframe::urdf::load(&self.airframe)?;
+        if self.ground.is_some_and(|g| g.ground_effect) {
+            if let Some((i, r)) = airframe
+                .rotors
+                .iter()
+                .enumerate()
+                .find(|(_, r)| r.radius_m.is_none())
+            {
+                return Err(self.invalid(
+                    "ground.ground_effect",
+                    format!(
+                        "needs every rotor's radius, and rotor {} ({}) of {} has none (radius_m in <quadsim_rotor>)",
+                        i + 1,
+                        r.link,
+                        self.airframe.display()
+                    ),
+                ));
+            }
+        }
         let base = self.base_throttles.unwrap_or_else(|| airframe.hover_trim());
         let schedule = InputSchedule::with_base(&airframe, base, &self.pulses, self.run.dt_s)
             .map_err(|e| match e {
