@@ -77,7 +77,8 @@ pub struct Sample {
 /// Ground-contact figures gathered at every step (not only at samples).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactStats {
-    /// Time of the first step that ends in contact, s.
+    /// Time of the first step that ends in contact after one that did not (a landing; a run
+    /// that starts on the ground has none until it leaves it), s.
     pub touchdown_t_s: Option<f64>,
     /// Speed of the centre of mass at the step before that, m/s.
     pub touchdown_speed_mps: Option<f64>,
@@ -233,12 +234,8 @@ pub fn run_with(
         contact: model.contact(),
     });
     let mut stopped = stop.and_then(|f| f(&model.state()));
-    let mut stats = model.contact().map(|c| ContactStats {
-        // Resting on the ground from the start: touch-down at t = 0.
-        touchdown_t_s: c.in_contact.then_some(0.0),
-        touchdown_speed_mps: c.in_contact.then(|| model.state().velocity_body_mps.norm()),
-        ..ContactStats::default()
-    });
+    let mut stats = model.contact().map(|_| ContactStats::default());
+    let mut was_in_contact = model.contact().is_some_and(|c| c.in_contact);
     let mut k = 0;
     while k < steps && stopped.is_none() {
         let before = model.state();
@@ -248,10 +245,11 @@ pub fn run_with(
         if let (Some(st), Some(c)) = (stats.as_mut(), model.contact()) {
             st.peak_force_n = st.peak_force_n.max(c.normal_force_n);
             st.max_penetration_m = st.max_penetration_m.max(c.penetration_m);
-            if c.in_contact && st.touchdown_t_s.is_none() {
+            if c.in_contact && !was_in_contact && st.touchdown_t_s.is_none() {
                 st.touchdown_t_s = Some(time_of(k, dt));
                 st.touchdown_speed_mps = Some(before.velocity_body_mps.norm());
             }
+            was_in_contact = c.in_contact;
         }
         let t_s = time_of(k, dt);
         if !state.is_finite() {

@@ -353,7 +353,8 @@ impl RapierModel {
             .fold(f64::INFINITY, f64::min);
         let normal_force_n = if dt_s > 0.0 { impulse / dt_s } else { 0.0 };
         Some(Contact {
-            in_contact: impulse > 0.0,
+            // Touching: the ground pushes, or a collider reaches z = 0 (1 nm of rounding).
+            in_contact: impulse > 0.0 || lowest <= 1e-9,
             normal_force_n,
             penetration_m: (-lowest).max(0.0),
         })
