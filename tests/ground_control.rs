@@ -32,6 +32,65 @@ fn energy(af: &quadsim::Airframe, s: &State) -> f64 {
         + af.mass_kg * af.gravity_mps2 * s.position_earth_m.z
 }
 
+/// The rapier model on a ground with these coefficients.
+fn on_ground(
+    af: &quadsim::Airframe,
+    start: &State,
+    friction: f64,
+    restitution: f64,
+) -> RapierModel {
+    RapierModel::new(
+        af,
+        start,
+        RapierOptions {
+            ground: Some(GroundOptions {
+                friction,
+                restitution,
+                ground_effect: false,
+            }),
+            ..RapierOptions::default()
+        },
+    )
+}
+
+/// Steps with the motors off until the first bounce is over; returns the highest point the
+/// lowest collider point reached between leaving the ground and touching it again, m.
+fn first_bounce_m(m: &mut RapierModel, af: &quadsim::Airframe) -> f64 {
+    use quadsim::Model;
+    let (mut touched, mut left, mut apex) = (false, false, 0.0f64);
+    for _ in 0..2000 {
+        m.step(&[0.0; 4], 0.001);
+        let c = m.contact().expect("ground");
+        touched |= c.in_contact;
+        left |= touched && !c.in_contact;
+        if left && c.in_contact {
+            break;
+        }
+        if left {
+            apex = apex.max(lowest_point_m(af, &m.state()).expect("geometry"));
+        }
+    }
+    apex
+}
+
+/// At rest on the reference airframe's feet: centre of mass 0.11 m up, level, below 1 mm/s.
+fn assert_resting_on_feet(s: &State, what: &str) {
+    assert!(
+        s.attitude.roll_rad.abs() < 0.01 && s.attitude.pitch_rad.abs() < 0.01,
+        "{what}: not level"
+    );
+    assert!(
+        (s.position_earth_m.z - 0.11).abs() < 1e-3,
+        "{what}: rests at {} m",
+        s.position_earth_m.z
+    );
+    assert!(
+        s.velocity_body_mps.norm() < 1e-3,
+        "{what}: moves at {} m/s",
+        s.velocity_body_mps.norm()
+    );
+}
+
 #[test]
 fn drop_lands_at_free_fall_speed_without_sinking_and_rests_on_its_feet() {
     let o = outcome("drop");
@@ -71,15 +130,7 @@ fn drop_lands_at_free_fall_speed_without_sinking_and_rests_on_its_feet() {
         settle.is_some_and(|t| t < 2.0),
         "not at rest below 1 mm/s: {settle:?}"
     );
-    assert!(
-        (last.position_earth_m.z - 0.11).abs() < 1e-3,
-        "rests at {} m",
-        last.position_earth_m.z
-    );
-    assert!(
-        last.attitude.roll_rad.abs() < 0.01 && last.attitude.pitch_rad.abs() < 0.01,
-        "not level"
-    );
+    assert_resting_on_feet(&last, "drop");
     // The analytic models have no ground: they stop when the feet reach z = 0, as noted.
     for kind in [ModelKind::Full, ModelKind::Nonlinear, ModelKind::Linear] {
         let t = of(&o, kind);
@@ -96,22 +147,15 @@ fn energy_never_rises_through_a_landing() {
     // Gravity and contact only: contact can only remove mechanical energy. rapier corrects
     // penetration with a velocity bias, which may add a little: we allow 1% of the drop
     // energy m g h (0.06 J) over any interval, and print the largest rise seen step by step.
+    use quadsim::Model;
     let af = reference();
     for restitution in [0.0, 0.5] {
-        let start = State::at_rest(Vector3::new(0.0, 0.0, 0.61));
-        let mut m = RapierModel::new(
+        let mut m = on_ground(
             &af,
-            &start,
-            RapierOptions {
-                ground: Some(GroundOptions {
-                    friction: 0.8,
-                    restitution,
-                    ground_effect: false,
-                }),
-                ..RapierOptions::default()
-            },
+            &State::at_rest(Vector3::new(0.0, 0.0, 0.61)),
+            0.8,
+            restitution,
         );
-        use quadsim::Model;
         let e0 = energy(&af, &m.state());
         let budget = 0.01 * af.mass_kg * 9.81 * 0.5;
         let (mut lowest, mut worst_rise) = (e0, 0.0f64);
@@ -136,23 +180,12 @@ fn tilted_drop_lands_on_one_foot_and_ends_upright() {
     // perfectly inelastic feet reaches the second impact with about 0.29 J of rotational energy
     // against the 0.30 J that tipping over the far feet needs: a borderline case, in which rapier
     // tips it over for some tilts. From 0.3 m the energy is 60% of that.)
+    use quadsim::Model;
     let af = reference();
     for tilt_deg in [5.0f64, 10.0, 15.0, 20.0] {
         let mut start = State::at_rest(Vector3::new(0.0, 0.0, 0.41));
         start.attitude.roll_rad = tilt_deg.to_radians();
-        let mut m = RapierModel::new(
-            &af,
-            &start,
-            RapierOptions {
-                ground: Some(GroundOptions {
-                    friction: 0.8,
-                    restitution: 0.0,
-                    ground_effect: false,
-                }),
-                ..RapierOptions::default()
-            },
-        );
-        use quadsim::Model;
+        let mut m = on_ground(&af, &start, 0.8, 0.0);
         let mut roll_at_contact = None;
         for _ in 0..4000 {
             m.step(&[0.0; 4], 0.001);
@@ -169,19 +202,12 @@ fn tilted_drop_lands_on_one_foot_and_ends_upright() {
             s.position_earth_m.z,
             s.velocity_body_mps.norm()
         );
-        // One foot pair first: still tilted by more than half the initial tilt at first contact.
+        // One side first: still tilted by more than half the initial tilt at first contact.
         assert!(
             roll_at_contact.is_some_and(|r| r > 0.5 * tilt_deg.to_radians()),
             "{tilt_deg}°: not one side first"
         );
-        assert!(
-            s.attitude.roll_rad.abs() < 0.01 && s.attitude.pitch_rad.abs() < 0.01,
-            "{tilt_deg}°: not upright"
-        );
-        assert!(
-            (s.position_earth_m.z - 0.11).abs() < 1e-3 && s.velocity_body_mps.norm() < 1e-3,
-            "{tilt_deg}°: not at rest on its feet"
-        );
+        assert_resting_on_feet(&s, &format!("tilted drop {tilt_deg}°"));
     }
 }
 
@@ -189,46 +215,23 @@ fn tilted_drop_lands_on_one_foot_and_ends_upright() {
 fn bounce_rises_to_e_squared_h_on_a_single_contact() {
     // A body with one collision sphere at its centre of mass, dropped 0.5 m: rebound speed e·v,
     // so the first bounce rises to e²·h. rapier's restitution is exact for one contact point; the
-    // rise is read at 1 ms samples, so the apex is low by at most g·dt²/2 and the touch-down and
+    // rise is read at 1 ms steps, so the apex is low by at most g·dt²/2 and the touch-down and
     // rebound are each smeared by a step (≈ 2 g dt / v = 0.6% of the speed): 3% on the height.
-    let mut af = reference();
-    af.collision = vec![quadsim::airframe::CollisionShape {
+    let h = 0.5;
+    let mut ball = reference();
+    ball.collision = vec![quadsim::airframe::CollisionShape {
         name: "ball".into(),
         shape: quadsim::airframe::Shape::Sphere { radius_m: 0.05 },
         pose_base: nalgebra::Isometry3::identity(),
     }];
-    let h = 0.5;
     for e in [0.3, 0.5, 0.8] {
-        let start = State::at_rest(Vector3::new(0.0, 0.0, 0.05 + h));
-        let mut m = RapierModel::new(
-            &af,
-            &start,
-            RapierOptions {
-                ground: Some(GroundOptions {
-                    friction: 0.8,
-                    restitution: e,
-                    ground_effect: false,
-                }),
-                ..RapierOptions::default()
-            },
+        let mut m = on_ground(
+            &ball,
+            &State::at_rest(Vector3::new(0.0, 0.0, 0.05 + h)),
+            0.8,
+            e,
         );
-        use quadsim::Model;
-        let (mut touched, mut left, mut apex) = (false, false, 0.0f64);
-        for _ in 0..1500 {
-            m.step(&[0.0; 4], 0.001);
-            let c = m.contact().expect("ground");
-            let z = m.state().position_earth_m.z - 0.05;
-            touched |= c.in_contact;
-            if touched && !c.in_contact {
-                left = true;
-            }
-            if left {
-                if c.in_contact {
-                    break;
-                }
-                apex = apex.max(z);
-            }
-        }
+        let apex = first_bounce_m(&mut m, &ball);
         println!(
             "single contact, e = {e}: first bounce {apex:.4} m, e²h = {:.4} m",
             e * e * h
@@ -244,33 +247,13 @@ fn bounce_rises_to_e_squared_h_on_a_single_contact() {
     // here) and sends it up a little higher: the lowest point rises about 10% above e²h. We
     // allow 15% for this multi-point case (README, "Ground contact").
     let af = reference();
-    let start = State::at_rest(Vector3::new(0.0, 0.0, 0.61));
-    let mut m = RapierModel::new(
+    let mut m = on_ground(
         &af,
-        &start,
-        RapierOptions {
-            ground: Some(GroundOptions {
-                friction: 0.8,
-                restitution: 0.5,
-                ground_effect: false,
-            }),
-            ..RapierOptions::default()
-        },
+        &State::at_rest(Vector3::new(0.0, 0.0, 0.11 + h)),
+        0.8,
+        0.5,
     );
-    use quadsim::Model;
-    let (mut touched, mut left, mut apex) = (false, false, 0.0f64);
-    for _ in 0..1500 {
-        m.step(&[0.0; 4], 0.001);
-        let c = m.contact().expect("ground");
-        touched |= c.in_contact;
-        left |= touched && !c.in_contact;
-        if left && c.in_contact {
-            break;
-        }
-        if left {
-            apex = apex.max(lowest_point_m(&af, &m.state()).expect("geometry"));
-        }
-    }
+    let apex = first_bounce_m(&mut m, &af);
     println!("four feet, e = 0.5: first bounce of the lowest point {apex:.4} m (e²h = 0.125 m)");
     assert!(
         (apex / 0.125 - 1.0).abs() < 0.15,
@@ -347,10 +330,7 @@ fn takeoff_hover_land_climbs_holds_and_lands_softly() {
         after_cut.iter().all(|s| s.throttles == [0.0; 4]),
         "motors not cut after touch-down"
     );
-    assert!(
-        (last.position_earth_m.z - 0.11).abs() < 1e-3 && last.velocity_body_mps.norm() < 1e-3,
-        "not at rest"
-    );
+    assert_resting_on_feet(&last, "takeoff_hover_land");
 }
 
 /// In open air the controller keeps the angles small (here exactly zero: the references change
