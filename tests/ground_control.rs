@@ -528,3 +528,92 @@ fn ground_effect_cushions_the_landing_and_fades_with_height() {
         "runs differ at 1 m"
     );
 }
+
+#[test]
+fn pid_saturates_without_winding_up() {
+    // A 90° heading step asks for far more yaw torque than the rotors have (the rate loop wants
+    // I_z · 8 · 3 · π/2 ≈ 1 N·m, the rotors give about 0.19 N·m), so rotors sit at 0 or 1. With
+    // the integrators frozen while saturated, the heading settles with little overshoot; letting
+    // them wind up during the saturated turn overshoots (measured: 3.7%, against none).
+    use quadsim::control::{CascadedPid, PidGains, Setpoint};
+    let af = reference();
+    let schedule = InputSchedule::new(&af, &[], 0.001).expect("schedule");
+    let target = 90f64.to_radians();
+    let reference = ReferenceSchedule::new(
+        Reference {
+            altitude_m: 10.0,
+            yaw_rad: 0.0,
+            land: false,
+        },
+        vec![Setpoint {
+            at_s: 0.5,
+            reference: Reference {
+                altitude_m: 10.0,
+                yaw_rad: target,
+                land: false,
+            },
+        }],
+    );
+    let options = quadsim::RunOptions {
+        dt_s: 0.001,
+        duration_s: 15.0,
+        sample_s: 0.01,
+    };
+    let mut overshoot = [0.0; 2];
+    for (k, anti_windup) in [true, false].into_iter().enumerate() {
+        let mut pid = CascadedPid::new(
+            &af,
+            PidGains {
+                anti_windup,
+                ..PidGains::default()
+            },
+        );
+        let mut model = build(ModelKind::Full, &af, &paper_start());
+        let drive = Drive::ClosedLoop {
+            controller: &mut pid,
+            reference: &reference,
+            disturbance: &schedule,
+        };
+        let t = run_with(model.as_mut(), drive, &options, None).expect("runs");
+        let saturated = t
+            .samples
+            .iter()
+            .filter(|s| s.throttles.iter().any(|d| *d == 0.0 || *d == 1.0))
+            .count();
+        let peak_yaw = t
+            .samples
+            .iter()
+            .map(|s| s.state.attitude.yaw_rad)
+            .fold(f64::MIN, f64::max);
+        let last = t.samples.last().expect("samples").state;
+        overshoot[k] = (peak_yaw - target) / target;
+        println!(
+            "90° yaw step, anti-windup {anti_windup}: {saturated} saturated samples, overshoot {:.2}%, final yaw {:.3}°",
+            overshoot[k] * 100.0,
+            last.attitude.yaw_rad.to_degrees()
+        );
+        assert!(saturated > 10, "the step does not saturate the rotors");
+        assert!(
+            t.samples
+                .iter()
+                .all(|s| s.throttles.iter().all(|d| (0.0..=1.0).contains(d))),
+            "throttle outside [0, 1]"
+        );
+        if anti_windup {
+            assert!(
+                (last.attitude.yaw_rad - target).abs() < 0.5f64.to_radians(),
+                "settles at {}°",
+                last.attitude.yaw_rad.to_degrees()
+            );
+        }
+    }
+    assert!(
+        overshoot[0] < 0.05,
+        "overshoot with anti-windup {:.2}%",
+        overshoot[0] * 100.0
+    );
+    assert!(
+        overshoot[1] > 2.0 * overshoot[0].max(0.005),
+        "windup does not show: {overshoot:?}"
+    );
+}

@@ -36,6 +36,9 @@ pub struct PidGains {
     pub yaw_rate_kp: f64,
     /// Integral of yaw-rate error → yaw acceleration, 1/s² (default 2.0).
     pub yaw_rate_ki: f64,
+    /// Freeze the integrators while a rotor saturates (default true; false only to show what
+    /// windup does).
+    pub anti_windup: bool,
 }
 
 impl Default for PidGains {
@@ -53,6 +56,7 @@ impl Default for PidGains {
             yaw_kp: 3.0,
             yaw_rate_kp: 8.0,
             yaw_rate_ki: 2.0,
+            anti_windup: true,
         }
     }
 }
@@ -155,7 +159,7 @@ impl Controller for CascadedPid {
         let raw = self.allocation_inv * Vector4::new(torque.x, torque.y, torque.z, thrust);
         let saturated = raw.iter().any(|d| !(0.0..=1.0).contains(d));
         // Conditional integration: integrate only while no rotor saturates.
-        if !saturated {
+        if !(saturated && g.anti_windup) {
             self.climb_integral += climb_err * dt;
             self.rate_integral += rate_err * dt;
         }
