@@ -244,21 +244,28 @@ fn bounce_rises_to_e_squared_h_on_a_single_contact() {
     }
     // On the four feet of the reference airframe rapier's end-of-step restitution pass treats
     // the contact points one after another, which sets the body spinning (about 2.8 rad/s
-    // here) and sends it up a little higher: the lowest point rises about 10% above e²h. We
+    // at e = 0.5) and sends it up a little higher: the lowest point rises 3% (e = 0.3) to 10%
+    // (e = 0.5) above e²h. We
     // allow 15% for this multi-point case (README, "Ground contact").
     let af = reference();
-    let mut m = on_ground(
-        &af,
-        &State::at_rest(Vector3::new(0.0, 0.0, 0.11 + h)),
-        0.8,
-        0.5,
-    );
-    let apex = first_bounce_m(&mut m, &af);
-    println!("four feet, e = 0.5: first bounce of the lowest point {apex:.4} m (e²h = 0.125 m)");
-    assert!(
-        (apex / 0.125 - 1.0).abs() < 0.15,
-        "four feet: bounce {apex} m vs 0.125 m"
-    );
+    for e in [0.3, 0.5] {
+        let mut m = on_ground(
+            &af,
+            &State::at_rest(Vector3::new(0.0, 0.0, 0.11 + h)),
+            0.8,
+            e,
+        );
+        let apex = first_bounce_m(&mut m, &af);
+        println!(
+            "four feet, e = {e}: first bounce of the lowest point {apex:.4} m (e²h = {:.4} m)",
+            e * e * h
+        );
+        assert!(
+            (apex / (e * e * h) - 1.0).abs() < 0.15,
+            "four feet, e = {e}: bounce {apex} m vs {} m",
+            e * e * h
+        );
+    }
 }
 
 #[test]

@@ -176,7 +176,6 @@ pub struct RapierModel {
     options: RapierOptions,
     world: PhysicsWorld,
     body: RigidBodyHandle,
-    body_colliders: Vec<ColliderHandle>,
     ground: Option<ColliderHandle>,
     contact: Option<Contact>,
     reported: State,
@@ -239,7 +238,6 @@ impl RapierModel {
         let body = world.insert_body(body);
         let friction = options.ground.map(|g| g.friction).unwrap_or(0.5);
         let restitution = options.ground.map(|g| g.restitution).unwrap_or(0.0);
-        let mut body_colliders = Vec::with_capacity(1);
         if !airframe.collision.is_empty() {
             let parts = airframe
                 .collision
@@ -254,7 +252,7 @@ impl RapierModel {
                 .friction(friction)
                 .restitution(restitution)
                 .build();
-            body_colliders.push(world.insert_collider(collider, Some(body)));
+            world.insert_collider(collider, Some(body));
         }
         // The ground: the top face of a fixed slab at z = 0, 2 km across.
         let ground = options.ground.map(|g| {
@@ -276,7 +274,6 @@ impl RapierModel {
             options,
             world,
             body,
-            body_colliders,
             ground,
             contact: None,
             reported: *initial,
@@ -345,12 +342,8 @@ impl RapierModel {
             .contact_pairs_with(ground)
             .map(|pair| pair.total_impulse_magnitude())
             .sum();
-        let lowest = self
-            .body_colliders
-            .iter()
-            .filter_map(|h| self.world.colliders.get(*h))
-            .map(|c| c.compute_aabb().mins.z)
-            .fold(f64::INFINITY, f64::min);
+        // Per primitive: the compound collider's own bounding box is loose once it is tilted.
+        let lowest = lowest_point_m(&self.airframe, &self.read_state()).unwrap_or(f64::INFINITY);
         let normal_force_n = if dt_s > 0.0 { impulse / dt_s } else { 0.0 };
         Some(Contact {
             // Touching: the ground pushes, or a collider reaches z = 0 (1 nm of rounding).
