@@ -281,7 +281,7 @@ impl RapierModel {
         };
         model.reported = model.read_state();
         model.reported.attitude.yaw_rad = model.yaw.unwrap(model.reported.attitude.yaw_rad);
-        model.contact = model.read_contact(0.0);
+        model.contact = model.read_contact(&model.reported, 0.0);
         model
     }
 
@@ -334,7 +334,7 @@ impl RapierModel {
 }
 
 impl RapierModel {
-    fn read_contact(&self, dt_s: f64) -> Option<Contact> {
+    fn read_contact(&self, state: &State, dt_s: f64) -> Option<Contact> {
         let ground = self.ground?;
         let impulse: f64 = self
             .world
@@ -343,7 +343,7 @@ impl RapierModel {
             .map(|pair| pair.total_impulse_magnitude())
             .sum();
         // Per primitive: the compound collider's own bounding box is loose once it is tilted.
-        let lowest = lowest_point_m(&self.airframe, &self.read_state()).unwrap_or(f64::INFINITY);
+        let lowest = lowest_point_m(&self.airframe, state).unwrap_or(f64::INFINITY);
         let normal_force_n = if dt_s > 0.0 { impulse / dt_s } else { 0.0 };
         Some(Contact {
             // Touching: the ground pushes, or a collider reaches z = 0 (1 nm of rounding).
@@ -400,7 +400,7 @@ impl Model for RapierModel {
         let mut next = self.read_state();
         next.attitude.yaw_rad = self.yaw.unwrap(next.attitude.yaw_rad);
         self.reported = next;
-        self.contact = self.read_contact(dt_s);
+        self.contact = self.read_contact(&next, dt_s);
     }
 
     fn contact(&self) -> Option<Contact> {
