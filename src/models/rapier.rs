@@ -22,13 +22,30 @@ use rapier3d::prelude::{
 
 /// The glam ↔ nalgebra boundary.
 pub mod convert {
-    use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
-    use rapier3d::math::{Pose, Rotation, Vector};
+    use nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
+    use rapier3d::math::{Matrix, Pose, Rotation, Vector};
 
     /// nalgebra vector → rapier vector.
     #[inline]
     pub fn vec_to_rapier(v: &Vector3<f64>) -> Vector {
         Vector::new(v.x, v.y, v.z)
+    }
+
+    /// nalgebra 3×3 matrix → rapier matrix.
+    #[inline]
+    pub fn mat_to_rapier(m: &Matrix3<f64>) -> Matrix {
+        // Both are column-major.
+        Matrix::from_cols_array(&[
+            m[(0, 0)],
+            m[(1, 0)],
+            m[(2, 0)],
+            m[(0, 1)],
+            m[(1, 1)],
+            m[(2, 1)],
+            m[(0, 2)],
+            m[(1, 2)],
+            m[(2, 2)],
+        ])
     }
 
     /// rapier vector → nalgebra vector.
@@ -204,25 +221,12 @@ impl RapierModel {
         let origin_earth = com_earth - q_earth_body * airframe.com_base_m;
         let inertia = airframe.inertia_body_kgm2;
         let com = vec_to_rapier(&airframe.com_base_m);
-        let mass_props = if (inertia - nalgebra::Matrix3::from_diagonal(&inertia.diagonal()))
-            .abs()
-            .max()
-            == 0.0
-        {
+        let off_diagonal = inertia - nalgebra::Matrix3::from_diagonal(&inertia.diagonal());
+        let mass_props = if off_diagonal.iter().all(|v| *v == 0.0) {
+            // Already principal: no eigen-decomposition, no rounding.
             MassProperties::new(com, airframe.mass_kg, vec_to_rapier(&inertia.diagonal()))
         } else {
-            let m = rapier3d::math::Matrix::from_cols_array(&[
-                inertia[(0, 0)],
-                inertia[(1, 0)],
-                inertia[(2, 0)],
-                inertia[(0, 1)],
-                inertia[(1, 1)],
-                inertia[(2, 1)],
-                inertia[(0, 2)],
-                inertia[(1, 2)],
-                inertia[(2, 2)],
-            ]);
-            MassProperties::with_inertia_matrix(com, airframe.mass_kg, m)
+            MassProperties::with_inertia_matrix(com, airframe.mass_kg, mat_to_rapier(&inertia))
         };
         let body = RigidBodyBuilder::dynamic()
             .pose(rapier3d::math::Pose::from_parts(
