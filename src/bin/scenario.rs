@@ -51,7 +51,8 @@ Examples:
   scenario my_test.toml --models full,linear --dt 0.0005
 
 CSV columns: model,t,x,y,z,phi,theta,psi,u,v,w,p,q,r,delta1..delta4 in SI units (m, rad,
-m/s, rad/s; earth z up; u v w and p q r in body axes; throttles 0..1).";
+m/s, rad/s; earth z up; u v w and p q r in body axes; throttles 0..1); scenarios with a
+[ground] add in_contact,normal_force (0/1, N; empty for the models without a ground).";
 
 fn main() -> ExitCode {
     match run() {
