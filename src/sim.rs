@@ -257,9 +257,9 @@ pub fn run_with(
         }
         stopped = stop.and_then(|f| f(&state));
         let last = k == steps || stopped.is_some();
-        if k < steps {
-            u = throttles_for(k, model)?;
-        }
+        // The throttles from this step on (at the last step: what would be applied next, so the
+        // last sample shows it like every other).
+        u = throttles_for(k, model)?;
         if k.is_multiple_of(every) || last {
             samples.push(Sample {
                 t_s,

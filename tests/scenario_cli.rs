@@ -28,6 +28,19 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
+/// Header and rows of a CSV file.
+fn read_csv(path: &Path) -> (Vec<String>, Vec<csv::StringRecord>) {
+    let mut rd = csv::Reader::from_path(path).expect("csv opens");
+    let header = rd
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
+    let rows = rd.records().map(|r| r.expect("row")).collect();
+    (header, rows)
+}
+
 fn files_in(dir: &Path) -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(dir)
         .map(|r| {
@@ -150,15 +163,8 @@ fn run_writes_tidy_csv_figures_and_summary() {
         ]
     );
     // CSV: documented header, one row per model per sample (6 s every 10 ms, t = 0 included).
-    let mut rd = csv::Reader::from_path(dir.join("pitch_impulse.csv")).expect("csv opens");
-    let header: Vec<String> = rd
-        .headers()
-        .expect("header")
-        .iter()
-        .map(String::from)
-        .collect();
+    let (header, rows) = read_csv(&dir.join("pitch_impulse.csv"));
     assert_eq!(header, report::CSV_HEADER.map(String::from).to_vec());
-    let rows: Vec<csv::StringRecord> = rd.records().map(|r| r.expect("row")).collect();
     assert_eq!(rows.len(), 2 * 601, "rows");
     assert_eq!(
         (&rows[0][0], &rows[0][1]),
@@ -221,13 +227,7 @@ fn ground_scenarios_add_contact_columns() {
     let dir = scratch("ground_csv");
     let o = scenario_cmd(&["drop", "--out", dir.to_str().expect("utf-8")]);
     assert!(o.status.success(), "{}", text(&o.stderr));
-    let mut rd = csv::Reader::from_path(dir.join("drop.csv")).expect("csv opens");
-    let header: Vec<String> = rd
-        .headers()
-        .expect("header")
-        .iter()
-        .map(String::from)
-        .collect();
+    let (header, rows) = read_csv(&dir.join("drop.csv"));
     assert_eq!(
         &header[..18],
         &report::CSV_HEADER.map(String::from)[..],
@@ -237,7 +237,6 @@ fn ground_scenarios_add_contact_columns() {
         &header[18..],
         &report::CSV_CONTACT_HEADER.map(String::from)[..]
     );
-    let rows: Vec<csv::StringRecord> = rd.records().map(|r| r.expect("row")).collect();
     // rapier rows carry contact; the analytic models' rows (until they reach the ground) leave
     // the columns empty. At rest on the ground (t = 3 s) the normal force equals the weight
     // m g = 11.772 N to the solver's convergence (1e-6 relative).
