@@ -1,9 +1,10 @@
 //! Steps one model variant N times, for instruction counts under valgrind:
 //! `valgrind --tool=callgrind target/release/examples/step_cost rapier 2000` (and `rapier_bare`,
-//! `full`, ...). Instruction counts repeat exactly, unlike wall-clock times on a shared machine.
+//! `rapier_ground`: resting on the ground, `full`, ...). Instruction counts repeat exactly,
+//! unlike wall-clock times on a shared machine.
 
 use nalgebra::Vector3;
-use quadsim::models::{build, Model, ModelKind, RapierModel, RapierOptions};
+use quadsim::models::{build, GroundOptions, Model, ModelKind, RapierModel, RapierOptions};
 use quadsim::{airframe, State};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -19,6 +20,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ..RapierOptions::default()
         };
         Box::new(RapierModel::new(&af, &start, options))
+    } else if which == "rapier_ground" {
+        // On its feet (centre of mass 0.11 m up), throttles as below: contact every step.
+        let on_feet = State::at_rest(Vector3::new(0.0, 0.0, 0.11));
+        let options = RapierOptions {
+            ground: Some(GroundOptions::default()),
+            ..RapierOptions::default()
+        };
+        Box::new(RapierModel::new(&af, &on_feet, options))
     } else {
         build(which.parse::<ModelKind>()?, &af, &start)
     };
