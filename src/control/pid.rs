@@ -108,11 +108,6 @@ impl CascadedPid {
             motors_cut: false,
         }
     }
-
-    /// True once the motors were cut at touch-down.
-    pub fn motors_cut(&self) -> bool {
-        self.motors_cut
-    }
 }
 
 impl Controller for CascadedPid {

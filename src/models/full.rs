@@ -18,7 +18,6 @@ pub type FullVector = SVector<f64, 13>;
 #[derive(Debug, Clone)]
 pub struct FullModel {
     airframe: Airframe,
-    inertia: Matrix3<f64>,
     inertia_inv: Matrix3<f64>,
 }
 
@@ -34,12 +33,13 @@ pub struct BodyAccelerations {
 impl FullModel {
     /// The model of `airframe`.
     pub fn new(airframe: &Airframe) -> Self {
-        let inertia = airframe.inertia_body_kgm2;
         Self {
             airframe: airframe.clone(),
-            inertia,
             // Validated airframes have a positive-definite tensor, so this inverse exists.
-            inertia_inv: inertia.try_inverse().unwrap_or_else(Matrix3::zeros),
+            inertia_inv: airframe
+                .inertia_body_kgm2
+                .try_inverse()
+                .unwrap_or_else(Matrix3::zeros),
         }
     }
 
@@ -61,7 +61,7 @@ impl FullModel {
             velocity_dot_body: wrench.force_body_n / af.mass_kg + g_body
                 - w.cross(velocity_body_mps),
             rates_dot_body: self.inertia_inv
-                * (wrench.torque_body_nm - w.cross(&(self.inertia * w))),
+                * (wrench.torque_body_nm - w.cross(&(self.airframe.inertia_body_kgm2 * w))),
         }
     }
 
@@ -79,11 +79,6 @@ impl FullModel {
         d.fixed_rows_mut::<3>(6).copy_from(&acc.velocity_dot_body);
         d.fixed_rows_mut::<3>(9).copy_from(&acc.rates_dot_body);
         d
-    }
-
-    /// The airframe this model was built from.
-    pub fn airframe(&self) -> &Airframe {
-        &self.airframe
     }
 }
 

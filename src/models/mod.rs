@@ -139,11 +139,6 @@ impl<S: Analytic> Integrated<S> {
             x,
         }
     }
-
-    /// The raw model vector.
-    pub fn vector(&self) -> &S::Vector {
-        &self.x
-    }
 }
 
 impl<S: Analytic> Model for Integrated<S> {

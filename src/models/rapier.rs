@@ -22,7 +22,7 @@ use rapier3d::prelude::{
 
 /// The glam ↔ nalgebra boundary.
 pub mod convert {
-    use nalgebra::{Isometry3, Matrix3, Quaternion, Translation3, UnitQuaternion, Vector3};
+    use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
     use rapier3d::math::{Matrix, Pose, Rotation, Vector};
 
     /// nalgebra vector → rapier vector.
@@ -72,15 +72,6 @@ pub mod convert {
         Pose::from_parts(
             vec_to_rapier(&p.translation.vector),
             rot_to_rapier(&p.rotation),
-        )
-    }
-
-    /// rapier pose → nalgebra isometry.
-    #[inline]
-    pub fn pose_from_rapier(p: &Pose) -> Isometry3<f64> {
-        Isometry3::from_parts(
-            Translation3::from(vec_from_rapier(p.translation)),
-            rot_from_rapier(&p.rotation),
         )
     }
 }
@@ -321,19 +312,9 @@ impl RapierModel {
         vec_from_rapier(self.world.bodies[self.body].local_center_of_mass())
     }
 
-    /// Options the model was built with.
-    pub fn options(&self) -> RapierOptions {
-        self.options
-    }
-
     /// The rapier world, for inspection.
     pub fn world(&self) -> &PhysicsWorld {
         &self.world
-    }
-
-    /// The rapier world, to change its integration parameters.
-    pub fn world_mut(&mut self) -> &mut PhysicsWorld {
-        &mut self.world
     }
 }
 
