@@ -150,15 +150,18 @@ impl YawUnwrap {
 
     /// The yaw nearest the last one that differs from `wrapped_rad` by a multiple of 2π.
     pub fn unwrap(&mut self, wrapped_rad: f64) -> f64 {
-        let tau = std::f64::consts::TAU;
-        let delta = (wrapped_rad - self.last_rad).rem_euclid(tau);
-        let delta = if delta > std::f64::consts::PI {
-            delta - tau
-        } else {
-            delta
-        };
-        self.last_rad += delta;
+        self.last_rad += wrap_pi(wrapped_rad - self.last_rad);
         self.last_rad
+    }
+}
+
+/// An angle brought into (-π, π], rad.
+pub fn wrap_pi(angle_rad: f64) -> f64 {
+    let a = angle_rad.rem_euclid(std::f64::consts::TAU);
+    if a > std::f64::consts::PI {
+        a - std::f64::consts::TAU
+    } else {
+        a
     }
 }
 

@@ -5,6 +5,7 @@
 
 use super::{Controller, Measurement, Reference};
 use crate::airframe::{Airframe, N_ROTORS};
+use crate::frames::wrap_pi;
 use crate::rotor::Throttles;
 use nalgebra::{Matrix4, Vector3, Vector4};
 
@@ -73,16 +74,6 @@ pub struct CascadedPid {
     climb_integral: f64,
     rate_integral: Vector3<f64>,
     motors_cut: bool,
-}
-
-fn wrap_pi(a: f64) -> f64 {
-    let tau = std::f64::consts::TAU;
-    let w = (a + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
-    if w <= -std::f64::consts::PI {
-        w + tau
-    } else {
-        w
-    }
 }
 
 impl CascadedPid {
