@@ -6,7 +6,7 @@ use common::*;
 use nalgebra::Vector3;
 use quadsim::control::{Controller, Measurement, Reference, ReferenceSchedule};
 use quadsim::models::{
-    build, lowest_point_m, GroundOptions, ModelKind, RapierModel, RapierOptions,
+    build, CollisionGeometry, GroundOptions, ModelKind, RapierModel, RapierOptions,
 };
 use quadsim::report::settling_time_s;
 use quadsim::scenario::{builtin_dir, Outcome, Scenario};
@@ -57,6 +57,7 @@ fn on_ground(
 /// lowest collider point reached between leaving the ground and touching it again, m.
 fn first_bounce_m(m: &mut RapierModel, af: &quadsim::Airframe) -> f64 {
     use quadsim::Model;
+    let geometry = CollisionGeometry::new(af);
     let (mut touched, mut left, mut apex) = (false, false, 0.0f64);
     for _ in 0..2000 {
         m.step(&[0.0; 4], 0.001);
@@ -67,7 +68,7 @@ fn first_bounce_m(m: &mut RapierModel, af: &quadsim::Airframe) -> f64 {
             break;
         }
         if left {
-            apex = apex.max(lowest_point_m(af, &m.state()).expect("geometry"));
+            apex = apex.max(geometry.lowest_point_m(&m.state()).expect("geometry"));
         }
     }
     apex
@@ -97,7 +98,9 @@ fn drop_lands_at_free_fall_speed_without_sinking_and_rests_on_its_feet() {
     let af = &o.airframe;
     let rapier = of(&o, ModelKind::Rapier);
     let c = rapier.contact.expect("rapier has a ground");
-    let h = lowest_point_m(af, &o.scenario.initial).expect("collision geometry");
+    let h = CollisionGeometry::new(af)
+        .lowest_point_m(&o.scenario.initial)
+        .expect("collision geometry");
     let expected = (2.0 * 9.81 * h).sqrt();
     let speed = c.touchdown_speed_mps.expect("touches down");
     let last = rapier.samples.last().expect("samples").state;

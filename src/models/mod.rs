@@ -10,7 +10,7 @@ pub mod nonlinear;
 pub mod rapier;
 
 pub use self::rapier::{
-    ground_effect_factor, lowest_point_m, GroundOptions, RapierModel, RapierOptions,
+    ground_effect_factor, CollisionGeometry, GroundOptions, RapierModel, RapierOptions,
 };
 use crate::airframe::Airframe;
 use crate::frames::{State, YawUnwrap};

@@ -149,22 +149,49 @@ fn collision_shape(c: &CollisionShape) -> (SharedShape, Isometry3<f64>) {
     }
 }
 
-/// Elevation of the lowest point of the airframe's collision geometry in `state`, m
-/// (`None` without collision geometry). A model without a ground is valid while it is > 0.
-pub fn lowest_point_m(airframe: &Airframe, state: &State) -> Option<f64> {
-    let q = state.attitude.q_earth_body();
-    let base = Isometry3::from_parts(
-        Translation3::from(state.position_earth_m - q * airframe.com_base_m),
-        q,
-    );
-    airframe
-        .collision
-        .iter()
-        .map(|c| {
-            let (shape, pose) = collision_shape(c);
-            shape.compute_aabb(&pose_to_rapier(&(base * pose))).mins.z
+/// The airframe's collision primitives as parry shapes, built once: rapier's compound
+/// collider, and the lowest point of the geometry for any state.
+#[derive(Clone)]
+pub struct CollisionGeometry {
+    com_base_m: Vector3<f64>,
+    parts: Vec<(SharedShape, Isometry3<f64>)>,
+}
+
+impl CollisionGeometry {
+    /// The shapes of `airframe`'s `<collision>` elements.
+    pub fn new(airframe: &Airframe) -> Self {
+        Self {
+            com_base_m: airframe.com_base_m,
+            parts: airframe.collision.iter().map(collision_shape).collect(),
+        }
+    }
+
+    /// All primitives as one compound shape in the base-link frame (`None` without any).
+    fn compound(&self) -> Option<SharedShape> {
+        (!self.parts.is_empty()).then(|| {
+            SharedShape::compound(
+                self.parts
+                    .iter()
+                    .map(|(shape, pose)| (pose_to_rapier(pose), shape.clone()))
+                    .collect(),
+            )
         })
-        .reduce(f64::min)
+    }
+
+    /// Elevation of the lowest point of the geometry in `state`, m (`None` without collision
+    /// geometry). Taken per primitive: a compound's own bounding box is loose once tilted. A
+    /// model without a ground is valid while this is > 0.
+    pub fn lowest_point_m(&self, state: &State) -> Option<f64> {
+        let q = state.attitude.q_earth_body();
+        let base = Isometry3::from_parts(
+            Translation3::from(state.position_earth_m - q * self.com_base_m),
+            q,
+        );
+        self.parts
+            .iter()
+            .map(|(shape, pose)| shape.compute_aabb(&pose_to_rapier(&(base * pose))).mins.z)
+            .reduce(f64::min)
+    }
 }
 
 impl Default for RapierOptions {
@@ -184,6 +211,7 @@ pub struct RapierModel {
     options: RapierOptions,
     world: PhysicsWorld,
     body: RigidBodyHandle,
+    geometry: CollisionGeometry,
     ground: Option<ColliderHandle>,
     contact: Option<Contact>,
     reported: State,
@@ -233,16 +261,9 @@ impl RapierModel {
         let body = world.insert_body(body);
         let friction = options.ground.map(|g| g.friction).unwrap_or(0.5);
         let restitution = options.ground.map(|g| g.restitution).unwrap_or(0.0);
-        if !airframe.collision.is_empty() {
-            let parts = airframe
-                .collision
-                .iter()
-                .map(|c| {
-                    let (shape, pose) = collision_shape(c);
-                    (pose_to_rapier(&pose), shape)
-                })
-                .collect();
-            let collider = ColliderBuilder::new(SharedShape::compound(parts))
+        let geometry = CollisionGeometry::new(airframe);
+        if let Some(compound) = geometry.compound() {
+            let collider = ColliderBuilder::new(compound)
                 .density(0.0)
                 .friction(friction)
                 .restitution(restitution)
@@ -269,6 +290,7 @@ impl RapierModel {
             options,
             world,
             body,
+            geometry,
             ground,
             contact: None,
             reported: *initial,
@@ -327,8 +349,7 @@ impl RapierModel {
             .contact_pairs_with(ground)
             .map(|pair| pair.total_impulse_magnitude())
             .sum();
-        // Per primitive: the compound collider's own bounding box is loose once it is tilted.
-        let lowest = lowest_point_m(&self.airframe, state).unwrap_or(f64::INFINITY);
+        let lowest = self.geometry.lowest_point_m(state).unwrap_or(f64::INFINITY);
         let normal_force_n = if dt_s > 0.0 { impulse / dt_s } else { 0.0 };
         Some(Contact {
             // Touching: the ground pushes, or a collider reaches z = 0 (1 nm of rounding).

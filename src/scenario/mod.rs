@@ -20,7 +20,9 @@ use crate::airframe::{self, Airframe, AirframeError};
 use crate::control::{CascadedPid, PidGains, Reference, ReferenceSchedule, Setpoint};
 use crate::frames::{EulerZyx, State};
 use crate::input::{Channel, InputError, InputSchedule, Pulse};
-use crate::models::{build, lowest_point_m, GroundOptions, ModelKind, RapierModel, RapierOptions};
+use crate::models::{
+    build, CollisionGeometry, GroundOptions, ModelKind, RapierModel, RapierOptions,
+};
 use crate::sim::{run_with, Drive, RunError, RunOptions, StopCondition, Trajectory};
 use nalgebra::Vector3;
 use serde::Deserialize;
@@ -531,8 +533,10 @@ impl Scenario {
         let mut trajectories = Vec::with_capacity(self.models.len());
         let mut notes = Vec::new();
         let started = Instant::now();
+        let geometry = CollisionGeometry::new(&airframe);
         let no_ground = |s: &State| {
-            lowest_point_m(&airframe, s)
+            geometry
+                .lowest_point_m(s)
                 .filter(|z| *z <= 0.0)
                 .map(|_| "reached the ground, which this model does not have".to_string())
         };
