@@ -88,14 +88,22 @@ impl FromStr for ModelKind {
     }
 }
 
-/// Builds a model of `kind` for `airframe`, starting from `initial`.
+/// Builds a model of `kind` for `airframe`, starting from `initial` (rapier with its default
+/// options: open air).
 pub fn build(kind: ModelKind, airframe: &Airframe, initial: &State) -> Box<dyn Model> {
+    build_with(kind, airframe, initial, RapierOptions::default())
+}
+
+/// As [`build`], with the rapier world's options (substeps, ground); the analytic models
+/// ignore them.
+pub fn build_with(
+    kind: ModelKind,
+    airframe: &Airframe,
+    initial: &State,
+    rapier: RapierOptions,
+) -> Box<dyn Model> {
     match kind {
-        ModelKind::Rapier => Box::new(RapierModel::new(
-            airframe,
-            initial,
-            RapierOptions::default(),
-        )),
+        ModelKind::Rapier => Box::new(RapierModel::new(airframe, initial, rapier)),
         ModelKind::Full => Box::new(Integrated::new(full::FullModel::new(airframe), initial)),
         ModelKind::Nonlinear => Box::new(Integrated::new(
             nonlinear::NonlinearModel::new(airframe),

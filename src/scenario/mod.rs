@@ -20,9 +20,7 @@ use crate::airframe::{self, Airframe, AirframeError};
 use crate::control::{CascadedPid, PidGains, Reference, ReferenceSchedule, Setpoint};
 use crate::frames::{EulerZyx, State};
 use crate::input::{Channel, InputError, InputSchedule, Pulse};
-use crate::models::{
-    build, CollisionGeometry, GroundOptions, ModelKind, RapierModel, RapierOptions,
-};
+use crate::models::{build_with, CollisionGeometry, GroundOptions, ModelKind, RapierOptions};
 use crate::sim::{run_with, Drive, RunError, RunOptions, StopCondition, Trajectory};
 use nalgebra::Vector3;
 use serde::Deserialize;
@@ -548,18 +546,11 @@ impl Scenario {
                 ));
                 continue;
             }
-            let mut model: Box<dyn crate::models::Model> = if *kind == ModelKind::Rapier {
-                Box::new(RapierModel::new(
-                    &airframe,
-                    &self.initial,
-                    RapierOptions {
-                        ground: self.ground,
-                        ..RapierOptions::default()
-                    },
-                ))
-            } else {
-                build(*kind, &airframe, &self.initial)
+            let rapier = RapierOptions {
+                ground: self.ground,
+                ..RapierOptions::default()
             };
+            let mut model = build_with(*kind, &airframe, &self.initial, rapier);
             let stop: Option<StopCondition<'_>> = if analytic_with_ground {
                 Some(&no_ground)
             } else {
