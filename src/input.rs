@@ -87,6 +87,28 @@ pub struct Pulse {
     pub amplitude: f64,
 }
 
+impl Pulse {
+    /// Checks the numbers of the pulse at position `index` of its list: start and length
+    /// finite and >= 0, amplitude finite.
+    pub fn check(&self, index: usize) -> Result<(), InputError> {
+        for (field, value, nonneg) in [
+            ("start_s", self.start_s, true),
+            ("duration_s", self.duration_s, true),
+            ("amplitude", self.amplitude, false),
+        ] {
+            if !value.is_finite() || (nonneg && value < 0.0) {
+                return Err(InputError::BadPulse {
+                    index,
+                    field,
+                    extra: if nonneg { " and >= 0" } else { "" },
+                    value,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Why an input was refused.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum InputError {
@@ -145,21 +167,7 @@ impl InputSchedule {
         }
         let mut active = Vec::with_capacity(pulses.len());
         for (index, p) in pulses.iter().enumerate() {
-            let check = |field, value: f64, nonneg: bool| {
-                if !value.is_finite() || (nonneg && value < 0.0) {
-                    Err(InputError::BadPulse {
-                        index,
-                        field,
-                        extra: if nonneg { " and >= 0" } else { "" },
-                        value,
-                    })
-                } else {
-                    Ok(())
-                }
-            };
-            check("start_s", p.start_s, true)?;
-            check("duration_s", p.duration_s, true)?;
-            check("amplitude", p.amplitude, false)?;
+            p.check(index)?;
             let dir = p.channel.throttle_direction(airframe)?;
             let first_step = steps_for(p.start_s, dt_s);
             active.push(ActivePulse {

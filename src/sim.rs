@@ -119,7 +119,7 @@ impl RunOptions {
 }
 
 /// `period / dt` when it is a whole number >= 1.
-fn whole_steps(period_s: f64, dt_s: f64) -> Option<u64> {
+pub fn whole_steps(period_s: f64, dt_s: f64) -> Option<u64> {
     let ratio = period_s / dt_s;
     let n = ratio.round();
     (period_s.is_finite() && n >= 1.0 && (ratio - n).abs() < 1e-6 * n).then_some(n as u64)

@@ -21,7 +21,7 @@ use crate::control::{CascadedPid, PidGains, Reference, ReferenceSchedule, Setpoi
 use crate::frames::{EulerZyx, State};
 use crate::input::{Channel, InputError, InputSchedule, Pulse};
 use crate::models::{build_with, CollisionGeometry, GroundOptions, ModelKind, RapierOptions};
-use crate::sim::{run_with, Drive, RunError, RunOptions, StopCondition, Trajectory};
+use crate::sim::{run_with, whole_steps, Drive, RunError, RunOptions, StopCondition, Trajectory};
 use nalgebra::Vector3;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -359,6 +359,22 @@ impl Scenario {
         }
     }
 
+    /// An input error, named by its scenario key (`pulse[2].start_s`).
+    fn input_error(&self, e: InputError) -> ScenarioError {
+        match e {
+            InputError::BadPulse {
+                index,
+                field,
+                extra,
+                value,
+            } => self.invalid(
+                format!("pulse[{}].{field}", index + 1),
+                format!("must be finite{extra}, got {value}"),
+            ),
+            other => self.invalid("pulse", other.to_string()),
+        }
+    }
+
     /// Checks every value; call again after changing fields (command-line overrides).
     pub fn validate(&self) -> Result<(), ScenarioError> {
         let finite = |key: &str, v: &[f64]| {
@@ -368,21 +384,10 @@ impl Scenario {
                 Err(self.invalid(key, format!("must be finite, got {v:?}")))
             }
         };
-        if !(self.run.dt_s.is_finite() && self.run.dt_s > 0.0) {
-            return Err(self.invalid(
-                "dt_s",
-                format!("must be a finite number > 0, got {}", self.run.dt_s),
-            ));
-        }
-        if !(self.run.duration_s.is_finite() && self.run.duration_s >= 0.0) {
-            return Err(self.invalid(
-                "duration_s",
-                format!("must be a finite number >= 0, got {}", self.run.duration_s),
-            ));
-        }
-        if let Err(e) = self.run.steps() {
-            return Err(self.invalid("sample_s", e.to_string()));
-        }
+        self.run.steps().map_err(|error| ScenarioError::Run {
+            path: self.source.clone(),
+            error,
+        })?;
         finite(
             "initial_position_m",
             self.initial.position_earth_m.as_slice(),
@@ -443,11 +448,7 @@ impl Scenario {
         }
         if let Some(c) = &self.controller {
             let p = c.gains.period_s;
-            let ratio = p / self.run.dt_s;
-            if !(p.is_finite()
-                && ratio.round() >= 1.0
-                && (ratio - ratio.round()).abs() < 1e-6 * ratio.round())
-            {
+            if whole_steps(p, self.run.dt_s).is_none() {
                 return Err(self.invalid(
                     "controller.period_s",
                     format!(
@@ -475,23 +476,7 @@ impl Scenario {
             }
         }
         for (i, p) in self.pulses.iter().enumerate() {
-            for (key, v, nonneg) in [
-                ("start_s", p.start_s, true),
-                ("duration_s", p.duration_s, true),
-                ("amplitude", p.amplitude, false),
-            ] {
-                if !v.is_finite() || (nonneg && v < 0.0) {
-                    let need = if nonneg {
-                        "a finite number >= 0"
-                    } else {
-                        "finite"
-                    };
-                    return Err(self.invalid(
-                        format!("pulse[{}].{key}", i + 1),
-                        format!("must be {need}, got {v}"),
-                    ));
-                }
-            }
+            p.check(i).map_err(|e| self.input_error(e))?;
         }
         Ok(())
     }
@@ -522,12 +507,7 @@ impl Scenario {
         }
         let base = self.base_throttles.unwrap_or_else(|| airframe.hover_trim());
         let schedule = InputSchedule::with_base(&airframe, base, &self.pulses, self.run.dt_s)
-            .map_err(|e| match e {
-                InputError::BadPulse { index, field, .. } => {
-                    self.invalid(format!("pulse[{}].{field}", index + 1), e.to_string())
-                }
-                other => self.invalid("pulse", other.to_string()),
-            })?;
+            .map_err(|e| self.input_error(e))?;
         let mut trajectories = Vec::with_capacity(self.models.len());
         let mut notes = Vec::new();
         let started = Instant::now();
