@@ -8,7 +8,7 @@ mod common;
 use common::*;
 use nalgebra::{Matrix3, Vector3};
 use quadsim::airframe;
-use quadsim::models::{build, ModelKind};
+use quadsim::models::{build_with, ModelKind, RapierOptions};
 use quadsim::State;
 
 struct Tumble {
@@ -19,6 +19,10 @@ struct Tumble {
 }
 
 fn tumble(kind: ModelKind, dt: f64) -> Tumble {
+    tumble_with(kind, dt, RapierOptions::default())
+}
+
+fn tumble_with(kind: ModelKind, dt: f64, rapier: RapierOptions) -> Tumble {
     let af = airframe::urdf::load(&model_path("tumbling_body.urdf")).expect("loads");
     let inertia: Matrix3<f64> = af.inertia_body_kgm2;
     let w0 = Vector3::new(0.01, 2.0, 0.01);
@@ -26,7 +30,7 @@ fn tumble(kind: ModelKind, dt: f64) -> Tumble {
         rates_body_radps: w0,
         ..paper_start()
     };
-    let mut model = build(kind, &af, &start);
+    let mut model = build_with(kind, &af, &start, rapier);
     let energy = |w: &Vector3<f64>| 0.5 * w.dot(&(inertia * w));
     let momentum = |s: &State| s.attitude.q_earth_body() * (inertia * s.rates_body_radps);
     let (e0, l0) = (energy(&w0), momentum(&start));
@@ -135,4 +139,26 @@ fn rapier_conserves_energy_and_momentum_within_its_first_order_error_and_flips()
         (flip - full_flip).abs() < 0.05 * full_flip,
         "rapier flips at {flip} s, full at {full_flip} s"
     );
+}
+
+#[test]
+fn without_the_gyroscopic_term_rapier_does_not_flip() {
+    // The control for the flip checks above: with rapier's gyroscopic term off, nothing turns ω
+    // in the body frame, so ω_y stays at its initial 2 rad/s (to rounding, 1e-12) and there is no
+    // flip. The flip seen with the term on is the rigid-body dynamics, not a numerical artefact.
+    let off = RapierOptions {
+        gyroscopic: false,
+        ..RapierOptions::default()
+    };
+    let t = tumble_with(ModelKind::Rapier, 0.001, off);
+    println!(
+        "rapier without gyroscopic term: min ω_y {:.6} rad/s, first flip {:?}",
+        t.min_wy, t.first_flip_s
+    );
+    assert!(
+        t.first_flip_s.is_none(),
+        "flipped at {:?} s",
+        t.first_flip_s
+    );
+    assert!((t.min_wy - 2.0).abs() < 1e-12, "ω_y moved to {}", t.min_wy);
 }

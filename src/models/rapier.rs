@@ -88,7 +88,7 @@ pub struct RapierOptions {
     /// the rate error, from holding the inflow-dependent forces over the step, is unchanged
     /// (README, "rapier").
     pub substeps: usize,
-    /// Gyroscopic term `ω × Iω` (default on; off only for tests that show its effect).
+    /// Gyroscopic term `ω × Iω` (default on; off only to show its effect, as `tests/torque_free.rs` does).
     pub gyroscopic: bool,
     /// Apply the rotor forces (default on; off for the bare-body benchmark).
     pub rotor_forces: bool,
