@@ -148,8 +148,10 @@ fn drop_lands_at_free_fall_speed_without_sinking_and_rests_on_its_feet() {
 #[test]
 fn energy_never_rises_through_a_landing() {
     // Gravity and contact only: contact can only remove mechanical energy. rapier corrects
-    // penetration with a velocity bias, which may add a little: we allow 1% of the drop
-    // energy m g h (0.06 J) over any interval, and print the largest rise seen step by step.
+    // penetration with a velocity bias, which can add some: with its default settings the drop
+    // rebounded at 0.10 m/s, about 6e-3 J. Rounding of the ~7 J sum is ~1e-15 relative per
+    // step; we allow 1e-6 J of rise above the running minimum (measured: 0), so any real
+    // injection fails.
     use quadsim::Model;
     let af = reference();
     for restitution in [0.0, 0.5] {
@@ -160,7 +162,7 @@ fn energy_never_rises_through_a_landing() {
             restitution,
         );
         let e0 = energy(&af, &m.state());
-        let budget = 0.01 * af.mass_kg * 9.81 * 0.5;
+        let budget = 1e-6;
         let (mut lowest, mut worst_rise) = (e0, 0.0f64);
         for _ in 0..3000 {
             m.step(&[0.0; 4], 0.001);
@@ -292,12 +294,12 @@ fn ground_idle_stays_put() {
         .map(|s| (s.state.position_earth_m.z - start.z).abs())
         .fold(0.0, f64::max);
     println!("ground_idle: speed after 0.5 s below {speed:.2e} m/s, horizontal drift {drift:.2e} m, vertical motion {sink:.2e} m");
-    // Rest: below 1 mm/s (issue 4) after settling; drift and jitter below 0.1 mm.
+    // Rest: below 1 mm/s (issue 4) after settling. Friction holds it, so horizontal drift is
+    // solver creep only: 1 µm over 5 s (measured 1e-9 m). Vertically it first settles into
+    // rapier's soft contact by the penetration seen at rest (0.02 mm): 0.1 mm.
     assert!(speed < 1e-3, "moves at {speed} m/s");
-    assert!(
-        drift < 1e-4 && sink < 1e-4,
-        "drifted {drift} m, moved vertically {sink} m"
-    );
+    assert!(drift < 1e-6, "drifted {drift} m");
+    assert!(sink < 1e-4, "moved vertically {sink} m");
     assert_eq!(o.trajectories.len(), 1, "only rapier applies on the ground");
 }
 
@@ -388,8 +390,9 @@ fn hover_step_agrees_across_models() {
 
 /// With the controller engaged the paper's impulses are rejected: by t = 20 s (15 s after the
 /// pulse) the angles are back within 0.01° and the elevation within 1 mm on every model, and
-/// the models agree within 1e-3 rad (the small-angle terms are second order in angles that stay
-/// below 1°).
+/// the models agree within 1e-4 rad: the small-angle terms are second order in angles below
+/// 0.34° (6e-3 rad), ~4e-5 rad, and rapier's first-order error is dt · peak rate ≈ 5e-5 rad
+/// (measured: at most 1e-5).
 #[test]
 fn closed_loop_impulses_are_rejected_on_every_model() {
     for name in ["roll", "pitch", "yaw", "elevation", "attitude"] {
@@ -428,7 +431,7 @@ fn closed_loop_impulses_are_rejected_on_every_model() {
                 last.position_earth_m.z
             );
             assert!(
-                d.attitude() < 1e-3,
+                d.attitude() < 1e-4,
                 "{name} {}: {} rad from full",
                 t.model,
                 d.attitude()
