@@ -1,45 +1,78 @@
-//! One step of each model on the reference airframe, in hover with a small roll input so that
-//! every force term is live. Targets (issue 2): an RK4 step of `full` under 1 µs; a `rapier`
-//! step with rotor forces within 1.5x of a bare rapier step of the same body.
+//! One step of each model on the reference airframe through the [`Simulator`], in two
+//! representative states: hovering at trim 10 m up, and resting on its feet on the ground
+//! with half the weight on the rotors. Each bench checks after its timing loop that the
+//! vehicle is still in that state (hovering in place, or at rest on its feet), and panics
+//! otherwise, so a figure never comes from a vehicle that fell or tipped over.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
-use quadsim::models::{build, Model, ModelKind, RapierModel, RapierOptions};
-use quadsim::{airframe, State};
+use quadsim::airframe::Airframe;
+use quadsim::forces::Forces;
+use quadsim::frames::State;
+use quadsim::models::{build, build_with, GroundOptions, ModelKind, RapierModel, RapierOptions};
+use quadsim::sim::Simulator;
 
-fn reference() -> quadsim::Airframe {
+fn reference() -> Airframe {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/quadrotor.urdf");
-    airframe::urdf::load(&path).expect("reference airframe")
+    Airframe::from_urdf(&path).expect("reference airframe")
 }
 
 fn bench_steps(c: &mut Criterion) {
     let af = reference();
-    let start = State::at_rest(Vector3::new(0.0, 0.0, 10.0));
+    let aloft = State::at_rest(Vector3::new(0.0, 0.0, 10.0));
     let trim = af.hover_trim();
-    let throttles = [
-        trim[0] - 0.001,
-        trim[1] - 0.001,
-        trim[2] + 0.001,
-        trim[3] + 0.001,
-    ];
-    let dt = 0.001;
     for kind in ModelKind::ALL {
-        let mut model = build(kind, &af, &start);
-        c.bench_function(&format!("step/{kind}"), |b| {
-            b.iter(|| model.step(black_box(&throttles), black_box(dt)))
+        let mut sim = Simulator::new(build(kind, &af, &aloft), 0.001).expect("dt");
+        c.bench_function(&format!("hover/{kind}"), |b| {
+            b.iter(|| sim.step(black_box(&trim)).expect("step"))
         });
+        // Hovering: trim holds it in place, level, to rounding.
+        let s = sim.state();
+        let drift = (s.position_earth_m - aloft.position_earth_m).norm();
+        assert!(
+            drift < 1e-6,
+            "{kind} left hover by {drift} m over {} steps",
+            sim.steps()
+        );
     }
-    let mut bare = RapierModel::new(
-        &af,
-        &start,
-        RapierOptions {
-            rotor_forces: false,
-            ..RapierOptions::default()
-        },
-    );
-    c.bench_function("step/rapier_bare", |b| {
-        b.iter(|| bare.step(black_box(&throttles), black_box(dt)))
+    let mut bare = Simulator::new(
+        Box::new(RapierModel::with_forces(
+            &af,
+            &aloft,
+            RapierOptions::default(),
+            Forces::none(),
+        )),
+        0.001,
+    )
+    .expect("dt");
+    c.bench_function("bare/rapier", |b| {
+        b.iter(|| {
+            // A bare body falls: start again every 1000 steps so that it stays near 10 m.
+            if bare.steps() == 1000 {
+                bare.reset(&aloft);
+            }
+            bare.step(black_box(&[0.0; 4])).expect("step")
+        })
     });
+    let on_feet = State::at_rest(Vector3::new(0.0, 0.0, 0.11));
+    let half = trim.map(|d| 0.5 * d);
+    let ground = RapierOptions {
+        ground: Some(GroundOptions::default()),
+        ..RapierOptions::default()
+    };
+    let mut rest =
+        Simulator::new(build_with(ModelKind::Rapier, &af, &on_feet, ground), 0.001).expect("dt");
+    c.bench_function("ground/rapier", |b| {
+        b.iter(|| rest.step(black_box(&half)).expect("step"))
+    });
+    // Resting on its feet: in contact, level, where it started.
+    let s = rest.state();
+    let tilt = s.attitude.roll_rad.abs().max(s.attitude.pitch_rad.abs());
+    assert!(
+        rest.contact().is_some_and(|c| c.in_contact) && tilt < 1e-6,
+        "the grounded vehicle is not at rest on its feet: tilt {tilt} rad, contact {:?}",
+        rest.contact()
+    );
 }
 
 criterion_group!(benches, bench_steps);

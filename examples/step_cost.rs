@@ -1,49 +1,83 @@
-//! Steps one model variant N times, for instruction counts under valgrind:
-//! `valgrind --tool=callgrind target/release/examples/step_cost rapier 2000` (and `rapier_bare`,
-//! `rapier_ground`: resting on the ground, `full`, ...). Instruction counts repeat exactly,
-//! unlike wall-clock times on a shared machine.
+//! Steps one model variant N times through the [`Simulator`], for instruction counts under
+//! valgrind: `valgrind --tool=callgrind target/release/examples/step_cost rapier 2000` (and
+//! `rapier_bare`, `rapier_ground`, `full`, `nonlinear`, `linear`). Instruction counts repeat
+//! exactly, unlike wall-clock times on a shared machine; the per-step cost is the difference
+//! between two step counts. Each variant checks, at the end, that the vehicle did what its
+//! name says (hovering in place, or resting on its feet), and fails otherwise.
 
 use nalgebra::Vector3;
-use quadsim::models::{build, GroundOptions, Model, ModelKind, RapierModel, RapierOptions};
-use quadsim::{airframe, State};
+use quadsim::airframe::Airframe;
+use quadsim::forces::Forces;
+use quadsim::frames::State;
+use quadsim::models::{
+    build, build_with, GroundOptions, Model, ModelKind, RapierModel, RapierOptions,
+};
+use quadsim::sim::Simulator;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let which = args.next().unwrap_or_else(|| "rapier".into());
-    let steps: usize = args.next().map(|n| n.parse()).transpose()?.unwrap_or(2000);
+    let steps: u64 = args.next().map(|n| n.parse()).transpose()?.unwrap_or(2000);
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/quadrotor.urdf");
-    let af = airframe::urdf::load(&path)?;
-    let start = State::at_rest(Vector3::new(0.0, 0.0, 10.0));
-    let mut model: Box<dyn Model> = if which == "rapier_bare" {
-        let options = RapierOptions {
-            rotor_forces: false,
-            ..RapierOptions::default()
-        };
-        Box::new(RapierModel::new(&af, &start, options))
-    } else if which == "rapier_ground" {
-        // On its feet (centre of mass 0.11 m up), throttles as below: contact every step.
-        let on_feet = State::at_rest(Vector3::new(0.0, 0.0, 0.11));
-        let options = RapierOptions {
-            ground: Some(GroundOptions::default()),
-            ..RapierOptions::default()
-        };
-        Box::new(RapierModel::new(&af, &on_feet, options))
-    } else {
-        build(which.parse::<ModelKind>()?, &af, &start)
-    };
+    let af = Airframe::from_urdf(&path)?;
+    let aloft = State::at_rest(Vector3::new(0.0, 0.0, 10.0));
+    // Resting on its feet: centre of mass 0.11 m up, feet at z = 0.
+    let on_feet = State::at_rest(Vector3::new(0.0, 0.0, 0.11));
     let trim = af.hover_trim();
-    let throttles = [
-        trim[0] - 0.001,
-        trim[1] - 0.001,
-        trim[2] + 0.001,
-        trim[3] + 0.001,
-    ];
+    let (model, throttles, start): (Box<dyn Model>, _, _) = match which.as_str() {
+        // A bare body falls freely: no forces at all.
+        "rapier_bare" => (
+            Box::new(RapierModel::with_forces(
+                &af,
+                &aloft,
+                RapierOptions::default(),
+                Forces::none(),
+            )),
+            [0.0; 4],
+            aloft,
+        ),
+        // Half the weight on the rotors, half on the feet: contact at every step.
+        "rapier_ground" => (
+            build_with(
+                ModelKind::Rapier,
+                &af,
+                &on_feet,
+                RapierOptions {
+                    ground: Some(GroundOptions::default()),
+                    ..RapierOptions::default()
+                },
+            ),
+            trim.map(|d| 0.5 * d),
+            on_feet,
+        ),
+        // Hovering at trim.
+        name => (build(name.parse::<ModelKind>()?, &af, &aloft), trim, aloft),
+    };
+    let mut sim = Simulator::new(model, 0.001)?;
     for _ in 0..steps {
-        model.step(&throttles, 0.001);
+        sim.step(&throttles)?;
     }
+    let s = sim.state();
+    let tilt = s.attitude.roll_rad.abs().max(s.attitude.pitch_rad.abs());
+    let drift = (s.position_earth_m - start.position_earth_m).norm();
+    let as_named = match which.as_str() {
+        // Free fall: z = 10 - g t²/2 to 1e-3 m (symplectic Euler's O(dt) error).
+        "rapier_bare" => {
+            let t = sim.t_s();
+            (s.position_earth_m.z - (10.0 - 0.5 * af.gravity_mps2 * t * t)).abs()
+                < 1e-3 * t.max(1.0)
+        }
+        "rapier_ground" => {
+            sim.contact().is_some_and(|c| c.in_contact) && tilt < 1e-6 && drift < 1e-4
+        }
+        _ => tilt < 1e-9 && drift < 1e-6,
+    };
     println!(
-        "{which}: {steps} steps, final z {:.6} m",
-        model.state().position_earth_m.z
+        "{which}: {steps} steps, t = {} s, drift {drift:.3e} m, tilt {tilt:.3e} rad",
+        sim.t_s()
     );
+    if !as_named {
+        return Err(format!("{which} did not stay in the state its name says").into());
+    }
     Ok(())
 }

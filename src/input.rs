@@ -6,8 +6,7 @@
 //! steps `k` with `round(start_s/dt) <= k < round(start_s/dt) + round(duration_s/dt)`, so that
 //! floating-point time never adds or drops a step.
 
-use crate::airframe::{Airframe, N_ROTORS};
-use crate::rotor::Throttles;
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use nalgebra::Vector4;
 use serde::Deserialize;
 
@@ -142,7 +141,7 @@ pub struct InputSchedule {
 }
 
 /// `round(t / dt)` as a step count, for `t >= 0`.
-pub fn steps_for(t_s: f64, dt_s: f64) -> u64 {
+pub(crate) fn steps_for(t_s: f64, dt_s: f64) -> u64 {
     (t_s / dt_s).round() as u64
 }
 

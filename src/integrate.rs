@@ -2,22 +2,29 @@
 
 use std::ops::{Add, Mul};
 
-/// A system `ẋ = f(x, u)`: the model is one function, the integrator another type.
+/// A system `ẋ = f(t, x, u)`: the model is one function, the integrator another type.
 pub trait OdeSystem {
     /// Flat state vector.
     type Vector: Copy + Add<Output = Self::Vector> + Mul<f64, Output = Self::Vector>;
     /// Input held constant over a step.
     type Input;
-    /// `ẋ = f(x, u)`.
-    fn derivative(&self, x: &Self::Vector, u: &Self::Input) -> Self::Vector;
+    /// `ẋ = f(t, x, u)`, `t` in seconds.
+    fn derivative(&self, t_s: f64, x: &Self::Vector, u: &Self::Input) -> Self::Vector;
     /// Brings a stepped state back onto its manifold (for example renormalises a quaternion).
     fn project(&self, _x: &mut Self::Vector) {}
 }
 
 /// A one-step method.
 pub trait Integrator {
-    /// Advance `x` by `dt` with `u` held constant.
-    fn step<S: OdeSystem>(&self, system: &S, x: &S::Vector, u: &S::Input, dt: f64) -> S::Vector;
+    /// Advance `x` from time `t` by `dt` with `u` held constant.
+    fn step<S: OdeSystem>(
+        &self,
+        system: &S,
+        t: f64,
+        x: &S::Vector,
+        u: &S::Input,
+        dt: f64,
+    ) -> S::Vector;
 }
 
 /// Classical fourth-order Runge-Kutta: local error O(dt⁵), global O(dt⁴).
@@ -26,11 +33,19 @@ pub struct Rk4;
 
 impl Integrator for Rk4 {
     #[inline]
-    fn step<S: OdeSystem>(&self, system: &S, x: &S::Vector, u: &S::Input, dt: f64) -> S::Vector {
-        let k1 = system.derivative(x, u);
-        let k2 = system.derivative(&(*x + k1 * (dt / 2.0)), u);
-        let k3 = system.derivative(&(*x + k2 * (dt / 2.0)), u);
-        let k4 = system.derivative(&(*x + k3 * dt), u);
+    fn step<S: OdeSystem>(
+        &self,
+        system: &S,
+        t: f64,
+        x: &S::Vector,
+        u: &S::Input,
+        dt: f64,
+    ) -> S::Vector {
+        let half = t + dt / 2.0;
+        let k1 = system.derivative(t, x, u);
+        let k2 = system.derivative(half, &(*x + k1 * (dt / 2.0)), u);
+        let k3 = system.derivative(half, &(*x + k2 * (dt / 2.0)), u);
+        let k4 = system.derivative(t + dt, &(*x + k3 * dt), u);
         let mut next = *x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
         system.project(&mut next);
         next
@@ -42,8 +57,15 @@ impl Integrator for Rk4 {
 pub struct ExplicitEuler;
 
 impl Integrator for ExplicitEuler {
-    fn step<S: OdeSystem>(&self, system: &S, x: &S::Vector, u: &S::Input, dt: f64) -> S::Vector {
-        let mut next = *x + system.derivative(x, u) * dt;
+    fn step<S: OdeSystem>(
+        &self,
+        system: &S,
+        t: f64,
+        x: &S::Vector,
+        u: &S::Input,
+        dt: f64,
+    ) -> S::Vector {
+        let mut next = *x + system.derivative(t, x, u) * dt;
         system.project(&mut next);
         next
     }
@@ -51,7 +73,7 @@ impl Integrator for ExplicitEuler {
 
 #[cfg(test)]
 mod tests {
-    //! Analytic reference: `ẋ = -x` has `x(t) = e^{-t}`.
+    //! Analytic references: `ẋ = -x` has `x(t) = e^{-t}`; `ẋ = cos t` has `x(t) = sin t`.
     use super::*;
     use nalgebra::Vector1;
 
@@ -59,16 +81,37 @@ mod tests {
     impl OdeSystem for Decay {
         type Vector = Vector1<f64>;
         type Input = ();
-        fn derivative(&self, x: &Self::Vector, _: &()) -> Self::Vector {
+        fn derivative(&self, _: f64, x: &Self::Vector, _: &()) -> Self::Vector {
             -x
         }
+    }
+
+    struct Forced;
+    impl OdeSystem for Forced {
+        type Vector = Vector1<f64>;
+        type Input = ();
+        fn derivative(&self, t: f64, _: &Self::Vector, _: &()) -> Self::Vector {
+            Vector1::new(t.cos())
+        }
+    }
+
+    #[test]
+    fn rk4_sees_the_time_of_each_stage() {
+        // A time-dependent right-hand side: RK4 reduces to Simpson's rule, whose error over
+        // [0, 1] in 10 steps is below h⁴/2880 max|cos⁽⁴⁾| = 3.5e-8; passing a wrong stage time
+        // (t instead of t + dt/2, say) makes it first order, ~5e-2.
+        let mut x = Vector1::new(0.0);
+        for k in 0..10 {
+            x = Rk4.step(&Forced, k as f64 * 0.1, &x, &(), 0.1);
+        }
+        assert!((x[0] - 1f64.sin()).abs() < 3.5e-8, "{}", x[0]);
     }
 
     fn error_at_one<I: Integrator>(i: I, n: usize) -> f64 {
         let dt = 1.0 / n as f64;
         let mut x = Vector1::new(1.0);
         for _ in 0..n {
-            x = i.step(&Decay, &x, &(), dt);
+            x = i.step(&Decay, 0.0, &x, &(), dt);
         }
         (x[0] - (-1.0f64).exp()).abs()
     }

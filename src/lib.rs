@@ -1,22 +1,27 @@
 //! quadsim: quadrotor flight dynamics with the disturbance induced by the vehicle's own motion.
 //!
-//! One airframe description ([`Airframe`], read from URDF in [`airframe::urdf`]) feeds four
-//! models behind one interface ([`models::Model`]):
+//! One airframe description ([`airframe::Airframe`], read from URDF) feeds four models behind
+//! one interface ([`models::Model`]):
 //!
-//! - [`models::RapierModel`]: the airframe as one `rapier3d-f64` rigid body, rotor forces applied every step;
-//! - [`models::full::FullModel`]: exact rigid-body 6-DOF equations (paper eqs 2-36), quaternion attitude;
-//! - [`models::nonlinear::NonlinearModel`]: the paper's small-angle nonlinear model (eqs 37-48);
-//! - [`models::linear::LinearModel`]: the paper's state-space model (eq 61), `A` and `B` from the airframe.
+//! - [`models::RapierModel`]: the airframe as one `rapier3d-f64` rigid body, forces applied every step;
+//! - [`models::FullModel`]: exact rigid-body 6-DOF equations (paper eqs 2-36), quaternion attitude;
+//! - [`models::NonlinearModel`]: the paper's small-angle nonlinear model (eqs 37-48);
+//! - [`models::LinearModel`]: the paper's state-space model (eq 61), `A` and `B` the Jacobian of `full`.
 //!
+//! `rapier` and `full` take their forces from one list ([`forces::Forces`]). A
+//! [`sim::Simulator`] steps any model; runs stream their samples into [`sim::SampleSink`]s.
 //! Conventions (earth and body z up, Z-Y-X Euler angles, rotor numbering) follow
 //! `docs/model-notes.md` of the project; see the README.
 //!
 //! ```
+//! use quadsim::airframe::Airframe;
+//! use quadsim::frames::State;
+//! use quadsim::input::{Channel, InputSchedule, Pulse};
 //! use quadsim::models::{build, ModelKind};
-//! use quadsim::{airframe, run, Channel, InputSchedule, Pulse, RunOptions, State};
+//! use quadsim::sim::{run, RunOptions};
 //!
 //! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/quadrotor.urdf");
-//! let af = airframe::urdf::load(path.as_ref())?;
+//! let af = Airframe::from_urdf(path.as_ref())?;
 //! // Hover trim m g / (4 f_tδ) = 1.2 * 9.81 / 32 on every rotor.
 //! assert!((af.hover_trim()[0] - 0.367875).abs() < 1e-12);
 //!
@@ -34,20 +39,14 @@
 
 pub mod airframe;
 pub mod control;
+pub mod forces;
 pub mod frames;
 pub mod input;
 pub mod integrate;
 pub mod models;
 pub mod report;
-pub mod rotor;
 pub mod scenario;
 pub mod sim;
 
-pub use airframe::{Airframe, AirframeError, Rotor};
-pub use frames::{EulerZyx, State};
-pub use input::{Channel, InputError, InputSchedule, Pulse};
-pub use models::{Model, ModelKind};
-pub use rotor::Throttles;
-pub use sim::{
-    run, run_with, Contact, ContactStats, Drive, RunError, RunOptions, Sample, Trajectory,
-};
+/// The linear-algebra crate of every vector and matrix in the API.
+pub use nalgebra;

@@ -2,7 +2,7 @@
 
 mod common;
 
-use quadsim::airframe::{self, AirframeError};
+use quadsim::airframe::{Airframe, AirframeError};
 use std::path::Path;
 
 const FILE: &str = "models/broken.urdf";
@@ -18,7 +18,7 @@ fn reference_with(from: &str, to: &str) -> String {
 }
 
 fn refuse(text: &str) -> (AirframeError, String) {
-    let err = airframe::urdf::parse(text, Path::new(FILE)).expect_err("must be refused");
+    let err = Airframe::from_urdf_str(text, Path::new(FILE)).expect_err("must be refused");
     let msg = err.to_string();
     assert!(msg.starts_with(FILE), "error names the file: {msg}");
     (err, msg)
@@ -171,7 +171,7 @@ fn moving_joints_and_missing_files_are_refused() {
         "{msg}"
     );
     let err =
-        airframe::urdf::load(Path::new("models/does_not_exist.urdf")).expect_err("missing file");
+        Airframe::from_urdf(Path::new("models/does_not_exist.urdf")).expect_err("missing file");
     assert!(
         matches!(err, AirframeError::Io { .. }) && err.to_string().contains("does_not_exist.urdf"),
         "{err}"

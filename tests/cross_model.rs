@@ -5,8 +5,9 @@
 mod common;
 
 use common::*;
+use quadsim::input::{Channel, Pulse};
 use quadsim::models::ModelKind;
-use quadsim::{Channel, Pulse, Trajectory};
+use quadsim::sim::Trajectory;
 
 /// Peak |rate| (p, q, r) along a trajectory, rad/s.
 fn peak_rate(t: &Trajectory) -> f64 {
@@ -18,7 +19,7 @@ fn peak_elevation_change(t: &Trajectory) -> f64 {
     peak(t, |s| s.position_earth_m.z - 10.0)
 }
 
-fn final_state(t: &Trajectory) -> quadsim::State {
+fn final_state(t: &Trajectory) -> quadsim::frames::State {
     t.samples.last().expect("samples").state
 }
 
@@ -205,7 +206,7 @@ fn c2_pitch_responds_slower_than_roll() {
         let pitch = fly(&af, kind, &exps[1].1, &paper_options(0.001));
         let p_peak = peak(&roll, |s| s.rates_body_radps.x);
         let q_peak = peak(&pitch, |s| s.rates_body_radps.y);
-        let at = |t: &Trajectory, f: fn(&quadsim::State) -> f64| f(&t.samples[510].state); // t = 5.1 s
+        let at = |t: &Trajectory, f: fn(&quadsim::frames::State) -> f64| f(&t.samples[510].state); // t = 5.1 s
         let phi = at(&roll, |s| s.attitude.roll_rad);
         let theta = at(&pitch, |s| s.attitude.pitch_rad);
         println!("C2 {kind}: peak p {p_peak:.5} rad/s, peak q {q_peak:.5} rad/s (ratio {:.4}, predicted {predicted:.4}); at 5.1 s φ {phi:.5}, θ {theta:.5}", q_peak / p_peak);
@@ -398,7 +399,7 @@ fn single_rotor_pulse_agrees_across_models() {
         duration_s: 0.05,
         amplitude: 0.05,
     }];
-    let o = quadsim::RunOptions {
+    let o = quadsim::sim::RunOptions {
         dt_s: 0.001,
         duration_s: 5.0,
         sample_s: 0.01,

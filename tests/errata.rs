@@ -10,14 +10,14 @@ mod common;
 
 use common::*;
 use nalgebra::Vector3;
+use quadsim::forces::{hub_inflow_mps, rotor_wrench};
 use quadsim::frames::idx;
-use quadsim::models::linear::hover_jacobians;
+use quadsim::input::{Channel, Pulse};
+use quadsim::models::linearize;
 use quadsim::models::ModelKind;
-use quadsim::rotor::{hub_inflow_mps, rotor_wrench};
-use quadsim::{Channel, Pulse};
 
 /// The reference airframe with a non-zero inflow yaw-torque coefficient τ_zw.
-fn with_tau_zw(tau_zw: f64) -> quadsim::Airframe {
+fn with_tau_zw(tau_zw: f64) -> quadsim::airframe::Airframe {
     let mut af = reference();
     for r in af.rotors.iter_mut() {
         r.inflow_yaw_torque_coeff_nm_per_mps = tau_zw;
@@ -32,7 +32,7 @@ fn eq29_induced_yaw_torque_cancels_only_with_the_rotor_signs() {
     let af = with_tau_zw(tau_zw);
     let v = Vector3::new(0.0, 0.0, 1.0);
     let w = Vector3::new(0.3, -0.2, 0.0);
-    let inflow = hub_inflow_mps(&af, &v, &w);
+    let inflow = hub_inflow_mps(&af.rotors, &v, &w);
     let printed: f64 = inflow.iter().map(|i| tau_zw * i).sum();
     let signed: f64 = af
         .rotors
@@ -43,8 +43,8 @@ fn eq29_induced_yaw_torque_cancels_only_with_the_rotor_signs() {
     // quadsim's induced yaw torque: the wrench at trim with this motion minus at rest (a rotor at
     // throttle 0 is stopped and has no inflow term, so the comparison is made at trim).
     let trim = af.hover_trim();
-    let model = rotor_wrench(&af, &trim, &v, &w).torque_body_nm.z
-        - rotor_wrench(&af, &trim, &Vector3::zeros(), &Vector3::zeros())
+    let model = rotor_wrench(&af.rotors, &trim, &v, &w).torque_body_nm.z
+        - rotor_wrench(&af.rotors, &trim, &Vector3::zeros(), &Vector3::zeros())
             .torque_body_nm
             .z;
     println!("eq 29 at w = 1 m/s: printed sum {printed:.3e} N·m, with s_i {signed:.3e} N·m, quadsim {model:.3e} N·m");
@@ -58,7 +58,7 @@ fn eq29_induced_yaw_torque_cancels_only_with_the_rotor_signs() {
         "signed {signed}, model {model}"
     );
     // So the linearisation has no yaw row in w, p or q, and a heave pulse leaves r = 0 exactly.
-    let (a, _) = hover_jacobians(&af);
+    let (a, _) = linearize(&af);
     for col in [idx::W, idx::P, idx::Q] {
         assert_eq!(a[(idx::R, col)], 0.0, "A(ṙ, {col}) = {}", a[(idx::R, col)]);
     }
@@ -96,22 +96,27 @@ fn eq29_signed_torque_still_acts_on_an_asymmetric_layout() {
         .sum();
     let expected = -tau_zw * sum_sx;
     let trim = af.hover_trim();
-    let got = rotor_wrench(&af, &trim, &Vector3::zeros(), &Vector3::new(0.0, 1.0, 0.0))
+    let got = rotor_wrench(
+        &af.rotors,
+        &trim,
+        &Vector3::zeros(),
+        &Vector3::new(0.0, 1.0, 0.0),
+    )
+    .torque_body_nm
+    .z - rotor_wrench(&af.rotors, &trim, &Vector3::zeros(), &Vector3::zeros())
         .torque_body_nm
-        .z
-        - rotor_wrench(&af, &trim, &Vector3::zeros(), &Vector3::zeros())
-            .torque_body_nm
-            .z;
-    let model = quadsim::models::full::FullModel::new(&af);
+        .z;
+    let model = quadsim::models::FullModel::new(&af);
     let x0 = paper_start().to_vector();
     let u0 = af.hover_trim();
     let h = 1e-5;
     let (mut xp, mut xm) = (x0, x0);
     xp[idx::Q] += h;
     xm[idx::Q] -= h;
-    let numeric =
-        (model.derivative_euler(&xp, &u0) - model.derivative_euler(&xm, &u0))[idx::R] / (2.0 * h);
-    let (a, _) = hover_jacobians(&af);
+    let numeric = (model.derivative_euler(0.0, &xp, &u0) - model.derivative_euler(0.0, &xm, &u0))
+        [idx::R]
+        / (2.0 * h);
+    let (a, _) = linearize(&af);
     let linear = a[(idx::R, idx::Q)];
     println!("asymmetric layout: induced yaw torque per unit q {got:.6e} N·m (expected {expected:.6e}); ∂ṙ/∂q numeric {numeric:.6e}, A {linear:.6e}");
     assert!(
@@ -129,8 +134,8 @@ fn eq26_inflow_uses_p_y_minus_q_x() {
     // A roll rate p lifts the left side (y > 0): hubs move up by p y_i. A pitch rate q lowers the
     // nose: hubs move up by -q x_i. The printed `w + p x_i - q y_i` would swap the arms.
     let af = reference();
-    let roll = hub_inflow_mps(&af, &Vector3::zeros(), &Vector3::new(1.0, 0.0, 0.0));
-    let pitch = hub_inflow_mps(&af, &Vector3::zeros(), &Vector3::new(0.0, 1.0, 0.0));
+    let roll = hub_inflow_mps(&af.rotors, &Vector3::zeros(), &Vector3::new(1.0, 0.0, 0.0));
+    let pitch = hub_inflow_mps(&af.rotors, &Vector3::zeros(), &Vector3::new(0.0, 1.0, 0.0));
     for (i, r) in af.rotors.iter().enumerate() {
         assert_eq!(roll[i], r.position_body_m.y, "rotor {} under p", i + 1);
         assert_eq!(pitch[i], -r.position_body_m.x, "rotor {} under q", i + 1);

@@ -4,16 +4,21 @@ mod common;
 
 use common::*;
 use nalgebra::Vector3;
+use quadsim::airframe::Throttles;
 use quadsim::control::{Controller, Measurement, Reference, ReferenceSchedule};
+use quadsim::frames::State;
+use quadsim::input::InputSchedule;
 use quadsim::models::{
     build, CollisionGeometry, GroundOptions, ModelKind, RapierModel, RapierOptions,
 };
 use quadsim::report::settling_time_s;
-use quadsim::scenario::{builtin_dir, Outcome, Scenario};
-use quadsim::{run_with, Drive, InputSchedule, RunError, State, Throttles, Trajectory};
+use quadsim::scenario::{Outcome, Overrides, Scenario};
+use quadsim::sim::{run_with, Drive, RunError, Trajectory};
 
 fn outcome(name: &str) -> Outcome {
-    let sc = Scenario::load(&builtin_dir().join(format!("{name}.toml"))).expect("built-in parses");
+    let sc = Scenario::builtin(name, &Overrides::default())
+        .expect("a built-in")
+        .expect("built-in parses");
     sc.simulate().unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
@@ -25,7 +30,7 @@ fn of(o: &Outcome, kind: ModelKind) -> &Trajectory {
 }
 
 /// Kinetic plus potential energy, J.
-fn energy(af: &quadsim::Airframe, s: &State) -> f64 {
+fn energy(af: &quadsim::airframe::Airframe, s: &State) -> f64 {
     let w = s.rates_body_radps;
     0.5 * af.mass_kg * s.velocity_body_mps.norm_squared()
         + 0.5 * w.dot(&(af.inertia_body_kgm2 * w))
@@ -34,7 +39,7 @@ fn energy(af: &quadsim::Airframe, s: &State) -> f64 {
 
 /// The rapier model on a ground with these coefficients.
 fn on_ground(
-    af: &quadsim::Airframe,
+    af: &quadsim::airframe::Airframe,
     start: &State,
     friction: f64,
     restitution: f64,
@@ -55,12 +60,12 @@ fn on_ground(
 
 /// Steps with the motors off until the first bounce is over; returns the highest point the
 /// lowest collider point reached between leaving the ground and touching it again, m.
-fn first_bounce_m(m: &mut RapierModel, af: &quadsim::Airframe) -> f64 {
-    use quadsim::Model;
+fn first_bounce_m(m: &mut RapierModel, af: &quadsim::airframe::Airframe) -> f64 {
+    use quadsim::models::Model;
     let geometry = CollisionGeometry::new(af);
     let (mut touched, mut left, mut apex) = (false, false, 0.0f64);
-    for _ in 0..2000 {
-        m.step(&[0.0; 4], 0.001);
+    for k in 0..2000 {
+        m.step(k as f64 * 0.001, &[0.0; 4], 0.001);
         let c = m.contact().expect("ground");
         touched |= c.in_contact;
         left |= touched && !c.in_contact;
@@ -152,7 +157,7 @@ fn energy_never_rises_through_a_landing() {
     // rebounded at 0.10 m/s, about 6e-3 J. Rounding of the ~7 J sum is ~1e-15 relative per
     // step; we allow 1e-6 J of rise above the running minimum (measured: 0), so any real
     // injection fails.
-    use quadsim::Model;
+    use quadsim::models::Model;
     let af = reference();
     for restitution in [0.0, 0.5] {
         let mut m = on_ground(
@@ -164,8 +169,8 @@ fn energy_never_rises_through_a_landing() {
         let e0 = energy(&af, &m.state());
         let budget = 1e-6;
         let (mut lowest, mut worst_rise) = (e0, 0.0f64);
-        for _ in 0..3000 {
-            m.step(&[0.0; 4], 0.001);
+        for k in 0..3000 {
+            m.step(k as f64 * 0.001, &[0.0; 4], 0.001);
             let e = energy(&af, &m.state());
             worst_rise = worst_rise.max(e - lowest);
             lowest = lowest.min(e);
@@ -185,15 +190,15 @@ fn tilted_drop_lands_on_one_foot_and_ends_upright() {
     // perfectly inelastic feet reaches the second impact with about 0.29 J of rotational energy
     // against the 0.30 J that tipping over the far feet needs: a borderline case, in which rapier
     // tips it over for some tilts. From 0.3 m the energy is 60% of that.)
-    use quadsim::Model;
+    use quadsim::models::Model;
     let af = reference();
     for tilt_deg in [5.0f64, 10.0, 15.0, 20.0] {
         let mut start = State::at_rest(Vector3::new(0.0, 0.0, 0.41));
         start.attitude.roll_rad = tilt_deg.to_radians();
         let mut m = on_ground(&af, &start, 0.8, 0.0);
         let mut roll_at_contact = None;
-        for _ in 0..4000 {
-            m.step(&[0.0; 4], 0.001);
+        for k in 0..4000 {
+            m.step(k as f64 * 0.001, &[0.0; 4], 0.001);
             if roll_at_contact.is_none() && m.contact().is_some_and(|c| c.in_contact) {
                 roll_at_contact = Some(m.state().attitude.roll_rad);
             }
@@ -448,6 +453,7 @@ fn bad_controller_output_is_caught() {
         fn period_s(&self) -> f64 {
             0.004
         }
+        fn reset(&mut self) {}
         fn update(&mut self, t_s: f64, _: &Measurement, _: &Reference) -> Throttles {
             if t_s < 0.1 {
                 [0.37; 4]
@@ -484,13 +490,13 @@ fn bad_controller_output_is_caught() {
 fn ground_effect_cushions_the_landing_and_fades_with_height() {
     // Cheeseman-Bennett: T/T∞ = 1 / (1 - (R/4z)²): 16/15 at z = R, 1.0006 at z = 10 R.
     let r = 0.1;
-    assert!((quadsim::models::ground_effect_factor(r, r) - 16.0 / 15.0).abs() < 1e-15);
+    assert!((quadsim::forces::ground_effect_factor(r, r) - 16.0 / 15.0).abs() < 1e-15);
     assert!(
-        (quadsim::models::ground_effect_factor(r, 10.0 * r) - 1.0 / (1.0 - 1.0 / 1600.0)).abs()
+        (quadsim::forces::ground_effect_factor(r, 10.0 * r) - 1.0 / (1.0 - 1.0 / 1600.0)).abs()
             < 1e-15
     );
     assert!(
-        (quadsim::models::ground_effect_factor(r, 0.0) - 4.0 / 3.0).abs() < 1e-15,
+        (quadsim::forces::ground_effect_factor(r, 0.0) - 4.0 / 3.0).abs() < 1e-15,
         "held at z = R/2"
     );
     // In takeoff_hover_land the extra thrust near the ground lifts the vehicle to 0.5 m sooner
@@ -567,7 +573,7 @@ fn pid_saturates_without_winding_up() {
             },
         }],
     );
-    let options = quadsim::RunOptions {
+    let options = quadsim::sim::RunOptions {
         dt_s: 0.001,
         duration_s: 15.0,
         sample_s: 0.01,

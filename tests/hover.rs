@@ -9,12 +9,13 @@
 mod common;
 
 use common::*;
-use quadsim::airframe;
+use quadsim::airframe::Airframe;
+use quadsim::input::InputSchedule;
 use quadsim::models::{build, ModelKind};
-use quadsim::{run, InputSchedule};
+use quadsim::sim::run;
 
 fn holds_hover(file: &str) {
-    let af = airframe::urdf::load(&model_path(file)).expect("loads");
+    let af = Airframe::from_urdf(&model_path(file)).expect("loads");
     let options = paper_options(0.001);
     let schedule = InputSchedule::new(&af, &[], options.dt_s).expect("no pulses");
     for kind in ModelKind::ALL {

@@ -2,7 +2,7 @@
 
 mod common;
 
-use quadsim::{Channel, InputSchedule, Pulse};
+use quadsim::input::{Channel, InputSchedule, Pulse};
 
 #[test]
 fn pulse_length_is_exact_in_steps() {

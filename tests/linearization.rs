@@ -4,37 +4,76 @@
 mod common;
 
 use common::*;
-use nalgebra::SMatrix;
-use quadsim::airframe;
-use quadsim::frames::{idx, State};
-use quadsim::models::full::FullModel;
-use quadsim::models::linear::{hover_jacobians, MatrixA, MatrixB};
+use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
+use quadsim::airframe::{Airframe, N_ROTORS};
+use quadsim::frames::idx;
+use quadsim::input::{Channel, Pulse};
 use quadsim::models::ModelKind;
-use quadsim::{Channel, Pulse, RunOptions};
+use quadsim::models::{linearize, MatrixA, MatrixB};
+use quadsim::sim::RunOptions;
+use std::ops::AddAssign;
 
-/// Central differences of the exact Euler-form equations at hover. The truncation error is
-/// O(h²) times the third derivative; with h = 1e-5 and derivatives of order 10 that is ~1e-9 of
-/// an entry, and rounding adds ε·|f|/h ≈ 1e-10: so 1e-6 relative is a real check.
-fn numerical_jacobians(af: &quadsim::Airframe) -> (MatrixA, MatrixB) {
-    let model = FullModel::new(af);
-    let x0 = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 10.0)).to_vector();
-    let u0 = af.hover_trim();
-    let h = 1e-5;
+/// `A` and `B` derived by hand from the rotor model (the library's own until the stepper
+/// issue, which replaced them with the numerical Jacobian of `full`): each rotor's thrust
+/// `f_tδ δ_i + f_w (w + p y_i - q x_i)` acts at `r_i` (so its torque is `(y_i F_i, -x_i F_i, 0)`),
+/// gravity tilts with the attitude (`u̇ = gθ`, `v̇ = -gφ`), and `ω × v`, `ω × Iω` vanish to
+/// first order.
+fn hand_derived(airframe: &Airframe) -> (MatrixA, MatrixB) {
+    let m = airframe.mass_kg;
+    let g = airframe.gravity_mps2;
+    let inertia_inv = airframe
+        .inertia_body_kgm2
+        .try_inverse()
+        .unwrap_or_else(Matrix3::zeros);
     let mut a = MatrixA::zeros();
-    for j in 0..12 {
-        let (mut xp, mut xm) = (x0, x0);
-        xp[j] += h;
-        xm[j] -= h;
-        let col = (model.derivative_euler(&xp, &u0) - model.derivative_euler(&xm, &u0)) / (2.0 * h);
-        a.set_column(j, &col);
+    // Kinematics at hover: R = I and T = I.
+    for (pos, vel) in [(idx::X, idx::U), (idx::Y, idx::V), (idx::Z, idx::W)] {
+        a[(pos, vel)] = 1.0;
+    }
+    for (angle, rate) in [
+        (idx::ROLL, idx::P),
+        (idx::PITCH, idx::Q),
+        (idx::YAW, idx::R),
+    ] {
+        a[(angle, rate)] = 1.0;
+    }
+    // Gravity in body axes, first order in the angles.
+    a[(idx::U, idx::PITCH)] = g;
+    a[(idx::V, idx::ROLL)] = -g;
+    // Inflow: ∂F_i/∂(w, p, q) = f_w (1, y_i, -x_i); force along z, torque (y_i, -x_i, 0) F_i;
+    // reaction torque ∂τ_z,i/∂(w, p, q) = s_i τ_zw (1, y_i, -x_i).
+    let mut d_force = Vector3::zeros(); // ∂F_z/∂(w, p, q)
+    let mut d_torque = Matrix3::zeros(); // rows τ_x τ_y τ_z, columns w p q
+    let mut b_force = Vector4::zeros();
+    let mut b_torque = SMatrix::<f64, 3, N_ROTORS>::zeros();
+    for (j, r) in airframe.rotors.iter().enumerate() {
+        let (x, y) = (r.position_body_m.x, r.position_body_m.y);
+        let dfi = Vector3::new(1.0, y, -x) * r.inflow_coeff_n_per_mps;
+        let arm = Vector3::new(y, -x, 0.0);
+        d_force += dfi;
+        d_torque += arm * dfi.transpose();
+        let dyaw = Vector3::new(1.0, y, -x) * (r.yaw_sign * r.inflow_yaw_torque_coeff_nm_per_mps);
+        d_torque.row_mut(2).add_assign(&dyaw.transpose());
+        b_force[j] = r.thrust_per_throttle_n;
+        let col = arm * r.thrust_per_throttle_n
+            + Vector3::new(0.0, 0.0, r.yaw_sign * r.yaw_torque_per_throttle_nm);
+        b_torque.set_column(j, &col);
+    }
+    let cols = [idx::W, idx::P, idx::Q];
+    let d_rates = inertia_inv * d_torque;
+    for (c, &col) in cols.iter().enumerate() {
+        a[(idx::W, col)] += d_force[c] / m;
+        for (k, row) in [idx::P, idx::Q, idx::R].into_iter().enumerate() {
+            a[(row, col)] += d_rates[(k, c)];
+        }
     }
     let mut b = MatrixB::zeros();
-    for j in 0..4 {
-        let (mut up, mut um) = (u0, u0);
-        up[j] += h;
-        um[j] -= h;
-        let col = (model.derivative_euler(&x0, &up) - model.derivative_euler(&x0, &um)) / (2.0 * h);
-        b.set_column(j, &col);
+    let b_rates = inertia_inv * b_torque;
+    for j in 0..N_ROTORS {
+        b[(idx::W, j)] = b_force[j] / m;
+        for (k, row) in [idx::P, idx::Q, idx::R].into_iter().enumerate() {
+            b[(row, j)] = b_rates[(k, j)];
+        }
     }
     (a, b)
 }
@@ -47,27 +86,39 @@ fn relative_error<const R: usize, const C: usize>(
 }
 
 #[test]
-fn a_and_b_equal_the_numerical_jacobian_of_the_full_model() {
+fn a_and_b_equal_the_hand_derived_matrices() {
+    // The library's A and B are a fourth-order central difference of `full` (step 1e-3);
+    // its truncation and rounding errors are ~3e-12 of an entry, so 1e-9 relative is a real
+    // check that the Jacobian is the one derived by hand.
     for file in ["quadrotor.urdf", "offset_body.urdf", "gym_x.urdf"] {
-        let af = airframe::urdf::load(&model_path(file)).expect("loads");
-        let (a, b) = hover_jacobians(&af);
-        let (na, nb) = numerical_jacobians(&af);
-        let (ea, eb) = (relative_error(&a, &na), relative_error(&b, &nb));
-        println!("{file}: |A - J_x| / |J_x| = {ea:.2e}, |B - J_u| / |J_u| = {eb:.2e}");
+        let af = Airframe::from_urdf(&model_path(file)).expect("loads");
+        let (a, b) = linearize(&af);
+        let (ha, hb) = hand_derived(&af);
+        let (ea, eb) = (relative_error(&a, &ha), relative_error(&b, &hb));
+        println!("{file}: |A - A_hand| / |A_hand| = {ea:.2e}, |B - B_hand| / |B_hand| = {eb:.2e}");
         assert!(
-            ea < 1e-6,
-            "{file}: A differs from the Jacobian by {ea:e}\nA = {a}\nJ = {na}"
+            ea < 1e-9,
+            "{file}: A differs from the hand-derived matrix by {ea:e}\nA = {a}\nA_hand = {ha}"
         );
         assert!(
-            eb < 1e-6,
-            "{file}: B differs from the Jacobian by {eb:e}\nB = {b}\nJ = {nb}"
+            eb < 1e-9,
+            "{file}: B differs from the hand-derived matrix by {eb:e}\nB = {b}\nB_hand = {hb}"
         );
-        // Every entry, not just the largest: zeros must be zeros too (to the difference noise).
-        for (k, (x, y)) in a.iter().zip(na.iter()).enumerate() {
-            assert!(
-                (x - y).abs() <= 1e-6 * y.abs().max(1e-3),
-                "{file}: A entry {k}: {x} vs {y}"
-            );
+        // Every entry, not just the largest; the structural zeros are exact zeros.
+        for (m, h, name) in [
+            (a.as_slice(), ha.as_slice(), "A"),
+            (b.as_slice(), hb.as_slice(), "B"),
+        ] {
+            let scale = h.iter().fold(0.0f64, |x, v| x.max(v.abs()));
+            for (k, (x, y)) in m.iter().zip(h).enumerate() {
+                assert!(
+                    (x - y).abs() <= 1e-9 * scale,
+                    "{file}: {name} entry {k}: {x} vs {y}"
+                );
+                if *y == 0.0 {
+                    assert_eq!(*x, 0.0, "{file}: {name} entry {k} must be an exact zero");
+                }
+            }
         }
     }
 }
@@ -76,41 +127,47 @@ fn a_and_b_equal_the_numerical_jacobian_of_the_full_model() {
 fn a_and_b_hold_the_corrected_eq_61_entries() {
     // Model notes, reference airframe: (ṗ,p) = 4 f_w l_y²/I_x, (q̇,q) = 4 f_w l_x²/I_y,
     // (ẇ,w) = 4 f_w/m, (u̇,θ) = g, (v̇,φ) = -g; B rows: ṗ ∓ f l_y/I_x, q̇ ± f l_x/I_y,
-    // ṙ s_i τ/I_z, ẇ f/m. Parsed decimals: exact to rounding, 1e-14 relative.
+    // ṙ s_i τ/I_z, ẇ f/m. The hand-derived matrices hold them to rounding of the parsed
+    // decimals (1e-14 relative); the library's numerical Jacobian to its stencil error
+    // (~3e-12 relative, so 1e-9).
     let af = reference();
-    let (a, b) = hover_jacobians(&af);
-    let (m, g, f, tau, fw, lx, ly, ix, iy, iz) = (
-        1.2, 9.81, 8.0, 0.128, -0.25, 0.16, 0.12, 0.0105, 0.0175, 0.026,
-    );
-    let check = |what: &str, got: f64, want: f64| {
-        assert!(
-            (got - want).abs() <= 1e-14 * want.abs(),
-            "{what}: {got} vs {want}"
+    for (label, (a, b), tol) in [
+        ("hand-derived", hand_derived(&af), 1e-14),
+        ("linearize", linearize(&af), 1e-9),
+    ] {
+        let (m, g, f, tau, fw, lx, ly, ix, iy, iz) = (
+            1.2, 9.81, 8.0, 0.128, -0.25, 0.16, 0.12, 0.0105, 0.0175, 0.026,
         );
-    };
-    check("A(ṗ,p)", a[(idx::P, idx::P)], 4.0 * fw * ly * ly / ix);
-    check("A(q̇,q)", a[(idx::Q, idx::Q)], 4.0 * fw * lx * lx / iy);
-    check("A(ẇ,w)", a[(idx::W, idx::W)], 4.0 * fw / m);
-    check("A(u̇,θ)", a[(idx::U, idx::PITCH)], g);
-    check("A(v̇,φ)", a[(idx::V, idx::ROLL)], -g);
-    assert_eq!(a[(idx::R, idx::R)], 0.0, "no yaw damping (τ_wz = 0)");
-    let signs_p = [-1.0, -1.0, 1.0, 1.0];
-    let signs_q = [1.0, -1.0, -1.0, 1.0];
-    let signs_r = [-1.0, 1.0, -1.0, 1.0];
-    for j in 0..4 {
-        check("B(ṗ)", b[(idx::P, j)], signs_p[j] * f * ly / ix);
-        check("B(q̇)", b[(idx::Q, j)], signs_q[j] * f * lx / iy);
-        check("B(ṙ)", b[(idx::R, j)], signs_r[j] * tau / iz);
-        check("B(ẇ)", b[(idx::W, j)], f / m);
+        let check = |what: &str, got: f64, want: f64| {
+            assert!(
+                (got - want).abs() <= tol * want.abs(),
+                "{label} {what}: {got} vs {want}"
+            );
+        };
+        check("A(ṗ,p)", a[(idx::P, idx::P)], 4.0 * fw * ly * ly / ix);
+        check("A(q̇,q)", a[(idx::Q, idx::Q)], 4.0 * fw * lx * lx / iy);
+        check("A(ẇ,w)", a[(idx::W, idx::W)], 4.0 * fw / m);
+        check("A(u̇,θ)", a[(idx::U, idx::PITCH)], g);
+        check("A(v̇,φ)", a[(idx::V, idx::ROLL)], -g);
+        assert_eq!(a[(idx::R, idx::R)], 0.0, "no yaw damping (τ_wz = 0)");
+        let signs_p = [-1.0, -1.0, 1.0, 1.0];
+        let signs_q = [1.0, -1.0, -1.0, 1.0];
+        let signs_r = [-1.0, 1.0, -1.0, 1.0];
+        for j in 0..4 {
+            check("B(ṗ)", b[(idx::P, j)], signs_p[j] * f * ly / ix);
+            check("B(q̇)", b[(idx::Q, j)], signs_q[j] * f * lx / iy);
+            check("B(ṙ)", b[(idx::R, j)], signs_r[j] * tau / iz);
+            check("B(ẇ)", b[(idx::W, j)], f / m);
+        }
+        // Nothing else is non-zero: 9 kinematic ones, g, -g and three damping terms in A; 16 in B.
+        let nonzero_a = a.iter().filter(|v| **v != 0.0).count();
+        let nonzero_b = b.iter().filter(|v| **v != 0.0).count();
+        assert_eq!(
+            (nonzero_a, nonzero_b),
+            (6 + 2 + 3, 16),
+            "A has {nonzero_a}, B {nonzero_b} non-zero entries"
+        );
     }
-    // Nothing else is non-zero: 9 kinematic ones, g, -g and three damping terms in A; 16 in B.
-    let nonzero_a = a.iter().filter(|v| **v != 0.0).count();
-    let nonzero_b = b.iter().filter(|v| **v != 0.0).count();
-    assert_eq!(
-        (nonzero_a, nonzero_b),
-        (6 + 2 + 3, 16),
-        "A has {nonzero_a}, B {nonzero_b} non-zero entries"
-    );
 }
 
 /// Closed form of the linear model for a roll pulse of height a (rad/s² of ṗ) from t0 to t1,
@@ -166,7 +223,7 @@ fn linear_pulse_response_equals_its_closed_form() {
         sample_s: 0.01,
     };
     let traj = fly(&af, ModelKind::Linear, &pulses, &o);
-    let (a_mat, _) = hover_jacobians(&af);
+    let (a_mat, _) = linearize(&af);
     let c = -a_mat[(idx::P, idx::P)];
     let accel = 8.0 * 0.12 * amp / 0.0105; // ṗ = f_tδ l_y δ_r / I_x
     let mut worst = [0.0f64; 4];

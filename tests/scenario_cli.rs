@@ -6,7 +6,7 @@ mod common;
 
 use quadsim::models::ModelKind;
 use quadsim::report;
-use quadsim::scenario::{builtins, Scenario};
+use quadsim::scenario::{Overrides, Scenario};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -55,8 +55,8 @@ fn files_in(dir: &Path) -> Vec<String> {
 
 #[test]
 fn every_builtin_scenario_parses_and_runs() {
-    let known = builtins().expect("scenarios/ is readable");
-    let names: Vec<&str> = known.iter().map(|(n, _)| n.as_str()).collect();
+    let known = Scenario::builtin_names();
+    let names = &known;
     for required in [
         "hover",
         "roll_impulse",
@@ -70,8 +70,10 @@ fn every_builtin_scenario_parses_and_runs() {
             "built-in '{required}' missing from {names:?}"
         );
     }
-    for (name, path) in &known {
-        let mut sc = Scenario::load(path).unwrap_or_else(|e| panic!("{name}: {e}"));
+    for name in &known {
+        let mut sc = Scenario::builtin(name, &Overrides::default())
+            .expect("built in")
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(!sc.description.is_empty(), "{name} has a description");
         // Shortened: past the 5 s pulse and 0.4 s more.
         sc.run.duration_s = sc.run.duration_s.min(5.5);
@@ -111,16 +113,16 @@ fn paper_scenarios_match_the_model_notes() {
             vec![("roll", 0.02), ("pitch", 0.02), ("yaw", 0.02)],
         ),
     ];
-    let known = builtins().expect("readable");
     for (name, pulses) in expect {
-        let path = &known.iter().find(|(n, _)| n == name).expect("built-in").1;
-        let sc = Scenario::load(path).expect("parses");
+        let sc = Scenario::builtin(name, &Overrides::default())
+            .expect("built-in")
+            .expect("parses");
         assert_eq!((sc.run.duration_s, sc.run.dt_s), (20.0, 0.001), "{name}");
         assert_eq!(sc.initial, common::paper_start(), "{name}");
         assert_eq!(sc.models, ModelKind::ALL.to_vec(), "{name}");
         assert_eq!(sc.pulses.len(), pulses.len(), "{name}");
         for (p, (channel, amp)) in sc.pulses.iter().zip(pulses) {
-            let ch = quadsim::Channel::ALL
+            let ch = quadsim::input::Channel::ALL
                 .iter()
                 .find(|(_, n)| *n == channel)
                 .expect("channel")
@@ -281,7 +283,7 @@ fn list_shows_builtins_with_descriptions() {
     );
     assert_eq!(
         out.lines().count(),
-        builtins().expect("readable").len(),
+        Scenario::builtin_names().len(),
         "{out}"
     );
 }
@@ -344,20 +346,32 @@ fn bad_input_fails_clearly_and_writes_nothing() {
 }
 
 #[test]
-fn failed_write_leaves_no_partial_file() {
+fn an_output_set_is_written_whole_or_not_at_all() {
+    // Staged files live under unpredictable temporary names until the commit; dropping the set
+    // (an error, a drawing failure) deletes them and leaves the folder as it was.
     let dir = scratch("atomic");
     std::fs::create_dir_all(&dir).expect("mkdir");
-    let target = dir.join("result.csv");
-    let r = report::write_atomic(&target, |tmp| {
-        std::fs::write(tmp, b"half a fi").expect("tmp write");
-        Err(report::ReportError::Plot {
-            path: target.clone(),
-            message: "simulated failure".into(),
-        })
-    });
-    assert!(r.is_err());
-    assert!(files_in(&dir).is_empty(), "left {:?}", files_in(&dir));
-    report::write_bytes_atomic(&target, b"whole").expect("writes");
-    assert_eq!(std::fs::read(&target).expect("read"), b"whole");
-    assert_eq!(files_in(&dir), vec!["result.csv"]);
+    std::fs::write(dir.join("result.csv"), b"old").expect("old file");
+    {
+        let mut set = report::OutputSet::new(&dir).expect("set");
+        set.stage_bytes("result.csv", b"half of a new set")
+            .expect("stage");
+        set.stage_bytes("result.svg", b"<svg/>").expect("stage");
+        assert_eq!(files_in(&dir).len(), 3, "staged under temporary names");
+    }
+    assert_eq!(
+        files_in(&dir),
+        vec!["result.csv"],
+        "dropped set leaves nothing"
+    );
+    assert_eq!(std::fs::read(dir.join("result.csv")).expect("read"), b"old");
+    let mut set = report::OutputSet::new(&dir).expect("set");
+    set.stage_bytes("result.csv", b"whole").expect("stage");
+    set.stage_bytes("result.svg", b"<svg/>").expect("stage");
+    set.commit().expect("commit");
+    assert_eq!(
+        std::fs::read(dir.join("result.csv")).expect("read"),
+        b"whole"
+    );
+    assert_eq!(files_in(&dir), vec!["result.csv", "result.svg"]);
 }

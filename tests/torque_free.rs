@@ -7,9 +7,9 @@ mod common;
 
 use common::*;
 use nalgebra::{Matrix3, Vector3};
-use quadsim::airframe;
+use quadsim::airframe::Airframe;
+use quadsim::frames::State;
 use quadsim::models::{build_with, ModelKind, RapierOptions};
-use quadsim::State;
 
 struct Tumble {
     energy_drift: f64,
@@ -23,7 +23,7 @@ fn tumble(kind: ModelKind, dt: f64) -> Tumble {
 }
 
 fn tumble_with(kind: ModelKind, dt: f64, rapier: RapierOptions) -> Tumble {
-    let af = airframe::urdf::load(&model_path("tumbling_body.urdf")).expect("loads");
+    let af = Airframe::from_urdf(&model_path("tumbling_body.urdf")).expect("loads");
     let inertia: Matrix3<f64> = af.inertia_body_kgm2;
     let w0 = Vector3::new(0.01, 2.0, 0.01);
     let start = State {
@@ -42,7 +42,7 @@ fn tumble_with(kind: ModelKind, dt: f64, rapier: RapierOptions) -> Tumble {
     };
     let steps = (20.0 / dt).round() as usize;
     for k in 1..=steps {
-        model.step(&[0.0; 4], dt);
+        model.step((k - 1) as f64 * dt, &[0.0; 4], dt);
         let s = model.state();
         let w = s.rates_body_radps;
         out.energy_drift = out.energy_drift.max((energy(&w) - e0).abs() / e0);

@@ -1,15 +1,19 @@
 //! The airframe: mass properties, rotors and collision geometry of one rigid quadrotor.
 //!
-//! An [`Airframe`] is read once from URDF ([`urdf`], the only module that sees XML) and every
-//! model is built from it. Rotor positions are relative to the centre of mass, in body axes.
+//! An [`Airframe`] is read once from URDF ([`Airframe::from_urdf`]; its private `urdf` module
+//! is the only one that sees XML) and every model is built from it. Rotor positions are
+//! relative to the centre of mass, in body axes.
 
-pub mod urdf;
+mod urdf;
 
 use nalgebra::{Isometry3, Matrix3, Matrix4, Vector3, Vector4};
 use std::path::PathBuf;
 
 /// Number of rotors of a quadrotor.
 pub const N_ROTORS: usize = 4;
+
+/// Absolute rotor throttles `δ_1..δ_4` (0 = off, 1 = full), in quadsim's rotor numbering.
+pub type Throttles = [f64; N_ROTORS];
 
 /// Standard gravity used by every model, m/s² (model notes: g = 9.81).
 pub const STANDARD_GRAVITY_MPS2: f64 = 9.81;
@@ -159,6 +163,17 @@ pub fn check_inertia(inertia: &Matrix3<f64>) -> Result<(), String> {
 }
 
 impl Airframe {
+    /// Reads and checks a URDF airframe file (quadsim's `<quadsim_rotor>` dialect or
+    /// gym-pybullet-drones' `<properties>`; README, "Describing an airframe").
+    pub fn from_urdf(path: &std::path::Path) -> Result<Self, AirframeError> {
+        urdf::load(path)
+    }
+
+    /// Parses URDF text; `path` names the file in errors only.
+    pub fn from_urdf_str(text: &str, path: &std::path::Path) -> Result<Self, AirframeError> {
+        urdf::parse(text, path)
+    }
+
     /// Where an error about this airframe should point.
     fn label(&self) -> PathBuf {
         self.source
@@ -264,7 +279,7 @@ impl Airframe {
 
     /// Hover trim `δ_0`: the throttles that balance weight with zero torque. For the reference
     /// airframe it is `m g / (4 f_tδ)` on every rotor.
-    pub fn hover_trim(&self) -> [f64; N_ROTORS] {
+    pub fn hover_trim(&self) -> Throttles {
         let weight = Vector4::new(0.0, 0.0, 0.0, self.mass_kg * self.gravity_mps2);
         let d = self
             .allocation_matrix()

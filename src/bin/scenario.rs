@@ -1,20 +1,29 @@
 //! `scenario`: run the paper's experiments, or any scenario file, on the four models.
+//!
+//! `main` → `run() -> anyhow::Result` → exit code. Raw arguments ([`LowArgs`]) become checked
+//! configuration ([`HiArgs`]) once, and every scenario and airframe of the invocation is
+//! loaded and checked before the first run writes anything.
 
 use anyhow::{bail, Context, Result};
 use clap::Parser;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use quadsim::models::ModelKind;
-use quadsim::report;
-use quadsim::scenario::{builtin_dir, builtins, Scenario};
+use quadsim::report::{self, CsvParts, Figure, OutputSet, RunInfo};
+use quadsim::scenario::{Hooks, Overrides, Prepared, Scenario, ScenarioError};
+use quadsim::sim::{Decimated, RunError, Sample, SampleSink, Trajectory};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
 
 /// Run quadrotor scenarios on the rapier, full, nonlinear and linear models and write, per
 /// scenario, DIR/NAME.csv (tidy: one row per model per sample), DIR/NAME.svg and DIR/NAME.png
-/// (roll, pitch, yaw, elevation against time) and DIR/NAME.summary.md (largest differences
-/// from the full model, final values).
+/// (roll, pitch, yaw, elevation and throttles against time) and DIR/NAME.summary.md (largest
+/// differences from the full model, final values, rotors, warnings).
 #[derive(Debug, Parser)]
 #[command(name = "scenario", version, after_help = AFTER_HELP)]
-struct Cli {
+struct LowArgs {
     /// Built-in scenario names (see --list), paths to scenario .toml files, or `all`.
     #[arg(value_name = "SCENARIO", required_unless_present = "list")]
     scenarios: Vec<String>,
@@ -23,7 +32,8 @@ struct Cli {
     #[arg(long)]
     list: bool,
 
-    /// Output folder, created if missing.
+    /// Output folder, created if missing. Each scenario's files replace its previous ones
+    /// together, or not at all.
     #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
 
@@ -35,116 +45,300 @@ struct Cli {
     #[arg(long, value_name = "PATH")]
     airframe: Option<PathBuf>,
 
-    /// Integration step in seconds (overrides `dt_s`).
+    /// Integration step in seconds (overrides `dt_s`; default 0.001).
     #[arg(long, value_name = "SECONDS")]
     dt: Option<f64>,
 
-    /// Simulated time in seconds (overrides `duration_s`).
+    /// Simulated time in seconds (overrides `duration_s`; default 20). At most 1e9 steps.
     #[arg(long, value_name = "SECONDS")]
     duration: Option<f64>,
+
+    /// Output period in seconds, a whole number of steps (overrides `sample_s`; default 0.01).
+    #[arg(long, value_name = "SECONDS")]
+    sample: Option<f64>,
+
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
 }
 
 const AFTER_HELP: &str = "\
 Examples:
   scenario pitch_impulse                 the paper's Fig. 5 on all four models
   scenario all --out results/            every built-in scenario
-  scenario my_test.toml --models full,linear --dt 0.0005
+  scenario my_test.toml --models full,linear --dt 0.0005 --sample 0.001
 
 CSV columns: model,t,x,y,z,phi,theta,psi,u,v,w,p,q,r,delta1..delta4 in SI units (m, rad,
 m/s, rad/s; earth z up; u v w and p q r in body axes; throttles 0..1); scenarios with a
-[ground] add in_contact,normal_force (0/1, N; empty for the models without a ground).";
+[ground] add in_contact,normal_force (0/1, N; empty for the models without a ground).
+Numbers are the shortest decimals that read back exactly.
+
+Exit status: 0 on success, 1 on an error (nothing of that scenario is written), 130 on
+Ctrl-C (the files of the interrupted scenario are left as they were).";
+
+/// Set by the Ctrl-C handler.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
 fn main() -> ExitCode {
     match run() {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
+            if INTERRUPTED.load(Ordering::Relaxed) {
+                eprintln!("interrupted: the interrupted scenario's files were left as they were");
+                return ExitCode::from(130);
+            }
             eprintln!("error: {err:#}");
             ExitCode::FAILURE
         }
     }
 }
 
-/// Resolves a command-line word to scenario files.
-fn resolve(word: &str, known: &[(String, PathBuf)]) -> Result<Vec<PathBuf>> {
-    if word == "all" {
-        return Ok(known.iter().map(|(_, p)| p.clone()).collect());
+/// Checked configuration: every scenario loaded, overridden, checked against its airframe.
+struct HiArgs {
+    prepared: Vec<Prepared>,
+    out: PathBuf,
+    progress: bool,
+}
+
+impl HiArgs {
+    fn from_low(low: LowArgs) -> Result<Self> {
+        let overrides = Overrides {
+            models: low.models,
+            airframe: low.airframe,
+            dt_s: low.dt,
+            duration_s: low.duration,
+            sample_s: low.sample,
+        };
+        let mut scenarios: Vec<Scenario> = Vec::new();
+        for word in &low.scenarios {
+            scenarios.extend(resolve(word, &overrides)?);
+        }
+        for (i, sc) in scenarios.iter().enumerate() {
+            if let Some(first) = scenarios[..i].iter().find(|o| o.name == sc.name) {
+                return Err(ScenarioError::DuplicateName {
+                    name: sc.name.clone(),
+                    first: first.source.clone(),
+                    second: sc.source.clone(),
+                }
+                .into());
+            }
+        }
+        let mut prepared = Vec::new();
+        for sc in &scenarios {
+            prepared.push(sc.prepare()?);
+        }
+        Ok(Self {
+            prepared,
+            out: low.out,
+            progress: !low.quiet && std::io::stderr().is_terminal(),
+        })
     }
-    if let Some((_, p)) = known.iter().find(|(n, _)| n == word) {
-        return Ok(vec![p.clone()]);
-    }
+}
+
+/// A command-line word as scenarios: `all`, a built-in's name, or a file.
+fn resolve(word: &str, overrides: &Overrides) -> Result<Vec<Scenario>> {
     let path = Path::new(word);
     if path.extension().is_some_and(|e| e == "toml") || path.is_file() {
-        return Ok(vec![path.to_path_buf()]);
+        return Ok(vec![Scenario::load_with(path, overrides)?]);
     }
-    let names: Vec<&str> = known.iter().map(|(n, _)| n.as_str()).collect();
-    bail!(
-        "unknown scenario '{word}'; built-in scenarios: {} (or give a path to a .toml file, or `all`)",
-        names.join(", ")
-    )
+    let names = Scenario::builtin_names();
+    let pick: Vec<&str> = if word == "all" {
+        names.clone()
+    } else if names.contains(&word) {
+        vec![word]
+    } else {
+        bail!(
+            "unknown scenario '{word}'; built-in scenarios: {} (or give a path to a .toml file, or `all`)",
+            names.join(", ")
+        )
+    };
+    pick.into_iter()
+        .map(|n| {
+            Scenario::builtin(n, overrides)
+                .context("built-in scenario list")?
+                .map_err(Into::into)
+        })
+        .collect()
+}
+
+/// The CSV parts and a decimated copy of each model for the figure.
+struct Outputs {
+    csv: CsvParts,
+    figure: Vec<(ModelKind, Decimated)>,
+}
+
+impl SampleSink for Outputs {
+    fn sample(&mut self, model: ModelKind, sample: &Sample) -> Result<(), RunError> {
+        self.csv.sample(model, sample)?;
+        if let Some((_, d)) = self.figure.iter_mut().find(|(m, _)| *m == model) {
+            d.sample(model, sample)?;
+        }
+        Ok(())
+    }
+}
+
+/// A progress bar on stderr that appears once a run has taken more than a second.
+struct Progress {
+    enabled: bool,
+    started: Instant,
+    bar: Option<ProgressBar>,
+    name: String,
+}
+
+impl Progress {
+    fn new(enabled: bool, name: &str) -> Self {
+        Self {
+            enabled,
+            started: Instant::now(),
+            bar: None,
+            name: name.to_string(),
+        }
+    }
+
+    fn update(&mut self, fraction: f64) {
+        if !self.enabled || self.started.elapsed() < Duration::from_secs(1) {
+            return;
+        }
+        let bar = self.bar.get_or_insert_with(|| {
+            let b = ProgressBar::with_draw_target(Some(1000), ProgressDrawTarget::stderr());
+            b.set_style(
+                ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% eta {eta}")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            b.set_message(self.name.clone());
+            b
+        });
+        bar.set_position((fraction * 1000.0) as u64);
+    }
+
+    fn finish(self) {
+        if let Some(b) = self.bar {
+            b.finish_and_clear();
+        }
+    }
 }
 
 fn run() -> Result<()> {
-    let cli = Cli::parse();
-    let known = builtins().with_context(|| {
-        format!(
-            "cannot list the built-in scenarios in {}",
-            builtin_dir().display()
-        )
-    })?;
-    if cli.list {
-        let width = known.iter().map(|(n, _)| n.len()).max().unwrap_or(0);
-        for (name, path) in &known {
-            let description = Scenario::load(path)
-                .map(|s| s.description)
-                .unwrap_or_else(|e| format!("(unreadable: {e})"));
+    let low = LowArgs::parse();
+    if low.list {
+        let names = Scenario::builtin_names();
+        let width = names.iter().map(|n| n.len()).max().unwrap_or(0);
+        for name in names {
+            let description = match Scenario::builtin(name, &Overrides::default()) {
+                Some(Ok(s)) => s.description,
+                Some(Err(e)) => format!("(unreadable: {e})"),
+                None => String::new(),
+            };
             println!("{name:width$}  {description}");
         }
         return Ok(());
     }
-    let mut files = Vec::new();
-    for word in &cli.scenarios {
-        files.extend(resolve(word, &known)?);
+    let hi = HiArgs::from_low(low)?;
+    ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed))
+        .context("cannot install the Ctrl-C handler")?;
+    for p in &hi.prepared {
+        run_one(p, &hi)?;
     }
-    // Check every scenario before running any, so a typo in the last one costs nothing.
-    let mut scenarios = Vec::with_capacity(files.len());
-    for file in &files {
-        let mut sc = Scenario::load(file)?;
-        if let Some(models) = &cli.models {
-            sc.models = models.clone();
-        }
-        if let Some(a) = &cli.airframe {
-            sc.airframe = a.clone();
-        }
-        if let Some(dt) = cli.dt {
-            sc.run.dt_s = dt;
-        }
-        if let Some(d) = cli.duration {
-            sc.run.duration_s = d;
-        }
-        sc.validate()
-            .context("after applying the command-line options")?;
-        scenarios.push(sc);
+    Ok(())
+}
+
+fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
+    let sc = &p.scenario;
+    let mut set = OutputSet::new(&hi.out)?;
+    let mut sink = Outputs {
+        csv: CsvParts::new(set.dir(), &sc.models, sc.ground.is_some())?,
+        figure: sc.models.iter().map(|m| (*m, Decimated::new())).collect(),
+    };
+    let mut progress = Progress::new(hi.progress, &sc.name);
+    let mut on_progress = |f: f64| progress.update(f);
+    let outcome = p.run(
+        &mut sink,
+        Hooks {
+            cancel: Some(&INTERRUPTED),
+            progress: Some(&mut on_progress),
+        },
+    );
+    progress.finish();
+    let outcome = outcome?;
+    let trajectories: Vec<Trajectory> = outcome
+        .runs
+        .iter()
+        .map(|r| Trajectory {
+            model: r.summary.model,
+            samples: sink
+                .figure
+                .iter()
+                .find(|(m, _)| *m == r.summary.model)
+                .map(|(_, d)| d.samples())
+                .unwrap_or_default(),
+            stopped: r.summary.stopped.clone(),
+            contact: r.summary.contact,
+        })
+        .collect();
+    let title = if sc.description.is_empty() {
+        sc.name.clone()
+    } else {
+        format!("{}: {}", sc.name, sc.description)
+    };
+    let figure = Figure {
+        title: &title,
+        duration_s: sc.run.duration_s,
+        trajectories: &trajectories,
+    };
+    let names = [
+        format!("{}.csv", sc.name),
+        format!("{}.svg", sc.name),
+        format!("{}.png", sc.name),
+        format!("{}.summary.md", sc.name),
+    ];
+    let plot_error = |name: &str, message: String| report::ReportError::Plot {
+        path: hi.out.join(name),
+        message,
+    };
+    let svg = report::svg(&figure).map_err(|m| plot_error(&names[1], m))?;
+    let png = report::png(&figure).map_err(|m| plot_error(&names[2], m))?;
+    let info = RunInfo {
+        name: &sc.name,
+        description: &sc.description,
+        airframe_label: sc.airframe.to_string(),
+        airframe: &outcome.airframe,
+        options: sc.run,
+        wall_time_s: outcome.wall_time.as_secs_f64(),
+        contact_rows: outcome.contact_rows(),
+        notes: &outcome.notes,
+        warnings: &outcome.warnings,
+    };
+    let summary = report::summary_markdown(&info, &outcome.comparison);
+    set.stage_file(&names[0], sink.csv.finish()?);
+    set.stage_bytes(&names[1], svg.as_bytes())?;
+    set.stage_bytes(&names[2], &png)?;
+    set.stage_bytes(&names[3], summary.as_bytes())?;
+    let paths = set.commit()?;
+    let steps = outcome
+        .runs
+        .iter()
+        .map(|r| r.summary.steps)
+        .max()
+        .unwrap_or(0);
+    println!(
+        "{}: {} model(s), {} steps each, simulated in {:.3} s",
+        sc.name,
+        outcome.runs.len(),
+        steps,
+        outcome.wall_time.as_secs_f64()
+    );
+    print!("{}", report::summary_table(&outcome.comparison));
+    if sc.ground.is_some() {
+        print!("{}", report::contact_table(&outcome.contact_rows()));
     }
-    for sc in &scenarios {
-        let outcome = sc.simulate()?;
-        let paths = report::write_all(&outcome, &cli.out)?;
-        println!(
-            "{}: {} model(s), {} steps each, simulated in {:.3} s",
-            sc.name,
-            outcome.trajectories.len(),
-            sc.run.steps().map(|(n, _)| n).unwrap_or(0),
-            outcome.wall_time.as_secs_f64()
-        );
-        print!("{}", report::summary_table(&outcome.trajectories));
-        if sc.ground.is_some() {
-            print!("{}", report::contact_table(&outcome.trajectories));
-        }
-        for note in &outcome.notes {
-            println!("note: {note}");
-        }
-        for p in &paths {
-            println!("  wrote {}", p.display());
-        }
+    for w in &outcome.warnings {
+        eprintln!("warning: {}: {w}", sc.name);
+    }
+    for note in &outcome.notes {
+        println!("note: {note}");
+    }
+    for p in &paths {
+        println!("  wrote {}", p.display());
     }
     Ok(())
 }

@@ -1,13 +1,13 @@
 //! Closed-loop control: a controller sees time, the measured state and a reference, and returns
 //! four throttles; it runs at its own rate (sample and hold) on any of the four models.
 
-pub mod pid;
+mod pid;
 
 pub use pid::{CascadedPid, PidGains};
 
+use crate::airframe::Throttles;
 use crate::frames::State;
-use crate::rotor::Throttles;
-use crate::sim::Contact;
+use crate::models::Contact;
 
 /// What the controller is asked to hold.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -30,10 +30,12 @@ pub struct Measurement {
     pub contact: Option<Contact>,
 }
 
-/// A controller.
-pub trait Controller {
+/// A controller. `Send`, so that closed-loop runs can go to other threads.
+pub trait Controller: Send {
     /// Its sample period, s: its output is held between updates.
     fn period_s(&self) -> f64;
+    /// Forgets everything learned so far (integrators, latches), as at its construction.
+    fn reset(&mut self);
     /// New throttles, absolute, each in [0, 1].
     fn update(&mut self, t_s: f64, measured: &Measurement, reference: &Reference) -> Throttles;
 }

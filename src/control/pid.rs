@@ -4,9 +4,8 @@
 //! conditional-integration anti-windup.
 
 use super::{Controller, Measurement, Reference};
-use crate::airframe::{Airframe, N_ROTORS};
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::frames::wrap_pi;
-use crate::rotor::Throttles;
 use nalgebra::{Matrix4, Vector3, Vector4};
 
 /// Gains and limits. Each loop is tuned for the reference airframe: rate loops at ~20 rad/s
@@ -104,6 +103,12 @@ impl CascadedPid {
 impl Controller for CascadedPid {
     fn period_s(&self) -> f64 {
         self.gains.period_s
+    }
+
+    fn reset(&mut self) {
+        self.climb_integral = 0.0;
+        self.rate_integral = Vector3::zeros();
+        self.motors_cut = false;
     }
 
     fn update(&mut self, _t_s: f64, measured: &Measurement, reference: &Reference) -> Throttles {

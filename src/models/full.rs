@@ -2,13 +2,14 @@
 //!
 //! `ṗ_earth = R v_body`, `q̇ = ½ q ⊗ ω`, `m (v̇ + ω × v) = F_B` (eq 11 corrected),
 //! `I ω̇ + ω × I ω = M_B` (eq 12 corrected), with the full inertia tensor, gravity
-//! `-m g` along earth z, and per-rotor thrust with the induced inflow ([`crate::rotor`]).
+//! `-m g` along earth z, and every other force from the [`Forces`] list (per-rotor thrust with
+//! the induced inflow first), the same list the rapier model applies.
 
 use super::{Analytic, ModelKind};
-use crate::airframe::Airframe;
+use crate::airframe::{Airframe, Throttles};
+use crate::forces::{Actuators, ForceContext, ForceOptions, Forces};
 use crate::frames::{EulerZyx, State, StateVector};
 use crate::integrate::OdeSystem;
-use crate::rotor::{rotor_wrench, Throttles};
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 
 /// `[x y z | q_w q_i q_j q_k | u v w | p q r]`.
@@ -18,6 +19,7 @@ pub type FullVector = SVector<f64, 13>;
 #[derive(Debug, Clone)]
 pub struct FullModel {
     airframe: Airframe,
+    forces: Forces,
     inertia_inv: Matrix3<f64>,
 }
 
@@ -31,10 +33,16 @@ pub struct BodyAccelerations {
 }
 
 impl FullModel {
-    /// The model of `airframe`.
+    /// The model of `airframe` in open air: rotor forces only.
     pub fn new(airframe: &Airframe) -> Self {
+        Self::with_forces(airframe, Forces::new(airframe, ForceOptions::default()))
+    }
+
+    /// The model of `airframe` under `forces` (plus gravity).
+    pub fn with_forces(airframe: &Airframe, forces: Forces) -> Self {
         Self {
             airframe: airframe.clone(),
+            forces,
             // Validated airframes have a positive-definite tensor, so this inverse exists.
             inertia_inv: airframe
                 .inertia_body_kgm2
@@ -43,17 +51,29 @@ impl FullModel {
         }
     }
 
-    /// Newton-Euler in body axes (eqs 11-25 corrected), given the rotation body → earth.
+    /// Newton-Euler in body axes (eqs 11-25 corrected) at time `t_s`, given the centre of
+    /// mass and the rotation body → earth.
     #[inline]
     pub fn accelerations(
         &self,
+        t_s: f64,
+        position_earth_m: &Vector3<f64>,
         r_earth_body: &Matrix3<f64>,
         velocity_body_mps: &Vector3<f64>,
         rates_body_radps: &Vector3<f64>,
         throttles: &Throttles,
     ) -> BodyAccelerations {
         let af = &self.airframe;
-        let wrench = rotor_wrench(af, throttles, velocity_body_mps, rates_body_radps);
+        let wrench = self.forces.wrench(&ForceContext {
+            t_s,
+            position_earth_m,
+            r_earth_body,
+            air_velocity_body_mps: velocity_body_mps,
+            rates_body_radps,
+            actuators: &Actuators {
+                throttles: *throttles,
+            },
+        });
         // Gravity in body axes: R^T (0, 0, -g) = (g sθ, -g cθ sφ, -g cθ cφ) (eqs 20-22).
         let g_body = r_earth_body.row(2).transpose() * -af.gravity_mps2;
         let w = rates_body_radps;
@@ -67,10 +87,22 @@ impl FullModel {
 
     /// The exact equations in Euler-angle form (eqs 5-10 with 14-36), on the flat
     /// `x y z φ θ ψ u v w p q r` vector: what the linear model's `A` and `B` linearise.
-    pub fn derivative_euler(&self, x: &StateVector, throttles: &Throttles) -> StateVector {
+    pub fn derivative_euler(
+        &self,
+        t_s: f64,
+        x: &StateVector,
+        throttles: &Throttles,
+    ) -> StateVector {
         let s = State::from_vector(x);
         let r = s.attitude.r_earth_body();
-        let acc = self.accelerations(&r, &s.velocity_body_mps, &s.rates_body_radps, throttles);
+        let acc = self.accelerations(
+            t_s,
+            &s.position_earth_m,
+            &r,
+            &s.velocity_body_mps,
+            &s.rates_body_radps,
+            throttles,
+        );
         let pos_dot = r * s.velocity_body_mps;
         let euler_dot = s.attitude.rate_matrix() * s.rates_body_radps;
         let mut d = StateVector::zeros();
@@ -91,14 +123,15 @@ impl OdeSystem for FullModel {
     type Input = Throttles;
 
     #[inline]
-    fn derivative(&self, x: &FullVector, throttles: &Throttles) -> FullVector {
+    fn derivative(&self, t_s: f64, x: &FullVector, throttles: &Throttles) -> FullVector {
         let q = quat_of(x);
         // Between RK4 stages q is slightly off unit length; normalising here keeps R a rotation.
         let q_earth_body = UnitQuaternion::new_normalize(q);
         let r = *q_earth_body.to_rotation_matrix().matrix();
+        let p = x.fixed_rows::<3>(0).into_owned();
         let v = x.fixed_rows::<3>(7).into_owned();
         let w = x.fixed_rows::<3>(10).into_owned();
-        let acc = self.accelerations(&r, &v, &w, throttles);
+        let acc = self.accelerations(t_s, &p, &r, &v, &w, throttles);
         let q_dot = q * Quaternion::from_imag(w) * 0.5;
         let pos_dot = r * v;
         let mut d = FullVector::zeros();

@@ -2,86 +2,77 @@
 //!
 //! A perturbation model about hover at yaw 0: `δẋ = A δx + B (δ - δ_0)` on the flat state
 //! `x y z φ θ ψ u v w p q r` ([`crate::frames::idx`]), where `δ_0` is hover trim. `A` and `B`
-//! are built from the airframe by [`hover_jacobians`]; for the reference airframe they are
-//! eq 61 with the corrections of the model notes (`(ṗ,p) = 4 f_w l_y²/I_x`,
-//! `(q̇,q) = 4 f_w l_x²/I_y`, `(ẇ,w) = 4 f_w/m`, row q̇ of B `± f_tδ l_x/I_y`).
+//! are the Jacobian of the exact model ([`FullModel`]) at hover, taken numerically by
+//! [`linearize`]: every force of the exact model is in them. For the reference airframe they
+//! are eq 61 with the corrections of the model notes (`(ṗ,p) = 4 f_w l_y²/I_x`,
+//! `(q̇,q) = 4 f_w l_x²/I_y`, `(ẇ,w) = 4 f_w/m`, row q̇ of B `± f_tδ l_x/I_y`);
+//! `tests/linearization.rs` checks them against the hand-derived matrices.
 
-use super::{Analytic, ModelKind};
-use crate::airframe::{Airframe, N_ROTORS};
-use crate::frames::{idx, State, StateVector};
+use super::{Analytic, FullModel, ModelKind};
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
+use crate::frames::{State, StateVector};
 use crate::integrate::OdeSystem;
-use crate::rotor::Throttles;
-use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
-use std::ops::AddAssign;
+use nalgebra::{SMatrix, Vector3, Vector4};
 
 /// State matrix, 12 × 12.
 pub type MatrixA = SMatrix<f64, 12, 12>;
 /// Input matrix, 12 × 4 (inputs: rotor throttles `δ_1..δ_4`).
 pub type MatrixB = SMatrix<f64, 12, N_ROTORS>;
 
-/// `A` and `B` of the exact model linearised at hover (yaw 0, at rest, throttles at trim).
-///
-/// Derived from the rotor model: each rotor's thrust `f_tδ δ_i + f_w (w + p y_i - q x_i)`
-/// acts at `r_i` (so its torque is `(y_i F_i, -x_i F_i, 0)`), gravity tilts with the attitude
-/// (`u̇ = gθ`, `v̇ = -gφ`), and `ω × v`, `ω × Iω` vanish to first order.
-pub fn hover_jacobians(airframe: &Airframe) -> (MatrixA, MatrixB) {
-    let m = airframe.mass_kg;
-    let g = airframe.gravity_mps2;
-    let inertia_inv = airframe
-        .inertia_body_kgm2
-        .try_inverse()
-        .unwrap_or_else(Matrix3::zeros);
+/// Step of the difference stencil, in the units of each state and input. With the
+/// fourth-order stencil the truncation error is `h⁴/30 |f⁽⁵⁾|` (~3e-12 for the gravity terms)
+/// and rounding adds `~1.5 ε |f| / h` (~2e-12): both far below the entries (>= 1e-2).
+const STENCIL_STEP: f64 = 1e-3;
+
+/// `∂f/∂s` at `s = 0` by the fourth-order central difference
+/// `(f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h`.
+fn derivative_along(f: impl Fn(f64) -> StateVector) -> StateVector {
+    let h = STENCIL_STEP;
+    (f(-2.0 * h) - f(-h) * 8.0 + f(h) * 8.0 - f(2.0 * h)) / (12.0 * h)
+}
+
+/// `A = ∂f/∂x` and `B = ∂f/∂δ` of the exact model's Euler-angle form at state `x0` and
+/// throttles `u0`.
+pub fn jacobians(model: &FullModel, x0: &StateVector, u0: &Throttles) -> (MatrixA, MatrixB) {
     let mut a = MatrixA::zeros();
-    // Kinematics at hover: R = I and T = I.
-    for (pos, vel) in [(idx::X, idx::U), (idx::Y, idx::V), (idx::Z, idx::W)] {
-        a[(pos, vel)] = 1.0;
-    }
-    for (angle, rate) in [
-        (idx::ROLL, idx::P),
-        (idx::PITCH, idx::Q),
-        (idx::YAW, idx::R),
-    ] {
-        a[(angle, rate)] = 1.0;
-    }
-    // Gravity in body axes, first order in the angles.
-    a[(idx::U, idx::PITCH)] = g;
-    a[(idx::V, idx::ROLL)] = -g;
-    // Inflow: ∂F_i/∂(w, p, q) = f_w (1, y_i, -x_i); force along z, torque (y_i, -x_i, 0) F_i;
-    // reaction torque ∂τ_z,i/∂(w, p, q) = s_i τ_zw (1, y_i, -x_i).
-    let mut d_force = Vector3::zeros(); // ∂F_z/∂(w, p, q)
-    let mut d_torque = Matrix3::zeros(); // rows τ_x τ_y τ_z, columns w p q
-    let mut b_force = Vector4::zeros();
-    let mut b_torque = SMatrix::<f64, 3, N_ROTORS>::zeros();
-    for (j, r) in airframe.rotors.iter().enumerate() {
-        let (x, y) = (r.position_body_m.x, r.position_body_m.y);
-        let dfi = Vector3::new(1.0, y, -x) * r.inflow_coeff_n_per_mps;
-        let arm = Vector3::new(y, -x, 0.0);
-        d_force += dfi;
-        d_torque += arm * dfi.transpose();
-        let dyaw = Vector3::new(1.0, y, -x) * (r.yaw_sign * r.inflow_yaw_torque_coeff_nm_per_mps);
-        d_torque.row_mut(2).add_assign(&dyaw.transpose());
-        b_force[j] = r.thrust_per_throttle_n;
-        let col = arm * r.thrust_per_throttle_n
-            + Vector3::new(0.0, 0.0, r.yaw_sign * r.yaw_torque_per_throttle_nm);
-        b_torque.set_column(j, &col);
-    }
-    let cols = [idx::W, idx::P, idx::Q];
-    let d_rates = inertia_inv * d_torque;
-    for (c, &col) in cols.iter().enumerate() {
-        a[(idx::W, col)] += d_force[c] / m;
-        for (k, row) in [idx::P, idx::Q, idx::R].into_iter().enumerate() {
-            a[(row, col)] += d_rates[(k, c)];
-        }
+    for j in 0..12 {
+        let col = derivative_along(|s| {
+            let mut x = *x0;
+            x[j] += s;
+            model.derivative_euler(0.0, &x, u0)
+        });
+        a.set_column(j, &col);
     }
     let mut b = MatrixB::zeros();
-    let b_rates = inertia_inv * b_torque;
     for j in 0..N_ROTORS {
-        b[(idx::W, j)] = b_force[j] / m;
-        for (k, row) in [idx::P, idx::Q, idx::R].into_iter().enumerate() {
-            b[(row, j)] = b_rates[(k, j)];
-        }
+        let col = derivative_along(|s| {
+            let mut u = *u0;
+            u[j] += s;
+            model.derivative_euler(0.0, x0, &u)
+        });
+        b.set_column(j, &col);
     }
-    (a, b)
+    (numerically_zero(a), numerically_zero(b))
+}
+
+/// Sets to 0 the entries below `1e-10` of the largest: the stencil's error (~3e-12 of an
+/// entry, see [`STENCIL_STEP`]) makes them indistinguishable from the exact zeros they
+/// stand for, and a structural zero (say `∂ẋ/∂x`) must not drive the model.
+fn numerically_zero<const R: usize, const C: usize>(
+    mut m: SMatrix<f64, R, C>,
+) -> SMatrix<f64, R, C> {
+    let floor = 1e-10 * m.amax();
+    m.iter_mut()
+        .filter(|v| v.abs() < floor)
+        .for_each(|v| *v = 0.0);
+    m
+}
+
+/// `A` and `B` of the exact model of `airframe` at hover (yaw 0, at rest, throttles at trim,
+/// open air).
+pub fn linearize(airframe: &Airframe) -> (MatrixA, MatrixB) {
+    let x0 = State::at_rest(Vector3::zeros()).to_vector();
+    jacobians(&FullModel::new(airframe), &x0, &airframe.hover_trim())
 }
 
 /// The linear model about one hover point.
@@ -96,7 +87,7 @@ pub struct LinearModel {
 impl LinearModel {
     /// Linearised about hover at `initial`'s position (yaw 0, at rest).
     pub fn about_hover(airframe: &Airframe, initial: &State) -> Self {
-        let (a, b) = hover_jacobians(airframe);
+        let (a, b) = linearize(airframe);
         let trim = airframe.hover_trim();
         Self {
             a,
@@ -122,7 +113,7 @@ impl OdeSystem for LinearModel {
     type Input = Throttles;
 
     #[inline]
-    fn derivative(&self, dx: &StateVector, throttles: &Throttles) -> StateVector {
+    fn derivative(&self, _t_s: f64, dx: &StateVector, throttles: &Throttles) -> StateVector {
         self.a * dx + self.b * (Vector4::from(*throttles) - self.trim)
     }
 }

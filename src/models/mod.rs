@@ -1,35 +1,91 @@
-//! The four dynamics models behind one interface.
+//! The four dynamics models behind one interface, and the ground contact they report.
 //!
 //! Every model takes the four throttles, held constant over a step, and reports the same
-//! [`State`]. The analytic models are [`OdeSystem`]s stepped by [`Rk4`] through
-//! [`Integrated`]; the rapier model steps its own physics world.
+//! [`State`]. The analytic models are [`OdeSystem`](crate::integrate::OdeSystem)s stepped by
+//! RK4 through [`Integrated`]; the rapier model steps its own physics world. `rapier` and
+//! `full` take their forces from one [`Forces`] list; the linear model's `A` and `B` are the
+//! Jacobian of `full` ([`linearize`]). A new model implements [`Model`] and gets a
+//! [`ModelKind`].
 
-pub mod full;
-pub mod linear;
-pub mod nonlinear;
-pub mod rapier;
+mod analytic;
+mod full;
+mod geometry;
+mod glam;
+mod linear;
+mod nonlinear;
+mod rapier;
 
-pub use self::rapier::{
-    ground_effect_factor, CollisionGeometry, GroundOptions, RapierModel, RapierOptions,
-};
-use crate::airframe::Airframe;
-use crate::frames::{State, YawUnwrap};
-use crate::integrate::{Integrator, OdeSystem, Rk4};
-use crate::rotor::Throttles;
+pub use analytic::{Analytic, Integrated};
+pub use full::{BodyAccelerations, FullModel, FullVector};
+pub use geometry::CollisionGeometry;
+pub use linear::{linearize, LinearModel, MatrixA, MatrixB};
+pub use nonlinear::NonlinearModel;
+pub use rapier::{GroundOptions, RapierModel, RapierOptions};
+
+use crate::airframe::{Airframe, Throttles};
+use crate::forces::{ForceOptions, Forces};
+use crate::frames::State;
 use std::fmt;
 use std::str::FromStr;
 
-/// A quadrotor model that can be stepped.
-pub trait Model {
+/// Ground contact of a model that has a ground.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Contact {
+    /// Some collider touches the ground.
+    pub in_contact: bool,
+    /// Total normal force from the ground, N.
+    pub normal_force_n: f64,
+    /// Depth of the deepest collider point below the ground, m (0 when above).
+    pub penetration_m: f64,
+}
+
+/// Ground-contact figures gathered at every step (not only at samples).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactStats {
+    /// Time of the first step that ends in contact after one that did not (a landing; a run
+    /// that starts on the ground has none until it leaves it), s.
+    pub touchdown_t_s: Option<f64>,
+    /// Speed of the centre of mass at the step before that, m/s.
+    pub touchdown_speed_mps: Option<f64>,
+    /// Largest total normal force, N.
+    pub peak_force_n: f64,
+    /// Deepest penetration of any collider, m.
+    pub max_penetration_m: f64,
+}
+
+/// A quadrotor model that can be stepped. `Send`, so that runs can go to other threads.
+pub trait Model: Send {
     /// Which model this is.
     fn kind(&self) -> ModelKind;
     /// The current state.
     fn state(&self) -> State;
-    /// Advance by `dt_s` seconds with `throttles` held constant.
-    fn step(&mut self, throttles: &Throttles, dt_s: f64);
+    /// Advance from time `t_s` by `dt_s` seconds with `throttles` held constant.
+    fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64);
+    /// Start again from `state` (at rest on the ground, in the air, anywhere).
+    fn reset(&mut self, state: &State);
     /// Ground contact after the last step; `None` for models without a ground.
-    fn contact(&self) -> Option<crate::sim::Contact> {
+    fn contact(&self) -> Option<Contact> {
         None
+    }
+}
+
+/// A borrowed model steps like the model itself (so a [`Simulator`](crate::sim::Simulator)
+/// can run a model it does not own).
+impl<T: Model + ?Sized> Model for &mut T {
+    fn kind(&self) -> ModelKind {
+        (**self).kind()
+    }
+    fn state(&self) -> State {
+        (**self).state()
+    }
+    fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
+        (**self).step(t_s, throttles, dt_s)
+    }
+    fn reset(&mut self, state: &State) {
+        (**self).reset(state)
+    }
+    fn contact(&self) -> Option<Contact> {
+        (**self).contact()
     }
 }
 
@@ -65,6 +121,11 @@ impl ModelKind {
             ModelKind::Linear => "linear",
         }
     }
+
+    /// True for the models that assume small angles (nonlinear, linear).
+    pub fn small_angle(&self) -> bool {
+        matches!(self, ModelKind::Nonlinear | ModelKind::Linear)
+    }
 }
 
 impl fmt::Display for ModelKind {
@@ -88,81 +149,37 @@ impl FromStr for ModelKind {
     }
 }
 
-/// Builds a model of `kind` for `airframe`, starting from `initial` (rapier with its default
-/// options: open air).
+/// Builds a model of `kind` for `airframe`, starting from `initial` (open air, no extra
+/// forces).
 pub fn build(kind: ModelKind, airframe: &Airframe, initial: &State) -> Box<dyn Model> {
     build_with(kind, airframe, initial, RapierOptions::default())
 }
 
-/// As [`build`], with the rapier world's options (substeps, ground); the analytic models
-/// ignore them.
+/// As [`build`], with the rapier world's options (substeps, ground). The ground's
+/// `ground_effect` enters the force list of both `rapier` and `full`; the small-angle models
+/// keep the paper's rotor forces alone.
 pub fn build_with(
     kind: ModelKind,
     airframe: &Airframe,
     initial: &State,
     rapier: RapierOptions,
 ) -> Box<dyn Model> {
+    let forces = Forces::new(
+        airframe,
+        ForceOptions {
+            ground_effect: rapier.ground.is_some_and(|g| g.ground_effect),
+        },
+    );
     match kind {
-        ModelKind::Rapier => Box::new(RapierModel::new(airframe, initial, rapier)),
-        ModelKind::Full => Box::new(Integrated::new(full::FullModel::new(airframe), initial)),
-        ModelKind::Nonlinear => Box::new(Integrated::new(
-            nonlinear::NonlinearModel::new(airframe),
+        ModelKind::Rapier => Box::new(RapierModel::with_forces(airframe, initial, rapier, forces)),
+        ModelKind::Full => Box::new(Integrated::new(
+            FullModel::with_forces(airframe, forces),
             initial,
         )),
+        ModelKind::Nonlinear => Box::new(Integrated::new(NonlinearModel::new(airframe), initial)),
         ModelKind::Linear => Box::new(Integrated::new(
-            linear::LinearModel::about_hover(airframe, initial),
+            LinearModel::about_hover(airframe, initial),
             initial,
         )),
-    }
-}
-
-/// An analytic model: an [`OdeSystem`] whose vector maps to and from [`State`].
-pub trait Analytic: OdeSystem<Input = Throttles> {
-    /// Which model this is.
-    fn kind(&self) -> ModelKind;
-    /// The model's vector for a state.
-    fn vector_of(&self, state: &State) -> Self::Vector;
-    /// The state for a model vector (yaw may be wrapped; [`Integrated`] unwraps it).
-    fn to_state(&self, x: &Self::Vector) -> State;
-}
-
-/// An analytic model stepped by RK4.
-#[derive(Debug, Clone)]
-pub struct Integrated<S: Analytic> {
-    /// The equations.
-    pub system: S,
-    x: S::Vector,
-    reported: State,
-    yaw: YawUnwrap,
-}
-
-impl<S: Analytic> Integrated<S> {
-    /// Starts `system` at `initial`.
-    pub fn new(system: S, initial: &State) -> Self {
-        let x = system.vector_of(initial);
-        Self {
-            reported: system.to_state(&x),
-            yaw: YawUnwrap::new(initial.attitude.yaw_rad),
-            system,
-            x,
-        }
-    }
-}
-
-impl<S: Analytic> Model for Integrated<S> {
-    fn kind(&self) -> ModelKind {
-        self.system.kind()
-    }
-
-    fn state(&self) -> State {
-        self.reported
-    }
-
-    #[inline]
-    fn step(&mut self, throttles: &Throttles, dt_s: f64) {
-        self.x = Rk4.step(&self.system, &self.x, throttles, dt_s);
-        let mut s = self.system.to_state(&self.x);
-        s.attitude.yaw_rad = self.yaw.unwrap(s.attitude.yaw_rad);
-        self.reported = s;
     }
 }

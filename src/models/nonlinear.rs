@@ -1,14 +1,15 @@
 //! The paper's small-angle nonlinear model (eqs 37-48), with the corrections of the model notes.
 //!
 //! Small angles (`c(β) = 1`, `s(β) = β`), diagonal inertia (eq 13), and the rotor forces and
-//! torques of eqs 26-36 summed per rotor ([`crate::rotor`]). Corrected: eq 44 has `-gφ`,
+//! torques of eqs 26-36 summed per rotor ([`rotor_wrench`]). The paper's model: the extra
+//! forces of the [`Forces`](crate::forces::Forces) list do not enter it. Corrected: eq 44 has `-gφ`,
 //! eq 45 has `-g` (z up).
 
 use super::{Analytic, ModelKind};
-use crate::airframe::Airframe;
+use crate::airframe::{Airframe, Throttles};
+use crate::forces::rotor_wrench;
 use crate::frames::{idx, State, StateVector};
 use crate::integrate::OdeSystem;
-use crate::rotor::{rotor_wrench, Throttles};
 use nalgebra::Vector3;
 
 /// The small-angle nonlinear model on `x y z φ θ ψ u v w p q r`.
@@ -33,7 +34,7 @@ impl OdeSystem for NonlinearModel {
     type Input = Throttles;
 
     #[inline]
-    fn derivative(&self, x: &StateVector, throttles: &Throttles) -> StateVector {
+    fn derivative(&self, _t_s: f64, x: &StateVector, throttles: &Throttles) -> StateVector {
         let (phi, theta, psi) = (x[idx::ROLL], x[idx::PITCH], x[idx::YAW]);
         let (u, v, w) = (x[idx::U], x[idx::V], x[idx::W]);
         let (p, q, r) = (x[idx::P], x[idx::Q], x[idx::R]);
@@ -43,7 +44,7 @@ impl OdeSystem for NonlinearModel {
         let g = af.gravity_mps2;
         // τ + τ_w and f_t + f_wz (eqs 26-29, 33-36), f_wx = f_wy = 0.
         let wrench = rotor_wrench(
-            af,
+            &af.rotors,
             throttles,
             &Vector3::new(u, v, w),
             &Vector3::new(p, q, r),

@@ -2,81 +2,23 @@
 //!
 //! Mass properties come from the [`Airframe`] (colliders have density 0, so they add no mass),
 //! gravity is `-g` along world z, gyroscopic forces are on, sleeping is off. Before each step
-//! the user forces are reset and every rotor's thrust (with its induced inflow, evaluated from
-//! the body's velocity at the start of the step) is applied at the rotor hub along body +z,
-//! with its reaction torque about body +z. rapier integrates with symplectic Euler, so its
-//! error against the RK4 models is first order in `dt`.
-//!
-//! rapier 0.36 computes in glam; [`convert`] is the one boundary to nalgebra.
+//! the user forces are reset and the sum of the [`Forces`] list (rotor thrust with its induced
+//! inflow, evaluated from the body's motion at the start of the step, and whatever else the
+//! list holds) is applied at the centre of mass as one force and one torque. rapier
+//! integrates with symplectic Euler, so its error against the RK4 models is first order in
+//! `dt`.
 
-use super::{Model, ModelKind};
-use crate::airframe::{Airframe, CollisionShape, Shape};
+use super::geometry::CollisionGeometry;
+use super::glam::{mat_to_rapier, rot_from_rapier, rot_to_rapier, vec_from_rapier, vec_to_rapier};
+use super::{Contact, Model, ModelKind};
+use crate::airframe::{Airframe, Throttles};
+use crate::forces::{Actuators, ForceContext, ForceOptions, Forces};
 use crate::frames::{EulerZyx, State, YawUnwrap};
-use crate::rotor::{rotor_loads, Throttles};
-use crate::sim::Contact;
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, MassProperties, PhysicsWorld, RigidBodyBuilder,
-    RigidBodyHandle, SharedShape,
+    RigidBodyHandle,
 };
-
-/// The glam ↔ nalgebra boundary.
-pub mod convert {
-    use nalgebra::{Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
-    use rapier3d::math::{Matrix, Pose, Rotation, Vector};
-
-    /// nalgebra vector → rapier vector.
-    #[inline]
-    pub fn vec_to_rapier(v: &Vector3<f64>) -> Vector {
-        Vector::new(v.x, v.y, v.z)
-    }
-
-    /// nalgebra 3×3 matrix → rapier matrix.
-    #[inline]
-    pub fn mat_to_rapier(m: &Matrix3<f64>) -> Matrix {
-        // Both are column-major.
-        Matrix::from_cols_array(&[
-            m[(0, 0)],
-            m[(1, 0)],
-            m[(2, 0)],
-            m[(0, 1)],
-            m[(1, 1)],
-            m[(2, 1)],
-            m[(0, 2)],
-            m[(1, 2)],
-            m[(2, 2)],
-        ])
-    }
-
-    /// rapier vector → nalgebra vector.
-    #[inline]
-    pub fn vec_from_rapier(v: Vector) -> Vector3<f64> {
-        Vector3::new(v.x, v.y, v.z)
-    }
-
-    /// nalgebra rotation → rapier rotation.
-    #[inline]
-    pub fn rot_to_rapier(q: &UnitQuaternion<f64>) -> Rotation {
-        Rotation::from_xyzw(q.i, q.j, q.k, q.w)
-    }
-
-    /// rapier rotation → nalgebra rotation.
-    #[inline]
-    pub fn rot_from_rapier(q: &Rotation) -> UnitQuaternion<f64> {
-        UnitQuaternion::new_normalize(Quaternion::new(q.w, q.x, q.y, q.z))
-    }
-
-    /// nalgebra isometry → rapier pose.
-    #[inline]
-    pub fn pose_to_rapier(p: &Isometry3<f64>) -> Pose {
-        Pose::from_parts(
-            vec_to_rapier(&p.translation.vector),
-            rot_to_rapier(&p.rotation),
-        )
-    }
-}
-
-use convert::*;
 
 /// Settings of the rapier world.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -90,8 +32,6 @@ pub struct RapierOptions {
     pub substeps: usize,
     /// Gyroscopic term `ω × Iω` (default on; off only to show its effect, as `tests/torque_free.rs` does).
     pub gyroscopic: bool,
-    /// Apply the rotor forces (default on; off for the bare-body benchmark).
-    pub rotor_forces: bool,
     /// A ground plane at z = 0 (default none: open air).
     pub ground: Option<GroundOptions>,
 }
@@ -108,16 +48,6 @@ pub struct GroundOptions {
     pub ground_effect: bool,
 }
 
-/// Cheeseman-Bennett ground effect: thrust near the ground over thrust far from it,
-/// `1 / (1 - (R / 4z)²)` for a rotor of radius `R` at height `z`. The formula diverges as
-/// `z → R/4`; below `z = R/2` it is held at its value there (4/3), the usual limit of its
-/// validity. Far from the ground it tends to 1 (1.0006 at z = 10 R).
-pub fn ground_effect_factor(radius_m: f64, height_m: f64) -> f64 {
-    let z = height_m.max(0.5 * radius_m);
-    let k = radius_m / (4.0 * z);
-    1.0 / (1.0 - k * k)
-}
-
 impl Default for GroundOptions {
     fn default() -> Self {
         Self {
@@ -128,78 +58,11 @@ impl Default for GroundOptions {
     }
 }
 
-/// A collision primitive as a parry shape, with its pose in the base-link frame (URDF
-/// cylinders run along z, parry's along y: the pose turns y onto z).
-fn collision_shape(c: &CollisionShape) -> (SharedShape, Isometry3<f64>) {
-    let turn = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
-    match c.shape {
-        Shape::Box { size_m } => (
-            SharedShape::cuboid(size_m.x / 2.0, size_m.y / 2.0, size_m.z / 2.0),
-            c.pose_base,
-        ),
-        Shape::Sphere { radius_m } => (SharedShape::ball(radius_m), c.pose_base),
-        Shape::Cylinder { radius_m, length_m } => (
-            SharedShape::cylinder(length_m / 2.0, radius_m),
-            c.pose_base * turn,
-        ),
-        Shape::Capsule { radius_m, length_m } => (
-            SharedShape::capsule_z(length_m / 2.0, radius_m),
-            c.pose_base,
-        ),
-    }
-}
-
-/// The airframe's collision primitives as parry shapes, built once: rapier's compound
-/// collider, and the lowest point of the geometry for any state.
-#[derive(Clone)]
-pub struct CollisionGeometry {
-    com_base_m: Vector3<f64>,
-    parts: Vec<(SharedShape, Isometry3<f64>)>,
-}
-
-impl CollisionGeometry {
-    /// The shapes of `airframe`'s `<collision>` elements.
-    pub fn new(airframe: &Airframe) -> Self {
-        Self {
-            com_base_m: airframe.com_base_m,
-            parts: airframe.collision.iter().map(collision_shape).collect(),
-        }
-    }
-
-    /// All primitives as one compound shape in the base-link frame (`None` without any).
-    fn compound(&self) -> Option<SharedShape> {
-        (!self.parts.is_empty()).then(|| {
-            SharedShape::compound(
-                self.parts
-                    .iter()
-                    .map(|(shape, pose)| (pose_to_rapier(pose), shape.clone()))
-                    .collect(),
-            )
-        })
-    }
-
-    /// Elevation of the lowest point of the geometry in `state`, m (`None` without collision
-    /// geometry). Taken per primitive: a compound's own bounding box is loose once tilted. A
-    /// model without a ground is valid while this is > 0.
-    pub fn lowest_point_m(&self, state: &State) -> Option<f64> {
-        let q = state.attitude.q_earth_body();
-        let base = Isometry3::from_parts(
-            Translation3::from(state.position_earth_m - q * self.com_base_m),
-            q,
-        );
-        self.parts
-            .iter()
-            .map(|(shape, pose)| shape.compute_aabb(&pose_to_rapier(&(base * pose))).mins.z)
-            .reduce(f64::min)
-    }
-}
-
 impl Default for RapierOptions {
     fn default() -> Self {
         Self {
             substeps: 4,
             gyroscopic: true,
-            rotor_forces: true,
             ground: None,
         }
     }
@@ -209,6 +72,7 @@ impl Default for RapierOptions {
 pub struct RapierModel {
     airframe: Airframe,
     options: RapierOptions,
+    forces: Forces,
     world: PhysicsWorld,
     body: RigidBodyHandle,
     geometry: CollisionGeometry,
@@ -219,8 +83,26 @@ pub struct RapierModel {
 }
 
 impl RapierModel {
-    /// One dynamic body for `airframe`, centre of mass at `initial`'s position.
+    /// One dynamic body for `airframe`, centre of mass at `initial`'s position, under the
+    /// rotor forces (and ground effect when the options' ground asks for it).
     pub fn new(airframe: &Airframe, initial: &State, options: RapierOptions) -> Self {
+        let forces = Forces::new(
+            airframe,
+            ForceOptions {
+                ground_effect: options.ground.is_some_and(|g| g.ground_effect),
+            },
+        );
+        Self::with_forces(airframe, initial, options, forces)
+    }
+
+    /// As [`RapierModel::new`], under `forces` (plus gravity and contact);
+    /// [`Forces::none`] gives a bare body.
+    pub fn with_forces(
+        airframe: &Airframe,
+        initial: &State,
+        options: RapierOptions,
+        forces: Forces,
+    ) -> Self {
         let mut world = PhysicsWorld::new();
         world.gravity = vec_to_rapier(&Vector3::new(0.0, 0.0, -airframe.gravity_mps2));
         world.integration_parameters.num_solver_iterations = options.substeps.max(1);
@@ -288,6 +170,7 @@ impl RapierModel {
         let mut model = Self {
             airframe: airframe.clone(),
             options,
+            forces,
             world,
             body,
             geometry,
@@ -369,44 +252,40 @@ impl Model for RapierModel {
         self.reported
     }
 
-    fn step(&mut self, throttles: &Throttles, dt_s: f64) {
+    fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
         let s = self.reported;
         let rb = &mut self.world.bodies[self.body];
         rb.reset_forces(false);
         rb.reset_torques(false);
-        if self.options.rotor_forces {
-            let q_earth_body = rot_from_rapier(rb.rotation());
-            let com_earth = s.position_earth_m;
-            let loads = rotor_loads(
-                &self.airframe,
-                throttles,
-                &s.velocity_body_mps,
-                &s.rates_body_radps,
-            );
-            let z_earth = q_earth_body * Vector3::z();
-            let mut yaw_total = 0.0;
-            let ground_effect = self.options.ground.is_some_and(|g| g.ground_effect);
-            for (rotor, load) in self.airframe.rotors.iter().zip(loads) {
-                let hub_earth = com_earth + q_earth_body * rotor.position_body_m;
-                let factor = match rotor.radius_m {
-                    Some(radius) if ground_effect => ground_effect_factor(radius, hub_earth.z),
-                    _ => 1.0,
-                };
-                rb.add_force_at_point(
-                    vec_to_rapier(&(z_earth * (load.thrust_n * factor))),
-                    vec_to_rapier(&hub_earth),
-                    false,
-                );
-                yaw_total += load.yaw_torque_nm;
-            }
-            rb.add_torque(vec_to_rapier(&(z_earth * yaw_total)), false);
-        }
+        let q_earth_body = rot_from_rapier(rb.rotation());
+        let r_earth_body = *q_earth_body.to_rotation_matrix().matrix();
+        let wrench = self.forces.wrench(&ForceContext {
+            t_s,
+            position_earth_m: &s.position_earth_m,
+            r_earth_body: &r_earth_body,
+            air_velocity_body_mps: &s.velocity_body_mps,
+            rates_body_radps: &s.rates_body_radps,
+            actuators: &Actuators {
+                throttles: *throttles,
+            },
+        });
+        rb.add_force(vec_to_rapier(&(r_earth_body * wrench.force_body_n)), false);
+        rb.add_torque(
+            vec_to_rapier(&(r_earth_body * wrench.torque_body_nm)),
+            false,
+        );
         self.world.integration_parameters.dt = dt_s;
         self.world.step();
         let mut next = self.read_state();
         next.attitude.yaw_rad = self.yaw.unwrap(next.attitude.yaw_rad);
         self.reported = next;
         self.contact = self.read_contact(&next, dt_s);
+    }
+
+    fn reset(&mut self, state: &State) {
+        // A new world: nothing of the old one (contact pairs, warm-start impulses) carries
+        // over, so a reset run repeats a fresh one bit for bit.
+        *self = Self::with_forces(&self.airframe, state, self.options, self.forces.clone());
     }
 
     fn contact(&self) -> Option<Contact> {

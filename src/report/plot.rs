@@ -3,14 +3,26 @@
 //! PNG renders on a machine with no system fonts.
 
 use crate::models::ModelKind;
-use crate::scenario::Outcome;
+use crate::sim::Trajectory;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::sync::Once;
 
 /// Figure size, pixels.
-pub const SIZE: (u32, u32) = (1400, 1000);
+pub const FIGURE_SIZE: (u32, u32) = (1400, 1000);
+const SIZE: (u32, u32) = FIGURE_SIZE;
+
+/// What a figure shows.
+#[derive(Debug, Clone, Copy)]
+pub struct Figure<'a> {
+    /// Title: scenario name and description.
+    pub title: &'a str,
+    /// Time axis end, s.
+    pub duration_s: f64,
+    /// One line per model (a decimated copy is enough).
+    pub trajectories: &'a [Trajectory],
+}
 
 const FONT: &str = "sans-serif";
 
@@ -34,7 +46,7 @@ fn color(kind: ModelKind) -> RGBColor {
 }
 
 /// (panel title, y label, value of a sample).
-type Panel = (&'static str, &'static str, fn(&crate::State) -> f64);
+type Panel = (&'static str, &'static str, fn(&crate::frames::State) -> f64);
 
 const PANELS: [Panel; 4] = [
     ("Roll φ", "roll (deg)", |s| {
@@ -47,31 +59,31 @@ const PANELS: [Panel; 4] = [
     ("Elevation z", "elevation (m)", |s| s.position_earth_m.z),
 ];
 
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, outcome: &Outcome) -> Result<(), String>
+fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, fig: &Figure<'_>) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
     let e = |err: DrawingAreaErrorKind<DB::ErrorType>| err.to_string();
     root.fill(&WHITE).map_err(e)?;
-    let sc = &outcome.scenario;
-    let title = if sc.description.is_empty() {
-        sc.name.clone()
+    let root = root.titled(fig.title, (FONT, 26)).map_err(e)?;
+    let t_end = if fig.duration_s.is_finite() && fig.duration_s > 0.0 {
+        fig.duration_s
     } else {
-        format!("{}: {}", sc.name, sc.description)
+        1.0
     };
-    let root = root.titled(&title, (FONT, 26)).map_err(e)?;
-    let t_end = sc.run.duration_s.max(sc.run.dt_s);
     let x_decimals = if t_end <= 5.0 { 1 } else { 0 };
     for (area, (panel_title, y_label, value)) in root.split_evenly((2, 2)).into_iter().zip(PANELS) {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for t in &outcome.trajectories {
+        for t in fig.trajectories {
             for s in &t.samples {
                 let v = value(&s.state);
                 lo = lo.min(v);
                 hi = hi.max(v);
             }
         }
-        if !lo.is_finite() || !hi.is_finite() {
+        // A range plotters cannot divide into ticks (none, or past ±1e150, where the span
+        // overflows): a unit range, the values off the figure.
+        if !(lo.is_finite() && hi.is_finite() && lo.abs().max(hi.abs()) < 1e150) {
             lo = -1.0;
             hi = 1.0;
         }
@@ -103,7 +115,7 @@ where
             .axis_desc_style((FONT, 17))
             .draw()
             .map_err(e)?;
-        for t in &outcome.trajectories {
+        for t in fig.trajectories {
             let c = color(t.model);
             // Models that agree overlap exactly: draw the later ones thinner, linear dashed.
             // (Thin strokes: the bitmap backend joins thick segments with unlimited miters,
@@ -130,7 +142,7 @@ where
         }
         if panel_title.starts_with("Elevation") {
             // Touch-down markers: where a model with a ground first touched it (after t = 0).
-            for t in &outcome.trajectories {
+            for t in fig.trajectories {
                 let Some(td) = t
                     .contact
                     .and_then(|c| c.touchdown_t_s)
@@ -180,24 +192,24 @@ where
 }
 
 /// The figure as SVG text.
-pub fn svg(outcome: &Outcome) -> Result<String, String> {
+pub fn svg(fig: &Figure<'_>) -> Result<String, String> {
     register_font()?;
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, SIZE).into_drawing_area();
-        draw(root, outcome)?;
+        draw(root, fig)?;
     }
     Ok(out)
 }
 
 /// The figure as PNG bytes.
-pub fn png(outcome: &Outcome) -> Result<Vec<u8>, String> {
+pub fn png(fig: &Figure<'_>) -> Result<Vec<u8>, String> {
     register_font()?;
     let (w, h) = SIZE;
     let mut rgb = vec![0u8; (w * h * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
-        draw(root, outcome)?;
+        draw(root, fig)?;
     }
     let mut bytes = Vec::new();
     {

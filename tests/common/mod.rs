@@ -2,10 +2,11 @@
 #![allow(dead_code)]
 
 use nalgebra::Vector3;
+use quadsim::airframe::Airframe;
+use quadsim::frames::State;
+use quadsim::input::{Channel, InputSchedule, Pulse};
 use quadsim::models::{build, ModelKind};
-use quadsim::{
-    airframe, run, Airframe, Channel, InputSchedule, Pulse, RunOptions, State, Trajectory,
-};
+use quadsim::sim::{run, RunOptions, Trajectory};
 use std::path::PathBuf;
 
 /// A file in `models/`.
@@ -17,7 +18,7 @@ pub fn model_path(name: &str) -> PathBuf {
 
 /// The reference airframe of the model notes.
 pub fn reference() -> Airframe {
-    airframe::urdf::load(&model_path("quadrotor.urdf")).expect("models/quadrotor.urdf loads")
+    Airframe::from_urdf(&model_path("quadrotor.urdf")).expect("models/quadrotor.urdf loads")
 }
 
 /// Start of every paper experiment: at rest, level, 10 m up.

@@ -1,0 +1,120 @@
+//! One force pipeline: every force and torque on the body other than gravity and contact.
+//!
+//! A [`BodyForce`] adds its force and torque about the centre of mass, in body axes, to a
+//! [`BodyWrench`] from a [`ForceContext`]: the state, the air-relative body velocity, time and
+//! the actuator state. [`Forces`] is the list of them that the `rapier` and `full` models both
+//! consume (RotorPy's `compute_body_wrench`), so every contribution is cross-validated rapier
+//! against full with no extra code, and the linear model's `A` and `B` (a Jacobian of `full`)
+//! include it too. To add a force: implement [`BodyForce`] in its own file here, and add it in
+//! [`Forces::new`] behind an option whose default leaves it out.
+
+mod ground_effect;
+mod rotor;
+
+pub use ground_effect::{ground_effect_factor, GroundEffect};
+pub use rotor::{hub_inflow_mps, rotor_loads, rotor_wrench, RotorLoad, RotorThrust};
+
+use crate::airframe::{Airframe, Throttles};
+use nalgebra::{Matrix3, Vector3};
+use std::sync::Arc;
+
+/// Force and torque about the centre of mass, body axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyWrench {
+    /// Force, body axes, N.
+    pub force_body_n: Vector3<f64>,
+    /// Torque about the centre of mass, body axes, N·m.
+    pub torque_body_nm: Vector3<f64>,
+}
+
+impl BodyWrench {
+    /// No force, no torque.
+    pub fn zero() -> Self {
+        Self {
+            force_body_n: Vector3::zeros(),
+            torque_body_nm: Vector3::zeros(),
+        }
+    }
+
+    /// Adds a force acting at `point_body_m` (relative to the centre of mass, body axes).
+    #[inline]
+    pub fn add_force_at(&mut self, force_body_n: &Vector3<f64>, point_body_m: &Vector3<f64>) {
+        self.force_body_n += force_body_n;
+        self.torque_body_nm += point_body_m.cross(force_body_n);
+    }
+}
+
+/// The actuators' state: what a force may depend on besides the body's motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Actuators {
+    /// Throttles held over the step, 0..1, quadsim's rotor numbering.
+    pub throttles: Throttles,
+}
+
+/// What a force is computed from.
+#[derive(Debug, Clone, Copy)]
+pub struct ForceContext<'a> {
+    /// Simulated time, s.
+    pub t_s: f64,
+    /// Centre of mass, earth frame, m.
+    pub position_earth_m: &'a Vector3<f64>,
+    /// Rotation body → earth (`R_zyx`).
+    pub r_earth_body: &'a Matrix3<f64>,
+    /// Velocity of the centre of mass relative to the air, body axes, m/s (no wind: the
+    /// velocity itself).
+    pub air_velocity_body_mps: &'a Vector3<f64>,
+    /// Angular velocity, body axes, rad/s.
+    pub rates_body_radps: &'a Vector3<f64>,
+    /// Throttles (and, later, rotor speeds).
+    pub actuators: &'a Actuators,
+}
+
+/// Something that pushes on the body: adds its force and torque about the centre of mass.
+pub trait BodyForce: Send + Sync + std::fmt::Debug {
+    /// Adds this contribution, body axes, to `wrench`.
+    fn add_to(&self, ctx: &ForceContext<'_>, wrench: &mut BodyWrench);
+}
+
+/// Which optional forces to include.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ForceOptions {
+    /// Cheeseman-Bennett ground effect on every rotor with a radius (default off).
+    pub ground_effect: bool,
+}
+
+/// The forces on one airframe, in the order they are added.
+#[derive(Debug, Clone)]
+pub struct Forces {
+    list: Vec<Arc<dyn BodyForce>>,
+}
+
+impl Forces {
+    /// Rotor thrust and reaction torque with the induced inflow, then the options' extras.
+    pub fn new(airframe: &Airframe, options: ForceOptions) -> Self {
+        let mut list: Vec<Arc<dyn BodyForce>> = vec![Arc::new(RotorThrust::new(airframe))];
+        if options.ground_effect {
+            list.push(Arc::new(GroundEffect::new(airframe)));
+        }
+        Self { list }
+    }
+
+    /// No force at all (a bare body).
+    pub fn none() -> Self {
+        Self { list: Vec::new() }
+    }
+
+    /// Adds a force of the caller's.
+    pub fn push(&mut self, force: Arc<dyn BodyForce>) {
+        self.list.push(force);
+    }
+
+    /// The sum of every contribution.
+    #[inline]
+    pub fn wrench(&self, ctx: &ForceContext<'_>) -> BodyWrench {
+        let mut w = BodyWrench::zero();
+        for f in &self.list {
+            f.add_to(ctx, &mut w);
+        }
+        w
+    }
+}

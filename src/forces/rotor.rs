@@ -1,0 +1,116 @@
+//! Rotor thrust and reaction torque with the induced disturbance.
+//!
+//! Rotor i makes thrust `F_i = f_tδ δ_i + f_w (w + p y_i - q x_i)` along body +z at its hub
+//! (the inflow is the body-z component of the hub velocity `v + ω × r_i`, eq 32, with `v`
+//! relative to the air), and a reaction torque `s_i (τ_zδ δ_i + τ_zw (w + p y_i - q x_i))`
+//! about body +z. Summing gives eqs 26-29 (eq 29 with the sign `s_i` the printed sum lacks)
+//! and 33-36. A rotor at throttle 0 (or below) is stopped and exerts nothing: the inflow term
+//! is the sensitivity of a turning rotor's thrust, not a force on a stopped one.
+
+use super::{BodyForce, BodyWrench, ForceContext};
+use crate::airframe::{Airframe, Rotor, Throttles, N_ROTORS};
+use nalgebra::Vector3;
+
+/// Velocity of each hub along body z: `w + p y_i - q x_i` (eq 32), m/s.
+#[inline]
+pub fn hub_inflow_mps(
+    rotors: &[Rotor; N_ROTORS],
+    velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+) -> [f64; N_ROTORS] {
+    rotors.each_ref().map(|r| {
+        velocity_body_mps.z + rates_body_radps.x * r.position_body_m.y
+            - rates_body_radps.y * r.position_body_m.x
+    })
+}
+
+/// What one rotor exerts: thrust along body +z at its hub, and reaction torque about body +z.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RotorLoad {
+    /// Thrust `f_tδ δ_i + f_w (w + p y_i - q x_i)`, N.
+    pub thrust_n: f64,
+    /// Reaction torque `s_i (τ_zδ δ_i + τ_zw (w + p y_i - q x_i))`, N·m.
+    pub yaw_torque_nm: f64,
+}
+
+/// Thrust and reaction torque of each rotor, with the induced inflow.
+#[inline]
+pub fn rotor_loads(
+    rotors: &[Rotor; N_ROTORS],
+    throttles: &Throttles,
+    velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+) -> [RotorLoad; N_ROTORS] {
+    let inflow = hub_inflow_mps(rotors, velocity_body_mps, rates_body_radps);
+    let mut out = [RotorLoad::default(); N_ROTORS];
+    for (i, r) in rotors.iter().enumerate() {
+        if throttles[i] <= 0.0 {
+            // Throttle 0 is a stopped rotor: no thrust, no torque, no inflow term.
+            continue;
+        }
+        out[i] = RotorLoad {
+            thrust_n: r.thrust_per_throttle_n * throttles[i] + r.inflow_coeff_n_per_mps * inflow[i],
+            yaw_torque_nm: r.yaw_sign
+                * (r.yaw_torque_per_throttle_nm * throttles[i]
+                    + r.inflow_yaw_torque_coeff_nm_per_mps * inflow[i]),
+        };
+    }
+    out
+}
+
+/// Adds the rotors' force and torque about the centre of mass to `w`.
+#[inline]
+fn add_loads(rotors: &[Rotor; N_ROTORS], loads: &[RotorLoad; N_ROTORS], w: &mut BodyWrench) {
+    for (r, load) in rotors.iter().zip(loads) {
+        w.force_body_n.z += load.thrust_n;
+        // r × (0, 0, F) = (y F, -x F, 0), plus the reaction torque about z.
+        w.torque_body_nm += Vector3::new(
+            r.position_body_m.y * load.thrust_n,
+            -r.position_body_m.x * load.thrust_n,
+            load.yaw_torque_nm,
+        );
+    }
+}
+
+/// Total rotor force and torque about the centre of mass (no gravity).
+#[inline]
+pub fn rotor_wrench(
+    rotors: &[Rotor; N_ROTORS],
+    throttles: &Throttles,
+    velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+) -> BodyWrench {
+    let loads = rotor_loads(rotors, throttles, velocity_body_mps, rates_body_radps);
+    let mut w = BodyWrench::zero();
+    add_loads(rotors, &loads, &mut w);
+    w
+}
+
+/// The rotors as a [`BodyForce`]: thrust and reaction torque, inflow from the air-relative
+/// velocity.
+#[derive(Debug, Clone)]
+pub struct RotorThrust {
+    rotors: [Rotor; N_ROTORS],
+}
+
+impl RotorThrust {
+    /// The rotors of `airframe`.
+    pub fn new(airframe: &Airframe) -> Self {
+        Self {
+            rotors: airframe.rotors.clone(),
+        }
+    }
+}
+
+impl BodyForce for RotorThrust {
+    #[inline]
+    fn add_to(&self, ctx: &ForceContext<'_>, wrench: &mut BodyWrench) {
+        let loads = rotor_loads(
+            &self.rotors,
+            &ctx.actuators.throttles,
+            ctx.air_velocity_body_mps,
+            ctx.rates_body_radps,
+        );
+        add_loads(&self.rotors, &loads, wrench);
+    }
+}

@@ -1,0 +1,66 @@
+//! An analytic model (an ODE on a flat vector) stepped by RK4, behind the [`Model`] interface.
+
+use super::{Model, ModelKind};
+use crate::airframe::Throttles;
+use crate::frames::{State, YawUnwrap};
+use crate::integrate::{Integrator, OdeSystem, Rk4};
+
+/// An analytic model: an [`OdeSystem`] whose vector maps to and from [`State`].
+pub trait Analytic: OdeSystem<Input = Throttles> + Send {
+    /// Which model this is.
+    fn kind(&self) -> ModelKind;
+    /// The model's vector for a state.
+    fn vector_of(&self, state: &State) -> Self::Vector;
+    /// The state for a model vector (yaw may be wrapped; [`Integrated`] unwraps it).
+    fn to_state(&self, x: &Self::Vector) -> State;
+}
+
+/// An analytic model stepped by RK4.
+#[derive(Debug, Clone)]
+pub struct Integrated<S: Analytic> {
+    /// The equations.
+    pub system: S,
+    x: S::Vector,
+    reported: State,
+    yaw: YawUnwrap,
+}
+
+impl<S: Analytic> Integrated<S> {
+    /// Starts `system` at `initial`.
+    pub fn new(system: S, initial: &State) -> Self {
+        let x = system.vector_of(initial);
+        Self {
+            reported: system.to_state(&x),
+            yaw: YawUnwrap::new(initial.attitude.yaw_rad),
+            system,
+            x,
+        }
+    }
+}
+
+impl<S: Analytic> Model for Integrated<S>
+where
+    S::Vector: Send,
+{
+    fn kind(&self) -> ModelKind {
+        self.system.kind()
+    }
+
+    fn state(&self) -> State {
+        self.reported
+    }
+
+    #[inline]
+    fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
+        self.x = Rk4.step(&self.system, t_s, &self.x, throttles, dt_s);
+        let mut s = self.system.to_state(&self.x);
+        s.attitude.yaw_rad = self.yaw.unwrap(s.attitude.yaw_rad);
+        self.reported = s;
+    }
+
+    fn reset(&mut self, state: &State) {
+        self.x = self.system.vector_of(state);
+        self.reported = self.system.to_state(&self.x);
+        self.yaw = YawUnwrap::new(state.attitude.yaw_rad);
+    }
+}

@@ -1,0 +1,81 @@
+//! The airframe's collision primitives as parry shapes, built once: the rapier model's
+//! compound collider, and the lowest point of the geometry, which tells where a model
+//! without a ground would have reached it.
+
+use super::glam::pose_to_rapier;
+use crate::airframe::{Airframe, CollisionShape, Shape};
+use crate::frames::State;
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use rapier3d::prelude::SharedShape;
+
+/// A collision primitive as a parry shape, with its pose in the base-link frame (URDF
+/// cylinders run along z, parry's along y: the pose turns y onto z).
+fn collision_shape(c: &CollisionShape) -> (SharedShape, Isometry3<f64>) {
+    let turn = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    match c.shape {
+        Shape::Box { size_m } => (
+            SharedShape::cuboid(size_m.x / 2.0, size_m.y / 2.0, size_m.z / 2.0),
+            c.pose_base,
+        ),
+        Shape::Sphere { radius_m } => (SharedShape::ball(radius_m), c.pose_base),
+        Shape::Cylinder { radius_m, length_m } => (
+            SharedShape::cylinder(length_m / 2.0, radius_m),
+            c.pose_base * turn,
+        ),
+        Shape::Capsule { radius_m, length_m } => (
+            SharedShape::capsule_z(length_m / 2.0, radius_m),
+            c.pose_base,
+        ),
+    }
+}
+
+/// The airframe's collision primitives as parry shapes, built once: rapier's compound
+/// collider, and the lowest point of the geometry for any state.
+#[derive(Clone)]
+pub struct CollisionGeometry {
+    com_base_m: Vector3<f64>,
+    parts: Vec<(SharedShape, Isometry3<f64>)>,
+}
+
+impl CollisionGeometry {
+    /// The shapes of `airframe`'s `<collision>` elements.
+    pub fn new(airframe: &Airframe) -> Self {
+        Self {
+            com_base_m: airframe.com_base_m,
+            parts: airframe.collision.iter().map(collision_shape).collect(),
+        }
+    }
+
+    /// All primitives as one compound shape in the base-link frame (`None` without any).
+    pub(crate) fn compound(&self) -> Option<SharedShape> {
+        (!self.parts.is_empty()).then(|| {
+            SharedShape::compound(
+                self.parts
+                    .iter()
+                    .map(|(shape, pose)| (pose_to_rapier(pose), shape.clone()))
+                    .collect(),
+            )
+        })
+    }
+
+    /// Elevation of the lowest point of the geometry in `state`, m (`None` without collision
+    /// geometry). Taken per primitive: a compound's own bounding box is loose once tilted. A
+    /// model without a ground is valid while this is > 0.
+    pub fn lowest_point_m(&self, state: &State) -> Option<f64> {
+        let q = state.attitude.q_earth_body();
+        let base = Isometry3::from_parts(
+            Translation3::from(state.position_earth_m - q * self.com_base_m),
+            q,
+        );
+        self.parts
+            .iter()
+            .map(|(shape, pose)| shape.compute_aabb(&pose_to_rapier(&(base * pose))).mins.z)
+            .reduce(f64::min)
+    }
+}
+
+impl std::fmt::Debug for CollisionGeometry {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "CollisionGeometry({} primitives)", self.parts.len())
+    }
+}

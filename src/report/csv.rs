@@ -1,0 +1,136 @@
+//! The tidy CSV: one row per model per sample, written to disk as the samples come.
+
+use super::output::ReportError;
+use crate::models::ModelKind;
+use crate::sim::{RunError, Sample, SampleSink};
+use std::io::{BufWriter, Seek, Write};
+use std::path::{Path, PathBuf};
+
+/// The CSV header: state in SI units (angles in radians, earth z up, body-frame velocities
+/// and rates), then the four throttles.
+pub const CSV_HEADER: [&str; 18] = [
+    "model", "t", "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r", "delta1",
+    "delta2", "delta3", "delta4",
+];
+
+/// Extra CSV columns of scenarios with a ground: contact (0/1) and total normal force (N);
+/// empty for models without a ground.
+pub const CSV_CONTACT_HEADER: [&str; 2] = ["in_contact", "normal_force"];
+
+/// A number as the shortest decimal that reads back to the same `f64`: `10`, `0.367875`,
+/// `-0.5`; exponent notation only outside [1e-5, 1e16) (`1e-7`, `2.5e20`), and `0` for -0.
+pub fn format_number(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    let a = x.abs();
+    if (1e-5..1e16).contains(&a) || !x.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// One row of the CSV for `model` at `s`.
+fn row(model: ModelKind, s: &Sample, contact_columns: bool, out: &mut Vec<String>) {
+    out.clear();
+    out.push(model.name().to_string());
+    out.push(format_number(s.t_s));
+    out.extend(s.state.to_vector().iter().map(|v| format_number(*v)));
+    out.extend(s.throttles.iter().map(|v| format_number(*v)));
+    if contact_columns {
+        match s.contact {
+            Some(c) => {
+                out.push(if c.in_contact { "1" } else { "0" }.into());
+                out.push(format_number(c.normal_force_n));
+            }
+            None => out.extend([String::new(), String::new()]),
+        }
+    }
+}
+
+/// The CSV of a run of several models, streamed: each model's rows go to its own temporary
+/// file in the output folder as they are made (models may be stepped in lockstep), and
+/// [`CsvParts::finish`] joins them, model by model, into one file.
+pub struct CsvParts {
+    dir: PathBuf,
+    contact_columns: bool,
+    parts: Vec<(ModelKind, csv::Writer<BufWriter<tempfile::NamedTempFile>>)>,
+    record: Vec<String>,
+}
+
+impl CsvParts {
+    /// Parts in `dir` (which must exist) for these models, in this order.
+    pub fn new(
+        dir: &Path,
+        models: &[ModelKind],
+        contact_columns: bool,
+    ) -> Result<Self, ReportError> {
+        let mut parts = Vec::new();
+        for m in models {
+            let f = tempfile::Builder::new()
+                .prefix(&format!(".quadsim-{m}-"))
+                .suffix(".csv.part")
+                .tempfile_in(dir)
+                .map_err(|error| ReportError::io(dir, error))?;
+            let w = csv::WriterBuilder::new()
+                .has_headers(false)
+                .from_writer(BufWriter::new(f));
+            parts.push((*m, w));
+        }
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            contact_columns,
+            parts,
+            record: Vec::new(),
+        })
+    }
+
+    /// Header plus every part, in model order, into a new temporary file of the output
+    /// folder (the parts are deleted).
+    pub fn finish(self) -> Result<tempfile::NamedTempFile, ReportError> {
+        let dir = &self.dir;
+        let io = |error| ReportError::io(dir, error);
+        let out = tempfile::Builder::new()
+            .prefix(".quadsim-")
+            .suffix(".csv.tmp")
+            .tempfile_in(dir)
+            .map_err(io)?;
+        let mut w = BufWriter::new(out);
+        let mut header: Vec<&str> = CSV_HEADER.to_vec();
+        if self.contact_columns {
+            header.extend(CSV_CONTACT_HEADER);
+        }
+        writeln!(w, "{}", header.join(",")).map_err(io)?;
+        for (_, part) in self.parts {
+            let mut f = part
+                .into_inner()
+                .map_err(|e| io(e.into_error()))?
+                .into_inner()
+                .map_err(|e| io(e.into_error()))?;
+            f.as_file_mut().rewind().map_err(io)?;
+            std::io::copy(f.as_file_mut(), &mut w).map_err(io)?;
+        }
+        let out = w.into_inner().map_err(|e| io(e.into_error()))?;
+        out.as_file().sync_all().map_err(io)?;
+        Ok(out)
+    }
+}
+
+impl SampleSink for CsvParts {
+    fn sample(&mut self, model: ModelKind, sample: &Sample) -> Result<(), RunError> {
+        let Some((_, w)) = self.parts.iter_mut().find(|(m, _)| *m == model) else {
+            return Ok(());
+        };
+        row(model, sample, self.contact_columns, &mut self.record);
+        w.write_record(&self.record)
+            .map_err(|e| RunError::Sink(format!("{}: {e}", self.dir.display())))
+    }
+}
+
+/// Used only to name a temporary file in errors.
+impl std::fmt::Debug for CsvParts {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "CsvParts({})", self.dir.display())
+    }
+}

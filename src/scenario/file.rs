@@ -1,0 +1,551 @@
+//! The scenario file format and its checks: typed TOML, unknown keys rejected, units in key
+//! names. Command-line overrides ([`Overrides`]) are applied to the parsed file before it is
+//! checked, once.
+//!
+//! ```toml
+//! description = "Pitch impulse at t = 5 s (paper, Fig. 5)"
+//! airframe = "../models/quadrotor.urdf"   # relative to this file
+//! duration_s = 20.0
+//! dt_s = 0.001
+//! sample_s = 0.01
+//! initial_position_m = [0.0, 0.0, 10.0]
+//! models = ["rapier", "full", "nonlinear", "linear"]
+//!
+//! [[pulse]]
+//! channel = "pitch"
+//! start_s = 5.0
+//! duration_s = 0.1
+//! amplitude = 0.02
+//! ```
+
+use super::builtin::AirframeSource;
+use crate::airframe::AirframeError;
+use crate::control::{PidGains, Reference, ReferenceSchedule, Setpoint};
+use crate::frames::{EulerZyx, State};
+use crate::input::{Channel, InputError, Pulse};
+use crate::models::{GroundOptions, ModelKind};
+use crate::sim::{whole_steps, RunError, RunOptions};
+use nalgebra::Vector3;
+use serde::{Deserialize, Deserializer};
+use std::path::{Path, PathBuf};
+
+fn default_duration() -> f64 {
+    RunOptions::default().duration_s
+}
+fn default_dt() -> f64 {
+    RunOptions::default().dt_s
+}
+fn default_sample() -> f64 {
+    RunOptions::default().sample_s
+}
+/// The paper's start: 10 m up.
+fn default_position() -> [f64; 3] {
+    [0.0, 0.0, 10.0]
+}
+
+/// An array of exactly `N` numbers: serde's own fixed-size arrays ignore extra elements, so
+/// `initial_position_m = [0, 0, 10, 5]` would pass silently.
+fn exactly<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
+    let v = Vec::<f64>::deserialize(d)?;
+    let n = v.len();
+    v.try_into()
+        .map_err(|_| serde::de::Error::custom(format!("expected an array of {N} numbers, got {n}")))
+}
+
+fn exactly_opt<'de, D: Deserializer<'de>, const N: usize>(
+    d: D,
+) -> Result<Option<[f64; N]>, D::Error> {
+    exactly::<D, N>(d).map(Some)
+}
+
+/// Initial attitude by name, degrees.
+#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AttitudeDeg {
+    /// Roll φ, deg (default 0).
+    #[serde(default)]
+    pub roll: f64,
+    /// Pitch θ, deg (default 0).
+    #[serde(default)]
+    pub pitch: f64,
+    /// Yaw ψ, deg (default 0).
+    #[serde(default)]
+    pub yaw: f64,
+}
+
+/// One `[[pulse]]` table.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PulseSpec {
+    /// `roll | pitch | yaw | heave` (eq 62 maneuver units) or `rotor1 .. rotor4` (throttle).
+    pub channel: Channel,
+    /// Start, s.
+    pub start_s: f64,
+    /// Length, s.
+    pub duration_s: f64,
+    /// Height, maneuver units or throttle.
+    pub amplitude: f64,
+}
+
+/// A scenario file as written.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// One line shown by `scenario --list` and on the figure (default empty).
+    #[serde(default)]
+    pub description: String,
+    /// Airframe URDF, relative to the scenario file (default: the reference airframe).
+    pub airframe: Option<PathBuf>,
+    /// Simulated time, s (default 20).
+    #[serde(default = "default_duration")]
+    pub duration_s: f64,
+    /// Integration step, s (default 0.001).
+    #[serde(default = "default_dt")]
+    pub dt_s: f64,
+    /// Output period, s, a whole number of steps (default 0.01).
+    #[serde(default = "default_sample")]
+    pub sample_s: f64,
+    /// Initial centre-of-mass position, earth frame, m (default [0, 0, 10]).
+    #[serde(default = "default_position", deserialize_with = "exactly")]
+    pub initial_position_m: [f64; 3],
+    /// Initial attitude, deg (default level, yaw 0).
+    #[serde(default)]
+    pub initial_attitude_deg: AttitudeDeg,
+    /// Initial body velocity `[u, v, w]`, m/s (default 0).
+    #[serde(default, deserialize_with = "exactly")]
+    pub initial_velocity_body_mps: [f64; 3],
+    /// Initial body rates `[p, q, r]`, rad/s (default 0).
+    #[serde(default, deserialize_with = "exactly")]
+    pub initial_rates_body_radps: [f64; 3],
+    /// Models to run (default all four).
+    pub models: Option<Vec<ModelKind>>,
+    /// Rectangular pulses on top of hover trim (or of `base_throttles`; in closed loop, added
+    /// to the controller's output as a disturbance).
+    #[serde(default, rename = "pulse")]
+    pub pulses: Vec<PulseSpec>,
+    /// Throttles to hold instead of hover trim, e.g. `[0, 0, 0, 0]`: motors off (default trim).
+    #[serde(default, deserialize_with = "exactly_opt")]
+    pub base_throttles: Option<[f64; 4]>,
+    /// A ground plane at z = 0 for the rapier model (default none: open air).
+    pub ground: Option<GroundSpec>,
+    /// A controller in the loop (default none: open loop).
+    pub controller: Option<ControllerSpec>,
+}
+
+/// The `[ground]` table.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GroundSpec {
+    /// Coulomb friction coefficient (default 0.8).
+    #[serde(default = "default_friction")]
+    pub friction: f64,
+    /// Restitution coefficient in [0, 1] (default 0).
+    #[serde(default)]
+    pub restitution: f64,
+    /// Cheeseman-Bennett ground effect on each rotor (default false; needs rotor radii).
+    #[serde(default)]
+    pub ground_effect: bool,
+}
+
+fn default_friction() -> f64 {
+    GroundOptions::default().friction
+}
+
+/// The `[controller]` table: the cascaded PID and its reference.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerSpec {
+    /// Controller type; `"cascaded_pid"` is the one shipped (default).
+    #[serde(default = "default_controller_kind")]
+    pub kind: String,
+    /// Controller period, s, a whole number of steps (default 0.004: 250 Hz).
+    #[serde(default = "default_controller_period")]
+    pub period_s: f64,
+    /// Initial altitude reference, m (default: the initial elevation).
+    pub altitude_m: Option<f64>,
+    /// Initial heading reference, deg (default: the initial yaw).
+    pub yaw_deg: Option<f64>,
+    /// Changes of the reference over time.
+    #[serde(default, rename = "setpoint")]
+    pub setpoints: Vec<SetpointSpec>,
+}
+
+fn default_controller_kind() -> String {
+    "cascaded_pid".into()
+}
+fn default_controller_period() -> f64 {
+    PidGains::default().period_s
+}
+
+/// One `[[controller.setpoint]]`: from `at_s` on, hold these (unset keys keep their value).
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SetpointSpec {
+    /// When it takes effect, s.
+    pub at_s: f64,
+    /// Altitude reference, m.
+    pub altitude_m: Option<f64>,
+    /// Heading reference, deg.
+    pub yaw_deg: Option<f64>,
+    /// Land: descend at the landing rate and cut the motors at touch-down (default false).
+    #[serde(default)]
+    pub land: bool,
+}
+
+/// A controller ready to build.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControllerPlan {
+    /// Gains (period included).
+    pub gains: PidGains,
+    /// Reference over time.
+    pub reference: ReferenceSchedule,
+}
+
+/// A scenario ready to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// Name: the file stem.
+    pub name: String,
+    /// File it came from.
+    pub source: PathBuf,
+    /// One-line description.
+    pub description: String,
+    /// Airframe: a file, or one of the airframes built into the binary.
+    pub airframe: AirframeSource,
+    /// Step, duration and output period.
+    pub run: RunOptions,
+    /// Initial state.
+    pub initial: State,
+    /// Models to run, in report order.
+    pub models: Vec<ModelKind>,
+    /// Pulses.
+    pub pulses: Vec<Pulse>,
+    /// Throttles held instead of trim (open loop).
+    pub base_throttles: Option<[f64; 4]>,
+    /// Ground plane for the rapier model.
+    pub ground: Option<GroundOptions>,
+    /// Controller in the loop.
+    pub controller: Option<ControllerPlan>,
+}
+
+/// Why a scenario was refused or failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error("{path}: cannot read: {error}")]
+    Io {
+        path: PathBuf,
+        error: std::io::Error,
+    },
+    #[error("{path}: {message}")]
+    Parse { path: PathBuf, message: String },
+    #[error("{path}: {key}: {problem}")]
+    Invalid {
+        path: PathBuf,
+        key: String,
+        problem: String,
+    },
+    #[error(transparent)]
+    Airframe(#[from] AirframeError),
+    #[error("{path}: {error}")]
+    Run { path: PathBuf, error: RunError },
+    #[error("two scenarios of this invocation are named '{name}' ({first} and {second}): their outputs would overwrite each other; rename one file")]
+    DuplicateName {
+        name: String,
+        first: PathBuf,
+        second: PathBuf,
+    },
+}
+
+/// Values given on the command line, which replace the file's.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Overrides {
+    /// `models`.
+    pub models: Option<Vec<ModelKind>>,
+    /// `airframe` (relative to the current folder).
+    pub airframe: Option<PathBuf>,
+    /// `dt_s`.
+    pub dt_s: Option<f64>,
+    /// `duration_s`.
+    pub duration_s: Option<f64>,
+    /// `sample_s`.
+    pub sample_s: Option<f64>,
+}
+
+impl Overrides {
+    fn apply(&self, file: &mut ScenarioFile) {
+        if let Some(m) = &self.models {
+            file.models = Some(m.clone());
+        }
+        if let Some(v) = self.dt_s {
+            file.dt_s = v;
+        }
+        if let Some(v) = self.duration_s {
+            file.duration_s = v;
+        }
+        if let Some(v) = self.sample_s {
+            file.sample_s = v;
+        }
+    }
+}
+
+impl Scenario {
+    /// Reads and checks a scenario file.
+    pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+        Self::load_with(path, &Overrides::default())
+    }
+
+    /// Reads a scenario file, applies `overrides`, and checks the result.
+    pub fn load_with(path: &Path, overrides: &Overrides) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Io {
+            path: path.to_path_buf(),
+            error,
+        })?;
+        Self::parse_with(&text, path, overrides, false)
+    }
+
+    /// Parses scenario text; `path` names the file in errors and anchors the airframe path.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, ScenarioError> {
+        Self::parse_with(text, path, &Overrides::default(), false)
+    }
+
+    /// Parses scenario text, applies `overrides`, and checks the result. `builtin` scenarios
+    /// take their airframe from the binary when it is one of the project's `models/`.
+    pub(crate) fn parse_with(
+        text: &str,
+        path: &Path,
+        overrides: &Overrides,
+        builtin: bool,
+    ) -> Result<Self, ScenarioError> {
+        let mut file: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string().trim_end().to_string(),
+        })?;
+        overrides.apply(&mut file);
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scenario".into());
+        let airframe = match (&overrides.airframe, &file.airframe) {
+            (Some(p), _) => AirframeSource::File(p.clone()),
+            (None, Some(p)) => AirframeSource::resolve(p, path, builtin),
+            (None, None) => AirframeSource::reference(),
+        };
+        let a = file.initial_attitude_deg;
+        let controller = match &file.controller {
+            None => None,
+            Some(c) => {
+                if c.kind != "cascaded_pid" {
+                    return Err(ScenarioError::Invalid {
+                        path: path.to_path_buf(),
+                        key: "controller.kind".into(),
+                        problem: format!("unknown controller '{}'; known: cascaded_pid", c.kind),
+                    });
+                }
+                let mut current = Reference {
+                    altitude_m: c.altitude_m.unwrap_or(file.initial_position_m[2]),
+                    yaw_rad: c.yaw_deg.unwrap_or(a.yaw).to_radians(),
+                    land: false,
+                };
+                let initial = current;
+                let mut sorted = c.setpoints.clone();
+                sorted.sort_by(|x, y| x.at_s.total_cmp(&y.at_s));
+                let setpoints = sorted
+                    .iter()
+                    .map(|sp| {
+                        current.altitude_m = sp.altitude_m.unwrap_or(current.altitude_m);
+                        current.yaw_rad =
+                            sp.yaw_deg.map(f64::to_radians).unwrap_or(current.yaw_rad);
+                        current.land = sp.land;
+                        Setpoint {
+                            at_s: sp.at_s,
+                            reference: current,
+                        }
+                    })
+                    .collect();
+                Some(ControllerPlan {
+                    gains: PidGains {
+                        period_s: c.period_s,
+                        ..PidGains::default()
+                    },
+                    reference: ReferenceSchedule::new(initial, setpoints),
+                })
+            }
+        };
+        let scenario = Self {
+            name,
+            source: path.to_path_buf(),
+            description: file.description,
+            airframe,
+            run: RunOptions {
+                dt_s: file.dt_s,
+                duration_s: file.duration_s,
+                sample_s: file.sample_s,
+            },
+            initial: State {
+                position_earth_m: Vector3::from(file.initial_position_m),
+                attitude: EulerZyx {
+                    roll_rad: a.roll.to_radians(),
+                    pitch_rad: a.pitch.to_radians(),
+                    yaw_rad: a.yaw.to_radians(),
+                },
+                velocity_body_mps: Vector3::from(file.initial_velocity_body_mps),
+                rates_body_radps: Vector3::from(file.initial_rates_body_radps),
+            },
+            models: file.models.unwrap_or_else(|| ModelKind::ALL.to_vec()),
+            pulses: file
+                .pulses
+                .iter()
+                .map(|p| Pulse {
+                    channel: p.channel,
+                    start_s: p.start_s,
+                    duration_s: p.duration_s,
+                    amplitude: p.amplitude,
+                })
+                .collect(),
+            base_throttles: file.base_throttles,
+            ground: file.ground.map(|g| GroundOptions {
+                friction: g.friction,
+                restitution: g.restitution,
+                ground_effect: g.ground_effect,
+            }),
+            controller,
+        };
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    pub(crate) fn invalid(
+        &self,
+        key: impl Into<String>,
+        problem: impl Into<String>,
+    ) -> ScenarioError {
+        ScenarioError::Invalid {
+            path: self.source.clone(),
+            key: key.into(),
+            problem: problem.into(),
+        }
+    }
+
+    /// An input error, named by its scenario key (`pulse[2].start_s`).
+    pub(crate) fn input_error(&self, e: InputError) -> ScenarioError {
+        match e {
+            InputError::BadPulse {
+                index,
+                field,
+                extra,
+                value,
+            } => self.invalid(
+                format!("pulse[{}].{field}", index + 1),
+                format!("must be finite{extra}, got {value}"),
+            ),
+            other => self.invalid("pulse", other.to_string()),
+        }
+    }
+
+    /// Checks every value that needs no airframe (the airframe's checks come with
+    /// [`Scenario::prepare`](crate::scenario::Scenario::prepare)).
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let finite = |key: &str, v: &[f64]| {
+            if v.iter().all(|x| x.is_finite()) {
+                Ok(())
+            } else {
+                Err(self.invalid(key, format!("must be finite, got {v:?}")))
+            }
+        };
+        self.run.steps().map_err(|error| ScenarioError::Run {
+            path: self.source.clone(),
+            error,
+        })?;
+        finite(
+            "initial_position_m",
+            self.initial.position_earth_m.as_slice(),
+        )?;
+        let a = &self.initial.attitude;
+        finite(
+            "initial_attitude_deg",
+            &[a.roll_rad, a.pitch_rad, a.yaw_rad],
+        )?;
+        if a.pitch_rad.abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(self.invalid(
+                "initial_attitude_deg.pitch",
+                "must lie strictly between -90 and 90 degrees",
+            ));
+        }
+        finite(
+            "initial_velocity_body_mps",
+            self.initial.velocity_body_mps.as_slice(),
+        )?;
+        finite(
+            "initial_rates_body_radps",
+            self.initial.rates_body_radps.as_slice(),
+        )?;
+        if self.models.is_empty() {
+            return Err(self.invalid(
+                "models",
+                "names no model; known: rapier, full, nonlinear, linear",
+            ));
+        }
+        for (i, m) in self.models.iter().enumerate() {
+            if self.models[..i].contains(m) {
+                return Err(self.invalid("models", format!("names '{m}' twice")));
+            }
+        }
+        if let Some(b) = &self.base_throttles {
+            if b.iter()
+                .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
+            {
+                return Err(self.invalid(
+                    "base_throttles",
+                    format!("each must be a finite number in [0, 1], got {b:?}"),
+                ));
+            }
+        }
+        if let Some(g) = &self.ground {
+            if !(g.friction.is_finite() && g.friction >= 0.0) {
+                return Err(self.invalid(
+                    "ground.friction",
+                    format!("must be a finite number >= 0, got {}", g.friction),
+                ));
+            }
+            if !(g.restitution.is_finite() && (0.0..=1.0).contains(&g.restitution)) {
+                return Err(self.invalid(
+                    "ground.restitution",
+                    format!("must be a number in [0, 1], got {}", g.restitution),
+                ));
+            }
+        }
+        if let Some(c) = &self.controller {
+            let p = c.gains.period_s;
+            if whole_steps(p, self.run.dt_s).is_none() {
+                return Err(self.invalid(
+                    "controller.period_s",
+                    format!(
+                        "must be a whole multiple of dt_s = {}, got {p}",
+                        self.run.dt_s
+                    ),
+                ));
+            }
+            let r = c.reference.at(0.0);
+            if !(r.altitude_m.is_finite() && r.yaw_rad.is_finite()) {
+                return Err(self.invalid("controller", "altitude_m and yaw_deg must be finite"));
+            }
+            for (i, sp) in c.reference.setpoints().iter().enumerate() {
+                let r = sp.reference;
+                if !(sp.at_s.is_finite()
+                    && sp.at_s >= 0.0
+                    && r.altitude_m.is_finite()
+                    && r.yaw_rad.is_finite())
+                {
+                    return Err(self.invalid(
+                        format!("controller.setpoint[{}]", i + 1),
+                        "at_s must be finite and >= 0, altitude_m and yaw_deg finite",
+                    ));
+                }
+            }
+        }
+        for (i, p) in self.pulses.iter().enumerate() {
+            p.check(i).map_err(|e| self.input_error(e))?;
+        }
+        Ok(())
+    }
+}

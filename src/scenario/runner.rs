@@ -1,0 +1,422 @@
+//! Running a scenario: every check that needs the airframe, then all models stepped in
+//! lockstep, each sample streamed to the caller's sink and to the cross-model comparison.
+
+use super::builtin::builtin_text;
+use super::file::{Overrides, Scenario, ScenarioError};
+use crate::airframe::Airframe;
+use crate::control::CascadedPid;
+use crate::frames::State;
+use crate::input::InputSchedule;
+use crate::models::{build_with, CollisionGeometry, ModelKind, RapierOptions};
+use crate::report::{Comparison, Settling};
+use crate::sim::{
+    Drive, RunError, RunSummary, Runner, Sample, SampleSink, Simulator, StopReason, Trajectory,
+    MAX_STEPS,
+};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+/// Largest roll or pitch at which the small-angle models are trusted, deg: at 30° the
+/// small-angle sine is 4.7% off.
+const SMALL_ANGLE_LIMIT_DEG: f64 = 30.0;
+
+impl Scenario {
+    /// A built-in scenario by name (see [`Scenario::builtin_names`]), with `overrides`.
+    pub fn builtin(name: &str, overrides: &Overrides) -> Option<Result<Self, ScenarioError>> {
+        let text = builtin_text(name)?;
+        let path = PathBuf::from(format!("scenarios/{name}.toml (built in)"));
+        Some(Self::parse_with(text, &path, overrides, true).map(|mut s| {
+            s.name = name.to_string();
+            s
+        }))
+    }
+
+    /// The names of the built-in scenarios, sorted.
+    pub fn builtin_names() -> Vec<&'static str> {
+        super::builtin::BUILTIN_SCENARIOS
+            .iter()
+            .map(|(n, _)| *n)
+            .collect()
+    }
+
+    /// Loads the airframe and checks everything that depends on it, before anything runs.
+    pub fn prepare(&self) -> Result<Prepared, ScenarioError> {
+        self.validate()?;
+        let airframe = self.airframe.load()?;
+        let label = self.airframe.label();
+        let mut warnings: Vec<String> = airframe
+            .warnings
+            .iter()
+            .map(|w| format!("airframe {}: {w}", label.display()))
+            .collect();
+        if self.ground.is_some_and(|g| g.ground_effect) {
+            if let Some((i, r)) = airframe
+                .rotors
+                .iter()
+                .enumerate()
+                .find(|(_, r)| r.radius_m.is_none())
+            {
+                return Err(self.invalid(
+                    "ground.ground_effect",
+                    format!(
+                        "needs every rotor's radius, and rotor {} ({}) of {} has none (radius_m in <quadsim_rotor>)",
+                        i + 1,
+                        r.link,
+                        label.display()
+                    ),
+                ));
+            }
+        }
+        let trim = airframe.hover_trim();
+        let uses_trim = self.base_throttles.is_none() && self.controller.is_none();
+        if uses_trim
+            && trim
+                .iter()
+                .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
+        {
+            return Err(ScenarioError::Airframe(
+                crate::airframe::AirframeError::Field {
+                    path: label.clone(),
+                    field: "hover trim".into(),
+                    problem: format!(
+                        "is {trim:?}, outside [0, 1]: the rotors cannot hold the airframe's weight \
+                         ({:.4} kg at {} m/s²) — check its mass and thrust coefficients",
+                        airframe.mass_kg, airframe.gravity_mps2
+                    ),
+                },
+            ));
+        }
+        let base = self.base_throttles.unwrap_or(trim);
+        let dt = self.run.dt_s;
+        let (steps, _) = self.run.steps().map_err(|error| ScenarioError::Run {
+            path: self.source.clone(),
+            error,
+        })?;
+        for (i, p) in self.pulses.iter().enumerate() {
+            let key = |f: &str| format!("pulse[{}].{f}", i + 1);
+            for (field, value) in [("start_s", p.start_s), ("duration_s", p.duration_s)] {
+                let n = (value / dt).round();
+                if n.is_nan() || n > MAX_STEPS as f64 {
+                    return Err(self.invalid(
+                        key(field),
+                        format!(
+                            "{value} s is {n:.3e} steps of {dt} s, more than the limit of {MAX_STEPS}"
+                        ),
+                    ));
+                }
+            }
+            if (p.start_s / dt).round() as u64 >= steps.max(1) {
+                warnings.push(format!(
+                    "pulse[{}] starts at {} s, at or after the end of the run ({} s): it has no effect",
+                    i + 1,
+                    p.start_s,
+                    self.run.duration_s
+                ));
+            }
+        }
+        let schedule = InputSchedule::with_base(&airframe, base, &self.pulses, dt)
+            .map_err(|e| self.input_error(e))?;
+        if self.controller.is_none() {
+            // Open loop: the throttles at the start of every pulse (where overlaps begin) must
+            // be ones a rotor can give.
+            for (i, p) in self.pulses.iter().enumerate() {
+                let u = schedule.throttles_at((p.start_s / dt).round() as u64);
+                if u.iter()
+                    .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
+                {
+                    return Err(self.invalid(
+                        format!("pulse[{}]", i + 1),
+                        format!(
+                            "takes the throttles to {u:?} on {} (base {base:?}), outside [0, 1]; \
+                             lower its amplitude",
+                            label.display()
+                        ),
+                    ));
+                }
+            }
+        }
+        let geometry = CollisionGeometry::new(&airframe);
+        if self.ground.is_some() {
+            match geometry.lowest_point_m(&self.initial) {
+                None => {
+                    return Err(self.invalid(
+                        "ground",
+                        format!(
+                            "the airframe {} has no usable collision shape (box, cylinder, sphere or \
+                             capsule; meshes are ignored), so nothing would touch the ground",
+                            label.display()
+                        ),
+                    ))
+                }
+                Some(z) if z < -1e-6 => {
+                    return Err(self.invalid(
+                        "initial_position_m",
+                        format!(
+                            "starts the airframe {:.6} m below the ground (its lowest point is at z = {z:.6} m); \
+                             raise the elevation by at least that much",
+                            -z
+                        ),
+                    ))
+                }
+                _ => {}
+            }
+        }
+        Ok(Prepared {
+            scenario: self.clone(),
+            airframe,
+            schedule,
+            geometry,
+            warnings,
+        })
+    }
+
+    /// Checks, then runs every model and keeps every sample (memory grows with the run;
+    /// the `scenario` command streams instead, with [`Prepared::run`]).
+    pub fn simulate(&self) -> Result<Outcome, ScenarioError> {
+        let prepared = self.prepare()?;
+        let mut keep = Keep::default();
+        let mut outcome = prepared.run(&mut keep, Hooks::default())?;
+        outcome.trajectories = outcome
+            .runs
+            .iter()
+            .map(|r| Trajectory {
+                model: r.summary.model,
+                samples: keep.take(r.summary.model),
+                stopped: r.summary.stopped.clone(),
+                contact: r.summary.contact,
+            })
+            .collect();
+        Ok(outcome)
+    }
+}
+
+/// Every sample of every model.
+#[derive(Default)]
+struct Keep(Vec<(ModelKind, Vec<Sample>)>);
+
+impl Keep {
+    fn take(&mut self, model: ModelKind) -> Vec<Sample> {
+        self.0
+            .iter_mut()
+            .find(|(m, _)| *m == model)
+            .map(|(_, v)| std::mem::take(v))
+            .unwrap_or_default()
+    }
+}
+
+impl SampleSink for Keep {
+    fn sample(&mut self, model: ModelKind, sample: &Sample) -> Result<(), RunError> {
+        match self.0.iter_mut().find(|(m, _)| *m == model) {
+            Some((_, v)) => v.push(*sample),
+            None => self.0.push((model, vec![*sample])),
+        }
+        Ok(())
+    }
+}
+
+/// A scenario checked against its airframe, ready to run.
+#[derive(Debug, Clone)]
+pub struct Prepared {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// Its airframe.
+    pub airframe: Airframe,
+    schedule: InputSchedule,
+    geometry: CollisionGeometry,
+    /// What may not mean what the user meant (each also goes to the summary).
+    pub warnings: Vec<String>,
+}
+
+/// What a run may be told from outside.
+#[derive(Default)]
+pub struct Hooks<'a> {
+    /// Set (by a Ctrl-C handler, say) to stop at the next sample with
+    /// [`RunError::Interrupted`].
+    pub cancel: Option<&'a AtomicBool>,
+    /// Called at every sample round with the fraction of the run done, 0..1.
+    pub progress: Option<&'a mut dyn FnMut(f64)>,
+}
+
+/// One model's part of a scenario run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelRun {
+    /// How it ended.
+    pub summary: RunSummary,
+    /// When its speed stayed below 1 mm/s from, s (ground scenarios).
+    pub settled_at_s: Option<f64>,
+    /// Largest |roll| or |pitch| reached, deg.
+    pub max_tilt_deg: f64,
+}
+
+/// The result of running a scenario.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// What ran.
+    pub scenario: Scenario,
+    /// The airframe it ran on.
+    pub airframe: Airframe,
+    /// One entry per model that ran, in the scenario's order.
+    pub runs: Vec<ModelRun>,
+    /// The cross-model comparison over every sample.
+    pub comparison: Comparison,
+    /// Trajectories kept: every sample from [`Scenario::simulate`]; empty from
+    /// [`Prepared::run`], whose samples went to its sink.
+    pub trajectories: Vec<Trajectory>,
+    /// What was not run, or stopped early, and why.
+    pub notes: Vec<String>,
+    /// What may not mean what the user meant.
+    pub warnings: Vec<String>,
+    /// Wall-clock time of the simulation itself.
+    pub wall_time: Duration,
+}
+
+impl Outcome {
+    /// The contact rows of the summary, for the models with a ground.
+    pub fn contact_rows(&self) -> Vec<(ModelKind, crate::models::ContactStats, Option<f64>)> {
+        self.runs
+            .iter()
+            .filter_map(|r| Some((r.summary.model, r.summary.contact?, r.settled_at_s)))
+            .collect()
+    }
+}
+
+impl Prepared {
+    /// Runs every model in lockstep, a sample at a time, streaming each sample to `sink`.
+    /// With a ground, the analytic models (which have none) run only until their collision
+    /// geometry reaches z = 0, and not at all when they start on the ground;
+    /// [`Outcome::notes`] says so.
+    pub fn run(
+        &self,
+        sink: &mut dyn SampleSink,
+        mut hooks: Hooks<'_>,
+    ) -> Result<Outcome, ScenarioError> {
+        let sc = &self.scenario;
+        let err = |error: RunError| ScenarioError::Run {
+            path: sc.source.clone(),
+            error,
+        };
+        let started = Instant::now();
+        let geometry = &self.geometry;
+        let no_ground = move |s: &State| {
+            geometry
+                .lowest_point_m(s)
+                .filter(|z| *z <= 0.0)
+                .map(|_| StopReason::ReachedGround)
+        };
+        let mut notes = Vec::new();
+        let mut kinds = Vec::new();
+        for kind in &sc.models {
+            let analytic_with_ground = sc.ground.is_some() && *kind != ModelKind::Rapier;
+            if analytic_with_ground && no_ground(&sc.initial).is_some() {
+                notes.push(format!(
+                    "{kind}: not run: it starts on the ground, and the {kind} model has no ground"
+                ));
+                continue;
+            }
+            kinds.push(*kind);
+        }
+        let mut controllers: Vec<Option<CascadedPid>> = kinds
+            .iter()
+            .map(|_| {
+                sc.controller
+                    .as_ref()
+                    .map(|c| CascadedPid::new(&self.airframe, c.gains))
+            })
+            .collect();
+        let mut runners = Vec::new();
+        for (kind, pid) in kinds.iter().zip(controllers.iter_mut()) {
+            let rapier = RapierOptions {
+                ground: sc.ground,
+                ..RapierOptions::default()
+            };
+            let model = build_with(*kind, &self.airframe, &sc.initial, rapier);
+            let stop: Option<crate::sim::StopCondition<'_>> =
+                if sc.ground.is_some() && *kind != ModelKind::Rapier {
+                    Some(&no_ground)
+                } else {
+                    None
+                };
+            let drive = match (pid.as_mut(), &sc.controller) {
+                (Some(controller), Some(plan)) => Drive::ClosedLoop {
+                    controller,
+                    reference: &plan.reference,
+                    disturbance: &self.schedule,
+                },
+                _ => Drive::OpenLoop(&self.schedule),
+            };
+            let sim = Simulator::new(model, sc.run.dt_s).map_err(err)?;
+            runners.push(Runner::new(sim, drive, &sc.run, stop).map_err(err)?);
+        }
+        let mut comparison = Comparison::new(&kinds);
+        // The reference first in every round, so that the comparison has its sample.
+        let mut order: Vec<usize> = (0..kinds.len()).collect();
+        if let Some(r) = comparison.reference() {
+            order.sort_by_key(|&i| kinds[i] != r);
+        }
+        let mut settling = vec![Settling::new(1e-3); kinds.len()];
+        let mut tilt = vec![0.0f64; kinds.len()];
+        let duration = sc.run.duration_s;
+        loop {
+            if hooks.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(err(RunError::Interrupted));
+            }
+            let mut any = false;
+            let mut t_now = 0.0f64;
+            for &i in &order {
+                let Some(s) = runners[i].next_sample().map_err(err)? else {
+                    continue;
+                };
+                any = true;
+                t_now = t_now.max(s.t_s);
+                comparison.add(kinds[i], &s);
+                settling[i].add(&s);
+                let a = &s.state.attitude;
+                tilt[i] = tilt[i].max(a.roll_rad.abs().max(a.pitch_rad.abs()).to_degrees());
+                sink.sample(kinds[i], &s).map_err(err)?;
+            }
+            if !any {
+                break;
+            }
+            if let Some(p) = hooks.progress.as_mut() {
+                p(if duration > 0.0 {
+                    (t_now / duration).min(1.0)
+                } else {
+                    1.0
+                });
+            }
+        }
+        let mut warnings = self.warnings.clone();
+        let mut runs = Vec::new();
+        for (i, r) in runners.iter().enumerate() {
+            let summary = r.summary();
+            if let Some(why) = &summary.stopped {
+                notes.push(format!(
+                    "{}: stopped at t = {} s: it {why}",
+                    summary.model, summary.end_t_s
+                ));
+            }
+            if kinds[i].small_angle() && tilt[i] > SMALL_ANGLE_LIMIT_DEG {
+                warnings.push(format!(
+                    "{}: roll or pitch reached {:.1}°, past the {SMALL_ANGLE_LIMIT_DEG}° up to which the small-angle {} model is trusted",
+                    kinds[i], tilt[i], kinds[i]
+                ));
+            }
+            runs.push(ModelRun {
+                summary,
+                settled_at_s: settling[i].settled_at_s(),
+                max_tilt_deg: tilt[i],
+            });
+        }
+        Ok(Outcome {
+            scenario: sc.clone(),
+            airframe: self.airframe.clone(),
+            runs,
+            comparison,
+            trajectories: Vec::new(),
+            notes,
+            warnings,
+            wall_time: started.elapsed(),
+        })
+    }
+}

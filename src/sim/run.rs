@@ -1,0 +1,235 @@
+//! Runs: a model stepped under a [`Drive`] to the end of its duration, sampled at a fixed
+//! period, open loop or under a controller.
+
+use super::sink::SampleSink;
+use super::stepper::Simulator;
+use super::types::{
+    time_of, whole_steps, RunError, RunOptions, RunSummary, Sample, StopReason, Trajectory,
+};
+use crate::airframe::Throttles;
+use crate::control::{Controller, Measurement, ReferenceSchedule};
+use crate::frames::State;
+use crate::input::InputSchedule;
+use crate::models::{Contact, Model};
+
+/// What sets the throttles.
+pub enum Drive<'a> {
+    /// The schedule's throttles (trim or base plus pulses).
+    OpenLoop(&'a InputSchedule),
+    /// A controller, sampled and held at its own period, with the schedule's pulses added to
+    /// its output as a disturbance.
+    ClosedLoop {
+        /// The controller.
+        controller: &'a mut dyn Controller,
+        /// Its reference over time.
+        reference: &'a ReferenceSchedule,
+        /// Disturbance pulses (the schedule's base is ignored).
+        disturbance: &'a InputSchedule,
+    },
+}
+
+/// A state at which a run stops early, with the reason.
+pub type StopCondition<'a> = &'a (dyn Fn(&State) -> Option<StopReason> + Sync);
+
+/// One model's run, a sample at a time: a loop over a [`Simulator`].
+pub struct Runner<'a, M: Model + ?Sized = dyn Model> {
+    sim: Simulator<M>,
+    drive: Drive<'a>,
+    stop: Option<StopCondition<'a>>,
+    steps: u64,
+    every: u64,
+    ctrl_every: u64,
+    held: Throttles,
+    /// Contact seen at any step since the controller's last update: a touch shorter than the
+    /// controller period is not missed.
+    touched: bool,
+    /// The throttles from the current step on.
+    next: Option<Throttles>,
+    stopped: Option<StopReason>,
+    done: bool,
+}
+
+impl<'a, M: Model + ?Sized> Runner<'a, M> {
+    /// A run of `sim` (from its current state, at t = 0) under `drive` for `options`;
+    /// `stop` ends it early at the first step where it gives a reason (that sample is kept).
+    pub fn new(
+        sim: Simulator<M>,
+        drive: Drive<'a>,
+        options: &RunOptions,
+        stop: Option<StopCondition<'a>>,
+    ) -> Result<Self, RunError> {
+        let (steps, every) = options.steps()?;
+        let dt = options.dt_s;
+        if (sim.dt_s() - dt).abs() > 0.0 {
+            return Err(RunError::BadStep(sim.dt_s()));
+        }
+        let ctrl_every = match &drive {
+            Drive::ClosedLoop { controller, .. } => {
+                whole_steps(controller.period_s(), dt).ok_or(RunError::BadControllerPeriod {
+                    period_s: controller.period_s(),
+                    dt_s: dt,
+                })?
+            }
+            Drive::OpenLoop(_) => 1,
+        };
+        Ok(Self {
+            sim,
+            drive,
+            stop,
+            steps,
+            every,
+            ctrl_every,
+            held: [0.0; 4],
+            touched: false,
+            next: None,
+            stopped: None,
+            done: false,
+        })
+    }
+
+    fn throttles_for(&mut self, k: u64) -> Result<Throttles, RunError> {
+        let sim = &self.sim;
+        self.touched |= sim.contact().is_some_and(|c| c.in_contact);
+        match &mut self.drive {
+            Drive::OpenLoop(s) => Ok(s.throttles_at(k)),
+            Drive::ClosedLoop {
+                controller,
+                reference,
+                disturbance,
+            } => {
+                if k.is_multiple_of(self.ctrl_every) {
+                    let t_s = time_of(k, sim.dt_s());
+                    let measured = Measurement {
+                        state: sim.state(),
+                        contact: sim.contact().map(|c| Contact {
+                            in_contact: self.touched,
+                            ..c
+                        }),
+                    };
+                    self.touched = false;
+                    let out = controller.update(t_s, &measured, &reference.at(t_s));
+                    if out
+                        .iter()
+                        .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
+                    {
+                        return Err(RunError::BadControllerOutput {
+                            model: sim.kind(),
+                            t_s,
+                            throttles: out,
+                        });
+                    }
+                    self.held = out;
+                }
+                let d = disturbance.pulses_at(k);
+                let h = self.held;
+                Ok([h[0] + d[0], h[1] + d[1], h[2] + d[2], h[3] + d[3]])
+            }
+        }
+    }
+
+    fn sample(&self, throttles: Throttles) -> Sample {
+        Sample {
+            t_s: self.sim.t_s(),
+            state: self.sim.state(),
+            throttles,
+            contact: self.sim.contact(),
+        }
+    }
+
+    /// The next sample (t = 0 first, then every `sample_s`, and the last step always), or
+    /// `None` when the run has ended.
+    pub fn next_sample(&mut self) -> Result<Option<Sample>, RunError> {
+        if self.done {
+            return Ok(None);
+        }
+        let Some(mut u) = self.next else {
+            let u = self.throttles_for(0)?;
+            self.next = Some(u);
+            self.stopped = self.stop.and_then(|f| f(&self.sim.state()));
+            self.done = self.steps == 0 || self.stopped.is_some();
+            return Ok(Some(self.sample(u)));
+        };
+        loop {
+            self.sim.step(&u)?;
+            let k = self.sim.steps();
+            self.stopped = self.stop.and_then(|f| f(&self.sim.state()));
+            let last = k == self.steps || self.stopped.is_some();
+            // The throttles from this step on (at the last step: what would be applied
+            // next, so the last sample shows it like every other).
+            u = self.throttles_for(k)?;
+            self.next = Some(u);
+            if last {
+                self.done = true;
+            }
+            if k.is_multiple_of(self.every) || last {
+                return Ok(Some(self.sample(u)));
+            }
+        }
+    }
+
+    /// True once the last sample has been given.
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// How the run ended (so far).
+    pub fn summary(&self) -> RunSummary {
+        RunSummary {
+            model: self.sim.kind(),
+            steps: self.sim.steps(),
+            end_t_s: self.sim.t_s(),
+            stopped: self.stopped.clone(),
+            contact: self.sim.contact_stats(),
+        }
+    }
+
+    /// The simulator, in the state the run left it.
+    pub fn into_simulator(self) -> Simulator<M> {
+        self.sim
+    }
+}
+
+/// Steps `model` through `schedule` and samples it every `sample_s` (t = 0 first, and the
+/// last step always), keeping every sample.
+pub fn run(
+    model: &mut dyn Model,
+    schedule: &InputSchedule,
+    options: &RunOptions,
+) -> Result<Trajectory, RunError> {
+    run_with(model, Drive::OpenLoop(schedule), options, None)
+}
+
+/// Steps `model` under `drive`, sampling every `sample_s` and keeping every sample; stops
+/// early at the first step where `stop` returns a reason (that sample is kept).
+pub fn run_with<'a>(
+    model: &'a mut dyn Model,
+    drive: Drive<'a>,
+    options: &RunOptions,
+    stop: Option<StopCondition<'a>>,
+) -> Result<Trajectory, RunError> {
+    let mut samples = Vec::new();
+    let summary = run_into(model, drive, options, stop, &mut samples)?;
+    Ok(Trajectory {
+        model: summary.model,
+        samples,
+        stopped: summary.stopped,
+        contact: summary.contact,
+    })
+}
+
+/// As [`run_with`], streaming every sample into `sink` instead of keeping them.
+pub fn run_into<'a>(
+    model: &'a mut dyn Model,
+    drive: Drive<'a>,
+    options: &RunOptions,
+    stop: Option<StopCondition<'a>>,
+    sink: &mut dyn SampleSink,
+) -> Result<RunSummary, RunError> {
+    let sim = Simulator::new(Box::new(model), options.dt_s)?;
+    let mut runner = Runner::new(sim, drive, options, stop)?;
+    let kind = runner.sim.kind();
+    while let Some(s) = runner.next_sample()? {
+        sink.sample(kind, &s)?;
+    }
+    Ok(runner.summary())
+}

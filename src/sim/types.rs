@@ -1,0 +1,199 @@
+//! The data of a run: its options, samples, results and errors.
+
+use crate::airframe::Throttles;
+use crate::frames::State;
+use crate::models::{Contact, ContactStats, ModelKind};
+use std::fmt;
+
+/// The most steps one run may take: 1e9 (11.6 days at 1 ms, some hours of computing). Nothing
+/// is allocated per step, but a run this long is almost always a typo in `duration_s` or
+/// `dt_s`, and it is refused before it starts.
+pub const MAX_STEPS: u64 = 1_000_000_000;
+
+/// How long and how finely to run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    /// Integration step, s (default 0.001).
+    pub dt_s: f64,
+    /// Simulated time, s (default 20).
+    pub duration_s: f64,
+    /// Output period, s; a whole number of steps (default 0.01).
+    pub sample_s: f64,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            dt_s: 0.001,
+            duration_s: 20.0,
+            sample_s: 0.01,
+        }
+    }
+}
+
+/// Why a run was refused or stopped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RunError {
+    #[error("dt_s must be a finite number > 0, got {0}")]
+    BadStep(f64),
+    #[error("duration_s must be a finite number >= 0, got {0}")]
+    BadDuration(f64),
+    #[error("sample_s = {sample_s} s is not a whole multiple (>= 1) of dt_s = {dt_s} s{hint}")]
+    BadSample {
+        sample_s: f64,
+        dt_s: f64,
+        /// A suggestion, such as "; dt_s = 0.0025 divides it".
+        hint: String,
+    },
+    #[error("duration_s / dt_s = {duration_s} / {dt_s} is {steps:.3e} steps, more than the limit of {MAX_STEPS} steps per run")]
+    TooManySteps {
+        duration_s: f64,
+        dt_s: f64,
+        steps: f64,
+    },
+    #[error(
+        "the controller period must be a whole multiple (>= 1) of dt_s = {dt_s}, got {period_s}"
+    )]
+    BadControllerPeriod { period_s: f64, dt_s: f64 },
+    #[error("the {model} model's state is no longer finite at t = {t_s} s")]
+    Diverged { model: ModelKind, t_s: f64 },
+    #[error("the controller returned throttles {throttles:?} at t = {t_s} s on the {model} model: each must be a finite number in [0, 1]")]
+    BadControllerOutput {
+        model: ModelKind,
+        t_s: f64,
+        throttles: Throttles,
+    },
+    #[error(
+        "throttles {throttles:?} at t = {t_s} s on the {model} model: each must be a finite number"
+    )]
+    BadThrottles {
+        model: ModelKind,
+        t_s: f64,
+        throttles: Throttles,
+    },
+    #[error("cannot record a sample: {0}")]
+    Sink(String),
+    #[error("interrupted")]
+    Interrupted,
+}
+
+/// One output sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub t_s: f64,
+    /// State at `t_s`.
+    pub state: State,
+    /// Throttles applied from `t_s` on.
+    pub throttles: Throttles,
+    /// Ground contact at `t_s`, for models with a ground.
+    pub contact: Option<Contact>,
+}
+
+/// Why a run ended before its duration.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StopReason {
+    /// The collision geometry of a model that has no ground reached z = 0.
+    ReachedGround,
+    /// A stop condition of the caller's, with its words.
+    Condition(String),
+}
+
+impl fmt::Display for StopReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StopReason::ReachedGround => {
+                f.write_str("reached the ground, which this model does not have")
+            }
+            StopReason::Condition(why) => f.write_str(why),
+        }
+    }
+}
+
+/// How one model's run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSummary {
+    /// Which model ran.
+    pub model: ModelKind,
+    /// Steps taken.
+    pub steps: u64,
+    /// Time of the last sample, s.
+    pub end_t_s: f64,
+    /// Set when the run stopped early.
+    pub stopped: Option<StopReason>,
+    /// Ground-contact figures, for models with a ground.
+    pub contact: Option<ContactStats>,
+}
+
+/// The samples of one model's run, all kept in memory.
+#[derive(Debug, Clone)]
+pub struct Trajectory {
+    /// Which model ran.
+    pub model: ModelKind,
+    /// Samples, the first at t = 0.
+    pub samples: Vec<Sample>,
+    /// Set when the run stopped early, with the reason.
+    pub stopped: Option<StopReason>,
+    /// Ground-contact figures, for models with a ground.
+    pub contact: Option<ContactStats>,
+}
+
+impl RunOptions {
+    /// Checks the options and returns `(steps, steps_per_sample)`.
+    pub fn steps(&self) -> Result<(u64, u64), RunError> {
+        let dt = self.dt_s;
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(RunError::BadStep(dt));
+        }
+        if !(self.duration_s.is_finite() && self.duration_s >= 0.0) {
+            return Err(RunError::BadDuration(self.duration_s));
+        }
+        let steps = (self.duration_s / dt).round();
+        if steps.is_nan() || steps > MAX_STEPS as f64 {
+            return Err(RunError::TooManySteps {
+                duration_s: self.duration_s,
+                dt_s: dt,
+                steps,
+            });
+        }
+        let every = whole_steps(self.sample_s, dt).ok_or_else(|| RunError::BadSample {
+            sample_s: self.sample_s,
+            dt_s: dt,
+            hint: sample_hint(self.sample_s, dt),
+        })?;
+        Ok((steps as u64, every))
+    }
+}
+
+/// A step near `dt_s` that divides `sample_s`, as a hint for the error message.
+fn sample_hint(sample_s: f64, dt_s: f64) -> String {
+    if !(sample_s.is_finite() && sample_s > 0.0) {
+        return "; sample_s must be a finite number > 0".into();
+    }
+    if sample_s < dt_s {
+        return format!("; sample_s must be at least dt_s, or dt_s = {sample_s} would do");
+    }
+    let n = (sample_s / dt_s).floor().max(1.0);
+    format!(
+        "; dt_s = {} divides it ({n} steps per sample)",
+        shortest(sample_s / n)
+    )
+}
+
+/// `x` with at most 12 significant digits, as the shortest decimal.
+fn shortest(x: f64) -> f64 {
+    format!("{x:.12e}").parse().unwrap_or(x)
+}
+
+/// `period / dt` when it is a whole number >= 1.
+pub(crate) fn whole_steps(period_s: f64, dt_s: f64) -> Option<u64> {
+    let ratio = period_s / dt_s;
+    let n = ratio.round();
+    (period_s.is_finite() && n >= 1.0 && n <= MAX_STEPS as f64 && (ratio - n).abs() < 1e-6 * n)
+        .then_some(n as u64)
+}
+
+/// Time of step `k`, rounded to the nanosecond so that 350 steps of 1 ms print as 0.35.
+pub(crate) fn time_of(k: u64, dt_s: f64) -> f64 {
+    (k as f64 * dt_s * 1e9).round() / 1e9
+}
