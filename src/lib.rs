@@ -47,6 +47,7 @@ pub mod models;
 pub mod report;
 pub mod scenario;
 pub mod sim;
+mod text;
 
 /// The linear-algebra crate of every vector and matrix in the API.
 pub use nalgebra;

@@ -43,8 +43,16 @@ pub fn parse(text: &str, path: &Path) -> Result<Airframe, AirframeError> {
     let (mass_kg, com_base_m, inertia) = ctx.merge_inertia(&robot, &poses, &extras.has_inertial)?;
     let rotors = if !extras.quadsim_rotors.is_empty() {
         ctx.quadsim_rotors(&extras.quadsim_rotors, &poses, &com_base_m)?
-    } else if let Some(props) = &extras.gym_properties {
-        ctx.gym_rotors(&robot, &robot.name, props, &poses, &com_base_m, mass_kg)?
+    } else if let Some((line, props)) = &extras.gym_properties {
+        ctx.gym_rotors(
+            &robot,
+            &robot.name,
+            *line,
+            props,
+            &poses,
+            &com_base_m,
+            mass_kg,
+        )?
     } else {
         return Err(AirframeError::NoRotors {
             path: path.to_path_buf(),
@@ -67,6 +75,98 @@ pub fn parse(text: &str, path: &Path) -> Result<Airframe, AirframeError> {
     Ok(airframe)
 }
 
+/// Deepest element nesting accepted. A URDF nests five levels at most
+/// (`robot/link/collision/geometry/box`); 64 leaves room for any extension, and keeps
+/// `urdf-rs`, whose reader recurses once per level, far from the end of the stack.
+pub const MAX_XML_DEPTH: usize = 64;
+
+/// Refuses a document nested deeper than [`MAX_XML_DEPTH`], naming the line where it goes
+/// past it. Read with quick-xml's streaming reader, which keeps no stack of its own; a
+/// malformed document is left for roxmltree to locate.
+fn check_depth(text: &str, path: &Path) -> Result<(), AirframeError> {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(text);
+    let mut depth = 0usize;
+    loop {
+        let at = reader.buffer_position() as usize;
+        match reader.read_event() {
+            Ok(Event::Start(_)) => {
+                depth += 1;
+                if depth > MAX_XML_DEPTH {
+                    let before = &text.as_bytes()[..at.min(text.len())];
+                    let line = 1 + before.iter().filter(|b| **b == b'\n').count();
+                    let column = 1 + before.iter().rev().take_while(|b| **b != b'\n').count();
+                    return Err(AirframeError::Xml {
+                        path: path.to_path_buf(),
+                        line: line as u32,
+                        column: column as u32,
+                        message: format!(
+                            "elements nested more than {MAX_XML_DEPTH} deep; a URDF needs five levels"
+                        ),
+                    });
+                }
+            }
+            Ok(Event::End(_)) => depth = depth.saturating_sub(1),
+            Ok(Event::Eof) | Err(_) => return Ok(()),
+            Ok(_) => {}
+        }
+    }
+}
+
+/// The numeric attributes of the standard URDF elements quadsim reads, with how many numbers
+/// each holds. urdf-rs reports a bad one without naming it ("invalid float literal"), so they
+/// are checked here first, by element, attribute and line.
+const NUMERIC_ATTRIBUTES: &[(&str, &[(&str, usize)])] = &[
+    ("mass", &[("value", 1)]),
+    (
+        "inertia",
+        &[
+            ("ixx", 1),
+            ("ixy", 1),
+            ("ixz", 1),
+            ("iyy", 1),
+            ("iyz", 1),
+            ("izz", 1),
+        ],
+    ),
+    ("origin", &[("xyz", 3), ("rpy", 3)]),
+    ("box", &[("size", 3)]),
+    ("cylinder", &[("radius", 1), ("length", 1)]),
+    ("capsule", &[("radius", 1), ("length", 1)]),
+    ("sphere", &[("radius", 1)]),
+];
+
+/// Every attribute of [`NUMERIC_ATTRIBUTES`] that is present holds that many numbers.
+fn check_numbers(doc: &roxmltree::Document<'_>, path: &Path) -> Result<(), AirframeError> {
+    for node in doc.descendants().filter(|n| n.is_element()) {
+        let tag = node.tag_name().name();
+        let Some((_, attrs)) = NUMERIC_ATTRIBUTES.iter().find(|(t, _)| *t == tag) else {
+            continue;
+        };
+        for (attr, count) in *attrs {
+            let Some(value) = node.attribute(*attr) else {
+                continue;
+            };
+            let words: Vec<&str> = value.split_whitespace().collect();
+            let numbers = words.iter().all(|w| w.parse::<f64>().is_ok());
+            if words.len() != *count || !numbers {
+                let line = doc.text_pos_at(node.range().start).row;
+                let what = if *count == 1 {
+                    "a number".to_string()
+                } else {
+                    format!("{count} numbers")
+                };
+                return Err(AirframeError::field(
+                    path,
+                    format!("<{tag} {attr}> (line {line})"),
+                    format!("must be {what}, got '{value}'"),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// One `<quadsim_rotor>` element, as written.
 struct RotorElement {
     line: u32,
@@ -77,11 +177,12 @@ struct RotorElement {
 struct Extras {
     has_inertial: HashSet<String>,
     quadsim_rotors: Vec<RotorElement>,
-    gym_properties: Option<HashMap<String, String>>,
+    gym_properties: Option<(u32, HashMap<String, String>)>,
 }
 
 impl Extras {
     fn read(text: &str, path: &Path) -> Result<Self, AirframeError> {
+        check_depth(text, path)?;
         let doc = roxmltree::Document::parse(text).map_err(|e| {
             let pos = e.pos();
             AirframeError::Xml {
@@ -91,6 +192,7 @@ impl Extras {
                 message: e.to_string(),
             }
         })?;
+        check_numbers(&doc, path)?;
         let root = doc.root_element();
         if root.tag_name().name() != "robot" {
             return Err(AirframeError::Urdf {
@@ -122,7 +224,10 @@ impl Extras {
                     line: doc.text_pos_at(child.range().start).row,
                     attrs: attrs(child),
                 }),
-                "properties" => out.gym_properties = Some(attrs(child)),
+                "properties" => {
+                    out.gym_properties =
+                        Some((doc.text_pos_at(child.range().start).row, attrs(child)))
+                }
                 _ => {}
             }
         }
@@ -432,13 +537,14 @@ impl Ctx<'_> {
         &self,
         robot: &urdf_rs::Robot,
         name: &str,
+        line: u32,
         props: &HashMap<String, String>,
         poses: &HashMap<String, Isometry3<f64>>,
         com: &Vector3<f64>,
         mass_kg: f64,
     ) -> Result<[Rotor; N_ROTORS], AirframeError> {
         let get = |k: &str| -> Result<f64, AirframeError> {
-            let field = format!("<properties {k}>");
+            let field = format!("<properties {k}> (line {line})");
             let s = props.get(k).ok_or_else(|| self.err(&field, "is missing"))?;
             let v: f64 = s
                 .trim()

@@ -17,19 +17,7 @@ pub const CSV_HEADER: [&str; 18] = [
 /// empty for models without a ground.
 pub const CSV_CONTACT_HEADER: [&str; 2] = ["in_contact", "normal_force"];
 
-/// A number as the shortest decimal that reads back to the same `f64`: `10`, `0.367875`,
-/// `-0.5`; exponent notation only outside [1e-5, 1e16) (`1e-7`, `2.5e20`), and `0` for -0.
-pub fn format_number(x: f64) -> String {
-    if x == 0.0 {
-        return "0".into();
-    }
-    let a = x.abs();
-    if (1e-5..1e16).contains(&a) || !x.is_finite() {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
+use crate::text::format_number;
 
 /// One row of the CSV for `model` at `s`.
 fn row(model: ModelKind, s: &Sample, contact_columns: bool, out: &mut Vec<String>) {

@@ -10,7 +10,8 @@ mod output;
 mod plot;
 mod summary;
 
-pub use self::csv::{format_number, CsvParts, CSV_CONTACT_HEADER, CSV_HEADER};
+pub use self::csv::{CsvParts, CSV_CONTACT_HEADER, CSV_HEADER};
+pub use crate::text::format_number;
 pub use output::{OutputSet, ReportError};
 #[cfg(feature = "cli")]
 pub use plot::{png, svg, Figure, FIGURE_SIZE};

@@ -65,7 +65,8 @@ where
 {
     let e = |err: DrawingAreaErrorKind<DB::ErrorType>| err.to_string();
     root.fill(&WHITE).map_err(e)?;
-    let root = root.titled(fig.title, (FONT, 26)).map_err(e)?;
+    let title = crate::text::escape_controls(fig.title);
+    let root = root.titled(&title, (FONT, 26)).map_err(e)?;
     let t_end = if fig.duration_s.is_finite() && fig.duration_s > 0.0 {
         fig.duration_s
     } else {

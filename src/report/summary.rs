@@ -270,10 +270,7 @@ pub fn rotor_table(airframe: &Airframe) -> String {
 }
 
 fn escape_markdown(text: &str) -> String {
-    text.chars()
-        .map(|c| if c.is_control() { ' ' } else { c })
-        .collect::<String>()
-        .replace('|', "\\|")
+    crate::text::escape_controls(text).replace('|', "\\|")
 }
 
 /// What the summary file says about a run besides its tables.

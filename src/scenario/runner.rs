@@ -13,9 +13,15 @@ use crate::sim::{
     Drive, RunError, RunSummary, Runner, Sample, SampleSink, Simulator, StopReason, Trajectory,
     MAX_STEPS,
 };
+use crate::text::format_number as num;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
+
+/// Numbers as the shortest decimals, comma-separated.
+fn list(v: &[f64]) -> String {
+    v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
+}
 
 /// Largest roll or pitch at which the small-angle models are trusted, deg: at 30° the
 /// small-angle sine is 4.7% off.
@@ -80,9 +86,11 @@ impl Scenario {
                     path: label.clone(),
                     field: "hover trim".into(),
                     problem: format!(
-                        "is {trim:?}, outside [0, 1]: the rotors cannot hold the airframe's weight \
-                         ({:.4} kg at {} m/s²) — check its mass and thrust coefficients",
-                        airframe.mass_kg, airframe.gravity_mps2
+                        "is [{}], outside [0, 1]: the rotors cannot hold the airframe's weight \
+                         ({} kg at {} m/s²); check its mass and thrust coefficients",
+                        list(&trim),
+                        num(airframe.mass_kg),
+                        num(airframe.gravity_mps2)
                     ),
                 },
             ));
@@ -101,7 +109,9 @@ impl Scenario {
                     return Err(self.invalid(
                         key(field),
                         format!(
-                            "{value} s is {n:.3e} steps of {dt} s, more than the limit of {MAX_STEPS}"
+                            "{} s is {n:.3e} steps of {} s, more than the limit of {MAX_STEPS}",
+                            num(value),
+                            num(dt)
                         ),
                     ));
                 }
@@ -110,8 +120,8 @@ impl Scenario {
                 warnings.push(format!(
                     "pulse[{}] starts at {} s, at or after the end of the run ({} s): it has no effect",
                     i + 1,
-                    p.start_s,
-                    self.run.duration_s
+                    num(p.start_s),
+                    num(self.run.duration_s)
                 ));
             }
         }
@@ -128,9 +138,11 @@ impl Scenario {
                     return Err(self.invalid(
                         format!("pulse[{}]", i + 1),
                         format!(
-                            "takes the throttles to {u:?} on {} (base {base:?}), outside [0, 1]; \
+                            "takes the throttles to [{}] on {} (base [{}]), outside [0, 1]; \
                              lower its amplitude",
-                            label.display()
+                            list(&u),
+                            label.display(),
+                            list(&base)
                         ),
                     ));
                 }

@@ -3,6 +3,7 @@
 use crate::airframe::Throttles;
 use crate::frames::State;
 use crate::models::{Contact, ContactStats, ModelKind};
+use crate::text::format_number as num;
 use std::fmt;
 
 /// The most steps one run may take: 1e9 (11.6 days at 1 ms, some hours of computing). Nothing
@@ -34,18 +35,18 @@ impl Default for RunOptions {
 /// Why a run was refused or stopped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RunError {
-    #[error("dt_s must be a finite number > 0, got {0}")]
+    #[error("dt_s must be a finite number > 0, got {}", num(*.0))]
     BadStep(f64),
-    #[error("duration_s must be a finite number >= 0, got {0}")]
+    #[error("duration_s must be a finite number >= 0, got {}", num(*.0))]
     BadDuration(f64),
-    #[error("sample_s = {sample_s} s is not a whole multiple (>= 1) of dt_s = {dt_s} s{hint}")]
+    #[error("sample_s = {} s is not a whole multiple (>= 1) of dt_s = {} s{hint}", num(*.sample_s), num(*.dt_s))]
     BadSample {
         sample_s: f64,
         dt_s: f64,
         /// A suggestion, such as "; dt_s = 0.0025 divides it".
         hint: String,
     },
-    #[error("duration_s / dt_s = {duration_s} / {dt_s} is {steps:.3e} steps, more than the limit of {MAX_STEPS} steps per run")]
+    #[error("duration_s / dt_s = {} / {} is {steps:.3e} steps, more than the limit of {MAX_STEPS} steps per run", num(*.duration_s), num(*.dt_s))]
     TooManySteps {
         duration_s: f64,
         dt_s: f64,
@@ -171,13 +172,22 @@ fn sample_hint(sample_s: f64, dt_s: f64) -> String {
         return "; sample_s must be a finite number > 0".into();
     }
     if sample_s < dt_s {
-        return format!("; sample_s must be at least dt_s, or dt_s = {sample_s} would do");
+        return format!(
+            "; sample_s must be at least dt_s, or dt_s = {} would do",
+            num(sample_s)
+        );
     }
-    let n = (sample_s / dt_s).floor().max(1.0);
-    format!(
-        "; dt_s = {} divides it ({n} steps per sample)",
-        shortest(sample_s / n)
-    )
+    // Of the two whole step counts around sample_s / dt_s, the one whose step is the shorter
+    // decimal (0.003 → 0.0025, not 0.00333…).
+    let ratio = sample_s / dt_s;
+    let best = [ratio.floor().max(1.0), ratio.ceil().max(1.0)]
+        .into_iter()
+        .map(|n| (num(shortest(sample_s / n)), n))
+        .min_by_key(|(text, _)| text.len());
+    match best {
+        Some((dt, n)) => format!("; dt_s = {dt} divides it ({n} steps per sample)"),
+        None => String::new(),
+    }
 }
 
 /// `x` with at most 12 significant digits, as the shortest decimal.

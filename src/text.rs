@@ -1,0 +1,66 @@
+//! Text shared by messages and outputs: numbers as short decimals, control characters made
+//! visible.
+
+/// A number as the shortest decimal that reads back to the same `f64`: `10`, `0.367875`,
+/// `-0.5`; exponent notation only outside [1e-5, 1e16) (`1e-7`, `2.5e20`), and `0` for -0.
+pub fn format_number(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    let a = x.abs();
+    if (1e-5..1e16).contains(&a) || !x.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// `text` with every control character written as its Rust escape (`\u{7}`), so that it can
+/// go into XML (SVG), Markdown or a terminal without breaking them.
+pub fn escape_controls(text: &str) -> String {
+    let mut out = String::new();
+    for c in text.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_short_and_exact() {
+        for (x, s) in [
+            (10.0, "10"),
+            (0.367875, "0.367875"),
+            (-0.0, "0"),
+            (1e-7, "1e-7"),
+            (2.5e20, "2.5e20"),
+            (-3.25, "-3.25"),
+        ] {
+            assert_eq!(format_number(x), s);
+        }
+        // Round trip: every printed number reads back to the same bits.
+        for x in [
+            0.1 + 0.2,
+            1.0 / 3.0,
+            9.81e-300,
+            6.02e23,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+        ] {
+            assert_eq!(format_number(x).parse::<f64>().ok(), Some(x), "{x}");
+        }
+    }
+
+    #[test]
+    fn control_characters_become_visible() {
+        assert_eq!(escape_controls("a\u{7}b\u{1b}[31m"), "a\\u{7}b\\u{1b}[31m");
+        assert_eq!(escape_controls("plain <b> & é"), "plain <b> & é");
+    }
+}
