@@ -44,15 +44,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Airframe, AirframeError> {
     let rotors = if !extras.quadsim_rotors.is_empty() {
         ctx.quadsim_rotors(&extras.quadsim_rotors, &poses, &com_base_m)?
     } else if let Some((line, props)) = &extras.gym_properties {
-        ctx.gym_rotors(
-            &robot,
-            &robot.name,
-            *line,
-            props,
-            &poses,
-            &com_base_m,
-            mass_kg,
-        )?
+        ctx.gym_rotors(&robot, *line, props, &poses, &com_base_m, mass_kg)?
     } else {
         return Err(AirframeError::NoRotors {
             path: path.to_path_buf(),
@@ -536,7 +528,6 @@ impl Ctx<'_> {
     fn gym_rotors(
         &self,
         robot: &urdf_rs::Robot,
-        name: &str,
         line: u32,
         props: &HashMap<String, String>,
         poses: &HashMap<String, Isometry3<f64>>,
@@ -568,7 +559,7 @@ impl Ctx<'_> {
         let hover_rpm = (mass_kg * g / (4.0 * kf)).sqrt();
         // Axial drag -drag_coeff_z * Σ(2π rpm_i / 60) * w, shared out per rotor at hover RPM.
         let inflow_coeff_n_per_mps = -drag_z * 2.0 * std::f64::consts::PI * hover_rpm / 60.0;
-        let spin_flip = if name == "racer" { -1.0 } else { 1.0 };
+        let spin_flip = if robot.name == "racer" { -1.0 } else { 1.0 };
         let mut rotors: [Option<Rotor>; N_ROTORS] = Default::default();
         for (i, sign) in [-1.0, 1.0, -1.0, 1.0].into_iter().enumerate() {
             let link_name = format!("prop{i}_link");
