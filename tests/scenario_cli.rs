@@ -4,29 +4,11 @@
 
 mod common;
 
+use common::{files_in, scenario_cmd, scratch, text};
 use quadsim::models::ModelKind;
 use quadsim::report;
 use quadsim::scenario::{Overrides, Scenario};
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn scenario_cmd(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_scenario"))
-        .args(args)
-        .output()
-        .expect("the scenario binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-/// A fresh, empty folder under the target directory.
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
+use std::path::Path;
 
 /// Header and rows of a CSV file.
 fn read_csv(path: &Path) -> (Vec<String>, Vec<csv::StringRecord>) {
@@ -39,18 +21,6 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<csv::StringRecord>) {
         .collect();
     let rows = rd.records().map(|r| r.expect("row")).collect();
     (header, rows)
-}
-
-fn files_in(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .map(|r| {
-            r.filter_map(|e| e.ok())
-                .map(|e| e.file_name().to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
-    v.sort();
-    v
 }
 
 #[test]

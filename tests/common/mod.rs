@@ -7,7 +7,8 @@ use quadsim::frames::State;
 use quadsim::input::{Channel, InputSchedule, Pulse};
 use quadsim::models::{build, ModelKind};
 use quadsim::sim::{run, RunOptions, Trajectory};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 /// A file in `models/`.
 pub fn model_path(name: &str) -> PathBuf {
@@ -122,4 +123,35 @@ pub fn peak(t: &Trajectory, f: impl Fn(&State) -> f64) -> f64 {
         .iter()
         .map(|s| f(&s.state).abs())
         .fold(0.0, f64::max)
+}
+
+/// The `scenario` binary with these arguments.
+pub fn scenario_cmd(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_scenario"))
+        .args(args)
+        .output()
+        .expect("the scenario binary runs")
+}
+
+pub fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+/// A fresh, empty folder under the target directory.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+pub fn files_in(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .map(|r| {
+            r.filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    v.sort();
+    v
 }
