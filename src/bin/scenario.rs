@@ -8,7 +8,7 @@ use anyhow::{bail, Context, Result};
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use quadsim::models::ModelKind;
-use quadsim::report::{self, CsvParts, Figure, OutputSet, RunInfo};
+use quadsim::report::{self, CsvParts, Figure, OutputSet, ReferencePoint, RunInfo};
 use quadsim::scenario::{Hooks, Overrides, Prepared, Scenario, ScenarioError};
 use quadsim::sim::{Decimated, RunError, Sample, SampleSink, Trajectory};
 use std::io::IsTerminal;
@@ -280,10 +280,27 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
     } else {
         format!("{}: {}", sc.name, sc.description)
     };
+    // The reference at the figure's sample times, for closed-loop runs.
+    let reference: Vec<ReferencePoint> = match (&sc.controller, trajectories.first()) {
+        (Some(plan), Some(t)) => t
+            .samples
+            .iter()
+            .map(|s| {
+                let r = plan.reference.at(s.t_s);
+                ReferencePoint {
+                    t_s: s.t_s,
+                    altitude_m: (!r.land).then_some(r.altitude_m),
+                    yaw_deg: r.yaw_rad.to_degrees(),
+                }
+            })
+            .collect(),
+        _ => Vec::new(),
+    };
     let figure = Figure {
         title: &title,
         duration_s: sc.run.duration_s,
         trajectories: &trajectories,
+        reference: &reference,
     };
     let names = [
         format!("{}.csv", sc.name),

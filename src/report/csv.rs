@@ -1,6 +1,6 @@
 //! The tidy CSV: one row per model per sample, written to disk as the samples come.
 
-use super::output::ReportError;
+use super::output::{output_file_builder, ReportError};
 use crate::models::ModelKind;
 use crate::sim::{RunError, Sample, SampleSink};
 use std::io::{BufWriter, Seek, Write};
@@ -56,7 +56,7 @@ impl CsvParts {
     ) -> Result<Self, ReportError> {
         let mut parts = Vec::new();
         for m in models {
-            let f = tempfile::Builder::new()
+            let f = output_file_builder()
                 .prefix(&format!(".quadsim-{m}-"))
                 .suffix(".csv.part")
                 .tempfile_in(dir)
@@ -79,7 +79,7 @@ impl CsvParts {
     pub fn finish(self) -> Result<tempfile::NamedTempFile, ReportError> {
         let dir = &self.dir;
         let io = |error| ReportError::io(dir, error);
-        let out = tempfile::Builder::new()
+        let out = output_file_builder()
             .prefix(".quadsim-")
             .suffix(".csv.tmp")
             .tempfile_in(dir)

@@ -14,7 +14,7 @@ pub use self::csv::{CsvParts, CSV_CONTACT_HEADER, CSV_HEADER};
 pub use crate::text::format_number;
 pub use output::{OutputSet, ReportError};
 #[cfg(feature = "cli")]
-pub use plot::{png, svg, Figure, FIGURE_SIZE};
+pub use plot::{png, svg, Figure, ReferencePoint, FIGURE_SIZE};
 pub use summary::{
     contact_table, rotor_table, settling_time_s, summary_markdown, summary_table, Comparison,
     ModelSummary, RunInfo, Settling,

@@ -12,6 +12,19 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use tempfile::NamedTempFile;
 
+/// A temporary-file builder for output files: created exclusively with a random name
+/// (tempfile), readable by all like any file a command writes (`0644`), not the `0600` of a
+/// private temporary file.
+pub(crate) fn output_file_builder() -> tempfile::Builder<'static, 'static> {
+    let mut b = tempfile::Builder::new();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        b.permissions(std::fs::Permissions::from_mode(0o644));
+    }
+    b
+}
+
 /// Why an output could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
@@ -64,7 +77,7 @@ impl OutputSet {
     pub fn stage_bytes(&mut self, name: &str, bytes: &[u8]) -> Result<(), ReportError> {
         let target = self.path_of(name);
         let io = |e| ReportError::io(&target, e);
-        let mut tmp = tempfile::Builder::new()
+        let mut tmp = output_file_builder()
             .prefix(".quadsim-")
             .suffix(".tmp")
             .tempfile_in(&self.dir)
