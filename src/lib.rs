@@ -49,5 +49,10 @@ pub mod scenario;
 pub mod sim;
 mod text;
 
+/// The README's Rust examples, run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+mod readme {}
+
 /// The linear-algebra crate of every vector and matrix in the API.
 pub use nalgebra;

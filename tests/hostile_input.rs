@@ -394,3 +394,30 @@ fn concurrent_runs_into_one_folder_never_mix_their_sets() {
         assert_eq!(files_in(&out).len(), 4, "{:?}", files_in(&out));
     }
 }
+
+#[test]
+fn a_symlink_planted_at_an_output_name_is_replaced_not_written_through() {
+    // Outputs are written to fresh temporary files and renamed over the old names, so a
+    // symlink at `out/hover.csv` pointing elsewhere is replaced by the new file and its
+    // target is left untouched.
+    let dir = scratch("hostile_symlink");
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).expect("mkdir");
+    let victim = dir.join("victim.txt");
+    std::fs::write(&victim, b"precious").expect("victim");
+    std::os::unix::fs::symlink(&victim, out.join("hover.csv")).expect("symlink");
+    let o = scenario_cmd(&[
+        "hover",
+        "--duration",
+        "0.1",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(std::fs::read(&victim).expect("read"), b"precious");
+    let meta = std::fs::symlink_metadata(out.join("hover.csv")).expect("csv");
+    assert!(
+        meta.file_type().is_file(),
+        "hover.csv is a regular file now"
+    );
+}

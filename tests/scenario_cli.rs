@@ -345,3 +345,40 @@ fn an_output_set_is_written_whole_or_not_at_all() {
     );
     assert_eq!(files_in(&dir), vec!["result.csv", "result.svg"]);
 }
+
+#[test]
+fn csv_numbers_are_short_exact_decimals_and_the_summary_lists_the_rotors() {
+    // Hover trim is 1.2 * 9.81 / 32 = 0.367875 exactly as a decimal: the CSV writes it so, and
+    // 10 m as `10`, never `1e1` or `-0e0`; every number reads back to a finite f64.
+    let dir = scratch("csv_numbers");
+    let o = scenario_cmd(&[
+        "hover",
+        "--duration",
+        "0.05",
+        "--models",
+        "full",
+        "--out",
+        dir.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let (_, rows) = read_csv(&dir.join("hover.csv"));
+    let first = &rows[0];
+    assert_eq!(&first[4], "10", "z at t = 0");
+    assert_eq!(&first[14], "0.367875", "delta1 at trim");
+    for r in &rows {
+        for field in r.iter().skip(1) {
+            assert!(!field.ends_with("e0") && field != "-0", "{field} in {r:?}");
+            assert!(field.parse::<f64>().is_ok_and(f64::is_finite), "{field}");
+        }
+    }
+    // The reference airframe's rotors: number, link, position about the centre of mass, spin.
+    let summary = std::fs::read_to_string(dir.join("hover.summary.md")).expect("summary");
+    for row in [
+        "| 1 | rotor1 | -0.1600 | -0.1200 | 0.0000 | ccw |",
+        "| 2 | rotor2 | 0.1600 | -0.1200 | 0.0000 | cw |",
+        "| 3 | rotor3 | 0.1600 | 0.1200 | 0.0000 | ccw |",
+        "| 4 | rotor4 | -0.1600 | 0.1200 | 0.0000 | cw |",
+    ] {
+        assert!(summary.contains(row), "summary lacks '{row}':\n{summary}");
+    }
+}

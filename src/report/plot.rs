@@ -482,7 +482,10 @@ mod tests {
     #[test]
     fn a_flat_panel_gets_a_unit_range() {
         let (lo, hi) = y_range([2.0, 2.0 + 1e-12].into_iter());
-        assert!((lo - 1.5).abs() < 1e-9 && (hi - 2.5).abs() < 1e-9, "{lo} {hi}");
+        assert!(
+            (lo - 1.5).abs() < 1e-9 && (hi - 2.5).abs() < 1e-9,
+            "{lo} {hi}"
+        );
         assert_eq!(y_range([f64::NAN].into_iter()), (-1.0, 1.0));
         assert_eq!(y_range([1e308].into_iter()), (-1.0, 1.0));
     }

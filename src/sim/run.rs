@@ -60,8 +60,11 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
     ) -> Result<Self, RunError> {
         let (steps, every) = options.steps()?;
         let dt = options.dt_s;
-        if (sim.dt_s() - dt).abs() > 0.0 {
-            return Err(RunError::BadStep(sim.dt_s()));
+        if sim.dt_s() != dt {
+            return Err(RunError::StepMismatch {
+                simulator_s: sim.dt_s(),
+                run_s: dt,
+            });
         }
         let ctrl_every = match &drive {
             Drive::ClosedLoop { controller, .. } => {

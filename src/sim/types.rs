@@ -72,6 +72,8 @@ pub enum RunError {
         t_s: f64,
         throttles: Throttles,
     },
+    #[error("the simulator steps at {} s but the run asks for dt_s = {} s", num(*.simulator_s), num(*.run_s))]
+    StepMismatch { simulator_s: f64, run_s: f64 },
     #[error("cannot record a sample: {0}")]
     Sink(String),
     #[error("interrupted")]
