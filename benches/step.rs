@@ -2,7 +2,9 @@
 //! representative states: hovering at trim 10 m up, and resting on its feet on the ground
 //! with half the weight on the rotors. Each bench checks after its timing loop that the
 //! vehicle is still in that state (hovering in place, or at rest on its feet), and panics
-//! otherwise, so a figure never comes from a vehicle that fell or tipped over.
+//! otherwise, so a figure never comes from a vehicle that fell or tipped over. Compare the
+//! figures as ratios within one run (say hover/rapier against bare/rapier): the machine is
+//! shared, and absolute times move between runs.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
@@ -11,6 +13,12 @@ use quadsim::forces::Forces;
 use quadsim::frames::State;
 use quadsim::models::{build, build_with, GroundOptions, ModelKind, RapierModel, RapierOptions};
 use quadsim::sim::Simulator;
+
+/// Steps of one episode: criterion runs millions of steps, and over hours of simulated time
+/// rounding walks even a trimmed vehicle away (0.7 mm in 4.2e6 steps). Starting again every
+/// 10 s simulated keeps every measured step in the state the bench names, at a reset cost
+/// below 0.1% of the steps it serves.
+const EPISODE: u64 = 10_000;
 
 fn reference() -> Airframe {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/quadrotor.urdf");
@@ -24,7 +32,12 @@ fn bench_steps(c: &mut Criterion) {
     for kind in ModelKind::ALL {
         let mut sim = Simulator::new(build(kind, &af, &aloft), 0.001).expect("dt");
         c.bench_function(&format!("hover/{kind}"), |b| {
-            b.iter(|| sim.step(black_box(&trim)).expect("step"))
+            b.iter(|| {
+                if sim.steps() == EPISODE {
+                    sim.reset(&aloft);
+                }
+                sim.step(black_box(&trim)).expect("step")
+            })
         });
         // Hovering: trim holds it in place, level, to rounding.
         let s = sim.state();
@@ -63,7 +76,12 @@ fn bench_steps(c: &mut Criterion) {
     let mut rest =
         Simulator::new(build_with(ModelKind::Rapier, &af, &on_feet, ground), 0.001).expect("dt");
     c.bench_function("ground/rapier", |b| {
-        b.iter(|| rest.step(black_box(&half)).expect("step"))
+        b.iter(|| {
+            if rest.steps() == EPISODE {
+                rest.reset(&on_feet);
+            }
+            rest.step(black_box(&half)).expect("step")
+        })
     });
     // Resting on its feet: in contact, level, where it started.
     let s = rest.state();

@@ -74,7 +74,10 @@ impl<M: Model + ?Sized> Simulator<M> {
                 throttles: *throttles,
             });
         }
-        let before = self.model.state();
+        // The speed before the step, for the touch-down figure (models with a ground only).
+        let speed_before = self
+            .stats
+            .map(|_| self.model.state().velocity_body_mps.norm());
         self.model.step(t_s, throttles, self.dt_s);
         self.k += 1;
         let state = self.model.state();
@@ -89,7 +92,7 @@ impl<M: Model + ?Sized> Simulator<M> {
             st.max_penetration_m = st.max_penetration_m.max(c.penetration_m);
             if c.in_contact && !self.was_in_contact && st.touchdown_t_s.is_none() {
                 st.touchdown_t_s = Some(time_of(self.k, self.dt_s));
-                st.touchdown_speed_mps = Some(before.velocity_body_mps.norm());
+                st.touchdown_speed_mps = speed_before;
             }
             self.was_in_contact = c.in_contact;
         }
