@@ -116,7 +116,7 @@ impl SampleSink for CsvParts {
     }
 }
 
-/// Used only to name a temporary file in errors.
+/// The parts' folder (the writers hold no printable state).
 impl std::fmt::Debug for CsvParts {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "CsvParts({})", self.dir.display())

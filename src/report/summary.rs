@@ -28,14 +28,15 @@ fn channels(s: &State) -> [f64; 4] {
 
 /// The cross-model comparison, built one sample at a time: sample i of each model against
 /// sample i of the reference (`full`, or the first model when `full` does not run), for as
-/// long as both run. Give it the reference's sample i before the others' (as a lockstep run
-/// does, or by feeding the reference's whole run first).
+/// long as both run. Feed it round by round, the reference's sample i before the others'
+/// sample i, as a lockstep run does: only the reference's latest sample is kept.
 #[derive(Debug, Clone)]
 pub struct Comparison {
     reference: Option<ModelKind>,
     rows: Vec<ModelSummary>,
     counts: Vec<u64>,
-    reference_samples: Vec<[f64; 4]>,
+    /// The reference's latest sample: its index and channels.
+    latest_reference: Option<(u64, [f64; 4])>,
 }
 
 impl Comparison {
@@ -57,7 +58,7 @@ impl Comparison {
                 })
                 .collect(),
             counts: vec![0; models.len()],
-            reference_samples: Vec::new(),
+            latest_reference: None,
         }
     }
 
@@ -86,23 +87,9 @@ impl Comparison {
         self.counts[i] += 1;
         self.rows[i].final_values = c;
         if Some(model) == self.reference {
-            // Only the latest reference sample is needed in a lockstep run; keep a short
-            // window so that the other models, which may lag by a round, find theirs.
-            self.reference_samples.push(c);
-            let window = 2;
-            if self.reference_samples.len() > window {
-                self.reference_samples.remove(0);
-            }
+            self.latest_reference = Some((index, c));
         }
-        let ref_count = self
-            .reference
-            .and_then(|r| self.rows.iter().position(|x| x.model == r))
-            .map(|k| self.counts[k])
-            .unwrap_or(0);
-        // Reference sample `index` is at position index - (ref_count - len) of the window.
-        let first = ref_count.saturating_sub(self.reference_samples.len() as u64);
-        if index >= first && index < ref_count {
-            let r = self.reference_samples[(index - first) as usize];
+        if let Some((_, r)) = self.latest_reference.filter(|(k, _)| *k == index) {
             let row = &mut self.rows[i];
             for k in 0..4 {
                 row.max_diff[k] = row.max_diff[k].max((c[k] - r[k]).abs());
@@ -329,4 +316,50 @@ pub fn summary_markdown(info: &RunInfo<'_>, comparison: &Comparison) -> String {
         summary_table(comparison),
         rotor_table(info.airframe),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::State;
+
+    fn trajectory(model: ModelKind, elevations: &[f64]) -> Trajectory {
+        Trajectory {
+            model,
+            samples: elevations
+                .iter()
+                .enumerate()
+                .map(|(i, z)| Sample {
+                    t_s: i as f64,
+                    state: State::at_rest(nalgebra::Vector3::new(0.0, 0.0, *z)),
+                    throttles: [0.0; 4],
+                    contact: None,
+                })
+                .collect(),
+            stopped: None,
+            contact: None,
+        }
+    }
+
+    #[test]
+    fn differences_are_taken_sample_by_sample_while_both_run() {
+        // The reference (full) stops after three samples: rapier's later samples, however far
+        // off, are not compared; its final value is its own last sample.
+        let full = trajectory(ModelKind::Full, &[10.0, 9.0, 8.0]);
+        let rapier = trajectory(ModelKind::Rapier, &[10.0, 9.5, 7.0, 100.0, -5.0]);
+        let c = Comparison::of_trajectories(&[rapier, full]);
+        assert_eq!(c.reference(), Some(ModelKind::Full));
+        let rapier_row = c.rows()[0];
+        assert_eq!(rapier_row.model, ModelKind::Rapier);
+        assert_eq!(
+            rapier_row.max_diff[3], 1.0,
+            "|7 - 8| is the largest compared"
+        );
+        assert_eq!(rapier_row.final_values[3], -5.0);
+        assert_eq!(
+            c.rows()[1].max_diff,
+            [0.0; 4],
+            "the reference against itself"
+        );
+    }
 }

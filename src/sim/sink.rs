@@ -88,3 +88,36 @@ impl SampleSink for Decimated {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::State;
+
+    #[test]
+    fn the_figure_copy_stays_bounded_and_evenly_spaced() {
+        // 100,001 samples (1,000 s at 10 ms): at most CAPACITY + 1 are kept, from t = 0 to
+        // the last, every `stride`-th one, so memory does not grow with the run.
+        let mut d = Decimated::new();
+        let n = 100_001u64;
+        for k in 0..n {
+            let s = Sample {
+                t_s: k as f64 * 0.01,
+                state: State::default(),
+                throttles: [0.0; 4],
+                contact: None,
+            };
+            d.sample(ModelKind::Full, &s).expect("infallible");
+        }
+        let kept = d.samples();
+        assert!(kept.len() <= Decimated::CAPACITY + 1, "{}", kept.len());
+        assert!(kept.len() > Decimated::CAPACITY / 2, "{}", kept.len());
+        assert_eq!(kept[0].t_s, 0.0);
+        assert_eq!(kept.last().map(|s| s.t_s), Some((n - 1) as f64 * 0.01));
+        let step = kept[1].t_s - kept[0].t_s;
+        for w in kept[..kept.len() - 1].windows(2) {
+            assert!((w[1].t_s - w[0].t_s - step).abs() < 1e-6, "uneven spacing");
+        }
+        assert_eq!(d.seen(), n);
+    }
+}
