@@ -164,7 +164,7 @@ impl InputSchedule {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(InputError::BadStep(dt_s));
         }
-        let mut active = Vec::with_capacity(pulses.len());
+        let mut active = Vec::new();
         for (index, p) in pulses.iter().enumerate() {
             p.check(index)?;
             let dir = p.channel.throttle_direction(airframe)?;

@@ -107,7 +107,7 @@ mod tests {
                 throttles: [0.0; 4],
                 contact: None,
             };
-            d.sample(ModelKind::Full, &s).expect("infallible");
+            assert!(d.sample(ModelKind::Full, &s).is_ok());
         }
         let kept = d.samples();
         assert!(kept.len() <= Decimated::CAPACITY + 1, "{}", kept.len());
