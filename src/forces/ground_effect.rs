@@ -1,7 +1,7 @@
 //! Cheeseman-Bennett ground effect: extra thrust of a rotor near the ground.
 
-use super::{rotor_loads, BodyForce, BodyWrench, ForceContext};
-use crate::airframe::{Airframe, Rotor, N_ROTORS};
+use super::{BodyForce, BodyWrench, ForceContext, RotorThrust};
+use crate::airframe::Airframe;
 use nalgebra::Vector3;
 
 /// Thrust near the ground over thrust far from it, `1 / (1 - (R / 4z)²)` for a rotor of
@@ -19,27 +19,22 @@ pub fn ground_effect_factor(radius_m: f64, height_m: f64) -> f64 {
 /// without a radius get none (scenario files refuse `ground_effect` then).
 #[derive(Debug, Clone)]
 pub struct GroundEffect {
-    rotors: [Rotor; N_ROTORS],
+    thrust: RotorThrust,
 }
 
 impl GroundEffect {
     /// Ground effect on the rotors of `airframe`.
     pub fn new(airframe: &Airframe) -> Self {
         Self {
-            rotors: airframe.rotors.clone(),
+            thrust: RotorThrust::new(airframe),
         }
     }
 }
 
 impl BodyForce for GroundEffect {
     fn add_to(&self, ctx: &ForceContext<'_>, wrench: &mut BodyWrench) {
-        let loads = rotor_loads(
-            &self.rotors,
-            &ctx.actuators.throttles,
-            ctx.air_velocity_body_mps,
-            ctx.rates_body_radps,
-        );
-        for (rotor, load) in self.rotors.iter().zip(loads) {
+        let loads = self.thrust.loads(ctx);
+        for (rotor, load) in self.thrust.rotors().iter().zip(loads) {
             let Some(radius) = rotor.radius_m else {
                 continue;
             };

@@ -100,17 +100,27 @@ impl RotorThrust {
             rotors: airframe.rotors.clone(),
         }
     }
+
+    /// The rotors.
+    pub fn rotors(&self) -> &[Rotor; N_ROTORS] {
+        &self.rotors
+    }
+
+    /// Each rotor's thrust and reaction torque in `ctx`.
+    #[inline]
+    pub fn loads(&self, ctx: &ForceContext<'_>) -> [RotorLoad; N_ROTORS] {
+        rotor_loads(
+            &self.rotors,
+            &ctx.actuators.throttles,
+            ctx.air_velocity_body_mps,
+            ctx.rates_body_radps,
+        )
+    }
 }
 
 impl BodyForce for RotorThrust {
     #[inline]
     fn add_to(&self, ctx: &ForceContext<'_>, wrench: &mut BodyWrench) {
-        let loads = rotor_loads(
-            &self.rotors,
-            &ctx.actuators.throttles,
-            ctx.air_velocity_body_mps,
-            ctx.rates_body_radps,
-        );
-        add_loads(&self.rotors, &loads, wrench);
+        add_loads(&self.rotors, &self.loads(ctx), wrench);
     }
 }
