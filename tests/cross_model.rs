@@ -428,3 +428,49 @@ fn single_rotor_pulse_agrees_across_models() {
         dn.attitude()
     );
 }
+
+#[test]
+fn a_force_of_the_shared_list_is_cross_validated_rapier_against_full() {
+    // Ground effect is one `BodyForce` of the list that rapier and full both consume. Hovering
+    // at trim with the hubs 0.3 m up (3 rotor radii), it adds (k - 1) = 0.7% thrust, so the
+    // vehicle climbs, by ~2 cm in 1 s. If either model lacked the force, the two would differ by
+    // the whole climb; sharing it, they differ by rapier's first-order error, under 1% of it.
+    use quadsim::frames::State;
+    use quadsim::models::{build_with, GroundOptions, RapierOptions};
+    use quadsim::sim::Simulator;
+    let af = reference();
+    let start = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 0.3));
+    let climb = |kind: ModelKind, ground_effect: bool| {
+        let options = RapierOptions {
+            ground: Some(GroundOptions {
+                ground_effect,
+                ..GroundOptions::default()
+            }),
+            ..RapierOptions::default()
+        };
+        let mut sim = Simulator::new(build_with(kind, &af, &start, options), 0.001).expect("dt");
+        for _ in 0..1000 {
+            sim.step(&af.hover_trim()).expect("step");
+        }
+        assert!(
+            sim.contact().is_none_or(|c| !c.in_contact),
+            "{kind} stays clear of the ground"
+        );
+        sim.state().position_earth_m.z - 0.3
+    };
+    let (full, rapier) = (climb(ModelKind::Full, true), climb(ModelKind::Rapier, true));
+    let (full_off, rapier_off) = (
+        climb(ModelKind::Full, false),
+        climb(ModelKind::Rapier, false),
+    );
+    println!("climb in 1 s with ground effect: full {full:.6} m, rapier {rapier:.6} m; without: {full_off:e}, {rapier_off:e}");
+    assert!(full > 5e-3, "ground effect lifts the vehicle: {full} m");
+    assert!(
+        full_off.abs() < 1e-8 && rapier_off.abs() < 1e-8,
+        "trim alone holds hover"
+    );
+    assert!(
+        (rapier - full).abs() < 0.01 * full,
+        "rapier {rapier} m against full {full} m"
+    );
+}
