@@ -382,3 +382,33 @@ fn csv_numbers_are_short_exact_decimals_and_the_summary_lists_the_rotors() {
         assert!(summary.contains(row), "summary lacks '{row}':\n{summary}");
     }
 }
+
+#[test]
+fn every_file_of_scenarios_and_models_is_built_into_the_binary() {
+    // The binary carries the built-ins (include_str!): a file added to scenarios/ or models/
+    // and not to the lists in src/scenario/builtin.rs would silently be missing from it.
+    let stems = |dir: &str, ext: &str| {
+        let mut v: Vec<String> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(dir))
+            .expect("readable")
+            .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+            .filter(|n| n.ends_with(ext))
+            .collect();
+        v.sort();
+        v
+    };
+    let scenarios: Vec<String> = stems("scenarios", ".toml")
+        .iter()
+        .map(|n| n.trim_end_matches(".toml").to_string())
+        .collect();
+    assert_eq!(scenarios, Scenario::builtin_names());
+    let airframes: Vec<&str> = quadsim::scenario::BUILTIN_AIRFRAMES
+        .iter()
+        .map(|(n, _)| *n)
+        .collect();
+    assert_eq!(stems("models", ".urdf"), airframes);
+    // And each embedded text is the file's, byte for byte.
+    for (name, text) in quadsim::scenario::BUILTIN_AIRFRAMES {
+        let on_disk = std::fs::read_to_string(common::model_path(name)).expect("readable");
+        assert_eq!(&on_disk, text, "{name}");
+    }
+}

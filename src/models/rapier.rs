@@ -44,7 +44,8 @@ pub struct GroundOptions {
     pub friction: f64,
     /// Restitution coefficient e in [0, 1] (default 0: no bounce).
     pub restitution: f64,
-    /// Ground effect on each rotor's thrust (default off; needs every rotor's radius).
+    /// Cheeseman-Bennett ground effect on each rotor with a radius (default off). `models::build_with`
+    /// puts it in the force list of both rapier and full.
     pub ground_effect: bool,
 }
 

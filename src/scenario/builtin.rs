@@ -1,6 +1,7 @@
 //! What the binary carries: the built-in scenarios and the project's airframes, embedded at
 //! build time, so that `scenario NAME` works with no source tree in reach.
 
+use super::file::{Overrides, Scenario, ScenarioError};
 use crate::airframe::{Airframe, AirframeError};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -174,8 +175,25 @@ impl fmt::Display for AirframeSource {
     }
 }
 
+impl Scenario {
+    /// A built-in scenario by name (see [`Scenario::builtin_names`]), with `overrides`.
+    pub fn builtin(name: &str, overrides: &Overrides) -> Option<Result<Self, ScenarioError>> {
+        let text = builtin_text(name)?;
+        let path = PathBuf::from(format!("scenarios/{name}.toml (built in)"));
+        Some(Self::parse_with(text, &path, overrides, true).map(|mut s| {
+            s.name = name.to_string();
+            s
+        }))
+    }
+
+    /// The names of the built-in scenarios, sorted.
+    pub fn builtin_names() -> Vec<&'static str> {
+        BUILTIN_SCENARIOS.iter().map(|(n, _)| *n).collect()
+    }
+}
+
 /// A built-in scenario's text by name.
-pub fn builtin_text(name: &str) -> Option<&'static str> {
+fn builtin_text(name: &str) -> Option<&'static str> {
     BUILTIN_SCENARIOS
         .iter()
         .find(|(n, _)| *n == name)

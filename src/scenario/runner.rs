@@ -1,8 +1,7 @@
 //! Running a scenario: every check that needs the airframe, then all models stepped in
 //! lockstep, each sample streamed to the caller's sink and to the cross-model comparison.
 
-use super::builtin::builtin_text;
-use super::file::{Overrides, Scenario, ScenarioError};
+use super::file::{Scenario, ScenarioError};
 use crate::airframe::Airframe;
 use crate::control::CascadedPid;
 use crate::frames::State;
@@ -14,7 +13,6 @@ use crate::sim::{
     MAX_STEPS,
 };
 use crate::text::format_number as num;
-use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
@@ -28,24 +26,6 @@ fn list(v: &[f64]) -> String {
 const SMALL_ANGLE_LIMIT_DEG: f64 = 30.0;
 
 impl Scenario {
-    /// A built-in scenario by name (see [`Scenario::builtin_names`]), with `overrides`.
-    pub fn builtin(name: &str, overrides: &Overrides) -> Option<Result<Self, ScenarioError>> {
-        let text = builtin_text(name)?;
-        let path = PathBuf::from(format!("scenarios/{name}.toml (built in)"));
-        Some(Self::parse_with(text, &path, overrides, true).map(|mut s| {
-            s.name = name.to_string();
-            s
-        }))
-    }
-
-    /// The names of the built-in scenarios, sorted.
-    pub fn builtin_names() -> Vec<&'static str> {
-        super::builtin::BUILTIN_SCENARIOS
-            .iter()
-            .map(|(n, _)| *n)
-            .collect()
-    }
-
     /// Loads the airframe and checks everything that depends on it, before anything runs.
     pub fn prepare(&self) -> Result<Prepared, ScenarioError> {
         self.validate()?;
