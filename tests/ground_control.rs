@@ -560,14 +560,14 @@ fn pid_saturates_without_winding_up() {
     let target = 90f64.to_radians();
     let reference = ReferenceSchedule::new(
         Reference {
-            altitude_m: 10.0,
+            position_earth_m: Vector3::new(0.0, 0.0, 10.0),
             yaw_rad: 0.0,
             land: false,
         },
         vec![Setpoint {
             at_s: 0.5,
             reference: Reference {
-                altitude_m: 10.0,
+                position_earth_m: Vector3::new(0.0, 0.0, 10.0),
                 yaw_rad: target,
                 land: false,
             },

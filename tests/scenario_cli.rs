@@ -290,8 +290,17 @@ fn bad_input_fails_clearly_and_writes_nothing() {
             vec!["ground.ground_effect", "radius_m", "rotor 1"],
         ),
         (write("bad_restitution.toml", "[ground]\nrestitution = 1.5\n"), vec!["ground.restitution", "[0, 1]"]),
-        (write("bad_controller.toml", "[controller]\nkind = \"lqr\"\n"), vec!["controller.kind", "cascaded_pid"]),
-        (write("bad_period.toml", "[controller]\nperiod_s = 0.0045\n"), vec!["controller.period_s", "whole multiple"]),
+        (write("bad_controller.toml", "[controller]\nkind = \"mpc\"\n"), vec!["bad_controller.toml", "mpc", "cascaded_pid", "lqr"]),
+        (write("no_kind.toml", "[controller]\nperiod_s = 0.004\n"), vec!["no_kind.toml", "kind"]),
+        (write("pid_key.toml", "[controller]\nkind = \"cascaded_pid\"\n[controller.pid]\nrate_kp = 3.0\n"), vec!["pid_key.toml", "rate_kp", "rate_kp_per_s"]),
+        (write("pid_neg.toml", "[controller]\nkind = \"cascaded_pid\"\n[controller.pid]\nrate_kp_per_s = -3.0\n"), vec!["pid_neg.toml", "controller.pid.rate_kp_per_s"]),
+        (write("wrong_table.toml", "[controller]\nkind = \"lqr\"\n[controller.pid]\nrate_kp_per_s = 3.0\n"), vec!["wrong_table.toml", "controller.pid", "kind = \"cascaded_pid\""]),
+        (write("lqr_state.toml", "[controller]\nkind = \"lqr\"\n[controller.lqr]\nq = { x = 1.0, altitude = 2.0 }\n"), vec!["lqr_state.toml", "altitude", "roll"]),
+        (write("lqr_neg_q.toml", "[controller]\nkind = \"lqr\"\n[controller.lqr]\nq = { roll = -1.0 }\n"), vec!["lqr_neg_q.toml", "controller.lqr.q.roll", "semidefinite"]),
+        (write("lqr_zero_r.toml", "[controller]\nkind = \"lqr\"\n[controller.lqr]\nr = 0.0\n"), vec!["lqr_zero_r.toml", "controller.lqr.r", "positive definite"]),
+        (write("lqr_both.toml", "[controller]\nkind = \"lqr\"\n[controller.lqr]\nq = { x = 1.0 }\nmax_deviation = { x = 0.1 }\n"), vec!["lqr_both.toml", "not both"]),
+        (write("lqr_land.toml", "[controller]\nkind = \"lqr\"\n[[controller.setpoint]]\nat_s = 1.0\nland = true\n"), vec!["lqr_land.toml", "controller.setpoint[1].land"]),
+        (write("bad_period.toml", "[controller]\nkind = \"cascaded_pid\"\nperiod_s = 0.0045\n"), vec!["controller.period_s", "whole multiple"]),
     ];
     for (arg, needles) in cases {
         let o = scenario_cmd(&[&arg, "--out", out_s]);

@@ -289,7 +289,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
                 let r = plan.reference.at(s.t_s);
                 ReferencePoint {
                     t_s: s.t_s,
-                    altitude_m: (!r.land).then_some(r.altitude_m),
+                    altitude_m: (!r.land).then_some(r.position_earth_m.z),
                     yaw_deg: r.yaw_rad.to_degrees(),
                 }
             })

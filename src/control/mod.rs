@@ -1,19 +1,25 @@
 //! Closed-loop control: a controller sees time, the measured state and a reference, and returns
 //! four throttles; it runs at its own rate (sample and hold) on any of the four models.
 
+mod lqr;
 mod pid;
 
+pub use lqr::{
+    dare_residual, eigenvalues, lqr_gain, solve_dare, zero_order_hold, LqrController, LqrDesign,
+    LqrError, LqrWeights, MatrixK, MatrixR,
+};
 pub use pid::{CascadedPid, PidGains};
 
 use crate::airframe::Throttles;
 use crate::frames::State;
 use crate::models::Contact;
+use nalgebra::Vector3;
 
 /// What the controller is asked to hold.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Reference {
-    /// Elevation of the centre of mass, m.
-    pub altitude_m: f64,
+    /// Where the centre of mass should be, earth frame, m (`z`: the altitude).
+    pub position_earth_m: Vector3<f64>,
     /// Heading, rad.
     pub yaw_rad: f64,
     /// Land: descend at the landing rate and cut the motors at touch-down.

@@ -40,6 +40,14 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/hover_step.toml"),
     ),
     (
+        "lqr_hover_step",
+        include_str!("../../scenarios/lqr_hover_step.toml"),
+    ),
+    (
+        "lqr_impulse_rejection",
+        include_str!("../../scenarios/lqr_impulse_rejection.toml"),
+    ),
+    (
         "pitch_impulse",
         include_str!("../../scenarios/pitch_impulse.toml"),
     ),

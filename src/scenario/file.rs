@@ -20,7 +20,7 @@
 
 use super::builtin::AirframeSource;
 use crate::airframe::AirframeError;
-use crate::control::{PidGains, Reference, ReferenceSchedule, Setpoint};
+use crate::control::{LqrWeights, PidGains, Reference, ReferenceSchedule, Setpoint};
 use crate::frames::{EulerZyx, State};
 use crate::input::{Channel, InputError, Pulse};
 use crate::models::{GroundOptions, ModelKind};
@@ -151,16 +151,31 @@ fn default_friction() -> f64 {
     GroundOptions::default().friction
 }
 
-/// The `[controller]` table: the cascaded PID and its reference.
+/// Which controller a `[controller]` table asks for.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// The cascaded PID; its gains in `[controller.pid]`.
+    CascadedPid,
+    /// Discrete LQR designed on the linear model; its weights in `[controller.lqr]`.
+    Lqr,
+}
+
+/// The `[controller]` table: which controller, its period and its reference; the gains of
+/// the kind in a sub-table named after it (`[controller.pid]` or `[controller.lqr]`), whose
+/// unknown keys are rejected.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerSpec {
-    /// Controller type; `"cascaded_pid"` is the one shipped (default).
-    #[serde(default = "default_controller_kind")]
-    pub kind: String,
+    /// `"cascaded_pid"` or `"lqr"`.
+    pub kind: ControllerKind,
     /// Controller period, s, a whole number of steps (default 0.004: 250 Hz).
     #[serde(default = "default_controller_period")]
     pub period_s: f64,
+    /// Initial position reference x, earth frame, m (default: the initial x).
+    pub x_m: Option<f64>,
+    /// Initial position reference y, earth frame, m (default: the initial y).
+    pub y_m: Option<f64>,
     /// Initial altitude reference, m (default: the initial elevation).
     pub altitude_m: Option<f64>,
     /// Initial heading reference, deg (default: the initial yaw).
@@ -168,13 +183,136 @@ pub struct ControllerSpec {
     /// Changes of the reference over time.
     #[serde(default, rename = "setpoint")]
     pub setpoints: Vec<SetpointSpec>,
+    /// The PID's gains (kind `cascaded_pid`; default the reference airframe's tuning).
+    pub pid: Option<PidGains>,
+    /// The LQR's weights (kind `lqr`; default [`LqrWeights::default`]).
+    pub lqr: Option<LqrSpec>,
 }
 
-fn default_controller_kind() -> String {
-    "cascaded_pid".into()
-}
 fn default_controller_period() -> f64 {
     PidGains::default().period_s
+}
+
+/// Weights of the 12 states by name (unset: the default weight).
+#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct StateValues {
+    pub x: Option<f64>,
+    pub y: Option<f64>,
+    pub z: Option<f64>,
+    pub roll: Option<f64>,
+    pub pitch: Option<f64>,
+    pub yaw: Option<f64>,
+    pub u: Option<f64>,
+    pub v: Option<f64>,
+    pub w: Option<f64>,
+    pub p: Option<f64>,
+    pub q: Option<f64>,
+    pub r: Option<f64>,
+}
+
+impl StateValues {
+    fn fill(&self, defaults: [f64; 12]) -> [f64; 12] {
+        let given = [
+            self.x, self.y, self.z, self.roll, self.pitch, self.yaw, self.u, self.v, self.w,
+            self.p, self.q, self.r,
+        ];
+        let mut out = defaults;
+        for (o, g) in out.iter_mut().zip(given) {
+            if let Some(v) = g {
+                *o = v;
+            }
+        }
+        out
+    }
+}
+
+/// Names of the 12 states, in the order of [`crate::frames::idx`].
+pub const STATE_NAMES: [&str; 12] = [
+    "x", "y", "z", "roll", "pitch", "yaw", "u", "v", "w", "p", "q", "r",
+];
+
+/// Maximum deviations by state for Bryson's rule, in the state's units (m, rad, m/s, rad/s).
+pub type StateMaxima = StateValues;
+
+/// The `[controller.lqr]` table: the diagonal of Q by state name and of R by rotor, or
+/// Bryson-style maximum deviations (`Q_ii = 1/max_i²`); unset entries take
+/// [`LqrWeights::default`]'s.
+#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LqrSpec {
+    /// Diagonal of Q, by state (`q = { x = 100.0, roll = 25.0 }`).
+    pub q: Option<StateValues>,
+    /// Diagonal of R, one value for every rotor.
+    pub r: Option<f64>,
+    /// Bryson: largest acceptable deviation of each state, in its units (m, rad, m/s, rad/s).
+    pub max_deviation: Option<StateMaxima>,
+    /// Bryson: largest acceptable throttle change per rotor.
+    pub max_throttle_change: Option<f64>,
+}
+
+impl LqrSpec {
+    /// The weights, or the key at fault and why.
+    pub fn weights(&self) -> Result<LqrWeights, (String, String)> {
+        let d = LqrWeights::default();
+        if self.q.is_some() && self.max_deviation.is_some() {
+            return Err((
+                "controller.lqr".into(),
+                "give q or max_deviation, not both".into(),
+            ));
+        }
+        if self.r.is_some() && self.max_throttle_change.is_some() {
+            return Err((
+                "controller.lqr".into(),
+                "give r or max_throttle_change, not both".into(),
+            ));
+        }
+        let q_diag = match (&self.q, &self.max_deviation) {
+            (Some(q), _) => q.fill(d.q_diag),
+            (None, Some(m)) => {
+                let maxima = m.fill(d.q_diag.map(|q| 1.0 / q.sqrt()));
+                for (name, v) in STATE_NAMES.iter().zip(maxima) {
+                    if !(v.is_finite() && v > 0.0) {
+                        return Err((
+                            format!("controller.lqr.max_deviation.{name}"),
+                            format!("must be a finite number > 0, got {v}"),
+                        ));
+                    }
+                }
+                maxima.map(|m| 1.0 / (m * m))
+            }
+            (None, None) => d.q_diag,
+        };
+        for (name, v) in STATE_NAMES.iter().zip(q_diag) {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err((
+                    format!("controller.lqr.q.{name}"),
+                    format!("must be a finite number >= 0 (Q positive semidefinite), got {v}"),
+                ));
+            }
+        }
+        let r = match (self.r, self.max_throttle_change) {
+            (Some(r), _) => r,
+            (None, Some(m)) if m.is_finite() && m > 0.0 => 1.0 / (m * m),
+            (None, Some(m)) => {
+                return Err((
+                    "controller.lqr.max_throttle_change".into(),
+                    format!("must be a finite number > 0, got {m}"),
+                ))
+            }
+            (None, None) => d.r_diag[0],
+        };
+        if !(r.is_finite() && r > 0.0) {
+            return Err((
+                "controller.lqr.r".into(),
+                format!("must be a finite number > 0 (R positive definite), got {r}"),
+            ));
+        }
+        Ok(LqrWeights {
+            q_diag,
+            r_diag: [r; 4],
+        })
+    }
 }
 
 /// One `[[controller.setpoint]]`: from `at_s` on, hold these (unset keys keep their value).
@@ -183,20 +321,36 @@ fn default_controller_period() -> f64 {
 pub struct SetpointSpec {
     /// When it takes effect, s.
     pub at_s: f64,
+    /// Position reference x, m.
+    pub x_m: Option<f64>,
+    /// Position reference y, m.
+    pub y_m: Option<f64>,
     /// Altitude reference, m.
     pub altitude_m: Option<f64>,
     /// Heading reference, deg.
     pub yaw_deg: Option<f64>,
-    /// Land: descend at the landing rate and cut the motors at touch-down (default false).
+    /// Land: descend at the landing rate and cut the motors at touch-down (default false;
+    /// cascaded PID only).
     #[serde(default)]
     pub land: bool,
+}
+
+/// The controller of a plan.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ControllerChoice {
+    /// The cascaded PID with these gains.
+    Pid(PidGains),
+    /// LQR with these weights, designed when the airframe is known.
+    Lqr(LqrWeights),
 }
 
 /// A controller ready to build.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ControllerPlan {
-    /// Gains (period included).
-    pub gains: PidGains,
+    /// Which controller, with its gains or weights.
+    pub choice: ControllerChoice,
+    /// Controller period, s.
+    pub period_s: f64,
     /// Reference over time.
     pub reference: ReferenceSchedule,
 }
@@ -334,15 +488,59 @@ impl Scenario {
         let controller = match &file.controller {
             None => None,
             Some(c) => {
-                if c.kind != "cascaded_pid" {
-                    return Err(ScenarioError::Invalid {
-                        path: path.to_path_buf(),
-                        key: "controller.kind".into(),
-                        problem: format!("unknown controller '{}'; known: cascaded_pid", c.kind),
-                    });
-                }
+                let invalid = |key: &str, problem: String| ScenarioError::Invalid {
+                    path: path.to_path_buf(),
+                    key: key.into(),
+                    problem,
+                };
+                let choice = match c.kind {
+                    ControllerKind::CascadedPid => {
+                        if c.lqr.is_some() {
+                            return Err(invalid(
+                                "controller.lqr",
+                                "belongs to kind = \"lqr\"; this controller is cascaded_pid (its gains go in [controller.pid])".into(),
+                            ));
+                        }
+                        let gains = PidGains {
+                            period_s: c.period_s,
+                            ..c.pid.unwrap_or_default()
+                        };
+                        gains.check().map_err(|(key, v)| {
+                            invalid(
+                                &format!("controller.pid.{key}"),
+                                format!("must be a finite number >= 0 (> 0 for a limit, < 90 for a tilt), got {v}"),
+                            )
+                        })?;
+                        ControllerChoice::Pid(gains)
+                    }
+                    ControllerKind::Lqr => {
+                        if c.pid.is_some() {
+                            return Err(invalid(
+                                "controller.pid",
+                                "belongs to kind = \"cascaded_pid\"; this controller is lqr (its weights go in [controller.lqr])".into(),
+                            ));
+                        }
+                        if let Some(i) = c.setpoints.iter().position(|s| s.land) {
+                            return Err(invalid(
+                                &format!("controller.setpoint[{}].land", i + 1),
+                                "landing is the cascaded PID's; the LQR holds hover points".into(),
+                            ));
+                        }
+                        let weights = c
+                            .lqr
+                            .unwrap_or_default()
+                            .weights()
+                            .map_err(|(key, problem)| invalid(&key, problem))?;
+                        ControllerChoice::Lqr(weights)
+                    }
+                };
+                let p0 = file.initial_position_m;
                 let mut current = Reference {
-                    altitude_m: c.altitude_m.unwrap_or(file.initial_position_m[2]),
+                    position_earth_m: Vector3::new(
+                        c.x_m.unwrap_or(p0[0]),
+                        c.y_m.unwrap_or(p0[1]),
+                        c.altitude_m.unwrap_or(p0[2]),
+                    ),
                     yaw_rad: c.yaw_deg.unwrap_or(a.yaw).to_radians(),
                     land: false,
                 };
@@ -352,7 +550,10 @@ impl Scenario {
                 let setpoints = sorted
                     .iter()
                     .map(|sp| {
-                        current.altitude_m = sp.altitude_m.unwrap_or(current.altitude_m);
+                        let p = &mut current.position_earth_m;
+                        p.x = sp.x_m.unwrap_or(p.x);
+                        p.y = sp.y_m.unwrap_or(p.y);
+                        p.z = sp.altitude_m.unwrap_or(p.z);
                         current.yaw_rad =
                             sp.yaw_deg.map(f64::to_radians).unwrap_or(current.yaw_rad);
                         current.land = sp.land;
@@ -363,10 +564,8 @@ impl Scenario {
                     })
                     .collect();
                 Some(ControllerPlan {
-                    gains: PidGains {
-                        period_s: c.period_s,
-                        ..PidGains::default()
-                    },
+                    choice,
+                    period_s: c.period_s,
                     reference: ReferenceSchedule::new(initial, setpoints),
                 })
             }
@@ -515,7 +714,7 @@ impl Scenario {
             }
         }
         if let Some(c) = &self.controller {
-            let p = c.gains.period_s;
+            let p = c.period_s;
             if whole_steps(p, self.run.dt_s).is_none() {
                 return Err(self.invalid(
                     "controller.period_s",
@@ -525,20 +724,20 @@ impl Scenario {
                     ),
                 ));
             }
-            let r = c.reference.at(0.0);
-            if !(r.altitude_m.is_finite() && r.yaw_rad.is_finite()) {
-                return Err(self.invalid("controller", "altitude_m and yaw_deg must be finite"));
+            let finite = |r: &Reference| {
+                r.position_earth_m.iter().all(|v| v.is_finite()) && r.yaw_rad.is_finite()
+            };
+            if !finite(&c.reference.at(0.0)) {
+                return Err(self.invalid(
+                    "controller",
+                    "x_m, y_m, altitude_m and yaw_deg must be finite",
+                ));
             }
             for (i, sp) in c.reference.setpoints().iter().enumerate() {
-                let r = sp.reference;
-                if !(sp.at_s.is_finite()
-                    && sp.at_s >= 0.0
-                    && r.altitude_m.is_finite()
-                    && r.yaw_rad.is_finite())
-                {
+                if !(sp.at_s.is_finite() && sp.at_s >= 0.0 && finite(&sp.reference)) {
                     return Err(self.invalid(
                         format!("controller.setpoint[{}]", i + 1),
-                        "at_s must be finite and >= 0, altitude_m and yaw_deg finite",
+                        "at_s must be finite and >= 0, x_m, y_m, altitude_m and yaw_deg finite",
                     ));
                 }
             }

@@ -1,9 +1,9 @@
 //! Running a scenario: every check that needs the airframe, then all models stepped in
 //! lockstep, each sample streamed to the caller's sink and to the cross-model comparison.
 
-use super::file::{Scenario, ScenarioError};
+use super::file::{ControllerChoice, Scenario, ScenarioError};
 use crate::airframe::Airframe;
-use crate::control::CascadedPid;
+use crate::control::{CascadedPid, Controller, LqrController, LqrDesign};
 use crate::frames::State;
 use crate::input::InputSchedule;
 use crate::models::{build_with, CollisionGeometry, ModelKind, RapierOptions};
@@ -154,11 +154,22 @@ impl Scenario {
                 _ => {}
             }
         }
+        let lqr = match &self.controller {
+            Some(plan) => match &plan.choice {
+                ControllerChoice::Lqr(weights) => Some(
+                    LqrDesign::new(&airframe, weights, plan.period_s)
+                        .map_err(|e| self.invalid("controller.lqr", e.to_string()))?,
+                ),
+                ControllerChoice::Pid(_) => None,
+            },
+            None => None,
+        };
         Ok(Prepared {
             scenario: self.clone(),
             airframe,
             schedule,
             geometry,
+            lqr,
             warnings,
         })
     }
@@ -216,6 +227,8 @@ pub struct Prepared {
     pub airframe: Airframe,
     schedule: InputSchedule,
     geometry: CollisionGeometry,
+    /// The LQR design, when the controller is one.
+    pub lqr: Option<LqrDesign>,
     /// What may not mean what the user meant (each also goes to the summary).
     pub warnings: Vec<String>,
 }
@@ -308,12 +321,20 @@ impl Prepared {
             }
             kinds.push(*kind);
         }
-        let mut controllers: Vec<Option<CascadedPid>> = kinds
+        let mut controllers: Vec<Option<Box<dyn Controller>>> = kinds
             .iter()
             .map(|_| {
-                sc.controller
-                    .as_ref()
-                    .map(|c| CascadedPid::new(&self.airframe, c.gains))
+                let plan = sc.controller.as_ref()?;
+                Some(match (&plan.choice, &self.lqr) {
+                    (ControllerChoice::Pid(gains), _) => {
+                        Box::new(CascadedPid::new(&self.airframe, *gains)) as Box<dyn Controller>
+                    }
+                    (ControllerChoice::Lqr(_), Some(design)) => {
+                        Box::new(LqrController::new(design.clone()))
+                    }
+                    // prepare() designs every LQR it plans; without one, open loop.
+                    (ControllerChoice::Lqr(_), None) => return None,
+                })
             })
             .collect();
         let mut runners = Vec::new();
@@ -331,7 +352,7 @@ impl Prepared {
                 };
             let drive = match (pid.as_mut(), &sc.controller) {
                 (Some(controller), Some(plan)) => Drive::ClosedLoop {
-                    controller,
+                    controller: controller.as_mut(),
                     reference: &plan.reference,
                     disturbance: &self.schedule,
                 },

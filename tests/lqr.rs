@@ -1,0 +1,303 @@
+//! LQR designed on the linear model (issue 8): the zero-order hold, the Riccati solution, the
+//! closed loop's prediction on the linear model, and the same gain on the other models.
+
+mod common;
+
+use common::*;
+use nalgebra::{SVector, Vector3};
+use quadsim::control::{
+    dare_residual, eigenvalues, solve_dare, zero_order_hold, LqrController, LqrDesign, LqrWeights,
+    MatrixR, Reference, ReferenceSchedule, Setpoint,
+};
+use quadsim::frames::{idx, State, StateVector};
+use quadsim::input::{Channel, InputSchedule, Pulse};
+use quadsim::models::{build, linearize, MatrixA, ModelKind};
+use quadsim::sim::{run_with, Drive, RunOptions, Trajectory};
+
+const PERIOD_S: f64 = 0.004;
+
+fn design() -> LqrDesign {
+    LqrDesign::new(&reference(), &LqrWeights::default(), PERIOD_S).expect("a design")
+}
+
+#[test]
+fn the_zero_order_hold_matches_integrating_the_continuous_model() {
+    // Over one period with the input held, x(T) = A_d x0 + B_d u. RK4 with 400 substeps of
+    // 1e-5 s has a global error ~(|A| h)⁴ ≈ 1e-16 of the state: 1e-12 checks the matrix
+    // exponential to its own rounding.
+    let (a, b) = linearize(&reference());
+    let (ad, bd) = zero_order_hold(&a, &b, PERIOD_S);
+    let x0 = StateVector::from_fn(|i, _| 0.1 * (i as f64 + 1.0).sin());
+    let u = SVector::<f64, 4>::new(0.01, -0.02, 0.015, -0.005);
+    let f = |x: &StateVector| a * x + b * u;
+    let n = 400;
+    let h = PERIOD_S / n as f64;
+    let mut x = x0;
+    for _ in 0..n {
+        let k1 = f(&x);
+        let k2 = f(&(x + k1 * (h / 2.0)));
+        let k3 = f(&(x + k2 * (h / 2.0)));
+        let k4 = f(&(x + k3 * h));
+        x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    }
+    let err = (ad * x0 + bd * u - x).amax();
+    assert!(err < 1e-12, "ZOH differs from integration by {err:e}");
+}
+
+#[test]
+fn the_riccati_solution_is_stabilising_and_the_check_can_fail() {
+    let d = design();
+    let residual = d.residual();
+    println!("DARE residual {residual:e}");
+    assert!(residual < 1e-10, "residual {residual:e}");
+    assert!(
+        (d.p - d.p.transpose()).amax() <= 1e-12 * d.p.amax(),
+        "P symmetric"
+    );
+    let p_min = d.p.symmetric_eigenvalues().min();
+    assert!(
+        p_min > 0.0,
+        "P positive definite: smallest eigenvalue {p_min:e}"
+    );
+    let eig = eigenvalues(&d.closed_loop()).expect("eigenvalues");
+    let radius = eig.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    println!("spectral radius of A_d - B_d K: {radius:.6}");
+    assert!(
+        radius < 1.0,
+        "closed loop unstable: spectral radius {radius}"
+    );
+    // The check itself can fail: P scaled by 1 + 1e-6 leaves a residual of ~1e-6 ≫ 1e-10.
+    let off = d.p * (1.0 + 1e-6);
+    let bad = dare_residual(&d.a_d, &d.b_d, &d.q, &d.r, &off);
+    assert!(bad > 1e-8, "a perturbed P passes: {bad:e}");
+}
+
+#[test]
+fn weights_that_are_not_definite_are_refused() {
+    let d = design();
+    let mut q = d.q;
+    q[(idx::ROLL, idx::ROLL)] = -1.0;
+    assert!(
+        solve_dare(&d.a_d, &d.b_d, &q, &d.r).is_err(),
+        "Q indefinite"
+    );
+    let r = MatrixR::zeros();
+    assert!(solve_dare(&d.a_d, &d.b_d, &d.q, &r).is_err(), "R singular");
+    let mut asym = d.q;
+    asym[(0, 1)] = 1.0;
+    assert!(
+        solve_dare(&d.a_d, &d.b_d, &asym, &d.r).is_err(),
+        "Q not symmetric"
+    );
+}
+
+/// Runs `kind` under the LQR of `d` from `start`, holding `reference`.
+fn lqr_run(
+    kind: ModelKind,
+    d: &LqrDesign,
+    start: &State,
+    reference: &ReferenceSchedule,
+    pulses: &[Pulse],
+    options: &RunOptions,
+) -> Trajectory {
+    let af = reference_airframe();
+    let schedule = InputSchedule::new(&af, pulses, options.dt_s).expect("schedule");
+    let mut lqr = LqrController::new(d.clone());
+    let mut model = build(kind, &af, start);
+    let drive = Drive::ClosedLoop {
+        controller: &mut lqr,
+        reference,
+        disturbance: &schedule,
+    };
+    run_with(model.as_mut(), drive, options, None).expect("runs")
+}
+
+fn reference_airframe() -> quadsim::airframe::Airframe {
+    reference()
+}
+
+fn hold(position: Vector3<f64>) -> ReferenceSchedule {
+    ReferenceSchedule::new(
+        Reference {
+            position_earth_m: position,
+            yaw_rad: 0.0,
+            land: false,
+        },
+        vec![],
+    )
+}
+
+#[test]
+fn the_linear_model_follows_the_designed_closed_loop() {
+    // With the input held between samples, the linear model at the sampling instants is
+    // exactly x_k = (A_d - B_d K)^k x_0 (no saturation: the offset is small). RK4 at 1 ms
+    // adds ~1e-14 per period; 1e-9 of the offset is a real check over 6 s (1500 periods).
+    let d = design();
+    let hover = Vector3::new(0.0, 0.0, 10.0);
+    let mut start = State::at_rest(hover + Vector3::new(0.05, -0.03, 0.02));
+    start.attitude.roll_rad = 0.02;
+    start.attitude.yaw_rad = 0.05;
+    start.velocity_body_mps = Vector3::new(0.01, 0.0, -0.02);
+    let options = RunOptions {
+        dt_s: 0.001,
+        duration_s: 6.0,
+        sample_s: PERIOD_S,
+    };
+    let t = lqr_run(ModelKind::Linear, &d, &start, &hold(hover), &[], &options);
+    let closed = d.closed_loop();
+    let mut x = start.to_vector() - State::at_rest(hover).to_vector();
+    let scale = x.amax();
+    let mut worst = 0.0f64;
+    for s in &t.samples {
+        let dx = s.state.to_vector() - State::at_rest(hover).to_vector();
+        worst = worst.max((dx - x).amax());
+        assert!(
+            s.throttles.iter().all(|u| *u > 0.0 && *u < 1.0),
+            "saturated at {}",
+            s.t_s
+        );
+        x = closed * x;
+    }
+    println!("largest deviation from (A_d - B_d K)^k x0: {worst:e} (offset {scale})");
+    assert!(
+        worst < 1e-9 * scale,
+        "linear model departs from the design by {worst:e}"
+    );
+    // And the offset decays: the slowest closed-loop mode has |λ| = 0.9959 per period
+    // (1.0 rad/s), e^-6 = 0.25% after 6 s; below 5% allows for the modes' mixing.
+    let end =
+        t.samples.last().expect("samples").state.to_vector() - State::at_rest(hover).to_vector();
+    assert!(end.amax() < 0.05 * scale, "not settled: {}", end.amax());
+}
+
+fn overshoot(t: &Trajectory, from: f64, to: f64) -> f64 {
+    let peak = t
+        .samples
+        .iter()
+        .map(|s| s.state.position_earth_m.z)
+        .fold(f64::NEG_INFINITY, f64::max);
+    (peak - to) / (to - from)
+}
+
+#[test]
+fn rapier_and_full_hold_a_1_m_step_as_the_linear_model_predicts() {
+    // The same gain on the exact and rapier models: a 1 m climb at 1 s (and a 10° turn).
+    // Heave is linear in every model (thrust linear in throttle and inflow), so what differs is
+    // saturation, which the linear prediction shares, and the yaw coupling: overshoot within
+    // 1 percentage point of the linear model's, and the final altitude within 1 mm.
+    let d = design();
+    let reference = ReferenceSchedule::new(
+        Reference {
+            position_earth_m: Vector3::new(0.0, 0.0, 10.0),
+            yaw_rad: 0.0,
+            land: false,
+        },
+        vec![Setpoint {
+            at_s: 1.0,
+            reference: Reference {
+                position_earth_m: Vector3::new(0.0, 0.0, 11.0),
+                yaw_rad: 10f64.to_radians(),
+                land: false,
+            },
+        }],
+    );
+    let options = RunOptions {
+        dt_s: 0.001,
+        duration_s: 8.0,
+        sample_s: 0.01,
+    };
+    let start = paper_start();
+    let runs: Vec<(ModelKind, Trajectory)> =
+        [ModelKind::Linear, ModelKind::Full, ModelKind::Rapier]
+            .into_iter()
+            .map(|k| (k, lqr_run(k, &d, &start, &reference, &[], &options)))
+            .collect();
+    let predicted = overshoot(&runs[0].1, 10.0, 11.0);
+    for (kind, t) in &runs {
+        let o = overshoot(t, 10.0, 11.0);
+        let last = t.samples.last().expect("samples").state;
+        println!(
+            "{kind}: overshoot {:.3}% (linear {:.3}%), final z {:.5} m, yaw {:.4}°",
+            o * 100.0,
+            predicted * 100.0,
+            last.position_earth_m.z,
+            last.attitude.yaw_rad.to_degrees()
+        );
+        assert!(
+            (o - predicted).abs() < 0.01,
+            "{kind}: overshoot {o} against {predicted}"
+        );
+        assert!(
+            (last.position_earth_m.z - 11.0).abs() < 1e-3,
+            "{kind}: z {}",
+            last.position_earth_m.z
+        );
+        assert!(
+            (last.attitude.yaw_rad.to_degrees() - 10.0).abs() < 0.1,
+            "{kind}: yaw"
+        );
+    }
+}
+
+#[test]
+fn pid_and_lqr_on_rapier_reject_the_paper_impulse_holding_position() {
+    // The paper's combined roll + pitch + yaw impulse (0.02 each, 0.1 s at 5 s) as a
+    // disturbance: with position hold, the vehicle returns to where it was; the drift at 20 s
+    // must stay below 1 cm (without position hold the PID drifted 3 cm).
+    let af = reference();
+    let impulse: Vec<Pulse> = [Channel::Roll, Channel::Pitch, Channel::Yaw]
+        .into_iter()
+        .map(|channel| Pulse {
+            channel,
+            start_s: 5.0,
+            duration_s: 0.1,
+            amplitude: 0.02,
+        })
+        .collect();
+    let options = paper_options(0.001);
+    let start = paper_start();
+    let here = start.position_earth_m;
+    let lqr = lqr_run(
+        ModelKind::Rapier,
+        &design(),
+        &start,
+        &hold(here),
+        &impulse,
+        &options,
+    );
+    let schedule = InputSchedule::new(&af, &impulse, options.dt_s).expect("schedule");
+    let mut pid = quadsim::control::CascadedPid::new(&af, quadsim::control::PidGains::default());
+    let mut model = build(ModelKind::Rapier, &af, &start);
+    let pid_run = run_with(
+        model.as_mut(),
+        Drive::ClosedLoop {
+            controller: &mut pid,
+            reference: &hold(here),
+            disturbance: &schedule,
+        },
+        &options,
+        None,
+    )
+    .expect("runs");
+    for (name, t) in [("lqr", &lqr), ("pid", &pid_run)] {
+        let last = t.samples.last().expect("samples").state;
+        let drift = (last.position_earth_m - here).norm();
+        let peak = t
+            .samples
+            .iter()
+            .map(|s| (s.state.position_earth_m - here).norm())
+            .fold(0.0, f64::max);
+        println!("{name}: peak excursion {peak:.4} m, drift at 20 s {drift:.2e} m");
+        assert!(drift < 0.01, "{name}: drift {drift} m");
+    }
+}
+
+#[test]
+fn the_default_weights_are_brysons_rule() {
+    let w = LqrWeights::default();
+    // 1 / 0.1² to rounding.
+    assert!((w.q_diag[idx::X] - 100.0).abs() < 1e-12);
+    assert!(w.r_diag.iter().all(|r| (r - 100.0).abs() < 1e-12));
+    let q = MatrixA::from_diagonal(&SVector::from(w.q_diag));
+    assert!(q.symmetric_eigenvalues().min() > 0.0);
+}
