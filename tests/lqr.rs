@@ -301,3 +301,89 @@ fn the_default_weights_are_brysons_rule() {
     let q = MatrixA::from_diagonal(&SVector::from(w.q_diag));
     assert!(q.symmetric_eigenvalues().min() > 0.0);
 }
+
+#[test]
+fn the_design_command_writes_what_reproduces_the_design() {
+    // `scenario design lqr` prints K and writes A, B, A_d, B_d, K as CSV and all of it, with Q,
+    // R, the orders and the period, as JSON. Its K equals the library's design: exactly in the
+    // CSV (shortest round-trip decimals, read back by Rust's exact parser), and to 1 ulp in
+    // the JSON (serde_json's default float parser may round the last bit).
+    let dir = scratch("design_lqr");
+    let o = scenario_cmd(&[
+        "design",
+        "lqr",
+        "--q",
+        "x=50,yaw=10",
+        "--r",
+        "80",
+        "--out",
+        dir.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(
+        out.contains("DARE residual") && out.contains("|z| = "),
+        "{out}"
+    );
+    assert_eq!(
+        files_in(&dir),
+        vec![
+            "lqr_A.csv",
+            "lqr_A_d.csv",
+            "lqr_B.csv",
+            "lqr_B_d.csv",
+            "lqr_K.csv",
+            "lqr_design.json"
+        ]
+    );
+    let mut weights = LqrWeights::default();
+    weights.q_diag[idx::X] = 50.0;
+    weights.q_diag[idx::YAW] = 10.0;
+    weights.r_diag = [80.0; 4];
+    let d = LqrDesign::new(&reference(), &weights, PERIOD_S).expect("design");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("lqr_design.json")).expect("json"))
+            .expect("valid JSON");
+    assert_eq!(json["period_s"], 0.004);
+    assert_eq!(json["state_order"][3], "roll");
+    assert_eq!(json["Q"][0][0], 50.0);
+    assert_eq!(json["R"][2][2], 80.0);
+    for i in 0..4 {
+        for j in 0..12 {
+            let k = json["K"][i][j].as_f64().expect("a number");
+            assert!(
+                (k - d.k[(i, j)]).abs() <= 2.3e-16 * k.abs(),
+                "K[{i}][{j}]: {k}"
+            );
+        }
+    }
+    let k_csv = std::fs::read_to_string(dir.join("lqr_K.csv")).expect("csv");
+    let lines: Vec<&str> = k_csv.lines().collect();
+    assert_eq!(lines[0], "x,y,z,roll,pitch,yaw,u,v,w,p,q,r");
+    assert_eq!(lines.len(), 5, "header and 4 rows");
+    let first: Vec<f64> = lines[1]
+        .split(',')
+        .map(|v| v.parse().expect("number"))
+        .collect();
+    assert_eq!(first.len(), 12);
+    assert_eq!(first[idx::ROLL], d.k[(0, idx::ROLL)]);
+    // Bad weights: a clear error, nothing written.
+    let bad = scratch("design_bad");
+    for (args, needle) in [
+        (vec!["--q", "altitude=1"], "unknown state 'altitude'"),
+        (vec!["--q", "roll=-1"], "positive semidefinite"),
+        (vec!["--r", "0"], "positive definite"),
+        (vec!["--q", "x"], "NAME=VALUE"),
+    ] {
+        let mut all = vec!["design", "lqr", "--out", bad.to_str().expect("utf-8")];
+        all.extend(args);
+        let o = scenario_cmd(&all);
+        assert_eq!(o.status.code(), Some(1), "{all:?}");
+        assert!(
+            text(&o.stderr).contains(needle),
+            "{all:?}: {}",
+            text(&o.stderr)
+        );
+        assert!(files_in(&bad).is_empty());
+    }
+}

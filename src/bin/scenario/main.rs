@@ -4,8 +4,10 @@
 //! configuration ([`HiArgs`]) once, and every scenario and airframe of the invocation is
 //! loaded and checked before the first run writes anything.
 
+mod design;
+
 use anyhow::{bail, Context, Result};
-use clap::Parser;
+use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use quadsim::models::ModelKind;
 use quadsim::report::{self, CsvParts, Figure, OutputSet, ReferencePoint, RunInfo};
@@ -22,11 +24,20 @@ use std::time::{Duration, Instant};
 /// (roll, pitch, yaw, elevation and throttles against time) and DIR/NAME.summary.md (largest
 /// differences from the full model, final values, rotors, warnings).
 #[derive(Debug, Parser)]
-#[command(name = "scenario", version, after_help = AFTER_HELP)]
+#[command(
+    name = "scenario",
+    version,
+    after_help = AFTER_HELP,
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true
+)]
 struct LowArgs {
     /// Built-in scenario names (see --list), paths to scenario .toml files, or `all`.
     #[arg(value_name = "SCENARIO", required_unless_present = "list")]
     scenarios: Vec<String>,
+
+    #[command(subcommand)]
+    command: Option<Command>,
 
     /// List the built-in scenarios with their descriptions and exit.
     #[arg(long)]
@@ -62,9 +73,17 @@ struct LowArgs {
     quiet: bool,
 }
 
+/// Commands besides running scenarios.
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Design a controller on the linear model (`scenario design lqr --help`).
+    Design(design::DesignArgs),
+}
+
 const AFTER_HELP: &str = "\
 Examples:
   scenario pitch_impulse                 the paper's Fig. 5 on all four models
+  scenario design lqr --q x=100,y=100 --out design/   an LQR gain, as CSV and JSON
   scenario all --out results/            every built-in scenario
   scenario my_test.toml --models full,linear --dt 0.0005 --sample 0.001
 
@@ -220,6 +239,9 @@ impl Progress {
 
 fn run() -> Result<()> {
     let low = LowArgs::parse();
+    if let Some(Command::Design(args)) = low.command {
+        return design::run(args);
+    }
     if low.list {
         let names = Scenario::builtin_names();
         let width = names.iter().map(|n| n.len()).max().unwrap_or(0);
