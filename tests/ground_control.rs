@@ -563,6 +563,7 @@ fn pid_saturates_without_winding_up() {
             position_earth_m: Vector3::new(0.0, 0.0, 10.0),
             yaw_rad: 0.0,
             land: false,
+            ..Reference::default()
         },
         vec![Setpoint {
             at_s: 0.5,
@@ -570,6 +571,7 @@ fn pid_saturates_without_winding_up() {
                 position_earth_m: Vector3::new(0.0, 0.0, 10.0),
                 yaw_rad: target,
                 land: false,
+                ..Reference::default()
             },
         }],
     );

@@ -12,6 +12,7 @@ use quadsim::control::{
 use quadsim::frames::{idx, State, StateVector};
 use quadsim::input::{Channel, InputSchedule, Pulse};
 use quadsim::models::{build, linearize, MatrixA, ModelKind};
+use quadsim::scenario::{Overrides, Scenario};
 use quadsim::sim::{run_with, Drive, RunOptions, Trajectory};
 
 const PERIOD_S: f64 = 0.004;
@@ -122,6 +123,7 @@ fn hold(position: Vector3<f64>) -> ReferenceSchedule {
             position_earth_m: position,
             yaw_rad: 0.0,
             land: false,
+            ..Reference::default()
         },
         vec![],
     )
@@ -191,6 +193,7 @@ fn rapier_and_full_hold_a_1_m_step_as_the_linear_model_predicts() {
             position_earth_m: Vector3::new(0.0, 0.0, 10.0),
             yaw_rad: 0.0,
             land: false,
+            ..Reference::default()
         },
         vec![Setpoint {
             at_s: 1.0,
@@ -198,6 +201,7 @@ fn rapier_and_full_hold_a_1_m_step_as_the_linear_model_predicts() {
                 position_earth_m: Vector3::new(0.0, 0.0, 11.0),
                 yaw_rad: 10f64.to_radians(),
                 land: false,
+                ..Reference::default()
             },
         }],
     );
@@ -385,5 +389,74 @@ fn the_design_command_writes_what_reproduces_the_design() {
             text(&o.stderr)
         );
         assert!(files_in(&bad).is_empty());
+    }
+}
+
+/// RMS of the 3-D position error from `t0` to `t1` against the scenario's reference.
+fn rms_error(o: &quadsim::scenario::Outcome, kind: ModelKind, t0: f64, t1: f64) -> f64 {
+    let plan = o.scenario.controller.as_ref().expect("closed loop");
+    let t = o
+        .trajectories
+        .iter()
+        .find(|t| t.model == kind)
+        .expect("ran");
+    let (mut sum, mut n) = (0.0, 0);
+    for s in t.samples.iter().filter(|s| s.t_s >= t0 && s.t_s <= t1) {
+        let e = s.state.position_earth_m - plan.reference.at(s.t_s).position_earth_m;
+        sum += e.norm_squared();
+        n += 1;
+    }
+    (sum / n as f64).sqrt()
+}
+
+#[test]
+fn every_model_tracks_the_figure_8_within_the_derived_bound() {
+    // The PID with velocity and acceleration fed forward leaves the attitude loop's lag:
+    // with the angle loop as a first-order lag τ = 1/attitude_kp = 1/6 s, the position error
+    // obeys E/A_ref = τs / (τs³ + s² + k_v s + k_v k_p) (k_p = 1, k_v = 2 1/s). The figure-8
+    // (R = 1.5 m, 8 s per lap) asks for a_x = Rω² sin ωt and a_y = 2Rω² sin 2ωt, ω = π/4:
+    // |E_x| = 0.060 m, |E_y| = 0.191 m, an RMS of 0.141 m once the start has died out (laps 2
+    // and 3). The rate loop makes the attitude lag a little more than first order, and the
+    // models differ by the second-order terms of ≤ 11° of tilt: each model's RMS must lie
+    // within ±30% of the prediction, which the prediction would miss if any term were wrong
+    // (without acceleration feed-forward it would be 0.52 m).
+    let (tau, kp, kv) = (1.0 / 6.0, 1.0, 2.0);
+    let (r, w) = (1.5, std::f64::consts::TAU / 8.0);
+    let gain = |f: f64| {
+        let s = nalgebra::Complex::new(0.0, f);
+        (s * tau / (s * s * s * tau + s * s + s * kv + kv * kp)).norm()
+    };
+    let (ex, ey) = (r * w * w * gain(w), 2.0 * r * w * w * gain(2.0 * w));
+    let predicted = ((ex * ex + ey * ey) / 2.0).sqrt();
+    println!("PID prediction: |E_x| {ex:.4} m, |E_y| {ey:.4} m, RMS {predicted:.4} m");
+    assert!((predicted - 0.141).abs() < 1e-3);
+    let pid = Scenario::builtin("pid_figure8", &Overrides::default())
+        .expect("built in")
+        .expect("parses")
+        .simulate()
+        .expect("runs");
+    let lqr = Scenario::builtin("lqr_figure8", &Overrides::default())
+        .expect("built in")
+        .expect("parses")
+        .simulate()
+        .expect("runs");
+    // The LQR has no feed-forward model of the attitude loop: its error comes from K alone,
+    // and the linear (design) model gives it, 0.027 m. On the other models the LQR lets the
+    // heading drift (5° by the end: the linear model has no yaw coupling to correct), which
+    // turns its tilt commands: they may lose up to a factor 2 on the design, and must still
+    // track better than half the PID's predicted error.
+    let lqr_linear = rms_error(&lqr, ModelKind::Linear, 9.0, 25.0);
+    for kind in ModelKind::ALL {
+        let p = rms_error(&pid, kind, 9.0, 25.0);
+        let l = rms_error(&lqr, kind, 9.0, 25.0);
+        println!("{kind}: PID RMS {p:.4} m, LQR RMS {l:.4} m (laps 2-3)");
+        assert!(
+            (p / predicted - 1.0).abs() < 0.3,
+            "{kind}: PID RMS {p} m against the predicted {predicted} m"
+        );
+        assert!(
+            l < 2.0 * lqr_linear && l < 0.5 * predicted,
+            "{kind}: LQR RMS {l} m (linear {lqr_linear} m)"
+        );
     }
 }

@@ -169,6 +169,8 @@ pub struct LqrDesign {
     pub period_s: f64,
     /// Hover trim `δ_0`.
     pub trim: Throttles,
+    /// Gravity of the airframe, m/s² (for the tilt a moving reference needs).
+    pub gravity_mps2: f64,
 }
 
 impl LqrDesign {
@@ -194,6 +196,7 @@ impl LqrDesign {
             k,
             period_s,
             trim: airframe.hover_trim(),
+            gravity_mps2: airframe.gravity_mps2,
         })
     }
 
@@ -214,12 +217,16 @@ impl LqrDesign {
 #[derive(Debug, Clone)]
 pub struct LqrController {
     design: LqrDesign,
+    gravity_mps2: f64,
 }
 
 impl LqrController {
     /// A controller from a design.
     pub fn new(design: LqrDesign) -> Self {
-        Self { design }
+        Self {
+            gravity_mps2: design.gravity_mps2,
+            design,
+        }
     }
 
     /// Its design.
@@ -241,6 +248,18 @@ impl Controller for LqrController {
         dx[idx::Y] -= reference.position_earth_m.y;
         dx[idx::Z] -= reference.position_earth_m.z;
         dx[idx::YAW] = wrap_pi(dx[idx::YAW] - reference.yaw_rad);
+        // A moving reference: its velocity in the heading frame (body axes, level), and the
+        // tilt that its acceleration needs at hover (u̇ = gθ, v̇ = -gφ), as the state to hold.
+        let (sy, cy) = reference.yaw_rad.sin_cos();
+        let heading = |v: &nalgebra::Vector3<f64>| (cy * v.x + sy * v.y, -sy * v.x + cy * v.y);
+        let (u_ref, v_ref) = heading(&reference.velocity_earth_mps);
+        let (a_forward, a_left) = heading(&reference.acceleration_earth_mps2);
+        let g = self.gravity_mps2;
+        dx[idx::U] -= u_ref;
+        dx[idx::V] -= v_ref;
+        dx[idx::W] -= reference.velocity_earth_mps.z;
+        dx[idx::PITCH] -= a_forward / g;
+        dx[idx::ROLL] -= -a_left / g;
         let du = self.design.k * dx;
         let t = self.design.trim;
         // A NaN (from a NaN state) passes through clamp and is caught by the run loop.

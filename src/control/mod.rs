@@ -2,12 +2,14 @@
 //! four throttles; it runs at its own rate (sample and hold) on any of the four models.
 
 mod lqr;
+mod path;
 mod pid;
 
 pub use lqr::{
     dare_residual, eigenvalues, lqr_gain, solve_dare, zero_order_hold, LqrController, LqrDesign,
     LqrError, LqrWeights, MatrixK, MatrixR,
 };
+pub use path::{PathPoint, ReferencePath};
 pub use pid::{CascadedPid, PidGains};
 
 use crate::airframe::Throttles;
@@ -20,6 +22,10 @@ use nalgebra::Vector3;
 pub struct Reference {
     /// Where the centre of mass should be, earth frame, m (`z`: the altitude).
     pub position_earth_m: Vector3<f64>,
+    /// How fast it should move there, earth frame, m/s (zero for a setpoint): fed forward.
+    pub velocity_earth_mps: Vector3<f64>,
+    /// Its acceleration, earth frame, m/s² (zero for a setpoint): fed forward as tilt.
+    pub acceleration_earth_mps2: Vector3<f64>,
     /// Heading, rad.
     pub yaw_rad: f64,
     /// Land: descend at the landing rate and cut the motors at touch-down.
@@ -55,18 +61,46 @@ pub struct Setpoint {
     pub reference: Reference,
 }
 
-/// A piecewise-constant reference.
+impl Reference {
+    /// Hover at `position_earth_m` with heading `yaw_rad`.
+    pub fn hold(position_earth_m: Vector3<f64>, yaw_rad: f64) -> Self {
+        Self {
+            position_earth_m,
+            yaw_rad,
+            ..Self::default()
+        }
+    }
+}
+
+/// A piecewise-constant reference, and a path that takes over the position from its start.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReferenceSchedule {
     initial: Reference,
     setpoints: Vec<Setpoint>,
+    path: Option<ReferencePath>,
 }
 
 impl ReferenceSchedule {
     /// Holds `initial`, then each setpoint from its time on (sorted here).
     pub fn new(initial: Reference, mut setpoints: Vec<Setpoint>) -> Self {
         setpoints.sort_by(|a, b| a.at_s.total_cmp(&b.at_s));
-        Self { initial, setpoints }
+        Self {
+            initial,
+            setpoints,
+            path: None,
+        }
+    }
+
+    /// Follows `path` from its start on (position, velocity and acceleration; the heading and
+    /// landing stay the setpoints').
+    pub fn with_path(mut self, path: ReferencePath) -> Self {
+        self.path = Some(path);
+        self
+    }
+
+    /// The path, if any.
+    pub fn path(&self) -> Option<&ReferencePath> {
+        self.path.as_ref()
     }
 
     /// The changes, in time order.
@@ -76,11 +110,18 @@ impl ReferenceSchedule {
 
     /// The reference at `t_s`.
     pub fn at(&self, t_s: f64) -> Reference {
-        self.setpoints
+        let mut r = self
+            .setpoints
             .iter()
             .rev()
             .find(|s| s.at_s <= t_s + 1e-12)
             .map(|s| s.reference)
-            .unwrap_or(self.initial)
+            .unwrap_or(self.initial);
+        if let Some(p) = self.path.and_then(|p| p.at(t_s)) {
+            r.position_earth_m = p.position_m;
+            r.velocity_earth_mps = p.velocity_mps;
+            r.acceleration_earth_mps2 = p.acceleration_mps2;
+        }
+        r
     }
 }

@@ -182,6 +182,7 @@ impl Controller for CascadedPid {
         } else {
             (g.altitude_kp_per_s * (reference.position_earth_m.z - s.position_earth_m.z))
                 .clamp(-g.max_climb_rate_mps, g.max_climb_rate_mps)
+                + reference.velocity_earth_mps.z
         };
         let climb_err = climb_ref - climb;
         let accel = g.climb_kp_per_s * climb_err + g.climb_ki_per_s2 * self.climb_integral;
@@ -197,8 +198,13 @@ impl Controller for CascadedPid {
             if speed > g.max_speed_mps {
                 v_ref *= g.max_speed_mps / speed;
             }
+            // The path's own velocity and acceleration are fed forward.
+            let v_path = reference.velocity_earth_mps;
+            v_ref += Vector3::new(v_path.x, v_path.y, 0.0);
+            let a_path = reference.acceleration_earth_mps2;
             let a = (v_ref - Vector3::new(velocity_earth.x, velocity_earth.y, 0.0))
-                * g.velocity_kp_per_s;
+                * g.velocity_kp_per_s
+                + Vector3::new(a_path.x, a_path.y, 0.0);
             let (sy, cy) = att.yaw_rad.sin_cos();
             let (forward, left) = (cy * a.x + sy * a.y, -sy * a.x + cy * a.y);
             let max = g.max_tilt_deg.to_radians();

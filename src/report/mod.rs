@@ -5,6 +5,7 @@
 //! information, so a library user can write the same outputs from their own runs.
 
 mod csv;
+mod metrics;
 mod output;
 #[cfg(feature = "cli")]
 mod plot;
@@ -12,10 +13,11 @@ mod summary;
 
 pub use self::csv::{CsvParts, CSV_CONTACT_HEADER, CSV_HEADER};
 pub use crate::text::format_number;
+pub use metrics::{Metrics, MetricsBuilder, Step};
 pub use output::{OutputSet, ReportError};
 #[cfg(feature = "cli")]
 pub use plot::{png, svg, Figure, ReferencePoint, FIGURE_SIZE};
 pub use summary::{
-    contact_table, rotor_table, settling_time_s, summary_markdown, summary_table, Comparison,
-    ModelSummary, RunInfo, Settling,
+    contact_table, metrics_table, rotor_table, settling_time_s, summary_markdown, summary_table,
+    Comparison, ModelSummary, RunInfo, Settling,
 };

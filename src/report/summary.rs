@@ -1,6 +1,7 @@
 //! The cross-model summary: largest differences from a reference model, final values, ground
 //! contact and the airframe's rotors, as Markdown.
 
+use super::metrics::Metrics;
 use crate::airframe::Airframe;
 use crate::frames::State;
 use crate::models::{ContactStats, ModelKind};
@@ -235,6 +236,32 @@ pub fn contact_table(rows: &[(ModelKind, ContactStats, Option<f64>)]) -> String 
     s
 }
 
+/// Closed-loop metrics per model as Markdown: the last altitude step's rise time (10-90%),
+/// overshoot, 2% settling time and steady-state error; the RMS and largest position error
+/// along the path; the peak throttle and the time with a rotor saturated.
+pub fn metrics_table(rows: &[(ModelKind, Metrics)]) -> String {
+    let mut s = String::from(
+        "| model | rise time (s) | overshoot (%) | settling 2% (s) | steady-state error (m) | path RMS error (m) | path max error (m) | peak throttle | saturated (s) |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
+    );
+    let opt = |v: Option<f64>, prec: usize| v.map_or("-".into(), |x| fixed(x, prec));
+    for (model, m) in rows {
+        s.push_str(&format!(
+            "| {model} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            opt(m.rise_time_s, 3),
+            opt(m.overshoot.map(|o| o * 100.0), 2),
+            opt(m.settling_time_s, 3),
+            m.steady_state_error_m
+                .map_or("-".into(), |e| format!("{e:.2e}")),
+            opt(m.path_rms_error_m, 4),
+            opt(m.path_max_error_m, 4),
+            fixed(m.peak_throttle, 3),
+            fixed(m.saturated_s, 2),
+        ));
+    }
+    s
+}
+
 /// The airframe's rotors as Markdown: number, link, hub position relative to the centre of
 /// mass (body axes) and spin seen from above.
 pub fn rotor_table(airframe: &Airframe) -> String {
@@ -277,6 +304,8 @@ pub struct RunInfo<'a> {
     pub wall_time_s: f64,
     /// Ground contact per model with a ground (empty without a ground).
     pub contact_rows: Vec<(ModelKind, ContactStats, Option<f64>)>,
+    /// Closed-loop metrics per model (empty in open loop).
+    pub metrics_rows: Vec<(ModelKind, Metrics)>,
     /// Notes: what did not run or stopped early.
     pub notes: &'a [String],
     /// Warnings: what may not mean what the user meant.
@@ -286,6 +315,10 @@ pub struct RunInfo<'a> {
 /// The summary file: scenario, airframe, run settings, rotors and the cross-model table.
 pub fn summary_markdown(info: &RunInfo<'_>, comparison: &Comparison) -> String {
     let mut extra = String::new();
+    if !info.metrics_rows.is_empty() {
+        extra.push_str("\n## Closed loop\n\n");
+        extra.push_str(&metrics_table(&info.metrics_rows));
+    }
     if !info.contact_rows.is_empty() {
         extra.push_str("\n## Ground contact\n\n");
         extra.push_str(&contact_table(&info.contact_rows));

@@ -40,6 +40,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/hover_step.toml"),
     ),
     (
+        "lqr_figure8",
+        include_str!("../../scenarios/lqr_figure8.toml"),
+    ),
+    (
         "lqr_hover_step",
         include_str!("../../scenarios/lqr_hover_step.toml"),
     ),
@@ -54,6 +58,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
     (
         "pitch_impulse_closed_loop",
         include_str!("../../scenarios/pitch_impulse_closed_loop.toml"),
+    ),
+    (
+        "pid_figure8",
+        include_str!("../../scenarios/pid_figure8.toml"),
     ),
     (
         "roll_impulse",

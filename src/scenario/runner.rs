@@ -3,11 +3,12 @@
 
 use super::file::{ControllerChoice, Scenario, ScenarioError};
 use crate::airframe::Airframe;
+use crate::control::ReferenceSchedule;
 use crate::control::{CascadedPid, Controller, LqrController, LqrDesign};
 use crate::frames::State;
 use crate::input::InputSchedule;
 use crate::models::{build_with, CollisionGeometry, ModelKind, RapierOptions};
-use crate::report::{Comparison, Settling};
+use crate::report::{Comparison, Metrics, MetricsBuilder, Settling, Step};
 use crate::sim::{
     Drive, RunError, RunSummary, Runner, Sample, SampleSink, Simulator, StopReason, Trajectory,
     MAX_STEPS,
@@ -15,6 +16,24 @@ use crate::sim::{
 use crate::text::format_number as num;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
+
+/// The last setpoint that changes the altitude, as a step to measure.
+fn last_altitude_step(reference: &ReferenceSchedule) -> Option<Step> {
+    let mut before = reference.at(0.0).position_earth_m.z;
+    let mut step = None;
+    for sp in reference.setpoints() {
+        let z = sp.reference.position_earth_m.z;
+        if z != before && !sp.reference.land {
+            step = Some(Step {
+                at_s: sp.at_s,
+                from_m: before,
+                to_m: z,
+            });
+        }
+        before = z;
+    }
+    step
+}
 
 /// Numbers as the shortest decimals, comma-separated.
 fn list(v: &[f64]) -> String {
@@ -252,6 +271,8 @@ pub struct ModelRun {
     pub settled_at_s: Option<f64>,
     /// Largest |roll| or |pitch| reached, deg.
     pub max_tilt_deg: f64,
+    /// Closed-loop metrics, for runs with a controller.
+    pub metrics: Option<Metrics>,
 }
 
 /// The result of running a scenario.
@@ -277,6 +298,14 @@ pub struct Outcome {
 }
 
 impl Outcome {
+    /// The metrics rows of the summary, for closed-loop runs.
+    pub fn metrics_rows(&self) -> Vec<(ModelKind, Metrics)> {
+        self.runs
+            .iter()
+            .filter_map(|r| Some((r.summary.model, r.metrics?)))
+            .collect()
+    }
+
     /// The contact rows of the summary, for the models with a ground.
     pub fn contact_rows(&self) -> Vec<(ModelKind, crate::models::ContactStats, Option<f64>)> {
         self.runs
@@ -368,6 +397,19 @@ impl Prepared {
             order.sort_by_key(|&i| kinds[i] != r);
         }
         let mut settling = vec![Settling::new(1e-3); kinds.len()];
+        let mut metrics: Vec<Option<MetricsBuilder>> = kinds
+            .iter()
+            .map(|_| {
+                let plan = sc.controller.as_ref()?;
+                Some(MetricsBuilder::new(
+                    last_altitude_step(&plan.reference),
+                    plan.reference
+                        .path()
+                        .map(|p| (p.start_s(), p.start_s() + p.duration_s())),
+                    sc.run.sample_s,
+                ))
+            })
+            .collect();
         let mut tilt = vec![0.0f64; kinds.len()];
         let duration = sc.run.duration_s;
         loop {
@@ -384,6 +426,9 @@ impl Prepared {
                 t_now = t_now.max(s.t_s);
                 comparison.add(kinds[i], &s);
                 settling[i].add(&s);
+                if let (Some(m), Some(plan)) = (metrics[i].as_mut(), &sc.controller) {
+                    m.add(&s, &plan.reference.at(s.t_s).position_earth_m);
+                }
                 let a = &s.state.attitude;
                 tilt[i] = tilt[i].max(a.roll_rad.abs().max(a.pitch_rad.abs()).to_degrees());
                 sink.sample(kinds[i], &s).map_err(err)?;
@@ -419,6 +464,7 @@ impl Prepared {
                 summary,
                 settled_at_s: settling[i].settled_at_s(),
                 max_tilt_deg: tilt[i],
+                metrics: metrics[i].as_ref().map(MetricsBuilder::finish),
             });
         }
         Ok(Outcome {

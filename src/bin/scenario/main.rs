@@ -344,6 +344,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
         options: sc.run,
         wall_time_s: outcome.wall_time.as_secs_f64(),
         contact_rows: outcome.contact_rows(),
+        metrics_rows: outcome.metrics_rows(),
         notes: &outcome.notes,
         warnings: &outcome.warnings,
     };
@@ -367,6 +368,9 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
         outcome.wall_time.as_secs_f64()
     );
     print!("{}", report::summary_table(&outcome.comparison));
+    if sc.controller.is_some() {
+        print!("{}", report::metrics_table(&outcome.metrics_rows()));
+    }
     if sc.ground.is_some() {
         print!("{}", report::contact_table(&outcome.contact_rows()));
     }
