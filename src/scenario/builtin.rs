@@ -52,16 +52,16 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/lqr_impulse_rejection.toml"),
     ),
     (
+        "pid_figure8",
+        include_str!("../../scenarios/pid_figure8.toml"),
+    ),
+    (
         "pitch_impulse",
         include_str!("../../scenarios/pitch_impulse.toml"),
     ),
     (
         "pitch_impulse_closed_loop",
         include_str!("../../scenarios/pitch_impulse_closed_loop.toml"),
-    ),
-    (
-        "pid_figure8",
-        include_str!("../../scenarios/pid_figure8.toml"),
     ),
     (
         "roll_impulse",
