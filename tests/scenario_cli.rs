@@ -299,6 +299,7 @@ fn bad_input_fails_clearly_and_writes_nothing() {
         (write("lqr_neg_q.toml", "[controller]\nkind = \"lqr\"\n[controller.lqr]\nq = { roll = -1.0 }\n"), vec!["lqr_neg_q.toml", "controller.lqr.q.roll", "semidefinite"]),
         (write("lqr_zero_r.toml", "[controller]\nkind = \"lqr\"\n[controller.lqr]\nr = 0.0\n"), vec!["lqr_zero_r.toml", "controller.lqr.r", "positive definite"]),
         (write("lqr_both.toml", "[controller]\nkind = \"lqr\"\n[controller.lqr]\nq = { x = 1.0 }\nmax_deviation = { x = 0.1 }\n"), vec!["lqr_both.toml", "not both"]),
+        (write("underground.toml", "initial_position_m = [0.0, 0.0, 0.11]\n[ground]\n[controller]\nkind = \"cascaded_pid\"\n[[controller.setpoint]]\nat_s = 1.0\naltitude_m = -0.5\n"), vec!["underground.toml", "controller.setpoint[1].altitude_m", "below the ground"]),
         (write("lqr_land.toml", "[controller]\nkind = \"lqr\"\n[[controller.setpoint]]\nat_s = 1.0\nland = true\n"), vec!["lqr_land.toml", "controller.setpoint[1].land"]),
         (write("bad_period.toml", "[controller]\nkind = \"cascaded_pid\"\nperiod_s = 0.0045\n"), vec!["controller.period_s", "whole multiple"]),
     ];

@@ -1,5 +1,5 @@
 //! Figures like the paper's: roll, pitch and yaw in degrees and elevation in metres against
-//! time, plus the throttles, one line per model, with the controller's reference where there
+//! time, plus the horizontal position and the throttles, one line per model, with the controller's reference where there
 //! is one. The legend and the touch-down times sit in a header above the panels, so they never
 //! cover data. The SVG names DejaVu Sans first, with common fallbacks; the PNG is that SVG
 //! rasterised by resvg (anti-aliased) with the embedded DejaVu Sans, so it renders the same on
@@ -13,7 +13,7 @@ use plotters::prelude::*;
 use std::sync::{Arc, OnceLock};
 
 /// Figure size, pixels.
-pub const FIGURE_SIZE: (u32, u32) = (1400, 1100);
+pub const FIGURE_SIZE: (u32, u32) = (1400, 1400);
 
 /// The font plotters measures and draws text with (registered from the embedded DejaVu Sans).
 const FONT: &str = "sans-serif";
@@ -26,6 +26,8 @@ const SVG_FONTS: &str = "DejaVu Sans, Verdana, Arial, Helvetica, sans-serif";
 pub struct ReferencePoint {
     /// Time, s.
     pub t_s: f64,
+    /// Horizontal position reference x, y, m.
+    pub xy_m: [f64; 2],
     /// Altitude reference, m (`None` while landing, when the controller follows a descent rate).
     pub altitude_m: Option<f64>,
     /// Heading reference, deg.
@@ -82,6 +84,8 @@ enum Quantity {
     Pitch,
     Yaw,
     Elevation,
+    X,
+    Y,
     Throttles,
 }
 
@@ -92,6 +96,8 @@ impl Quantity {
             Quantity::Pitch => "Pitch θ",
             Quantity::Yaw => "Yaw ψ",
             Quantity::Elevation => "Elevation z",
+            Quantity::X => "Position x",
+            Quantity::Y => "Position y",
             Quantity::Throttles => "Throttles δ1..δ4",
         }
     }
@@ -102,6 +108,8 @@ impl Quantity {
             Quantity::Pitch => "pitch (deg)",
             Quantity::Yaw => "yaw (deg)",
             Quantity::Elevation => "elevation (m)",
+            Quantity::X => "x (m)",
+            Quantity::Y => "y (m)",
             Quantity::Throttles => "throttle",
         }
     }
@@ -114,6 +122,8 @@ impl Quantity {
             Quantity::Pitch => vec![a.pitch_rad.to_degrees()],
             Quantity::Yaw => vec![a.yaw_rad.to_degrees()],
             Quantity::Elevation => vec![s.state.position_earth_m.z],
+            Quantity::X => vec![s.state.position_earth_m.x],
+            Quantity::Y => vec![s.state.position_earth_m.y],
             Quantity::Throttles => s.throttles.to_vec(),
         }
     }
@@ -123,6 +133,8 @@ impl Quantity {
         match self {
             Quantity::Yaw => Some(r.yaw_deg),
             Quantity::Elevation => r.altitude_m,
+            Quantity::X => Some(r.xy_m[0]),
+            Quantity::Y => Some(r.xy_m[1]),
             _ => None,
         }
     }
@@ -262,19 +274,21 @@ where
     draw_legend(&root, fig, y).map_err(e)?;
     let header = y + 34;
     let body = root.margin(header, 0, 0, 0);
-    let (grid, bottom) = body.split_vertically(body.dim_in_pixel().1 as i32 * 2 / 3);
+    let (grid, bottom) = body.split_vertically(body.dim_in_pixel().1 as i32 * 3 / 4);
     let t_end = if fig.duration_s.is_finite() && fig.duration_s > 0.0 {
         fig.duration_s
     } else {
         1.0
     };
-    let mut areas = grid.split_evenly((2, 2));
+    let mut areas = grid.split_evenly((3, 2));
     areas.push(bottom);
     let quantities = [
         Quantity::Roll,
         Quantity::Pitch,
         Quantity::Yaw,
         Quantity::Elevation,
+        Quantity::X,
+        Quantity::Y,
         Quantity::Throttles,
     ];
     for (area, q) in areas.into_iter().zip(quantities) {

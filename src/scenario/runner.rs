@@ -173,6 +173,45 @@ impl Scenario {
                 _ => {}
             }
         }
+        if let (Some(_), Some(plan)) = (&self.ground, &self.controller) {
+            // Every reference must keep the airframe above the ground it has.
+            let below = |p: &nalgebra::Vector3<f64>| {
+                geometry
+                    .lowest_point_m(&State::at_rest(*p))
+                    .filter(|z| *z < -1e-6)
+            };
+            let r = &plan.reference;
+            let mut checks = vec![(
+                "controller.altitude_m".to_string(),
+                r.at(0.0).position_earth_m,
+            )];
+            for (i, sp) in r.setpoints().iter().enumerate() {
+                checks.push((
+                    format!("controller.setpoint[{}].altitude_m", i + 1),
+                    sp.reference.position_earth_m,
+                ));
+            }
+            if let Some(path) = r.path() {
+                let end = path.start_s() + path.duration_s();
+                for t in [path.start_s(), 0.5 * (path.start_s() + end), end] {
+                    if let Some(p) = path.at(t) {
+                        checks.push(("controller.path".into(), p.position_m));
+                    }
+                }
+            }
+            for (key, p) in checks {
+                if let Some(z) = below(&p) {
+                    return Err(self.invalid(
+                        key,
+                        format!(
+                            "asks for the centre of mass at z = {} m, which puts the airframe's lowest point {} m below the ground",
+                            num(p.z),
+                            num(-z)
+                        ),
+                    ));
+                }
+            }
+        }
         let lqr = match &self.controller {
             Some(plan) => match &plan.choice {
                 ControllerChoice::Lqr(weights) => Some(

@@ -311,6 +311,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
                 let r = plan.reference.at(s.t_s);
                 ReferencePoint {
                     t_s: s.t_s,
+                    xy_m: [r.position_earth_m.x, r.position_earth_m.y],
                     altitude_m: (!r.land).then_some(r.position_earth_m.z),
                     yaw_deg: r.yaw_rad.to_degrees(),
                 }
