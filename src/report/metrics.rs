@@ -27,7 +27,8 @@ pub struct Metrics {
     pub settling_time_s: Option<f64>,
     /// |altitude - new altitude| at the last sample, m.
     pub steady_state_error_m: Option<f64>,
-    /// RMS of the 3-D position error along the path, m.
+    /// RMS of the 3-D position error along the path (or over the run, for a reference that
+    /// holds still), m.
     pub path_rms_error_m: Option<f64>,
     /// Largest 3-D position error along the path, m.
     pub path_max_error_m: Option<f64>,

@@ -238,10 +238,11 @@ pub fn contact_table(rows: &[(ModelKind, ContactStats, Option<f64>)]) -> String 
 
 /// Closed-loop metrics per model as Markdown: the last altitude step's rise time (10-90%),
 /// overshoot, 2% settling time and steady-state error; the RMS and largest position error
-/// along the path; the peak throttle and the time with a rotor saturated.
+/// along the path (or over the run, when the reference holds still); the peak throttle and
+/// the time with a rotor saturated.
 pub fn metrics_table(rows: &[(ModelKind, Metrics)]) -> String {
     let mut s = String::from(
-        "| model | rise time (s) | overshoot (%) | settling 2% (s) | steady-state error (m) | path RMS error (m) | path max error (m) | peak throttle | saturated (s) |\n\
+        "| model | rise time (s) | overshoot (%) | settling 2% (s) | steady-state error (m) | position RMS error (m) | position max error (m) | peak throttle | saturated (s) |\n\
          |---|---|---|---|---|---|---|---|---|\n",
     );
     let opt = |v: Option<f64>, prec: usize| v.map_or("-".into(), |x| fixed(x, prec));

@@ -440,13 +440,17 @@ impl Prepared {
             .iter()
             .map(|_| {
                 let plan = sc.controller.as_ref()?;
-                Some(MetricsBuilder::new(
-                    last_altitude_step(&plan.reference),
-                    plan.reference
-                        .path()
-                        .map(|p| (p.start_s(), p.start_s() + p.duration_s())),
-                    sc.run.sample_s,
-                ))
+                let step = last_altitude_step(&plan.reference);
+                // Position error along the path, or over the whole run when the reference
+                // holds still (a step's transient is measured by the step's figures).
+                let window = match (plan.reference.path(), step) {
+                    (Some(p), _) => Some((p.start_s(), p.start_s() + p.duration_s())),
+                    (None, None) if plan.reference.setpoints().is_empty() => {
+                        Some((0.0, sc.run.duration_s))
+                    }
+                    _ => None,
+                };
+                Some(MetricsBuilder::new(step, window, sc.run.sample_s))
             })
             .collect();
         let mut tilt = vec![0.0f64; kinds.len()];
