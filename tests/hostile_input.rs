@@ -338,7 +338,14 @@ fn ctrl_c_leaves_the_previous_set_and_no_temporary_file() {
         .collect();
     // 2,000 s on four models takes minutes: it is still running when interrupted.
     let child = long_run(&out, "2000", "rapier,full,nonlinear,linear");
-    std::thread::sleep(Duration::from_millis(700));
+    // Wait until the run is under way (its CSV parts exist, so the Ctrl-C handler, installed
+    // before, is in place), at most 20 s.
+    let started = Instant::now();
+    while files_in(&out).len() == 4 && started.elapsed() < Duration::from_secs(20) {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert!(files_in(&out).len() > 4, "the run did not start");
+    std::thread::sleep(Duration::from_millis(100));
     let status = Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status()
