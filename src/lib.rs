@@ -48,6 +48,7 @@ pub mod report;
 pub mod scenario;
 pub mod sim;
 mod text;
+pub mod wind;
 
 /// The README's Rust examples, run as doctests.
 #[cfg(doctest)]

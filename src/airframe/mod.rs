@@ -85,6 +85,9 @@ pub struct Airframe {
     pub collision: Vec<CollisionShape>,
     /// Gravity, m/s² (default [`STANDARD_GRAVITY_MPS2`]).
     pub gravity_mps2: f64,
+    /// Quadratic body drag `c = (c_x, c_y, c_z)`, N/(m/s)², body axes, at the centre of mass
+    /// (`<quadsim_body_drag coeff_n_per_mps2="cx cy cz"/>`; default none).
+    pub body_drag_coeff_n_per_mps2: Option<Vector3<f64>>,
     /// What was read but not used (for example mesh collision shapes).
     pub warnings: Vec<String>,
 }
@@ -240,6 +243,17 @@ impl Airframe {
             }
             if !r.inflow_yaw_torque_coeff_nm_per_mps.is_finite() {
                 return bad(&f("inflow yaw-torque coefficient"), "must be finite".into());
+            }
+        }
+        if let Some(c) = self.body_drag_coeff_n_per_mps2 {
+            if c.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+                return bad(
+                    "<quadsim_body_drag coeff_n_per_mps2>",
+                    format!(
+                        "each must be a finite number >= 0 N/(m/s)², got {:?}",
+                        c.as_slice()
+                    ),
+                );
             }
         }
         if self.allocation_matrix().try_inverse().is_none() {

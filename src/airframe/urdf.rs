@@ -61,6 +61,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Airframe, AirframeError> {
         rotors,
         collision,
         gravity_mps2: STANDARD_GRAVITY_MPS2,
+        body_drag_coeff_n_per_mps2: extras.body_drag,
         warnings,
     };
     airframe.validate()?;
@@ -170,6 +171,7 @@ struct Extras {
     has_inertial: HashSet<String>,
     quadsim_rotors: Vec<RotorElement>,
     gym_properties: Option<(u32, HashMap<String, String>)>,
+    body_drag: Option<Vector3<f64>>,
 }
 
 impl Extras {
@@ -204,6 +206,7 @@ impl Extras {
             has_inertial: HashSet::new(),
             quadsim_rotors: Vec::new(),
             gym_properties: None,
+            body_drag: None,
         };
         for child in root.children().filter(|n| n.is_element()) {
             match child.tag_name().name() {
@@ -211,6 +214,32 @@ impl Extras {
                     if let Some(name) = child.attribute("name") {
                         out.has_inertial.insert(name.to_string());
                     }
+                }
+                "quadsim_body_drag" => {
+                    let line = doc.text_pos_at(child.range().start).row;
+                    let field = format!("<quadsim_body_drag coeff_n_per_mps2> (line {line})");
+                    let value = child
+                        .attribute("coeff_n_per_mps2")
+                        .ok_or_else(|| AirframeError::field(path, &field, "is missing"))?;
+                    let v: Vec<f64> = value
+                        .split_whitespace()
+                        .map(|w| w.parse::<f64>())
+                        .collect::<Result<_, _>>()
+                        .map_err(|_| {
+                            AirframeError::field(
+                                path,
+                                &field,
+                                format!("must be 3 numbers, got '{value}'"),
+                            )
+                        })?;
+                    if v.len() != 3 {
+                        return Err(AirframeError::field(
+                            path,
+                            &field,
+                            format!("must be 3 numbers, got '{value}'"),
+                        ));
+                    }
+                    out.body_drag = Some(Vector3::new(v[0], v[1], v[2]));
                 }
                 "quadsim_rotor" => out.quadsim_rotors.push(RotorElement {
                     line: doc.text_pos_at(child.range().start).row,

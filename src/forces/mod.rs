@@ -8,13 +8,16 @@
 //! include it too. To add a force: implement [`BodyForce`] in its own file here, and add it in
 //! [`Forces::new`] behind an option whose default leaves it out.
 
+mod body_drag;
 mod ground_effect;
 mod rotor;
 
+pub use body_drag::BodyDrag;
 pub use ground_effect::{ground_effect_factor, GroundEffect};
 pub use rotor::{hub_inflow_mps, rotor_loads, rotor_wrench, RotorLoad, RotorThrust};
 
 use crate::airframe::{Airframe, Throttles};
+use crate::wind::WindField;
 use nalgebra::{Matrix3, Vector3};
 use std::sync::Arc;
 
@@ -82,10 +85,11 @@ pub struct ForceOptions {
     pub ground_effect: bool,
 }
 
-/// The forces on one airframe, in the order they are added.
+/// The forces on one airframe, in the order they are added, and the wind they all see.
 #[derive(Debug, Clone)]
 pub struct Forces {
     list: Vec<Arc<dyn BodyForce>>,
+    wind: Option<WindField>,
 }
 
 impl Forces {
@@ -95,12 +99,32 @@ impl Forces {
         if options.ground_effect {
             list.push(Arc::new(GroundEffect::new(airframe)));
         }
-        Self { list }
+        if let Some(c) = airframe.body_drag_coeff_n_per_mps2 {
+            list.push(Arc::new(BodyDrag::new(c)));
+        }
+        Self { list, wind: None }
     }
 
     /// No force at all (a bare body).
     pub fn none() -> Self {
-        Self { list: Vec::new() }
+        Self {
+            list: Vec::new(),
+            wind: None,
+        }
+    }
+
+    /// The same forces in `wind`.
+    pub fn with_wind(mut self, wind: WindField) -> Self {
+        self.wind = Some(wind);
+        self
+    }
+
+    /// The wind at `t_s`, earth frame, m/s (zero without wind).
+    #[inline]
+    pub fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
+        self.wind
+            .as_ref()
+            .map_or_else(Vector3::zeros, |w| w.velocity_earth_mps(t_s))
     }
 
     /// Adds a force of the caller's.

@@ -4,11 +4,25 @@ use super::{Model, ModelKind};
 use crate::airframe::Throttles;
 use crate::frames::{State, YawUnwrap};
 use crate::integrate::{Integrator, OdeSystem, Rk4};
+use nalgebra::Vector3;
+
+/// What is held over one step: the throttles, and the wind sampled at the step's start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepInput {
+    /// Throttles, 0..1.
+    pub throttles: Throttles,
+    /// Wind, earth frame, m/s (zero for the paper's models, which have none).
+    pub wind_earth_mps: Vector3<f64>,
+}
 
 /// An analytic model: an [`OdeSystem`] whose vector maps to and from [`State`].
-pub trait Analytic: OdeSystem<Input = Throttles> + Send {
+pub trait Analytic: OdeSystem<Input = StepInput> + Send {
     /// Which model this is.
     fn kind(&self) -> ModelKind;
+    /// The wind at `t_s`, earth frame, m/s (default none).
+    fn wind_earth_mps(&self, _t_s: f64) -> Vector3<f64> {
+        Vector3::zeros()
+    }
     /// The model's vector for a state.
     fn vector_of(&self, state: &State) -> Self::Vector;
     /// The state for a model vector (yaw may be wrapped; [`Integrated`] unwraps it).
@@ -52,10 +66,18 @@ where
 
     #[inline]
     fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
-        self.x = Rk4.step(&self.system, t_s, &self.x, throttles, dt_s);
+        let input = StepInput {
+            throttles: *throttles,
+            wind_earth_mps: self.system.wind_earth_mps(t_s),
+        };
+        self.x = Rk4.step(&self.system, t_s, &self.x, &input, dt_s);
         let mut s = self.system.to_state(&self.x);
         s.attitude.yaw_rad = self.yaw.unwrap(s.attitude.yaw_rad);
         self.reported = s;
+    }
+
+    fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
+        self.system.wind_earth_mps(t_s)
     }
 
     fn reset(&mut self, state: &State) {

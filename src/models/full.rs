@@ -5,7 +5,7 @@
 //! `-m g` along earth z, and every other force from the [`Forces`] list (per-rotor thrust with
 //! the induced inflow first), the same list the rapier model applies.
 
-use super::{Analytic, ModelKind};
+use super::{Analytic, ModelKind, StepInput};
 use crate::airframe::{Airframe, Throttles};
 use crate::forces::{Actuators, ForceContext, ForceOptions, Forces};
 use crate::frames::{EulerZyx, State, StateVector};
@@ -61,17 +61,23 @@ impl FullModel {
         r_earth_body: &Matrix3<f64>,
         velocity_body_mps: &Vector3<f64>,
         rates_body_radps: &Vector3<f64>,
-        throttles: &Throttles,
+        input: &StepInput,
     ) -> BodyAccelerations {
         let af = &self.airframe;
+        // Air-relative velocity (in still air, the velocity itself, with no arithmetic).
+        let air = if input.wind_earth_mps == Vector3::zeros() {
+            *velocity_body_mps
+        } else {
+            velocity_body_mps - r_earth_body.transpose() * input.wind_earth_mps
+        };
         let wrench = self.forces.wrench(&ForceContext {
             t_s,
             position_earth_m,
             r_earth_body,
-            air_velocity_body_mps: velocity_body_mps,
+            air_velocity_body_mps: &air,
             rates_body_radps,
             actuators: &Actuators {
-                throttles: *throttles,
+                throttles: input.throttles,
             },
         });
         // Gravity in body axes: R^T (0, 0, -g) = (g sθ, -g cθ sφ, -g cθ cφ) (eqs 20-22).
@@ -93,6 +99,10 @@ impl FullModel {
         x: &StateVector,
         throttles: &Throttles,
     ) -> StateVector {
+        let input = StepInput {
+            throttles: *throttles,
+            wind_earth_mps: self.forces.wind_earth_mps(t_s),
+        };
         let s = State::from_vector(x);
         let r = s.attitude.r_earth_body();
         let acc = self.accelerations(
@@ -101,7 +111,7 @@ impl FullModel {
             &r,
             &s.velocity_body_mps,
             &s.rates_body_radps,
-            throttles,
+            &input,
         );
         let pos_dot = r * s.velocity_body_mps;
         let euler_dot = s.attitude.rate_matrix() * s.rates_body_radps;
@@ -120,10 +130,10 @@ fn quat_of(x: &FullVector) -> Quaternion<f64> {
 
 impl OdeSystem for FullModel {
     type Vector = FullVector;
-    type Input = Throttles;
+    type Input = StepInput;
 
     #[inline]
-    fn derivative(&self, t_s: f64, x: &FullVector, throttles: &Throttles) -> FullVector {
+    fn derivative(&self, t_s: f64, x: &FullVector, input: &StepInput) -> FullVector {
         let q = quat_of(x);
         // Between RK4 stages q is slightly off unit length; normalising here keeps R a rotation.
         let q_earth_body = UnitQuaternion::new_normalize(q);
@@ -131,7 +141,7 @@ impl OdeSystem for FullModel {
         let p = x.fixed_rows::<3>(0).into_owned();
         let v = x.fixed_rows::<3>(7).into_owned();
         let w = x.fixed_rows::<3>(10).into_owned();
-        let acc = self.accelerations(t_s, &p, &r, &v, &w, throttles);
+        let acc = self.accelerations(t_s, &p, &r, &v, &w, input);
         let q_dot = q * Quaternion::from_imag(w) * 0.5;
         let pos_dot = r * v;
         let mut d = FullVector::zeros();
@@ -156,6 +166,10 @@ impl OdeSystem for FullModel {
 impl Analytic for FullModel {
     fn kind(&self) -> ModelKind {
         ModelKind::Full
+    }
+
+    fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
+        self.forces.wind_earth_mps(t_s)
     }
 
     fn vector_of(&self, s: &State) -> FullVector {

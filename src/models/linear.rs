@@ -8,7 +8,7 @@
 //! `(q̇,q) = 4 f_w l_x²/I_y`, `(ẇ,w) = 4 f_w/m`, row q̇ of B `± f_tδ l_x/I_y`);
 //! `tests/linearization.rs` checks them against the hand-derived matrices.
 
-use super::{Analytic, FullModel, ModelKind};
+use super::{Analytic, FullModel, ModelKind, StepInput};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::frames::{State, StateVector};
 use crate::integrate::OdeSystem;
@@ -110,10 +110,11 @@ impl LinearModel {
 
 impl OdeSystem for LinearModel {
     type Vector = StateVector;
-    type Input = Throttles;
+    type Input = StepInput;
 
     #[inline]
-    fn derivative(&self, _t_s: f64, dx: &StateVector, throttles: &Throttles) -> StateVector {
+    fn derivative(&self, _t_s: f64, dx: &StateVector, input: &StepInput) -> StateVector {
+        let throttles = &input.throttles;
         self.a * dx + self.b * (Vector4::from(*throttles) - self.trim)
     }
 }

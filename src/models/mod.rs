@@ -15,7 +15,7 @@ mod linear;
 mod nonlinear;
 mod rapier;
 
-pub use analytic::{Analytic, Integrated};
+pub use analytic::{Analytic, Integrated, StepInput};
 pub use full::{BodyAccelerations, FullModel, FullVector};
 pub use geometry::CollisionGeometry;
 pub use linear::{linearize, LinearModel, MatrixA, MatrixB};
@@ -25,6 +25,7 @@ pub use rapier::{GroundOptions, RapierModel, RapierOptions};
 use crate::airframe::{Airframe, Throttles};
 use crate::forces::{ForceOptions, Forces};
 use crate::frames::State;
+use crate::wind::WindField;
 use std::fmt;
 use std::str::FromStr;
 
@@ -67,6 +68,10 @@ pub trait Model: Send {
     fn contact(&self) -> Option<Contact> {
         None
     }
+    /// The wind this model flies through at `t_s`, earth frame, m/s (default none).
+    fn wind_earth_mps(&self, _t_s: f64) -> nalgebra::Vector3<f64> {
+        nalgebra::Vector3::zeros()
+    }
 }
 
 /// A borrowed model steps like the model itself (so a [`Simulator`](crate::sim::Simulator)
@@ -86,6 +91,9 @@ impl<T: Model + ?Sized> Model for &mut T {
     }
     fn contact(&self) -> Option<Contact> {
         (**self).contact()
+    }
+    fn wind_earth_mps(&self, t_s: f64) -> nalgebra::Vector3<f64> {
+        (**self).wind_earth_mps(t_s)
     }
 }
 
@@ -164,12 +172,27 @@ pub fn build_with(
     initial: &State,
     rapier: RapierOptions,
 ) -> Box<dyn Model> {
-    let forces = Forces::new(
+    build_in(kind, airframe, initial, rapier, None)
+}
+
+/// As [`build_with`], in `wind` (which `rapier` and `full` fly through; the paper's small-angle
+/// models have no wind).
+pub fn build_in(
+    kind: ModelKind,
+    airframe: &Airframe,
+    initial: &State,
+    rapier: RapierOptions,
+    wind: Option<&WindField>,
+) -> Box<dyn Model> {
+    let mut forces = Forces::new(
         airframe,
         ForceOptions {
             ground_effect: rapier.ground.is_some_and(|g| g.ground_effect),
         },
     );
+    if let Some(w) = wind {
+        forces = forces.with_wind(w.clone());
+    }
     match kind {
         ModelKind::Rapier => Box::new(RapierModel::with_forces(airframe, initial, rapier, forces)),
         ModelKind::Full => Box::new(Integrated::new(

@@ -5,8 +5,8 @@
 //! forces of the [`Forces`](crate::forces::Forces) list do not enter it. Corrected: eq 44 has `-gφ`,
 //! eq 45 has `-g` (z up).
 
-use super::{Analytic, ModelKind};
-use crate::airframe::{Airframe, Throttles};
+use super::{Analytic, ModelKind, StepInput};
+use crate::airframe::Airframe;
 use crate::forces::rotor_wrench;
 use crate::frames::{idx, State, StateVector};
 use crate::integrate::OdeSystem;
@@ -31,10 +31,11 @@ impl NonlinearModel {
 
 impl OdeSystem for NonlinearModel {
     type Vector = StateVector;
-    type Input = Throttles;
+    type Input = StepInput;
 
     #[inline]
-    fn derivative(&self, _t_s: f64, x: &StateVector, throttles: &Throttles) -> StateVector {
+    fn derivative(&self, _t_s: f64, x: &StateVector, input: &StepInput) -> StateVector {
+        let throttles = &input.throttles;
         let (phi, theta, psi) = (x[idx::ROLL], x[idx::PITCH], x[idx::YAW]);
         let (u, v, w) = (x[idx::U], x[idx::V], x[idx::W]);
         let (p, q, r) = (x[idx::P], x[idx::Q], x[idx::R]);

@@ -260,11 +260,18 @@ impl Model for RapierModel {
         rb.reset_torques(false);
         let q_earth_body = rot_from_rapier(rb.rotation());
         let r_earth_body = *q_earth_body.to_rotation_matrix().matrix();
+        // The wind sampled at the step's start and held over it, as in `full`.
+        let wind = self.forces.wind_earth_mps(t_s);
+        let air = if wind == Vector3::zeros() {
+            s.velocity_body_mps
+        } else {
+            s.velocity_body_mps - r_earth_body.transpose() * wind
+        };
         let wrench = self.forces.wrench(&ForceContext {
             t_s,
             position_earth_m: &s.position_earth_m,
             r_earth_body: &r_earth_body,
-            air_velocity_body_mps: &s.velocity_body_mps,
+            air_velocity_body_mps: &air,
             rates_body_radps: &s.rates_body_radps,
             actuators: &Actuators {
                 throttles: *throttles,
@@ -291,5 +298,9 @@ impl Model for RapierModel {
 
     fn contact(&self) -> Option<Contact> {
         self.contact
+    }
+
+    fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
+        self.forces.wind_earth_mps(t_s)
     }
 }

@@ -17,16 +17,28 @@ pub const CSV_HEADER: [&str; 18] = [
 /// empty for models without a ground.
 pub const CSV_CONTACT_HEADER: [&str; 2] = ["in_contact", "normal_force"];
 
+/// Extra CSV columns of scenarios with wind: the wind, earth frame, m/s.
+pub const CSV_WIND_HEADER: [&str; 3] = ["wind_x", "wind_y", "wind_z"];
+
+/// Which optional columns a CSV has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct CsvColumns {
+    /// [`CSV_CONTACT_HEADER`] after the throttles.
+    pub contact: bool,
+    /// [`CSV_WIND_HEADER`] after those.
+    pub wind: bool,
+}
+
 use crate::text::format_number;
 
 /// One row of the CSV for `model` at `s`.
-fn row(model: ModelKind, s: &Sample, contact_columns: bool, out: &mut Vec<String>) {
+fn row(model: ModelKind, s: &Sample, columns: CsvColumns, out: &mut Vec<String>) {
     out.clear();
     out.push(model.name().to_string());
     out.push(format_number(s.t_s));
     out.extend(s.state.to_vector().iter().map(|v| format_number(*v)));
     out.extend(s.throttles.iter().map(|v| format_number(*v)));
-    if contact_columns {
+    if columns.contact {
         match s.contact {
             Some(c) => {
                 out.push(if c.in_contact { "1" } else { "0" }.into());
@@ -35,6 +47,9 @@ fn row(model: ModelKind, s: &Sample, contact_columns: bool, out: &mut Vec<String
             None => out.extend([String::new(), String::new()]),
         }
     }
+    if columns.wind {
+        out.extend(s.wind_earth_mps.iter().map(|v| format_number(*v)));
+    }
 }
 
 /// The CSV of a run of several models, streamed: each model's rows go to its own temporary
@@ -42,18 +57,14 @@ fn row(model: ModelKind, s: &Sample, contact_columns: bool, out: &mut Vec<String
 /// [`CsvParts::finish`] joins them, model by model, into one file.
 pub struct CsvParts {
     dir: PathBuf,
-    contact_columns: bool,
+    columns: CsvColumns,
     parts: Vec<(ModelKind, csv::Writer<BufWriter<tempfile::NamedTempFile>>)>,
     record: Vec<String>,
 }
 
 impl CsvParts {
     /// Parts in `dir` (which must exist) for these models, in this order.
-    pub fn new(
-        dir: &Path,
-        models: &[ModelKind],
-        contact_columns: bool,
-    ) -> Result<Self, ReportError> {
+    pub fn new(dir: &Path, models: &[ModelKind], columns: CsvColumns) -> Result<Self, ReportError> {
         let mut parts = Vec::new();
         for m in models {
             let f = output_file_builder()
@@ -68,7 +79,7 @@ impl CsvParts {
         }
         Ok(Self {
             dir: dir.to_path_buf(),
-            contact_columns,
+            columns,
             parts,
             record: Vec::new(),
         })
@@ -86,8 +97,11 @@ impl CsvParts {
             .map_err(io)?;
         let mut w = BufWriter::new(out);
         let mut header: Vec<&str> = CSV_HEADER.to_vec();
-        if self.contact_columns {
+        if self.columns.contact {
             header.extend(CSV_CONTACT_HEADER);
+        }
+        if self.columns.wind {
+            header.extend(CSV_WIND_HEADER);
         }
         writeln!(w, "{}", header.join(",")).map_err(io)?;
         for (_, part) in self.parts {
@@ -110,7 +124,7 @@ impl SampleSink for CsvParts {
         let Some((_, w)) = self.parts.iter_mut().find(|(m, _)| *m == model) else {
             return Ok(());
         };
-        row(model, sample, self.contact_columns, &mut self.record);
+        row(model, sample, self.columns, &mut self.record);
         w.write_record(&self.record)
             .map_err(|e| RunError::Sink(format!("{}: {e}", self.dir.display())))
     }

@@ -34,6 +34,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         "ground_idle",
         include_str!("../../scenarios/ground_idle.toml"),
     ),
+    (
+        "gust_hover",
+        include_str!("../../scenarios/gust_hover.toml"),
+    ),
     ("hover", include_str!("../../scenarios/hover.toml")),
     (
         "hover_step",
@@ -99,6 +103,10 @@ pub const BUILTIN_AIRFRAMES: &[(&str, &str)] = &[
     (
         "quadrotor.urdf",
         include_str!("../../models/quadrotor.urdf"),
+    ),
+    (
+        "quadrotor_drag.urdf",
+        include_str!("../../models/quadrotor_drag.urdf"),
     ),
     (
         "tumbling_body.urdf",

@@ -25,6 +25,7 @@ use crate::frames::{EulerZyx, State};
 use crate::input::{Channel, InputError, Pulse};
 use crate::models::{GroundOptions, ModelKind};
 use crate::sim::{whole_steps, RunError, RunOptions};
+use crate::wind::{Gust, WindField};
 use nalgebra::Vector3;
 use serde::{Deserialize, Deserializer};
 use std::path::{Path, PathBuf};
@@ -128,8 +129,35 @@ pub struct ScenarioFile {
     pub base_throttles: Option<[f64; 4]>,
     /// A ground plane at z = 0 for the rapier model (default none: open air).
     pub ground: Option<GroundSpec>,
+    /// Wind for the rapier and full models (default none: still air).
+    pub wind: Option<WindSpec>,
     /// A controller in the loop (default none: open loop).
     pub controller: Option<ControllerSpec>,
+}
+
+/// The `[wind]` table: a steady wind and `[[wind.gust]]`s.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct WindSpec {
+    /// Steady wind, earth frame, m/s (default 0).
+    #[serde(default, deserialize_with = "exactly")]
+    pub velocity_earth_mps: [f64; 3],
+    /// Discrete 1 - cosine gusts.
+    #[serde(default, rename = "gust")]
+    pub gusts: Vec<GustSpec>,
+}
+
+/// One `[[wind.gust]]`.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct GustSpec {
+    /// When it starts, s.
+    pub start_s: f64,
+    /// How long it lasts, s.
+    pub duration_s: f64,
+    /// Its peak, halfway through, earth frame, m/s.
+    #[serde(deserialize_with = "exactly")]
+    pub peak_earth_mps: [f64; 3],
 }
 
 /// The `[ground]` table.
@@ -502,6 +530,8 @@ pub struct Scenario {
     pub base_throttles: Option<[f64; 4]>,
     /// Ground plane for the rapier model.
     pub ground: Option<GroundOptions>,
+    /// Wind, for rapier and full.
+    pub wind: Option<WindField>,
     /// Controller in the loop.
     pub controller: Option<ControllerPlan>,
 }
@@ -742,6 +772,18 @@ impl Scenario {
                 restitution: g.restitution,
                 ground_effect: g.ground_effect,
             }),
+            wind: file.wind.as_ref().map(|w| WindField {
+                steady_earth_mps: Vector3::from(w.velocity_earth_mps),
+                gusts: w
+                    .gusts
+                    .iter()
+                    .map(|g| Gust {
+                        start_s: g.start_s,
+                        duration_s: g.duration_s,
+                        peak_earth_mps: Vector3::from(g.peak_earth_mps),
+                    })
+                    .collect(),
+            }),
             controller,
         };
         scenario.validate()?;
@@ -879,6 +921,29 @@ impl Scenario {
         }
         for (i, p) in self.pulses.iter().enumerate() {
             p.check(i).map_err(|e| self.input_error(e))?;
+        }
+        if let Some(w) = &self.wind {
+            if w.steady_earth_mps.iter().any(|v| !v.is_finite()) {
+                return Err(self.invalid("wind.velocity_earth_mps", "must be finite"));
+            }
+            for (i, g) in w.gusts.iter().enumerate() {
+                let key = |f: &str| format!("wind.gust[{}].{f}", i + 1);
+                if !(g.start_s.is_finite() && g.start_s >= 0.0) {
+                    return Err(self.invalid(
+                        key("start_s"),
+                        format!("must be a finite number >= 0, got {}", g.start_s),
+                    ));
+                }
+                if !(g.duration_s.is_finite() && g.duration_s > 0.0) {
+                    return Err(self.invalid(
+                        key("duration_s"),
+                        format!("must be a finite number > 0, got {}", g.duration_s),
+                    ));
+                }
+                if g.peak_earth_mps.iter().any(|v| !v.is_finite()) {
+                    return Err(self.invalid(key("peak_earth_mps"), "must be finite"));
+                }
+            }
         }
         Ok(())
     }

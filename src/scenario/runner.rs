@@ -7,7 +7,7 @@ use crate::control::ReferenceSchedule;
 use crate::control::{CascadedPid, Controller, LqrController, LqrDesign};
 use crate::frames::State;
 use crate::input::InputSchedule;
-use crate::models::{build_with, CollisionGeometry, ModelKind, RapierOptions};
+use crate::models::{build_in, CollisionGeometry, ModelKind, RapierOptions};
 use crate::report::{Comparison, Metrics, MetricsBuilder, Settling, Step};
 use crate::sim::{
     Drive, RunError, RunSummary, Runner, Sample, SampleSink, Simulator, StopReason, Trajectory,
@@ -387,6 +387,11 @@ impl Prepared {
                 ));
                 continue;
             }
+            if sc.wind.is_some() && kind.small_angle() {
+                notes.push(format!(
+                    "{kind}: flies in still air: the paper's {kind} model has no wind"
+                ));
+            }
             kinds.push(*kind);
         }
         let mut controllers: Vec<Option<Box<dyn Controller>>> = kinds
@@ -411,7 +416,7 @@ impl Prepared {
                 ground: sc.ground,
                 ..RapierOptions::default()
             };
-            let model = build_with(*kind, &self.airframe, &sc.initial, rapier);
+            let model = build_in(*kind, &self.airframe, &sc.initial, rapier, sc.wind.as_ref());
             let stop: Option<crate::sim::StopCondition<'_>> =
                 if sc.ground.is_some() && *kind != ModelKind::Rapier {
                     Some(&no_ground)

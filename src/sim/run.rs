@@ -136,6 +136,7 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             state: self.sim.state(),
             throttles,
             contact: self.sim.contact(),
+            wind_earth_mps: self.sim.wind_earth_mps(),
         }
     }
 

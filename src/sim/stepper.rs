@@ -129,6 +129,11 @@ impl<M: Model + ?Sized> Simulator<M> {
         self.model.contact()
     }
 
+    /// The wind now, earth frame, m/s.
+    pub fn wind_earth_mps(&self) -> nalgebra::Vector3<f64> {
+        self.model.wind_earth_mps(self.t_s())
+    }
+
     /// Contact figures over every step since the start, for models with a ground.
     pub fn contact_stats(&self) -> Option<ContactStats> {
         self.stats

@@ -91,6 +91,8 @@ pub struct Sample {
     pub throttles: Throttles,
     /// Ground contact at `t_s`, for models with a ground.
     pub contact: Option<Contact>,
+    /// Wind at `t_s`, earth frame, m/s (zero in still air).
+    pub wind_earth_mps: nalgebra::Vector3<f64>,
 }
 
 /// Why a run ended before its duration.

@@ -10,7 +10,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use quadsim::models::ModelKind;
-use quadsim::report::{self, CsvParts, Figure, OutputSet, ReferencePoint, RunInfo};
+use quadsim::report::{self, CsvColumns, CsvParts, Figure, OutputSet, ReferencePoint, RunInfo};
 use quadsim::scenario::{Hooks, Overrides, Prepared, Scenario, ScenarioError};
 use quadsim::sim::{Decimated, RunError, Sample, SampleSink, Trajectory};
 use std::io::IsTerminal;
@@ -268,7 +268,14 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
     let sc = &p.scenario;
     let mut set = OutputSet::new(&hi.out)?;
     let mut sink = Outputs {
-        csv: CsvParts::new(set.dir(), &sc.models, sc.ground.is_some())?,
+        csv: CsvParts::new(
+            set.dir(),
+            &sc.models,
+            CsvColumns {
+                contact: sc.ground.is_some(),
+                wind: sc.wind.is_some(),
+            },
+        )?,
         figure: sc.models.iter().map(|m| (*m, Decimated::new())).collect(),
     };
     let mut progress = Progress::new(hi.progress, &sc.name);

@@ -1,0 +1,229 @@
+//! Effects beyond the paper (issue 9): wind (steady and gusts) and body drag, through the one
+//! force list that rapier and full share.
+
+mod common;
+
+use common::*;
+use nalgebra::Vector3;
+use quadsim::airframe::Airframe;
+use quadsim::frames::State;
+use quadsim::models::{build_in, ModelKind, RapierOptions};
+use quadsim::scenario::{Overrides, Scenario};
+use quadsim::sim::Simulator;
+use quadsim::wind::{Gust, WindField};
+use std::path::Path;
+
+/// The reference airframe with quadratic body drag `c`, N/(m/s)².
+fn with_body_drag(c: [f64; 3]) -> Airframe {
+    let text = std::fs::read_to_string(model_path("quadrotor.urdf")).expect("reference");
+    let text = text.replace(
+        "</robot>",
+        &format!(
+            "  <quadsim_body_drag coeff_n_per_mps2=\"{} {} {}\"/>\n</robot>",
+            c[0], c[1], c[2]
+        ),
+    );
+    Airframe::from_urdf_str(&text, Path::new("drag.urdf")).expect("parses")
+}
+
+/// Steps `kind` for `seconds` at `dt` with fixed throttles, in `wind`.
+fn fly(
+    af: &Airframe,
+    kind: ModelKind,
+    start: &State,
+    throttles: [f64; 4],
+    wind: Option<&WindField>,
+    seconds: f64,
+    dt: f64,
+) -> State {
+    let model = build_in(kind, af, start, RapierOptions::default(), wind);
+    let mut sim = Simulator::new(model, dt).expect("dt");
+    for _ in 0..(seconds / dt).round() as u64 {
+        sim.step(&throttles).expect("step");
+    }
+    sim.state()
+}
+
+#[test]
+fn body_drag_gives_the_terminal_fall_speed() {
+    // Motors off, drag c_z = 0.3 N/(m/s)²: the fall settles at v_t = sqrt(m g / c_z) =
+    // 6.264 m/s with time constant v_t / g = 0.64 s; after 10 s (15 time constants) the
+    // speed is v_t to 1e-9. full (RK4) is held to 1e-9, rapier (first order in dt, at 1 ms)
+    // to 1e-3 of v_t.
+    let af = with_body_drag([0.1, 0.1, 0.3]);
+    let v_t = (1.2 * 9.81 / 0.3f64).sqrt();
+    let start = State::at_rest(Vector3::new(0.0, 0.0, 1000.0));
+    for (kind, tol) in [(ModelKind::Full, 1e-9), (ModelKind::Rapier, 1e-3 * v_t)] {
+        let s = fly(&af, kind, &start, [0.0; 4], None, 10.0, 0.001);
+        let w = s.velocity_body_mps.z;
+        println!("{kind}: fall speed {:.9} m/s, terminal {v_t:.9}", -w);
+        assert!((-w - v_t).abs() < tol, "{kind}: {} against {v_t}", -w);
+    }
+    // Without drag the same fall reaches g t = 98 m/s: the drag term is what stops it.
+    let s = fly(
+        &reference(),
+        ModelKind::Full,
+        &start,
+        [0.0; 4],
+        None,
+        10.0,
+        0.001,
+    );
+    assert!(-s.velocity_body_mps.z > 90.0);
+}
+
+fn blown() -> WindField {
+    WindField {
+        steady_earth_mps: Vector3::new(3.0, 0.0, 0.0),
+        gusts: vec![Gust {
+            start_s: 1.0,
+            duration_s: 1.0,
+            peak_earth_mps: Vector3::new(0.0, 2.0, 1.0),
+        }],
+    }
+}
+
+#[test]
+fn rapier_and_full_agree_in_wind_to_first_order_in_dt() {
+    // At trim, with body drag, in a 3 m/s wind and a gust: drag pushes the vehicle downwind
+    // (and the vertical gust component, through drag and the inflow, moves it up), tilting
+    // nothing. rapier (symplectic Euler) and full (RK4) differ by rapier's first-order error:
+    // the difference halves with dt (ratio 0.4-0.6), while the drift itself is metres.
+    let af = with_body_drag([0.1, 0.1, 0.3]);
+    let start = paper_start();
+    let wind = blown();
+    let diff = |dt: f64| {
+        let f = fly(
+            &af,
+            ModelKind::Full,
+            &start,
+            af.hover_trim(),
+            Some(&wind),
+            3.0,
+            dt,
+        );
+        let r = fly(
+            &af,
+            ModelKind::Rapier,
+            &start,
+            af.hover_trim(),
+            Some(&wind),
+            3.0,
+            dt,
+        );
+        (
+            (f.position_earth_m - r.position_earth_m).norm(),
+            f.position_earth_m - start.position_earth_m,
+        )
+    };
+    let (d1, drift) = diff(0.001);
+    let (d2, _) = diff(0.0005);
+    println!("drift {drift:?}; rapier - full {d1:.3e} m at 1 ms, {d2:.3e} m at 0.5 ms");
+    assert!(drift.x > 1.0, "blown downwind: {drift:?}");
+    assert!(d1 < 1e-3 * drift.norm(), "rapier {d1} m off full");
+    assert!((0.4..0.6).contains(&(d2 / d1)), "ratio {}", d2 / d1);
+}
+
+#[test]
+fn still_air_and_no_drag_leave_the_paper_models_bit_for_bit() {
+    // A [wind] of zero and an airframe without drag go through the wind and drag code paths;
+    // they must change nothing: every model's trajectory is bit-identical to a run without
+    // them (the air-relative velocity is the velocity itself, not v - Rᵀ0).
+    let base = Scenario::builtin("attitude_impulse", &Overrides::default())
+        .expect("built in")
+        .expect("parses");
+    let mut still = base.clone();
+    still.wind = Some(WindField::default());
+    let (a, b) = (
+        base.simulate().expect("runs"),
+        still.simulate().expect("runs"),
+    );
+    for (x, y) in a.trajectories.iter().zip(&b.trajectories) {
+        assert_eq!(x.samples.len(), y.samples.len());
+        for (p, q) in x.samples.iter().zip(&y.samples) {
+            assert_eq!(p.state, q.state, "{} at {}", x.model, p.t_s);
+        }
+    }
+}
+
+#[test]
+fn the_csv_carries_the_exact_gust_shape_at_every_sample() {
+    // wind_y = (peak / 2)(1 - cos(2π (t - start) / duration)) during the gust, the steady
+    // wind outside: at each sample instant to rounding (1e-15 m/s).
+    let dir = scratch("effects_gust");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let sc = dir.join("gust.toml");
+    std::fs::write(
+        &sc,
+        "duration_s = 4.0\nmodels = [\"full\"]\n[wind]\nvelocity_earth_mps = [2.0, 0.0, 0.0]\n\
+         [[wind.gust]]\nstart_s = 1.0\nduration_s = 1.0\npeak_earth_mps = [0.0, 3.0, 0.0]\n",
+    )
+    .expect("write");
+    let out = dir.join("out");
+    let o = scenario_cmd(&[
+        sc.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let mut rd = csv::Reader::from_path(out.join("gust.csv")).expect("csv");
+    let header = rd.headers().expect("header").clone();
+    let col = |name: &str| header.iter().position(|h| h == name).expect(name);
+    let (t, wx, wy) = (col("t"), col("wind_x"), col("wind_y"));
+    let mut n = 0;
+    for r in rd.records() {
+        let r = r.expect("row");
+        let time: f64 = r[t].parse().expect("t");
+        let tau = time - 1.0;
+        let want = if (0.0..=1.0).contains(&tau) {
+            1.5 * (1.0 - (std::f64::consts::TAU * tau).cos())
+        } else {
+            0.0
+        };
+        assert!(
+            (r[wy].parse::<f64>().expect("wy") - want).abs() < 1e-15,
+            "t = {time}"
+        );
+        assert_eq!(r[wx].parse::<f64>().expect("wx"), 2.0);
+        n += 1;
+    }
+    assert_eq!(n, 401);
+}
+
+#[test]
+fn bad_wind_and_drag_are_refused_by_key() {
+    let dir = scratch("effects_bad");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let out = dir.join("out");
+    let urdf = std::fs::read_to_string(model_path("quadrotor.urdf")).expect("reference");
+    let neg = dir.join("neg_drag.urdf");
+    std::fs::write(
+        &neg,
+        urdf.replace(
+            "</robot>",
+            "<quadsim_body_drag coeff_n_per_mps2=\"0.1 -0.1 0.3\"/></robot>",
+        ),
+    )
+    .expect("write");
+    let cases = [
+        (format!("airframe = \"{}\"\n", neg.display()), vec!["neg_drag.urdf", "quadsim_body_drag", ">= 0"]),
+        ("[wind]\nvelocity_earth_mps = [1.0, 2.0]\n".to_string(), vec!["3 numbers, got 2"]),
+        ("[wind]\n[[wind.gust]]\nstart_s = 1.0\nduration_s = 0.0\npeak_earth_mps = [1.0, 0.0, 0.0]\n".to_string(), vec!["wind.gust[1].duration_s", "> 0"]),
+        ("[wind]\nspeed = 3.0\n".to_string(), vec!["speed", "velocity_earth_mps"]),
+    ];
+    for (i, (body, needles)) in cases.iter().enumerate() {
+        let f = dir.join(format!("case{i}.toml"));
+        std::fs::write(&f, body).expect("write");
+        let o = scenario_cmd(&[
+            f.to_str().expect("utf-8"),
+            "--out",
+            out.to_str().expect("utf-8"),
+        ]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{body}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{body}: error lacks '{n}': {err}");
+        }
+        assert!(files_in(&out).is_empty());
+    }
+}
