@@ -227,3 +227,102 @@ fn bad_wind_and_drag_are_refused_by_key() {
         assert!(files_in(&out).is_empty());
     }
 }
+
+/// The reference airframe with rotor speeds and rotor drag `k_d` on every rotor.
+fn with_rotor_drag(max_speed_radps: f64, k_d: f64) -> Airframe {
+    let text = std::fs::read_to_string(model_path("quadrotor.urdf")).expect("reference");
+    let text = text.replace(
+        "radius_m=\"0.1\"/>",
+        &format!(
+            "radius_m=\"0.1\" max_speed_radps=\"{max_speed_radps}\" rotor_drag_coeff_kg_per_rad=\"{k_d}\"/>"
+        ),
+    );
+    Airframe::from_urdf_str(&text, Path::new("rotor_drag.urdf")).expect("parses")
+}
+
+#[test]
+fn rotor_drag_in_a_steady_wind_decays_the_air_relative_velocity_exponentially() {
+    // Open loop at trim, in a steady 2 m/s wind along x, rotors in the plane of the centre of
+    // mass: the H-forces -k_d ω (v_air,x, v_air,y) sum to -Σ k_d ω v_air, their torques cancel
+    // over the symmetric layout, and the air-relative velocity decays as e^{-t/T} with
+    // T = m / Σ k_d ω_i, ω_i = ω_max √δ_0 (here 0.618 s). Exact in full (RK4: 1e-9 m/s);
+    // first order in dt in rapier (the error halves with dt).
+    let (w_max, k_d) = (800.0, 1e-3);
+    let af = with_rotor_drag(w_max, k_d);
+    let omega = w_max * af.hover_trim()[0].sqrt();
+    let t_const = 1.2 / (4.0 * k_d * omega);
+    let wind = WindField {
+        steady_earth_mps: Vector3::new(2.0, 0.0, 0.0),
+        gusts: vec![],
+    };
+    let t = 2.0;
+    let exact = -2.0 * (-t / t_const).exp();
+    let air_x = |kind, dt| {
+        let s = fly(
+            &af,
+            kind,
+            &paper_start(),
+            af.hover_trim(),
+            Some(&wind),
+            t,
+            dt,
+        );
+        s.velocity_body_mps.x - 2.0
+    };
+    let full = air_x(ModelKind::Full, 0.001);
+    println!("T = {t_const:.4} s; air speed at 2 s: full {full:.12}, exact {exact:.12}");
+    assert!((full - exact).abs() < 1e-9, "full {full} against {exact}");
+    let (r1, r2) = (
+        air_x(ModelKind::Rapier, 0.001),
+        air_x(ModelKind::Rapier, 0.0005),
+    );
+    let (e1, e2) = ((r1 - exact).abs(), (r2 - exact).abs());
+    println!("rapier error {e1:.3e} at 1 ms, {e2:.3e} at 0.5 ms");
+    assert!((0.4..0.6).contains(&(e2 / e1)), "ratio {}", e2 / e1);
+    // A first-order method on v̇ = -v/T lags by dt/(2T) per time constant: its global error
+    // is about (dt / 2T) |v_0| (t/T) e^{-t/T} (2.1e-4 m/s here); allow twice that.
+    let estimate = 0.001 / (2.0 * t_const) * 2.0 * (t / t_const) * (-t / t_const).exp();
+    assert!(e1 < 2.0 * estimate, "rapier error {e1} against the estimate {estimate}");
+    // Without rotor drag nothing pushes the vehicle sideways: the air speed stays -2 m/s.
+    let still = fly(
+        &reference(),
+        ModelKind::Full,
+        &paper_start(),
+        reference().hover_trim(),
+        Some(&wind),
+        t,
+        0.001,
+    );
+    assert!((still.velocity_body_mps.x).abs() < 1e-12);
+}
+
+#[test]
+fn speed_terms_without_a_rotor_speed_and_both_inflow_forms_are_refused() {
+    let text = std::fs::read_to_string(model_path("quadrotor.urdf")).expect("reference");
+    for (edit, needle) in [
+        (
+            "radius_m=\"0.1\" rotor_drag_coeff_kg_per_rad=\"1e-3\"/>",
+            "max_speed_radps",
+        ),
+        (
+            "radius_m=\"0.1\" max_speed_radps=\"800\" inflow_coeff_kg_per_rad=\"1e-3\"/>",
+            "two forms of one term",
+        ),
+        (
+            "radius_m=\"0.1\" max_speed_radps=\"-5\"/>",
+            "max_speed_radps",
+        ),
+        (
+            "radius_m=\"0.1\" max_speed_radps=\"800\" flapping_coeff_kg_m_per_rad=\"-1\"/>",
+            "flapping_coeff_kg_m_per_rad",
+        ),
+    ] {
+        let bad = text.replacen("radius_m=\"0.1\"/>", edit, 1);
+        let err = Airframe::from_urdf_str(&bad, Path::new("bad.urdf")).expect_err("refused");
+        let msg = err.to_string();
+        assert!(
+            msg.contains("bad.urdf") && msg.contains(needle),
+            "{edit}: {msg}"
+        );
+    }
+}

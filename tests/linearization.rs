@@ -75,6 +75,30 @@ fn hand_derived(airframe: &Airframe) -> (MatrixA, MatrixB) {
             b[(row, j)] = b_rates[(k, j)];
         }
     }
+    // Rotor drag (the H-force -k_d ω (v_x, v_y) at each hub, at the steady hover speed
+    // ω_h = ω_max √δ_0), for rotors in the plane of the centre of mass: the translational
+    // drag pole (u̇,u) = (v̇,v) = -Σ k_d ω_h / m, and the yaw damping from the hubs' tangential
+    // speed, τ_z = -Σ k_d ω_h (x_i² + y_i²) r; the cross terms cancel over a symmetric layout.
+    let trim = airframe.hover_trim();
+    let mut yaw_damping = Vector3::zeros();
+    for (r, d0) in airframe.rotors.iter().zip(trim) {
+        let (Some(w_max), k_d) = (r.max_speed_radps, r.rotor_drag_coeff_kg_per_rad) else {
+            continue;
+        };
+        assert_eq!(
+            r.position_body_m.z, 0.0,
+            "closed form for rotors in the COM plane"
+        );
+        let w_h = w_max * d0.sqrt();
+        a[(idx::U, idx::U)] -= k_d * w_h / m;
+        a[(idx::V, idx::V)] -= k_d * w_h / m;
+        let (x, y) = (r.position_body_m.x, r.position_body_m.y);
+        yaw_damping.z -= k_d * w_h * (x * x + y * y);
+    }
+    let yaw_rates = inertia_inv * yaw_damping;
+    for (k, row) in [idx::P, idx::Q, idx::R].into_iter().enumerate() {
+        a[(row, idx::R)] += yaw_rates[k];
+    }
     (a, b)
 }
 

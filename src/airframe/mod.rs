@@ -40,6 +40,35 @@ pub struct Rotor {
     pub inflow_yaw_torque_coeff_nm_per_mps: f64,
     /// Rotor radius, m, if known: needed only for ground effect.
     pub radius_m: Option<f64>,
+    /// Rotor speed at full throttle ω_max, rad/s (default none: the paper's throttle-only
+    /// rotor). With it, thrust is `f_tδ (ω/ω_max)²`, torque `τ_zδ (ω/ω_max)²`, and the steady
+    /// speed for throttle δ is `ω_max √δ`.
+    pub max_speed_radps: Option<f64>,
+    /// Inflow coefficient k_z in RotorPy's form `ΔT = -k_z ω v_z,hub`, kg/rad (default none;
+    /// replaces `inflow_coeff_n_per_mps`, which is then 0; needs `max_speed_radps`).
+    pub inflow_coeff_kg_per_rad: Option<f64>,
+    /// Rotor drag k_d, the H-force `-k_d ω (v_x,hub, v_y,hub)` in the rotor plane, kg/rad
+    /// (default 0; needs `max_speed_radps`).
+    pub rotor_drag_coeff_kg_per_rad: f64,
+    /// Blade flapping k_flap, the moment `-k_flap ω (v_hub × e_z)`, kg·m/rad (default 0; needs
+    /// `max_speed_radps`).
+    pub flapping_coeff_kg_m_per_rad: f64,
+}
+
+impl Rotor {
+    /// The rotor's speed for throttle `δ` held long enough (no motor lag), rad/s: `ω_max √δ`,
+    /// 0 for a stopped rotor (`None` without `max_speed_radps`).
+    #[inline]
+    pub fn steady_speed_radps(&self, throttle: f64) -> Option<f64> {
+        self.max_speed_radps.map(|w| w * throttle.max(0.0).sqrt())
+    }
+
+    /// True when a term needs the rotor speed.
+    pub fn has_speed_terms(&self) -> bool {
+        self.inflow_coeff_kg_per_rad.is_some()
+            || self.rotor_drag_coeff_kg_per_rad != 0.0
+            || self.flapping_coeff_kg_m_per_rad != 0.0
+    }
 }
 
 /// A collision primitive, in URDF conventions (cylinder and capsule along the shape's z).
@@ -243,6 +272,32 @@ impl Airframe {
             }
             if !r.inflow_yaw_torque_coeff_nm_per_mps.is_finite() {
                 return bad(&f("inflow yaw-torque coefficient"), "must be finite".into());
+            }
+            if r.max_speed_radps
+                .is_some_and(|v| !(v.is_finite() && v > 0.0))
+            {
+                return bad(
+                    &f("max_speed_radps"),
+                    format!("must be finite and > 0 rad/s, got {:?}", r.max_speed_radps),
+                );
+            }
+            for (name, v) in [
+                (
+                    "inflow_coeff_kg_per_rad",
+                    r.inflow_coeff_kg_per_rad.unwrap_or(0.0),
+                ),
+                ("rotor_drag_coeff_kg_per_rad", r.rotor_drag_coeff_kg_per_rad),
+                ("flapping_coeff_kg_m_per_rad", r.flapping_coeff_kg_m_per_rad),
+            ] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return bad(&f(name), format!("must be finite and >= 0, got {v}"));
+                }
+            }
+            if r.has_speed_terms() && r.max_speed_radps.is_none() {
+                return bad(
+                    &f("max_speed_radps"),
+                    "is needed by inflow_coeff_kg_per_rad, rotor_drag_coeff_kg_per_rad and flapping_coeff_kg_m_per_rad (they scale with the rotor speed)".into(),
+                );
             }
         }
         if let Some(c) = self.body_drag_coeff_n_per_mps2 {

@@ -472,6 +472,10 @@ impl Ctx<'_> {
                         | "inflow_yaw_torque_coeff_nm_per_mps"
                         | "radius_m"
                         | "inflow_coeff_n_per_mps"
+                        | "max_speed_radps"
+                        | "inflow_coeff_kg_per_rad"
+                        | "rotor_drag_coeff_kg_per_rad"
+                        | "flapping_coeff_kg_m_per_rad"
                 ) {
                     return Err(self.err(field(key), "is not a known attribute"));
                 }
@@ -517,13 +521,39 @@ impl Ctx<'_> {
                     ),
                 ));
             }
+            let optional = |a: &str| -> Result<Option<f64>, AirframeError> {
+                if el.attrs.contains_key(a) {
+                    number(a).map(Some)
+                } else {
+                    Ok(None)
+                }
+            };
+            let k_z = optional("inflow_coeff_kg_per_rad")?;
+            let f_w = optional("inflow_coeff_n_per_mps")?;
+            let inflow_coeff_n_per_mps = match (f_w, k_z) {
+                (Some(_), Some(_)) => {
+                    return Err(self.err(
+                        field("inflow_coeff_kg_per_rad"),
+                        "and inflow_coeff_n_per_mps are two forms of one term: give one",
+                    ))
+                }
+                (Some(v), None) => v,
+                (None, Some(_)) => 0.0,
+                (None, None) => return Err(self.err(field("inflow_coeff_n_per_mps"), "is missing")),
+            };
             slots[slot] = Some(Rotor {
                 link,
                 position_body_m: pose.translation.vector - com,
                 yaw_sign,
                 thrust_per_throttle_n: number("thrust_per_throttle_n")?,
                 yaw_torque_per_throttle_nm: number("yaw_torque_per_throttle_nm")?,
-                inflow_coeff_n_per_mps: number("inflow_coeff_n_per_mps")?,
+                inflow_coeff_n_per_mps,
+                max_speed_radps: optional("max_speed_radps")?,
+                inflow_coeff_kg_per_rad: k_z,
+                rotor_drag_coeff_kg_per_rad: optional("rotor_drag_coeff_kg_per_rad")?
+                    .unwrap_or(0.0),
+                flapping_coeff_kg_m_per_rad: optional("flapping_coeff_kg_m_per_rad")?
+                    .unwrap_or(0.0),
                 inflow_yaw_torque_coeff_nm_per_mps: if el
                     .attrs
                     .contains_key("inflow_yaw_torque_coeff_nm_per_mps")
@@ -588,6 +618,17 @@ impl Ctx<'_> {
         let hover_rpm = (mass_kg * g / (4.0 * kf)).sqrt();
         // Axial drag -drag_coeff_z * Σ(2π rpm_i / 60) * w, shared out per rotor at hover RPM.
         let inflow_coeff_n_per_mps = -drag_z * 2.0 * std::f64::consts::PI * hover_rpm / 60.0;
+        // drag_coeff_xy: gym-pybullet-drones applies -drag_coeff_xy Σω_i v at the centre of
+        // mass (ω in rad/s); quadsim applies it per hub as the rotor drag k_d, with
+        // ω_max = 2π max_rpm / 60, max_rpm² = thrust2weight m g / (4 kf).
+        let drag_xy = match props.get("drag_coeff_xy") {
+            Some(_) => get("drag_coeff_xy")?,
+            None => 0.0,
+        };
+        let max_speed_radps = (drag_xy > 0.0).then(|| {
+            let max_rpm = (t2w * mass_kg * g / (4.0 * kf)).sqrt();
+            2.0 * std::f64::consts::PI * max_rpm / 60.0
+        });
         let spin_flip = if robot.name == "racer" { -1.0 } else { 1.0 };
         let mut rotors: [Option<Rotor>; N_ROTORS] = Default::default();
         for (i, sign) in [-1.0, 1.0, -1.0, 1.0].into_iter().enumerate() {
@@ -614,6 +655,10 @@ impl Ctx<'_> {
                 inflow_coeff_n_per_mps,
                 inflow_yaw_torque_coeff_nm_per_mps: 0.0,
                 radius_m: props.get("prop_radius").and_then(|v| v.trim().parse().ok()),
+                max_speed_radps,
+                inflow_coeff_kg_per_rad: None,
+                rotor_drag_coeff_kg_per_rad: drag_xy,
+                flapping_coeff_kg_m_per_rad: 0.0,
             });
         }
         match rotors {

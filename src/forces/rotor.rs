@@ -48,14 +48,56 @@ pub fn rotor_loads(
             // Throttle 0 is a stopped rotor: no thrust, no torque, no inflow term.
             continue;
         }
+        let (share, f_w) = match r.max_speed_radps {
+            // The paper's rotor: thrust linear in throttle, a constant inflow coefficient.
+            None => (throttles[i], r.inflow_coeff_n_per_mps),
+            // With a rotor speed: thrust ∝ (ω/ω_max)² at the steady ω = ω_max √δ, and
+            // RotorPy's inflow -k_z ω when k_z is given.
+            Some(w_max) => {
+                let w = r.steady_speed_radps(throttles[i]).unwrap_or(0.0);
+                let ratio = w / w_max;
+                let f_w = r
+                    .inflow_coeff_kg_per_rad
+                    .map_or(r.inflow_coeff_n_per_mps, |k_z| -k_z * w);
+                (ratio * ratio, f_w)
+            }
+        };
         out[i] = RotorLoad {
-            thrust_n: r.thrust_per_throttle_n * throttles[i] + r.inflow_coeff_n_per_mps * inflow[i],
+            thrust_n: r.thrust_per_throttle_n * share + f_w * inflow[i],
             yaw_torque_nm: r.yaw_sign
-                * (r.yaw_torque_per_throttle_nm * throttles[i]
+                * (r.yaw_torque_per_throttle_nm * share
                     + r.inflow_yaw_torque_coeff_nm_per_mps * inflow[i]),
         };
     }
     out
+}
+
+/// The rotor-plane terms that scale with rotor speed (RotorPy `vehicles/multirotor.py`):
+/// the H-force `-k_d ω (v_x, v_y, 0)` at each hub and the flapping moment
+/// `-k_flap ω (v × e_z)`, `v` the hub's air-relative velocity `v_air + ω_body × r_i`.
+#[inline]
+fn add_rotor_plane_terms(
+    rotors: &[Rotor; N_ROTORS],
+    throttles: &Throttles,
+    air_velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+    w: &mut BodyWrench,
+) {
+    for (r, d) in rotors.iter().zip(throttles) {
+        let Some(speed) = r.steady_speed_radps(*d) else {
+            continue;
+        };
+        let hub = air_velocity_body_mps + rates_body_radps.cross(&r.position_body_m);
+        if r.rotor_drag_coeff_kg_per_rad != 0.0 {
+            let h = Vector3::new(hub.x, hub.y, 0.0) * (-r.rotor_drag_coeff_kg_per_rad * speed);
+            w.add_force_at(&h, &r.position_body_m);
+        }
+        if r.flapping_coeff_kg_m_per_rad != 0.0 {
+            // v × e_z = (v_y, -v_x, 0).
+            w.torque_body_nm +=
+                Vector3::new(hub.y, -hub.x, 0.0) * (-r.flapping_coeff_kg_m_per_rad * speed);
+        }
+    }
 }
 
 /// Adds the rotors' force and torque about the centre of mass to `w`.
@@ -91,12 +133,17 @@ pub fn rotor_wrench(
 #[derive(Debug, Clone)]
 pub struct RotorThrust {
     rotors: [Rotor; N_ROTORS],
+    /// Some rotor has an H-force or flapping term.
+    plane_terms: bool,
 }
 
 impl RotorThrust {
     /// The rotors of `airframe`.
     pub fn new(airframe: &Airframe) -> Self {
         Self {
+            plane_terms: airframe.rotors.iter().any(|r| {
+                r.rotor_drag_coeff_kg_per_rad != 0.0 || r.flapping_coeff_kg_m_per_rad != 0.0
+            }),
             rotors: airframe.rotors.clone(),
         }
     }
@@ -122,5 +169,14 @@ impl BodyForce for RotorThrust {
     #[inline]
     fn add_to(&self, ctx: &ForceContext<'_>, wrench: &mut BodyWrench) {
         add_loads(&self.rotors, &self.loads(ctx), wrench);
+        if self.plane_terms {
+            add_rotor_plane_terms(
+                &self.rotors,
+                &ctx.actuators.throttles,
+                ctx.air_velocity_body_mps,
+                ctx.rates_body_radps,
+                wrench,
+            );
+        }
     }
 }
