@@ -282,7 +282,10 @@ fn rotor_drag_in_a_steady_wind_decays_the_air_relative_velocity_exponentially() 
     // A first-order method on v̇ = -v/T lags by dt/(2T) per time constant: its global error
     // is about (dt / 2T) |v_0| (t/T) e^{-t/T} (2.1e-4 m/s here); allow twice that.
     let estimate = 0.001 / (2.0 * t_const) * 2.0 * (t / t_const) * (-t / t_const).exp();
-    assert!(e1 < 2.0 * estimate, "rapier error {e1} against the estimate {estimate}");
+    assert!(
+        e1 < 2.0 * estimate,
+        "rapier error {e1} against the estimate {estimate}"
+    );
     // Without rotor drag nothing pushes the vehicle sideways: the air speed stays -2 m/s.
     let still = fly(
         &reference(),
@@ -325,4 +328,45 @@ fn speed_terms_without_a_rotor_speed_and_both_inflow_forms_are_refused() {
             "{edit}: {msg}"
         );
     }
+}
+
+#[test]
+fn the_crazyflie_drifts_downwind_as_its_published_rotor_drag_predicts() {
+    // models/crazyflie.urdf (RotorPy's parameters): at trim δ_0 = m g / (4 k_eta ω_max²) the
+    // rotors turn at ω = ω_max √δ_0 = 1789 rad/s, and k_d = 1.02506e-6 kg/rad gives
+    // T = m / (4 k_d ω) = 4.09 s. From rest in a steady wind w, the ground speed is
+    // w (1 - e^{-t/T}) and the drift x(t) = w (t - T (1 - e^{-t/T})): 4.228 m after 5 s.
+    // full holds it to RK4's error (1e-9 m).
+    let sc = Scenario::builtin("crazyflie_wind", &Overrides::default())
+        .expect("built in")
+        .expect("parses");
+    let af = sc.airframe.load().expect("the built-in crazyflie");
+    let d0 = af.hover_trim()[0];
+    assert!((d0 - 0.03 * 9.81 / (4.0 * 0.14375)).abs() < 1e-12);
+    let omega = 2500.0 * d0.sqrt();
+    let t_const = 0.03 / (4.0 * 1.02506e-6 * omega);
+    let o = sc.simulate().expect("runs");
+    let full = o
+        .trajectories
+        .iter()
+        .find(|t| t.model == ModelKind::Full)
+        .expect("full ran");
+    for s in full.samples.iter().step_by(50) {
+        let t = s.t_s;
+        let x = 2.0 * (t - t_const * (1.0 - (-t / t_const).exp()));
+        assert!(
+            (s.state.position_earth_m.x - x).abs() < 1e-9,
+            "t = {t}: {} against {x}",
+            s.state.position_earth_m.x
+        );
+    }
+    let last = full
+        .samples
+        .last()
+        .expect("samples")
+        .state
+        .position_earth_m
+        .x;
+    println!("T = {t_const:.4} s, drift after 5 s {last:.6} m");
+    assert!((last - 4.2284).abs() < 1e-3);
 }

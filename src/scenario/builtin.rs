@@ -17,6 +17,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         "attitude_impulse_closed_loop",
         include_str!("../../scenarios/attitude_impulse_closed_loop.toml"),
     ),
+    (
+        "crazyflie_wind",
+        include_str!("../../scenarios/crazyflie_wind.toml"),
+    ),
     ("drop", include_str!("../../scenarios/drop.toml")),
     (
         "drop_bounce",
@@ -95,6 +99,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
 
 /// The project's airframes, `(file name, URDF text)`: every file of `models/`.
 pub const BUILTIN_AIRFRAMES: &[(&str, &str)] = &[
+    (
+        "crazyflie.urdf",
+        include_str!("../../models/crazyflie.urdf"),
+    ),
     ("gym_x.urdf", include_str!("../../models/gym_x.urdf")),
     (
         "offset_body.urdf",
