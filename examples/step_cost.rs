@@ -1,6 +1,8 @@
 //! Steps one model variant N times through the [`Simulator`], for instruction counts under
 //! valgrind: `valgrind --tool=callgrind target/release/examples/step_cost rapier 2000` (and
-//! `rapier_bare`, `rapier_ground`, `full`, `nonlinear`, `linear`). Instruction counts repeat
+//! `rapier_bare`, `rapier_ground`, `full`, `nonlinear`, `linear`, and `rapier_effects`,
+//! `full_effects`: the Crazyflie with every effect on, body drag added, in a steady wind and a
+//! gust). Instruction counts repeat
 //! exactly, unlike wall-clock times on a shared machine; the per-step cost is the difference
 //! between two step counts. Each variant checks, at the end, that the vehicle did what its
 //! name says (hovering in place, or resting on its feet), and fails otherwise.
@@ -10,9 +12,10 @@ use quadsim::airframe::Airframe;
 use quadsim::forces::Forces;
 use quadsim::frames::State;
 use quadsim::models::{
-    build, build_with, GroundOptions, Model, ModelKind, RapierModel, RapierOptions,
+    build, build_in, build_with, GroundOptions, Model, ModelKind, RapierModel, RapierOptions,
 };
 use quadsim::sim::Simulator;
+use quadsim::wind::{Gust, WindField};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -50,6 +53,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             trim.map(|d| 0.5 * d),
             on_feet,
         ),
+        // Every effect on: rotor speed, k_z inflow, rotor drag (the Crazyflie), body drag, a
+        // steady wind and a gust; open loop at trim, drifting downwind, level.
+        "rapier_effects" | "full_effects" => {
+            let cf = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/crazyflie.urdf");
+            let text = std::fs::read_to_string(cf)?.replace(
+                "</robot>",
+                "<quadsim_body_drag coeff_n_per_mps2=\"1e-3 1e-3 2e-3\"/></robot>",
+            );
+            let cf = Airframe::from_urdf_str(&text, "crazyflie_drag.urdf".as_ref())?;
+            let wind = WindField {
+                steady_earth_mps: Vector3::new(2.0, 0.0, 0.0),
+                gusts: vec![Gust {
+                    start_s: 0.5,
+                    duration_s: 1.0,
+                    peak_earth_mps: Vector3::new(1.0, 0.0, 0.0),
+                }],
+            };
+            let kind = if which == "rapier_effects" {
+                ModelKind::Rapier
+            } else {
+                ModelKind::Full
+            };
+            let model = build_in(kind, &cf, &aloft, RapierOptions::default(), Some(&wind));
+            (model, cf.hover_trim(), aloft)
+        }
         // Hovering at trim.
         name => (build(name.parse::<ModelKind>()?, &af, &aloft), trim, aloft),
     };
@@ -70,11 +98,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "rapier_ground" => {
             sim.contact().is_some_and(|c| c.in_contact) && tilt < 1e-6 && drift < 1e-4
         }
+        // Blown downwind, level.
+        "rapier_effects" | "full_effects" => s.position_earth_m.x > 0.5 && tilt < 1e-6,
         _ => tilt < 1e-9 && drift < 1e-6,
     };
     println!(
-        "{which}: {steps} steps, t = {} s, drift {drift:.3e} m, tilt {tilt:.3e} rad",
-        sim.t_s()
+        "{which}: {steps} steps, t = {} s, drift {drift:.3e} m, tilt {tilt:.3e} rad, at {:?}",
+        sim.t_s(),
+        s.position_earth_m.as_slice()
     );
     if !as_named {
         return Err(format!("{which} did not stay in the state its name says").into());
