@@ -559,20 +559,10 @@ fn pid_saturates_without_winding_up() {
     let schedule = InputSchedule::new(&af, &[], 0.001).expect("schedule");
     let target = 90f64.to_radians();
     let reference = ReferenceSchedule::new(
-        Reference {
-            position_earth_m: Vector3::new(0.0, 0.0, 10.0),
-            yaw_rad: 0.0,
-            land: false,
-            ..Reference::default()
-        },
+        Reference::hold(Vector3::new(0.0, 0.0, 10.0), 0.0),
         vec![Setpoint {
             at_s: 0.5,
-            reference: Reference {
-                position_earth_m: Vector3::new(0.0, 0.0, 10.0),
-                yaw_rad: target,
-                land: false,
-                ..Reference::default()
-            },
+            reference: Reference::hold(Vector3::new(0.0, 0.0, 10.0), target),
         }],
     );
     let options = quadsim::sim::RunOptions {

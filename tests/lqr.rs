@@ -101,7 +101,7 @@ fn lqr_run(
     pulses: &[Pulse],
     options: &RunOptions,
 ) -> Trajectory {
-    let af = reference_airframe();
+    let af = reference();
     let schedule = InputSchedule::new(&af, pulses, options.dt_s).expect("schedule");
     let mut lqr = LqrController::new(d.clone());
     let mut model = build(kind, &af, start);
@@ -113,20 +113,8 @@ fn lqr_run(
     run_with(model.as_mut(), drive, options, None).expect("runs")
 }
 
-fn reference_airframe() -> quadsim::airframe::Airframe {
-    reference()
-}
-
 fn hold(position: Vector3<f64>) -> ReferenceSchedule {
-    ReferenceSchedule::new(
-        Reference {
-            position_earth_m: position,
-            yaw_rad: 0.0,
-            land: false,
-            ..Reference::default()
-        },
-        vec![],
-    )
+    ReferenceSchedule::new(Reference::hold(position, 0.0), vec![])
 }
 
 #[test]
@@ -189,20 +177,10 @@ fn rapier_and_full_hold_a_1_m_step_as_the_linear_model_predicts() {
     // 1 percentage point of the linear model's, and the final altitude within 1 mm.
     let d = design();
     let reference = ReferenceSchedule::new(
-        Reference {
-            position_earth_m: Vector3::new(0.0, 0.0, 10.0),
-            yaw_rad: 0.0,
-            land: false,
-            ..Reference::default()
-        },
+        Reference::hold(Vector3::new(0.0, 0.0, 10.0), 0.0),
         vec![Setpoint {
             at_s: 1.0,
-            reference: Reference {
-                position_earth_m: Vector3::new(0.0, 0.0, 11.0),
-                yaw_rad: 10f64.to_radians(),
-                land: false,
-                ..Reference::default()
-            },
+            reference: Reference::hold(Vector3::new(0.0, 0.0, 11.0), 10f64.to_radians()),
         }],
     );
     let options = RunOptions {
