@@ -101,7 +101,7 @@ fn lqr_run(
     pulses: &[Pulse],
     options: &RunOptions,
 ) -> Trajectory {
-    let af = reference();
+    let af = common::reference();
     let schedule = InputSchedule::new(&af, pulses, options.dt_s).expect("schedule");
     let mut lqr = LqrController::new(d.clone());
     let mut model = build(kind, &af, start);
