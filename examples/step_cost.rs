@@ -69,6 +69,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     duration_s: 1.0,
                     peak_earth_mps: Vector3::new(1.0, 0.0, 0.0),
                 }],
+                turbulence: None,
             };
             let kind = if which == "rapier_effects" {
                 ModelKind::Rapier

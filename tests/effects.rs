@@ -80,6 +80,7 @@ fn blown() -> WindField {
             duration_s: 1.0,
             peak_earth_mps: Vector3::new(0.0, 2.0, 1.0),
         }],
+        turbulence: None,
     }
 }
 
@@ -254,6 +255,7 @@ fn rotor_drag_in_a_steady_wind_decays_the_air_relative_velocity_exponentially() 
     let wind = WindField {
         steady_earth_mps: Vector3::new(2.0, 0.0, 0.0),
         gusts: vec![],
+        turbulence: None,
     };
     let t = 2.0;
     let exact = -2.0 * (-t / t_const).exp();
@@ -369,4 +371,153 @@ fn the_crazyflie_drifts_downwind_as_its_published_rotor_drag_predicts() {
         .x;
     println!("T = {t_const:.4} s, drift after 5 s {last:.6} m");
     assert!((last - 4.2284).abs() < 1e-3);
+}
+
+fn dryden(seed: u64, dt_s: f64) -> quadsim::wind::Dryden {
+    quadsim::wind::Dryden::new(quadsim::wind::DrydenParams {
+        wind_speed_at_6m_mps: 7.7,
+        altitude_m: 10.0,
+        airspeed_mps: 7.7,
+        along_earth: Vector3::x(),
+        seed,
+        dt_s,
+    })
+}
+
+#[test]
+fn dryden_turbulence_has_the_variance_and_correlation_of_its_spectrum() {
+    // Moderate turbulence, W₂₀ = 7.7 m/s at 10 m (32.8 ft): σ_w = 0.77 m/s,
+    // σ_u = σ_v = σ_w / 0.204^0.4 = 1.453 m/s; L_u = L_v = 67.4 m, L_w = 10 m; convected at
+    // 7.7 m/s, T_u = 8.75 s, T_w = 1.30 s. N = 4e6 steps of 0.05 s (2e5 s): the variance
+    // estimate of a process with correlation time T has relative standard error
+    // √(2 · 2T / (N dt)), 1.3% for u and v, 0.5% for w; we allow 4 of them (5.3% and 2%). The
+    // autocorrelation at lag T has standard error about √(2T / (N dt)) ≈ 0.01 (u, v): allowed
+    // 0.04 around e^{-1} = 0.368 (u) and (1 - 1/2) e^{-1} = 0.184 (v, w).
+    let dt = 0.05;
+    let d = dryden(42, dt);
+    let ([su, sv, sw], [lu, lv, lw]) = d.params().intensities_and_scales();
+    assert!((sw - 0.77).abs() < 1e-12);
+    assert!((su - 0.77 / (0.177 + 0.000823 * 10.0 / 0.3048f64).powf(0.4)).abs() < 1e-12);
+    let n = 4_000_000usize;
+    let lags = [
+        (lu / 7.7 / dt).round() as usize,
+        (lv / 7.7 / dt).round() as usize,
+        (lw / 7.7 / dt).round() as usize,
+    ];
+    let mut history: Vec<std::collections::VecDeque<f64>> =
+        (0..3).map(|_| Default::default()).collect();
+    let (mut sum2, mut sum_lag) = ([0.0f64; 3], [0.0f64; 3]);
+    let mut count_lag = [0usize; 3];
+    for k in 0..n as u64 {
+        let c = d.components_at_step(k);
+        for i in 0..3 {
+            sum2[i] += c[i] * c[i];
+            let h = &mut history[i];
+            h.push_back(c[i]);
+            if h.len() > lags[i] {
+                let old = h.pop_front().expect("full");
+                sum_lag[i] += old * c[i];
+                count_lag[i] += 1;
+            }
+        }
+    }
+    let sigmas = [su, sv, sw];
+    let tolerance = [0.053, 0.053, 0.02];
+    let expected_corr = [
+        (-1.0f64).exp(),
+        0.5 * (-1.0f64).exp(),
+        0.5 * (-1.0f64).exp(),
+    ];
+    for i in 0..3 {
+        let var = sum2[i] / n as f64;
+        let corr = sum_lag[i] / count_lag[i] as f64 / var;
+        println!(
+            "axis {i}: σ² {var:.4} against {:.4} ({:+.2}%), correlation at T {corr:.4} against {:.4}",
+            sigmas[i] * sigmas[i],
+            (var / (sigmas[i] * sigmas[i]) - 1.0) * 100.0,
+            expected_corr[i]
+        );
+        assert!(
+            (var / (sigmas[i] * sigmas[i]) - 1.0).abs() < tolerance[i],
+            "axis {i}: variance {var}"
+        );
+        assert!(
+            (corr - expected_corr[i]).abs() < 0.04,
+            "axis {i}: correlation {corr}"
+        );
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_turbulence_whatever_the_order_of_asking() {
+    let (a, b, c) = (dryden(7, 0.001), dryden(7, 0.001), dryden(8, 0.001));
+    let forward: Vec<[f64; 3]> = (0..2000).map(|k| a.components_at_step(k)).collect();
+    // Asked backwards (a model reset), the series is regenerated from the seed, bit for bit.
+    for k in (0..2000).rev().step_by(97) {
+        assert_eq!(b.components_at_step(k), forward[k as usize], "step {k}");
+    }
+    assert_eq!(
+        a.clone().components_at_step(1999),
+        forward[1999],
+        "a copy starts over"
+    );
+    let other: Vec<[f64; 3]> = (0..2000).map(|k| c.components_at_step(k)).collect();
+    assert!(forward != other, "another seed, another series");
+}
+
+#[test]
+fn rapier_and_full_fly_through_the_same_turbulence() {
+    // Each model holds its own copy of the series; both ask for steps 0, 1, 2, ... and so see
+    // the same wind, sample for sample (the CSV's wind columns of the two models are equal).
+    let dir = scratch("effects_dryden");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let sc = dir.join("dryden.toml");
+    std::fs::write(
+        &sc,
+        "duration_s = 2.0\nmodels = [\"rapier\", \"full\"]\n[wind]\nvelocity_earth_mps = [3.0, 0.0, 0.0]\n\
+         [wind.turbulence]\nmodel = \"dryden\"\nwind_speed_at_6m_mps = 7.7\nseed = 42\n\
+         [controller]\nkind = \"cascaded_pid\"\n",
+    )
+    .expect("write");
+    let out = dir.join("out");
+    let o = scenario_cmd(&[
+        sc.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let mut rd = csv::Reader::from_path(out.join("dryden.csv")).expect("csv");
+    let header = rd.headers().expect("header").clone();
+    let col = |name: &str| header.iter().position(|h| h == name).expect(name);
+    let (m, wx, wy) = (col("model"), col("wind_x"), col("wind_y"));
+    let rows: Vec<csv::StringRecord> = rd.records().map(|r| r.expect("row")).collect();
+    let of = |model: &str| -> Vec<(String, String)> {
+        rows.iter()
+            .filter(|r| &r[m] == model)
+            .map(|r| (r[wx].to_string(), r[wy].to_string()))
+            .collect()
+    };
+    let (rapier, full) = (of("rapier"), of("full"));
+    assert_eq!(rapier.len(), 201);
+    assert_eq!(rapier, full);
+    let distinct: std::collections::HashSet<&String> = full.iter().map(|(x, _)| x).collect();
+    assert!(distinct.len() > 100, "the wind varies");
+    // An unknown model is refused by name.
+    let bad = dir.join("bad.toml");
+    std::fs::write(
+        &bad,
+        "[wind]\n[wind.turbulence]\nmodel = \"karman\"\nwind_speed_at_6m_mps = 7.7\nseed = 1\n",
+    )
+    .expect("write");
+    let o = scenario_cmd(&[
+        bad.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o.stderr).contains("karman") && text(&o.stderr).contains("dryden"),
+        "{}",
+        text(&o.stderr)
+    );
 }

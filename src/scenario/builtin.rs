@@ -27,6 +27,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/drop_bounce.toml"),
     ),
     (
+        "dryden_hover",
+        include_str!("../../scenarios/dryden_hover.toml"),
+    ),
+    (
         "elevation_impulse",
         include_str!("../../scenarios/elevation_impulse.toml"),
     ),

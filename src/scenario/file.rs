@@ -25,7 +25,7 @@ use crate::frames::{EulerZyx, State};
 use crate::input::{Channel, InputError, Pulse};
 use crate::models::{GroundOptions, ModelKind};
 use crate::sim::{whole_steps, RunError, RunOptions};
-use crate::wind::{Gust, WindField};
+use crate::wind::{Dryden, DrydenParams, Gust, WindField};
 use nalgebra::Vector3;
 use serde::{Deserialize, Deserializer};
 use std::path::{Path, PathBuf};
@@ -145,6 +145,32 @@ pub struct WindSpec {
     /// Discrete 1 - cosine gusts.
     #[serde(default, rename = "gust")]
     pub gusts: Vec<GustSpec>,
+    /// Turbulence on top.
+    pub turbulence: Option<TurbulenceSpec>,
+}
+
+/// The turbulence models.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum TurbulenceModel {
+    /// MIL-F-8785C Dryden, low-altitude forms.
+    Dryden,
+}
+
+/// The `[wind.turbulence]` table.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TurbulenceSpec {
+    /// `"dryden"`.
+    pub model: TurbulenceModel,
+    /// Wind speed at 20 ft (6.1 m), m/s: sets the intensities (σ_w = 0.1 W₂₀).
+    pub wind_speed_at_6m_mps: f64,
+    /// Generator seed.
+    pub seed: u64,
+    /// Height for the intensities and scales, m (default: the initial elevation).
+    pub altitude_m: Option<f64>,
+    /// Convection speed of the frozen turbulence, m/s (default: wind_speed_at_6m_mps).
+    pub airspeed_mps: Option<f64>,
 }
 
 /// One `[[wind.gust]]`.
@@ -532,6 +558,8 @@ pub struct Scenario {
     pub ground: Option<GroundOptions>,
     /// Wind, for rapier and full.
     pub wind: Option<WindField>,
+    /// The file asked for turbulence (checked against `wind`).
+    pub turbulence_requested: bool,
     /// Controller in the loop.
     pub controller: Option<ControllerPlan>,
 }
@@ -773,6 +801,32 @@ impl Scenario {
                 ground_effect: g.ground_effect,
             }),
             wind: file.wind.as_ref().map(|w| WindField {
+                turbulence: w.turbulence.and_then(|t| {
+                    let along = Vector3::new(w.velocity_earth_mps[0], w.velocity_earth_mps[1], 0.0);
+                    let along = if along.norm() > 0.0 {
+                        along.normalize()
+                    } else {
+                        Vector3::x()
+                    };
+                    let params = DrydenParams {
+                        wind_speed_at_6m_mps: t.wind_speed_at_6m_mps,
+                        altitude_m: t.altitude_m.unwrap_or(file.initial_position_m[2]),
+                        airspeed_mps: t.airspeed_mps.unwrap_or(t.wind_speed_at_6m_mps),
+                        along_earth: along,
+                        seed: t.seed,
+                        dt_s: file.dt_s,
+                    };
+                    // Checked here, before building: speeds and the step finite and > 0.
+                    let ok = [
+                        params.wind_speed_at_6m_mps,
+                        params.airspeed_mps,
+                        params.dt_s,
+                    ]
+                    .iter()
+                    .all(|v| v.is_finite() && *v > 0.0)
+                        && params.altitude_m.is_finite();
+                    ok.then(|| Dryden::new(params))
+                }),
                 steady_earth_mps: Vector3::from(w.velocity_earth_mps),
                 gusts: w
                     .gusts
@@ -784,6 +838,7 @@ impl Scenario {
                     })
                     .collect(),
             }),
+            turbulence_requested: file.wind.as_ref().is_some_and(|w| w.turbulence.is_some()),
             controller,
         };
         scenario.validate()?;
@@ -923,6 +978,12 @@ impl Scenario {
             p.check(i).map_err(|e| self.input_error(e))?;
         }
         if let Some(w) = &self.wind {
+            if self.turbulence_requested && w.turbulence.is_none() {
+                return Err(self.invalid(
+                    "wind.turbulence",
+                    "wind_speed_at_6m_mps and airspeed_mps must be finite numbers > 0, altitude_m finite",
+                ));
+            }
             if w.steady_earth_mps.iter().any(|v| !v.is_finite()) {
                 return Err(self.invalid("wind.velocity_earth_mps", "must be finite"));
             }

@@ -1,7 +1,10 @@
-//! Wind, in the earth frame: a steady part and discrete "1 - cosine" gusts. Sampled once per
-//! step and held over it (as RotorPy does); every aerodynamic term sees the air-relative
-//! velocity `v - Rᵀ w`.
+//! Wind, in the earth frame: a steady part, discrete "1 - cosine" gusts and Dryden
+//! turbulence. Sampled once per step and held over it (as RotorPy does); every aerodynamic
+//! term sees the air-relative velocity `v - Rᵀ w`.
 
+mod dryden;
+
+pub use dryden::{Dryden, DrydenParams};
 use nalgebra::Vector3;
 use std::f64::consts::TAU;
 
@@ -35,14 +38,21 @@ pub struct WindField {
     pub steady_earth_mps: Vector3<f64>,
     /// Gusts on top of it (default none).
     pub gusts: Vec<Gust>,
+    /// Dryden turbulence on top of both (default none).
+    pub turbulence: Option<Dryden>,
 }
 
 impl WindField {
     /// The wind at `t_s`, earth frame, m/s.
     pub fn velocity_earth_mps(&self, t_s: f64) -> Vector3<f64> {
-        self.gusts
+        let w = self
+            .gusts
             .iter()
-            .fold(self.steady_earth_mps, |w, g| w + g.velocity_earth_mps(t_s))
+            .fold(self.steady_earth_mps, |w, g| w + g.velocity_earth_mps(t_s));
+        match &self.turbulence {
+            Some(d) => w + d.velocity_earth_mps(t_s),
+            None => w,
+        }
     }
 }
 
@@ -60,6 +70,7 @@ mod tests {
         let w = WindField {
             steady_earth_mps: Vector3::new(2.0, 0.0, 0.0),
             gusts: vec![g],
+            turbulence: None,
         };
         assert_eq!(w.velocity_earth_mps(2.9), Vector3::new(2.0, 0.0, 0.0));
         assert!(
