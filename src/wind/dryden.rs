@@ -138,14 +138,14 @@ impl Dryden {
             q_u: su * (1.0 - phi_u * phi_u).max(0.0).sqrt(),
             v: Channel2::new(sv, lv / v_conv, dt),
             w: Channel2::new(sw, lw / v_conv, dt),
-            state: Mutex::new(Self::start(params.seed, su)),
+            state: Mutex::new(Self::start(params.seed)),
         };
         // Draw the initial state from the stationary distribution.
         d.state = Mutex::new(d.initial());
         d
     }
 
-    fn start(seed: u64, _sigma_u: f64) -> State {
+    fn start(seed: u64) -> State {
         State {
             k: 0,
             rng: ChaCha8Rng::seed_from_u64(seed),
@@ -156,7 +156,7 @@ impl Dryden {
     }
 
     fn initial(&self) -> State {
-        let mut s = Self::start(self.params.seed, self.sigma_u);
+        let mut s = Self::start(self.params.seed);
         let mut n = || -> f64 { StandardNormal.sample(&mut s.rng) };
         let u = self.sigma_u * n();
         let xv = self.v.chol_p * Vector2::new(n(), n());
