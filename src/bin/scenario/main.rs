@@ -21,7 +21,7 @@ use std::time::{Duration, Instant};
 
 /// Run quadrotor scenarios on the rapier, full, nonlinear and linear models and write, per
 /// scenario, DIR/NAME.csv (tidy: one row per model per sample), DIR/NAME.svg and DIR/NAME.png
-/// (roll, pitch, yaw, elevation and throttles against time) and DIR/NAME.summary.md (largest
+/// (roll, pitch, yaw, elevation, x, y and throttles against time) and DIR/NAME.summary.md (largest
 /// differences from the full model, final values, rotors, warnings).
 #[derive(Debug, Parser)]
 #[command(
