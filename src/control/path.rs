@@ -170,13 +170,23 @@ mod tests {
             },
         ];
         let h = 1e-4;
+        // The largest error of the differences against the path's own derivatives.
+        let errors = |p: &ReferencePath, t: f64| -> Option<(f64, f64)> {
+            let (a, b, c) = (p.at(t - h)?, p.at(t)?, p.at(t + h)?);
+            let v = (c.position_m - a.position_m) / (2.0 * h);
+            let acc = (c.velocity_mps - a.velocity_mps) / (2.0 * h);
+            Some((
+                (v - b.velocity_mps).amax(),
+                (acc - b.acceleration_mps2).amax(),
+            ))
+        };
         for p in paths {
             for t in [1.5, 3.3, 7.9, 20.0] {
-                let (a, b, c) = (p.at(t - h).unwrap(), p.at(t).unwrap(), p.at(t + h).unwrap());
-                let v = (c.position_m - a.position_m) / (2.0 * h);
-                let acc = (c.velocity_mps - a.velocity_mps) / (2.0 * h);
-                assert!((v - b.velocity_mps).amax() < 1e-7, "{p:?} at {t}: v");
-                assert!((acc - b.acceleration_mps2).amax() < 1e-6, "{p:?} at {t}: a");
+                let e = errors(&p, t);
+                assert!(
+                    e.is_some_and(|(ev, ea)| ev < 1e-7 && ea < 1e-6),
+                    "{p:?} at {t}: {e:?}"
+                );
             }
             assert!(p.at(0.5).is_none(), "not before it starts");
         }
@@ -186,11 +196,16 @@ mod tests {
             speed_mps: 1.0,
             start_s: 0.0,
         };
-        let mid = line.at(2.5).unwrap();
-        assert!((mid.position_m - Vector3::new(1.5, 2.0, 10.0)).norm() < 1e-12);
-        assert!((mid.velocity_mps.norm() - 1.0).abs() < 1e-12);
-        let end = line.at(9.0).unwrap();
-        assert_eq!(end.position_m, Vector3::new(3.0, 4.0, 10.0));
-        assert_eq!(end.velocity_mps, Vector3::zeros(), "holds the end, at rest");
+        let mid = line.at(2.5);
+        assert!(mid.is_some_and(|m| {
+            (m.position_m - Vector3::new(1.5, 2.0, 10.0)).norm() < 1e-12
+                && (m.velocity_mps.norm() - 1.0).abs() < 1e-12
+        }));
+        let end = line.at(9.0);
+        assert_eq!(
+            end.map(|e| (e.position_m, e.velocity_mps)),
+            Some((Vector3::new(3.0, 4.0, 10.0), Vector3::zeros())),
+            "holds the end, at rest"
+        );
     }
 }

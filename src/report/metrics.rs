@@ -160,13 +160,17 @@ mod tests {
             );
         }
         let m = b.finish();
-        assert!((m.rise_time_s.unwrap() - 9f64.ln()).abs() < 2e-3, "{m:?}");
-        assert_eq!(m.overshoot, Some(0.0));
         assert!(
-            (m.settling_time_s.unwrap() - 50f64.ln()).abs() < 2e-3,
+            m.rise_time_s.is_some_and(|r| (r - 9f64.ln()).abs() < 2e-3),
             "{m:?}"
         );
-        assert!(m.steady_state_error_m.unwrap() < 1e-4);
+        assert_eq!(m.overshoot, Some(0.0));
+        assert!(
+            m.settling_time_s
+                .is_some_and(|t| (t - 50f64.ln()).abs() < 2e-3),
+            "{m:?}"
+        );
+        assert!(m.steady_state_error_m.is_some_and(|e| e < 1e-4), "{m:?}");
         assert_eq!(m.peak_throttle, 1.0);
         assert!((m.saturated_s - 0.5).abs() < 2e-3, "{m:?}");
     }
