@@ -47,6 +47,21 @@ impl BodyWrench {
     }
 }
 
+/// The velocity relative to the air, body axes: `v - Rᵀ w` (in still air the velocity
+/// itself, with no arithmetic, so the paper's models are unchanged bit for bit).
+#[inline]
+pub fn air_velocity_body_mps(
+    velocity_body_mps: &Vector3<f64>,
+    r_earth_body: &Matrix3<f64>,
+    wind_earth_mps: &Vector3<f64>,
+) -> Vector3<f64> {
+    if *wind_earth_mps == Vector3::zeros() {
+        *velocity_body_mps
+    } else {
+        velocity_body_mps - r_earth_body.transpose() * wind_earth_mps
+    }
+}
+
 /// The actuators' state: what a force may depend on besides the body's motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Actuators {

@@ -7,7 +7,7 @@
 
 use super::{Analytic, ModelKind, StepInput};
 use crate::airframe::{Airframe, Throttles};
-use crate::forces::{Actuators, ForceContext, ForceOptions, Forces};
+use crate::forces::{air_velocity_body_mps, Actuators, ForceContext, ForceOptions, Forces};
 use crate::frames::{EulerZyx, State, StateVector};
 use crate::integrate::OdeSystem;
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
@@ -64,12 +64,7 @@ impl FullModel {
         input: &StepInput,
     ) -> BodyAccelerations {
         let af = &self.airframe;
-        // Air-relative velocity (in still air, the velocity itself, with no arithmetic).
-        let air = if input.wind_earth_mps == Vector3::zeros() {
-            *velocity_body_mps
-        } else {
-            velocity_body_mps - r_earth_body.transpose() * input.wind_earth_mps
-        };
+        let air = air_velocity_body_mps(velocity_body_mps, r_earth_body, &input.wind_earth_mps);
         let wrench = self.forces.wrench(&ForceContext {
             t_s,
             position_earth_m,

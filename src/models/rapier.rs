@@ -12,7 +12,7 @@ use super::geometry::CollisionGeometry;
 use super::glam::{mat_to_rapier, rot_from_rapier, rot_to_rapier, vec_from_rapier, vec_to_rapier};
 use super::{Contact, Model, ModelKind};
 use crate::airframe::{Airframe, Throttles};
-use crate::forces::{Actuators, ForceContext, ForceOptions, Forces};
+use crate::forces::{air_velocity_body_mps, Actuators, ForceContext, ForceOptions, Forces};
 use crate::frames::{EulerZyx, State, YawUnwrap};
 use nalgebra::Vector3;
 use rapier3d::prelude::{
@@ -262,11 +262,7 @@ impl Model for RapierModel {
         let r_earth_body = *q_earth_body.to_rotation_matrix().matrix();
         // The wind sampled at the step's start and held over it, as in `full`.
         let wind = self.forces.wind_earth_mps(t_s);
-        let air = if wind == Vector3::zeros() {
-            s.velocity_body_mps
-        } else {
-            s.velocity_body_mps - r_earth_body.transpose() * wind
-        };
+        let air = air_velocity_body_mps(&s.velocity_body_mps, &r_earth_body, &wind);
         let wrench = self.forces.wrench(&ForceContext {
             t_s,
             position_earth_m: &s.position_earth_m,

@@ -294,6 +294,14 @@ fn one() -> f64 {
 }
 
 impl PathSpec {
+    /// When it starts, s.
+    pub fn start_s(&self) -> f64 {
+        match self {
+            PathSpec::Line(l) => l.start_s,
+            PathSpec::Circle(c) | PathSpec::Figure8(c) => c.start_s,
+        }
+    }
+
     /// The path, starting from `from` (the reference position before it), or the key at
     /// fault and why.
     pub fn path(&self, from: Vector3<f64>) -> Result<ReferencePath, (String, String)> {
@@ -747,10 +755,7 @@ impl Scenario {
                     .collect();
                 let mut reference = ReferenceSchedule::new(initial, setpoints);
                 if let Some(p) = &c.path {
-                    let from = p
-                        .path(Vector3::zeros())
-                        .map(|path| reference.at(path.start_s()).position_earth_m)
-                        .unwrap_or(initial.position_earth_m);
+                    let from = reference.at(p.start_s()).position_earth_m;
                     let path = p
                         .path(from)
                         .map_err(|(key, problem)| invalid(&key, problem))?;
