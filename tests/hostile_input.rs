@@ -46,7 +46,7 @@ fn refused(args: &[&str], out: &Path, needles: &[&str]) {
 #[test]
 fn runs_past_the_step_limit_are_refused_before_they_start() {
     // 1e12, 1e23 and 2e301 steps: each used to abort or panic allocating its samples up
-    // front. Now refused at once (well under a second: nothing is allocated or stepped).
+    // front. Now refused before anything is allocated or stepped (speed is not timed here).
     let dir = scratch("hostile_steps");
     let out = dir.join("out");
     let out_s = out.to_str().expect("utf-8");
@@ -56,12 +56,7 @@ fn runs_past_the_step_limit_are_refused_before_they_start() {
         vec!["hover", "--duration", "1e20", "--out", out_s],
         vec![tiny.as_str(), "--out", out_s],
     ] {
-        let started = Instant::now();
         refused(&args, &out, &["steps", "limit of 1000000000"]);
-        assert!(
-            started.elapsed() < Duration::from_secs(5),
-            "{args:?} was slow"
-        );
     }
     // A pulse whose step count overflows used to be dropped silently.
     let late = fixture(

@@ -173,8 +173,9 @@ fn overshoot(t: &Trajectory, from: f64, to: f64) -> f64 {
 fn rapier_and_full_hold_a_1_m_step_as_the_linear_model_predicts() {
     // The same gain on the exact and rapier models: a 1 m climb at 1 s (and a 10° turn).
     // Heave is linear in every model (thrust linear in throttle and inflow), so what differs is
-    // saturation, which the linear prediction shares, and the yaw coupling: overshoot within
-    // 1 percentage point of the linear model's, and the final altitude within 1 mm.
+    // saturation, which the linear prediction shares, and the yaw coupling; rapier adds its
+    // first-order error (measured 0.008 points). Overshoot within 0.2 percentage points of
+    // the linear model's, and the final altitude within 1 mm.
     let d = design();
     let reference = ReferenceSchedule::new(
         Reference::hold(Vector3::new(0.0, 0.0, 10.0), 0.0),
@@ -206,7 +207,7 @@ fn rapier_and_full_hold_a_1_m_step_as_the_linear_model_predicts() {
             last.attitude.yaw_rad.to_degrees()
         );
         assert!(
-            (o - predicted).abs() < 0.01,
+            (o - predicted).abs() < 0.002,
             "{kind}: overshoot {o} against {predicted}"
         );
         assert!(
@@ -395,9 +396,9 @@ fn every_model_tracks_the_figure_8_within_the_derived_bound() {
     // (R = 1.5 m, 8 s per lap) asks for a_x = Rω² sin ωt and a_y = 2Rω² sin 2ωt, ω = π/4:
     // |E_x| = 0.060 m, |E_y| = 0.191 m, an RMS of 0.141 m once the start has died out (laps 2
     // and 3). The rate loop makes the attitude lag a little more than first order, and the
-    // models differ by the second-order terms of ≤ 11° of tilt: each model's RMS must lie
-    // within ±30% of the prediction, which the prediction would miss if any term were wrong
-    // (without acceleration feed-forward it would be 0.52 m).
+    // models differ by the second-order terms of ≤ 11° of tilt (a few per cent): each model's
+    // RMS must lie within ±15% of the prediction (measured +5% to +10%), which it would miss if
+    // any term were wrong (without acceleration feed-forward it would be 0.52 m).
     let (tau, kp, kv) = (1.0 / 6.0, 1.0, 2.0);
     let (r, w) = (1.5, std::f64::consts::TAU / 8.0);
     let gain = |f: f64| {
@@ -429,7 +430,7 @@ fn every_model_tracks_the_figure_8_within_the_derived_bound() {
         let l = rms_error(&lqr, kind, 9.0, 25.0);
         println!("{kind}: PID RMS {p:.4} m, LQR RMS {l:.4} m (laps 2-3)");
         assert!(
-            (p / predicted - 1.0).abs() < 0.3,
+            (p / predicted - 1.0).abs() < 0.15,
             "{kind}: PID RMS {p} m against the predicted {predicted} m"
         );
         assert!(

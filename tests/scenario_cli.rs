@@ -4,24 +4,11 @@
 
 mod common;
 
-use common::{files_in, scenario_cmd, scratch, text};
+use common::{files_in, read_csv, scenario_cmd, scratch, text};
 use quadsim::models::ModelKind;
 use quadsim::report;
 use quadsim::scenario::{Overrides, Scenario};
 use std::path::Path;
-
-/// Header and rows of a CSV file.
-fn read_csv(path: &Path) -> (Vec<String>, Vec<csv::StringRecord>) {
-    let mut rd = csv::Reader::from_path(path).expect("csv opens");
-    let header = rd
-        .headers()
-        .expect("header")
-        .iter()
-        .map(String::from)
-        .collect();
-    let rows = rd.records().map(|r| r.expect("row")).collect();
-    (header, rows)
-}
 
 #[test]
 fn every_builtin_scenario_parses_and_runs() {

@@ -155,3 +155,45 @@ pub fn files_in(dir: &Path) -> Vec<String> {
     v.sort();
     v
 }
+
+/// Header and rows of a CSV file.
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<csv::StringRecord>) {
+    let mut rd = csv::Reader::from_path(path).expect("csv opens");
+    let header = rd
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
+    let rows = rd.records().map(|r| r.expect("row")).collect();
+    (header, rows)
+}
+
+/// Index of column `name` in a CSV header.
+pub fn column(header: &[String], name: &str) -> usize {
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"))
+}
+
+/// Writes scenario `body` to `scratch(dir)/NAME.toml`, runs it into `scratch(dir)/out`, checks
+/// that it succeeded, and returns the CSV's header and rows.
+pub fn run_scenario_text(
+    dir: &str,
+    name: &str,
+    body: &str,
+) -> (Vec<String>, Vec<csv::StringRecord>) {
+    let dir = scratch(dir);
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let file = dir.join(format!("{name}.toml"));
+    std::fs::write(&file, body).expect("write the scenario");
+    let out = dir.join("out");
+    let o = scenario_cmd(&[
+        file.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{name}: {}", text(&o.stderr));
+    read_csv(&out.join(format!("{name}.csv")))
+}
