@@ -7,8 +7,8 @@
          investigations: maximum rotor speed 2500 rad/s.
      RotorPy's values also used here: mass 0.03 kg; inertia 1.43e-5, 1.43e-5 kg·m² about x and y; arm
      0.043 m in an X; rotor drag k_d = 1.02506e-6 kg/rad; induced inflow k_z = 7.553e-7 kg/rad;
-     no body drag, no flapping. Its motor response time τ_m = 0.072 s is not modelled yet (issue 9
-     continues: motor dynamics).
+     no body drag, no flapping; motor response time τ_m = 0.072 s (RotorPy's tau_m, the first-order
+     lag ω̇ = (ω_cmd - ω)/τ_m of its multirotor.py, the same both ways).
      quadsim's form: full-throttle thrust f_tδ = k_eta ω_max² = 0.14375 N, torque
      τ_zδ = k_m ω_max² = 4.875e-3 N·m, thrust f_tδ (ω/ω_max)² at ω = ω_max √δ.
      Numbering (quadsim, rotor 1 rear right, counter-clockwise seen from above) against RotorPy's
@@ -55,8 +55,8 @@
     <origin xyz="-0.030405591591 0.030405591591 0" rpy="0 0 0"/>
   </joint>
 
-  <quadsim_rotor link="rotor1" number="1" spin="cw"  thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6"/>
-  <quadsim_rotor link="rotor2" number="2" spin="ccw" thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6"/>
-  <quadsim_rotor link="rotor3" number="3" spin="cw"  thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6"/>
-  <quadsim_rotor link="rotor4" number="4" spin="ccw" thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6"/>
+  <quadsim_rotor link="rotor1" number="1" spin="cw"  thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"/>
+  <quadsim_rotor link="rotor2" number="2" spin="ccw" thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"/>
+  <quadsim_rotor link="rotor3" number="3" spin="cw"  thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"/>
+  <quadsim_rotor link="rotor4" number="4" spin="ccw" thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"/>
 </robot>

@@ -53,6 +53,12 @@ pub struct Rotor {
     /// Blade flapping k_flap, the moment `-k_flap ω (v_hub × e_z)`, kg·m/rad (default 0; needs
     /// `max_speed_radps`).
     pub flapping_coeff_kg_m_per_rad: f64,
+    /// Motor time constant τ of the first-order lag `ω̇ = (ω_cmd - ω)/τ` while spinning up, s
+    /// (default 0: the rotor is at its commanded speed `ω_max √δ` at once; needs
+    /// `max_speed_radps`).
+    pub motor_time_constant_s: f64,
+    /// Motor time constant while spinning down (`ω_cmd < ω`), s (default: the spin-up one).
+    pub motor_time_constant_down_s: f64,
 }
 
 impl Rotor {
@@ -68,6 +74,22 @@ impl Rotor {
         self.inflow_coeff_kg_per_rad.is_some()
             || self.rotor_drag_coeff_kg_per_rad != 0.0
             || self.flapping_coeff_kg_m_per_rad != 0.0
+    }
+
+    /// True when the rotor speed lags its command (a motor time constant > 0).
+    pub fn has_motor_lag(&self) -> bool {
+        self.motor_time_constant_s > 0.0 || self.motor_time_constant_down_s > 0.0
+    }
+
+    /// The motor's time constant for a speed `speed_radps` commanded to `command_radps`, s:
+    /// the spin-up one when `command > speed`, the spin-down one otherwise.
+    #[inline]
+    pub fn motor_time_constant_for(&self, speed_radps: f64, command_radps: f64) -> f64 {
+        if command_radps > speed_radps {
+            self.motor_time_constant_s
+        } else {
+            self.motor_time_constant_down_s
+        }
     }
 }
 
@@ -293,6 +315,27 @@ impl Airframe {
                     return bad(&f(name), format!("must be finite and >= 0, got {v}"));
                 }
             }
+            for (name, v) in [
+                ("motor_time_constant_s", r.motor_time_constant_s),
+                ("motor_time_constant_down_s", r.motor_time_constant_down_s),
+            ] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return bad(&f(name), format!("must be finite and >= 0 s, got {v}"));
+                }
+            }
+            if r.has_motor_lag() && r.max_speed_radps.is_none() {
+                return bad(
+                    &f("max_speed_radps"),
+                    "is needed by motor_time_constant_s (the motor lag acts on the rotor speed)"
+                        .into(),
+                );
+            }
+            if (r.motor_time_constant_s > 0.0) != (r.motor_time_constant_down_s > 0.0) {
+                return bad(
+                    &f("motor_time_constant_down_s"),
+                    "and motor_time_constant_s must both be > 0 or both 0: a motor lags both ways or neither".into(),
+                );
+            }
             if r.has_speed_terms() && r.max_speed_radps.is_none() {
                 return bad(
                     &f("max_speed_radps"),
@@ -325,6 +368,21 @@ impl Airframe {
             );
         }
         Ok(())
+    }
+
+    /// True when some rotor's speed lags its command: the rotor speeds are then model state.
+    pub fn has_motor_dynamics(&self) -> bool {
+        self.rotors.iter().any(Rotor::has_motor_lag)
+    }
+
+    /// The rotors' steady speeds `ω_max √δ` for `throttles`, rad/s, when every rotor has a
+    /// `max_speed_radps` (`None` otherwise).
+    pub fn steady_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
+        let mut out = [0.0; N_ROTORS];
+        for (i, r) in self.rotors.iter().enumerate() {
+            out[i] = r.steady_speed_radps(throttles[i])?;
+        }
+        Some(out)
     }
 
     /// Principal-axis moments `(I_x, I_y, I_z)`: the diagonal of the inertia tensor, kg·m².

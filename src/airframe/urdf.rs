@@ -476,6 +476,8 @@ impl Ctx<'_> {
                         | "inflow_coeff_kg_per_rad"
                         | "rotor_drag_coeff_kg_per_rad"
                         | "flapping_coeff_kg_m_per_rad"
+                        | "motor_time_constant_s"
+                        | "motor_time_constant_down_s"
                 ) {
                     return Err(self.err(field(key), "is not a known attribute"));
                 }
@@ -541,7 +543,18 @@ impl Ctx<'_> {
                 (None, Some(_)) => 0.0,
                 (None, None) => return Err(self.err(field("inflow_coeff_n_per_mps"), "is missing")),
             };
+            let tau_up = optional("motor_time_constant_s")?;
+            let tau_down = optional("motor_time_constant_down_s")?;
+            if tau_down.is_some() && tau_up.is_none() {
+                return Err(self.err(
+                    field("motor_time_constant_down_s"),
+                    "needs motor_time_constant_s (the spin-up time constant)",
+                ));
+            }
+            let motor_time_constant_s = tau_up.unwrap_or(0.0);
             slots[slot] = Some(Rotor {
+                motor_time_constant_s,
+                motor_time_constant_down_s: tau_down.unwrap_or(motor_time_constant_s),
                 link,
                 position_body_m: pose.translation.vector - com,
                 yaw_sign,
@@ -659,6 +672,8 @@ impl Ctx<'_> {
                 inflow_coeff_kg_per_rad: None,
                 rotor_drag_coeff_kg_per_rad: drag_xy,
                 flapping_coeff_kg_m_per_rad: 0.0,
+                motor_time_constant_s: 0.0,
+                motor_time_constant_down_s: 0.0,
             });
         }
         match rotors {

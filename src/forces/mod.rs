@@ -14,9 +14,11 @@ mod rotor;
 
 pub use body_drag::BodyDrag;
 pub use ground_effect::{ground_effect_factor, GroundEffect};
-pub use rotor::{hub_inflow_mps, rotor_loads, rotor_wrench, RotorLoad, RotorThrust};
+pub use rotor::{
+    hub_inflow_mps, rotor_loads, rotor_wrench, rotor_wrench_of, RotorLoad, RotorThrust,
+};
 
-use crate::airframe::{Airframe, Throttles};
+use crate::airframe::{Airframe, Rotor, Throttles, N_ROTORS};
 use crate::wind::WindField;
 use nalgebra::{Matrix3, Vector3};
 use std::sync::Arc;
@@ -67,6 +69,30 @@ pub fn air_velocity_body_mps(
 pub struct Actuators {
     /// Throttles held over the step, 0..1, quadsim's rotor numbering.
     pub throttles: Throttles,
+    /// Rotor speeds, rad/s, where the model carries them as state (motor lag); `None`: each
+    /// rotor with a `max_speed_radps` turns at its steady speed `ω_max √δ`.
+    pub rotor_speeds_radps: Option<[f64; N_ROTORS]>,
+}
+
+impl Actuators {
+    /// Rotors at the steady speeds of `throttles` (no motor lag).
+    #[inline]
+    pub fn steady(throttles: Throttles) -> Self {
+        Self {
+            throttles,
+            rotor_speeds_radps: None,
+        }
+    }
+
+    /// Speed of rotor `i` (which is `rotor`), rad/s: `None` for the paper's throttle-only
+    /// rotor (no `max_speed_radps`).
+    #[inline]
+    pub fn speed_radps(&self, i: usize, rotor: &Rotor) -> Option<f64> {
+        match self.rotor_speeds_radps {
+            Some(w) if rotor.max_speed_radps.is_some() => Some(w[i]),
+            _ => rotor.steady_speed_radps(self.throttles[i]),
+        }
+    }
 }
 
 /// What a force is computed from.
@@ -83,7 +109,7 @@ pub struct ForceContext<'a> {
     pub air_velocity_body_mps: &'a Vector3<f64>,
     /// Angular velocity, body axes, rad/s.
     pub rates_body_radps: &'a Vector3<f64>,
-    /// Throttles (and, later, rotor speeds).
+    /// Throttles and rotor speeds.
     pub actuators: &'a Actuators,
 }
 

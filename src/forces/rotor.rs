@@ -6,8 +6,12 @@
 //! about body +z. Summing gives eqs 26-29 (eq 29 with the sign `s_i` the printed sum lacks)
 //! and 33-36. A rotor at throttle 0 (or below) is stopped and exerts nothing: the inflow term
 //! is the sensitivity of a turning rotor's thrust, not a force on a stopped one.
+//!
+//! A rotor with `max_speed_radps` scales thrust and torque by `(ω/ω_max)²` instead of `δ`, with
+//! ω the rotor speed of the [`Actuators`]: the motor-lag state where the model has one, else the
+//! steady `ω_max √δ` (so the steady thrust is the paper's `f_tδ δ`).
 
-use super::{BodyForce, BodyWrench, ForceContext};
+use super::{Actuators, BodyForce, BodyWrench, ForceContext};
 use crate::airframe::{Airframe, Rotor, Throttles, N_ROTORS};
 use nalgebra::Vector3;
 
@@ -33,28 +37,35 @@ pub struct RotorLoad {
     pub yaw_torque_nm: f64,
 }
 
-/// Thrust and reaction torque of each rotor, with the induced inflow.
+/// Thrust and reaction torque of each rotor, with the induced inflow, at the throttles and
+/// rotor speeds of `actuators`.
 #[inline]
 pub fn rotor_loads(
     rotors: &[Rotor; N_ROTORS],
-    throttles: &Throttles,
+    actuators: &Actuators,
     velocity_body_mps: &Vector3<f64>,
     rates_body_radps: &Vector3<f64>,
 ) -> [RotorLoad; N_ROTORS] {
     let inflow = hub_inflow_mps(rotors, velocity_body_mps, rates_body_radps);
+    let throttles = &actuators.throttles;
     let mut out = [RotorLoad::default(); N_ROTORS];
     for (i, r) in rotors.iter().enumerate() {
-        if throttles[i] <= 0.0 {
-            // Throttle 0 is a stopped rotor: no thrust, no torque, no inflow term.
-            continue;
-        }
-        let (share, f_w) = match r.max_speed_radps {
+        let (share, f_w) = match (r.max_speed_radps, actuators.speed_radps(i, r)) {
             // The paper's rotor: thrust linear in throttle, a constant inflow coefficient.
-            None => (throttles[i], r.inflow_coeff_n_per_mps),
-            // With a rotor speed: thrust ∝ (ω/ω_max)² at the steady ω = ω_max √δ, and
-            // RotorPy's inflow -k_z ω when k_z is given.
-            Some(w_max) => {
-                let w = r.steady_speed_radps(throttles[i]).unwrap_or(0.0);
+            // Throttle 0 is a stopped rotor: no thrust, no torque, no inflow term.
+            (None, _) | (_, None) => {
+                if throttles[i] <= 0.0 {
+                    continue;
+                }
+                (throttles[i], r.inflow_coeff_n_per_mps)
+            }
+            // With a rotor speed: thrust ∝ (ω/ω_max)² (at the steady ω = ω_max √δ without a
+            // motor lag), and RotorPy's inflow -k_z ω when k_z is given. A stopped rotor
+            // (ω = 0) exerts nothing.
+            (Some(w_max), Some(w)) => {
+                if w <= 0.0 {
+                    continue;
+                }
                 let ratio = w / w_max;
                 let f_w = r
                     .inflow_coeff_kg_per_rad
@@ -78,13 +89,13 @@ pub fn rotor_loads(
 #[inline]
 fn add_rotor_plane_terms(
     rotors: &[Rotor; N_ROTORS],
-    throttles: &Throttles,
+    actuators: &Actuators,
     air_velocity_body_mps: &Vector3<f64>,
     rates_body_radps: &Vector3<f64>,
     w: &mut BodyWrench,
 ) {
-    for (r, d) in rotors.iter().zip(throttles) {
-        let Some(speed) = r.steady_speed_radps(*d) else {
+    for (i, r) in rotors.iter().enumerate() {
+        let Some(speed) = actuators.speed_radps(i, r) else {
             continue;
         };
         let hub = air_velocity_body_mps + rates_body_radps.cross(&r.position_body_m);
@@ -114,7 +125,8 @@ fn add_loads(rotors: &[Rotor; N_ROTORS], loads: &[RotorLoad; N_ROTORS], w: &mut 
     }
 }
 
-/// Total rotor force and torque about the centre of mass (no gravity).
+/// Total rotor force and torque about the centre of mass (no gravity), thrust and reaction
+/// torque only, at the steady rotor speeds of `throttles`.
 #[inline]
 pub fn rotor_wrench(
     rotors: &[Rotor; N_ROTORS],
@@ -122,7 +134,23 @@ pub fn rotor_wrench(
     velocity_body_mps: &Vector3<f64>,
     rates_body_radps: &Vector3<f64>,
 ) -> BodyWrench {
-    let loads = rotor_loads(rotors, throttles, velocity_body_mps, rates_body_radps);
+    rotor_wrench_of(
+        rotors,
+        &Actuators::steady(*throttles),
+        velocity_body_mps,
+        rates_body_radps,
+    )
+}
+
+/// As [`rotor_wrench`], at the throttles and rotor speeds of `actuators`.
+#[inline]
+pub fn rotor_wrench_of(
+    rotors: &[Rotor; N_ROTORS],
+    actuators: &Actuators,
+    velocity_body_mps: &Vector3<f64>,
+    rates_body_radps: &Vector3<f64>,
+) -> BodyWrench {
+    let loads = rotor_loads(rotors, actuators, velocity_body_mps, rates_body_radps);
     let mut w = BodyWrench::zero();
     add_loads(rotors, &loads, &mut w);
     w
@@ -158,7 +186,7 @@ impl RotorThrust {
     pub fn loads(&self, ctx: &ForceContext<'_>) -> [RotorLoad; N_ROTORS] {
         rotor_loads(
             &self.rotors,
-            &ctx.actuators.throttles,
+            ctx.actuators,
             ctx.air_velocity_body_mps,
             ctx.rates_body_radps,
         )
@@ -172,7 +200,7 @@ impl BodyForce for RotorThrust {
         if self.plane_terms {
             add_rotor_plane_terms(
                 &self.rotors,
-                &ctx.actuators.throttles,
+                ctx.actuators,
                 ctx.air_velocity_body_mps,
                 ctx.rates_body_radps,
                 wrench,

@@ -1,7 +1,7 @@
 //! An analytic model (an ODE on a flat vector) stepped by RK4, behind the [`Model`] interface.
 
 use super::{Model, ModelKind};
-use crate::airframe::Throttles;
+use crate::airframe::{Throttles, N_ROTORS};
 use crate::frames::{State, YawUnwrap};
 use crate::integrate::{Integrator, OdeSystem, Rk4};
 use nalgebra::Vector3;
@@ -13,6 +13,9 @@ pub struct StepInput {
     pub throttles: Throttles,
     /// Wind, earth frame, m/s (zero for the paper's models, which have none).
     pub wind_earth_mps: Vector3<f64>,
+    /// Rotor speeds, rad/s, where they are state ([`WithMotors`](super::WithMotors)); `None`:
+    /// the steady speeds of the throttles.
+    pub rotor_speeds_radps: Option<[f64; N_ROTORS]>,
 }
 
 /// An analytic model: an [`OdeSystem`] whose vector maps to and from [`State`].
@@ -27,6 +30,15 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send {
     fn vector_of(&self, state: &State) -> Self::Vector;
     /// The state for a model vector (yaw may be wrapped; [`Integrated`] unwraps it).
     fn to_state(&self, x: &Self::Vector) -> State;
+    /// The rotor speeds at `x` with `throttles` applied from now on, rad/s, for airframes
+    /// whose every rotor has a `max_speed_radps` (default: none).
+    fn rotor_speeds_radps(
+        &self,
+        _x: &Self::Vector,
+        _throttles: &Throttles,
+    ) -> Option<[f64; N_ROTORS]> {
+        None
+    }
 }
 
 /// An analytic model stepped by RK4.
@@ -69,6 +81,7 @@ where
         let input = StepInput {
             throttles: *throttles,
             wind_earth_mps: self.system.wind_earth_mps(t_s),
+            rotor_speeds_radps: None,
         };
         self.x = Rk4.step(&self.system, t_s, &self.x, &input, dt_s);
         let mut s = self.system.to_state(&self.x);
@@ -84,5 +97,9 @@ where
         self.x = self.system.vector_of(state);
         self.reported = self.system.to_state(&self.x);
         self.yaw = YawUnwrap::new(state.attitude.yaw_rad);
+    }
+
+    fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
+        self.system.rotor_speeds_radps(&self.x, throttles)
     }
 }

@@ -6,7 +6,7 @@
 //! the induced inflow first), the same list the rapier model applies.
 
 use super::{Analytic, ModelKind, StepInput};
-use crate::airframe::{Airframe, Throttles};
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::forces::{air_velocity_body_mps, Actuators, ForceContext, ForceOptions, Forces};
 use crate::frames::{EulerZyx, State, StateVector};
 use crate::integrate::OdeSystem;
@@ -73,6 +73,7 @@ impl FullModel {
             rates_body_radps,
             actuators: &Actuators {
                 throttles: input.throttles,
+                rotor_speeds_radps: input.rotor_speeds_radps,
             },
         });
         // Gravity in body axes: R^T (0, 0, -g) = (g sθ, -g cθ sφ, -g cθ cφ) (eqs 20-22).
@@ -94,9 +95,20 @@ impl FullModel {
         x: &StateVector,
         throttles: &Throttles,
     ) -> StateVector {
+        self.derivative_euler_with(t_s, x, &Actuators::steady(*throttles))
+    }
+
+    /// As [`FullModel::derivative_euler`], at the throttles and rotor speeds of `actuators`.
+    pub fn derivative_euler_with(
+        &self,
+        t_s: f64,
+        x: &StateVector,
+        actuators: &Actuators,
+    ) -> StateVector {
         let input = StepInput {
-            throttles: *throttles,
+            throttles: actuators.throttles,
             wind_earth_mps: self.forces.wind_earth_mps(t_s),
+            rotor_speeds_radps: actuators.rotor_speeds_radps,
         };
         let s = State::from_vector(x);
         let r = s.attitude.r_earth_body();
@@ -178,6 +190,14 @@ impl Analytic for FullModel {
         x.fixed_rows_mut::<3>(7).copy_from(&s.velocity_body_mps);
         x.fixed_rows_mut::<3>(10).copy_from(&s.rates_body_radps);
         x
+    }
+
+    fn rotor_speeds_radps(
+        &self,
+        _x: &FullVector,
+        throttles: &Throttles,
+    ) -> Option<[f64; N_ROTORS]> {
+        self.airframe.steady_speeds_radps(throttles)
     }
 
     fn to_state(&self, x: &FullVector) -> State {

@@ -10,6 +10,7 @@
 
 use super::{Analytic, FullModel, ModelKind, StepInput};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
+use crate::forces::Actuators;
 use crate::frames::{State, StateVector};
 use crate::integrate::OdeSystem;
 use nalgebra::{SMatrix, Vector3, Vector4};
@@ -18,6 +19,10 @@ use nalgebra::{SMatrix, Vector3, Vector4};
 pub type MatrixA = SMatrix<f64, 12, 12>;
 /// Input matrix, 12 × 4 (inputs: rotor throttles `δ_1..δ_4`).
 pub type MatrixB = SMatrix<f64, 12, N_ROTORS>;
+/// State matrix with the rotor speeds `ω_1..ω_4` after the 12 body states, 16 × 16.
+pub type MatrixA16 = SMatrix<f64, 16, 16>;
+/// Input matrix of the 16-state model, 16 × 4 (inputs: throttles).
+pub type MatrixB16 = SMatrix<f64, 16, N_ROTORS>;
 
 /// Step of the difference stencil, in the units of each state and input. With the
 /// fourth-order stencil the truncation error is `h⁴/30 |f⁽⁵⁾|` (~3e-12 for the gravity terms)
@@ -75,6 +80,62 @@ pub fn linearize(airframe: &Airframe) -> (MatrixA, MatrixB) {
     jacobians(&FullModel::new(airframe), &x0, &airframe.hover_trim())
 }
 
+/// `∂f/∂ω`: how the body's derivative moves with each rotor speed at hover (rotor speeds at
+/// their trim values `ω_0`), 12 × 4; `None` unless every rotor has a `max_speed_radps`.
+fn speed_jacobian(airframe: &Airframe) -> Option<MatrixB> {
+    let x0 = State::at_rest(Vector3::zeros()).to_vector();
+    let trim = airframe.hover_trim();
+    let w0 = airframe.steady_speeds_radps(&trim)?;
+    let model = FullModel::new(airframe);
+    let mut b = MatrixB::zeros();
+    for j in 0..N_ROTORS {
+        let col = derivative_along(|s| {
+            let mut w = w0;
+            w[j] += s;
+            model.derivative_euler_with(
+                0.0,
+                &x0,
+                &Actuators {
+                    throttles: trim,
+                    rotor_speeds_radps: Some(w),
+                },
+            )
+        });
+        b.set_column(j, &col);
+    }
+    Some(numerically_zero(b))
+}
+
+/// The 16-state model of an airframe with motor lag on every rotor: the body's 12 states,
+/// then the rotor speeds `ω_1..ω_4`, rad/s (`None` unless every rotor has a time constant > 0).
+///
+/// `A = [[A_body, ∂f/∂ω], [0, -diag(1/τ_i)]]` and `B = [[0], [diag(ω_0,i / (2 δ_0,i τ_i))]]`:
+/// the body sees the throttles only through the rotor speeds, whose command `ω_max √δ` has the
+/// slope `ω_0 / 2δ_0` at trim; the motor pole of rotor i is `-1/τ_i` (spin-up constant).
+pub fn linearize_with_motors(airframe: &Airframe) -> Option<(MatrixA16, MatrixB16)> {
+    if !airframe
+        .rotors
+        .iter()
+        .all(|r| r.motor_time_constant_s > 0.0)
+    {
+        return None;
+    }
+    let (a_body, _) = linearize(airframe);
+    let b_speed = speed_jacobian(airframe)?;
+    let trim = airframe.hover_trim();
+    let w0 = airframe.steady_speeds_radps(&trim)?;
+    let mut a = MatrixA16::zeros();
+    let mut b = MatrixB16::zeros();
+    a.fixed_view_mut::<12, 12>(0, 0).copy_from(&a_body);
+    a.fixed_view_mut::<12, 4>(0, 12).copy_from(&b_speed);
+    for (i, r) in airframe.rotors.iter().enumerate() {
+        let tau = r.motor_time_constant_s;
+        a[(12 + i, 12 + i)] = -1.0 / tau;
+        b[(12 + i, i)] = w0[i] / (2.0 * trim[i] * tau);
+    }
+    Some((a, b))
+}
+
 /// The linear model about one hover point.
 #[derive(Debug, Clone)]
 pub struct LinearModel {
@@ -82,6 +143,11 @@ pub struct LinearModel {
     b: MatrixB,
     trim: Vector4<f64>,
     operating_point: StateVector,
+    /// `∂f/∂ω` and the trim speeds `ω_0`, for airframes with motor lag, whose rotor speeds
+    /// then drive the body instead of the throttles.
+    speed_input: Option<(MatrixB, Vector4<f64>)>,
+    /// Each rotor's `ω_max`, when every rotor has one.
+    max_speeds_radps: Option<[f64; N_ROTORS]>,
 }
 
 impl LinearModel {
@@ -89,11 +155,25 @@ impl LinearModel {
     pub fn about_hover(airframe: &Airframe, initial: &State) -> Self {
         let (a, b) = linearize(airframe);
         let trim = airframe.hover_trim();
+        let speed_input = if airframe.has_motor_dynamics() {
+            speed_jacobian(airframe).zip(airframe.steady_speeds_radps(&trim).map(Vector4::from))
+        } else {
+            None
+        };
+        let mut max_speeds = [0.0; N_ROTORS];
+        for (m, r) in max_speeds.iter_mut().zip(&airframe.rotors) {
+            *m = r.max_speed_radps.unwrap_or(f64::NAN);
+        }
         Self {
             a,
             b,
             trim: Vector4::from(trim),
             operating_point: State::at_rest(initial.position_earth_m).to_vector(),
+            speed_input,
+            max_speeds_radps: max_speeds
+                .iter()
+                .all(|v| v.is_finite())
+                .then_some(max_speeds),
         }
     }
 
@@ -114,8 +194,10 @@ impl OdeSystem for LinearModel {
 
     #[inline]
     fn derivative(&self, _t_s: f64, dx: &StateVector, input: &StepInput) -> StateVector {
-        let throttles = &input.throttles;
-        self.a * dx + self.b * (Vector4::from(*throttles) - self.trim)
+        match (&self.speed_input, input.rotor_speeds_radps) {
+            (Some((b_speed, w0)), Some(w)) => self.a * dx + b_speed * (Vector4::from(w) - w0),
+            _ => self.a * dx + self.b * (Vector4::from(input.throttles) - self.trim),
+        }
     }
 }
 
@@ -128,5 +210,15 @@ impl Analytic for LinearModel {
     }
     fn to_state(&self, dx: &StateVector) -> State {
         State::from_vector(&(dx + self.operating_point))
+    }
+    fn rotor_speeds_radps(
+        &self,
+        _dx: &StateVector,
+        throttles: &Throttles,
+    ) -> Option<[f64; N_ROTORS]> {
+        let w_max = self.max_speeds_radps?;
+        Some(std::array::from_fn(|i| {
+            w_max[i] * throttles[i].max(0.0).sqrt()
+        }))
     }
 }

@@ -12,17 +12,21 @@ mod full;
 mod geometry;
 mod glam;
 mod linear;
+mod motors;
 mod nonlinear;
 mod rapier;
 
 pub use analytic::{Analytic, Integrated, StepInput};
 pub use full::{BodyAccelerations, FullModel, FullVector};
 pub use geometry::CollisionGeometry;
-pub use linear::{linearize, LinearModel, MatrixA, MatrixB};
+pub use linear::{
+    linearize, linearize_with_motors, LinearModel, MatrixA, MatrixA16, MatrixB, MatrixB16,
+};
+pub use motors::{hover_speeds_radps, MotorLag, WithMotors, WithSpeeds};
 pub use nonlinear::NonlinearModel;
 pub use rapier::{GroundOptions, RapierModel, RapierOptions};
 
-use crate::airframe::{Airframe, Throttles};
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::forces::{ForceOptions, Forces};
 use crate::frames::State;
 use crate::wind::WindField;
@@ -72,6 +76,12 @@ pub trait Model: Send {
     fn wind_earth_mps(&self, _t_s: f64) -> nalgebra::Vector3<f64> {
         nalgebra::Vector3::zeros()
     }
+    /// Rotor speeds now, rad/s, for airframes whose every rotor has a `max_speed_radps`: the
+    /// motor-lag state, or for a motor without lag the steady `ω_max √δ` of `throttles`, those
+    /// applied from now on (default none).
+    fn rotor_speeds_radps(&self, _throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
+        None
+    }
 }
 
 /// A borrowed model steps like the model itself (so a [`Simulator`](crate::sim::Simulator)
@@ -94,6 +104,9 @@ impl<T: Model + ?Sized> Model for &mut T {
     }
     fn wind_earth_mps(&self, t_s: f64) -> nalgebra::Vector3<f64> {
         (**self).wind_earth_mps(t_s)
+    }
+    fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
+        (**self).rotor_speeds_radps(throttles)
     }
 }
 
@@ -193,16 +206,38 @@ pub fn build_in(
     if let Some(w) = wind {
         forces = forces.with_wind(w.clone());
     }
+    // With motor lag the analytic models gain the rotor speeds as state (the linear model
+    // its tangent at trim); without, they are exactly the paper's.
+    let lag = MotorLag::new(airframe);
+    let start = hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]);
+    fn boxed<S: Analytic + 'static>(
+        system: S,
+        lag: Option<MotorLag>,
+        start: [f64; N_ROTORS],
+        initial: &State,
+    ) -> Box<dyn Model>
+    where
+        S::Vector: Send,
+    {
+        match lag {
+            Some(m) => Box::new(Integrated::new(WithMotors::new(system, m, start), initial)),
+            None => Box::new(Integrated::new(system, initial)),
+        }
+    }
     match kind {
         ModelKind::Rapier => Box::new(RapierModel::with_forces(airframe, initial, rapier, forces)),
-        ModelKind::Full => Box::new(Integrated::new(
+        ModelKind::Full => boxed(
             FullModel::with_forces(airframe, forces),
+            lag,
+            start,
             initial,
-        )),
-        ModelKind::Nonlinear => Box::new(Integrated::new(NonlinearModel::new(airframe), initial)),
-        ModelKind::Linear => Box::new(Integrated::new(
+        ),
+        ModelKind::Nonlinear => boxed(NonlinearModel::new(airframe), lag, start, initial),
+        ModelKind::Linear => boxed(
             LinearModel::about_hover(airframe, initial),
+            MotorLag::linearized(airframe),
+            start,
             initial,
-        )),
+        ),
     }
 }

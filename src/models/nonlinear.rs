@@ -1,13 +1,13 @@
 //! The paper's small-angle nonlinear model (eqs 37-48), with the corrections of the model notes.
 //!
 //! Small angles (`c(β) = 1`, `s(β) = β`), diagonal inertia (eq 13), and the rotor forces and
-//! torques of eqs 26-36 summed per rotor ([`rotor_wrench`]). The paper's model: the extra
+//! torques of eqs 26-36 summed per rotor ([`rotor_wrench_of`]). The paper's model: the extra
 //! forces of the [`Forces`](crate::forces::Forces) list do not enter it. Corrected: eq 44 has `-gφ`,
 //! eq 45 has `-g` (z up).
 
 use super::{Analytic, ModelKind, StepInput};
-use crate::airframe::Airframe;
-use crate::forces::rotor_wrench;
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
+use crate::forces::{rotor_wrench_of, Actuators};
 use crate::frames::{idx, State, StateVector};
 use crate::integrate::OdeSystem;
 use nalgebra::Vector3;
@@ -44,9 +44,12 @@ impl OdeSystem for NonlinearModel {
         let m = af.mass_kg;
         let g = af.gravity_mps2;
         // τ + τ_w and f_t + f_wz (eqs 26-29, 33-36), f_wx = f_wy = 0.
-        let wrench = rotor_wrench(
+        let wrench = rotor_wrench_of(
             &af.rotors,
-            throttles,
+            &Actuators {
+                throttles: *throttles,
+                rotor_speeds_radps: input.rotor_speeds_radps,
+            },
             &Vector3::new(u, v, w),
             &Vector3::new(p, q, r),
         );
@@ -78,5 +81,12 @@ impl Analytic for NonlinearModel {
     }
     fn to_state(&self, x: &StateVector) -> State {
         State::from_vector(x)
+    }
+    fn rotor_speeds_radps(
+        &self,
+        _x: &StateVector,
+        throttles: &Throttles,
+    ) -> Option<[f64; N_ROTORS]> {
+        self.airframe.steady_speeds_radps(throttles)
     }
 }

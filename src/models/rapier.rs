@@ -10,8 +10,9 @@
 
 use super::geometry::CollisionGeometry;
 use super::glam::{mat_to_rapier, rot_from_rapier, rot_to_rapier, vec_from_rapier, vec_to_rapier};
+use super::motors::{hover_speeds_radps, MotorLag};
 use super::{Contact, Model, ModelKind};
-use crate::airframe::{Airframe, Throttles};
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::forces::{air_velocity_body_mps, Actuators, ForceContext, ForceOptions, Forces};
 use crate::frames::{EulerZyx, State, YawUnwrap};
 use nalgebra::Vector3;
@@ -81,6 +82,9 @@ pub struct RapierModel {
     contact: Option<Contact>,
     reported: State,
     yaw: YawUnwrap,
+    /// The motor lag, when the airframe has one, and the rotor speeds it integrates, rad/s.
+    motors: Option<MotorLag>,
+    speeds_radps: [f64; N_ROTORS],
 }
 
 impl RapierModel {
@@ -179,6 +183,8 @@ impl RapierModel {
             contact: None,
             reported: *initial,
             yaw: YawUnwrap::new(initial.attitude.yaw_rad),
+            motors: MotorLag::new(airframe),
+            speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
         };
         model.reported = model.read_state();
         model.reported.attitude.yaw_rad = model.yaw.unwrap(model.reported.attitude.yaw_rad);
@@ -271,8 +277,16 @@ impl Model for RapierModel {
             rates_body_radps: &s.rates_body_radps,
             actuators: &Actuators {
                 throttles: *throttles,
+                rotor_speeds_radps: self
+                    .motors
+                    .map(|m| m.effective_radps(&self.speeds_radps, throttles)),
             },
         });
+        // The rotor speeds advance exactly over the step (a first-order lag under a held
+        // command); the forces above used those at its start, as for the body's motion.
+        if let Some(m) = &self.motors {
+            self.speeds_radps = m.step_exact(&self.speeds_radps, throttles, dt_s);
+        }
         rb.add_force(vec_to_rapier(&(r_earth_body * wrench.force_body_n)), false);
         rb.add_torque(
             vec_to_rapier(&(r_earth_body * wrench.torque_body_nm)),
@@ -298,5 +312,12 @@ impl Model for RapierModel {
 
     fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
         self.forces.wind_earth_mps(t_s)
+    }
+
+    fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
+        match &self.motors {
+            Some(m) => Some(m.effective_radps(&self.speeds_radps, throttles)),
+            None => self.airframe.steady_speeds_radps(throttles),
+        }
     }
 }

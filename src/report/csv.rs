@@ -20,6 +20,9 @@ pub const CSV_CONTACT_HEADER: [&str; 2] = ["in_contact", "normal_force"];
 /// Extra CSV columns of scenarios with wind: the wind, earth frame, m/s.
 pub const CSV_WIND_HEADER: [&str; 3] = ["wind_x", "wind_y", "wind_z"];
 
+/// Extra CSV columns of airframes with rotor speeds (`max_speed_radps`): rad/s.
+pub const CSV_ROTOR_SPEED_HEADER: [&str; 4] = ["omega1", "omega2", "omega3", "omega4"];
+
 /// Which optional columns a CSV has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct CsvColumns {
@@ -27,6 +30,8 @@ pub struct CsvColumns {
     pub contact: bool,
     /// [`CSV_WIND_HEADER`] after those.
     pub wind: bool,
+    /// [`CSV_ROTOR_SPEED_HEADER`] after those.
+    pub rotor_speeds: bool,
 }
 
 use crate::text::format_number;
@@ -49,6 +54,12 @@ fn row(model: ModelKind, s: &Sample, columns: CsvColumns, out: &mut Vec<String>)
     }
     if columns.wind {
         out.extend(s.wind_earth_mps.iter().map(|v| format_number(*v)));
+    }
+    if columns.rotor_speeds {
+        match s.rotor_speeds_radps {
+            Some(w) => out.extend(w.iter().map(|v| format_number(*v))),
+            None => out.extend(std::iter::repeat_n(String::new(), 4)),
+        }
     }
 }
 
@@ -102,6 +113,9 @@ impl CsvParts {
         }
         if self.columns.wind {
             header.extend(CSV_WIND_HEADER);
+        }
+        if self.columns.rotor_speeds {
+            header.extend(CSV_ROTOR_SPEED_HEADER);
         }
         writeln!(w, "{}", header.join(",")).map_err(io)?;
         for (_, part) in self.parts {

@@ -138,7 +138,7 @@ mod tests {
             state: State::at_rest(Vector3::new(0.0, 0.0, z)),
             throttles: [u; 4],
             contact: None,
-            wind_earth_mps: Vector3::zeros(),
+            ..Default::default()
         }
     }
 

@@ -11,7 +11,9 @@ mod output;
 mod plot;
 mod summary;
 
-pub use self::csv::{CsvColumns, CsvParts, CSV_CONTACT_HEADER, CSV_HEADER, CSV_WIND_HEADER};
+pub use self::csv::{
+    CsvColumns, CsvParts, CSV_CONTACT_HEADER, CSV_HEADER, CSV_ROTOR_SPEED_HEADER, CSV_WIND_HEADER,
+};
 pub use crate::text::format_number;
 pub use metrics::{Metrics, MetricsBuilder, Step};
 pub use output::{OutputSet, ReportError};

@@ -368,7 +368,7 @@ mod tests {
                     state: State::at_rest(nalgebra::Vector3::new(0.0, 0.0, *z)),
                     throttles: [0.0; 4],
                     contact: None,
-                    wind_earth_mps: nalgebra::Vector3::zeros(),
+                    ..Default::default()
                 })
                 .collect(),
             stopped: None,

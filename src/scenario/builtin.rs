@@ -64,6 +64,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/lqr_impulse_rejection.toml"),
     ),
     (
+        "motor_lag_step",
+        include_str!("../../scenarios/motor_lag_step.toml"),
+    ),
+    (
         "pid_figure8",
         include_str!("../../scenarios/pid_figure8.toml"),
     ),

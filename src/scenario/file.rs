@@ -133,6 +133,65 @@ pub struct ScenarioFile {
     pub wind: Option<WindSpec>,
     /// A controller in the loop (default none: open loop).
     pub controller: Option<ControllerSpec>,
+    /// Motor settings that replace the airframe's on every rotor (default none).
+    pub motors: Option<MotorsSpec>,
+}
+
+/// The `[motors]` table: replaces these `<quadsim_rotor>` values on all four rotors.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct MotorsSpec {
+    /// Rotor speed at full throttle ω_max, rad/s (default: the airframe's).
+    pub max_speed_radps: Option<f64>,
+    /// Spin-up time constant τ of `ω̇ = (ω_cmd - ω)/τ`, s; 0: no lag (default: the airframe's).
+    pub time_constant_s: Option<f64>,
+    /// Spin-down time constant, s (default: `time_constant_s` when that is given, else the
+    /// airframe's).
+    pub time_constant_down_s: Option<f64>,
+}
+
+impl MotorsSpec {
+    /// Each given value, checked (finite, ω_max > 0, τ >= 0), with its key.
+    pub(crate) fn check(&self) -> Result<(), (String, String)> {
+        if let Some(w) = self.max_speed_radps {
+            if !(w.is_finite() && w > 0.0) {
+                return Err((
+                    "motors.max_speed_radps".into(),
+                    format!("must be a finite number > 0 rad/s, got {w}"),
+                ));
+            }
+        }
+        for (key, v) in [
+            ("motors.time_constant_s", self.time_constant_s),
+            ("motors.time_constant_down_s", self.time_constant_down_s),
+        ] {
+            if let Some(v) = v {
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err((
+                        key.into(),
+                        format!("must be a finite number >= 0 s, got {v}"),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `airframe` with these values on every rotor.
+    pub fn apply(&self, airframe: &mut crate::airframe::Airframe) {
+        for r in &mut airframe.rotors {
+            if let Some(w) = self.max_speed_radps {
+                r.max_speed_radps = Some(w);
+            }
+            if let Some(t) = self.time_constant_s {
+                r.motor_time_constant_s = t;
+                r.motor_time_constant_down_s = t;
+            }
+            if let Some(t) = self.time_constant_down_s {
+                r.motor_time_constant_down_s = t;
+            }
+        }
+    }
 }
 
 /// The `[wind]` table: a steady wind and `[[wind.gust]]`s.
@@ -570,6 +629,8 @@ pub struct Scenario {
     pub turbulence_requested: bool,
     /// Controller in the loop.
     pub controller: Option<ControllerPlan>,
+    /// Motor settings replacing the airframe's on every rotor.
+    pub motors: Option<MotorsSpec>,
 }
 
 /// Why a scenario was refused or failed.
@@ -613,6 +674,8 @@ pub struct Overrides {
     pub duration_s: Option<f64>,
     /// `sample_s`.
     pub sample_s: Option<f64>,
+    /// `motors.time_constant_s` (both ways).
+    pub motor_time_constant_s: Option<f64>,
 }
 
 impl Overrides {
@@ -628,6 +691,11 @@ impl Overrides {
         }
         if let Some(v) = self.sample_s {
             file.sample_s = v;
+        }
+        if let Some(v) = self.motor_time_constant_s {
+            let m = file.motors.get_or_insert_with(MotorsSpec::default);
+            m.time_constant_s = Some(v);
+            m.time_constant_down_s = None;
         }
     }
 }
@@ -845,6 +913,7 @@ impl Scenario {
             }),
             turbulence_requested: file.wind.as_ref().is_some_and(|w| w.turbulence.is_some()),
             controller,
+            motors: file.motors,
         };
         scenario.validate()?;
         Ok(scenario)
@@ -981,6 +1050,10 @@ impl Scenario {
         }
         for (i, p) in self.pulses.iter().enumerate() {
             p.check(i).map_err(|e| self.input_error(e))?;
+        }
+        if let Some(m) = &self.motors {
+            m.check()
+                .map_err(|(key, problem)| self.invalid(key, problem))?;
         }
         if let Some(w) = &self.wind {
             if self.turbulence_requested && w.turbulence.is_none() {

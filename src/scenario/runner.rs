@@ -48,8 +48,14 @@ impl Scenario {
     /// Loads the airframe and checks everything that depends on it, before anything runs.
     pub fn prepare(&self) -> Result<Prepared, ScenarioError> {
         self.validate()?;
-        let airframe = self.airframe.load()?;
+        let mut airframe = self.airframe.load()?;
         let label = self.airframe.label();
+        if let Some(m) = &self.motors {
+            m.apply(&mut airframe);
+            airframe.validate().map_err(|e| {
+                self.invalid("motors", format!("on airframe {}: {e}", label.display()))
+            })?;
+        }
         let mut warnings: Vec<String> = airframe
             .warnings
             .iter()

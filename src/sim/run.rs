@@ -137,6 +137,7 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             throttles,
             contact: self.sim.contact(),
             wind_earth_mps: self.sim.wind_earth_mps(),
+            rotor_speeds_radps: self.sim.rotor_speeds_radps(&throttles),
         }
     }
 

@@ -106,7 +106,7 @@ mod tests {
                 state: State::default(),
                 throttles: [0.0; 4],
                 contact: None,
-                wind_earth_mps: nalgebra::Vector3::zeros(),
+                ..Default::default()
             };
             assert!(d.sample(ModelKind::Full, &s).is_ok());
         }

@@ -134,6 +134,15 @@ impl<M: Model + ?Sized> Simulator<M> {
         self.model.wind_earth_mps(self.t_s())
     }
 
+    /// Rotor speeds now, rad/s, with `throttles` applied from now on, for airframes whose
+    /// rotors have a `max_speed_radps` ([`Model::rotor_speeds_radps`]).
+    pub fn rotor_speeds_radps(
+        &self,
+        throttles: &Throttles,
+    ) -> Option<[f64; crate::airframe::N_ROTORS]> {
+        self.model.rotor_speeds_radps(throttles)
+    }
+
     /// Contact figures over every step since the start, for models with a ground.
     pub fn contact_stats(&self) -> Option<ContactStats> {
         self.stats

@@ -81,7 +81,7 @@ pub enum RunError {
 }
 
 /// One output sample.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
     /// Time, s.
     pub t_s: f64,
@@ -93,6 +93,9 @@ pub struct Sample {
     pub contact: Option<Contact>,
     /// Wind at `t_s`, earth frame, m/s (zero in still air).
     pub wind_earth_mps: nalgebra::Vector3<f64>,
+    /// Rotor speeds at `t_s`, rad/s, for airframes whose rotors have a `max_speed_radps` (a
+    /// motor without lag: the steady speed of `throttles`).
+    pub rotor_speeds_radps: Option<[f64; crate::airframe::N_ROTORS]>,
 }
 
 /// Why a run ended before its duration.

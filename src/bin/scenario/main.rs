@@ -68,6 +68,11 @@ struct LowArgs {
     #[arg(long, value_name = "SECONDS")]
     sample: Option<f64>,
 
+    /// Motor time constant in seconds on every rotor, spin-up and spin-down (overrides
+    /// `[motors] time_constant_s`; 0: no lag). Needs rotors with a `max_speed_radps`.
+    #[arg(long, value_name = "SECONDS")]
+    motor_time_constant: Option<f64>,
+
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
@@ -89,7 +94,9 @@ Examples:
 
 CSV columns: model,t,x,y,z,phi,theta,psi,u,v,w,p,q,r,delta1..delta4 in SI units (m, rad,
 m/s, rad/s; earth z up; u v w and p q r in body axes; throttles 0..1); scenarios with a
-[ground] add in_contact,normal_force (0/1, N; empty for the models without a ground).
+[ground] add in_contact,normal_force (0/1, N; empty for the models without a ground);
+[wind] adds wind_x,wind_y,wind_z (earth frame, m/s); airframes whose rotors have a
+max_speed_radps add omega1..omega4 (rotor speeds, rad/s).
 Numbers are the shortest decimals that read back exactly.
 
 Exit status: 0 on success, 1 on an error (nothing of that scenario is written), 130 on
@@ -127,6 +134,7 @@ impl HiArgs {
             dt_s: low.dt,
             duration_s: low.duration,
             sample_s: low.sample,
+            motor_time_constant_s: low.motor_time_constant,
         };
         let mut scenarios: Vec<Scenario> = Vec::new();
         for word in &low.scenarios {
@@ -274,6 +282,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
             CsvColumns {
                 contact: sc.ground.is_some(),
                 wind: sc.wind.is_some(),
+                rotor_speeds: p.airframe.steady_speeds_radps(&[0.0; 4]).is_some(),
             },
         )?,
         figure: sc.models.iter().map(|m| (*m, Decimated::new())).collect(),
