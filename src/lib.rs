@@ -46,6 +46,7 @@ pub mod integrate;
 pub mod models;
 pub mod report;
 pub mod scenario;
+pub mod sensors;
 pub mod sim;
 mod text;
 pub mod wind;

@@ -35,8 +35,12 @@ pub struct Reference {
 /// What the controller measures.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Measurement {
-    /// The model's state (perfect measurement).
+    /// The state as measured: the model's own without sensors; with them, position, attitude
+    /// and velocity from the motion capture and rates from the gyro, delayed by the latency
+    /// ([`crate::sensors`]).
     pub state: State,
+    /// The accelerometer's specific force, body axes, m/s², when the run has sensors.
+    pub specific_force_body_mps2: Option<Vector3<f64>>,
     /// Ground contact, where the model has a ground (rapier with `[ground]`); `in_contact` is
     /// true when any step since the last update ended in contact.
     pub contact: Option<Contact>,

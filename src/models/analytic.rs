@@ -30,6 +30,14 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send {
     fn vector_of(&self, state: &State) -> Self::Vector;
     /// The state for a model vector (yaw may be wrapped; [`Integrated`] unwraps it).
     fn to_state(&self, x: &Self::Vector) -> State;
+    /// What an accelerometer at the centre of mass reads at `x` under `input`: the
+    /// acceleration less gravity, body axes, m/s² (`+g` up at hover, 0 in free fall).
+    fn specific_force_body_mps2(
+        &self,
+        t_s: f64,
+        x: &Self::Vector,
+        input: &StepInput,
+    ) -> Vector3<f64>;
     /// The rotor speeds at `x` with `throttles` applied from now on, rad/s, for airframes
     /// whose every rotor has a `max_speed_radps` (default: none).
     fn rotor_speeds_radps(
@@ -101,5 +109,14 @@ where
 
     fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
         self.system.rotor_speeds_radps(&self.x, throttles)
+    }
+
+    fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> Vector3<f64> {
+        let input = StepInput {
+            throttles: *throttles,
+            wind_earth_mps: self.system.wind_earth_mps(t_s),
+            rotor_speeds_radps: None,
+        };
+        self.system.specific_force_body_mps2(t_s, &self.x, &input)
     }
 }

@@ -192,6 +192,33 @@ impl Analytic for FullModel {
         x
     }
 
+    fn specific_force_body_mps2(
+        &self,
+        t_s: f64,
+        x: &FullVector,
+        input: &StepInput,
+    ) -> Vector3<f64> {
+        let r = *UnitQuaternion::new_normalize(quat_of(x))
+            .to_rotation_matrix()
+            .matrix();
+        let p = x.fixed_rows::<3>(0).into_owned();
+        let v = x.fixed_rows::<3>(7).into_owned();
+        let w = x.fixed_rows::<3>(10).into_owned();
+        let air = air_velocity_body_mps(&v, &r, &input.wind_earth_mps);
+        let wrench = self.forces.wrench(&ForceContext {
+            t_s,
+            position_earth_m: &p,
+            r_earth_body: &r,
+            air_velocity_body_mps: &air,
+            rates_body_radps: &w,
+            actuators: &Actuators {
+                throttles: input.throttles,
+                rotor_speeds_radps: input.rotor_speeds_radps,
+            },
+        });
+        wrench.force_body_n / self.airframe.mass_kg
+    }
+
     fn rotor_speeds_radps(
         &self,
         _x: &FullVector,

@@ -11,7 +11,7 @@
 use super::{Analytic, FullModel, ModelKind, StepInput};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::forces::Actuators;
-use crate::frames::{State, StateVector};
+use crate::frames::{idx, State, StateVector};
 use crate::integrate::OdeSystem;
 use nalgebra::{SMatrix, Vector3, Vector4};
 
@@ -148,6 +148,8 @@ pub struct LinearModel {
     speed_input: Option<(MatrixB, Vector4<f64>)>,
     /// Each rotor's `ω_max`, when every rotor has one.
     max_speeds_radps: Option<[f64; N_ROTORS]>,
+    /// Gravity, m/s² (for the specific force).
+    gravity_mps2: f64,
 }
 
 impl LinearModel {
@@ -174,6 +176,7 @@ impl LinearModel {
                 .iter()
                 .all(|v| v.is_finite())
                 .then_some(max_speeds),
+            gravity_mps2: airframe.gravity_mps2,
         }
     }
 
@@ -211,6 +214,23 @@ impl Analytic for LinearModel {
     fn to_state(&self, dx: &StateVector) -> State {
         State::from_vector(&(dx + self.operating_point))
     }
+    fn specific_force_body_mps2(
+        &self,
+        t_s: f64,
+        dx: &StateVector,
+        input: &StepInput,
+    ) -> Vector3<f64> {
+        // v̇ + ω × v - Rᵀ g to first order: (u̇ - gθ, v̇ + gφ, ẇ + g).
+        let d = self.derivative(t_s, dx, input);
+        let x = dx + self.operating_point;
+        let g = self.gravity_mps2;
+        Vector3::new(
+            d[idx::U] - g * x[idx::PITCH],
+            d[idx::V] + g * x[idx::ROLL],
+            d[idx::W] + g,
+        )
+    }
+
     fn rotor_speeds_radps(
         &self,
         _dx: &StateVector,

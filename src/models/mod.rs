@@ -76,6 +76,10 @@ pub trait Model: Send {
     fn wind_earth_mps(&self, _t_s: f64) -> nalgebra::Vector3<f64> {
         nalgebra::Vector3::zeros()
     }
+    /// What an accelerometer at the centre of mass reads now, with `throttles` applied from now
+    /// on: the acceleration less gravity, body axes, m/s² (`+g` along body z at hover, 0 in
+    /// free fall).
+    fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> nalgebra::Vector3<f64>;
     /// Rotor speeds now, rad/s, for airframes whose every rotor has a `max_speed_radps`: the
     /// motor-lag state, or for a motor without lag the steady `ω_max √δ` of `throttles`, those
     /// applied from now on (default none).
@@ -107,6 +111,9 @@ impl<T: Model + ?Sized> Model for &mut T {
     }
     fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
         (**self).rotor_speeds_radps(throttles)
+    }
+    fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> nalgebra::Vector3<f64> {
+        (**self).specific_force_body_mps2(t_s, throttles)
     }
 }
 

@@ -274,6 +274,22 @@ where
     fn to_state(&self, x: &Self::Vector) -> State {
         self.body.to_state(&x.body)
     }
+    fn specific_force_body_mps2(
+        &self,
+        t_s: f64,
+        x: &Self::Vector,
+        input: &StepInput,
+    ) -> Vector3<f64> {
+        let body_input = StepInput {
+            rotor_speeds_radps: Some(
+                self.motors
+                    .effective_radps(&array_of(&x.speeds_radps), &input.throttles),
+            ),
+            ..*input
+        };
+        self.body
+            .specific_force_body_mps2(t_s, &x.body, &body_input)
+    }
     fn rotor_speeds_radps(
         &self,
         x: &Self::Vector,

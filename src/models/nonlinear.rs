@@ -82,6 +82,25 @@ impl Analytic for NonlinearModel {
     fn to_state(&self, x: &StateVector) -> State {
         State::from_vector(x)
     }
+    fn specific_force_body_mps2(
+        &self,
+        _t_s: f64,
+        x: &StateVector,
+        input: &StepInput,
+    ) -> Vector3<f64> {
+        // The rotors' thrust is the only force besides gravity (eq 45: f_t + f_wz along z).
+        let wrench = rotor_wrench_of(
+            &self.airframe.rotors,
+            &Actuators {
+                throttles: input.throttles,
+                rotor_speeds_radps: input.rotor_speeds_radps,
+            },
+            &Vector3::new(x[idx::U], x[idx::V], x[idx::W]),
+            &Vector3::new(x[idx::P], x[idx::Q], x[idx::R]),
+        );
+        Vector3::new(0.0, 0.0, wrench.force_body_n.z / self.airframe.mass_kg)
+    }
+
     fn rotor_speeds_radps(
         &self,
         _x: &StateVector,

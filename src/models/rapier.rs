@@ -13,9 +13,11 @@ use super::glam::{mat_to_rapier, rot_from_rapier, rot_to_rapier, vec_from_rapier
 use super::motors::{hover_speeds_radps, MotorLag};
 use super::{Contact, Model, ModelKind};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
-use crate::forces::{air_velocity_body_mps, Actuators, ForceContext, ForceOptions, Forces};
+use crate::forces::{
+    air_velocity_body_mps, Actuators, BodyWrench, ForceContext, ForceOptions, Forces,
+};
 use crate::frames::{EulerZyx, State, YawUnwrap};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, MassProperties, PhysicsWorld, RigidBodyBuilder,
     RigidBodyHandle,
@@ -250,21 +252,12 @@ impl RapierModel {
     }
 }
 
-impl Model for RapierModel {
-    fn kind(&self) -> ModelKind {
-        ModelKind::Rapier
-    }
-
-    fn state(&self) -> State {
-        self.reported
-    }
-
-    fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
-        let s = self.reported;
-        let rb = &mut self.world.bodies[self.body];
-        rb.reset_forces(false);
-        rb.reset_torques(false);
-        let q_earth_body = rot_from_rapier(rb.rotation());
+impl RapierModel {
+    /// The force list's wrench on the body as it is now, with `throttles` from now on, and
+    /// the rotation body → earth it was taken at.
+    fn wrench_at(&self, t_s: f64, throttles: &Throttles) -> (BodyWrench, Matrix3<f64>) {
+        let s = &self.reported;
+        let q_earth_body = rot_from_rapier(self.world.bodies[self.body].rotation());
         let r_earth_body = *q_earth_body.to_rotation_matrix().matrix();
         // The wind sampled at the step's start and held over it, as in `full`.
         let wind = self.forces.wind_earth_mps(t_s);
@@ -282,6 +275,24 @@ impl Model for RapierModel {
                     .map(|m| m.effective_radps(&self.speeds_radps, throttles)),
             },
         });
+        (wrench, r_earth_body)
+    }
+}
+
+impl Model for RapierModel {
+    fn kind(&self) -> ModelKind {
+        ModelKind::Rapier
+    }
+
+    fn state(&self) -> State {
+        self.reported
+    }
+
+    fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
+        let (wrench, r_earth_body) = self.wrench_at(t_s, throttles);
+        let rb = &mut self.world.bodies[self.body];
+        rb.reset_forces(false);
+        rb.reset_torques(false);
         // The rotor speeds advance exactly over the step (a first-order lag under a held
         // command); the forces above used those at its start, as for the body's motion.
         if let Some(m) = &self.motors {
@@ -312,6 +323,15 @@ impl Model for RapierModel {
 
     fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
         self.forces.wind_earth_mps(t_s)
+    }
+
+    fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> Vector3<f64> {
+        // The force list's force, plus the ground's normal force of the last step along
+        // earth z (the ground's normal; its friction is left out).
+        let (wrench, r_earth_body) = self.wrench_at(t_s, throttles);
+        let normal_n = self.contact.map_or(0.0, |c| c.normal_force_n);
+        (wrench.force_body_n + r_earth_body.transpose() * Vector3::new(0.0, 0.0, normal_n))
+            / self.airframe.mass_kg
     }
 
     fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {

@@ -23,6 +23,27 @@ pub const CSV_WIND_HEADER: [&str; 3] = ["wind_x", "wind_y", "wind_z"];
 /// Extra CSV columns of airframes with rotor speeds (`max_speed_radps`): rad/s.
 pub const CSV_ROTOR_SPEED_HEADER: [&str; 4] = ["omega1", "omega2", "omega3", "omega4"];
 
+/// Extra CSV columns of scenarios with `[sensors]`: the state as the controller gets it
+/// (position, attitude and velocity from the motion capture, rates from the gyro, delayed by
+/// the latency) and the accelerometer's specific force, body axes, m/s².
+pub const CSV_MEASURED_HEADER: [&str; 15] = [
+    "meas_x",
+    "meas_y",
+    "meas_z",
+    "meas_phi",
+    "meas_theta",
+    "meas_psi",
+    "meas_u",
+    "meas_v",
+    "meas_w",
+    "meas_p",
+    "meas_q",
+    "meas_r",
+    "meas_accel_x",
+    "meas_accel_y",
+    "meas_accel_z",
+];
+
 /// Which optional columns a CSV has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct CsvColumns {
@@ -32,6 +53,8 @@ pub struct CsvColumns {
     pub wind: bool,
     /// [`CSV_ROTOR_SPEED_HEADER`] after those.
     pub rotor_speeds: bool,
+    /// [`CSV_MEASURED_HEADER`] after those.
+    pub measured: bool,
 }
 
 use crate::text::format_number;
@@ -59,6 +82,15 @@ fn row(model: ModelKind, s: &Sample, columns: CsvColumns, out: &mut Vec<String>)
         match s.rotor_speeds_radps {
             Some(w) => out.extend(w.iter().map(|v| format_number(*v))),
             None => out.extend(std::iter::repeat_n(String::new(), 4)),
+        }
+    }
+    if columns.measured {
+        match &s.measured {
+            Some(m) => {
+                out.extend(m.state.to_vector().iter().map(|v| format_number(*v)));
+                out.extend(m.specific_force_body_mps2.iter().map(|v| format_number(*v)));
+            }
+            None => out.extend(std::iter::repeat_n(String::new(), 15)),
         }
     }
 }
@@ -116,6 +148,9 @@ impl CsvParts {
         }
         if self.columns.rotor_speeds {
             header.extend(CSV_ROTOR_SPEED_HEADER);
+        }
+        if self.columns.measured {
+            header.extend(CSV_MEASURED_HEADER);
         }
         writeln!(w, "{}", header.join(",")).map_err(io)?;
         for (_, part) in self.parts {

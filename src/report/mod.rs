@@ -12,7 +12,8 @@ mod plot;
 mod summary;
 
 pub use self::csv::{
-    CsvColumns, CsvParts, CSV_CONTACT_HEADER, CSV_HEADER, CSV_ROTOR_SPEED_HEADER, CSV_WIND_HEADER,
+    CsvColumns, CsvParts, CSV_CONTACT_HEADER, CSV_HEADER, CSV_MEASURED_HEADER,
+    CSV_ROTOR_SPEED_HEADER, CSV_WIND_HEADER,
 };
 pub use crate::text::format_number;
 pub use metrics::{Metrics, MetricsBuilder, Step};

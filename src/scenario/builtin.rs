@@ -68,6 +68,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/motor_lag_step.toml"),
     ),
     (
+        "noisy_hover_step",
+        include_str!("../../scenarios/noisy_hover_step.toml"),
+    ),
+    (
         "pid_figure8",
         include_str!("../../scenarios/pid_figure8.toml"),
     ),

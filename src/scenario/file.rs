@@ -24,6 +24,7 @@ use crate::control::{LqrWeights, PidGains, Reference, ReferencePath, ReferenceSc
 use crate::frames::{EulerZyx, State};
 use crate::input::{Channel, InputError, Pulse};
 use crate::models::{GroundOptions, ModelKind};
+use crate::sensors::{ImuNoise, PoseNoise, SensorError, SensorOptions, MAX_LATENCY_STEPS};
 use crate::sim::{whole_steps, RunError, RunOptions};
 use crate::wind::{Dryden, DrydenParams, Gust, WindField};
 use nalgebra::Vector3;
@@ -135,6 +136,76 @@ pub struct ScenarioFile {
     pub controller: Option<ControllerSpec>,
     /// Motor settings that replace the airframe's on every rotor (default none).
     pub motors: Option<MotorsSpec>,
+    /// Sensors between the model and the controller (default none: the controller sees the
+    /// true state).
+    pub sensors: Option<SensorsSpec>,
+}
+
+/// The `[sensors]` table.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct SensorsSpec {
+    /// Seed of the noise (default 0).
+    #[serde(default)]
+    pub seed: u64,
+    /// Delay from measurement to controller, s, a whole number of steps (default 0).
+    #[serde(default)]
+    pub latency_s: f64,
+    /// `[sensors.imu]` noise densities (default none).
+    #[serde(default)]
+    pub imu: ImuSpec,
+    /// `[sensors.pose]` motion-capture noise (default none).
+    #[serde(default)]
+    pub pose: PoseSpec,
+}
+
+/// `[sensors.imu]`: noise densities and bias random walks, each default 0.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct ImuSpec {
+    /// Gyro white noise, rad/s/√Hz.
+    pub gyro_noise_density_radps_per_sqrt_hz: f64,
+    /// Accelerometer white noise, m/s²/√Hz.
+    pub accel_noise_density_mps2_per_sqrt_hz: f64,
+    /// Gyro bias random walk, rad/s²/√Hz.
+    pub gyro_bias_random_walk_radps2_per_sqrt_hz: f64,
+    /// Accelerometer bias random walk, m/s³/√Hz.
+    pub accel_bias_random_walk_mps3_per_sqrt_hz: f64,
+}
+
+/// `[sensors.pose]`: motion-capture noise, standard deviations per axis, each default 0.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct PoseSpec {
+    /// Position, m.
+    pub position_noise_std_m: f64,
+    /// Attitude (a body-axes rotation vector), rad.
+    pub attitude_noise_std_rad: f64,
+    /// Velocity, body axes, m/s.
+    pub velocity_noise_std_mps: f64,
+}
+
+impl SensorsSpec {
+    /// The sensor options these keys give.
+    pub fn options(&self) -> SensorOptions {
+        let (i, p) = (&self.imu, &self.pose);
+        SensorOptions {
+            seed: self.seed,
+            latency_s: self.latency_s,
+            imu: ImuNoise {
+                gyro_noise_density_radps_per_sqrt_hz: i.gyro_noise_density_radps_per_sqrt_hz,
+                accel_noise_density_mps2_per_sqrt_hz: i.accel_noise_density_mps2_per_sqrt_hz,
+                gyro_bias_random_walk_radps2_per_sqrt_hz: i
+                    .gyro_bias_random_walk_radps2_per_sqrt_hz,
+                accel_bias_random_walk_mps3_per_sqrt_hz: i.accel_bias_random_walk_mps3_per_sqrt_hz,
+            },
+            pose: PoseNoise {
+                position_noise_std_m: p.position_noise_std_m,
+                attitude_noise_std_rad: p.attitude_noise_std_rad,
+                velocity_noise_std_mps: p.velocity_noise_std_mps,
+            },
+        }
+    }
 }
 
 /// The `[motors]` table: replaces these `<quadsim_rotor>` values on all four rotors.
@@ -631,6 +702,8 @@ pub struct Scenario {
     pub controller: Option<ControllerPlan>,
     /// Motor settings replacing the airframe's on every rotor.
     pub motors: Option<MotorsSpec>,
+    /// Sensors between the model and the controller.
+    pub sensors: Option<SensorOptions>,
 }
 
 /// Why a scenario was refused or failed.
@@ -914,6 +987,7 @@ impl Scenario {
             turbulence_requested: file.wind.as_ref().is_some_and(|w| w.turbulence.is_some()),
             controller,
             motors: file.motors,
+            sensors: file.sensors.map(|s| s.options()),
         };
         scenario.validate()?;
         Ok(scenario)
@@ -1054,6 +1128,20 @@ impl Scenario {
         if let Some(m) = &self.motors {
             m.check()
                 .map_err(|(key, problem)| self.invalid(key, problem))?;
+        }
+        if let Some(s) = &self.sensors {
+            s.latency_steps(self.run.dt_s).map_err(|e| match e {
+                SensorError::BadNoise { key, value } => self.invalid(
+                    format!("sensors.{key}"),
+                    format!("must be a finite number >= 0, got {value}"),
+                ),
+                SensorError::BadLatency { latency_s, dt_s } => self.invalid(
+                    "sensors.latency_s",
+                    format!(
+                        "must be a whole number of steps of dt_s = {dt_s} s (0 to {MAX_LATENCY_STEPS} steps), got {latency_s} s"
+                    ),
+                ),
+            })?;
         }
         if let Some(w) = &self.wind {
             if self.turbulence_requested && w.turbulence.is_none() {

@@ -8,7 +8,8 @@ mod runner;
 pub use builtin::{AirframeSource, BUILTIN_AIRFRAMES, BUILTIN_SCENARIOS, REFERENCE_AIRFRAME};
 pub use file::{
     AttitudeDeg, ControllerChoice, ControllerKind, ControllerPlan, ControllerSpec, GroundSpec,
-    GustSpec, LineSpec, LoopSpec, LqrSpec, MotorsSpec, Overrides, PathSpec, PulseSpec, Scenario,
-    ScenarioError, ScenarioFile, SetpointSpec, StateValues, WindSpec, STATE_NAMES,
+    GustSpec, ImuSpec, LineSpec, LoopSpec, LqrSpec, MotorsSpec, Overrides, PathSpec, PoseSpec,
+    PulseSpec, Scenario, ScenarioError, ScenarioFile, SensorsSpec, SetpointSpec, StateValues,
+    WindSpec, STATE_NAMES,
 };
 pub use runner::{Hooks, ModelRun, Outcome, Prepared};

@@ -9,6 +9,7 @@ use crate::frames::State;
 use crate::input::InputSchedule;
 use crate::models::{build_in, CollisionGeometry, ModelKind, RapierOptions};
 use crate::report::{Comparison, Metrics, MetricsBuilder, Settling, Step};
+use crate::sensors::Sensors;
 use crate::sim::{
     Drive, RunError, RunSummary, Runner, Sample, SampleSink, Simulator, StopReason, Trajectory,
     MAX_STEPS,
@@ -438,7 +439,18 @@ impl Prepared {
                 _ => Drive::OpenLoop(&self.schedule),
             };
             let sim = Simulator::new(model, sc.run.dt_s).map_err(err)?;
-            runners.push(Runner::new(sim, drive, &sc.run, stop).map_err(err)?);
+            let mut runner = Runner::new(sim, drive, &sc.run, stop).map_err(err)?;
+            if let Some(options) = &sc.sensors {
+                // Every model gets the same seed, so the same noise: differences between
+                // models stay the models'. Before t = 0 the vehicle held the base throttles.
+                let sensors = Sensors::new(*options, sc.run.dt_s)
+                    .map_err(|e| sc.invalid("sensors", e.to_string()))?;
+                let before = sc
+                    .base_throttles
+                    .unwrap_or_else(|| self.airframe.hover_trim());
+                runner = runner.with_sensors(sensors, before);
+            }
+            runners.push(runner);
         }
         let mut comparison = Comparison::new(&kinds);
         // The reference first in every round, so that the comparison has its sample.

@@ -11,6 +11,7 @@ use crate::control::{Controller, Measurement, ReferenceSchedule};
 use crate::frames::State;
 use crate::input::InputSchedule;
 use crate::models::{Contact, Model};
+use crate::sensors::{Reading, Sensors};
 
 /// What sets the throttles.
 pub enum Drive<'a> {
@@ -47,6 +48,9 @@ pub struct Runner<'a, M: Model + ?Sized = dyn Model> {
     next: Option<Throttles>,
     stopped: Option<StopReason>,
     done: bool,
+    /// The sensors, the throttles held before t = 0, and their latest reading.
+    sensors: Option<(Sensors, Throttles)>,
+    reading: Option<Reading>,
 }
 
 impl<'a, M: Model + ?Sized> Runner<'a, M> {
@@ -87,7 +91,27 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             next: None,
             stopped: None,
             done: false,
+            sensors: None,
+            reading: None,
         })
+    }
+
+    /// The same run with `sensors` between the model and the controller (and in the samples);
+    /// `before_start` are the throttles held before t = 0, for the accelerometer's first
+    /// reading (hover trim for a vehicle that was flying).
+    pub fn with_sensors(mut self, sensors: Sensors, before_start: Throttles) -> Self {
+        self.sensors = Some((sensors, before_start));
+        self
+    }
+
+    /// Takes the sensors' reading at the current step, `held` the throttles of the step that
+    /// led here.
+    fn read_sensors(&mut self, held: Option<&Throttles>) {
+        if let Some((sensors, before)) = self.sensors.as_mut() {
+            let throttles = held.unwrap_or(before);
+            let force = self.sim.specific_force_body_mps2(throttles);
+            self.reading = Some(sensors.measure(&self.sim.state(), &force));
+        }
     }
 
     fn throttles_for(&mut self, k: u64) -> Result<Throttles, RunError> {
@@ -103,7 +127,8 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
                 if k.is_multiple_of(self.ctrl_every) {
                     let t_s = time_of(k, sim.dt_s());
                     let measured = Measurement {
-                        state: sim.state(),
+                        state: self.reading.map_or_else(|| sim.state(), |r| r.state),
+                        specific_force_body_mps2: self.reading.map(|r| r.specific_force_body_mps2),
                         contact: sim.contact().map(|c| Contact {
                             in_contact: self.touched,
                             ..c
@@ -138,6 +163,7 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             contact: self.sim.contact(),
             wind_earth_mps: self.sim.wind_earth_mps(),
             rotor_speeds_radps: self.sim.rotor_speeds_radps(&throttles),
+            measured: self.reading,
         }
     }
 
@@ -148,6 +174,7 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             return Ok(None);
         }
         let Some(mut u) = self.next else {
+            self.read_sensors(None);
             let u = self.throttles_for(0)?;
             self.next = Some(u);
             self.stopped = self.stop.and_then(|f| f(&self.sim.state()));
@@ -156,6 +183,7 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
         };
         loop {
             self.sim.step(&u)?;
+            self.read_sensors(Some(&u));
             let k = self.sim.steps();
             self.stopped = self.stop.and_then(|f| f(&self.sim.state()));
             let last = k == self.steps || self.stopped.is_some();

@@ -143,6 +143,12 @@ impl<M: Model + ?Sized> Simulator<M> {
         self.model.rotor_speeds_radps(throttles)
     }
 
+    /// What an accelerometer reads now with `throttles` applied
+    /// ([`Model::specific_force_body_mps2`]), body axes, m/s².
+    pub fn specific_force_body_mps2(&self, throttles: &Throttles) -> nalgebra::Vector3<f64> {
+        self.model.specific_force_body_mps2(self.t_s(), throttles)
+    }
+
     /// Contact figures over every step since the start, for models with a ground.
     pub fn contact_stats(&self) -> Option<ContactStats> {
         self.stats

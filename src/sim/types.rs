@@ -93,6 +93,8 @@ pub struct Sample {
     pub contact: Option<Contact>,
     /// Wind at `t_s`, earth frame, m/s (zero in still air).
     pub wind_earth_mps: nalgebra::Vector3<f64>,
+    /// What the sensors report at `t_s` (delayed by their latency), when the run has them.
+    pub measured: Option<crate::sensors::Reading>,
     /// Rotor speeds at `t_s`, rad/s, for airframes whose rotors have a `max_speed_radps` (a
     /// motor without lag: the steady speed of `throttles`).
     pub rotor_speeds_radps: Option<[f64; crate::airframe::N_ROTORS]>,

@@ -283,6 +283,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
                 contact: sc.ground.is_some(),
                 wind: sc.wind.is_some(),
                 rotor_speeds: p.airframe.steady_speeds_radps(&[0.0; 4]).is_some(),
+                measured: sc.sensors.is_some(),
             },
         )?,
         figure: sc.models.iter().map(|m| (*m, Decimated::new())).collect(),
