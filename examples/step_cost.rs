@@ -2,7 +2,8 @@
 //! valgrind: `valgrind --tool=callgrind target/release/examples/step_cost rapier 2000` (and
 //! `rapier_bare`, `rapier_ground`, `full`, `nonlinear`, `linear`, and `rapier_effects`,
 //! `full_effects`: the Crazyflie with every effect on, body drag added, in a steady wind and a
-//! gust). Instruction counts repeat
+//! gust; `full_motor_lag`: the rotor speeds as state; `rapier_turbulence_sensors`: Dryden
+//! turbulence and the IMU and motion capture read every step). Instruction counts repeat
 //! exactly, unlike wall-clock times on a shared machine; the per-step cost is the difference
 //! between two step counts. Each variant checks, at the end, that the vehicle did what its
 //! name says (hovering in place, or resting on its feet), and fails otherwise.
@@ -14,8 +15,9 @@ use quadsim::frames::State;
 use quadsim::models::{
     build, build_in, build_with, GroundOptions, Model, ModelKind, RapierModel, RapierOptions,
 };
+use quadsim::sensors::{ImuNoise, PoseNoise, SensorOptions, Sensors};
 use quadsim::sim::Simulator;
-use quadsim::wind::{Gust, WindField};
+use quadsim::wind::{Dryden, DrydenParams, Gust, WindField};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -79,12 +81,77 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let model = build_in(kind, &cf, &aloft, RapierOptions::default(), Some(&wind));
             (model, cf.hover_trim(), aloft)
         }
+        // The rotor speeds as RK4 state (τ = 50 ms), hovering at trim.
+        "full_motor_lag" => {
+            let mut lagged = af.clone();
+            for r in &mut lagged.rotors {
+                r.max_speed_radps = Some(1000.0);
+                r.motor_time_constant_s = 0.05;
+                r.motor_time_constant_down_s = 0.05;
+            }
+            (build(ModelKind::Full, &lagged, &aloft), trim, aloft)
+        }
+        // Dryden turbulence, and (with `_sensors`) the sensors read every step (below).
+        "rapier_turbulence" | "rapier_turbulence_sensors" => {
+            let wind = WindField {
+                turbulence: Some(Dryden::new(DrydenParams {
+                    wind_speed_at_6m_mps: 7.7,
+                    altitude_m: 10.0,
+                    airspeed_mps: 7.7,
+                    along_earth: Vector3::x(),
+                    seed: 7,
+                    dt_s: 0.001,
+                })),
+                ..WindField::default()
+            };
+            let model = build_in(
+                ModelKind::Rapier,
+                &af,
+                &aloft,
+                RapierOptions::default(),
+                Some(&wind),
+            );
+            (model, trim, aloft)
+        }
         // Hovering at trim.
         name => (build(name.parse::<ModelKind>()?, &af, &aloft), trim, aloft),
     };
     let mut sim = Simulator::new(model, 0.001)?;
+    let mut sensors = (which == "rapier_turbulence_sensors")
+        .then(|| {
+            Sensors::new(
+                SensorOptions {
+                    seed: 7,
+                    latency_s: 0.004,
+                    imu: ImuNoise {
+                        gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
+                        accel_noise_density_mps2_per_sqrt_hz: 2.0e-3,
+                        gyro_bias_random_walk_radps2_per_sqrt_hz: 1.0e-5,
+                        accel_bias_random_walk_mps3_per_sqrt_hz: 1.0e-4,
+                    },
+                    pose: PoseNoise {
+                        position_noise_std_m: 0.001,
+                        attitude_noise_std_rad: 0.002,
+                        velocity_noise_std_mps: 0.0,
+                    },
+                },
+                0.001,
+            )
+        })
+        .transpose()?;
+    let mut accel_z = f64::NAN;
     for _ in 0..steps {
         sim.step(&throttles)?;
+        if let Some(s) = sensors.as_mut() {
+            let f = sim.specific_force_body_mps2(&throttles);
+            s.measure(&sim.state(), &f);
+            // Delivered as a closed loop at 250 Hz reads them: every 4th step.
+            if sim.steps().is_multiple_of(4) {
+                accel_z = s
+                    .reading()
+                    .map_or(f64::NAN, |r| r.specific_force_body_mps2.z);
+            }
+        }
     }
     let s = sim.state();
     let tilt = s.attitude.roll_rad.abs().max(s.attitude.pitch_rad.abs());
@@ -101,6 +168,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         // Blown downwind, level.
         "rapier_effects" | "full_effects" => s.position_earth_m.x > 0.5 && tilt < 1e-6,
+        // Aloft in turbulence, nearly level, the accelerometer reading about g.
+        "rapier_turbulence" => s.position_earth_m.z > 5.0 && tilt < 0.2,
+        "rapier_turbulence_sensors" => {
+            s.position_earth_m.z > 5.0 && tilt < 0.2 && (accel_z - 9.81).abs() < 2.0
+        }
         _ => tilt < 1e-9 && drift < 1e-6,
     };
     println!(

@@ -222,7 +222,12 @@ fn white_noise_has_the_standard_deviation_of_its_density() {
     let mut sensors = Sensors::new(options, dt).expect("sensors");
     let truth = paper_start();
     let g = Vector3::new(0.0, 0.0, 9.81);
-    let readings: Vec<Reading> = (0..20_000).map(|_| sensors.measure(&truth, &g)).collect();
+    let readings: Vec<Reading> = (0..20_000)
+        .map(|_| {
+            sensors.measure(&truth, &g);
+            sensors.reading().expect("a reading")
+        })
+        .collect();
     let channel = |f: &dyn Fn(&Reading) -> Vector3<f64>| readings.iter().map(f).collect::<Vec<_>>();
     let cases: [(&str, Vector3<f64>, f64, f64); 5] = [
         ("gyro", Vector3::zeros(), 1.6e-4 / dt.sqrt(), 0.012),
@@ -272,10 +277,8 @@ fn the_bias_random_walk_variance_grows_linearly_in_time() {
     let truth = paper_start();
     let bias: Vec<Vector3<f64>> = (0..2_000_000)
         .map(|_| {
-            sensors
-                .measure(&truth, &Vector3::zeros())
-                .state
-                .rates_body_radps
+            sensors.measure(&truth, &Vector3::zeros());
+            sensors.reading().expect("a reading").state.rates_body_radps
         })
         .collect();
     for l in [10usize, 100, 1000] {

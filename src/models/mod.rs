@@ -76,9 +76,10 @@ pub trait Model: Send {
     fn wind_earth_mps(&self, _t_s: f64) -> nalgebra::Vector3<f64> {
         nalgebra::Vector3::zeros()
     }
-    /// What an accelerometer at the centre of mass reads now, with `throttles` applied from now
-    /// on: the acceleration less gravity, body axes, m/s² (`+g` along body z at hover, 0 in
-    /// free fall).
+    /// What an accelerometer at the centre of mass reads now: the acceleration less gravity,
+    /// body axes, m/s² (`+g` along body z at hover, 0 in free fall). The analytic models
+    /// evaluate their forces at the current state with `throttles`; rapier reports the force
+    /// it integrated over the last step (with `throttles` only before the first).
     fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> nalgebra::Vector3<f64>;
     /// Rotor speeds now, rad/s, for airframes whose every rotor has a `max_speed_radps`: the
     /// motor-lag state, or for a motor without lag the steady `ω_max √δ` of `throttles`, those

@@ -87,6 +87,9 @@ pub struct RapierModel {
     /// The motor lag, when the airframe has one, and the rotor speeds it integrates, rad/s.
     motors: Option<MotorLag>,
     speeds_radps: [f64; N_ROTORS],
+    /// The force list's force applied over the last step, earth frame, N (`None` before the
+    /// first step), for the accelerometer.
+    applied_force_earth_n: Option<Vector3<f64>>,
 }
 
 impl RapierModel {
@@ -187,6 +190,7 @@ impl RapierModel {
             yaw: YawUnwrap::new(initial.attitude.yaw_rad),
             motors: MotorLag::new(airframe),
             speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
+            applied_force_earth_n: None,
         };
         model.reported = model.read_state();
         model.reported.attitude.yaw_rad = model.yaw.unwrap(model.reported.attitude.yaw_rad);
@@ -298,7 +302,9 @@ impl Model for RapierModel {
         if let Some(m) = &self.motors {
             self.speeds_radps = m.step_exact(&self.speeds_radps, throttles, dt_s);
         }
-        rb.add_force(vec_to_rapier(&(r_earth_body * wrench.force_body_n)), false);
+        let force_earth_n = r_earth_body * wrench.force_body_n;
+        self.applied_force_earth_n = Some(force_earth_n);
+        rb.add_force(vec_to_rapier(&force_earth_n), false);
         rb.add_torque(
             vec_to_rapier(&(r_earth_body * wrench.torque_body_nm)),
             false,
@@ -326,12 +332,19 @@ impl Model for RapierModel {
     }
 
     fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> Vector3<f64> {
-        // The force list's force, plus the ground's normal force of the last step along
-        // earth z (the ground's normal; its friction is left out).
-        let (wrench, r_earth_body) = self.wrench_at(t_s, throttles);
-        let normal_n = self.contact.map_or(0.0, |c| c.normal_force_n);
-        (wrench.force_body_n + r_earth_body.transpose() * Vector3::new(0.0, 0.0, normal_n))
-            / self.airframe.mass_kg
+        // What rapier integrated over the last step: the force list's force held over it, plus
+        // the ground's normal force along earth z (its friction left out); before the first
+        // step, the force list's at `throttles`.
+        let normal_earth_n = Vector3::new(0.0, 0.0, self.contact.map_or(0.0, |c| c.normal_force_n));
+        let q_earth_body = rot_from_rapier(self.world.bodies[self.body].rotation());
+        let force_earth_n = match self.applied_force_earth_n {
+            Some(f) => f,
+            None => {
+                let (wrench, r_earth_body) = self.wrench_at(t_s, throttles);
+                r_earth_body * wrench.force_body_n
+            }
+        };
+        q_earth_body.inverse() * (force_earth_n + normal_earth_n) / self.airframe.mass_kg
     }
 
     fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {

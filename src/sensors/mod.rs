@@ -172,7 +172,7 @@ pub struct Sensors {
     velocity: Channel,
     gyro_bias_radps: Vector3<f64>,
     accel_bias_mps2: Vector3<f64>,
-    line: VecDeque<Reading>,
+    line: VecDeque<Taken>,
 }
 
 impl Sensors {
@@ -216,26 +216,16 @@ impl Sensors {
         (self.gyro_bias_radps, self.accel_bias_mps2)
     }
 
-    /// Takes this step's reading of the true `state` and `specific_force_body_mps2`, and
-    /// returns the one the controller gets now: `latency` steps old.
-    pub fn measure(&mut self, state: &State, specific_force_body_mps2: &Vector3<f64>) -> Reading {
-        let attitude = if self.attitude.std == 0.0 {
-            state.attitude
-        } else {
-            let q = state.attitude.q_earth_body()
-                * UnitQuaternion::from_scaled_axis(self.attitude.draw());
-            let mut a = EulerZyx::from_q_earth_body(&q);
-            // Yaw near the true (unwrapped) yaw, not wrapped to ±π.
-            a.yaw_rad = state.attitude.yaw_rad + wrap_pi(a.yaw_rad - state.attitude.yaw_rad);
-            a
-        };
-        let reading = Reading {
-            state: State {
-                position_earth_m: state.position_earth_m + self.position.draw(),
-                attitude,
-                velocity_body_mps: state.velocity_body_mps + self.velocity.draw(),
-                rates_body_radps: state.rates_body_radps + self.gyro_bias_radps + self.gyro.draw(),
-            },
+    /// Takes this step's measurement of the true `state` and `specific_force_body_mps2`
+    /// (noise drawn now, biases as they are now); [`Sensors::reading`] delivers it `latency`
+    /// steps later.
+    pub fn measure(&mut self, state: &State, specific_force_body_mps2: &Vector3<f64>) {
+        let taken = Taken {
+            position_earth_m: state.position_earth_m + self.position.draw(),
+            attitude: state.attitude,
+            attitude_noise_body_rad: self.attitude.draw(),
+            velocity_body_mps: state.velocity_body_mps + self.velocity.draw(),
+            rates_body_radps: state.rates_body_radps + self.gyro_bias_radps + self.gyro.draw(),
             specific_force_body_mps2: specific_force_body_mps2
                 + self.accel_bias_mps2
                 + self.accel.draw(),
@@ -243,12 +233,48 @@ impl Sensors {
         // The biases walk on for the next step.
         self.gyro_bias_radps += self.gyro_walk.draw();
         self.accel_bias_mps2 += self.accel_walk.draw();
-        // The delay line holds at most latency + 1 readings (bounded by MAX_LATENCY_STEPS).
-        self.line.push_back(reading);
+        // The delay line holds at most latency + 1 measurements (bounded by MAX_LATENCY_STEPS).
+        self.line.push_back(taken);
         if self.line.len() as u64 > self.latency_steps + 1 {
             self.line.pop_front();
         }
-        // The oldest held: latency steps old, or the first reading while none is that old.
-        self.line.front().copied().unwrap_or(reading)
     }
+
+    /// The reading the controller gets now: the measurement of `latency` steps ago, or the
+    /// first one while none is that old (`None` before the first measurement).
+    pub fn reading(&self) -> Option<Reading> {
+        let m = self.line.front()?;
+        // The attitude noise is applied here, when a reading is delivered, not at every step:
+        // it is the one costly conversion (Euler → quaternion → Euler).
+        let attitude = if m.attitude_noise_body_rad == Vector3::zeros() {
+            m.attitude
+        } else {
+            let q = m.attitude.q_earth_body()
+                * UnitQuaternion::from_scaled_axis(m.attitude_noise_body_rad);
+            let mut a = EulerZyx::from_q_earth_body(&q);
+            // Yaw near the true (unwrapped) yaw, not wrapped to ±π.
+            a.yaw_rad = m.attitude.yaw_rad + wrap_pi(a.yaw_rad - m.attitude.yaw_rad);
+            a
+        };
+        Some(Reading {
+            state: State {
+                position_earth_m: m.position_earth_m,
+                attitude,
+                velocity_body_mps: m.velocity_body_mps,
+                rates_body_radps: m.rates_body_radps,
+            },
+            specific_force_body_mps2: m.specific_force_body_mps2,
+        })
+    }
+}
+
+/// One step's measurement as taken: the attitude noise kept apart until delivery.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Taken {
+    position_earth_m: Vector3<f64>,
+    attitude: EulerZyx,
+    attitude_noise_body_rad: Vector3<f64>,
+    velocity_body_mps: Vector3<f64>,
+    rates_body_radps: Vector3<f64>,
+    specific_force_body_mps2: Vector3<f64>,
 }

@@ -48,9 +48,8 @@ pub struct Runner<'a, M: Model + ?Sized = dyn Model> {
     next: Option<Throttles>,
     stopped: Option<StopReason>,
     done: bool,
-    /// The sensors, the throttles held before t = 0, and their latest reading.
+    /// The sensors, and the throttles held before t = 0.
     sensors: Option<(Sensors, Throttles)>,
-    reading: Option<Reading>,
 }
 
 impl<'a, M: Model + ?Sized> Runner<'a, M> {
@@ -92,7 +91,6 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             stopped: None,
             done: false,
             sensors: None,
-            reading: None,
         })
     }
 
@@ -104,14 +102,18 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
         self
     }
 
-    /// Takes the sensors' reading at the current step, `held` the throttles of the step that
-    /// led here.
+    /// The sensors measure the current step, `held` the throttles of the step that led here.
     fn read_sensors(&mut self, held: Option<&Throttles>) {
         if let Some((sensors, before)) = self.sensors.as_mut() {
             let throttles = held.unwrap_or(before);
             let force = self.sim.specific_force_body_mps2(throttles);
-            self.reading = Some(sensors.measure(&self.sim.state(), &force));
+            sensors.measure(&self.sim.state(), &force);
         }
+    }
+
+    /// What the sensors deliver now (`None` without sensors).
+    fn reading(&self) -> Option<Reading> {
+        self.sensors.as_ref().and_then(|(s, _)| s.reading())
     }
 
     fn throttles_for(&mut self, k: u64) -> Result<Throttles, RunError> {
@@ -126,9 +128,10 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             } => {
                 if k.is_multiple_of(self.ctrl_every) {
                     let t_s = time_of(k, sim.dt_s());
+                    let reading = self.sensors.as_ref().and_then(|(s, _)| s.reading());
                     let measured = Measurement {
-                        state: self.reading.map_or_else(|| sim.state(), |r| r.state),
-                        specific_force_body_mps2: self.reading.map(|r| r.specific_force_body_mps2),
+                        state: reading.map_or_else(|| sim.state(), |r| r.state),
+                        specific_force_body_mps2: reading.map(|r| r.specific_force_body_mps2),
                         contact: sim.contact().map(|c| Contact {
                             in_contact: self.touched,
                             ..c
@@ -163,7 +166,7 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             contact: self.sim.contact(),
             wind_earth_mps: self.sim.wind_earth_mps(),
             rotor_speeds_radps: self.sim.rotor_speeds_radps(&throttles),
-            measured: self.reading,
+            measured: self.reading(),
         }
     }
 
