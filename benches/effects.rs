@@ -101,8 +101,10 @@ fn bench_effects(c: &mut Criterion) {
         })
     });
     let s = sim.state();
+    // (A bench left out by a filter never steps: nothing to check.)
     assert!(
-        s.position_earth_m.x > 0.0 && s.position_earth_m.z > 5.0 && tilt(&s) < 0.2,
+        sim.steps() == 0
+            || s.position_earth_m.x > 0.0 && s.position_earth_m.z > 5.0 && tilt(&s) < 0.2,
         "rapier_every_effect is not aloft, blown downwind and nearly level: {s:?}"
     );
 
@@ -180,9 +182,10 @@ fn bench_effects(c: &mut Criterion) {
         })
     });
     let s = sim.state();
-    let reading = last.expect("readings were taken");
+    let reading = last.unwrap_or_default();
     assert!(
-        s.position_earth_m.z > 5.0 && tilt(&s) < 0.2 && (reading.specific_force_body_mps2.z - 9.81).abs() < 2.0,
+        sim.steps() == 0
+            || s.position_earth_m.z > 5.0 && tilt(&s) < 0.2 && (reading.specific_force_body_mps2.z - 9.81).abs() < 2.0,
         "rapier_turbulence_sensors is not aloft and nearly level, or its accelerometer is off: {s:?}, {reading:?}"
     );
 }
