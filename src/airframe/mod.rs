@@ -80,17 +80,6 @@ impl Rotor {
     pub fn has_motor_lag(&self) -> bool {
         self.motor_time_constant_s > 0.0 || self.motor_time_constant_down_s > 0.0
     }
-
-    /// The motor's time constant for a speed `speed_radps` commanded to `command_radps`, s:
-    /// the spin-up one when `command > speed`, the spin-down one otherwise.
-    #[inline]
-    pub fn motor_time_constant_for(&self, speed_radps: f64, command_radps: f64) -> f64 {
-        if command_radps > speed_radps {
-            self.motor_time_constant_s
-        } else {
-            self.motor_time_constant_down_s
-        }
-    }
 }
 
 /// A collision primitive, in URDF conventions (cylinder and capsule along the shape's z).

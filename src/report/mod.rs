@@ -9,6 +9,8 @@ mod metrics;
 mod output;
 #[cfg(feature = "cli")]
 mod plot;
+#[cfg(feature = "cli")]
+mod replay;
 mod summary;
 
 pub use self::csv::{
@@ -20,6 +22,8 @@ pub use metrics::{Metrics, MetricsBuilder, Step};
 pub use output::{OutputSet, ReportError};
 #[cfg(feature = "cli")]
 pub use plot::{png, svg, Figure, ReferencePoint, FIGURE_SIZE};
+#[cfg(feature = "cli")]
+pub use replay::{ReplayFrames, ReplayInfo, REPLAY_FPS};
 pub use summary::{
     contact_table, metrics_table, rotor_table, settling_time_s, summary_markdown, summary_table,
     Comparison, ModelSummary, RunInfo, Settling,

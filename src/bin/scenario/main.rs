@@ -10,7 +10,10 @@ use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use quadsim::models::ModelKind;
-use quadsim::report::{self, CsvColumns, CsvParts, Figure, OutputSet, ReferencePoint, RunInfo};
+use quadsim::report::{
+    self, CsvColumns, CsvParts, Figure, OutputSet, ReferencePoint, ReplayFrames, ReplayInfo,
+    RunInfo,
+};
 use quadsim::scenario::{Hooks, Overrides, Prepared, Scenario, ScenarioError};
 use quadsim::sim::{Decimated, RunError, Sample, SampleSink, Trajectory};
 use std::io::IsTerminal;
@@ -73,6 +76,11 @@ struct LowArgs {
     #[arg(long, value_name = "SECONDS")]
     motor_time_constant: Option<f64>,
 
+    /// Also write DIR/NAME.html: a 3D replay of every model (three.js, one self-contained page
+    /// that works offline; at most 60 frames per simulated second).
+    #[arg(long)]
+    replay: bool,
+
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
@@ -124,6 +132,7 @@ struct HiArgs {
     prepared: Vec<Prepared>,
     out: PathBuf,
     progress: bool,
+    replay: bool,
 }
 
 impl HiArgs {
@@ -158,6 +167,7 @@ impl HiArgs {
             prepared,
             out: low.out,
             progress: !low.quiet && std::io::stderr().is_terminal(),
+            replay: low.replay,
         })
     }
 }
@@ -192,6 +202,7 @@ fn resolve(word: &str, overrides: &Overrides) -> Result<Vec<Scenario>> {
 struct Outputs {
     csv: CsvParts,
     figure: Vec<(ModelKind, Decimated)>,
+    replay: Option<ReplayFrames>,
 }
 
 impl SampleSink for Outputs {
@@ -199,6 +210,9 @@ impl SampleSink for Outputs {
         self.csv.sample(model, sample)?;
         if let Some((_, d)) = self.figure.iter_mut().find(|(m, _)| *m == model) {
             d.sample(model, sample)?;
+        }
+        if let Some(r) = self.replay.as_mut() {
+            r.sample(model, sample)?;
         }
         Ok(())
     }
@@ -287,6 +301,9 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
             },
         )?,
         figure: sc.models.iter().map(|m| (*m, Decimated::new())).collect(),
+        replay: hi
+            .replay
+            .then(|| ReplayFrames::new(&sc.models, sc.run.sample_s)),
     };
     let mut progress = Progress::new(hi.progress, &sc.name);
     let mut on_progress = |f: f64| progress.update(f);
@@ -371,6 +388,23 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
     set.stage_bytes(&names[1], svg.as_bytes())?;
     set.stage_bytes(&names[2], &png)?;
     set.stage_bytes(&names[3], summary.as_bytes())?;
+    let mut replay_note = None;
+    if let Some(frames) = sink.replay.take() {
+        if outcome.airframe.collision.is_empty() {
+            replay_note = Some(format!(
+                "the replay draws the rotors only: airframe {} has no collision shape",
+                sc.airframe
+            ));
+        }
+        let html = frames.into_html(&ReplayInfo {
+            name: &sc.name,
+            description: &sc.description,
+            airframe: &outcome.airframe,
+            ground: sc.ground.is_some(),
+            wind: sc.wind.is_some(),
+        });
+        set.stage_bytes(&format!("{}.html", sc.name), html.as_bytes())?;
+    }
     let paths = set.commit()?;
     let steps = outcome
         .runs
@@ -394,6 +428,9 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
     }
     for w in &outcome.warnings {
         eprintln!("warning: {}: {w}", sc.name);
+    }
+    if let Some(note) = replay_note {
+        eprintln!("note: {}: {note}", sc.name);
     }
     for note in &outcome.notes {
         println!("note: {note}");

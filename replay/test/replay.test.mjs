@@ -1,0 +1,272 @@
+// The replay page in a real browser: Debian's Chromium, headless, driven by playwright-core.
+// Each test makes its page with the release `scenario` binary (`cargo build --release` first;
+// SCENARIO_BIN overrides the path, CHROMIUM the browser) and reads the same run's CSV.
+//
+//   cd replay && npm ci && node --test test/
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync, statSync, mkdirSync, copyFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve, dirname } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = resolve(here, '..', '..');
+const scenarioBin = process.env.SCENARIO_BIN || join(root, 'target', 'release', 'scenario');
+const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
+const work = mkdtempSync(join(tmpdir(), 'quadsim-replay-'));
+
+let browser;
+before(async () => {
+  browser = await chromium.launch({
+    executablePath: chromiumPath,
+    headless: true,
+    // No sandbox as root; no background traffic on a closed network; WebGL in software.
+    args: [
+      '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    ],
+  });
+});
+after(async () => {
+  await browser?.close();
+});
+
+/** Runs `scenario NAME --replay` into a fresh folder; returns the folder and the process. */
+function replay(name, extra = []) {
+  const out = mkdtempSync(join(work, `${name}-`));
+  const p = spawnSync(scenarioBin, [name, '--replay', '--quiet', '--out', out, ...extra], { encoding: 'utf8' });
+  assert.equal(p.status, 0, `scenario ${name} failed: ${p.stderr}`);
+  return { out, html: join(out, `${name}.html`), csv: join(out, `${name}.csv`), stderr: p.stderr };
+}
+
+/** Rows of the CSV by model: arrays of objects of numbers. */
+function readCsv(path) {
+  const [head, ...lines] = readFileSync(path, 'utf8').trim().split('\n');
+  const cols = head.split(',');
+  const byModel = {};
+  for (const line of lines) {
+    const cells = line.split(',');
+    const row = {};
+    cols.forEach((c, i) => { row[c] = c === 'model' ? cells[i] : Number(cells[i]); });
+    (byModel[row.model] ||= []).push(row);
+  }
+  return byModel;
+}
+
+/** q_earth_body [w, x, y, z] of Z-Y-X Euler angles (the CSV's phi, theta, psi). */
+function quatOf(r) {
+  const [cr, sr] = [Math.cos(r.phi / 2), Math.sin(r.phi / 2)];
+  const [cp, sp] = [Math.cos(r.theta / 2), Math.sin(r.theta / 2)];
+  const [cy, sy] = [Math.cos(r.psi / 2), Math.sin(r.psi / 2)];
+  return [
+    cy * cp * cr + sy * sp * sr,
+    cy * cp * sr - sy * sp * cr,
+    cy * sp * cr + sy * cp * sr,
+    sy * cp * cr - cy * sp * sr,
+  ];
+}
+/** Rotation angle between two unit quaternions [w, x, y, z], rad: of a⁻¹ ⊗ b, by atan2 of its
+ * vector and scalar parts (acos of the dot product would lose everything below ~1e-8 rad). */
+function angleBetween(a, b) {
+  const [aw, ax, ay, az] = a;
+  const [bw, bx, by, bz] = b;
+  const w = aw * bw + ax * bx + ay * by + az * bz;
+  const x = aw * bx - ax * bw - ay * bz + az * by;
+  const y = aw * by + ax * bz - ay * bw - az * bx;
+  const z = aw * bz - ax * by + ay * bx - az * bw;
+  return 2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w));
+}
+/** Largest component difference of two quaternions, either sign (q and -q are one attitude). */
+function quatDiff(a, b) {
+  const d = (s) => Math.max(...a.map((v, i) => Math.abs(v - s * b[i])));
+  return Math.min(d(1), d(-1));
+}
+
+/** Opens the page from file://, recording console errors and any request that leaves it. */
+async function open(html) {
+  const page = await browser.newPage({ viewport: { width: 1200, height: 800 } });
+  const errors = [];
+  const requests = [];
+  const self = pathToFileURL(html).href;
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('request', (r) => { if (r.url() !== self && !r.url().startsWith('data:')) requests.push(r.url()); });
+  await page.goto(self);
+  await page.waitForFunction(() => window.quadsimReplay && window.quadsimReplay.ready === true, null, { timeout: 20000 });
+  return { page, errors, requests };
+}
+
+/** Pixel statistics of the drawn canvas: the variance of the luminance, and the share of a
+ * centre box (a fifth of each side) and of the corners that differ from the background. */
+async function pixels(page) {
+  return page.evaluate(() => {
+    const gl = document.querySelector('#view canvas');
+    const c = document.createElement('canvas');
+    c.width = gl.width;
+    c.height = gl.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(gl, 0, 0);
+    const { data, width, height } = ctx.getImageData(0, 0, c.width, c.height);
+    const bg = [0xdf, 0xe7, 0xee];
+    let sum = 0; let sum2 = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const y = 0.299 * data[i] + 0.587 * data[i + 1] + 0.114 * data[i + 2];
+      sum += y; sum2 += y * y;
+    }
+    const n = data.length / 4;
+    const off = (x0, y0, w, h) => {
+      let k = 0; let tot = 0;
+      for (let y = y0; y < y0 + h; y++) for (let x = x0; x < x0 + w; x++) {
+        const i = 4 * (y * width + x);
+        const d = Math.abs(data[i] - bg[0]) + Math.abs(data[i + 1] - bg[1]) + Math.abs(data[i + 2] - bg[2]);
+        if (d > 30) k++;
+        tot++;
+      }
+      return k / tot;
+    };
+    const bw = Math.floor(width / 5); const bh = Math.floor(height / 5);
+    return {
+      variance: sum2 / n - (sum / n) ** 2,
+      centre: off(Math.floor((width - bw) / 2), Math.floor((height - bh) / 2), bw, bh),
+      corner: off(0, height - bh, bw, bh),
+    };
+  });
+}
+
+/** Checks `pose` against the CSV at stored frames (exact) and between them (interpolation). */
+async function checkPoses(page, csv, models) {
+  for (const model of models) {
+    const rows = csv[model];
+    const frames = await page.evaluate((m) => window.quadsimReplay.frameTimes(m), model);
+    const rowAt = new Map(rows.map((r, i) => [r.t, i]));
+    // Stored frames: a quarter apart through the run, and the last. Equal to the CSV to 1e-9.
+    const picks = [0, 1, Math.floor(frames.length / 4), Math.floor(frames.length / 2), frames.length - 1];
+    for (const k of picks) {
+      const t = frames[k];
+      const r = rows[rowAt.get(t)];
+      assert.ok(r, `${model}: frame time ${t} is a CSV sample time`);
+      const pose = await page.evaluate(([m, tt]) => { window.quadsimReplay.seek(tt); return window.quadsimReplay.pose(m); }, [model, t]);
+      const dp = Math.max(...pose.position.map((v, i) => Math.abs(v - [r.x, r.y, r.z][i])));
+      const dq = quatDiff(pose.quaternion, quatOf(r));
+      assert.ok(dp < 1e-9 && dq < 1e-9, `${model} at stored t = ${t}: position off by ${dp} m, quaternion by ${dq}`);
+    }
+    // Between frames: the CSV samples that are not frames. Linear interpolation over a frame
+    // interval h has error at most h²/8 max|f''| (f'' from the CSV's second differences
+    // around it; the bound is doubled for the finite-difference estimate), for the position
+    // and, to first order, for slerp on the attitude (2|q''| is the angular acceleration).
+    let checked = 0;
+    for (let k = 0; k + 1 < frames.length && checked < 40; k += Math.max(1, Math.floor(frames.length / 40))) {
+      const [ta, tb] = [frames[k], frames[k + 1]];
+      const ia = rowAt.get(ta); const ib = rowAt.get(tb);
+      if (ib - ia < 2 || ia < 1 || ib + 1 >= rows.length) continue;
+      const h = tb - ta;
+      let acc = 0; let qacc = 0;
+      for (let i = ia; i <= ib; i++) {
+        const dt1 = rows[i].t - rows[i - 1].t; const dt2 = rows[i + 1].t - rows[i].t;
+        const dt = (dt1 + dt2) / 2;
+        for (const c of ['x', 'y', 'z']) acc = Math.max(acc, Math.abs(rows[i + 1][c] - 2 * rows[i][c] + rows[i - 1][c]) / (dt * dt));
+        const [q0, q1, q2] = [quatOf(rows[i - 1]), quatOf(rows[i]), quatOf(rows[i + 1])];
+        const s1 = Math.sign(q0[0] * q1[0] + q0[1] * q1[1] + q0[2] * q1[2] + q0[3] * q1[3]) || 1;
+        const s2 = Math.sign(q2[0] * q1[0] + q2[1] * q1[1] + q2[2] * q1[2] + q2[3] * q1[3]) || 1;
+        const dd = Math.hypot(...q1.map((v, j) => s2 * q2[j] - 2 * v + s1 * q0[j]));
+        qacc = Math.max(qacc, 2 * dd / (dt * dt));
+      }
+      for (let i = ia + 1; i < ib; i++) {
+        const r = rows[i];
+        const pose = await page.evaluate(([m, tt]) => { window.quadsimReplay.seek(tt); return window.quadsimReplay.pose(m); }, [model, r.t]);
+        const dp = Math.max(...pose.position.map((v, j) => Math.abs(v - [r.x, r.y, r.z][j])));
+        const da = angleBetween(pose.quaternion, quatOf(r));
+        const bound = 2 * (h * h / 8) * acc + 1e-12;
+        const qbound = 2 * (h * h / 8) * qacc + 1e-9;
+        assert.ok(dp <= bound, `${model} at t = ${r.t} between frames: position off by ${dp} m, bound ${bound}`);
+        assert.ok(da <= qbound, `${model} at t = ${r.t} between frames: attitude off by ${da} rad, bound ${qbound}`);
+        checked++;
+      }
+    }
+    assert.ok(checked > 0, `${model}: no sample between frames was checked`);
+  }
+}
+
+test('attitude_impulse: four models replay from file:// with no errors, no requests, and the CSV poses', async () => {
+  const r = replay('attitude_impulse');
+  const size = statSync(r.html).size;
+  console.log(`attitude_impulse.html: ${size} bytes`);
+  assert.ok(size < 2e6, `page of ${size} bytes`);
+  const { page, errors, requests } = await open(r.html);
+  const models = await page.evaluate(() => window.quadsimReplay.models);
+  assert.deepEqual(models, ['rapier', 'full', 'nonlinear', 'linear']);
+  const duration = await page.evaluate(() => window.quadsimReplay.duration);
+  assert.ok(Math.abs(duration - 20) < 1e-9, `duration ${duration}`);
+  await checkPoses(page, readCsv(r.csv), models);
+  // At t = 0 the first vehicle is in the middle of the frame; the sky is in the corner.
+  await page.evaluate(() => window.quadsimReplay.seek(0));
+  const px = await pixels(page);
+  console.log(`attitude_impulse pixels: ${JSON.stringify(px)}`);
+  assert.ok(px.variance > 20, `a blank picture: variance ${px.variance}`);
+  assert.ok(px.centre > 0.05, `no vehicle in the centre: ${px.centre}`);
+  assert.ok(px.corner < 0.05, `the corner is not background: ${px.corner}`);
+  // The picture for the README.
+  await page.evaluate(() => window.quadsimReplay.seek(12));
+  const shots = join(root, 'target', 'replay-screenshots');
+  mkdirSync(shots, { recursive: true });
+  await page.screenshot({ path: join(shots, 'attitude_impulse.png') });
+  assert.deepEqual(errors, [], 'console errors');
+  assert.deepEqual(requests, [], 'requests besides the page');
+  await page.close();
+});
+
+test('drop: the ground scenario replays, with the ground, a touch-down and the CSV poses', async () => {
+  const r = replay('drop');
+  const { page, errors, requests } = await open(r.html);
+  const csv = readCsv(r.csv);
+  // full, nonlinear and linear stop at the ground they do not have; rapier lands.
+  await checkPoses(page, csv, ['rapier', 'full']);
+  const last = csv.rapier[csv.rapier.length - 1];
+  await page.evaluate((t) => window.quadsimReplay.seek(t), last.t);
+  const pose = await page.evaluate(() => window.quadsimReplay.pose('rapier'));
+  assert.ok(Math.abs(pose.position[2] - last.z) < 1e-9, 'rapier rests where the CSV says');
+  const px = await pixels(page);
+  assert.ok(px.variance > 20, `a blank picture: variance ${px.variance}`);
+  assert.deepEqual(errors, [], 'console errors');
+  assert.deepEqual(requests, [], 'requests besides the page');
+  await page.close();
+});
+
+test('an airframe with no collision shape still replays its rotors, and the command says so', async () => {
+  const urdf = readFileSync(join(root, 'models', 'quadrotor.urdf'), 'utf8').replace(/<collision[\s\S]*?<\/collision>/g, '');
+  assert.ok(!urdf.includes('<collision'));
+  const path = join(work, 'no_collision.urdf');
+  writeFileSync(path, urdf);
+  const r = replay('hover', ['--airframe', path, '--duration', '2']);
+  assert.match(r.stderr, /rotors only.*no collision shape/);
+  const { page, errors } = await open(r.html);
+  assert.equal(await page.evaluate(() => window.quadsimReplay.shapeCount()), 0);
+  assert.equal(await page.evaluate(() => window.quadsimReplay.rotorCount()), 4);
+  await page.evaluate(() => window.quadsimReplay.seek(0));
+  const px = await pixels(page);
+  assert.ok(px.centre > 0.02, `no rotors drawn in the centre: ${px.centre}`);
+  assert.deepEqual(errors, [], 'console errors');
+  await page.close();
+});
+
+test('takeoff_hover_land: the page stays small', async () => {
+  const r = replay('takeoff_hover_land');
+  const size = statSync(r.html).size;
+  console.log(`takeoff_hover_land.html: ${size} bytes`);
+  assert.ok(size < 2e6, `page of ${size} bytes`);
+  const { page, errors } = await open(r.html);
+  assert.deepEqual(errors, [], 'console errors');
+  await page.close();
+});
+
+// Keep a copy of the README's picture where the docs expect it when asked to.
+after(() => {
+  if (process.env.QUADSIM_UPDATE_DOCS) {
+    copyFileSync(join(root, 'target', 'replay-screenshots', 'attitude_impulse.png'), join(root, 'docs', 'figures', 'replay_attitude_impulse.png'));
+  }
+});

@@ -1,0 +1,335 @@
+//! The 3D replay: one self-contained HTML page per run, the three.js viewer of `replay/`
+//! (bundled by esbuild, with three.js's licence) inlined beside the run's frames.
+//!
+//! Frames are the run's own samples, every k-th so that there are at most 60 per second of
+//! simulated time (and always the last): their times, positions and attitudes are the CSV's
+//! exactly (float64, base64), the throttles and wind float32. The page draws the airframe from
+//! its collision shapes with the rotor discs at their hubs, each model as its own vehicle.
+
+use crate::airframe::{Airframe, Shape};
+use crate::models::ModelKind;
+use crate::sim::{RunError, Sample, SampleSink};
+use base64::Engine;
+use serde_json::{json, Value};
+
+/// The viewer, built from `replay/src/replay.js` by `npm run build` in `replay/`.
+const BUNDLE: &str = include_str!("../../replay/dist/replay.bundle.js");
+/// three.js's licence, which the page carries with the bundle.
+const THREE_LICENSE: &str = include_str!("../../replay/dist/three-LICENSE");
+
+/// At most this many frames per second of simulated time.
+pub const REPLAY_FPS: f64 = 60.0;
+
+/// Each model's colour, as in the figures.
+fn colour(model: ModelKind) -> &'static str {
+    match model {
+        ModelKind::Rapier => "#e66101",
+        ModelKind::Full => "#202020",
+        ModelKind::Nonlinear => "#1f78b4",
+        ModelKind::Linear => "#d7191c",
+    }
+}
+
+/// One model's frames as they come.
+#[derive(Debug, Default)]
+struct Track {
+    count: u64,
+    times: Vec<f64>,
+    pose: Vec<f64>,
+    throttles: Vec<f32>,
+    contact: Vec<u8>,
+    wind: Vec<f32>,
+    has_contact: bool,
+    pending: Option<Sample>,
+    touchdown: Option<(f64, [f64; 3])>,
+    was_in_contact: Option<bool>,
+}
+
+impl Track {
+    fn push(&mut self, s: &Sample) {
+        let q = s.state.attitude.q_earth_body();
+        let p = s.state.position_earth_m;
+        self.times.push(s.t_s);
+        self.pose.extend([p.x, p.y, p.z, q.w, q.i, q.j, q.k]);
+        self.throttles.extend(s.throttles.map(|d| d as f32));
+        self.contact
+            .push(u8::from(s.contact.is_some_and(|c| c.in_contact)));
+        self.wind.extend(s.wind_earth_mps.iter().map(|w| *w as f32));
+    }
+}
+
+/// A [`SampleSink`] that keeps the frames of the replay: every `stride`-th sample of each
+/// model, and its last.
+#[derive(Debug)]
+pub struct ReplayFrames {
+    stride: u64,
+    tracks: Vec<(ModelKind, Track)>,
+}
+
+impl ReplayFrames {
+    /// Frames for `models` sampled every `sample_s`: a stride of `ceil(1 / (60 sample_s))`.
+    pub fn new(models: &[ModelKind], sample_s: f64) -> Self {
+        let per_frame = (1.0 / (REPLAY_FPS * sample_s)).ceil();
+        let stride = if per_frame.is_finite() && per_frame >= 1.0 {
+            per_frame.min(1e9) as u64
+        } else {
+            1
+        };
+        Self {
+            stride,
+            tracks: models.iter().map(|m| (*m, Track::default())).collect(),
+        }
+    }
+
+    /// Samples between frames.
+    pub fn stride(&self) -> u64 {
+        self.stride
+    }
+}
+
+impl SampleSink for ReplayFrames {
+    fn sample(&mut self, model: ModelKind, s: &Sample) -> Result<(), RunError> {
+        let stride = self.stride;
+        let Some((_, t)) = self.tracks.iter_mut().find(|(m, _)| *m == model) else {
+            return Ok(());
+        };
+        if let Some(c) = s.contact {
+            t.has_contact = true;
+            // A landing: contact after a sample without (touch-down markers).
+            if c.in_contact && t.was_in_contact == Some(false) && t.touchdown.is_none() {
+                let p = s.state.position_earth_m;
+                t.touchdown = Some((s.t_s, [p.x, p.y, p.z]));
+            }
+            t.was_in_contact = Some(c.in_contact);
+        }
+        if t.count.is_multiple_of(stride) {
+            t.push(s);
+            t.pending = None;
+        } else {
+            t.pending = Some(*s);
+        }
+        t.count += 1;
+        Ok(())
+    }
+}
+
+/// What the page shows besides the frames.
+#[derive(Debug, Clone, Copy)]
+pub struct ReplayInfo<'a> {
+    /// Scenario name.
+    pub name: &'a str,
+    /// Its one-line description.
+    pub description: &'a str,
+    /// The airframe drawn.
+    pub airframe: &'a Airframe,
+    /// A ground plane at z = 0.
+    pub ground: bool,
+    /// The run has wind.
+    pub wind: bool,
+}
+
+fn b64<T: Copy, const N: usize>(values: &[T], to_bytes: impl Fn(T) -> [u8; N]) -> String {
+    let mut bytes = Vec::new();
+    for v in values {
+        bytes.extend(to_bytes(*v));
+    }
+    base64::engine::general_purpose::STANDARD.encode(bytes)
+}
+
+/// `text` safe inside HTML element content.
+fn html_escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The airframe as the page draws it: shapes and rotors relative to the centre of mass, body
+/// axes.
+fn airframe_json(af: &Airframe) -> Value {
+    let shapes: Vec<Value> = af
+        .collision
+        .iter()
+        .map(|c| {
+            let p = c.pose_base.translation.vector - af.com_base_m;
+            let q = c.pose_base.rotation;
+            let mut v = match c.shape {
+                Shape::Box { size_m } => {
+                    json!({"kind": "box", "size": [size_m.x, size_m.y, size_m.z]})
+                }
+                Shape::Sphere { radius_m } => json!({"kind": "sphere", "radius": radius_m}),
+                Shape::Cylinder { radius_m, length_m } => {
+                    json!({"kind": "cylinder", "radius": radius_m, "length": length_m})
+                }
+                Shape::Capsule { radius_m, length_m } => {
+                    json!({"kind": "capsule", "radius": radius_m, "length": length_m})
+                }
+            };
+            v["position"] = json!([p.x, p.y, p.z]);
+            v["quaternion"] = json!([q.w, q.i, q.j, q.k]);
+            v
+        })
+        .collect();
+    let rotors: Vec<Value> = af
+        .rotors
+        .iter()
+        .map(|r| {
+            let p = r.position_body_m;
+            json!({
+                "position": [p.x, p.y, p.z],
+                "radius": r.radius_m.unwrap_or(0.0),
+                "spin": if r.yaw_sign > 0.0 { "cw" } else { "ccw" },
+            })
+        })
+        .collect();
+    json!({
+        "name": af.name,
+        "shapes": shapes,
+        "rotors": rotors,
+        "no_collision": af.collision.is_empty(),
+    })
+}
+
+impl ReplayFrames {
+    /// The page: the frames of every model, the airframe, and the viewer.
+    pub fn into_html(self, info: &ReplayInfo<'_>) -> String {
+        let mut models = Vec::new();
+        for (kind, mut t) in self.tracks {
+            if let Some(last) = t.pending.take() {
+                t.push(&last);
+            }
+            if t.times.is_empty() {
+                continue;
+            }
+            models.push(json!({
+                "name": kind.name(),
+                "color": colour(kind),
+                "times_b64": b64(&t.times, f64::to_le_bytes),
+                "pose_b64": b64(&t.pose, f64::to_le_bytes),
+                "throttles_b64": b64(&t.throttles, f32::to_le_bytes),
+                "contact_b64": t.has_contact.then(|| b64(&t.contact, |v: u8| [v])),
+                "wind_b64": info.wind.then(|| b64(&t.wind, f32::to_le_bytes)),
+                "touchdown": t.touchdown.map(|(t_s, p)| json!({"t_s": t_s, "position": p})),
+            }));
+        }
+        let data = json!({
+            "format": 1,
+            "scenario": info.name,
+            "description": info.description,
+            "ground": info.ground,
+            "airframe": airframe_json(info.airframe),
+            "models": models,
+        });
+        // Inside <script>: no "</script>" can appear once every '<' is escaped (JSON strings
+        // allow \u003c; nothing else in the JSON has a '<').
+        let data = data.to_string().replace('<', "\\u003c");
+        let title = if info.description.is_empty() {
+            info.name.to_string()
+        } else {
+            format!("{}: {}", info.name, info.description)
+        };
+        let licence = THREE_LICENSE.replace("*/", "* /");
+        let bundle = BUNDLE.replace("</script", "<\\/script");
+        format!(
+            r#"<!doctype html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{name} · quadsim replay</title>
+<style>{CSS}</style>
+</head>
+<body>
+<div id="view"></div>
+<pre id="hud"></pre>
+<div id="legend"><div class="title">{title}</div></div>
+<div id="bar">
+<button id="play" title="play or pause (space)">play</button>
+<input id="slider" type="range" min="0" max="1000" value="0" title="time">
+<span id="clock"></span>
+<label title="playback speed (+ and -)">speed <select id="speed"><option value="0.1">0.1x</option><option value="0.25">0.25x</option><option value="0.5">0.5x</option><option value="1" selected>1x</option><option value="2">2x</option><option value="5">5x</option><option value="10">10x</option></select></label>
+<label title="the camera follows the selected model (f)"><input id="follow" type="checkbox" checked> follow</label>
+<span class="keys">space play/pause · ←/→ frame · +/− speed · f follow · 1-4 model · r restart · drag to orbit, wheel to zoom</span>
+</div>
+<script id="quadsim-data" type="application/json">{data}</script>
+<script>
+/* The viewer of quadsim (replay/src/replay.js), bundled with three.js 0.187.0 from npm.
+three.js licence:
+{licence}*/
+{bundle}</script>
+</body>
+</html>
+"#,
+            name = html_escape(info.name),
+            title = html_escape(&title),
+        )
+    }
+}
+
+const CSS: &str = "html,body{margin:0;height:100%;overflow:hidden;font:13px/1.35 system-ui,sans-serif;background:#dfe7ee}\
+#view{position:absolute;inset:0 0 44px 0}\
+#hud{position:absolute;left:10px;top:8px;margin:0;padding:6px 9px;background:rgba(255,255,255,.82);border-radius:4px;font:12px/1.4 ui-monospace,monospace;white-space:pre}\
+#legend{position:absolute;right:10px;top:8px;max-width:40%;padding:6px 9px;background:rgba(255,255,255,.82);border-radius:4px}\
+#legend .title{font-weight:600;margin-bottom:4px}\
+#legend .model{display:inline-flex;align-items:center;gap:5px;margin:2px 6px 2px 0;border:1px solid #bbb;background:#fff;border-radius:3px;padding:1px 6px;cursor:pointer}\
+#legend .model.on{border-color:#333;font-weight:600}\
+#legend .swatch{width:14px;height:4px;display:inline-block}\
+#legend .note{color:#a00;margin-top:4px}\
+#bar{position:absolute;left:0;right:0;bottom:0;height:44px;display:flex;align-items:center;gap:10px;padding:0 10px;background:#f7f9fb;border-top:1px solid #ccd}\
+#slider{flex:1}\
+#bar .keys{color:#667;font-size:11px}";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::State;
+
+    fn sample(t_s: f64) -> Sample {
+        Sample {
+            t_s,
+            state: State::at_rest(nalgebra::Vector3::new(t_s, 0.0, 10.0)),
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn frames_are_every_kth_sample_and_the_last_at_most_60_per_second() {
+        // Samples every 10 ms: 100 per second, so every 2nd (50 per second); 1 ms: every 17th.
+        assert_eq!(ReplayFrames::new(&[ModelKind::Full], 0.01).stride(), 2);
+        assert_eq!(ReplayFrames::new(&[ModelKind::Full], 0.001).stride(), 17);
+        assert_eq!(ReplayFrames::new(&[ModelKind::Full], 0.1).stride(), 1);
+        let mut r = ReplayFrames::new(&[ModelKind::Full], 0.01);
+        for k in 0..=7 {
+            assert!(r.sample(ModelKind::Full, &sample(k as f64 * 0.01)).is_ok());
+        }
+        let (_, t) = &mut r.tracks[0];
+        if let Some(last) = t.pending.take() {
+            t.push(&last);
+        }
+        assert_eq!(t.times, vec![0.0, 0.02, 0.04, 0.06, 0.07]);
+        // The pose is the state's: x equals the time here, exactly.
+        assert_eq!(t.pose[7 * 4], 0.07);
+    }
+
+    #[test]
+    fn no_text_of_the_run_can_close_the_script_or_inject_markup(
+    ) -> Result<(), Box<dyn std::error::Error>> {
+        let af = Airframe::from_urdf(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/quadrotor.urdf"),
+        )?;
+        let mut r = ReplayFrames::new(&[ModelKind::Full], 0.01);
+        assert!(r.sample(ModelKind::Full, &sample(0.0)).is_ok());
+        let html = r.into_html(&ReplayInfo {
+            name: "x",
+            description: "</script><script>alert(1)</script> & <b>",
+            airframe: &af,
+            ground: false,
+            wind: false,
+        });
+        // Exactly the page's own two scripts open and close; the description is escaped.
+        assert_eq!(html.matches("<script").count(), 2);
+        assert_eq!(html.matches("</script>").count(), 2);
+        assert!(html.contains("&lt;/script&gt;&lt;script&gt;alert(1)"));
+        Ok(())
+    }
+}
