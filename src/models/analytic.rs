@@ -19,7 +19,7 @@ pub struct StepInput {
 }
 
 /// An analytic model: an [`OdeSystem`] whose vector maps to and from [`State`].
-pub trait Analytic: OdeSystem<Input = StepInput> + Send {
+pub trait Analytic: OdeSystem<Input = StepInput> + Send + Sync {
     /// Which model this is.
     fn kind(&self) -> ModelKind;
     /// The wind at `t_s`, earth frame, m/s (default none).
@@ -74,7 +74,7 @@ impl<S: Analytic> Integrated<S> {
 
 impl<S: Analytic> Model for Integrated<S>
 where
-    S::Vector: Send,
+    S::Vector: Send + Sync,
 {
     fn kind(&self) -> ModelKind {
         self.system.kind()

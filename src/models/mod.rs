@@ -59,7 +59,7 @@ pub struct ContactStats {
 }
 
 /// A quadrotor model that can be stepped. `Send`, so that runs can go to other threads.
-pub trait Model: Send {
+pub trait Model: Send + Sync {
     /// Which model this is.
     fn kind(&self) -> ModelKind;
     /// The current state.
@@ -225,7 +225,7 @@ pub fn build_in(
         initial: &State,
     ) -> Box<dyn Model>
     where
-        S::Vector: Send,
+        S::Vector: Send + Sync,
     {
         match lag {
             Some(m) => Box::new(Integrated::new(WithMotors::new(system, m, start), initial)),

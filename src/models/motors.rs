@@ -257,7 +257,7 @@ impl<S: Analytic> OdeSystem for WithMotors<S> {
 
 impl<S: Analytic> Analytic for WithMotors<S>
 where
-    S::Vector: Send,
+    S::Vector: Send + Sync,
 {
     fn kind(&self) -> ModelKind {
         self.body.kind()

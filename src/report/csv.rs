@@ -59,6 +59,56 @@ pub struct CsvColumns {
 
 use crate::text::format_number;
 
+impl CsvColumns {
+    /// The header, `model` first, in the CSV's order.
+    pub fn header(&self) -> Vec<&'static str> {
+        let mut header: Vec<&str> = CSV_HEADER.to_vec();
+        if self.contact {
+            header.extend(CSV_CONTACT_HEADER);
+        }
+        if self.wind {
+            header.extend(CSV_WIND_HEADER);
+        }
+        if self.rotor_speeds {
+            header.extend(CSV_ROTOR_SPEED_HEADER);
+        }
+        if self.measured {
+            header.extend(CSV_MEASURED_HEADER);
+        }
+        header
+    }
+
+    /// One sample's numbers in the order of [`CsvColumns::header`] after `model` (`t` first);
+    /// what the CSV leaves empty is NaN, `in_contact` is 0 or 1.
+    pub fn values(&self, s: &Sample) -> Vec<f64> {
+        let mut out = vec![s.t_s];
+        out.extend(s.state.to_vector().iter());
+        out.extend(s.throttles);
+        if self.contact {
+            match s.contact {
+                Some(c) => out.extend([f64::from(u8::from(c.in_contact)), c.normal_force_n]),
+                None => out.extend([f64::NAN; 2]),
+            }
+        }
+        if self.wind {
+            out.extend(s.wind_earth_mps.iter());
+        }
+        if self.rotor_speeds {
+            out.extend(s.rotor_speeds_radps.unwrap_or([f64::NAN; 4]));
+        }
+        if self.measured {
+            match &s.measured {
+                Some(m) => {
+                    out.extend(m.state.to_vector().iter());
+                    out.extend(m.specific_force_body_mps2.iter());
+                }
+                None => out.extend([f64::NAN; 15]),
+            }
+        }
+        out
+    }
+}
+
 /// One row of the CSV for `model` at `s`.
 fn row(model: ModelKind, s: &Sample, columns: CsvColumns, out: &mut Vec<String>) {
     out.clear();
@@ -139,19 +189,7 @@ impl CsvParts {
             .tempfile_in(dir)
             .map_err(io)?;
         let mut w = BufWriter::new(out);
-        let mut header: Vec<&str> = CSV_HEADER.to_vec();
-        if self.columns.contact {
-            header.extend(CSV_CONTACT_HEADER);
-        }
-        if self.columns.wind {
-            header.extend(CSV_WIND_HEADER);
-        }
-        if self.columns.rotor_speeds {
-            header.extend(CSV_ROTOR_SPEED_HEADER);
-        }
-        if self.columns.measured {
-            header.extend(CSV_MEASURED_HEADER);
-        }
+        let header = self.columns.header();
         writeln!(w, "{}", header.join(",")).map_err(io)?;
         for (_, part) in self.parts {
             let mut f = part

@@ -545,3 +545,27 @@ impl Prepared {
         })
     }
 }
+
+/// The CSV columns of `scenario` run on `airframe`.
+fn csv_columns(scenario: &Scenario, airframe: &Airframe) -> crate::report::CsvColumns {
+    crate::report::CsvColumns {
+        contact: scenario.ground.is_some(),
+        wind: scenario.wind.is_some(),
+        rotor_speeds: airframe.steady_speeds_radps(&[0.0; 4]).is_some(),
+        measured: scenario.sensors.is_some(),
+    }
+}
+
+impl Prepared {
+    /// The columns of this run's CSV.
+    pub fn csv_columns(&self) -> crate::report::CsvColumns {
+        csv_columns(&self.scenario, &self.airframe)
+    }
+}
+
+impl Outcome {
+    /// The columns of this run's CSV.
+    pub fn csv_columns(&self) -> crate::report::CsvColumns {
+        csv_columns(&self.scenario, &self.airframe)
+    }
+}

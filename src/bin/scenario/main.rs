@@ -11,8 +11,7 @@ use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use quadsim::models::ModelKind;
 use quadsim::report::{
-    self, CsvColumns, CsvParts, Figure, OutputSet, ReferencePoint, ReplayFrames, ReplayInfo,
-    RunInfo,
+    self, CsvParts, Figure, OutputSet, ReferencePoint, ReplayFrames, ReplayInfo, RunInfo,
 };
 use quadsim::scenario::{Hooks, Overrides, Prepared, Scenario, ScenarioError};
 use quadsim::sim::{Decimated, RunError, Sample, SampleSink, Trajectory};
@@ -290,16 +289,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
     let sc = &p.scenario;
     let mut set = OutputSet::new(&hi.out)?;
     let mut sink = Outputs {
-        csv: CsvParts::new(
-            set.dir(),
-            &sc.models,
-            CsvColumns {
-                contact: sc.ground.is_some(),
-                wind: sc.wind.is_some(),
-                rotor_speeds: p.airframe.steady_speeds_radps(&[0.0; 4]).is_some(),
-                measured: sc.sensors.is_some(),
-            },
-        )?,
+        csv: CsvParts::new(set.dir(), &sc.models, p.csv_columns())?,
         figure: sc.models.iter().map(|m| (*m, Decimated::new())).collect(),
         replay: hi
             .replay

@@ -1,0 +1,191 @@
+"""Gymnasium environments: gym-pybullet-drones' ``HoverAviary`` task on quadsim's models.
+
+``gymnasium.make("quadsim/Hover-v0", model="full")`` (or ``HoverEnv(...)``) takes HoverAviary's
+keyword arguments where they mean the same (``pyb_freq=240``, ``ctrl_freq=30``, ``obs="kin"``,
+``act="rpm"``; ``initial_xyzs``, ``initial_rpys``) plus ``model`` ('rapier' by default, or
+'full', 'nonlinear', 'linear'), ``airframe`` (a URDF path; default gym-pybullet-drones' cf2x
+from ``../shared``) and ``ground`` (default: a ground plane for rapier, none for the others).
+Observations, action bounds, reward, termination and truncation are HoverAviary's; the
+stepping runs in Rust (``HoverCore``), one call per environment step.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Optional
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+
+from ._quadsim import Airframe, HoverBatch, HoverCore
+
+_ACTS = ("rpm", "one_d_rpm", "throttle")
+
+
+def default_airframe() -> str:
+    """gym-pybullet-drones' cf2x, from the project's ``shared/urdf`` (``QUADSIM_CF2X`` overrides)."""
+    env = os.environ.get("QUADSIM_CF2X")
+    if env:
+        return env
+    here = Path(__file__).resolve()
+    for parent in [*here.parents, *Path.cwd().resolve().parents, Path.cwd().resolve()]:
+        candidate = parent / "shared" / "urdf" / "gym-pybullet-drones" / "cf2x.urdf"
+        if candidate.exists():
+            return str(candidate)
+    raise FileNotFoundError(
+        "cf2x.urdf not found in a shared/urdf/gym-pybullet-drones above the package or the "
+        "current folder; "
+        "pass airframe=PATH or set QUADSIM_CF2X"
+    )
+
+
+def _act_name(act: Any) -> str:
+    # HoverAviary's ActionType enum values are these strings; accept the enum too.
+    name = getattr(act, "value", act)
+    if name not in _ACTS:
+        raise ValueError(f"unknown act {act!r}; known: {', '.join(_ACTS)}")
+    return name
+
+
+def _obs_name(obs: Any) -> str:
+    name = getattr(obs, "value", obs)
+    if name != "kin":
+        raise ValueError(f"obs {obs!r} is not supported: quadsim offers the kinematic observation 'kin'")
+    return name
+
+
+def _spaces(core_obs: int, act: str, act_size: int, buffer: int):
+    lo = np.full((1, 12), -np.inf, dtype=np.float32)
+    lo[0, 2] = 0.0
+    hi = np.full((1, 12), np.inf, dtype=np.float32)
+    a_lo, a_hi = (0.0, 1.0) if act == "throttle" else (-1.0, 1.0)
+    lo = np.hstack([lo, np.full((1, buffer * act_size), a_lo, dtype=np.float32)])
+    hi = np.hstack([hi, np.full((1, buffer * act_size), a_hi, dtype=np.float32)])
+    assert lo.shape[1] == core_obs
+    obs_space = spaces.Box(low=lo, high=hi, dtype=np.float32)
+    act_space = spaces.Box(
+        low=np.full((1, act_size), a_lo, dtype=np.float32),
+        high=np.full((1, act_size), a_hi, dtype=np.float32),
+        dtype=np.float32,
+    )
+    return obs_space, act_space
+
+
+class HoverEnv(gymnasium.Env):
+    """Hover at (0, 0, 1) from a start on the ground: HoverAviary's task, shapes and reward."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(
+        self,
+        model: str = "rapier",
+        airframe: Optional[str] = None,
+        ground: Optional[bool] = None,
+        pyb_freq: int = 240,
+        ctrl_freq: int = 30,
+        obs: Any = "kin",
+        act: Any = "rpm",
+        initial_xyzs: Optional[Any] = None,
+        initial_rpys: Optional[Any] = None,
+        initial_xyz_noise_m: float = 0.0,
+    ):
+        super().__init__()
+        _obs_name(obs)
+        self.act_type = _act_name(act)
+        self.airframe = Airframe.from_urdf(airframe or default_airframe())
+        xyz = None if initial_xyzs is None else [float(v) for v in np.asarray(initial_xyzs, dtype=float).reshape(-1)[:3]]
+        rpy = None if initial_rpys is None else [float(v) for v in np.asarray(initial_rpys, dtype=float).reshape(-1)[:3]]
+        self._core = HoverCore(
+            model, self.airframe, ground, self.act_type, int(pyb_freq), int(ctrl_freq), xyz, rpy, float(initial_xyz_noise_m)
+        )
+        self.observation_space, self.action_space = _spaces(
+            self._core.obs_size, self.act_type, self._core.act_size, int(ctrl_freq) // 2
+        )
+        self.model_kind = model
+
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        super().reset(seed=seed)
+        # The start's noise (initial_xyz_noise_m) comes from a ChaCha8 stream seeded here.
+        core_seed = None if seed is None else int(seed)
+        if core_seed is None and not getattr(self, "_seeded", False):
+            core_seed = int(self.np_random.integers(0, 2**63 - 1))
+        self._seeded = True
+        obs = self._core.reset(core_seed)
+        return obs.reshape(1, -1), {}
+
+    def step(self, action):
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        obs, reward, terminated, truncated = self._core.step(a)
+        return obs.reshape(1, -1), float(reward), bool(terminated), bool(truncated), {}
+
+    @property
+    def state(self) -> np.ndarray:
+        """The model's state (12,): x y z phi theta psi u v w p q r."""
+        return self._core.state
+
+
+class HoverVectorEnv(gymnasium.vector.VectorEnv):
+    """``num_envs`` copies of :class:`HoverEnv` stepped in Rust in one call (in parallel, the
+    GIL released), each auto-reset on the step after its episode ends (next-step mode).
+    Environment ``i`` is seeded with ``seed + i``."""
+
+    metadata = {"autoreset_mode": gymnasium.vector.AutoresetMode.NEXT_STEP}
+
+    def __init__(
+        self,
+        num_envs: int,
+        model: str = "rapier",
+        airframe: Optional[str] = None,
+        ground: Optional[bool] = None,
+        pyb_freq: int = 240,
+        ctrl_freq: int = 30,
+        obs: Any = "kin",
+        act: Any = "rpm",
+        initial_xyzs: Optional[Any] = None,
+        initial_rpys: Optional[Any] = None,
+        initial_xyz_noise_m: float = 0.0,
+        threads: Optional[int] = None,
+    ):
+        _obs_name(obs)
+        self.act_type = _act_name(act)
+        self.airframe = Airframe.from_urdf(airframe or default_airframe())
+        xyz = None if initial_xyzs is None else [float(v) for v in np.asarray(initial_xyzs, dtype=float).reshape(-1)[:3]]
+        rpy = None if initial_rpys is None else [float(v) for v in np.asarray(initial_rpys, dtype=float).reshape(-1)[:3]]
+        self._batch = HoverBatch(
+            int(num_envs), model, self.airframe, ground, self.act_type, int(pyb_freq), int(ctrl_freq),
+            xyz, rpy, float(initial_xyz_noise_m), threads,
+        )
+        self.num_envs = int(num_envs)
+        self.single_observation_space, self.single_action_space = _spaces(
+            self._batch.obs_size, self.act_type, self._batch.act_size, int(ctrl_freq) // 2
+        )
+        self.observation_space = gymnasium.vector.utils.batch_space(self.single_observation_space, self.num_envs)
+        self.action_space = gymnasium.vector.utils.batch_space(self.single_action_space, self.num_envs)
+
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        if seed is None:
+            seed = int(np.random.SeedSequence().generate_state(1, dtype=np.uint64)[0] >> 1)
+        obs = self._batch.reset(int(seed))
+        return obs.reshape(self.num_envs, 1, -1), {}
+
+    def step(self, actions):
+        a = np.asarray(actions, dtype=np.float64).reshape(self.num_envs, -1)
+        obs, rewards, terminated, truncated = self._batch.step(a)
+        return obs.reshape(self.num_envs, 1, -1), rewards, terminated, truncated, {}
+
+    @property
+    def states(self) -> np.ndarray:
+        """Every environment's model state, (num_envs, 12)."""
+        return self._batch.states
+
+
+def register_envs() -> None:
+    """Registers ``quadsim/Hover-v0`` (and its vector form) with Gymnasium."""
+    if "quadsim/Hover-v0" not in gymnasium.registry:
+        gymnasium.register(
+            id="quadsim/Hover-v0",
+            entry_point="quadsim.gym:HoverEnv",
+            vector_entry_point="quadsim.gym:HoverVectorEnv",
+        )

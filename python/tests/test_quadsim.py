@@ -1,0 +1,254 @@
+"""quadsim's Python package against the Rust command and itself: round trips, batches,
+environments, and bad input. Run from the repository root after ``pip install ./python``
+(``.ci/run`` does, in a fresh venv): ``python -m pytest python/tests``."""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+from pathlib import Path
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import quadsim
+from quadsim.gym import HoverEnv, HoverVectorEnv
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENARIO = ROOT / "target" / "release" / "scenario"
+REFERENCE = ROOT / "models" / "quadrotor.urdf"
+STATE = ["x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r"]
+
+
+def cli_csv(tmp_path: Path, *args: str) -> dict:
+    """The scenario command's CSV, per model, columns as float arrays (numbers read back exact)."""
+    subprocess.run([str(SCENARIO), *args, "--quiet", "--out", str(tmp_path)], check=True, capture_output=True)
+    name = args[0]
+    out: dict = {}
+    with open(tmp_path / f"{name}.csv", newline="") as f:
+        for row in csv.DictReader(f):
+            cols = out.setdefault(row["model"], {})
+            for k, v in row.items():
+                if k != "model":
+                    cols.setdefault(k, []).append(float(v) if v != "" else float("nan"))
+    return {m: {k: np.array(v) for k, v in cols.items()} for m, cols in out.items()}
+
+
+@pytest.fixture(scope="module")
+def reference():
+    return quadsim.Airframe.from_urdf(str(REFERENCE))
+
+
+# --- round trips -----------------------------------------------------------------------------
+
+def test_run_scenario_equals_the_command_line_csv_to_the_last_digit(tmp_path):
+    # The CSV prints each number as the shortest decimal that reads back to the same double,
+    # so equality here is bit for bit, every column of every model.
+    py = quadsim.run_scenario("pitch_impulse")
+    cli = cli_csv(tmp_path, "pitch_impulse")
+    assert set(py) == set(cli) == {"rapier", "full", "nonlinear", "linear"}
+    for model in cli:
+        assert list(py[model]) == list(cli[model]), model
+        for col, values in cli[model].items():
+            assert np.array_equal(py[model][col], values), (model, col)
+
+
+def test_linearize_equals_the_rust_a_and_b(tmp_path, reference):
+    # `scenario design lqr` writes the Rust A and B as CSV (shortest round-trip decimals).
+    subprocess.run([str(SCENARIO), "design", "lqr", "--out", str(tmp_path)], check=True, capture_output=True)
+    a, b = quadsim.linearize(reference)
+    a_cli = np.loadtxt(tmp_path / "lqr_A.csv", delimiter=",", skiprows=1)
+    b_cli = np.loadtxt(tmp_path / "lqr_B.csv", delimiter=",", skiprows=1)
+    assert a.shape == (12, 12) and b.shape == (12, 4)
+    assert np.array_equal(a, a_cli) and np.array_equal(b, b_cli)
+    # And the physics: the hand-derived (ẇ, w) = 4 f_w / m = 4 (-0.25) / 1.2 of the model notes.
+    assert a[8, 8] == pytest.approx(4 * -0.25 / 1.2, rel=1e-9)
+
+
+def test_model_step_in_a_python_loop_equals_run_scenario(reference):
+    # pitch_impulse's throttles change only on sample boundaries (10 ms), so holding each
+    # row's throttles for 10 steps of 1 ms reproduces the run; every sample is bit-identical.
+    run = quadsim.run_scenario("pitch_impulse", models=["full", "rapier"], duration_s=6.0)
+    for kind in ["full", "rapier"]:
+        cols = run[kind]
+        m = quadsim.Model(kind, reference, state=np.array([cols[c][0] for c in STATE]))
+        for k in range(len(cols["t"]) - 1):
+            d = np.array([cols[f"delta{i}"][k] for i in range(1, 5)])
+            m.step_n(d, 0.001, 10)
+            want = np.array([cols[c][k + 1] for c in STATE])
+            assert np.array_equal(m.state, want), (kind, cols["t"][k + 1])
+
+
+def test_batch_model_equals_single_models_bit_for_bit_whatever_the_threads(reference):
+    n = 7
+    rng = np.random.default_rng(3)
+    starts = np.zeros((n, 12))
+    starts[:, 2] = 10.0
+    starts[:, 3:6] = rng.uniform(-0.2, 0.2, (n, 3))
+    throttles = rng.uniform(0.3, 0.45, (50, n, 4))
+    for kind in ["full", "rapier"]:
+        singles = [quadsim.Model(kind, reference, state=starts[i]) for i in range(n)]
+        for k in range(50):
+            for i, m in enumerate(singles):
+                m.step(throttles[k, i], 0.001)
+        want = np.array([m.state for m in singles])
+        for threads in [1, 2]:
+            batch = quadsim.BatchModel(n, kind, reference, states=starts, threads=threads)
+            for k in range(50):
+                batch.step(throttles[k], 0.001)
+            assert np.array_equal(batch.states, want), (kind, threads)
+
+
+def test_the_pid_from_python_holds_hover(reference):
+    # The shipped cascaded PID, called every 4 ms from Python, brings a vehicle started 0.5 m
+    # low to 10 m: after 10 s within 1 cm, level within 0.1 degree.
+    pid = quadsim.CascadedPid(reference)
+    m = quadsim.Model("full", reference, state=np.array([0, 0, 9.5, 0, 0, 0, 0, 0, 0, 0, 0, 0.0]))
+    steps = round(pid.period_s / 0.001)
+    for k in range(2500):
+        d = pid.update(k * pid.period_s, m.state, [0.0, 0.0, 10.0], 0.0)
+        m.step_n(d, 0.001, steps)
+    s = m.state
+    assert abs(s[2] - 10.0) < 0.01 and np.degrees(np.abs(s[3:5])).max() < 0.1, s
+
+
+# --- Gymnasium --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("model", ["rapier", "full", "nonlinear", "linear"])
+@pytest.mark.parametrize("act", ["rpm", "one_d_rpm", "throttle"])
+def test_check_env_passes(model, act):
+    env = HoverEnv(model=model, act=act)
+    check_env(env, skip_render_check=True)
+    # HoverAviary's shapes: 12 kinematic numbers and 15 past actions.
+    k = 1 if act == "one_d_rpm" else 4
+    assert env.observation_space.shape == (1, 12 + 15 * k)
+    assert env.action_space.shape == (1, k)
+
+
+def test_make_registers_the_environment():
+    env = gymnasium.make("quadsim/Hover-v0", model="full")
+    obs, info = env.reset(seed=0)
+    assert obs.shape == (1, 72) and obs.dtype == np.float32
+    # HoverAviary's start: the collision cylinder's bottom 0.1 m above the ground (cf2x: its
+    # 25 mm height halved, 0.1125 m), level and at rest.
+    assert obs[0, 2] == pytest.approx(0.1125, abs=1e-6) and np.all(obs[0, 3:12] == 0)
+    # At zero action (hover RPM), the reward is HoverAviary's max(0, 2 - |target - p|⁴).
+    obs, reward, term, trunc, _ = env.step(np.zeros((1, 4), np.float32))
+    d = np.linalg.norm(np.array([0, 0, 1.0]) - obs[0, :3].astype(float))
+    assert reward == pytest.approx(max(0.0, 2 - d**4), rel=1e-6)
+
+
+def test_seeded_resets_reproduce_and_other_seeds_differ():
+    env = HoverEnv(model="full", initial_xyz_noise_m=0.05)
+    a, _ = env.reset(seed=42)
+    b, _ = env.reset(seed=42)
+    c, _ = env.reset(seed=43)
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+    # The noise stays within its bound around HoverAviary's start.
+    assert np.all(np.abs(a[0, :3] - [0, 0, 0.1125]) <= 0.05 + 1e-6)
+
+
+def test_a_vector_env_equals_single_envs_with_autoreset():
+    # N copies in Rust against N HoverEnvs seeded seed + i, reset by hand the step after an
+    # episode ends (next-step auto-reset): identical observations, rewards and flags.
+    n, steps = 5, 120
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-1, 1, (steps, n, 1, 4)).astype(np.float32)
+    venv = HoverVectorEnv(n, model="full", initial_xyz_noise_m=0.02)
+    singles = [HoverEnv(model="full", initial_xyz_noise_m=0.02) for _ in range(n)]
+    vobs, _ = venv.reset(seed=10)
+    sobs = [e.reset(seed=10 + i)[0] for i, e in enumerate(singles)]
+    assert np.array_equal(vobs, np.stack(sobs))
+    done = [False] * n
+    ends = 0
+    for k in range(steps):
+        vobs, vr, vte, vtr, _ = venv.step(actions[k])
+        for i, e in enumerate(singles):
+            if done[i]:
+                o, r, te, tr = e.reset()[0], 0.0, False, False
+            else:
+                o, r, te, tr, _ = e.step(actions[k, i])
+            done[i] = te or tr
+            ends += int(te or tr)
+            assert np.array_equal(vobs[i], o), (k, i)
+            assert vr[i] == r and vte[i] == te and vtr[i] == tr, (k, i)
+    assert ends > 0, "no episode ended: auto-reset was not exercised"
+
+
+# --- bad input ----------------------------------------------------------------------------------
+
+def not_a_panic(excinfo):
+    assert "PanicException" not in type(excinfo.value).__name__, excinfo.value
+
+
+def test_missing_and_malformed_urdfs_raise_clear_errors(tmp_path):
+    with pytest.raises(FileNotFoundError, match="nope.urdf") as e:
+        quadsim.Airframe.from_urdf(str(tmp_path / "nope.urdf"))
+    not_a_panic(e)
+    bad = tmp_path / "bad.urdf"
+    bad.write_text("<robot name='x'><link name='base_link'>")
+    with pytest.raises(quadsim.AirframeInvalid, match="bad.urdf") as e:
+        quadsim.Airframe.from_urdf(str(bad))
+    assert isinstance(e.value, ValueError) and isinstance(e.value, quadsim.QuadsimError)
+
+
+def test_bad_arrays_and_values_raise_clear_errors(reference):
+    m = quadsim.Model("full", reference)
+    cases = [
+        (lambda: m.step(np.zeros(3), 0.001), quadsim.StepError, "4 entries"),
+        (lambda: m.step(np.array([0.4, 0.4, np.nan, 0.4]), 0.001), quadsim.StepError, "finite"),
+        (lambda: m.step(np.array([0.4, 0.4, 1.5, 0.4]), 0.001), quadsim.StepError, r"\[0, 1\]"),
+        (lambda: m.step(np.full(4, 0.4), float("nan")), quadsim.StepError, "dt"),
+        (lambda: m.step(np.full(4, 0.4), -1.0), quadsim.StepError, "dt"),
+        (lambda: m.step(np.full(4, 1, dtype=np.int64), 0.001), TypeError, None),
+        (lambda: m.reset(np.zeros(11)), ValueError, "12 entries"),
+        (lambda: m.reset(np.full(12, np.inf)), ValueError, "finite"),
+        (lambda: quadsim.Model("flying_carpet", reference), ValueError, "unknown model"),
+        (lambda: quadsim.Model("full", reference, ground=True), ValueError, "no ground"),
+        (lambda: quadsim.BatchModel(0, "full", reference), ValueError, "n must be"),
+        (lambda: quadsim.BatchModel(10**9, "full", reference), ValueError, "n must be"),
+        (lambda: quadsim.BatchModel(2, "full", reference).step(np.zeros((3, 4)), 0.001), quadsim.StepError, r"\(2, 4\)"),
+        (lambda: quadsim.BatchModel(2, "full", reference, states=np.zeros((2, 5))), ValueError, r"\(2, 12\)"),
+        (lambda: quadsim.run_scenario("no_such_scenario"), FileNotFoundError, "built-in"),
+        (lambda: quadsim.run_scenario("hover", models=["warp"]), ValueError, "unknown model"),
+        (lambda: quadsim.run_scenario("hover", dt_s=0.003), quadsim.ScenarioInvalid, "sample_s"),
+        (lambda: quadsim.run_scenario("hover", speed=3), TypeError, "unknown override"),
+        (lambda: HoverEnv(model="full", act="warp"), ValueError, "unknown act"),
+        (lambda: HoverEnv(model="full", pyb_freq=100, ctrl_freq=30), ValueError, "multiple"),
+    ]
+    for call, kind, pattern in cases:
+        with pytest.raises(kind, match=pattern) as e:
+            call()
+        not_a_panic(e)
+
+
+def test_stepping_after_the_end_without_reset_raises():
+    env = HoverEnv(model="full")
+    env.reset(seed=0)
+    # Full throttle climbs past z = 2 m: truncated.
+    for _ in range(200):
+        *_, term, trunc, _ = env.step(np.ones((1, 4), np.float32))
+        if term or trunc:
+            break
+    assert trunc
+    with pytest.raises(quadsim.StepError, match="reset") as e:
+        env.step(np.zeros((1, 4), np.float32))
+    not_a_panic(e)
+    env.reset()
+    env.step(np.zeros((1, 4), np.float32))
+    # An out-of-bounds action is refused, not clipped.
+    with pytest.raises(quadsim.StepError, match=r"\[-1, 1\]"):
+        env.step(np.full((1, 4), 2.0, np.float32))
+
+
+def test_a_diverged_model_must_be_reset(reference):
+    m = quadsim.Model("full", reference, state=np.array([0, 0, 10, 0, 0, 0, 0, 0, 0, 1e200, 1e200, 1e200]))
+    with pytest.raises(quadsim.StepError, match="no longer finite"):
+        for _ in range(10):
+            m.step(np.full(4, 0.4), 0.001)
+    with pytest.raises(quadsim.StepError, match="reset"):
+        m.step(np.full(4, 0.4), 0.001)
+    m.reset(np.array([0, 0, 10, 0, 0, 0, 0, 0, 0, 0, 0, 0.0]))
+    m.step(np.full(4, 0.4), 0.001)
