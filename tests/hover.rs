@@ -62,3 +62,36 @@ fn every_model_holds_hover_with_an_offset_centre_of_mass() {
 fn every_model_holds_hover_on_the_gym_dialect_airframe() {
     holds_hover("gym_x.urdf");
 }
+
+#[test]
+fn step_n_is_n_steps_bit_for_bit_on_every_model() {
+    // Model::step_n may skip reporting the state between its steps, never the dynamics: after
+    // 8 steps of 1/240 s (HoverAviary's physics per control step) from a tumbling start, the
+    // state equals 8 calls of step exactly, on all four models, with motor lag too.
+    let mut start = common::paper_start();
+    start.rates_body_radps = nalgebra::Vector3::new(0.3, -0.2, 0.5);
+    start.attitude.roll_rad = 0.1;
+    let d = [0.4, 0.35, 0.38, 0.36];
+    let dt = 1.0 / 240.0;
+    let mut lagged = common::reference();
+    for r in &mut lagged.rotors {
+        r.max_speed_radps = Some(1000.0);
+        r.motor_time_constant_s = 0.03;
+        r.motor_time_constant_down_s = 0.03;
+    }
+    for af in [common::reference(), lagged] {
+        for kind in quadsim::models::ModelKind::ALL {
+            let mut a = quadsim::models::build(kind, &af, &start);
+            let mut b = quadsim::models::build(kind, &af, &start);
+            for round in 0..5 {
+                let t0 = round as f64 * 8.0 * dt;
+                for k in 0..8 {
+                    a.step(t0 + k as f64 * dt, &d, dt);
+                }
+                b.step_n(t0, &d, dt, 8);
+                assert_eq!(a.state(), b.state(), "{kind}, round {round}");
+                assert_eq!(a.rotor_speeds_radps(&d), b.rotor_speeds_radps(&d));
+            }
+        }
+    }
+}

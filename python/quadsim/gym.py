@@ -116,9 +116,8 @@ class HoverEnv(gymnasium.Env):
         return obs.reshape(1, -1), {}
 
     def step(self, action):
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        obs, reward, terminated, truncated = self._core.step(a)
-        return obs.reshape(1, -1), float(reward), bool(terminated), bool(truncated), {}
+        # One call into Rust: the action checked, the physics steps, observation, reward, flags.
+        return self._core.step_env(np.asarray(action))
 
     @property
     def state(self) -> np.ndarray:

@@ -153,10 +153,8 @@ impl Core {
             self.buffer.pop_front();
         }
         let t0 = self.step_counter as f64 * self.dt_s;
-        for k in 0..self.physics_per_step {
-            self.model
-                .step(t0 + k as f64 * self.dt_s, &throttles, self.dt_s);
-        }
+        self.model
+            .step_n(t0, &throttles, self.dt_s, self.physics_per_step);
         let s = self.model.state();
         if !s.is_finite() {
             self.done = true;
@@ -208,7 +206,11 @@ impl Settings {
     ) -> PyResult<Self> {
         let kind = kind_of(kind)?;
         let act = Act::parse(act)?;
-        if ctrl_freq == 0 || pyb_freq == 0 || !pyb_freq.is_multiple_of(ctrl_freq) || pyb_freq > 100_000 {
+        if ctrl_freq == 0
+            || pyb_freq == 0
+            || !pyb_freq.is_multiple_of(ctrl_freq)
+            || pyb_freq > 100_000
+        {
             return Err(PyValueError::new_err(format!(
                 "pyb_freq ({pyb_freq}) must be a multiple of ctrl_freq ({ctrl_freq}), both > 0, pyb_freq at most 100000"
             )));
@@ -359,6 +361,54 @@ impl HoverCore {
         check_action(self.core.act, a).map_err(StepError::new_err)?;
         let (obs, r, term, trunc) = self.core.step(a).map_err(StepError::new_err)?;
         Ok((obs.to_pyarray(py), r, term, trunc))
+    }
+
+    /// Gymnasium's step in one call: `action` any float32 or float64 array of `act_size`
+    /// numbers; returns `(obs (1, obs_size), reward, terminated, truncated, {})`.
+    #[allow(clippy::type_complexity)]
+    fn step_env<'py>(
+        &mut self,
+        py: Python<'py>,
+        action: &Bound<'py, PyAny>,
+    ) -> PyResult<(
+        Bound<'py, PyArray2<f32>>,
+        f64,
+        bool,
+        bool,
+        Bound<'py, pyo3::types::PyDict>,
+    )> {
+        let mut a = [0.0f64; 4];
+        let k = self.core.act.size();
+        let n = if let Ok(x) = action.extract::<numpy::PyReadonlyArrayDyn<'py, f32>>() {
+            let s = x.as_slice()?;
+            for (d, v) in a.iter_mut().zip(s) {
+                *d = f64::from(*v);
+            }
+            s.len()
+        } else {
+            let x = action
+                .extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()
+                .map_err(|_| {
+                    StepError::new_err(format!(
+                        "an action is a float32 or float64 array of {k} numbers"
+                    ))
+                })?;
+            let s = x.as_slice()?;
+            for (d, v) in a.iter_mut().zip(s) {
+                *d = *v;
+            }
+            s.len()
+        };
+        if n != k {
+            return Err(StepError::new_err(format!(
+                "an action has {k} numbers, got {n}"
+            )));
+        }
+        check_action(self.core.act, &a[..k]).map_err(StepError::new_err)?;
+        let (obs, r, term, trunc) = self.core.step(&a[..k]).map_err(StepError::new_err)?;
+        let len = obs.len();
+        let obs = PyArray1::from_vec(py, obs).reshape([1, len])?;
+        Ok((obs, r, term, trunc, pyo3::types::PyDict::new(py)))
     }
 
     /// The model's state (12,), `quadsim.Model.state`'s order.

@@ -252,3 +252,13 @@ def test_a_diverged_model_must_be_reset(reference):
         m.step(np.full(4, 0.4), 0.001)
     m.reset(np.array([0, 0, 10, 0, 0, 0, 0, 0, 0, 0, 0, 0.0]))
     m.step(np.full(4, 0.4), 0.001)
+
+
+@pytest.mark.parametrize("example", ["hover_pid.py", "lqr_from_linearize.py"])
+def test_the_examples_run_and_reach_their_targets(example):
+    # Each example asserts its own outcome (hover within 1 cm; a stable LQR holding the
+    # reference within 1 cm on the full model); a failing assert exits non-zero.
+    import sys
+
+    done = subprocess.run([sys.executable, str(ROOT / "python" / "examples" / example)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr

@@ -97,6 +97,25 @@ where
         self.reported = s;
     }
 
+    fn step_n(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64, n: u64) {
+        if n == 0 {
+            return;
+        }
+        for k in 0..n {
+            let t = t_s + k as f64 * dt_s;
+            let input = StepInput {
+                throttles: *throttles,
+                wind_earth_mps: self.system.wind_earth_mps(t),
+                rotor_speeds_radps: None,
+            };
+            self.x = Rk4.step(&self.system, t, &self.x, &input, dt_s);
+        }
+        // The state is reported once, at the end.
+        let mut s = self.system.to_state(&self.x);
+        s.attitude.yaw_rad = self.yaw.unwrap(s.attitude.yaw_rad);
+        self.reported = s;
+    }
+
     fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
         self.system.wind_earth_mps(t_s)
     }

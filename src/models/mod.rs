@@ -66,6 +66,15 @@ pub trait Model: Send + Sync {
     fn state(&self) -> State;
     /// Advance from time `t_s` by `dt_s` seconds with `throttles` held constant.
     fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64);
+    /// `n` steps of `dt_s` from `t_s` with `throttles` held. The same as `n` calls of
+    /// [`Model::step`], except that a model may skip the work of reporting its state between
+    /// them: the reported yaw is then unwrapped once per call, so a yaw that turns more than π
+    /// within one call is not followed.
+    fn step_n(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64, n: u64) {
+        for k in 0..n {
+            self.step(t_s + k as f64 * dt_s, throttles, dt_s);
+        }
+    }
     /// Start again from `state` (at rest on the ground, in the air, anywhere).
     fn reset(&mut self, state: &State);
     /// Ground contact after the last step; `None` for models without a ground.
@@ -100,6 +109,9 @@ impl<T: Model + ?Sized> Model for &mut T {
     }
     fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
         (**self).step(t_s, throttles, dt_s)
+    }
+    fn step_n(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64, n: u64) {
+        (**self).step_n(t_s, throttles, dt_s, n)
     }
     fn reset(&mut self, state: &State) {
         (**self).reset(state)

@@ -1,0 +1,106 @@
+"""quadsim's HoverEnv against gym-pybullet-drones' HoverAviary, side by side and interleaved.
+
+Each round runs HoverAviary, then HoverEnv on 'full' and on 'rapier', for the same number of
+environment steps at HoverAviary's defaults (240 Hz physics, 30 Hz control: 8 physics steps
+per environment step), zero action (hover RPM), resetting when an episode ends; the figure is
+the median over rounds of each one's time per step, and the ratio of the medians. Then the
+vector environment (N = 1024, every core), and the per-call overhead of ``Model.step``.
+
+Not a test: run it by hand, on a quiet machine, from the repository root:
+
+    python -m venv /tmp/bench && /tmp/bench/bin/pip install ./python pybullet scipy pillow \\
+        matplotlib transforms3d 'setuptools<81'
+    PYTHONPATH=../shared/peers/gym-pybullet-drones /tmp/bench/bin/python python/benchmarks/bench_hover.py
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import sys
+import time
+
+import numpy as np
+
+import quadsim
+from quadsim.gym import HoverEnv, HoverVectorEnv
+
+
+def per_step(env, steps: int) -> float:
+    """Seconds per environment step over `steps` steps (resets included, as in training)."""
+    env.reset(seed=0)
+    action = np.zeros((1, 4), np.float32)
+    t = time.perf_counter()
+    for _ in range(steps):
+        _, _, term, trunc, _ = env.step(action)
+        if term or trunc:
+            env.reset()
+    return (time.perf_counter() - t) / steps
+
+
+def main() -> None:
+    rounds = int(os.environ.get("ROUNDS", "7"))
+    steps = int(os.environ.get("STEPS", "2000"))
+    try:
+        from gym_pybullet_drones.envs.HoverAviary import HoverAviary
+    except ImportError as e:  # the peer is optional: without it, quadsim's figures only
+        print(f"gym-pybullet-drones not importable ({e}); put its source on PYTHONPATH", file=sys.stderr)
+        HoverAviary = None
+
+    envs = {"full": HoverEnv(model="full"), "rapier": HoverEnv(model="rapier")}
+    # Check the state the benchmark claims: at hover RPM on the ground (rapier) the vehicle
+    # sits within 1 cm of its start; 'full' has no ground and hovers where it starts.
+    for name, env in envs.items():
+        env.reset(seed=0)
+        for _ in range(30):
+            env.step(np.zeros((1, 4), np.float32))
+        z = env.state[2]
+        assert abs(z - 0.1125) < 0.01, f"{name}: z = {z}, not hovering at its start"
+    peer = HoverAviary() if HoverAviary else None
+    times: dict = {k: [] for k in ["HoverAviary", "full", "rapier"]}
+    for _ in range(rounds):
+        if peer is not None:
+            times["HoverAviary"].append(per_step(peer, max(steps // 10, 100)))
+        for name, env in envs.items():
+            times[name].append(per_step(env, steps))
+    med = {k: statistics.median(v) for k, v in times.items() if v}
+    print(f"machine: {os.cpu_count()} cores; {rounds} interleaved rounds")
+    for k, v in med.items():
+        print(f"  {k:12s} {v * 1e6:9.2f} µs per environment step  ({1 / v:10.0f} steps/s)")
+    if "HoverAviary" in med:
+        for k in ["full", "rapier"]:
+            print(f"  HoverEnv(model={k!r}) is {med['HoverAviary'] / med[k]:.1f}x HoverAviary")
+
+    n = 1024
+    for model in ["full", "rapier"]:
+        venv = HoverVectorEnv(n, model=model)
+        venv.reset(seed=0)
+        actions = np.zeros((n, 1, 4), np.float32)
+        reps = 20 if model == "full" else 5
+        venv.step(actions)
+        t = time.perf_counter()
+        for _ in range(reps):
+            venv.step(actions)
+        dt = (time.perf_counter() - t) / reps
+        print(
+            f"  vector env, N = {n}, {model}: {n / dt:12.0f} environment steps/s, "
+            f"{8 * n / dt:12.0f} vehicle physics steps/s"
+        )
+
+    af = quadsim.Airframe.from_urdf(os.path.join(os.path.dirname(__file__), "..", "..", "models", "quadrotor.urdf"))
+    m = quadsim.Model("full", af)
+    trim = af.hover_trim()
+    calls = 200_000
+    t = time.perf_counter()
+    for _ in range(calls):
+        m.step(trim, 0.001)
+    one = (time.perf_counter() - t) / calls
+    t = time.perf_counter()
+    m.step_n(trim, 0.001, calls)
+    inner = (time.perf_counter() - t) / calls
+    print(f"  Model.step from Python: {one * 1e6:.3f} µs per call, of which the step itself "
+          f"{inner * 1e6:.3f} µs: overhead {(one - inner) * 1e6:.3f} µs")
+
+
+if __name__ == "__main__":
+    main()
