@@ -48,6 +48,7 @@ pub mod report;
 pub mod scenario;
 pub mod sensors;
 pub mod sim;
+pub mod sweep;
 mod text;
 pub mod wind;
 

@@ -12,6 +12,8 @@ mod plot;
 #[cfg(feature = "cli")]
 mod replay;
 mod summary;
+#[cfg(feature = "cli")]
+mod table;
 
 pub use self::csv::{
     CsvColumns, CsvParts, CSV_CONTACT_HEADER, CSV_HEADER, CSV_MEASURED_HEADER,
@@ -28,3 +30,5 @@ pub use summary::{
     contact_table, metrics_table, rotor_table, settling_time_s, summary_markdown, summary_table,
     Comparison, ModelSummary, RunInfo, Settling,
 };
+#[cfg(feature = "cli")]
+pub use table::{read_table_parquet, table_csv, table_parquet, TableIdentity};

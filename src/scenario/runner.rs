@@ -49,7 +49,14 @@ impl Scenario {
     /// Loads the airframe and checks everything that depends on it, before anything runs.
     pub fn prepare(&self) -> Result<Prepared, ScenarioError> {
         self.validate()?;
-        let mut airframe = self.airframe.load()?;
+        self.prepare_with(self.airframe.load()?)
+    }
+
+    /// As [`Scenario::prepare`], on `airframe` (already loaded, perhaps changed; checked
+    /// again here) instead of the scenario's own.
+    pub fn prepare_with(&self, mut airframe: Airframe) -> Result<Prepared, ScenarioError> {
+        self.validate()?;
+        airframe.validate()?;
         let label = self.airframe.label();
         if let Some(m) = &self.motors {
             m.apply(&mut airframe);

@@ -1,0 +1,311 @@
+//! `sweep`: Monte Carlo runs and parameter grids over a scenario, on all cores or in shards.
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use quadsim::report::{read_table_parquet, table_csv, table_parquet, OutputSet, TableIdentity};
+use quadsim::sweep::{base_scenario, run_all, summary_markdown, Progress, RunRecord, Sweep};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+/// Run a sweep file: a base scenario, a run count, a seed, and the parameters to vary. Writes
+/// DIR/NAME.runs.csv and DIR/NAME.runs.parquet (one row per run and model: the drawn
+/// parameters, the failure flag and reason, the metrics) and DIR/NAME.summary.md (metric
+/// percentiles, the failure rate with its Wilson 95% interval, the parameters most
+/// correlated with failure). Run i's parameters depend only on the seed and i, so the results
+/// are the same whatever the thread count or the sharding.
+#[derive(Debug, Parser)]
+#[command(name = "sweep", version, after_help = AFTER_HELP, args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+struct LowArgs {
+    /// The sweep file (.toml).
+    #[arg(value_name = "FILE", required = true)]
+    file: Option<PathBuf>,
+
+    #[command(subcommand)]
+    command: Option<Command>,
+
+    /// Output folder, created if missing; the sweep's files replace their previous ones
+    /// together, or not at all.
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    out: PathBuf,
+
+    /// Worker threads (default: RAYON_NUM_THREADS, else every core).
+    #[arg(long, value_name = "N")]
+    threads: Option<usize>,
+
+    /// Run only the runs with i mod N = K, and write that shard's table
+    /// (NAME.shard-K-of-N.parquet) for `sweep merge`.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Combine the shard tables found in DIR... into exactly the files one run writes.
+    Merge(MergeArgs),
+}
+
+#[derive(Debug, Args)]
+struct MergeArgs {
+    /// Folders holding NAME.shard-K-of-N.parquet files (all N of one sweep).
+    #[arg(value_name = "DIR", required = true)]
+    dirs: Vec<PathBuf>,
+    /// Output folder.
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    out: PathBuf,
+}
+
+const AFTER_HELP: &str = "\
+Example sweep file:
+  scenario = \"hover_step\"          # a built-in or a path (relative to the sweep file)
+  runs = 1000
+  seed = 1
+  models = [\"rapier\"]
+
+  [[vary]]
+  parameter = \"airframe.mass_scale\"
+  distribution = { normal = { mean = 1.0, std = 0.05, min = 0.8, max = 1.2 } }
+
+  [[vary]]
+  parameter = \"initial.roll_deg\"
+  distribution = { uniform = { min = -10, max = 10 } }
+
+Distributions: uniform {min, max}, normal {mean, std, min?, max?} (truncated by rejection),
+log_uniform {min, max}, choice [..]; or grid = [..] (a full grid, which replaces runs).
+
+On a Slurm cluster: scripts/slurm/submit.sh FILE N (an array of N shards, then the merge).
+
+Exit status: 0 on success (failed runs are results, not errors), 1 on an error, 130 on
+Ctrl-C (nothing written).";
+
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            if INTERRUPTED.load(Ordering::Relaxed) {
+                eprintln!("interrupted: nothing was written");
+                return ExitCode::from(130);
+            }
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// `K/N` with 0 <= K < N.
+fn parse_shard(s: &str) -> Result<(u64, u64)> {
+    let (k, n) = s
+        .split_once('/')
+        .context("--shard must be K/N, for example 0/4")?;
+    let k: u64 = k
+        .trim()
+        .parse()
+        .context("--shard K must be a whole number")?;
+    let n: u64 = n
+        .trim()
+        .parse()
+        .context("--shard N must be a whole number")?;
+    if n == 0 || k >= n {
+        bail!("--shard {k}/{n}: K must be 0 to N-1 and N at least 1");
+    }
+    Ok((k, n))
+}
+
+fn run() -> Result<()> {
+    let low = LowArgs::parse();
+    if let Some(Command::Merge(m)) = low.command {
+        return merge(&m.dirs, &m.out);
+    }
+    let Some(file) = low.file else {
+        bail!("give a sweep file");
+    };
+    if low.threads.is_some_and(|t| !(1..=1024).contains(&t)) {
+        bail!("--threads must be 1 to 1024");
+    }
+    let shard = low.shard.as_deref().map(parse_shard).transpose()?;
+    let text = std::fs::read_to_string(&file)
+        .with_context(|| format!("{}: cannot read", file.display()))?;
+    let sweep = Sweep::from_str(&text, &file)?;
+    let base = base_scenario(&sweep)?;
+    // The scenario and its airframe are checked once before any run.
+    base.prepare()?;
+    let (k, n) = shard.unwrap_or((0, 1));
+    let indices: Vec<u64> = (k..sweep.runs).step_by(n as usize).collect();
+    ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed))
+        .context("cannot install the Ctrl-C handler")?;
+    let progress = Progress::default();
+    let started = Instant::now();
+    let show = !low.quiet && std::io::stderr().is_terminal();
+    let finished = AtomicBool::new(false);
+    let rows = std::thread::scope(|scope| {
+        let bar = scope.spawn(|| {
+            if !show {
+                return;
+            }
+            let bar = ProgressBar::new(indices.len() as u64);
+            bar.set_style(
+                ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} runs, ETA {eta}")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            while !finished.load(Ordering::Relaxed) {
+                bar.set_position(progress.done.load(Ordering::Relaxed));
+                bar.set_message(format!(
+                    "{}: {} failed",
+                    sweep.name,
+                    progress.failed.load(Ordering::Relaxed)
+                ));
+                std::thread::sleep(Duration::from_millis(100));
+            }
+            bar.finish_and_clear();
+        });
+        let rows = run_all(
+            &sweep,
+            &base,
+            &indices,
+            low.threads,
+            &progress,
+            Some(&INTERRUPTED),
+        );
+        finished.store(true, Ordering::Relaxed);
+        let _ = bar.join();
+        rows
+    })
+    .map_err(|e| anyhow::anyhow!(e))?;
+    if INTERRUPTED.load(Ordering::Relaxed) {
+        bail!("interrupted");
+    }
+    let wall = started.elapsed().as_secs_f64();
+    let identity = TableIdentity {
+        sweep_sha256: sweep.fingerprint.clone(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        name: sweep.name.clone(),
+        seed: sweep.seed,
+        runs: sweep.runs,
+        shard: (k, n),
+        parameters: sweep.vary.iter().map(|(name, _, _)| name.clone()).collect(),
+    };
+    let mut set = OutputSet::new(&low.out)?;
+    if shard.is_some() {
+        let mut id = identity.clone();
+        id.name = sweep.name.clone();
+        let bytes = table_parquet(&id, &rows).map_err(|e| anyhow::anyhow!(e))?;
+        set.stage_bytes(&format!("{}.shard-{k}-of-{n}.parquet", sweep.name), &bytes)?;
+        // The sweep file itself, for the merge's summary.
+        set.stage_bytes(
+            &format!("{}.shard-{k}-of-{n}.toml", sweep.name),
+            text.as_bytes(),
+        )?;
+    } else {
+        write_whole(&mut set, &sweep, &identity, &rows)?;
+    }
+    let failed = rows.iter().filter(|r| r.failed).count();
+    println!(
+        "{}: {} runs ({} rows, {failed} failed) in {wall:.2} s, {:.1} runs/s",
+        sweep.name,
+        indices.len(),
+        rows.len(),
+        indices.len() as f64 / wall.max(1e-9)
+    );
+    for p in set.commit()? {
+        println!("  wrote {}", p.display());
+    }
+    Ok(())
+}
+
+/// The files of a whole sweep.
+fn write_whole(
+    set: &mut OutputSet,
+    sweep: &Sweep,
+    identity: &TableIdentity,
+    rows: &[RunRecord],
+) -> Result<()> {
+    let mut id = identity.clone();
+    id.shard = (0, 1);
+    let csv = table_csv(&id, rows).map_err(|e| anyhow::anyhow!(e))?;
+    let parquet = table_parquet(&id, rows).map_err(|e| anyhow::anyhow!(e))?;
+    let summary = summary_markdown(sweep, rows);
+    set.stage_bytes(&format!("{}.runs.csv", sweep.name), &csv)?;
+    set.stage_bytes(&format!("{}.runs.parquet", sweep.name), &parquet)?;
+    set.stage_bytes(&format!("{}.summary.md", sweep.name), summary.as_bytes())?;
+    Ok(())
+}
+
+/// `sweep merge`: every shard of one sweep, each once, into the whole sweep's files.
+fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
+    let mut shards = Vec::new();
+    for dir in dirs {
+        let entries =
+            std::fs::read_dir(dir).with_context(|| format!("{}: cannot read", dir.display()))?;
+        for e in entries {
+            let path = e?.path();
+            let name = path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            if name.contains(".shard-") && name.ends_with(".parquet") {
+                let (id, rows) = read_table_parquet(&path)
+                    .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+                shards.push((path, id, rows));
+            }
+        }
+    }
+    let Some((first_path, first, _)) = shards.first() else {
+        bail!("no NAME.shard-K-of-N.parquet file in {dirs:?}");
+    };
+    let (first_path, first) = (first_path.clone(), first.clone());
+    let n = first.shard.1;
+    let mut seen = vec![false; n.min(1 << 20) as usize];
+    for (path, id, _) in &shards {
+        let same = id.sweep_sha256 == first.sweep_sha256
+            && id.version == first.version
+            && id.shard.1 == n
+            && id.parameters == first.parameters;
+        if !same {
+            bail!(
+                "{} and {} are shards of different sweeps (sweep file SHA-256 {} vs {}, quadsim {} vs {}, {} vs {} shards): refusing to merge",
+                first_path.display(),
+                path.display(),
+                first.sweep_sha256,
+                id.sweep_sha256,
+                first.version,
+                id.version,
+                n,
+                id.shard.1
+            );
+        }
+        let k = id.shard.0 as usize;
+        if k >= seen.len() || seen[k] {
+            bail!("{}: shard {}/{n} appears twice", path.display(), id.shard.0);
+        }
+        seen[k] = true;
+    }
+    if let Some(missing) = seen.iter().position(|s| !s) {
+        bail!("shard {missing}/{n} of sweep {} is missing", first.name);
+    }
+    // The sweep file, which every shard carries beside its table.
+    let toml = first_path.with_extension("toml");
+    let text = std::fs::read_to_string(&toml)
+        .with_context(|| format!("{}: cannot read the shard's sweep file", toml.display()))?;
+    if quadsim::sweep::fingerprint(text.as_bytes()) != first.sweep_sha256 {
+        bail!("{}: does not match its shard's SHA-256", toml.display());
+    }
+    let sweep = Sweep::from_str(&text, &PathBuf::from(format!("{}.toml", first.name)))?;
+    let mut rows: Vec<RunRecord> = shards.into_iter().flat_map(|(_, _, r)| r).collect();
+    rows.sort_by_key(|r| r.run);
+    let mut set = OutputSet::new(out)?;
+    write_whole(&mut set, &sweep, &first, &rows)?;
+    println!("{}: merged {n} shards, {} rows", sweep.name, rows.len());
+    for p in set.commit()? {
+        println!("  wrote {}", p.display());
+    }
+    Ok(())
+}

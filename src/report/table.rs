@@ -1,0 +1,240 @@
+//! A sweep's run table, one row per run and model: as CSV, and as Parquet (arrow) with the
+//! shard's identity in its key-value metadata, which `sweep merge` reads back exactly.
+
+use crate::models::ModelKind;
+use crate::sweep::{RunMetrics, RunRecord, METRIC_NAMES};
+use crate::text::format_number;
+use arrow_array::{
+    Array, ArrayRef, BooleanArray, Float64Array, RecordBatch, StringArray, UInt64Array,
+};
+use arrow_schema::{DataType, Field, Schema};
+use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+use parquet::arrow::ArrowWriter;
+use parquet::file::metadata::KeyValue;
+use parquet::file::properties::WriterProperties;
+use std::sync::Arc;
+
+/// What a table file says of the sweep it belongs to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableIdentity {
+    /// SHA-256 of the sweep file.
+    pub sweep_sha256: String,
+    /// quadsim's version.
+    pub version: String,
+    /// The sweep's name.
+    pub name: String,
+    /// Seed.
+    pub seed: u64,
+    /// Runs of the whole sweep.
+    pub runs: u64,
+    /// This shard, `(k, n)`; `(0, 1)` for a whole sweep.
+    pub shard: (u64, u64),
+    /// The varied parameters' names, in order.
+    pub parameters: Vec<String>,
+}
+
+/// The run table as CSV: `run, model, seed, <parameters>, failed, reason, <metrics>`; numbers
+/// are the shortest decimals that read back exactly, a metric that does not apply is empty.
+pub fn table_csv(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>, String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header = vec!["run".to_string(), "model".into(), "seed".into()];
+    header.extend(identity.parameters.iter().cloned());
+    header.extend(["failed".into(), "reason".into()]);
+    header.extend(METRIC_NAMES.iter().map(|s| s.to_string()));
+    w.write_record(&header).map_err(|e| e.to_string())?;
+    let cell = |x: f64| {
+        if x.is_nan() {
+            String::new()
+        } else {
+            format_number(x)
+        }
+    };
+    for r in rows {
+        let mut rec = vec![
+            r.run.to_string(),
+            r.model.name().to_string(),
+            identity.seed.to_string(),
+        ];
+        rec.extend(r.params.iter().map(|x| cell(*x)));
+        rec.push(if r.failed { "1" } else { "0" }.into());
+        rec.push(r.reason.clone());
+        rec.extend(r.metrics.values().iter().map(|x| cell(*x)));
+        w.write_record(&rec).map_err(|e| e.to_string())?;
+    }
+    w.into_inner().map_err(|e| e.to_string())
+}
+
+fn schema(identity: &TableIdentity) -> Schema {
+    let mut fields = vec![
+        Field::new("run", DataType::UInt64, false),
+        Field::new("model", DataType::Utf8, false),
+        Field::new("seed", DataType::UInt64, false),
+    ];
+    fields.extend(
+        identity
+            .parameters
+            .iter()
+            .map(|p| Field::new(p, DataType::Float64, false)),
+    );
+    fields.push(Field::new("failed", DataType::Boolean, false));
+    fields.push(Field::new("reason", DataType::Utf8, false));
+    fields.extend(
+        METRIC_NAMES
+            .iter()
+            .map(|m| Field::new(*m, DataType::Float64, false)),
+    );
+    Schema::new(fields)
+}
+
+/// The run table as Parquet (snappy), with the identity in the key-value metadata.
+pub fn table_parquet(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>, String> {
+    let schema = Arc::new(schema(identity));
+    let mut columns: Vec<ArrayRef> = vec![
+        Arc::new(UInt64Array::from_iter_values(rows.iter().map(|r| r.run))),
+        Arc::new(StringArray::from_iter_values(
+            rows.iter().map(|r| r.model.name()),
+        )),
+        Arc::new(UInt64Array::from_iter_values(
+            rows.iter().map(|_| identity.seed),
+        )),
+    ];
+    for j in 0..identity.parameters.len() {
+        columns.push(Arc::new(Float64Array::from_iter_values(
+            rows.iter()
+                .map(|r| r.params.get(j).copied().unwrap_or(f64::NAN)),
+        )));
+    }
+    columns.push(Arc::new(BooleanArray::from(
+        rows.iter().map(|r| r.failed).collect::<Vec<_>>(),
+    )));
+    columns.push(Arc::new(StringArray::from_iter_values(
+        rows.iter().map(|r| r.reason.as_str()),
+    )));
+    for j in 0..METRIC_NAMES.len() {
+        columns.push(Arc::new(Float64Array::from_iter_values(
+            rows.iter().map(|r| r.metrics.values()[j]),
+        )));
+    }
+    let batch = RecordBatch::try_new(schema.clone(), columns).map_err(|e| e.to_string())?;
+    let kv = |k: &str, v: String| KeyValue::new(format!("quadsim.{k}"), v);
+    let props = WriterProperties::builder()
+        .set_compression(parquet::basic::Compression::SNAPPY)
+        .set_key_value_metadata(Some(vec![
+            kv("sweep_sha256", identity.sweep_sha256.clone()),
+            kv("version", identity.version.clone()),
+            kv("name", identity.name.clone()),
+            kv("seed", identity.seed.to_string()),
+            kv("runs", identity.runs.to_string()),
+            kv(
+                "shard",
+                format!("{}/{}", identity.shard.0, identity.shard.1),
+            ),
+        ]))
+        .build();
+    let mut buf = Vec::new();
+    let mut w = ArrowWriter::try_new(&mut buf, schema, Some(props)).map_err(|e| e.to_string())?;
+    w.write(&batch).map_err(|e| e.to_string())?;
+    w.close().map_err(|e| e.to_string())?;
+    Ok(buf)
+}
+
+/// Reads a run table written by [`table_parquet`] from `path`: its identity and rows.
+pub fn read_table_parquet(
+    path: &std::path::Path,
+) -> Result<(TableIdentity, Vec<RunRecord>), String> {
+    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| e.to_string())?;
+    let meta = builder
+        .metadata()
+        .file_metadata()
+        .key_value_metadata()
+        .cloned()
+        .unwrap_or_default();
+    let get = |k: &str| -> Result<String, String> {
+        meta.iter()
+            .find(|kv| kv.key == format!("quadsim.{k}"))
+            .and_then(|kv| kv.value.clone())
+            .ok_or_else(|| format!("not a quadsim run table: no quadsim.{k} in its metadata"))
+    };
+    let num = |k: &str| -> Result<u64, String> {
+        get(k)?
+            .parse()
+            .map_err(|_| format!("quadsim.{k} is not a number"))
+    };
+    let shard = get("shard")?;
+    let (k, n) = shard
+        .split_once('/')
+        .and_then(|(a, b)| Some((a.parse().ok()?, b.parse().ok()?)))
+        .ok_or_else(|| format!("quadsim.shard '{shard}' is not K/N"))?;
+    let schema = builder.schema().clone();
+    let names: Vec<String> = schema.fields().iter().map(|f| f.name().clone()).collect();
+    let failed_at = names
+        .iter()
+        .position(|n| n == "failed")
+        .ok_or("no 'failed' column")?;
+    let parameters: Vec<String> = names[3..failed_at].to_vec();
+    let identity = TableIdentity {
+        sweep_sha256: get("sweep_sha256")?,
+        version: get("version")?,
+        name: get("name")?,
+        seed: num("seed")?,
+        runs: num("runs")?,
+        shard: (k, n),
+        parameters: parameters.clone(),
+    };
+    let reader = builder.build().map_err(|e| e.to_string())?;
+    let mut rows = Vec::new();
+    for batch in reader {
+        let batch = batch.map_err(|e| e.to_string())?;
+        let col = |i: usize| batch.column(i).clone();
+        let u64s = |i: usize| -> Result<Vec<u64>, String> {
+            col(i)
+                .as_any()
+                .downcast_ref::<UInt64Array>()
+                .map(|a| a.values().to_vec())
+                .ok_or_else(|| format!("column {} is not u64", names[i]))
+        };
+        let f64s = |i: usize| -> Result<Vec<f64>, String> {
+            col(i)
+                .as_any()
+                .downcast_ref::<Float64Array>()
+                .map(|a| a.values().to_vec())
+                .ok_or_else(|| format!("column {} is not f64", names[i]))
+        };
+        let strs = |i: usize| -> Result<Vec<String>, String> {
+            col(i)
+                .as_any()
+                .downcast_ref::<StringArray>()
+                .map(|a| (0..a.len()).map(|j| a.value(j).to_string()).collect())
+                .ok_or_else(|| format!("column {} is not text", names[i]))
+        };
+        let runs = u64s(0)?;
+        let models = strs(1)?;
+        let params: Vec<Vec<f64>> = (3..failed_at).map(f64s).collect::<Result<_, _>>()?;
+        let failed: Vec<bool> = col(failed_at)
+            .as_any()
+            .downcast_ref::<BooleanArray>()
+            .map(|a| (0..a.len()).map(|j| a.value(j)).collect())
+            .ok_or("column failed is not boolean")?;
+        let reasons = strs(failed_at + 1)?;
+        let metrics: Vec<Vec<f64>> = (0..METRIC_NAMES.len())
+            .map(|j| f64s(failed_at + 2 + j))
+            .collect::<Result<_, _>>()?;
+        for r in 0..batch.num_rows() {
+            let model: ModelKind = models[r].parse().map_err(|e| format!("{e}"))?;
+            let mut m = [0.0; 10];
+            for (j, v) in m.iter_mut().enumerate() {
+                *v = metrics[j][r];
+            }
+            rows.push(RunRecord {
+                run: runs[r],
+                model,
+                params: params.iter().map(|c| c[r]).collect(),
+                failed: failed[r],
+                reason: reasons[r].clone(),
+                metrics: RunMetrics::from_values(m),
+            });
+        }
+    }
+    Ok((identity, rows))
+}

@@ -1,0 +1,315 @@
+//! Running a sweep's runs, on all cores (rayon), each a function of its index alone.
+
+use super::file::Sweep;
+use crate::control::ReferenceSchedule;
+use crate::models::ModelKind;
+use crate::scenario::{Hooks, Overrides, Scenario, ScenarioError};
+use crate::sim::{RunError, Sample, SampleSink};
+use nalgebra::Vector3;
+use rayon::prelude::*;
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+/// A run is failed when it errs, diverges, stops early (reaching a ground its model lacks),
+/// tips past this, deg (upside down), ...
+pub const FLIP_DEG: f64 = 90.0;
+/// ... or, under a controller, ends farther than this from its reference, m (lost it).
+pub const LOST_M: f64 = 1.0;
+
+/// The outcome metrics of one model in one run (NaN where they do not apply).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunMetrics {
+    /// Largest |roll| or |pitch|, deg.
+    pub max_tilt_deg: f64,
+    /// Largest distance of the centre of mass from the reference (the controller's, or the
+    /// start for open-loop runs), m.
+    pub max_position_error_m: f64,
+    /// RMS of that distance over the samples, m.
+    pub rms_position_error_m: f64,
+    /// Settling time: the closed loop's 2% band, or (with a ground) the time from which the
+    /// vehicle stays still, s.
+    pub settling_time_s: f64,
+    /// Speed at touch-down, m/s.
+    pub touchdown_speed_mps: f64,
+    /// Closed loop: rise time, s.
+    pub rise_time_s: f64,
+    /// Closed loop: overshoot of the step, %.
+    pub overshoot_pct: f64,
+    /// Closed loop: steady-state error, m.
+    pub steady_state_error_m: f64,
+    /// Closed loop: largest throttle.
+    pub peak_throttle: f64,
+    /// Closed loop: time with a throttle saturated, s.
+    pub saturated_s: f64,
+}
+
+/// The names of [`RunMetrics`]' fields, in its order (the run table's metric columns).
+pub const METRIC_NAMES: [&str; 10] = [
+    "max_tilt_deg",
+    "max_position_error_m",
+    "rms_position_error_m",
+    "settling_time_s",
+    "touchdown_speed_mps",
+    "rise_time_s",
+    "overshoot_pct",
+    "steady_state_error_m",
+    "peak_throttle",
+    "saturated_s",
+];
+
+impl RunMetrics {
+    fn nan() -> Self {
+        Self {
+            max_tilt_deg: f64::NAN,
+            max_position_error_m: f64::NAN,
+            rms_position_error_m: f64::NAN,
+            settling_time_s: f64::NAN,
+            touchdown_speed_mps: f64::NAN,
+            rise_time_s: f64::NAN,
+            overshoot_pct: f64::NAN,
+            steady_state_error_m: f64::NAN,
+            peak_throttle: f64::NAN,
+            saturated_s: f64::NAN,
+        }
+    }
+
+    /// The values in [`METRIC_NAMES`]' order.
+    pub fn values(&self) -> [f64; 10] {
+        [
+            self.max_tilt_deg,
+            self.max_position_error_m,
+            self.rms_position_error_m,
+            self.settling_time_s,
+            self.touchdown_speed_mps,
+            self.rise_time_s,
+            self.overshoot_pct,
+            self.steady_state_error_m,
+            self.peak_throttle,
+            self.saturated_s,
+        ]
+    }
+
+    /// From values in [`METRIC_NAMES`]' order.
+    pub fn from_values(v: [f64; 10]) -> Self {
+        Self {
+            max_tilt_deg: v[0],
+            max_position_error_m: v[1],
+            rms_position_error_m: v[2],
+            settling_time_s: v[3],
+            touchdown_speed_mps: v[4],
+            rise_time_s: v[5],
+            overshoot_pct: v[6],
+            steady_state_error_m: v[7],
+            peak_throttle: v[8],
+            saturated_s: v[9],
+        }
+    }
+}
+
+/// One row of the run table: one model in one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunRecord {
+    /// Run index, 0-based.
+    pub run: u64,
+    /// The model.
+    pub model: ModelKind,
+    /// The drawn parameter values, in the sweep file's order (NaN if the draw failed).
+    pub params: Vec<f64>,
+    /// Failed (see [`FLIP_DEG`]).
+    pub failed: bool,
+    /// Why it failed, empty otherwise.
+    pub reason: String,
+    /// Its metrics.
+    pub metrics: RunMetrics,
+}
+
+/// Position errors and tilt of each model, from every sample.
+struct Tracker<'a> {
+    reference: Option<&'a ReferenceSchedule>,
+    start: Vector3<f64>,
+    /// Per model: largest tilt, largest error, sum of squared errors, samples, last error.
+    per_model: Vec<(ModelKind, f64, f64, f64, u64, f64)>,
+}
+
+impl SampleSink for Tracker<'_> {
+    fn sample(&mut self, model: ModelKind, s: &Sample) -> Result<(), RunError> {
+        let target = self
+            .reference
+            .map_or(self.start, |r| r.at(s.t_s).position_earth_m);
+        let e = (s.state.position_earth_m - target).norm();
+        let tilt = s
+            .state
+            .attitude
+            .roll_rad
+            .abs()
+            .max(s.state.attitude.pitch_rad.abs())
+            .to_degrees();
+        if let Some(m) = self.per_model.iter_mut().find(|m| m.0 == model) {
+            m.1 = m.1.max(tilt);
+            m.2 = m.2.max(e);
+            m.3 += e * e;
+            m.4 += 1;
+            m.5 = e;
+        } else {
+            self.per_model.push((model, tilt, e, e * e, 1, e));
+        }
+        Ok(())
+    }
+}
+
+/// The base scenario of `sweep`, with the sweep's models.
+pub fn base_scenario(sweep: &Sweep) -> Result<Scenario, ScenarioError> {
+    let overrides = Overrides {
+        models: sweep.models.clone(),
+        ..Overrides::default()
+    };
+    if let Some(s) = Scenario::builtin(&sweep.scenario, &overrides) {
+        return s;
+    }
+    let dir = sweep.source.parent().unwrap_or(Path::new("."));
+    Scenario::load_with(&dir.join(&sweep.scenario), &overrides)
+}
+
+/// Runs run `i` of `sweep` on `base`: every model's row (one failed row per model when the
+/// run cannot start).
+pub fn run_one(sweep: &Sweep, base: &Scenario, i: u64) -> Vec<RunRecord> {
+    let failed_rows = |params: Vec<f64>, reason: String| -> Vec<RunRecord> {
+        base.models
+            .iter()
+            .map(|m| RunRecord {
+                run: i,
+                model: *m,
+                params: params.clone(),
+                failed: true,
+                reason: reason.clone(),
+                metrics: RunMetrics::nan(),
+            })
+            .collect()
+    };
+    let params = match sweep.draw(i) {
+        Ok(p) => p,
+        Err(why) => return failed_rows(vec![f64::NAN; sweep.vary.len()], why),
+    };
+    let mut scenario = base.clone();
+    let mut airframe = match scenario.airframe.load() {
+        Ok(a) => a,
+        Err(e) => return failed_rows(params, e.to_string()),
+    };
+    for ((name, p, _), v) in sweep.vary.iter().zip(&params) {
+        if p.is_airframe() {
+            p.apply_to_airframe(&mut airframe, *v);
+        } else if let Err(why) = p.apply_to_scenario(&mut scenario, *v) {
+            return failed_rows(params.clone(), format!("{name}: {why}"));
+        }
+    }
+    let prepared = match scenario.prepare_with(airframe) {
+        Ok(p) => p,
+        Err(e) => return failed_rows(params, e.to_string()),
+    };
+    let mut tracker = Tracker {
+        reference: scenario.controller.as_ref().map(|c| &c.reference),
+        start: scenario.initial.position_earth_m,
+        per_model: Vec::new(),
+    };
+    let outcome = match prepared.run(&mut tracker, Hooks::default()) {
+        Ok(o) => o,
+        Err(e) => return failed_rows(params, e.to_string()),
+    };
+    outcome
+        .runs
+        .iter()
+        .map(|r| {
+            let kind = r.summary.model;
+            let (tilt, max_e, sum2, n, last_e) = tracker
+                .per_model
+                .iter()
+                .find(|m| m.0 == kind)
+                .map_or((f64::NAN, f64::NAN, f64::NAN, 0, f64::NAN), |m| {
+                    (m.1, m.2, m.3, m.4, m.5)
+                });
+            let m = r.metrics.as_ref();
+            let opt = |v: Option<f64>| v.unwrap_or(f64::NAN);
+            let metrics = RunMetrics {
+                max_tilt_deg: tilt,
+                max_position_error_m: max_e,
+                rms_position_error_m: if n > 0 {
+                    (sum2 / n as f64).sqrt()
+                } else {
+                    f64::NAN
+                },
+                settling_time_s: opt(m.and_then(|m| m.settling_time_s).or(r.settled_at_s)),
+                touchdown_speed_mps: opt(r.summary.contact.and_then(|c| c.touchdown_speed_mps)),
+                rise_time_s: opt(m.and_then(|m| m.rise_time_s)),
+                overshoot_pct: opt(m.and_then(|m| m.overshoot.map(|o| 100.0 * o))),
+                steady_state_error_m: opt(m.and_then(|m| m.steady_state_error_m)),
+                peak_throttle: m.map_or(f64::NAN, |m| m.peak_throttle),
+                saturated_s: m.map_or(f64::NAN, |m| m.saturated_s),
+            };
+            let reason = if let Some(stop) = &r.summary.stopped {
+                format!("{kind}: {stop}")
+            } else if tilt > FLIP_DEG {
+                format!("{kind}: tipped to {tilt:.1} deg (beyond {FLIP_DEG})")
+            } else if scenario.controller.is_some() && last_e > LOST_M {
+                format!("{kind}: ended {last_e:.3} m from its reference (beyond {LOST_M} m)")
+            } else if !tilt.is_finite() {
+                format!("{kind}: no sample")
+            } else {
+                String::new()
+            };
+            RunRecord {
+                run: i,
+                model: kind,
+                params: params.clone(),
+                failed: !reason.is_empty(),
+                reason,
+                metrics,
+            }
+        })
+        .collect()
+}
+
+/// Progress of a sweep in flight, for a progress bar.
+#[derive(Debug, Default)]
+pub struct Progress {
+    /// Runs finished.
+    pub done: AtomicU64,
+    /// Runs with a failed row.
+    pub failed: AtomicU64,
+}
+
+/// Runs the runs of `indices` on `threads` workers (default rayon's: RAYON_NUM_THREADS or every
+/// core) and returns their rows in run order; stops taking new runs once `cancel` is set.
+pub fn run_all(
+    sweep: &Sweep,
+    base: &Scenario,
+    indices: &[u64],
+    threads: Option<usize>,
+    progress: &Progress,
+    cancel: Option<&AtomicBool>,
+) -> Result<Vec<RunRecord>, String> {
+    let work = || {
+        indices
+            .par_iter()
+            .map(|&i| {
+                if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                    return None;
+                }
+                let rows = run_one(sweep, base, i);
+                progress.done.fetch_add(1, Ordering::Relaxed);
+                if rows.iter().any(|r| r.failed) {
+                    progress.failed.fetch_add(1, Ordering::Relaxed);
+                }
+                Some(rows)
+            })
+            .collect::<Vec<_>>()
+    };
+    let chunks = match threads {
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map_err(|e| e.to_string())?
+            .install(work),
+        None => work(),
+    };
+    Ok(chunks.into_iter().flatten().flatten().collect())
+}

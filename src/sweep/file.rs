@@ -1,0 +1,336 @@
+//! The sweep file (TOML) and its checks; the draws of each run from (seed, run index).
+
+use super::params::Parameter;
+use crate::models::ModelKind;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution as _, StandardNormal};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// The most runs one sweep may have (a grid's product included): 10 million.
+pub const MAX_RUNS: u64 = 10_000_000;
+/// Draws a truncated normal may reject before the run is given up as failed.
+const MAX_REJECTIONS: u32 = 100_000;
+
+/// A sweep file as written.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SweepFile {
+    /// The base scenario: a built-in name or a path (relative to the sweep file).
+    pub scenario: String,
+    /// Runs (required unless a parameter has a grid, which replaces it).
+    pub runs: Option<u64>,
+    /// Seed of every draw (default 0).
+    #[serde(default)]
+    pub seed: u64,
+    /// Models to run (default the scenario's).
+    pub models: Option<Vec<ModelKind>>,
+    /// The parameters varied.
+    #[serde(default)]
+    pub vary: Vec<VarySpec>,
+}
+
+/// One `[[vary]]`.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct VarySpec {
+    /// The parameter's name (see [`Parameter::known_names`]).
+    pub parameter: String,
+    /// A distribution to draw from...
+    pub distribution: Option<Distribution>,
+    /// ...or the values of a full grid.
+    pub grid: Option<Vec<f64>>,
+}
+
+/// Where a parameter's values come from.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Distribution {
+    /// Uniform on [min, max].
+    Uniform { min: f64, max: f64 },
+    /// Normal, optionally truncated to [min, max] (by rejection).
+    Normal {
+        mean: f64,
+        std: f64,
+        min: Option<f64>,
+        max: Option<f64>,
+    },
+    /// Log-uniform on [min, max], 0 < min.
+    LogUniform { min: f64, max: f64 },
+    /// One of the values, each equally likely.
+    Choice(Vec<f64>),
+}
+
+/// A checked sweep, ready to draw and run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    /// Name: the file stem.
+    pub name: String,
+    /// The file.
+    pub source: PathBuf,
+    /// The base scenario as written (name or path, resolved against the file's folder).
+    pub scenario: String,
+    /// Runs.
+    pub runs: u64,
+    /// Seed.
+    pub seed: u64,
+    /// Models, when the file names them.
+    pub models: Option<Vec<ModelKind>>,
+    /// The parameters, in file order: name, what it is, and its values.
+    pub vary: Vec<(String, Parameter, Values)>,
+    /// SHA-256 of the file's text, hex, recorded by shards so that a merge refuses shards of
+    /// different files.
+    pub fingerprint: String,
+}
+
+/// The checked values of one parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Values {
+    /// Drawn per run.
+    Drawn(Distribution),
+    /// A grid axis: its values and the stride of its digit in the run index.
+    Grid { values: Vec<f64>, stride: u64 },
+}
+
+/// A sweep file that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    #[error("{path}: cannot read: {error}")]
+    Io {
+        path: PathBuf,
+        error: std::io::Error,
+    },
+    #[error("{path}: {message}")]
+    Parse { path: PathBuf, message: String },
+    #[error("{path}: {key}: {problem}")]
+    Invalid {
+        path: PathBuf,
+        key: String,
+        problem: String,
+    },
+}
+
+/// SHA-256 of `bytes`, lower-case hex.
+pub fn fingerprint(bytes: &[u8]) -> String {
+    use sha2::Digest;
+    sha2::Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+impl Sweep {
+    /// Reads and checks the sweep file at `path`.
+    pub fn load(path: &Path) -> Result<Self, SweepError> {
+        let text = std::fs::read_to_string(path).map_err(|error| SweepError::Io {
+            path: path.to_path_buf(),
+            error,
+        })?;
+        Self::from_str(&text, path)
+    }
+
+    /// Checks `text`, the sweep file at `path`.
+    pub fn from_str(text: &str, path: &Path) -> Result<Self, SweepError> {
+        let file: SweepFile = toml::from_str(text).map_err(|e| SweepError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let invalid = |key: &str, problem: String| SweepError::Invalid {
+            path: path.to_path_buf(),
+            key: key.to_string(),
+            problem,
+        };
+        let mut vary = Vec::new();
+        let mut grid_runs: u64 = 1;
+        let mut has_grid = false;
+        for (i, v) in file.vary.iter().enumerate() {
+            let key = format!("vary[{}]", i + 1);
+            let parameter = Parameter::parse(&v.parameter).ok_or_else(|| {
+                invalid(
+                    &format!("{key}.parameter"),
+                    format!(
+                        "unknown parameter '{}'; known: {}",
+                        v.parameter,
+                        Parameter::known_names().join(", ")
+                    ),
+                )
+            })?;
+            if vary
+                .iter()
+                .any(|(n, _, _): &(String, Parameter, Values)| *n == v.parameter)
+            {
+                return Err(invalid(
+                    &format!("{key}.parameter"),
+                    format!("'{}' is varied twice", v.parameter),
+                ));
+            }
+            let values = match (&v.distribution, &v.grid) {
+                (Some(d), None) => {
+                    check_distribution(d)
+                        .map_err(|p| invalid(&format!("{key}.distribution"), p))?;
+                    Values::Drawn(d.clone())
+                }
+                (None, Some(g)) => {
+                    if g.is_empty() || g.iter().any(|x| !x.is_finite()) {
+                        return Err(invalid(
+                            &format!("{key}.grid"),
+                            "must be a non-empty list of finite numbers".into(),
+                        ));
+                    }
+                    has_grid = true;
+                    let stride = grid_runs;
+                    grid_runs = grid_runs
+                        .checked_mul(g.len() as u64)
+                        .filter(|n| *n <= MAX_RUNS)
+                        .ok_or_else(|| {
+                            invalid(
+                                &format!("{key}.grid"),
+                                format!("the grid has more than {MAX_RUNS} points"),
+                            )
+                        })?;
+                    Values::Grid {
+                        values: g.clone(),
+                        stride,
+                    }
+                }
+                _ => {
+                    return Err(invalid(
+                        &key,
+                        "give exactly one of distribution and grid".into(),
+                    ))
+                }
+            };
+            vary.push((v.parameter.clone(), parameter, values));
+        }
+        let runs = match (file.runs, has_grid) {
+            (Some(_), true) => {
+                return Err(invalid(
+                    "runs",
+                    "a grid sets the number of runs (the product of its axes): remove runs".into(),
+                ))
+            }
+            (None, true) => grid_runs,
+            (Some(n), false) if (1..=MAX_RUNS).contains(&n) => n,
+            (Some(n), false) => {
+                return Err(invalid("runs", format!("must be 1 to {MAX_RUNS}, got {n}")))
+            }
+            (None, false) => {
+                return Err(invalid(
+                    "runs",
+                    "is missing (or give a parameter a grid)".into(),
+                ))
+            }
+        };
+        Ok(Self {
+            name: path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "sweep".into()),
+            source: path.to_path_buf(),
+            scenario: file.scenario,
+            runs,
+            seed: file.seed,
+            models: file.models,
+            vary,
+            fingerprint: fingerprint(text.as_bytes()),
+        })
+    }
+
+    /// The parameter values of run `i`, in file order: a function of (seed, i) alone (a ChaCha8
+    /// stream keyed by the seed, the run index its stream number), so the same whatever the
+    /// thread count, order or sharding. `Err` when a truncated normal finds no value.
+    pub fn draw(&self, i: u64) -> Result<Vec<f64>, String> {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        rng.set_stream(i);
+        self.vary
+            .iter()
+            .map(|(name, _, v)| match v {
+                Values::Grid { values, stride } => {
+                    let n = values.len() as u64;
+                    Ok(values[((i / stride) % n) as usize])
+                }
+                Values::Drawn(d) => draw_one(d, &mut rng).ok_or_else(|| {
+                    format!("{name}: no draw inside [min, max] after {MAX_REJECTIONS} tries")
+                }),
+            })
+            .collect()
+    }
+}
+
+fn check_distribution(d: &Distribution) -> Result<(), String> {
+    let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
+    match d {
+        Distribution::Uniform { min, max } => {
+            if !(finite(&[*min, *max]) && min <= max) {
+                return Err(format!("uniform needs finite min <= max, got {min}, {max}"));
+            }
+        }
+        Distribution::LogUniform { min, max } => {
+            if !(finite(&[*min, *max]) && *min > 0.0 && min <= max) {
+                return Err(format!(
+                    "log_uniform needs finite 0 < min <= max, got {min}, {max}"
+                ));
+            }
+        }
+        Distribution::Normal {
+            mean,
+            std,
+            min,
+            max,
+        } => {
+            if !(finite(&[*mean, *std]) && *std >= 0.0) {
+                return Err(format!(
+                    "normal needs a finite mean and std >= 0, got {mean}, {std}"
+                ));
+            }
+            let lo = min.unwrap_or(f64::NEG_INFINITY);
+            let hi = max.unwrap_or(f64::INFINITY);
+            if lo.is_nan() || hi.is_nan() || lo > hi {
+                return Err(format!("normal needs min <= max, got {lo}, {hi}"));
+            }
+            if *std == 0.0 && !(lo..=hi).contains(mean) {
+                return Err(format!(
+                    "normal with std 0 has only its mean {mean}, outside [{lo}, {hi}]"
+                ));
+            }
+        }
+        Distribution::Choice(values) => {
+            if values.is_empty() || !finite(values) {
+                return Err("choice needs a non-empty list of finite numbers".into());
+            }
+        }
+    }
+    Ok(())
+}
+
+fn draw_one(d: &Distribution, rng: &mut ChaCha8Rng) -> Option<f64> {
+    Some(match d {
+        Distribution::Uniform { min, max } => min + (max - min) * rng.random::<f64>(),
+        Distribution::LogUniform { min, max } => {
+            (min.ln() + (max.ln() - min.ln()) * rng.random::<f64>()).exp()
+        }
+        Distribution::Normal {
+            mean,
+            std,
+            min,
+            max,
+        } => {
+            let lo = min.unwrap_or(f64::NEG_INFINITY);
+            let hi = max.unwrap_or(f64::INFINITY);
+            let mut tries = 0;
+            loop {
+                let z: f64 = StandardNormal.sample(rng);
+                let x = mean + std * z;
+                if (lo..=hi).contains(&x) {
+                    break x;
+                }
+                tries += 1;
+                if tries >= MAX_REJECTIONS {
+                    return None;
+                }
+            }
+        }
+        Distribution::Choice(values) => values[rng.random_range(0..values.len())],
+    })
+}

@@ -1,0 +1,17 @@
+//! Monte Carlo and parameter sweeps: a sweep file's runs drawn from (seed, run index), run on
+//! all cores, with per-run metrics, failure statistics, and shards that merge bit for bit.
+
+mod exec;
+mod file;
+mod params;
+mod stats;
+
+pub use exec::{
+    base_scenario, run_all, run_one, Progress, RunMetrics, RunRecord, FLIP_DEG, LOST_M,
+    METRIC_NAMES,
+};
+pub use file::{
+    fingerprint, Distribution, Sweep, SweepError, SweepFile, Values, VarySpec, MAX_RUNS,
+};
+pub use params::Parameter;
+pub use stats::{percentile, spearman, summary_markdown, wilson_95};

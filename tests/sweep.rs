@@ -1,0 +1,333 @@
+//! Sweeps (issue 10): draws from (seed, run index), determinism across threads and shards,
+//! failure statistics against a computable boundary, and bad input.
+
+mod common;
+
+use common::*;
+use quadsim::sweep::{wilson_95, Sweep};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn sweep_cmd(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_sweep"))
+        .args(args)
+        .output()
+        .expect("the sweep binary runs")
+}
+
+/// Writes `files` into a fresh scratch folder and returns it.
+fn folder(name: &str, files: &[(&str, &str)]) -> PathBuf {
+    let dir = scratch(name);
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    for (f, text) in files {
+        std::fs::write(dir.join(f), text).expect("write");
+    }
+    dir
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+const SMALL: &str = r#"
+scenario = "hover_step"
+runs = 24
+seed = 7
+models = ["rapier", "full"]
+
+[[vary]]
+parameter = "airframe.mass_scale"
+distribution = { normal = { mean = 1.0, std = 0.05, min = 0.9, max = 1.1 } }
+
+[[vary]]
+parameter = "rotor3.thrust_per_throttle_n_scale"
+distribution = { uniform = { min = 0.9, max = 1.0 } }
+
+[[vary]]
+parameter = "initial.roll_deg"
+distribution = { uniform = { min = -10, max = 10 } }
+"#;
+
+fn outputs(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = files_in(dir)
+        .into_iter()
+        .map(|f| {
+            let bytes = std::fs::read(dir.join(&f)).expect("read");
+            (f, bytes)
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn results_are_bit_identical_with_1_and_2_threads_and_with_3_shards_merged() {
+    let dir = folder("sweep_determinism", &[("small.toml", SMALL)]);
+    let file = dir.join("small.toml");
+    let run = |out: &str, extra: &[&str]| {
+        let out = dir.join(out);
+        let mut args = vec![s(&file), "--quiet", "--out", s(&out)];
+        args.extend_from_slice(extra);
+        let o = sweep_cmd(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        out
+    };
+    let one = outputs(&run("t1", &["--threads", "1"]));
+    let two = outputs(&run("t2", &["--threads", "2"]));
+    assert_eq!(
+        one.iter().map(|f| &f.0).collect::<Vec<_>>(),
+        ["small.runs.csv", "small.runs.parquet", "small.summary.md"]
+    );
+    assert_eq!(one, two, "1 thread against 2");
+    for k in 0..3 {
+        run(&format!("shard{k}"), &["--shard", &format!("{k}/3")]);
+    }
+    let merged = dir.join("merged");
+    let o = sweep_cmd(&[
+        "merge",
+        s(&dir.join("shard2")),
+        s(&dir.join("shard0")),
+        s(&dir.join("shard1")),
+        "--out",
+        s(&merged),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(outputs(&merged), one, "3 shards merged against one run");
+    // Each run has one row per model, the run's parameters on both.
+    let (header, rows) = read_csv(&dir.join("t1/small.runs.csv"));
+    assert_eq!(rows.len(), 48);
+    let mass = column(&header, "airframe.mass_scale");
+    for pair in rows.chunks(2) {
+        assert_eq!(pair[0][mass], pair[1][mass]);
+    }
+}
+
+#[test]
+fn the_failure_rate_matches_the_mass_beyond_which_hover_is_impossible() {
+    // A PID hold at 10 m for 30 s with the mass scaled uniformly in [2, 3]: four rotors of
+    // f_tδ = 8 N lift at most 32 N, so the vehicle can hold only while m g <= 32 N, mass scale
+    // s0 = 32 / (1.2 · 9.81) = 2.7183; beyond it, it sinks at (m g - 32 N)/(4|f_w|) and ends
+    // more than 1 m low (a failed run) once s > 2.7214 (the 1 m in 30 s, less the 3 s time
+    // constant). The expected failure rate is 1 - (s0 - 2) = 0.2817 (0.2786 with that
+    // margin); over 600 runs the Wilson 95% interval of the measured rate must contain it.
+    let hold = "duration_s = 30.0\ninitial_position_m = [0.0, 0.0, 10.0]\nmodels = [\"full\"]\n\n[controller]\nkind = \"cascaded_pid\"\n";
+    let sweep = "scenario = \"hold.toml\"\nruns = 600\nseed = 3\n\n[[vary]]\nparameter = \"airframe.mass_scale\"\ndistribution = { uniform = { min = 2.0, max = 3.0 } }\n";
+    let dir = folder(
+        "sweep_failures",
+        &[("hold.toml", hold), ("mass.toml", sweep)],
+    );
+    let out = dir.join("out");
+    let o = sweep_cmd(&[s(&dir.join("mass.toml")), "--quiet", "--out", s(&out)]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let (header, rows) = read_csv(&out.join("mass.runs.csv"));
+    let (failed, mass) = (
+        column(&header, "failed"),
+        column(&header, "airframe.mass_scale"),
+    );
+    let n = rows.len() as u64;
+    let k = rows.iter().filter(|r| &r[failed] == "1").count() as u64;
+    let (lo, hi) = wilson_95(k, n);
+    let s0 = 32.0 / (1.2 * 9.81);
+    let expected = 3.0 - s0;
+    println!(
+        "failed {k} of {n}: {:.4} in [{lo:.4}, {hi:.4}], expected {expected:.4}",
+        k as f64 / n as f64
+    );
+    assert!(
+        (lo..=hi).contains(&expected),
+        "{lo}..{hi} against {expected}"
+    );
+    // And every failure is above s0, every success below 2.722.
+    for r in &rows {
+        let m: f64 = r[mass].parse().expect("mass");
+        if &r[failed] == "1" {
+            assert!(m > s0, "failed at mass scale {m}");
+        } else {
+            assert!(m < 2.722, "held at mass scale {m}");
+        }
+    }
+    let summary = std::fs::read_to_string(out.join("mass.summary.md")).expect("summary");
+    assert!(summary.contains("Wilson 95% interval"), "{summary}");
+    assert!(summary.contains("| airframe.mass_scale | 0."), "{summary}");
+}
+
+#[test]
+fn distributions_have_their_moments_bounds_and_grids_their_points() {
+    // 20,000 draws each: the sample mean is within 4 standard errors (σ/√n) of the mean, the
+    // variance within 4 of its own (σ² √(2/n), for the normal; the uniform's variance has
+    // (b-a)⁴/180n as its variance), truncation bounds hold, and a choice's frequencies are
+    // within 4 binomial standard errors of 1/k.
+    let text = r#"
+scenario = "hover"
+runs = 20000
+seed = 11
+[[vary]]
+parameter = "initial.x_m"
+distribution = { uniform = { min = -2.0, max = 4.0 } }
+[[vary]]
+parameter = "initial.y_m"
+distribution = { normal = { mean = 1.0, std = 0.5 } }
+[[vary]]
+parameter = "initial.z_m"
+distribution = { normal = { mean = 10.0, std = 1.0, min = 9.5, max = 11.0 } }
+[[vary]]
+parameter = "airframe.mass_scale"
+distribution = { log_uniform = { min = 0.5, max = 2.0 } }
+[[vary]]
+parameter = "initial.yaw_deg"
+distribution = { choice = [0.0, 90.0, 180.0] }
+"#;
+    let sweep = Sweep::from_str(text, Path::new("d.toml")).expect("valid");
+    let n = 20000usize;
+    let draws: Vec<Vec<f64>> = (0..n as u64)
+        .map(|i| sweep.draw(i).expect("draw"))
+        .collect();
+    let col = |j: usize| draws.iter().map(|d| d[j]).collect::<Vec<f64>>();
+    let moments = |x: &[f64]| {
+        let m = x.iter().sum::<f64>() / x.len() as f64;
+        let v = x.iter().map(|a| (a - m) * (a - m)).sum::<f64>() / (x.len() - 1) as f64;
+        (m, v)
+    };
+    let nf = n as f64;
+    let (m, v) = moments(&col(0));
+    let (mu, var) = (1.0, 36.0 / 12.0);
+    assert!((m - mu).abs() < 4.0 * (var / nf).sqrt(), "uniform mean {m}");
+    assert!(
+        (v - var).abs() < 4.0 * (6f64.powi(4) / 180.0 / nf).sqrt(),
+        "uniform variance {v}"
+    );
+    assert!(col(0).iter().all(|x| (-2.0..=4.0).contains(x)));
+    let (m, v) = moments(&col(1));
+    assert!((m - 1.0).abs() < 4.0 * 0.5 / nf.sqrt(), "normal mean {m}");
+    assert!(
+        (v - 0.25).abs() < 4.0 * 0.25 * (2.0 / nf).sqrt(),
+        "normal variance {v}"
+    );
+    assert!(
+        col(2).iter().all(|x| (9.5..=11.0).contains(x)),
+        "truncation"
+    );
+    let ln: Vec<f64> = col(3).iter().map(|x| x.ln()).collect();
+    let (m, _) = moments(&ln);
+    let width = 4f64.ln();
+    assert!(
+        (m - 0.0).abs() < 4.0 * (width * width / 12.0 / nf).sqrt(),
+        "log-uniform mean of ln {m}"
+    );
+    for value in [0.0, 90.0, 180.0] {
+        let f = col(4).iter().filter(|x| **x == value).count() as f64 / nf;
+        assert!(
+            (f - 1.0 / 3.0).abs() < 4.0 * (2.0 / 9.0 / nf).sqrt(),
+            "choice {value}: {f}"
+        );
+    }
+    // A grid: every combination exactly once, runs = the product.
+    let grid = "scenario = \"hover\"\n[[vary]]\nparameter = \"initial.x_m\"\ngrid = [1.0, 2.0, 3.0]\n[[vary]]\nparameter = \"initial.y_m\"\ngrid = [-1.0, 1.0]\n";
+    let g = Sweep::from_str(grid, Path::new("g.toml")).expect("grid");
+    assert_eq!(g.runs, 6);
+    let mut points: Vec<(f64, f64)> = (0..6)
+        .map(|i| {
+            let d = g.draw(i).expect("draw");
+            (d[0], d[1])
+        })
+        .collect();
+    points.sort_by(|a, b| a.partial_cmp(b).expect("finite"));
+    assert_eq!(
+        points,
+        [
+            (1.0, -1.0),
+            (1.0, 1.0),
+            (2.0, -1.0),
+            (2.0, 1.0),
+            (3.0, -1.0),
+            (3.0, 1.0)
+        ]
+    );
+    // The same (seed, i) gives the same draw whatever else was drawn before.
+    assert_eq!(sweep.draw(12345), sweep.draw(12345));
+    assert_ne!(sweep.draw(1), sweep.draw(2));
+}
+
+#[test]
+fn bad_sweeps_are_refused_by_key_and_bad_draws_become_failed_runs() {
+    let cases = [
+        ("scenario = \"hover\"\nruns = 10\n[[vary]]\nparameter = \"airframe.weight\"\ndistribution = { uniform = { min = 0, max = 1 } }\n", "known: airframe.mass_scale"),
+        ("scenario = \"hover\"\nruns = 10\n[[vary]]\nparameter = \"airframe.mass_scale\"\ndistribution = { normal = { mean = 1, std = -1 } }\n", "std >= 0"),
+        ("scenario = \"hover\"\nruns = 10\n[[vary]]\nparameter = \"airframe.mass_scale\"\ndistribution = { uniform = { min = 2, max = 1 } }\n", "min <= max"),
+        ("scenario = \"hover\"\nruns = 10\n[[vary]]\nparameter = \"airframe.mass_scale\"\ndistribution = { choice = [] }\n", "non-empty"),
+        ("scenario = \"hover\"\nruns = 0\n", "runs"),
+        ("scenario = \"hover\"\nruns = 5\n[[vary]]\nparameter = \"initial.x_m\"\ngrid = [1.0]\n", "a grid sets the number of runs"),
+        ("scenario = \"no_such\"\nruns = 5\n", "no_such"),
+    ];
+    for (i, (toml, needle)) in cases.iter().enumerate() {
+        let dir = folder(&format!("sweep_bad_{i}"), &[("bad.toml", toml)]);
+        let out = dir.join("out");
+        let o = sweep_cmd(&[s(&dir.join("bad.toml")), "--out", s(&out)]);
+        let err = text(&o.stderr);
+        assert!(!o.status.success() && err.contains(needle), "{toml}: {err}");
+        assert!(files_in(&out).is_empty(), "nothing written for {toml}");
+    }
+    let dir = folder("sweep_bad_shard", &[("small.toml", SMALL)]);
+    let o = sweep_cmd(&[
+        s(&dir.join("small.toml")),
+        "--shard",
+        "3/3",
+        "--out",
+        s(&dir.join("out")),
+    ]);
+    assert!(!o.status.success() && text(&o.stderr).contains("K must be 0 to N-1"));
+    // A drawn mass scale that makes the airframe invalid is a failed run with its reason.
+    let neg = "scenario = \"hover\"\nruns = 4\n[[vary]]\nparameter = \"airframe.mass_scale\"\ndistribution = { choice = [1.0, -1.0] }\n";
+    let dir = folder("sweep_bad_draw", &[("neg.toml", neg)]);
+    let out = dir.join("out");
+    let o = sweep_cmd(&[s(&dir.join("neg.toml")), "--quiet", "--out", s(&out)]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let (header, rows) = read_csv(&out.join("neg.runs.csv"));
+    let (m, f, why) = (
+        column(&header, "airframe.mass_scale"),
+        column(&header, "failed"),
+        column(&header, "reason"),
+    );
+    for r in &rows {
+        let bad = &r[m] == "-1";
+        assert_eq!(&r[f] == "1", bad, "{r:?}");
+        if bad {
+            assert!(r[why].contains("mass"), "{:?}", &r[why]);
+        }
+    }
+    // Shards of different sweep files are refused.
+    let other = SMALL.replace("seed = 7", "seed = 8");
+    let dir = folder("sweep_mismatch", &[("a.toml", SMALL), ("b.toml", &other)]);
+    for (f, k) in [("a.toml", "0/2"), ("b.toml", "1/2")] {
+        let o = sweep_cmd(&[
+            s(&dir.join(f)),
+            "--quiet",
+            "--shard",
+            k,
+            "--out",
+            s(&dir.join(f.replace(".toml", ""))),
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
+    // Rename b's shard so both carry one sweep's name: only the fingerprints differ.
+    for ext in ["parquet", "toml"] {
+        std::fs::rename(
+            dir.join(format!("b/b.shard-1-of-2.{ext}")),
+            dir.join(format!("b/a.shard-1-of-2.{ext}")),
+        )
+        .expect("rename");
+    }
+    let o = sweep_cmd(&[
+        "merge",
+        s(&dir.join("a")),
+        s(&dir.join("b")),
+        "--out",
+        s(&dir.join("merged")),
+    ]);
+    assert!(
+        !o.status.success() && text(&o.stderr).contains("different sweeps"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert!(files_in(&dir.join("merged")).is_empty());
+}
