@@ -331,3 +331,115 @@ fn bad_sweeps_are_refused_by_key_and_bad_draws_become_failed_runs() {
     );
     assert!(files_in(&dir.join("merged")).is_empty());
 }
+
+#[test]
+fn an_interrupted_sweep_resumed_equals_an_uninterrupted_one() {
+    // 600 runs of hover_step on rapier take several seconds; Ctrl-C (SIGINT) after 1.5 s stops
+    // after the chunk in flight (exit 130) and keeps the complete runs in
+    // NAME.partial.parquet; --resume runs the rest. The final files equal a sweep run through.
+    let text = SMALL
+        .replace("runs = 24", "runs = 600")
+        .replace("models = [\"rapier\", \"full\"]", "models = [\"rapier\"]");
+    let dir = folder("sweep_resume", &[("long.toml", &text)]);
+    let file = dir.join("long.toml");
+    let (cut, whole) = (dir.join("cut"), dir.join("whole"));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sweep"))
+        .args([s(&file), "--quiet", "--out", s(&cut)])
+        .spawn()
+        .expect("starts");
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill");
+    assert!(killed.success());
+    let status = child.wait().expect("waits");
+    assert_eq!(status.code(), Some(130), "interrupted exit status");
+    let partial = cut.join("long.partial.parquet");
+    assert!(
+        partial.exists(),
+        "the complete runs are kept: {:?}",
+        files_in(&cut)
+    );
+    let (_, kept) = quadsim::report::read_table_parquet(&partial).expect("readable");
+    let n_kept = kept.len();
+    assert!(
+        n_kept > 0 && n_kept < 600 && n_kept % quadsim::sweep::CHUNK_RUNS == 0,
+        "{n_kept} runs kept"
+    );
+    let o = sweep_cmd(&[s(&file), "--quiet", "--resume", "--out", s(&cut)]);
+    assert!(o.status.success(), "{}", text_of(&o.stderr));
+    assert!(
+        !partial.exists(),
+        "the partial table is gone after the resume"
+    );
+    let o = sweep_cmd(&[s(&file), "--quiet", "--out", s(&whole)]);
+    assert!(o.status.success());
+    assert_eq!(outputs(&cut), outputs(&whole));
+}
+
+fn text_of(b: &[u8]) -> String {
+    text(b)
+}
+
+#[test]
+fn trajectories_hold_every_sample_of_every_run_as_the_scenario_command_writes_them() {
+    // A 2-point grid on the start's x; run 0 (x = 0) is the built-in hover itself, whose CSV
+    // the scenario command writes: the trajectory table's rows of run 0 equal it bit for bit.
+    let text = "scenario = \"hover\"\nmodels = [\"full\"]\n[[vary]]\nparameter = \"initial.x_m\"\ngrid = [0.0, 1.0]\n";
+    let dir = folder("sweep_trajectories", &[("traj.toml", text)]);
+    let out = dir.join("out");
+    let o = sweep_cmd(&[
+        s(&dir.join("traj.toml")),
+        "--quiet",
+        "--trajectories",
+        "--out",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", text_of(&o.stderr));
+    let path = out.join("traj.trajectories.parquet");
+    let file = std::fs::File::open(&path).expect("written");
+    let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file)
+        .expect("parquet")
+        .build()
+        .expect("reader");
+    let mut run0: Vec<Vec<f64>> = Vec::new();
+    let mut total = 0;
+    for batch in reader {
+        let batch = batch.expect("batch");
+        total += batch.num_rows();
+        let runs = batch
+            .column(0)
+            .as_any()
+            .downcast_ref::<arrow_array::UInt64Array>()
+            .expect("u64");
+        let cols: Vec<&arrow_array::Float64Array> = (2..batch.num_columns())
+            .map(|c| {
+                batch
+                    .column(c)
+                    .as_any()
+                    .downcast_ref::<arrow_array::Float64Array>()
+                    .expect("f64")
+            })
+            .collect();
+        for r in 0..batch.num_rows() {
+            if runs.value(r) == 0 {
+                run0.push(cols.iter().map(|c| c.value(r)).collect());
+            }
+        }
+    }
+    let csv_dir = dir.join("cli");
+    let o = scenario_cmd(&["hover", "--models", "full", "--quiet", "--out", s(&csv_dir)]);
+    assert!(o.status.success());
+    let (_, rows) = read_csv(&csv_dir.join("hover.csv"));
+    assert_eq!(total, 2 * rows.len(), "every sample of both runs");
+    assert_eq!(run0.len(), rows.len());
+    for (a, b) in run0.iter().zip(&rows) {
+        let want: Vec<f64> = b
+            .iter()
+            .skip(1)
+            .map(|v| v.parse().expect("number"))
+            .collect();
+        assert_eq!(a, &want);
+    }
+}

@@ -31,4 +31,4 @@ pub use summary::{
     Comparison, ModelSummary, RunInfo, Settling,
 };
 #[cfg(feature = "cli")]
-pub use table::{read_table_parquet, table_csv, table_parquet, TableIdentity};
+pub use table::{read_table_parquet, table_csv, table_parquet, TableIdentity, TrajectoryWriter};

@@ -238,3 +238,74 @@ pub fn read_table_parquet(
     }
     Ok((identity, rows))
 }
+
+/// The trajectories of a sweep's runs in long format, streamed into a Parquet file of the
+/// output folder a chunk at a time: `run, model, t, x, y, z, phi, theta, psi, u, v, w, p, q,
+/// r, delta1..delta4` (the CSV's units).
+pub struct TrajectoryWriter {
+    writer: ArrowWriter<tempfile::NamedTempFile>,
+    schema: Arc<Schema>,
+}
+
+impl TrajectoryWriter {
+    /// A writer into a new temporary file of `dir`.
+    pub fn new(dir: &std::path::Path) -> Result<Self, String> {
+        let file = super::output::output_file_builder()
+            .prefix(".quadsim-")
+            .suffix(".trajectories.tmp")
+            .tempfile_in(dir)
+            .map_err(|e| format!("{}: {e}", dir.display()))?;
+        let mut fields = vec![
+            Field::new("run", DataType::UInt64, false),
+            Field::new("model", DataType::Utf8, false),
+        ];
+        for name in crate::report::CSV_HEADER[1..].iter() {
+            fields.push(Field::new(*name, DataType::Float64, false));
+        }
+        let schema = Arc::new(Schema::new(fields));
+        let props = WriterProperties::builder()
+            .set_compression(parquet::basic::Compression::SNAPPY)
+            .build();
+        let writer =
+            ArrowWriter::try_new(file, schema.clone(), Some(props)).map_err(|e| e.to_string())?;
+        Ok(Self { writer, schema })
+    }
+
+    /// Appends these runs' samples.
+    pub fn write(&mut self, runs: &[crate::sweep::RunSamples]) -> Result<(), String> {
+        let mut run = Vec::new();
+        let mut model = Vec::new();
+        let mut cols: Vec<Vec<f64>> = vec![Vec::new(); crate::report::CSV_HEADER.len() - 1];
+        for r in runs {
+            for (m, s) in &r.samples {
+                run.push(r.run);
+                model.push(m.name());
+                let mut values = vec![s.t_s];
+                values.extend(s.state.to_vector().iter());
+                values.extend(s.throttles);
+                for (c, v) in cols.iter_mut().zip(values) {
+                    c.push(v);
+                }
+            }
+        }
+        if run.is_empty() {
+            return Ok(());
+        }
+        let mut columns: Vec<ArrayRef> = vec![
+            Arc::new(UInt64Array::from(run)),
+            Arc::new(StringArray::from(model)),
+        ];
+        columns.extend(
+            cols.into_iter()
+                .map(|c| Arc::new(Float64Array::from(c)) as ArrayRef),
+        );
+        let batch =
+            RecordBatch::try_new(self.schema.clone(), columns).map_err(|e| e.to_string())?;
+        self.writer.write(&batch).map_err(|e| e.to_string())
+    }
+
+    /// Closes the file, ready to stage in an [`OutputSet`](crate::report::OutputSet).
+    pub fn finish(self) -> Result<tempfile::NamedTempFile, String> {
+        self.writer.into_inner().map_err(|e| e.to_string())
+    }
+}

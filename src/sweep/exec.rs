@@ -123,16 +123,29 @@ pub struct RunRecord {
     pub metrics: RunMetrics,
 }
 
-/// Position errors and tilt of each model, from every sample.
+/// Position errors and tilt of each model, from every sample (and the samples, if asked).
 struct Tracker<'a> {
     reference: Option<&'a ReferenceSchedule>,
     start: Vector3<f64>,
     /// Per model: largest tilt, largest error, sum of squared errors, samples, last error.
     per_model: Vec<(ModelKind, f64, f64, f64, u64, f64)>,
+    keep: Option<Vec<(ModelKind, Sample)>>,
+}
+
+/// The samples of one run (every model's, in the order they came), for `--trajectories`.
+#[derive(Debug, Clone, Default)]
+pub struct RunSamples {
+    /// Run index.
+    pub run: u64,
+    /// `(model, sample)` pairs.
+    pub samples: Vec<(ModelKind, Sample)>,
 }
 
 impl SampleSink for Tracker<'_> {
     fn sample(&mut self, model: ModelKind, s: &Sample) -> Result<(), RunError> {
+        if let Some(k) = self.keep.as_mut() {
+            k.push((model, *s));
+        }
         let target = self
             .reference
             .map_or(self.start, |r| r.at(s.t_s).position_earth_m);
@@ -173,6 +186,30 @@ pub fn base_scenario(sweep: &Sweep) -> Result<Scenario, ScenarioError> {
 /// Runs run `i` of `sweep` on `base`: every model's row (one failed row per model when the
 /// run cannot start).
 pub fn run_one(sweep: &Sweep, base: &Scenario, i: u64) -> Vec<RunRecord> {
+    run_one_keeping(sweep, base, i, false).0
+}
+
+/// As [`run_one`], also returning the run's samples when `keep` is set.
+pub fn run_one_keeping(
+    sweep: &Sweep,
+    base: &Scenario,
+    i: u64,
+    keep: bool,
+) -> (Vec<RunRecord>, RunSamples) {
+    let mut samples = RunSamples {
+        run: i,
+        samples: Vec::new(),
+    };
+    let rows = run_inner(sweep, base, i, keep.then_some(&mut samples.samples));
+    (rows, samples)
+}
+
+fn run_inner(
+    sweep: &Sweep,
+    base: &Scenario,
+    i: u64,
+    keep: Option<&mut Vec<(ModelKind, Sample)>>,
+) -> Vec<RunRecord> {
     let failed_rows = |params: Vec<f64>, reason: String| -> Vec<RunRecord> {
         base.models
             .iter()
@@ -210,8 +247,13 @@ pub fn run_one(sweep: &Sweep, base: &Scenario, i: u64) -> Vec<RunRecord> {
         reference: scenario.controller.as_ref().map(|c| &c.reference),
         start: scenario.initial.position_earth_m,
         per_model: Vec::new(),
+        keep: keep.as_ref().map(|_| Vec::new()),
     };
-    let outcome = match prepared.run(&mut tracker, Hooks::default()) {
+    let outcome = prepared.run(&mut tracker, Hooks::default());
+    if let (Some(out), Some(kept)) = (keep, tracker.keep.take()) {
+        *out = kept;
+    }
+    let outcome = match outcome {
         Ok(o) => o,
         Err(e) => return failed_rows(params, e.to_string()),
     };
@@ -277,39 +319,95 @@ pub struct Progress {
     pub failed: AtomicU64,
 }
 
-/// Runs the runs of `indices` on `threads` workers (default rayon's: RAYON_NUM_THREADS or every
-/// core) and returns their rows in run order; stops taking new runs once `cancel` is set.
+/// Runs per chunk: results are handed over (and a Ctrl-C honoured) between chunks, so memory
+/// stays bounded by a chunk whatever the run count.
+pub const CHUNK_RUNS: usize = 256;
+
+/// How to execute a sweep's runs.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct Execution<'a> {
+    /// Worker threads (default `None`: rayon's, RAYON_NUM_THREADS or every core).
+    pub threads: Option<usize>,
+    /// Counters for a progress bar (default none).
+    pub progress: Option<&'a Progress>,
+    /// Set to stop before the next chunk, e.g. by Ctrl-C (default none).
+    pub cancel: Option<&'a AtomicBool>,
+    /// Keep every run's samples for the trajectory table (default false).
+    pub keep_samples: bool,
+}
+
+/// Runs the runs of `indices` as `exec` says, a chunk of [`CHUNK_RUNS`] at a time, handing each
+/// chunk's rows (in run order) and, when kept, its samples to `on_chunk`. Stops before the
+/// next chunk once `exec.cancel` is set; returns whether every run ran.
+pub fn run_chunked(
+    sweep: &Sweep,
+    base: &Scenario,
+    indices: &[u64],
+    exec: &Execution<'_>,
+    on_chunk: &mut dyn FnMut(Vec<RunRecord>, Vec<RunSamples>) -> Result<(), String>,
+) -> Result<bool, String> {
+    let (cancel, keep) = (exec.cancel, exec.keep_samples);
+    let none = Progress::default();
+    let progress = exec.progress.unwrap_or(&none);
+    let pool = match exec.threads {
+        Some(n) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| e.to_string())?,
+        ),
+        None => None,
+    };
+    for chunk in indices.chunks(CHUNK_RUNS) {
+        if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            return Ok(false);
+        }
+        let work = || {
+            chunk
+                .par_iter()
+                .map(|&i| {
+                    let out = run_one_keeping(sweep, base, i, keep);
+                    progress.done.fetch_add(1, Ordering::Relaxed);
+                    if out.0.iter().any(|r| r.failed) {
+                        progress.failed.fetch_add(1, Ordering::Relaxed);
+                    }
+                    out
+                })
+                .collect::<Vec<_>>()
+        };
+        let results = match &pool {
+            Some(p) => p.install(work),
+            None => work(),
+        };
+        let mut rows = Vec::new();
+        let mut samples = Vec::new();
+        for (r, s) in results {
+            rows.extend(r);
+            if keep {
+                samples.push(s);
+            }
+        }
+        on_chunk(rows, samples)?;
+    }
+    Ok(true)
+}
+
+/// Runs every run of `indices` (see [`run_chunked`]) and returns all rows in run order;
+/// `Ok(None)` when cancelled.
 pub fn run_all(
     sweep: &Sweep,
     base: &Scenario,
     indices: &[u64],
-    threads: Option<usize>,
-    progress: &Progress,
-    cancel: Option<&AtomicBool>,
-) -> Result<Vec<RunRecord>, String> {
-    let work = || {
-        indices
-            .par_iter()
-            .map(|&i| {
-                if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                    return None;
-                }
-                let rows = run_one(sweep, base, i);
-                progress.done.fetch_add(1, Ordering::Relaxed);
-                if rows.iter().any(|r| r.failed) {
-                    progress.failed.fetch_add(1, Ordering::Relaxed);
-                }
-                Some(rows)
-            })
-            .collect::<Vec<_>>()
+    exec: &Execution<'_>,
+) -> Result<Option<Vec<RunRecord>>, String> {
+    let mut all = Vec::new();
+    let exec = Execution {
+        keep_samples: false,
+        ..*exec
     };
-    let chunks = match threads {
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map_err(|e| e.to_string())?
-            .install(work),
-        None => work(),
-    };
-    Ok(chunks.into_iter().flatten().flatten().collect())
+    let done = run_chunked(sweep, base, indices, &exec, &mut |rows, _| {
+        all.extend(rows);
+        Ok(())
+    })?;
+    Ok(done.then_some(all))
 }

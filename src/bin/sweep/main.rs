@@ -3,8 +3,12 @@
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use quadsim::report::{read_table_parquet, table_csv, table_parquet, OutputSet, TableIdentity};
-use quadsim::sweep::{base_scenario, run_all, summary_markdown, Progress, RunRecord, Sweep};
+use quadsim::report::{
+    read_table_parquet, table_csv, table_parquet, OutputSet, TableIdentity, TrajectoryWriter,
+};
+use quadsim::sweep::{
+    base_scenario, run_chunked, summary_markdown, Execution, Progress, RunRecord, Sweep,
+};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -40,6 +44,16 @@ struct LowArgs {
     /// (NAME.shard-K-of-N.parquet) for `sweep merge`.
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
+
+    /// Continue a sweep that Ctrl-C stopped: the runs in DIR/NAME.partial.parquet are kept,
+    /// the others run.
+    #[arg(long)]
+    resume: bool,
+
+    /// Also write every run's samples, long format: DIR/NAME.trajectories.parquet (a shard:
+    /// NAME.shard-K-of-N.trajectories.parquet).
+    #[arg(long)]
+    trajectories: bool,
 
     /// No progress bar.
     #[arg(long, short)]
@@ -82,8 +96,11 @@ log_uniform {min, max}, choice [..]; or grid = [..] (a full grid, which replaces
 
 On a Slurm cluster: scripts/slurm/submit.sh FILE N (an array of N shards, then the merge).
 
+Ctrl-C stops after the runs in flight: the complete runs go to DIR/NAME.partial.parquet, and
+the same command with --resume runs the rest (the result equals an uninterrupted sweep).
+
 Exit status: 0 on success (failed runs are results, not errors), 1 on an error, 130 on
-Ctrl-C (nothing written).";
+Ctrl-C.";
 
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
@@ -92,7 +109,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             if INTERRUPTED.load(Ordering::Relaxed) {
-                eprintln!("interrupted: nothing was written");
+                eprintln!("interrupted: {e:#}");
                 return ExitCode::from(130);
             }
             eprintln!("error: {e:#}");
@@ -139,14 +156,59 @@ fn run() -> Result<()> {
     // The scenario and its airframe are checked once before any run.
     base.prepare()?;
     let (k, n) = shard.unwrap_or((0, 1));
-    let indices: Vec<u64> = (k..sweep.runs).step_by(n as usize).collect();
+    let stem = match shard {
+        Some((k, n)) => format!("{}.shard-{k}-of-{n}", sweep.name),
+        None => sweep.name.clone(),
+    };
+    let identity = TableIdentity {
+        sweep_sha256: sweep.fingerprint.clone(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        name: sweep.name.clone(),
+        seed: sweep.seed,
+        runs: sweep.runs,
+        shard: (k, n),
+        parameters: sweep.vary.iter().map(|(name, _, _)| name.clone()).collect(),
+    };
+    let partial_path = low.out.join(format!("{stem}.partial.parquet"));
+    let mut kept: Vec<RunRecord> = Vec::new();
+    if low.resume {
+        if low.trajectories {
+            bail!(
+                "--resume cannot continue --trajectories yet: run the sweep again without --resume"
+            );
+        }
+        let (id, rows) = read_table_parquet(&partial_path)
+            .map_err(|e| anyhow::anyhow!("--resume: {}: {e}", partial_path.display()))?;
+        if id.sweep_sha256 != identity.sweep_sha256
+            || id.version != identity.version
+            || id.shard != identity.shard
+        {
+            bail!(
+                "--resume: {} belongs to another sweep file, version or shard",
+                partial_path.display()
+            );
+        }
+        kept = rows;
+    }
+    let done: std::collections::HashSet<u64> = kept.iter().map(|r| r.run).collect();
+    let indices: Vec<u64> = (k..sweep.runs)
+        .step_by(n as usize)
+        .filter(|i| !done.contains(i))
+        .collect();
     ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed))
         .context("cannot install the Ctrl-C handler")?;
     let progress = Progress::default();
     let started = Instant::now();
     let show = !low.quiet && std::io::stderr().is_terminal();
+    let mut set = OutputSet::new(&low.out)?;
+    let mut traj = if low.trajectories {
+        Some(TrajectoryWriter::new(set.dir()).map_err(|e| anyhow::anyhow!(e))?)
+    } else {
+        None
+    };
     let finished = AtomicBool::new(false);
-    let rows = std::thread::scope(|scope| {
+    let mut rows: Vec<RunRecord> = Vec::new();
+    let completed = std::thread::scope(|scope| {
         let bar = scope.spawn(|| {
             if !show {
                 return;
@@ -167,33 +229,43 @@ fn run() -> Result<()> {
             }
             bar.finish_and_clear();
         });
-        let rows = run_all(
-            &sweep,
-            &base,
-            &indices,
-            low.threads,
-            &progress,
-            Some(&INTERRUPTED),
-        );
+        let exec = Execution {
+            threads: low.threads,
+            progress: Some(&progress),
+            cancel: Some(&INTERRUPTED),
+            keep_samples: traj.is_some(),
+        };
+        let r = run_chunked(&sweep, &base, &indices, &exec, &mut |chunk, samples| {
+            rows.extend(chunk);
+            match traj.as_mut() {
+                Some(t) => t.write(&samples),
+                None => Ok(()),
+            }
+        });
         finished.store(true, Ordering::Relaxed);
         let _ = bar.join();
-        rows
+        r
     })
     .map_err(|e| anyhow::anyhow!(e))?;
-    if INTERRUPTED.load(Ordering::Relaxed) {
-        bail!("interrupted");
+    rows.extend(kept);
+    rows.sort_by_key(|r| r.run);
+    if !completed {
+        // Only complete runs: each chunk is whole or absent.
+        let bytes = table_parquet(&identity, &rows).map_err(|e| anyhow::anyhow!(e))?;
+        set.stage_bytes(&format!("{stem}.partial.parquet"), &bytes)?;
+        set.commit()?;
+        let runs: std::collections::HashSet<u64> = rows.iter().map(|r| r.run).collect();
+        bail!(
+            "stopped after {} complete runs, kept in {}; the same command with --resume runs the rest",
+            runs.len(),
+            partial_path.display()
+        );
     }
     let wall = started.elapsed().as_secs_f64();
-    let identity = TableIdentity {
-        sweep_sha256: sweep.fingerprint.clone(),
-        version: env!("CARGO_PKG_VERSION").into(),
-        name: sweep.name.clone(),
-        seed: sweep.seed,
-        runs: sweep.runs,
-        shard: (k, n),
-        parameters: sweep.vary.iter().map(|(name, _, _)| name.clone()).collect(),
-    };
-    let mut set = OutputSet::new(&low.out)?;
+    if let Some(t) = traj {
+        let file = t.finish().map_err(|e| anyhow::anyhow!(e))?;
+        set.stage_file(&format!("{stem}.trajectories.parquet"), file);
+    }
     if shard.is_some() {
         let mut id = identity.clone();
         id.name = sweep.name.clone();
@@ -217,6 +289,10 @@ fn run() -> Result<()> {
     );
     for p in set.commit()? {
         println!("  wrote {}", p.display());
+    }
+    if low.resume {
+        std::fs::remove_file(&partial_path)
+            .with_context(|| format!("{}: cannot remove", partial_path.display()))?;
     }
     Ok(())
 }
@@ -251,7 +327,18 @@ fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
                 .file_name()
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default();
-            if name.contains(".shard-") && name.ends_with(".parquet") {
+            // NAME.shard-K-of-N.parquet exactly (not the trajectories, not a partial table).
+            let is_shard = name
+                .strip_suffix(".parquet")
+                .and_then(|s| s.rsplit_once(".shard-"))
+                .and_then(|(_, kn)| kn.split_once("-of-"))
+                .is_some_and(|(k, n)| {
+                    !k.is_empty()
+                        && !n.is_empty()
+                        && k.chars().all(|c| c.is_ascii_digit())
+                        && n.chars().all(|c| c.is_ascii_digit())
+                });
+            if is_shard {
                 let (id, rows) = read_table_parquet(&path)
                     .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
                 shards.push((path, id, rows));
