@@ -76,7 +76,13 @@ fn results_are_bit_identical_with_1_and_2_threads_and_with_3_shards_merged() {
     let two = outputs(&run("t2", &["--threads", "2"]));
     assert_eq!(
         one.iter().map(|f| &f.0).collect::<Vec<_>>(),
-        ["small.runs.csv", "small.runs.parquet", "small.summary.md"]
+        [
+            "small.histograms.png",
+            "small.histograms.svg",
+            "small.runs.csv",
+            "small.runs.parquet",
+            "small.summary.md"
+        ]
     );
     assert_eq!(one, two, "1 thread against 2");
     for k in 0..3 {

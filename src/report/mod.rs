@@ -13,6 +13,8 @@ mod plot;
 mod replay;
 mod summary;
 #[cfg(feature = "cli")]
+mod sweep_plot;
+#[cfg(feature = "cli")]
 mod table;
 
 pub use self::csv::{
@@ -30,5 +32,7 @@ pub use summary::{
     contact_table, metrics_table, rotor_table, settling_time_s, summary_markdown, summary_table,
     Comparison, ModelSummary, RunInfo, Settling,
 };
+#[cfg(feature = "cli")]
+pub use sweep_plot::{histograms_png, histograms_svg, HISTOGRAM_SIZE};
 #[cfg(feature = "cli")]
 pub use table::{read_table_parquet, table_csv, table_parquet, TableIdentity, TrajectoryWriter};

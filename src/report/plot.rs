@@ -16,10 +16,10 @@ use std::sync::{Arc, OnceLock};
 pub const FIGURE_SIZE: (u32, u32) = (1400, 1400);
 
 /// The font plotters measures and draws text with (registered from the embedded DejaVu Sans).
-const FONT: &str = "sans-serif";
+pub(crate) const FONT: &str = "sans-serif";
 /// What the SVG asks for instead of plotters' generic name: the font the text was laid out
 /// with, then fonts of similar metrics, then the generic family.
-const SVG_FONTS: &str = "DejaVu Sans, Verdana, Arial, Helvetica, sans-serif";
+pub(crate) const SVG_FONTS: &str = "DejaVu Sans, Verdana, Arial, Helvetica, sans-serif";
 
 /// The controller's reference at one sample time.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,7 +47,7 @@ pub struct Figure<'a> {
     pub reference: &'a [ReferencePoint],
 }
 
-fn register_font() -> Result<(), String> {
+pub(crate) fn register_font() -> Result<(), String> {
     static RESULT: OnceLock<Result<(), String>> = OnceLock::new();
     RESULT
         .get_or_init(|| {
@@ -459,13 +459,17 @@ fn fonts() -> Arc<resvg::usvg::fontdb::Database> {
 
 /// The figure as PNG bytes: the SVG, rasterised anti-aliased.
 pub fn png(fig: &Figure<'_>) -> Result<Vec<u8>, String> {
-    let svg = svg(fig)?;
+    svg_to_png(&svg(fig)?, FIGURE_SIZE)
+}
+
+/// An SVG of `size` pixels rasterised anti-aliased with the embedded font.
+pub(crate) fn svg_to_png(svg: &str, size: (u32, u32)) -> Result<Vec<u8>, String> {
     let options = resvg::usvg::Options {
         fontdb: fonts(),
         ..resvg::usvg::Options::default()
     };
-    let tree = resvg::usvg::Tree::from_str(&svg, &options).map_err(|e| e.to_string())?;
-    let (w, h) = FIGURE_SIZE;
+    let tree = resvg::usvg::Tree::from_str(svg, &options).map_err(|e| e.to_string())?;
+    let (w, h) = size;
     let mut pixmap =
         resvg::tiny_skia::Pixmap::new(w, h).ok_or("cannot allocate the PNG's pixels")?;
     resvg::render(

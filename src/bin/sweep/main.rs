@@ -4,7 +4,8 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::report::{
-    read_table_parquet, table_csv, table_parquet, OutputSet, TableIdentity, TrajectoryWriter,
+    histograms_png, histograms_svg, read_table_parquet, table_csv, table_parquet, OutputSet,
+    TableIdentity, TrajectoryWriter,
 };
 use quadsim::sweep::{
     base_scenario, run_chunked, summary_markdown, Execution, Progress, RunRecord, Sweep,
@@ -309,6 +310,14 @@ fn write_whole(
     let csv = table_csv(&id, rows).map_err(|e| anyhow::anyhow!(e))?;
     let parquet = table_parquet(&id, rows).map_err(|e| anyhow::anyhow!(e))?;
     let summary = summary_markdown(sweep, rows);
+    // The histograms of the first model (in the scenario's order) of the table.
+    if let Some(model) = rows.first().map(|r| r.model) {
+        let title = format!("{}: sweep of {}", sweep.name, sweep.scenario);
+        let svg = histograms_svg(&title, model, rows).map_err(|e| anyhow::anyhow!(e))?;
+        let png = histograms_png(&svg).map_err(|e| anyhow::anyhow!(e))?;
+        set.stage_bytes(&format!("{}.histograms.svg", sweep.name), svg.as_bytes())?;
+        set.stage_bytes(&format!("{}.histograms.png", sweep.name), &png)?;
+    }
     set.stage_bytes(&format!("{}.runs.csv", sweep.name), &csv)?;
     set.stage_bytes(&format!("{}.runs.parquet", sweep.name), &parquet)?;
     set.stage_bytes(&format!("{}.summary.md", sweep.name), summary.as_bytes())?;
