@@ -77,6 +77,8 @@ fn results_are_bit_identical_with_1_and_2_threads_and_with_3_shards_merged() {
     assert_eq!(
         one.iter().map(|f| &f.0).collect::<Vec<_>>(),
         [
+            "small.bands.png",
+            "small.bands.svg",
             "small.histograms.png",
             "small.histograms.svg",
             "small.runs.csv",

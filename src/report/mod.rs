@@ -33,6 +33,11 @@ pub use summary::{
     Comparison, ModelSummary, RunInfo, Settling,
 };
 #[cfg(feature = "cli")]
-pub use sweep_plot::{histograms_png, histograms_svg, HISTOGRAM_SIZE};
+pub use sweep_plot::{
+    bands_png, bands_svg, histograms_png, histograms_svg, BANDS_SIZE, HISTOGRAM_SIZE,
+};
 #[cfg(feature = "cli")]
-pub use table::{read_table_parquet, table_csv, table_parquet, TableIdentity, TrajectoryWriter};
+pub use table::{
+    read_series_parquet, read_table_parquet, series_parquet, table_csv, table_parquet,
+    TableIdentity, TrajectoryWriter,
+};

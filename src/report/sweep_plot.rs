@@ -7,6 +7,16 @@ use crate::sweep::{RunRecord, METRIC_NAMES};
 use crate::text::escape_controls;
 use plotters::prelude::*;
 
+/// A tick label: three decimals for ordinary magnitudes, else exponent notation (so that a
+/// band of 1e-12 deg is not labelled "0.0" throughout).
+fn tick(v: f64) -> String {
+    if v == 0.0 || (1e-2..1e4).contains(&v.abs()) {
+        format!("{v:.3}")
+    } else {
+        format!("{v:.1e}")
+    }
+}
+
 /// Size of the histogram figure, pixels.
 pub const HISTOGRAM_SIZE: (u32, u32) = (1400, 1100);
 const BINS: usize = 30;
@@ -75,13 +85,7 @@ pub fn histograms_svg(title: &str, model: ModelKind, rows: &[RunRecord]) -> Resu
                 .configure_mesh()
                 .disable_x_mesh()
                 .x_labels(5)
-                .x_label_formatter(&|v| {
-                    if *v == 0.0 || (1e-2..1e4).contains(&v.abs()) {
-                        format!("{v:.3}")
-                    } else {
-                        format!("{v:.1e}")
-                    }
-                })
+                .x_label_formatter(&|v| tick(*v))
                 .y_labels(5)
                 .label_style((FONT, 13))
                 .draw()
@@ -118,4 +122,134 @@ pub fn histograms_svg(title: &str, model: ModelKind, rows: &[RunRecord]) -> Resu
 /// The same as PNG.
 pub fn histograms_png(svg: &str) -> Result<Vec<u8>, String> {
     svg_to_png(svg, HISTOGRAM_SIZE)
+}
+
+/// Size of the percentile-band figure, pixels.
+pub const BANDS_SIZE: (u32, u32) = (1400, 1100);
+/// At most this many failed runs are drawn as red lines over the bands.
+const FAILED_LINES: usize = 50;
+
+/// Percentile bands of the first model's states over time across runs: p5-p95 (light),
+/// p25-p75 (darker), the median (line), and up to 50 failed runs in red.
+pub fn bands_svg(
+    title: &str,
+    model: ModelKind,
+    series: &[crate::sweep::RunSeries],
+    failed: &std::collections::HashSet<u64>,
+) -> Result<String, String> {
+    register_font()?;
+    let panels_info = [
+        "roll (deg)",
+        "pitch (deg)",
+        "yaw (deg)",
+        "elevation z (m)",
+        "x (m)",
+        "y (m)",
+    ];
+    // The time grid: the longest run's.
+    let grid: Vec<f64> = series
+        .iter()
+        .max_by_key(|s| s.times_s.len())
+        .map(|s| s.times_s.clone())
+        .unwrap_or_default();
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, BANDS_SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let head = format!(
+            "{} — {model}: {} runs; p5-p95, p25-p75, median; failed runs in red",
+            escape_controls(title),
+            series.len()
+        );
+        let (top, body) = root.split_vertically(60);
+        top.draw_text(&head, &(FONT, 24).into_font().color(&BLACK), (20, 18))
+            .map_err(|e| e.to_string())?;
+        let panels = body.split_evenly((3, 2));
+        for (c, (panel, label)) in panels.iter().zip(panels_info).enumerate() {
+            let mut q: Vec<[f64; 5]> = Vec::new();
+            for k in 0..grid.len() {
+                let mut v: Vec<f64> = series
+                    .iter()
+                    .filter_map(|s| s.values.get(k).map(|x| f64::from(x[c])))
+                    .filter(|x| x.is_finite())
+                    .collect();
+                v.sort_by(f64::total_cmp);
+                q.push([5.0, 25.0, 50.0, 75.0, 95.0].map(|p| crate::sweep::percentile(&v, p)));
+            }
+            let t_end = grid.last().copied().unwrap_or(1.0).max(1e-9);
+            let lo = q
+                .iter()
+                .map(|x| x[0])
+                .filter(|x| x.is_finite())
+                .fold(f64::INFINITY, f64::min);
+            let hi = q
+                .iter()
+                .map(|x| x[4])
+                .filter(|x| x.is_finite())
+                .fold(f64::NEG_INFINITY, f64::max);
+            let (lo, hi) = if hi > lo {
+                let pad = 0.05 * (hi - lo);
+                (lo - pad, hi + pad)
+            } else if lo.is_finite() {
+                (lo - 0.5, lo + 0.5)
+            } else {
+                (-1.0, 1.0)
+            };
+            let mut chart = ChartBuilder::on(panel)
+                .caption(label, (FONT, 18))
+                .margin(12)
+                .x_label_area_size(30)
+                .y_label_area_size(55)
+                .build_cartesian_2d(0.0..t_end, lo..hi)
+                .map_err(|e| e.to_string())?;
+            chart
+                .configure_mesh()
+                .x_desc("t (s)")
+                .x_labels(6)
+                .y_labels(6)
+                .y_label_formatter(&|v| tick(*v))
+                .label_style((FONT, 13))
+                .draw()
+                .map_err(|e| e.to_string())?;
+            for (a, b, shade) in [(0usize, 4usize, 0.18), (1, 3, 0.38)] {
+                let mut poly: Vec<(f64, f64)> =
+                    grid.iter().zip(&q).map(|(t, x)| (*t, x[a])).collect();
+                poly.extend(grid.iter().zip(&q).rev().map(|(t, x)| (*t, x[b])));
+                chart
+                    .draw_series(std::iter::once(Polygon::new(poly, OK.mix(shade).filled())))
+                    .map_err(|e| e.to_string())?;
+            }
+            chart
+                .draw_series(LineSeries::new(
+                    grid.iter().zip(&q).map(|(t, x)| (*t, x[2])),
+                    OK.stroke_width(2),
+                ))
+                .map_err(|e| e.to_string())?;
+            for s in series
+                .iter()
+                .filter(|s| failed.contains(&s.run))
+                .take(FAILED_LINES)
+            {
+                chart
+                    .draw_series(LineSeries::new(
+                        s.times_s
+                            .iter()
+                            .zip(&s.values)
+                            .map(|(t, v)| (*t, f64::from(v[c]).clamp(lo, hi))),
+                        FAILED.mix(0.6).stroke_width(1),
+                    ))
+                    .map_err(|e| e.to_string())?;
+            }
+        }
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(out.replace(
+        &format!("font-family=\"{FONT}\""),
+        &format!("font-family=\"{SVG_FONTS}\""),
+    ))
+}
+
+/// The bands as PNG.
+pub fn bands_png(svg: &str) -> Result<Vec<u8>, String> {
+    svg_to_png(svg, BANDS_SIZE)
 }

@@ -309,3 +309,90 @@ impl TrajectoryWriter {
         self.writer.into_inner().map_err(|e| e.to_string())
     }
 }
+
+/// The band series of a sweep's runs (see [`crate::sweep::RunSeries`]) as Parquet, long
+/// format: `run, t, roll_deg, pitch_deg, yaw_deg, z_m, x_m, y_m`.
+pub fn series_parquet(series: &[crate::sweep::RunSeries]) -> Result<Vec<u8>, String> {
+    let names = ["roll_deg", "pitch_deg", "yaw_deg", "z_m", "x_m", "y_m"];
+    let mut fields = vec![
+        Field::new("run", DataType::UInt64, false),
+        Field::new("t", DataType::Float64, false),
+    ];
+    fields.extend(
+        names
+            .iter()
+            .map(|n| Field::new(*n, DataType::Float32, false)),
+    );
+    let schema = Arc::new(Schema::new(fields));
+    let mut run = Vec::new();
+    let mut t = Vec::new();
+    let mut cols: [Vec<f32>; 6] = Default::default();
+    for s in series {
+        for (ti, v) in s.times_s.iter().zip(&s.values) {
+            run.push(s.run);
+            t.push(*ti);
+            for (c, x) in cols.iter_mut().zip(v) {
+                c.push(*x);
+            }
+        }
+    }
+    let mut columns: Vec<ArrayRef> = vec![
+        Arc::new(UInt64Array::from(run)),
+        Arc::new(Float64Array::from(t)),
+    ];
+    for c in cols {
+        columns.push(Arc::new(arrow_array::Float32Array::from(c)));
+    }
+    let batch = RecordBatch::try_new(schema.clone(), columns).map_err(|e| e.to_string())?;
+    let mut buf = Vec::new();
+    let mut w = ArrowWriter::try_new(&mut buf, schema, None).map_err(|e| e.to_string())?;
+    w.write(&batch).map_err(|e| e.to_string())?;
+    w.close().map_err(|e| e.to_string())?;
+    Ok(buf)
+}
+
+/// Reads what [`series_parquet`] wrote.
+pub fn read_series_parquet(path: &std::path::Path) -> Result<Vec<crate::sweep::RunSeries>, String> {
+    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let reader = ParquetRecordBatchReaderBuilder::try_new(file)
+        .map_err(|e| e.to_string())?
+        .build()
+        .map_err(|e| e.to_string())?;
+    let mut out: Vec<crate::sweep::RunSeries> = Vec::new();
+    for batch in reader {
+        let batch = batch.map_err(|e| e.to_string())?;
+        let run = batch
+            .column(0)
+            .as_any()
+            .downcast_ref::<UInt64Array>()
+            .ok_or("run is not u64")?;
+        let t = batch
+            .column(1)
+            .as_any()
+            .downcast_ref::<Float64Array>()
+            .ok_or("t is not f64")?;
+        let cols: Vec<&arrow_array::Float32Array> = (2..8)
+            .map(|c| {
+                batch
+                    .column(c)
+                    .as_any()
+                    .downcast_ref::<arrow_array::Float32Array>()
+                    .ok_or("a series column is not f32")
+            })
+            .collect::<Result<_, _>>()?;
+        for r in 0..batch.num_rows() {
+            let id = run.value(r);
+            if out.last().is_none_or(|s| s.run != id) {
+                out.push(crate::sweep::RunSeries {
+                    run: id,
+                    ..Default::default()
+                });
+            }
+            if let Some(s) = out.last_mut() {
+                s.times_s.push(t.value(r));
+                s.values.push(std::array::from_fn(|c| cols[c].value(r)));
+            }
+        }
+    }
+    Ok(out)
+}

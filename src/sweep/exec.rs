@@ -130,6 +130,26 @@ struct Tracker<'a> {
     /// Per model: largest tilt, largest error, sum of squared errors, samples, last error.
     per_model: Vec<(ModelKind, f64, f64, f64, u64, f64)>,
     keep: Option<Vec<(ModelKind, Sample)>>,
+    /// The first model's decimated series, for the percentile bands.
+    series_model: Option<ModelKind>,
+    stride: u64,
+    count: u64,
+    series: RunSeries,
+}
+
+/// At most this many points of each run's series go into the percentile bands.
+pub const BAND_POINTS: u64 = 200;
+
+/// One run's series for the percentile-band figure: the scenario's first model, every
+/// `stride`-th sample: roll, pitch, yaw (deg), z, x, y (m).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RunSeries {
+    /// Run index.
+    pub run: u64,
+    /// Sample times, s.
+    pub times_s: Vec<f64>,
+    /// `[roll, pitch, yaw (deg), z, x, y (m)]` at those times.
+    pub values: Vec<[f32; 6]>,
 }
 
 /// The samples of one run (every model's, in the order they came), for `--trajectories`.
@@ -145,6 +165,22 @@ impl SampleSink for Tracker<'_> {
     fn sample(&mut self, model: ModelKind, s: &Sample) -> Result<(), RunError> {
         if let Some(k) = self.keep.as_mut() {
             k.push((model, *s));
+        }
+        if self.series_model == Some(model) {
+            if self.count.is_multiple_of(self.stride) {
+                let a = s.state.attitude;
+                let p = s.state.position_earth_m;
+                self.series.times_s.push(s.t_s);
+                self.series.values.push([
+                    a.roll_rad.to_degrees() as f32,
+                    a.pitch_rad.to_degrees() as f32,
+                    a.yaw_rad.to_degrees() as f32,
+                    p.z as f32,
+                    p.x as f32,
+                    p.y as f32,
+                ]);
+            }
+            self.count += 1;
         }
         let target = self
             .reference
@@ -189,19 +225,29 @@ pub fn run_one(sweep: &Sweep, base: &Scenario, i: u64) -> Vec<RunRecord> {
     run_one_keeping(sweep, base, i, false).0
 }
 
-/// As [`run_one`], also returning the run's samples when `keep` is set.
+/// As [`run_one`], also returning the run's samples when `keep` is set, and its band series.
 pub fn run_one_keeping(
     sweep: &Sweep,
     base: &Scenario,
     i: u64,
     keep: bool,
-) -> (Vec<RunRecord>, RunSamples) {
+) -> (Vec<RunRecord>, RunSamples, RunSeries) {
     let mut samples = RunSamples {
         run: i,
         samples: Vec::new(),
     };
-    let rows = run_inner(sweep, base, i, keep.then_some(&mut samples.samples));
-    (rows, samples)
+    let mut series = RunSeries {
+        run: i,
+        ..RunSeries::default()
+    };
+    let rows = run_inner(
+        sweep,
+        base,
+        i,
+        keep.then_some(&mut samples.samples),
+        &mut series,
+    );
+    (rows, samples, series)
 }
 
 fn run_inner(
@@ -209,6 +255,7 @@ fn run_inner(
     base: &Scenario,
     i: u64,
     keep: Option<&mut Vec<(ModelKind, Sample)>>,
+    series_out: &mut RunSeries,
 ) -> Vec<RunRecord> {
     let failed_rows = |params: Vec<f64>, reason: String| -> Vec<RunRecord> {
         base.models
@@ -248,11 +295,26 @@ fn run_inner(
         start: scenario.initial.position_earth_m,
         per_model: Vec::new(),
         keep: keep.as_ref().map(|_| Vec::new()),
+        series_model: scenario.models.first().copied(),
+        stride: {
+            let samples = (scenario.run.duration_s / scenario.run.sample_s)
+                .round()
+                .max(1.0);
+            ((samples + 1.0) / BAND_POINTS as f64)
+                .ceil()
+                .clamp(1.0, 1e12) as u64
+        },
+        count: 0,
+        series: RunSeries {
+            run: i,
+            ..RunSeries::default()
+        },
     };
     let outcome = prepared.run(&mut tracker, Hooks::default());
     if let (Some(out), Some(kept)) = (keep, tracker.keep.take()) {
         *out = kept;
     }
+    *series_out = std::mem::take(&mut tracker.series);
     let outcome = match outcome {
         Ok(o) => o,
         Err(e) => return failed_rows(params, e.to_string()),
@@ -344,7 +406,7 @@ pub fn run_chunked(
     base: &Scenario,
     indices: &[u64],
     exec: &Execution<'_>,
-    on_chunk: &mut dyn FnMut(Vec<RunRecord>, Vec<RunSamples>) -> Result<(), String>,
+    on_chunk: &mut dyn FnMut(Vec<RunRecord>, Vec<RunSamples>, Vec<RunSeries>) -> Result<(), String>,
 ) -> Result<bool, String> {
     let (cancel, keep) = (exec.cancel, exec.keep_samples);
     let none = Progress::default();
@@ -381,13 +443,15 @@ pub fn run_chunked(
         };
         let mut rows = Vec::new();
         let mut samples = Vec::new();
-        for (r, s) in results {
+        let mut series = Vec::new();
+        for (r, s, b) in results {
             rows.extend(r);
             if keep {
                 samples.push(s);
             }
+            series.push(b);
         }
-        on_chunk(rows, samples)?;
+        on_chunk(rows, samples, series)?;
     }
     Ok(true)
 }
@@ -405,7 +469,7 @@ pub fn run_all(
         keep_samples: false,
         ..*exec
     };
-    let done = run_chunked(sweep, base, indices, &exec, &mut |rows, _| {
+    let done = run_chunked(sweep, base, indices, &exec, &mut |rows, _, _| {
         all.extend(rows);
         Ok(())
     })?;

@@ -8,7 +8,7 @@ mod stats;
 
 pub use exec::{
     base_scenario, run_all, run_chunked, run_one, run_one_keeping, Execution, Progress, RunMetrics,
-    RunRecord, RunSamples, CHUNK_RUNS, FLIP_DEG, LOST_M, METRIC_NAMES,
+    RunRecord, RunSamples, RunSeries, BAND_POINTS, CHUNK_RUNS, FLIP_DEG, LOST_M, METRIC_NAMES,
 };
 pub use file::{
     fingerprint, Distribution, Sweep, SweepError, SweepFile, Values, VarySpec, MAX_RUNS,

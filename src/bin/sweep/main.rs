@@ -4,11 +4,11 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::report::{
-    histograms_png, histograms_svg, read_table_parquet, table_csv, table_parquet, OutputSet,
-    TableIdentity, TrajectoryWriter,
+    bands_png, bands_svg, histograms_png, histograms_svg, read_series_parquet, read_table_parquet,
+    series_parquet, table_csv, table_parquet, OutputSet, TableIdentity, TrajectoryWriter,
 };
 use quadsim::sweep::{
-    base_scenario, run_chunked, summary_markdown, Execution, Progress, RunRecord, Sweep,
+    base_scenario, run_chunked, summary_markdown, Execution, Progress, RunRecord, RunSeries, Sweep,
 };
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -172,6 +172,8 @@ fn run() -> Result<()> {
     };
     let partial_path = low.out.join(format!("{stem}.partial.parquet"));
     let mut kept: Vec<RunRecord> = Vec::new();
+    let mut kept_series: Vec<RunSeries> = Vec::new();
+    let partial_series = low.out.join(format!("{stem}.partial.series.parquet"));
     if low.resume {
         if low.trajectories {
             bail!(
@@ -190,6 +192,8 @@ fn run() -> Result<()> {
             );
         }
         kept = rows;
+        kept_series = read_series_parquet(&partial_series)
+            .map_err(|e| anyhow::anyhow!("--resume: {}: {e}", partial_series.display()))?;
     }
     let done: std::collections::HashSet<u64> = kept.iter().map(|r| r.run).collect();
     let indices: Vec<u64> = (k..sweep.runs)
@@ -209,6 +213,7 @@ fn run() -> Result<()> {
     };
     let finished = AtomicBool::new(false);
     let mut rows: Vec<RunRecord> = Vec::new();
+    let mut series: Vec<RunSeries> = Vec::new();
     let completed = std::thread::scope(|scope| {
         let bar = scope.spawn(|| {
             if !show {
@@ -236,13 +241,20 @@ fn run() -> Result<()> {
             cancel: Some(&INTERRUPTED),
             keep_samples: traj.is_some(),
         };
-        let r = run_chunked(&sweep, &base, &indices, &exec, &mut |chunk, samples| {
-            rows.extend(chunk);
-            match traj.as_mut() {
-                Some(t) => t.write(&samples),
-                None => Ok(()),
-            }
-        });
+        let r = run_chunked(
+            &sweep,
+            &base,
+            &indices,
+            &exec,
+            &mut |chunk, samples, bands| {
+                rows.extend(chunk);
+                series.extend(bands);
+                match traj.as_mut() {
+                    Some(t) => t.write(&samples),
+                    None => Ok(()),
+                }
+            },
+        );
         finished.store(true, Ordering::Relaxed);
         let _ = bar.join();
         r
@@ -250,10 +262,14 @@ fn run() -> Result<()> {
     .map_err(|e| anyhow::anyhow!(e))?;
     rows.extend(kept);
     rows.sort_by_key(|r| r.run);
+    series.extend(kept_series);
+    series.sort_by_key(|s| s.run);
     if !completed {
         // Only complete runs: each chunk is whole or absent.
         let bytes = table_parquet(&identity, &rows).map_err(|e| anyhow::anyhow!(e))?;
         set.stage_bytes(&format!("{stem}.partial.parquet"), &bytes)?;
+        let bytes = series_parquet(&series).map_err(|e| anyhow::anyhow!(e))?;
+        set.stage_bytes(&format!("{stem}.partial.series.parquet"), &bytes)?;
         set.commit()?;
         let runs: std::collections::HashSet<u64> = rows.iter().map(|r| r.run).collect();
         bail!(
@@ -272,13 +288,18 @@ fn run() -> Result<()> {
         id.name = sweep.name.clone();
         let bytes = table_parquet(&id, &rows).map_err(|e| anyhow::anyhow!(e))?;
         set.stage_bytes(&format!("{}.shard-{k}-of-{n}.parquet", sweep.name), &bytes)?;
-        // The sweep file itself, for the merge's summary.
+        // The sweep file itself, for the merge's summary, and the band series for its figure.
         set.stage_bytes(
             &format!("{}.shard-{k}-of-{n}.toml", sweep.name),
             text.as_bytes(),
         )?;
+        let bytes = series_parquet(&series).map_err(|e| anyhow::anyhow!(e))?;
+        set.stage_bytes(
+            &format!("{}.shard-{k}-of-{n}.series.parquet", sweep.name),
+            &bytes,
+        )?;
     } else {
-        write_whole(&mut set, &sweep, &identity, &rows)?;
+        write_whole(&mut set, &sweep, &identity, &rows, &series)?;
     }
     let failed = rows.iter().filter(|r| r.failed).count();
     println!(
@@ -292,8 +313,9 @@ fn run() -> Result<()> {
         println!("  wrote {}", p.display());
     }
     if low.resume {
-        std::fs::remove_file(&partial_path)
-            .with_context(|| format!("{}: cannot remove", partial_path.display()))?;
+        for p in [&partial_path, &partial_series] {
+            std::fs::remove_file(p).with_context(|| format!("{}: cannot remove", p.display()))?;
+        }
     }
     Ok(())
 }
@@ -304,6 +326,7 @@ fn write_whole(
     sweep: &Sweep,
     identity: &TableIdentity,
     rows: &[RunRecord],
+    series: &[RunSeries],
 ) -> Result<()> {
     let mut id = identity.clone();
     id.shard = (0, 1);
@@ -317,6 +340,15 @@ fn write_whole(
         let png = histograms_png(&svg).map_err(|e| anyhow::anyhow!(e))?;
         set.stage_bytes(&format!("{}.histograms.svg", sweep.name), svg.as_bytes())?;
         set.stage_bytes(&format!("{}.histograms.png", sweep.name), &png)?;
+        let failed: std::collections::HashSet<u64> = rows
+            .iter()
+            .filter(|r| r.model == model && r.failed)
+            .map(|r| r.run)
+            .collect();
+        let svg = bands_svg(&title, model, series, &failed).map_err(|e| anyhow::anyhow!(e))?;
+        let png = bands_png(&svg).map_err(|e| anyhow::anyhow!(e))?;
+        set.stage_bytes(&format!("{}.bands.svg", sweep.name), svg.as_bytes())?;
+        set.stage_bytes(&format!("{}.bands.png", sweep.name), &png)?;
     }
     set.stage_bytes(&format!("{}.runs.csv", sweep.name), &csv)?;
     set.stage_bytes(&format!("{}.runs.parquet", sweep.name), &parquet)?;
@@ -395,10 +427,17 @@ fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
         bail!("{}: does not match its shard's SHA-256", toml.display());
     }
     let sweep = Sweep::from_str(&text, &PathBuf::from(format!("{}.toml", first.name)))?;
+    let mut series: Vec<RunSeries> = Vec::new();
+    for (path, _, _) in &shards {
+        let s = path.with_extension("series.parquet");
+        series
+            .extend(read_series_parquet(&s).map_err(|e| anyhow::anyhow!("{}: {e}", s.display()))?);
+    }
+    series.sort_by_key(|s| s.run);
     let mut rows: Vec<RunRecord> = shards.into_iter().flat_map(|(_, _, r)| r).collect();
     rows.sort_by_key(|r| r.run);
     let mut set = OutputSet::new(out)?;
-    write_whole(&mut set, &sweep, &first, &rows)?;
+    write_whole(&mut set, &sweep, &first, &rows, &series)?;
     println!("{}: merged {n} shards, {} rows", sweep.name, rows.len());
     for p in set.commit()? {
         println!("  wrote {}", p.display());
