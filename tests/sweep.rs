@@ -451,3 +451,27 @@ fn trajectories_hold_every_sample_of_every_run_as_the_scenario_command_writes_th
         assert_eq!(a, &want);
     }
 }
+
+#[test]
+fn seeds_of_the_turbulence_and_the_sensors_are_sweep_parameters() {
+    // dryden_hover on full with the turbulence seed on a grid [1, 1, 2]: the same seed gives
+    // the same run to the last digit, another seed another run; a seed that is not a whole
+    // number, or a sensor seed on a scenario without sensors, is a failed run with its reason.
+    let seeds = "scenario = \"dryden_hover\"\nmodels = [\"full\"]\n[[vary]]\nparameter = \"wind.turbulence.seed\"\ngrid = [1.0, 1.0, 2.0, 1.5]\n";
+    let dir = folder("sweep_seeds", &[("seeds.toml", seeds), ("sensor.toml", "scenario = \"hover\"\nruns = 1\n[[vary]]\nparameter = \"sensors.seed\"\ndistribution = { choice = [3.0] }\n")]);
+    let out = dir.join("out");
+    let o = sweep_cmd(&[s(&dir.join("seeds.toml")), "--quiet", "--out", s(&out)]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let (header, rows) = read_csv(&out.join("seeds.runs.csv"));
+    let rms = column(&header, "rms_position_error_m");
+    let why = column(&header, "reason");
+    assert_eq!(rows[0][rms], rows[1][rms]);
+    assert_ne!(rows[0][rms], rows[2][rms]);
+    assert!(rows[3][why].contains("whole number"), "{:?}", &rows[3][why]);
+    let o = sweep_cmd(&[s(&dir.join("sensor.toml")), "--quiet", "--out", s(&out)]);
+    assert!(o.status.success());
+    let (header, rows) = read_csv(&out.join("sensor.runs.csv"));
+    assert!(rows
+        .iter()
+        .all(|r| r[column(&header, "reason")].contains("no [sensors]")));
+}

@@ -35,6 +35,10 @@ pub enum Parameter {
     WindSteady(usize),
     /// Every rotor's motor time constant (both ways), s.
     MotorTimeConstant,
+    /// The seed of the scenario's sensor noise (a whole number >= 0).
+    SensorSeed,
+    /// The seed of the scenario's Dryden turbulence (a whole number >= 0).
+    TurbulenceSeed,
 }
 
 const AXES: [&str; 3] = ["x", "y", "z"];
@@ -106,6 +110,8 @@ impl Parameter {
         v.extend(PID_KEYS.map(|k| format!("controller.pid.{k}")));
         v.extend(AXES.map(|a| format!("wind.steady_{a}_mps")));
         v.push("motors.time_constant_s".into());
+        v.push("sensors.seed".into());
+        v.push("wind.turbulence.seed".into());
         v
     }
 
@@ -120,6 +126,12 @@ impl Parameter {
         }
         if name == "motors.time_constant_s" {
             return Some(Self::MotorTimeConstant);
+        }
+        if name == "sensors.seed" {
+            return Some(Self::SensorSeed);
+        }
+        if name == "wind.turbulence.seed" {
+            return Some(Self::TurbulenceSeed);
         }
         if let Some(i) = axis(&INERTIA, "airframe.inertia_", "_scale") {
             return Some(Self::InertiaScale(i));
@@ -218,6 +230,32 @@ impl Parameter {
                 }
                 if key == "period_s" {
                     plan.period_s = value;
+                }
+            }
+            Self::SensorSeed | Self::TurbulenceSeed => {
+                if !(value.is_finite()
+                    && value >= 0.0
+                    && value.fract() == 0.0
+                    && value < 2f64.powi(53))
+                {
+                    return Err(format!("a seed must be a whole number >= 0, got {value}"));
+                }
+                let seed = value as u64;
+                if *self == Self::SensorSeed {
+                    let s = scenario
+                        .sensors
+                        .as_mut()
+                        .ok_or("sensors.seed: the scenario has no [sensors]")?;
+                    s.seed = seed;
+                } else {
+                    let d = scenario
+                        .wind
+                        .as_mut()
+                        .and_then(|w| w.turbulence.as_mut())
+                        .ok_or("wind.turbulence.seed: the scenario has no [wind.turbulence]")?;
+                    let mut p = *d.params();
+                    p.seed = seed;
+                    *d = crate::wind::Dryden::new(p);
                 }
             }
             Self::WindSteady(a) => {
