@@ -262,7 +262,10 @@ const legend = document.getElementById('legend');
 models.forEach((m, i) => {
   const item = document.createElement('button');
   item.className = 'model';
-  item.innerHTML = `<span class="swatch" style="background:${m.color}"></span>${m.name}`;
+  const swatch = document.createElement('span');
+  swatch.className = 'swatch';
+  swatch.style.background = m.color;
+  item.append(swatch, document.createTextNode(m.name));
   item.title = `follow ${m.name} (key ${i + 1})`;
   item.onclick = () => select(i);
   legend.appendChild(item);

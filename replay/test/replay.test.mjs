@@ -16,6 +16,7 @@ import { chromium } from 'playwright-core';
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, '..', '..');
 const scenarioBin = process.env.SCENARIO_BIN || join(root, 'target', 'release', 'scenario');
+const sweepBin = process.env.SWEEP_BIN || join(root, 'target', 'release', 'sweep');
 const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 const work = mkdtempSync(join(tmpdir(), 'quadsim-replay-'));
 
@@ -261,6 +262,34 @@ test('takeoff_hover_land: the page stays small', async () => {
   assert.ok(size < 2e6, `page of ${size} bytes`);
   const { page, errors } = await open(r.html);
   assert.deepEqual(errors, [], 'console errors');
+  await page.close();
+});
+
+test('sweep --replay overlays the first runs, failed runs in red, with no errors', async () => {
+  // Mass scales in [2.5, 3]: hover is impossible beyond 2.718, so some of the 12 runs fail.
+  const dir = mkdtempSync(join(work, 'sweep-'));
+  const file = join(dir, 'heavy.toml');
+  writeFileSync(file, 'scenario = "hover_step"\nruns = 12\nseed = 4\nmodels = ["full"]\n[[vary]]\nparameter = "airframe.mass_scale"\ndistribution = { uniform = { min = 2.5, max = 3.0 } }\n');
+  const p = spawnSync(sweepBin, [file, '--replay', '--quiet', '--out', dir], { encoding: 'utf8' });
+  assert.equal(p.status, 0, p.stderr);
+  const [head, ...csv] = readFileSync(join(dir, 'heavy.runs.csv'), 'utf8').trim().split('\n');
+  const at = head.split(',').indexOf('failed');
+  const failedRuns = csv.filter((l) => l.split(',')[at] === '1').map((l) => Number(l.split(',')[0]));
+  assert.ok(failedRuns.length > 0 && failedRuns.length < 12, `failed runs ${failedRuns}`);
+  const { page, errors, requests } = await open(join(dir, 'heavy.html'));
+  const models = await page.evaluate(() => window.quadsimReplay.models);
+  assert.equal(models.length, 12);
+  for (let i = 0; i < 12; i++) {
+    assert.equal(models[i], failedRuns.includes(i) ? `run ${i} (failed)` : `run ${i}`);
+  }
+  // Every run starts at the scenario's start, 10 m up.
+  await page.evaluate(() => window.quadsimReplay.seek(0));
+  const pose = await page.evaluate((m) => window.quadsimReplay.pose(m), models[0]);
+  assert.ok(Math.abs(pose.position[2] - 10) < 1e-9, `run 0 starts at ${pose.position}`);
+  const px = await pixels(page);
+  assert.ok(px.variance > 20, `a blank picture: variance ${px.variance}`);
+  assert.deepEqual(errors, [], 'console errors');
+  assert.deepEqual(requests, [], 'requests besides the page');
   await page.close();
 });
 

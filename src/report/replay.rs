@@ -63,7 +63,8 @@ impl Track {
 #[derive(Debug)]
 pub struct ReplayFrames {
     stride: u64,
-    tracks: Vec<(ModelKind, Track)>,
+    /// Per vehicle: its name, colour and frames.
+    tracks: Vec<(String, String, Track)>,
 }
 
 impl ReplayFrames {
@@ -77,7 +78,34 @@ impl ReplayFrames {
         };
         Self {
             stride,
-            tracks: models.iter().map(|m| (*m, Track::default())).collect(),
+            tracks: models
+                .iter()
+                .map(|m| {
+                    (
+                        m.name().to_string(),
+                        colour(*m).to_string(),
+                        Track::default(),
+                    )
+                })
+                .collect(),
+        }
+    }
+
+    /// Frames for vehicles of the caller's naming and colour (CSS), e.g. a sweep's runs.
+    pub fn for_vehicles(vehicles: &[(String, String)], sample_s: f64) -> Self {
+        let mut r = Self::new(&[], sample_s);
+        r.tracks = vehicles
+            .iter()
+            .map(|(n, c)| (n.clone(), c.clone(), Track::default()))
+            .collect();
+        r
+    }
+
+    /// Adds a sample of vehicle `index` (in [`ReplayFrames::for_vehicles`]' order).
+    pub fn push(&mut self, index: usize, s: &Sample) {
+        let stride = self.stride;
+        if let Some((_, _, t)) = self.tracks.get_mut(index) {
+            t.take(s, stride);
         }
     }
 
@@ -90,9 +118,17 @@ impl ReplayFrames {
 impl SampleSink for ReplayFrames {
     fn sample(&mut self, model: ModelKind, s: &Sample) -> Result<(), RunError> {
         let stride = self.stride;
-        let Some((_, t)) = self.tracks.iter_mut().find(|(m, _)| *m == model) else {
-            return Ok(());
-        };
+        if let Some((_, _, t)) = self.tracks.iter_mut().find(|(m, _, _)| m == model.name()) {
+            t.take(s, stride);
+        }
+        Ok(())
+    }
+}
+
+impl Track {
+    /// Keeps `s` if it is a frame (every `stride`-th sample), and the contact markers.
+    fn take(&mut self, s: &Sample, stride: u64) {
+        let t = self;
         if let Some(c) = s.contact {
             t.has_contact = true;
             // A landing: contact after a sample without (touch-down markers).
@@ -109,7 +145,6 @@ impl SampleSink for ReplayFrames {
             t.pending = Some(*s);
         }
         t.count += 1;
-        Ok(())
     }
 }
 
@@ -194,7 +229,7 @@ impl ReplayFrames {
     /// The page: the frames of every model, the airframe, and the viewer.
     pub fn into_html(self, info: &ReplayInfo<'_>) -> String {
         let mut models = Vec::new();
-        for (kind, mut t) in self.tracks {
+        for (name, colour, mut t) in self.tracks {
             if let Some(last) = t.pending.take() {
                 t.push(&last);
             }
@@ -202,8 +237,8 @@ impl ReplayFrames {
                 continue;
             }
             models.push(json!({
-                "name": kind.name(),
-                "color": colour(kind),
+                "name": name,
+                "color": colour,
                 "times_b64": b64(&t.times, f64::to_le_bytes),
                 "pose_b64": b64(&t.pose, f64::to_le_bytes),
                 "throttles_b64": b64(&t.throttles, f32::to_le_bytes),
@@ -302,7 +337,7 @@ mod tests {
         for k in 0..=7 {
             assert!(r.sample(ModelKind::Full, &sample(k as f64 * 0.01)).is_ok());
         }
-        let (_, t) = &mut r.tracks[0];
+        let (_, _, t) = &mut r.tracks[0];
         if let Some(last) = t.pending.take() {
             t.push(&last);
         }

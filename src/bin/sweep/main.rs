@@ -5,10 +5,12 @@ use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::report::{
     bands_png, bands_svg, histograms_png, histograms_svg, read_series_parquet, read_table_parquet,
-    series_parquet, table_csv, table_parquet, OutputSet, TableIdentity, TrajectoryWriter,
+    series_parquet, table_csv, table_parquet, OutputSet, ReplayFrames, ReplayInfo, TableIdentity,
+    TrajectoryWriter,
 };
 use quadsim::sweep::{
-    base_scenario, run_chunked, summary_markdown, Execution, Progress, RunRecord, RunSeries, Sweep,
+    base_scenario, run_chunked, run_one_keeping, summary_markdown, Execution, Progress, RunRecord,
+    RunSeries, Sweep,
 };
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -55,6 +57,11 @@ struct LowArgs {
     /// NAME.shard-K-of-N.trajectories.parquet).
     #[arg(long)]
     trajectories: bool,
+
+    /// Also write DIR/NAME.html: a 3D replay of up to 50 runs overlaid (the first model of
+    /// each), failed runs in red.
+    #[arg(long)]
+    replay: bool,
 
     /// No progress bar.
     #[arg(long, short)]
@@ -279,6 +286,10 @@ fn run() -> Result<()> {
         );
     }
     let wall = started.elapsed().as_secs_f64();
+    if low.replay && shard.is_none() {
+        let html = replay_page(&sweep, &base, &rows)?;
+        set.stage_bytes(&format!("{}.html", sweep.name), html.as_bytes())?;
+    }
     if let Some(t) = traj {
         let file = t.finish().map_err(|e| anyhow::anyhow!(e))?;
         set.stage_file(&format!("{stem}.trajectories.parquet"), file);
@@ -318,6 +329,64 @@ fn run() -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// At most this many runs are overlaid in the replay.
+const REPLAY_RUNS: u64 = 50;
+
+/// The replay of the sweep's first runs: each run again (they are a function of their index,
+/// so the same runs), its first model's samples as one vehicle; failed runs in red.
+fn replay_page(
+    sweep: &Sweep,
+    base: &quadsim::scenario::Scenario,
+    rows: &[RunRecord],
+) -> Result<String> {
+    let palette = [
+        "#1f78b4", "#33a02c", "#6a3d9a", "#ff7f00", "#b15928", "#202020",
+    ];
+    let runs: Vec<u64> = (0..sweep.runs.min(REPLAY_RUNS)).collect();
+    let Some(model) = base.models.first().copied() else {
+        bail!("the scenario runs no model");
+    };
+    let failed = |i: u64| {
+        rows.iter()
+            .any(|r| r.run == i && r.model == model && r.failed)
+    };
+    let vehicles: Vec<(String, String)> = runs
+        .iter()
+        .map(|&i| {
+            if failed(i) {
+                (format!("run {i} (failed)"), "#d7191c".to_string())
+            } else {
+                (
+                    format!("run {i}"),
+                    palette[i as usize % palette.len()].to_string(),
+                )
+            }
+        })
+        .collect();
+    let mut frames = ReplayFrames::for_vehicles(&vehicles, base.run.sample_s);
+    for (k, &i) in runs.iter().enumerate() {
+        let (_, samples, _) = run_one_keeping(sweep, base, i, true);
+        for (m, s) in &samples.samples {
+            if *m == model {
+                frames.push(k, s);
+            }
+        }
+    }
+    let airframe = base.airframe.load()?;
+    let description = format!(
+        "sweep of {}: the first {} runs, {model}; failed runs in red",
+        sweep.scenario,
+        runs.len()
+    );
+    Ok(frames.into_html(&ReplayInfo {
+        name: &sweep.name,
+        description: &description,
+        airframe: &airframe,
+        ground: base.ground.is_some(),
+        wind: base.wind.is_some(),
+    }))
 }
 
 /// The files of a whole sweep.
