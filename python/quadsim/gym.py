@@ -56,6 +56,19 @@ def _obs_name(obs: Any) -> str:
     return name
 
 
+def _first3(values: Optional[Any]) -> Optional[list]:
+    """The first three numbers of an (N, 3) or (3,) array, as HoverAviary's initial_xyzs."""
+    if values is None:
+        return None
+    return [float(v) for v in np.asarray(values, dtype=float).reshape(-1)[:3]]
+
+
+def _settings(obs: Any, act: Any, airframe: Optional[str], initial_xyzs: Any, initial_rpys: Any):
+    """The checked settings both environments share: act type, airframe, start."""
+    _obs_name(obs)
+    return _act_name(act), Airframe.from_urdf(airframe or default_airframe()), _first3(initial_xyzs), _first3(initial_rpys)
+
+
 def _spaces(core_obs: int, act: str, act_size: int, buffer: int):
     lo = np.full((1, 12), -np.inf, dtype=np.float32)
     lo[0, 2] = 0.0
@@ -92,11 +105,7 @@ class HoverEnv(gymnasium.Env):
         initial_xyz_noise_m: float = 0.0,
     ):
         super().__init__()
-        _obs_name(obs)
-        self.act_type = _act_name(act)
-        self.airframe = Airframe.from_urdf(airframe or default_airframe())
-        xyz = None if initial_xyzs is None else [float(v) for v in np.asarray(initial_xyzs, dtype=float).reshape(-1)[:3]]
-        rpy = None if initial_rpys is None else [float(v) for v in np.asarray(initial_rpys, dtype=float).reshape(-1)[:3]]
+        self.act_type, self.airframe, xyz, rpy = _settings(obs, act, airframe, initial_xyzs, initial_rpys)
         self._core = HoverCore(
             model, self.airframe, ground, self.act_type, int(pyb_freq), int(ctrl_freq), xyz, rpy, float(initial_xyz_noise_m)
         )
@@ -147,11 +156,7 @@ class HoverVectorEnv(gymnasium.vector.VectorEnv):
         initial_xyz_noise_m: float = 0.0,
         threads: Optional[int] = None,
     ):
-        _obs_name(obs)
-        self.act_type = _act_name(act)
-        self.airframe = Airframe.from_urdf(airframe or default_airframe())
-        xyz = None if initial_xyzs is None else [float(v) for v in np.asarray(initial_xyzs, dtype=float).reshape(-1)[:3]]
-        rpy = None if initial_rpys is None else [float(v) for v in np.asarray(initial_rpys, dtype=float).reshape(-1)[:3]]
+        self.act_type, self.airframe, xyz, rpy = _settings(obs, act, airframe, initial_xyzs, initial_rpys)
         self._batch = HoverBatch(
             int(num_envs), model, self.airframe, ground, self.act_type, int(pyb_freq), int(ctrl_freq),
             xyz, rpy, float(initial_xyz_noise_m), threads,

@@ -11,7 +11,7 @@
 //! `throttle` actions are the four throttles in [0, 1]; a model without a ground is also
 //! truncated when its collision geometry reaches z = 0.
 
-use crate::{check_dt, kind_of, options_for, state_of, PyAirframe, StepError};
+use crate::{check_dt, kind_of, options_for, pool_of, state_of, PyAirframe, StepError};
 use numpy::{
     PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
     ToPyArray,
@@ -470,20 +470,7 @@ impl HoverBatch {
             initial_xyz_noise_m,
         )?;
         let cores = (0..n).map(|_| s.core()).collect::<PyResult<Vec<_>>>()?;
-        let pool = match threads {
-            None => None,
-            Some(t) if (1..=1024).contains(&t) => Some(
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(t)
-                    .build()
-                    .map_err(|e| PyValueError::new_err(e.to_string()))?,
-            ),
-            Some(t) => {
-                return Err(PyValueError::new_err(format!(
-                    "threads must be 1 to 1024, got {t}"
-                )))
-            }
-        };
+        let pool = pool_of(threads)?;
         let obs_size = 12 + cores[0].buffer_len * cores[0].act.size();
         let act_size = cores[0].act.size();
         Ok(Self {

@@ -220,6 +220,22 @@ pub(crate) fn options_for(kind: ModelKind, ground: bool) -> PyResult<RapierOptio
     })
 }
 
+/// A pool of `threads` workers (1 to 1024), or `None` for rayon's own (RAYON_NUM_THREADS or
+/// every core).
+pub(crate) fn pool_of(threads: Option<usize>) -> PyResult<Option<rayon::ThreadPool>> {
+    match threads {
+        None => Ok(None),
+        Some(t) if (1..=1024).contains(&t) => rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build()
+            .map(Some)
+            .map_err(|e| PyValueError::new_err(e.to_string())),
+        Some(t) => Err(PyValueError::new_err(format!(
+            "threads must be 1 to 1024, got {t}"
+        ))),
+    }
+}
+
 /// The state at rest 10 m up (the paper's start), when none is given.
 fn default_state() -> State {
     State::at_rest(Vector3::new(0.0, 0.0, 10.0))
@@ -405,20 +421,7 @@ impl PyBatchModel {
             }
             None => vec![default_state(); n],
         };
-        let pool = match threads {
-            None => None,
-            Some(t) if (1..=1024).contains(&t) => Some(
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(t)
-                    .build()
-                    .map_err(|e| PyValueError::new_err(e.to_string()))?,
-            ),
-            Some(t) => {
-                return Err(PyValueError::new_err(format!(
-                    "threads must be 1 to 1024, got {t}"
-                )))
-            }
-        };
+        let pool = pool_of(threads)?;
         let models = starts
             .iter()
             .map(|s| build_with(kind, &airframe.inner, s, options))
