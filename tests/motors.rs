@@ -284,46 +284,35 @@ fn bad_motor_coefficients_are_refused_by_name() {
         );
     }
     // The scenario's [motors] is checked by key, and so is the command line's value.
-    let dir = scratch("bad_motors");
-    std::fs::create_dir_all(&dir).expect("mkdir");
-    for (i, (toml, needle)) in [
-        (
-            "[motors]\ntime_constant_s = -1.0\n",
-            "motors.time_constant_s",
-        ),
-        (
-            "[motors]\nmax_speed_radps = 0.0\n",
-            "motors.max_speed_radps",
-        ),
-        ("[motors]\ntime_constant_s = 0.02\n", "max_speed_radps"),
-        ("[motors]\ntau = 0.02\n", "tau"),
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let file = dir.join(format!("m{i}.toml"));
-        std::fs::write(&file, format!("duration_s = 0.1\n{toml}")).expect("write");
-        let out_dir = dir.join("out");
-        let o = scenario_cmd(&[
-            file.to_str().expect("utf-8"),
-            "--out",
-            out_dir.to_str().expect("utf-8"),
-        ]);
-        let err = text(&o.stderr);
-        assert!(!o.status.success() && err.contains(needle), "{toml}: {err}");
-        assert!(files_in(&out_dir).is_empty(), "nothing written for {toml}");
-    }
+    assert_refused(
+        "bad_motors",
+        &[
+            (
+                "[motors]\ntime_constant_s = -1.0\n",
+                "motors.time_constant_s",
+            ),
+            (
+                "[motors]\nmax_speed_radps = 0.0\n",
+                "motors.max_speed_radps",
+            ),
+            ("[motors]\ntime_constant_s = 0.02\n", "max_speed_radps"),
+            ("[motors]\ntau = 0.02\n", "tau"),
+        ],
+    );
+
+    let out = scratch("bad_motors_cli");
     let o = scenario_cmd(&[
         "motor_lag_step",
         "--motor-time-constant=-0.1",
         "--out",
-        dir.join("out").to_str().expect("utf-8"),
+        out.to_str().expect("utf-8"),
     ]);
     let err = text(&o.stderr);
     assert!(
         !o.status.success() && err.contains("motors.time_constant_s"),
         "{err}"
     );
+    assert!(files_in(&out).is_empty());
 }
 
 #[test]

@@ -449,39 +449,25 @@ fn the_same_seed_gives_the_same_noise_and_another_seed_other_noise() {
 
 #[test]
 fn bad_sensor_settings_are_refused_by_key() {
-    let dir = scratch("bad_sensors");
-    std::fs::create_dir_all(&dir).expect("mkdir");
-    for (i, (toml, needle)) in [
-        ("[sensors]\nlatency_s = 0.0015\n", "sensors.latency_s"),
-        ("[sensors]\nlatency_s = -0.001\n", "sensors.latency_s"),
-        ("[sensors]\nlatency_s = 100.0\n", "sensors.latency_s"),
-        (
-            "[sensors.imu]\ngyro_noise_density_radps_per_sqrt_hz = -1e-4\n",
-            "sensors.imu.gyro_noise_density_radps_per_sqrt_hz",
-        ),
-        (
-            "[sensors.imu]\naccel_bias_random_walk_mps3_per_sqrt_hz = nan\n",
-            "sensors.imu.accel_bias_random_walk_mps3_per_sqrt_hz",
-        ),
-        (
-            "[sensors.pose]\nposition_noise_std_m = -0.001\n",
-            "sensors.pose.position_noise_std_m",
-        ),
-        ("[sensors.imu]\ngyro_noise = 1e-4\n", "gyro_noise"),
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let file = dir.join(format!("s{i}.toml"));
-        std::fs::write(&file, format!("duration_s = 0.1\n{toml}")).expect("write");
-        let out_dir = dir.join("out");
-        let o = scenario_cmd(&[
-            file.to_str().expect("utf-8"),
-            "--out",
-            out_dir.to_str().expect("utf-8"),
-        ]);
-        let err = text(&o.stderr);
-        assert!(!o.status.success() && err.contains(needle), "{toml}: {err}");
-        assert!(files_in(&out_dir).is_empty(), "nothing written for {toml}");
-    }
+    assert_refused(
+        "bad_sensors",
+        &[
+            ("[sensors]\nlatency_s = 0.0015\n", "sensors.latency_s"),
+            ("[sensors]\nlatency_s = -0.001\n", "sensors.latency_s"),
+            ("[sensors]\nlatency_s = 100.0\n", "sensors.latency_s"),
+            (
+                "[sensors.imu]\ngyro_noise_density_radps_per_sqrt_hz = -1e-4\n",
+                "sensors.imu.gyro_noise_density_radps_per_sqrt_hz",
+            ),
+            (
+                "[sensors.imu]\naccel_bias_random_walk_mps3_per_sqrt_hz = nan\n",
+                "sensors.imu.accel_bias_random_walk_mps3_per_sqrt_hz",
+            ),
+            (
+                "[sensors.pose]\nposition_noise_std_m = -0.001\n",
+                "sensors.pose.position_noise_std_m",
+            ),
+            ("[sensors.imu]\ngyro_noise = 1e-4\n", "gyro_noise"),
+        ],
+    );
 }

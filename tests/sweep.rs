@@ -345,10 +345,10 @@ fn an_interrupted_sweep_resumed_equals_an_uninterrupted_one() {
     // 600 runs of hover_step on rapier take several seconds; Ctrl-C (SIGINT) after 1.5 s stops
     // after the chunk in flight (exit 130) and keeps the complete runs in
     // NAME.partial.parquet; --resume runs the rest. The final files equal a sweep run through.
-    let text = SMALL
+    let long = SMALL
         .replace("runs = 24", "runs = 600")
         .replace("models = [\"rapier\", \"full\"]", "models = [\"rapier\"]");
-    let dir = folder("sweep_resume", &[("long.toml", &text)]);
+    let dir = folder("sweep_resume", &[("long.toml", &long)]);
     let file = dir.join("long.toml");
     let (cut, whole) = (dir.join("cut"), dir.join("whole"));
     let mut child = Command::new(env!("CARGO_BIN_EXE_sweep"))
@@ -376,7 +376,7 @@ fn an_interrupted_sweep_resumed_equals_an_uninterrupted_one() {
         "{n_kept} runs kept"
     );
     let o = sweep_cmd(&[s(&file), "--quiet", "--resume", "--out", s(&cut)]);
-    assert!(o.status.success(), "{}", text_of(&o.stderr));
+    assert!(o.status.success(), "{}", text(&o.stderr));
     assert!(
         !partial.exists(),
         "the partial table is gone after the resume"
@@ -386,16 +386,12 @@ fn an_interrupted_sweep_resumed_equals_an_uninterrupted_one() {
     assert_eq!(outputs(&cut), outputs(&whole));
 }
 
-fn text_of(b: &[u8]) -> String {
-    text(b)
-}
-
 #[test]
 fn trajectories_hold_every_sample_of_every_run_as_the_scenario_command_writes_them() {
     // A 2-point grid on the start's x; run 0 (x = 0) is the built-in hover itself, whose CSV
     // the scenario command writes: the trajectory table's rows of run 0 equal it bit for bit.
-    let text = "scenario = \"hover\"\nmodels = [\"full\"]\n[[vary]]\nparameter = \"initial.x_m\"\ngrid = [0.0, 1.0]\n";
-    let dir = folder("sweep_trajectories", &[("traj.toml", text)]);
+    let grid = "scenario = \"hover\"\nmodels = [\"full\"]\n[[vary]]\nparameter = \"initial.x_m\"\ngrid = [0.0, 1.0]\n";
+    let dir = folder("sweep_trajectories", &[("traj.toml", grid)]);
     let out = dir.join("out");
     let o = sweep_cmd(&[
         s(&dir.join("traj.toml")),
@@ -404,7 +400,7 @@ fn trajectories_hold_every_sample_of_every_run_as_the_scenario_command_writes_th
         "--out",
         s(&out),
     ]);
-    assert!(o.status.success(), "{}", text_of(&o.stderr));
+    assert!(o.status.success(), "{}", text(&o.stderr));
     let path = out.join("traj.trajectories.parquet");
     let file = std::fs::File::open(&path).expect("written");
     let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file)

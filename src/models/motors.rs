@@ -165,11 +165,6 @@ impl MotorLag {
         }
         out
     }
-
-    /// Each motor's spin-up time constant, s (0: no lag).
-    pub fn time_constants_s(&self) -> [f64; N_ROTORS] {
-        self.motors.map(|m| m.up_s)
-    }
 }
 
 /// The speeds a model starts with: those of hover trim (the vehicle flying, as RotorPy's

@@ -197,3 +197,23 @@ pub fn run_scenario_text(
     assert!(o.status.success(), "{name}: {}", text(&o.stderr));
     read_csv(&out.join(format!("{name}.csv")))
 }
+
+/// For each `(toml, needle)`: a scenario of 0.1 s with `toml` appended is refused, the error
+/// contains `needle`, and nothing is written.
+pub fn assert_refused(dir: &str, cases: &[(&str, &str)]) {
+    let dir = scratch(dir);
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    for (i, (toml, needle)) in cases.iter().enumerate() {
+        let file = dir.join(format!("case{i}.toml"));
+        std::fs::write(&file, format!("duration_s = 0.1\n{toml}")).expect("write");
+        let out_dir = dir.join("out");
+        let o = scenario_cmd(&[
+            file.to_str().expect("utf-8"),
+            "--out",
+            out_dir.to_str().expect("utf-8"),
+        ]);
+        let err = text(&o.stderr);
+        assert!(!o.status.success() && err.contains(needle), "{toml}: {err}");
+        assert!(files_in(&out_dir).is_empty(), "nothing written for {toml}");
+    }
+}

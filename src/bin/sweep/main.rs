@@ -295,9 +295,7 @@ fn run() -> Result<()> {
         set.stage_file(&format!("{stem}.trajectories.parquet"), file);
     }
     if shard.is_some() {
-        let mut id = identity.clone();
-        id.name = sweep.name.clone();
-        let bytes = table_parquet(&id, &rows).map_err(|e| anyhow::anyhow!(e))?;
+        let bytes = table_parquet(&identity, &rows).map_err(|e| anyhow::anyhow!(e))?;
         set.stage_bytes(&format!("{}.shard-{k}-of-{n}.parquet", sweep.name), &bytes)?;
         // The sweep file itself, for the merge's summary, and the band series for its figure.
         set.stage_bytes(
