@@ -2,7 +2,7 @@
 //! valgrind: `valgrind --tool=callgrind target/release/examples/step_cost rapier 2000` (and
 //! `rapier_bare`, `rapier_ground`, `full`, `nonlinear`, `linear`, and `rapier_effects`,
 //! `full_effects`: the Crazyflie with every effect on, body drag added, in a steady wind and a
-//! gust; `full_motor_lag`: the rotor speeds as state; `rapier_turbulence_sensors`: Dryden
+//! gust; `full_cf2x`, `rapier_cf2x`: gym-pybullet-drones' cf2x, as `quadsim.gym.HoverEnv` steps it; `full_motor_lag`: the rotor speeds as state; `rapier_turbulence_sensors`: Dryden
 //! turbulence and the IMU and motion capture read every step). Instruction counts repeat
 //! exactly, unlike wall-clock times on a shared machine; the per-step cost is the difference
 //! between two step counts. Each variant checks, at the end, that the vehicle did what its
@@ -112,6 +112,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 Some(&wind),
             );
             (model, trim, aloft)
+        }
+        // gym-pybullet-drones' cf2x (from ../shared), hovering at trim: what
+        // `quadsim.gym.HoverEnv` steps (its rotor speeds and rotor drag on).
+        "full_cf2x" | "rapier_cf2x" => {
+            let cf2x = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../shared/urdf/gym-pybullet-drones/cf2x.urdf");
+            let cf2x = Airframe::from_urdf(&cf2x)?;
+            let kind = if which == "full_cf2x" {
+                ModelKind::Full
+            } else {
+                ModelKind::Rapier
+            };
+            (build(kind, &cf2x, &aloft), cf2x.hover_trim(), aloft)
         }
         // Hovering at trim.
         name => (build(name.parse::<ModelKind>()?, &af, &aloft), trim, aloft),

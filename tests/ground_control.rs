@@ -628,3 +628,40 @@ fn pid_saturates_without_winding_up() {
         "windup does not show: {overshoot:?}"
     );
 }
+
+/// `reaches_ground` skips the per-primitive lowest point while the centre of mass is higher
+/// than the geometry's reach; it must still say exactly what `lowest_point_m <= 0` says. Over
+/// a grid of tilts up to 180° and heights from -0.1 to 0.3 m (the reference airframe reaches
+/// about 0.2 m from its centre of mass), the two agree everywhere, and the lowest point never
+/// lies farther below the centre of mass than the reach (a geometric bound, so no tolerance).
+#[test]
+fn reaches_ground_agrees_with_the_lowest_point_at_every_tilt_and_height() {
+    for af in [reference(), shared_cf2x()] {
+        let geometry = CollisionGeometry::new(&af);
+        let mut deepest_m: f64 = 0.0;
+        let mut near_misses = 0;
+        for i in 0..=24 {
+            for j in 0..=12 {
+                for k in 0..=40 {
+                    let mut s = State::at_rest(Vector3::new(0.0, 0.0, -0.1 + 0.01 * k as f64));
+                    s.attitude.roll_rad =
+                        -std::f64::consts::PI + i as f64 * std::f64::consts::PI / 12.0;
+                    s.attitude.pitch_rad = -1.5 + j as f64 * 0.25;
+                    let lowest = geometry.lowest_point_m(&s).expect("collision geometry");
+                    deepest_m = deepest_m.max(s.position_earth_m.z - lowest);
+                    let exact = lowest <= 0.0;
+                    assert_eq!(geometry.reaches_ground(&s), exact, "{} at {s:?}", af.name);
+                    near_misses += usize::from(!exact && lowest < 0.01);
+                }
+            }
+        }
+        // The grid does probe the boundary: states whose lowest point is within 1 cm of z = 0.
+        assert!(near_misses > 50, "{}: {near_misses} near misses", af.name);
+        println!(
+            "{}: deepest point {deepest_m:.4} m below the centre of mass, reach {:.4} m",
+            af.name,
+            geometry.reach_m()
+        );
+        assert!(deepest_m <= geometry.reach_m(), "{}", af.name);
+    }
+}

@@ -1,10 +1,11 @@
 """quadsim's HoverEnv against gym-pybullet-drones' HoverAviary, side by side and interleaved.
 
-Each round runs HoverAviary, then HoverEnv on 'full' and on 'rapier', for the same number of
-environment steps at HoverAviary's defaults (240 Hz physics, 30 Hz control: 8 physics steps
-per environment step), zero action (hover RPM), resetting when an episode ends; the figure is
-the median over rounds of each one's time per step, and the ratio of the medians. Then the
-vector environment (N = 1024, every core), and the per-call overhead of ``Model.step``.
+Each round runs HoverAviary, then HoverEnv on 'full' and on 'rapier', for whole episodes at
+HoverAviary's defaults (240 Hz physics, 30 Hz control: 8 physics steps per environment step),
+zero action (hover RPM). Each episode ends by truncation at 8 s, 242 steps in both, and is
+followed by a reset, as in training. The figures are the median over rounds of each one's time
+per step, with the resets and without them, and the ratios of the medians. Then the vector
+environment (N = 1024, every core), and the per-call overhead of ``Model.step``.
 
 Not a test: run it by hand, on a quiet machine, from the repository root:
 
@@ -26,21 +27,29 @@ import quadsim
 from quadsim.gym import HoverEnv, HoverVectorEnv
 
 
-def per_step(env, steps: int) -> float:
-    """Seconds per environment step over `steps` steps (resets included, as in training)."""
+def per_step(env, episodes: int) -> tuple:
+    """Seconds per environment step over `episodes` whole episodes, zero action: (with the
+    resets, as a training loop runs them; the steps alone). Both environments end an episode
+    at the same 8 s (242 steps at 30 Hz), so each pays one reset per 242 steps."""
     env.reset(seed=0)
     action = np.zeros((1, 4), np.float32)
+    steps, done, in_resets = 0, 0, 0.0
     t = time.perf_counter()
-    for _ in range(steps):
+    while done < episodes:
         _, _, term, trunc, _ = env.step(action)
+        steps += 1
         if term or trunc:
+            r = time.perf_counter()
             env.reset()
-    return (time.perf_counter() - t) / steps
+            in_resets += time.perf_counter() - r
+            done += 1
+    total = time.perf_counter() - t
+    return total / steps, (total - in_resets) / steps
 
 
 def main() -> None:
     rounds = int(os.environ.get("ROUNDS", "7"))
-    steps = int(os.environ.get("STEPS", "2000"))
+    episodes = int(os.environ.get("EPISODES", "20"))
     try:
         from gym_pybullet_drones.envs.HoverAviary import HoverAviary
     except ImportError as e:  # the peer is optional: without it, quadsim's figures only
@@ -60,16 +69,21 @@ def main() -> None:
     times: dict = {k: [] for k in ["HoverAviary", "full", "rapier"]}
     for _ in range(rounds):
         if peer is not None:
-            times["HoverAviary"].append(per_step(peer, max(steps // 10, 100)))
+            # A tenth of the episodes (at least 2): HoverAviary is about 100x slower.
+            times["HoverAviary"].append(per_step(peer, max(episodes // 10, 2)))
         for name, env in envs.items():
-            times[name].append(per_step(env, steps))
-    med = {k: statistics.median(v) for k, v in times.items() if v}
+            times[name].append(per_step(env, episodes))
     print(f"machine: {os.cpu_count()} cores; {rounds} interleaved rounds")
-    for k, v in med.items():
-        print(f"  {k:12s} {v * 1e6:9.2f} µs per environment step  ({1 / v:10.0f} steps/s)")
-    if "HoverAviary" in med:
-        for k in ["full", "rapier"]:
-            print(f"  HoverEnv(model={k!r}) is {med['HoverAviary'] / med[k]:.1f}x HoverAviary")
+    med = {}
+    for i, what in enumerate(["with resets (as in training)", "steps alone"]):
+        med[what] = {k: statistics.median(t[i] for t in v) for k, v in times.items() if v}
+        print(f" {what}:")
+        for k, v in med[what].items():
+            print(f"  {k:12s} {v * 1e6:9.2f} µs per environment step  ({1 / v:10.0f} steps/s)")
+        if "HoverAviary" in med[what]:
+            for k in ["full", "rapier"]:
+                ratio = med[what]["HoverAviary"] / med[what][k]
+                print(f"  HoverEnv(model={k!r}) is {ratio:.1f}x HoverAviary")
 
     n = 1024
     for model in ["full", "rapier"]:

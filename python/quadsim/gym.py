@@ -126,7 +126,7 @@ class HoverEnv(gymnasium.Env):
 
     def step(self, action):
         # One call into Rust: the action checked, the physics steps, observation, reward, flags.
-        return self._core.step_env(np.asarray(action))
+        return self._core.step_env(action)
 
     @property
     def state(self) -> np.ndarray:

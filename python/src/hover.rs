@@ -13,8 +13,8 @@
 
 use crate::{check_dt, kind_of, options_for, pool_of, state_of, PyAirframe, StepError};
 use numpy::{
-    PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
-    ToPyArray,
+    IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
+    PyUntypedArrayMethods, ToPyArray,
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -98,7 +98,9 @@ impl Core {
         let w = r * s.rates_body_radps;
         let p = s.position_earth_m;
         let a = s.attitude;
-        let mut obs: Vec<f32> = [
+        let k = self.act.size();
+        let mut obs = vec![0.0f32; 12 + self.buffer.len() * k];
+        let kinematic = [
             p.x,
             p.y,
             p.z,
@@ -111,13 +113,14 @@ impl Core {
             w.x,
             w.y,
             w.z,
-        ]
-        .iter()
-        .map(|x| *x as f32)
-        .collect();
-        let k = self.act.size();
-        for b in &self.buffer {
-            obs.extend(b[..k].iter().map(|x| *x as f32));
+        ];
+        for (o, x) in obs.iter_mut().zip(kinematic) {
+            *o = x as f32;
+        }
+        for (chunk, b) in obs[12..].chunks_exact_mut(k).zip(&self.buffer) {
+            for (o, x) in chunk.iter_mut().zip(b) {
+                *o = *x as f32;
+            }
         }
         obs
     }
@@ -165,7 +168,7 @@ impl Core {
         let reward = (2.0 - dist.powi(4)).max(0.0);
         let terminated = dist < 1e-4;
         let a_ = s.attitude;
-        let below = !self.has_ground && self.geometry.lowest_point_m(&s).is_some_and(|z| z <= 0.0);
+        let below = !self.has_ground && self.geometry.reaches_ground(&s);
         let truncated = p.x.abs() > 1.5
             || p.y.abs() > 1.5
             || p.z > 2.0
@@ -297,6 +300,39 @@ fn check_action(act: Act, a: &[f64]) -> Result<(), String> {
     Ok(())
 }
 
+/// Copies the first four numbers of `action` into `a` and returns how many it has: straight
+/// from a contiguous float32 or float64 array, else through `numpy.ascontiguousarray` (a
+/// list, another dtype, a strided view).
+fn read_action<'py>(
+    py: Python<'py>,
+    action: &Bound<'py, PyAny>,
+    a: &mut [f64; 4],
+) -> PyResult<usize> {
+    if let Ok(x) = action.extract::<numpy::PyReadonlyArrayDyn<'py, f32>>() {
+        if let Ok(s) = x.as_slice() {
+            for (d, v) in a.iter_mut().zip(s) {
+                *d = f64::from(*v);
+            }
+            return Ok(s.len());
+        }
+    }
+    let converted;
+    let x = match action.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>() {
+        Ok(x) if x.is_contiguous() => x,
+        _ => {
+            converted = py
+                .import("numpy")?
+                .call_method1("ascontiguousarray", (action, "float64"))?;
+            converted.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()?
+        }
+    };
+    let s = x.as_slice()?;
+    for (d, v) in a.iter_mut().zip(s) {
+        *d = *v;
+    }
+    Ok(s.len())
+}
+
 /// One hover environment's core (see the module text); `quadsim.gym.HoverEnv` wraps it.
 #[pyclass(module = "quadsim")]
 pub struct HoverCore {
@@ -379,26 +415,9 @@ impl HoverCore {
     )> {
         let mut a = [0.0f64; 4];
         let k = self.core.act.size();
-        let n = if let Ok(x) = action.extract::<numpy::PyReadonlyArrayDyn<'py, f32>>() {
-            let s = x.as_slice()?;
-            for (d, v) in a.iter_mut().zip(s) {
-                *d = f64::from(*v);
-            }
-            s.len()
-        } else {
-            let x = action
-                .extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()
-                .map_err(|_| {
-                    StepError::new_err(format!(
-                        "an action is a float32 or float64 array of {k} numbers"
-                    ))
-                })?;
-            let s = x.as_slice()?;
-            for (d, v) in a.iter_mut().zip(s) {
-                *d = *v;
-            }
-            s.len()
-        };
+        let n = read_action(py, action, &mut a).map_err(|e| {
+            StepError::new_err(format!("an action is an array of {k} numbers: {e}"))
+        })?;
         if n != k {
             return Err(StepError::new_err(format!(
                 "an action has {k} numbers, got {n}"
@@ -407,7 +426,9 @@ impl HoverCore {
         check_action(self.core.act, &a[..k]).map_err(StepError::new_err)?;
         let (obs, r, term, trunc) = self.core.step(&a[..k]).map_err(StepError::new_err)?;
         let len = obs.len();
-        let obs = PyArray1::from_vec(py, obs).reshape([1, len])?;
+        let obs = numpy::ndarray::Array2::from_shape_vec((1, len), obs)
+            .map_err(|e| StepError::new_err(e.to_string()))?
+            .into_pyarray(py);
         Ok((obs, r, term, trunc, pyo3::types::PyDict::new(py)))
     }
 

@@ -194,6 +194,26 @@ def test_missing_and_malformed_urdfs_raise_clear_errors(tmp_path):
     assert isinstance(e.value, ValueError) and isinstance(e.value, quadsim.QuadsimError)
 
 
+def test_an_action_may_be_any_array_like_of_the_right_size():
+    # The float32 array HoverAviary's scripts pass, a float64 one, a nested list, an int array
+    # and a strided view all act alike: the same observation and reward, bit for bit.
+    outcomes = []
+    strided = np.zeros((1, 8))[:, ::2]
+    for action in [np.zeros((1, 4), np.float32), np.zeros(4), [[0, 0, 0, 0]], np.zeros((1, 4), np.int64), strided]:
+        env = HoverEnv(model="full")
+        env.reset(seed=0)
+        obs, reward, *_ = env.step(action)
+        outcomes.append((obs, reward))
+    for obs, reward in outcomes[1:]:
+        assert np.array_equal(obs, outcomes[0][0]) and reward == outcomes[0][1]
+    env = HoverEnv(model="full")
+    env.reset(seed=0)
+    for bad, pattern in [([0, 0, 0], "4 numbers, got 3"), (["a"] * 4, "array of 4 numbers"), ([0, 0, 0, 2.0], r"\[-1, 1\]")]:
+        with pytest.raises(quadsim.StepError, match=pattern) as e:
+            env.step(bad)
+        not_a_panic(e)
+
+
 def test_bad_arrays_and_values_raise_clear_errors(reference):
     m = quadsim.Model("full", reference)
     cases = [

@@ -129,6 +129,10 @@ pub struct ForceOptions {
 /// The forces on one airframe, in the order they are added, and the wind they all see.
 #[derive(Debug, Clone)]
 pub struct Forces {
+    /// The rotors, always first. Held by value, not behind `dyn`, so the model's derivative
+    /// inlines them: they are most of its cost (`None`: a bare body).
+    rotors: Option<RotorThrust>,
+    /// Everything after the rotors, in order.
     list: Vec<Arc<dyn BodyForce>>,
     wind: Option<WindField>,
 }
@@ -136,19 +140,24 @@ pub struct Forces {
 impl Forces {
     /// Rotor thrust and reaction torque with the induced inflow, then the options' extras.
     pub fn new(airframe: &Airframe, options: ForceOptions) -> Self {
-        let mut list: Vec<Arc<dyn BodyForce>> = vec![Arc::new(RotorThrust::new(airframe))];
+        let mut list: Vec<Arc<dyn BodyForce>> = Vec::new();
         if options.ground_effect {
             list.push(Arc::new(GroundEffect::new(airframe)));
         }
         if let Some(c) = airframe.body_drag_coeff_n_per_mps2 {
             list.push(Arc::new(BodyDrag::new(c)));
         }
-        Self { list, wind: None }
+        Self {
+            rotors: Some(RotorThrust::new(airframe)),
+            list,
+            wind: None,
+        }
     }
 
     /// No force at all (a bare body).
     pub fn none() -> Self {
         Self {
+            rotors: None,
             list: Vec::new(),
             wind: None,
         }
@@ -177,6 +186,9 @@ impl Forces {
     #[inline]
     pub fn wrench(&self, ctx: &ForceContext<'_>) -> BodyWrench {
         let mut w = BodyWrench::zero();
+        if let Some(r) = &self.rotors {
+            r.add_to(ctx, &mut w);
+        }
         for f in &self.list {
             f.add_to(ctx, &mut w);
         }

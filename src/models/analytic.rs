@@ -38,6 +38,13 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send + Sync {
         x: &Self::Vector,
         input: &StepInput,
     ) -> Vector3<f64>;
+    /// The input a step holds over its stages, from the step's `input` (default: as given).
+    /// `full` and `nonlinear` fill in the rotors' steady speeds here, once per step, instead of
+    /// each of RK4's four stages taking the same square roots (the values are the same).
+    #[inline]
+    fn held(&self, input: StepInput) -> StepInput {
+        input
+    }
     /// The rotor speeds at `x` with `throttles` applied from now on, rad/s, for airframes
     /// whose every rotor has a `max_speed_radps` (default: none).
     fn rotor_speeds_radps(
@@ -86,11 +93,11 @@ where
 
     #[inline]
     fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
-        let input = StepInput {
+        let input = self.system.held(StepInput {
             throttles: *throttles,
             wind_earth_mps: self.system.wind_earth_mps(t_s),
             rotor_speeds_radps: None,
-        };
+        });
         self.x = Rk4.step(&self.system, t_s, &self.x, &input, dt_s);
         let mut s = self.system.to_state(&self.x);
         s.attitude.yaw_rad = self.yaw.unwrap(s.attitude.yaw_rad);
@@ -103,11 +110,11 @@ where
         }
         for k in 0..n {
             let t = t_s + k as f64 * dt_s;
-            let input = StepInput {
+            let input = self.system.held(StepInput {
                 throttles: *throttles,
                 wind_earth_mps: self.system.wind_earth_mps(t),
                 rotor_speeds_radps: None,
-            };
+            });
             self.x = Rk4.step(&self.system, t, &self.x, &input, dt_s);
         }
         // The state is reported once, at the end.

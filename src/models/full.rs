@@ -175,6 +175,16 @@ impl Analytic for FullModel {
         ModelKind::Full
     }
 
+    #[inline]
+    fn held(&self, input: StepInput) -> StepInput {
+        StepInput {
+            rotor_speeds_radps: input
+                .rotor_speeds_radps
+                .or_else(|| self.airframe.steady_speeds_radps(&input.throttles)),
+            ..input
+        }
+    }
+
     fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
         self.forces.wind_earth_mps(t_s)
     }

@@ -2,7 +2,7 @@
 //! compound collider, and the lowest point of the geometry, which tells where a model
 //! without a ground would have reached it.
 
-use super::glam::pose_to_rapier;
+use super::glam::{pose_to_rapier, vec_from_rapier};
 use crate::airframe::{Airframe, CollisionShape, Shape};
 use crate::frames::State;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
@@ -35,15 +35,46 @@ fn collision_shape(c: &CollisionShape) -> (SharedShape, Isometry3<f64>) {
 pub struct CollisionGeometry {
     com_base_m: Vector3<f64>,
     parts: Vec<(SharedShape, Isometry3<f64>)>,
+    /// No point of the geometry is farther than this from the centre of mass, m: the farthest
+    /// corner of the parts' bounding boxes in the base-link frame.
+    reach_m: f64,
 }
 
 impl CollisionGeometry {
     /// The shapes of `airframe`'s `<collision>` elements.
     pub fn new(airframe: &Airframe) -> Self {
+        let parts: Vec<_> = airframe.collision.iter().map(collision_shape).collect();
+        let reach_m = parts
+            .iter()
+            .map(|(shape, pose)| {
+                let b = shape.compute_aabb(&pose_to_rapier(pose));
+                let (lo, hi) = (vec_from_rapier(b.mins), vec_from_rapier(b.maxs));
+                let far = (lo - airframe.com_base_m)
+                    .abs()
+                    .sup(&(hi - airframe.com_base_m).abs());
+                far.norm()
+            })
+            .fold(0.0, f64::max);
         Self {
             com_base_m: airframe.com_base_m,
-            parts: airframe.collision.iter().map(collision_shape).collect(),
+            parts,
+            reach_m,
         }
+    }
+
+    /// No point of the geometry is farther than this from the centre of mass, m.
+    pub fn reach_m(&self) -> f64 {
+        self.reach_m
+    }
+
+    /// Whether the geometry reaches z = 0 or below in `state` (false without collision
+    /// geometry): [`CollisionGeometry::lowest_point_m`] `<= 0`, without computing it while the
+    /// centre of mass is higher than the geometry's reach (1 µm of margin for rounding).
+    pub fn reaches_ground(&self, state: &State) -> bool {
+        if state.position_earth_m.z > self.reach_m + 1e-6 {
+            return false;
+        }
+        self.lowest_point_m(state).is_some_and(|z| z <= 0.0)
     }
 
     /// All primitives as one compound shape in the base-link frame (`None` without any).

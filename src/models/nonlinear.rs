@@ -76,6 +76,16 @@ impl Analytic for NonlinearModel {
     fn kind(&self) -> ModelKind {
         ModelKind::Nonlinear
     }
+
+    #[inline]
+    fn held(&self, input: StepInput) -> StepInput {
+        StepInput {
+            rotor_speeds_radps: input
+                .rotor_speeds_radps
+                .or_else(|| self.airframe.steady_speeds_radps(&input.throttles)),
+            ..input
+        }
+    }
     fn vector_of(&self, s: &State) -> StateVector {
         s.to_vector()
     }

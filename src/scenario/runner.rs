@@ -387,9 +387,8 @@ impl Prepared {
         let geometry = &self.geometry;
         let no_ground = move |s: &State| {
             geometry
-                .lowest_point_m(s)
-                .filter(|z| *z <= 0.0)
-                .map(|_| StopReason::ReachedGround)
+                .reaches_ground(s)
+                .then_some(StopReason::ReachedGround)
         };
         let mut notes = Vec::new();
         let mut kinds = Vec::new();

@@ -22,6 +22,13 @@ pub fn reference() -> Airframe {
     Airframe::from_urdf(&model_path("quadrotor.urdf")).expect("models/quadrotor.urdf loads")
 }
 
+/// gym-pybullet-drones' cf2x, from `../shared` (what `quadsim.gym.HoverEnv` flies).
+pub fn shared_cf2x() -> Airframe {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/urdf/gym-pybullet-drones/cf2x.urdf");
+    Airframe::from_urdf(&path).expect("../shared/urdf/gym-pybullet-drones/cf2x.urdf loads")
+}
+
 /// Start of every paper experiment: at rest, level, 10 m up.
 pub fn paper_start() -> State {
     State::at_rest(Vector3::new(0.0, 0.0, 10.0))
