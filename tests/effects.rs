@@ -504,3 +504,90 @@ fn rapier_and_full_fly_through_the_same_turbulence() {
         text(&o.stderr)
     );
 }
+
+/// The full model evaluates an affine force list as one map `W₀ + J [v; ω]`, built once per
+/// step from the rotors' coefficients (`Forces::affine`). It must be the same function as the
+/// list itself: at throttles with a stopped rotor, at steady and at given (lagged) rotor
+/// speeds, at any air-relative velocity up to 8 m/s and rates up to 12 rad/s, on the paper's
+/// rotors, the Crazyflie's (k_z inflow, rotor drag), the cf2x, and a Crazyflie with every
+/// term on (flapping, reaction torque of the inflow, hubs off the centre-of-mass plane). The
+/// wrenches are of order 1 N and 0.01 N·m and sum about 40 products, so rounding alone
+/// differs by ~1e-15: 1e-12 N (N·m) is rounding, and any dropped or mis-signed term is
+/// larger by orders of magnitude (dropping the flapping term errs by 7e-5 N·m here).
+#[test]
+fn the_affine_force_map_equals_the_force_list_at_any_motion() {
+    use quadsim::forces::{Actuators, ForceContext, ForceOptions, Forces};
+    let crazyflie = Airframe::from_urdf(&model_path("crazyflie.urdf")).expect("crazyflie");
+    let mut every_term = crazyflie.clone();
+    for (i, r) in every_term.rotors.iter_mut().enumerate() {
+        r.flapping_coeff_kg_m_per_rad = 2e-9;
+        r.inflow_yaw_torque_coeff_nm_per_mps = 1e-4 * (i as f64 + 1.0);
+        r.position_body_m.z = 0.01 * (i as f64 - 1.5);
+    }
+    let airframes = [reference(), crazyflie, shared_cf2x(), every_term];
+    let r_earth_body = *nalgebra::UnitQuaternion::from_euler_angles(0.3, -0.2, 1.0)
+        .to_rotation_matrix()
+        .matrix();
+    let mut checked = 0;
+    for af in &airframes {
+        let forces = Forces::new(af, ForceOptions::default());
+        let trim = af.hover_trim();
+        for throttles in [trim, [0.9, 0.1, 0.0, 0.5], [1.0; 4]] {
+            let steady = af.steady_speeds_radps(&throttles);
+            let lagged = steady.map(|w| w.map(|x| 0.8 * x + 50.0));
+            for speeds in [None, lagged] {
+                let actuators = Actuators {
+                    throttles,
+                    rotor_speeds_radps: speeds,
+                };
+                let affine = forces.affine(&actuators).expect("rotors alone are affine");
+                for k in 0..50 {
+                    let a = k as f64;
+                    let v = Vector3::new(
+                        8.0 * (0.7 * a).sin(),
+                        5.0 * (1.3 * a).cos(),
+                        6.0 * (0.4 * a).sin(),
+                    );
+                    let w = Vector3::new(
+                        12.0 * (0.9 * a).cos(),
+                        9.0 * (0.5 * a).sin(),
+                        4.0 * (1.7 * a).cos(),
+                    );
+                    let list = forces.wrench(&ForceContext {
+                        t_s: 0.1 * a,
+                        position_earth_m: &Vector3::new(1.0, 2.0, 3.0 + a),
+                        r_earth_body: &r_earth_body,
+                        air_velocity_body_mps: &v,
+                        rates_body_radps: &w,
+                        actuators: &actuators,
+                    });
+                    let map = affine.at(&v, &w);
+                    let err = (list.force_body_n - map.force_body_n)
+                        .norm()
+                        .max((list.torque_body_nm - map.torque_body_nm).norm());
+                    assert!(
+                        err < 1e-12,
+                        "{}: {throttles:?}, speeds {speeds:?}, v {v}, w {w}: {err:e}",
+                        af.name
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    // 4 airframes, 3 throttle sets, 2 speed cases (the paper rotor has no speed: twice None).
+    assert_eq!(checked, 4 * 3 * 2 * 50);
+    // Forces that depend on more than the motion are not affine: the list is evaluated then.
+    let af = with_body_drag([1e-3, 1e-3, 2e-3]);
+    let actuators = Actuators::steady(af.hover_trim());
+    assert!(Forces::new(&af, ForceOptions::default())
+        .affine(&actuators)
+        .is_none());
+    let gnd = Forces::new(
+        &reference(),
+        ForceOptions {
+            ground_effect: true,
+        },
+    );
+    assert!(gnd.affine(&actuators).is_none());
+}

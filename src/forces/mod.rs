@@ -15,12 +15,13 @@ mod rotor;
 pub use body_drag::BodyDrag;
 pub use ground_effect::{ground_effect_factor, GroundEffect};
 pub use rotor::{
-    hub_inflow_mps, rotor_loads, rotor_wrench, rotor_wrench_of, RotorLoad, RotorThrust,
+    hub_inflow_mps, rotor_affine, rotor_loads, rotor_wrench, rotor_wrench_of, RotorLoad,
+    RotorThrust,
 };
 
 use crate::airframe::{Airframe, Rotor, Throttles, N_ROTORS};
 use crate::wind::WindField;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use std::sync::Arc;
 
 /// Force and torque about the centre of mass, body axes.
@@ -46,6 +47,58 @@ impl BodyWrench {
     pub fn add_force_at(&mut self, force_body_n: &Vector3<f64>, point_body_m: &Vector3<f64>) {
         self.force_body_n += force_body_n;
         self.torque_body_nm += point_body_m.cross(force_body_n);
+    }
+}
+
+/// A wrench affine in the body's motion: `W(v, ω) = W₀ + J [v; ω]`, with `v` the velocity
+/// relative to the air and `ω` the rates, both body axes. Forces that depend on nothing else
+/// once the actuators are held (the rotors' thrust, inflow, H-force and flapping) reduce to one
+/// such map per step, which RK4's four stages then evaluate in 36 multiplications.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AffineWrench {
+    /// `W₀`: the wrench at `v = ω = 0`.
+    pub at_rest: BodyWrench,
+    /// `J`: rows force x y z (N), torque x y z (N·m); columns `u v w` (per m/s), `p q r`
+    /// (per rad/s).
+    pub jacobian: Matrix6<f64>,
+}
+
+impl AffineWrench {
+    /// No force, no torque.
+    pub fn zero() -> Self {
+        Self {
+            at_rest: BodyWrench::zero(),
+            jacobian: Matrix6::zeros(),
+        }
+    }
+
+    /// The wrench at air-relative velocity `v` and rates `ω`, body axes.
+    #[inline]
+    pub fn at(
+        &self,
+        air_velocity_body_mps: &Vector3<f64>,
+        rates_body_radps: &Vector3<f64>,
+    ) -> BodyWrench {
+        let z = Vector6::new(
+            air_velocity_body_mps.x,
+            air_velocity_body_mps.y,
+            air_velocity_body_mps.z,
+            rates_body_radps.x,
+            rates_body_radps.y,
+            rates_body_radps.z,
+        );
+        let dw = self.jacobian * z;
+        BodyWrench {
+            force_body_n: self.at_rest.force_body_n + dw.fixed_rows::<3>(0),
+            torque_body_nm: self.at_rest.torque_body_nm + dw.fixed_rows::<3>(3),
+        }
+    }
+
+    /// Adds `other`'s map to this one.
+    fn add(&mut self, other: &AffineWrench) {
+        self.at_rest.force_body_n += other.at_rest.force_body_n;
+        self.at_rest.torque_body_nm += other.at_rest.torque_body_nm;
+        self.jacobian += other.jacobian;
     }
 }
 
@@ -86,7 +139,7 @@ impl Actuators {
 
     /// Speed of rotor `i` (which is `rotor`), rad/s: `None` for the paper's throttle-only
     /// rotor (no `max_speed_radps`).
-    #[inline]
+    #[inline(always)]
     pub fn speed_radps(&self, i: usize, rotor: &Rotor) -> Option<f64> {
         match self.rotor_speeds_radps {
             Some(w) if rotor.max_speed_radps.is_some() => Some(w[i]),
@@ -117,6 +170,14 @@ pub struct ForceContext<'a> {
 pub trait BodyForce: Send + Sync + std::fmt::Debug {
     /// Adds this contribution, body axes, to `wrench`.
     fn add_to(&self, ctx: &ForceContext<'_>, wrench: &mut BodyWrench);
+
+    /// This contribution as an affine map of the air-relative velocity and rates, when with
+    /// `actuators` held it depends on nothing else (not on position, attitude or time), so
+    /// that `add_to` adds `affine(actuators).at(v, ω)` up to rounding. Default `None`: not
+    /// affine (the models then call `add_to` at every stage).
+    fn affine(&self, _actuators: &Actuators) -> Option<AffineWrench> {
+        None
+    }
 }
 
 /// Which optional forces to include.
@@ -180,6 +241,20 @@ impl Forces {
     /// Adds a force of the caller's.
     pub fn push(&mut self, force: Arc<dyn BodyForce>) {
         self.list.push(force);
+    }
+
+    /// The whole list as one affine map of the air-relative velocity and rates with
+    /// `actuators` held, when every force in it is affine ([`BodyForce::affine`]); `None`
+    /// otherwise.
+    pub fn affine(&self, actuators: &Actuators) -> Option<AffineWrench> {
+        let mut sum = AffineWrench::zero();
+        if let Some(r) = &self.rotors {
+            sum.add(&r.affine(actuators)?);
+        }
+        for f in &self.list {
+            sum.add(&f.affine(actuators)?);
+        }
+        Some(sum)
     }
 
     /// The sum of every contribution.

@@ -11,12 +11,12 @@
 //! ω the rotor speed of the [`Actuators`]: the motor-lag state where the model has one, else the
 //! steady `ω_max √δ` (so the steady thrust is the paper's `f_tδ δ`).
 
-use super::{Actuators, BodyForce, BodyWrench, ForceContext};
+use super::{Actuators, AffineWrench, BodyForce, BodyWrench, ForceContext};
 use crate::airframe::{Airframe, Rotor, Throttles, N_ROTORS};
-use nalgebra::Vector3;
+use nalgebra::{RowVector6, Vector3};
 
 /// Velocity of each hub along body z: `w + p y_i - q x_i` (eq 32), m/s.
-#[inline]
+#[inline(always)]
 pub fn hub_inflow_mps(
     rotors: &[Rotor; N_ROTORS],
     velocity_body_mps: &Vector3<f64>,
@@ -39,7 +39,7 @@ pub struct RotorLoad {
 
 /// Thrust and reaction torque of each rotor, with the induced inflow, at the throttles and
 /// rotor speeds of `actuators`.
-#[inline]
+#[inline(always)]
 pub fn rotor_loads(
     rotors: &[Rotor; N_ROTORS],
     actuators: &Actuators,
@@ -86,7 +86,7 @@ pub fn rotor_loads(
 /// The rotor-plane terms that scale with rotor speed (RotorPy `vehicles/multirotor.py`):
 /// the H-force `-k_d ω (v_x, v_y, 0)` at each hub and the flapping moment
 /// `-k_flap ω (v × e_z)`, `v` the hub's air-relative velocity `v_air + ω_body × r_i`.
-#[inline]
+#[inline(always)]
 fn add_rotor_plane_terms(
     rotors: &[Rotor; N_ROTORS],
     actuators: &Actuators,
@@ -112,7 +112,7 @@ fn add_rotor_plane_terms(
 }
 
 /// Adds the rotors' force and torque about the centre of mass to `w`.
-#[inline]
+#[inline(always)]
 fn add_loads(rotors: &[Rotor; N_ROTORS], loads: &[RotorLoad; N_ROTORS], w: &mut BodyWrench) {
     for (r, load) in rotors.iter().zip(loads) {
         w.force_body_n.z += load.thrust_n;
@@ -127,7 +127,7 @@ fn add_loads(rotors: &[Rotor; N_ROTORS], loads: &[RotorLoad; N_ROTORS], w: &mut 
 
 /// Total rotor force and torque about the centre of mass (no gravity), thrust and reaction
 /// torque only, at the steady rotor speeds of `throttles`.
-#[inline]
+#[inline(always)]
 pub fn rotor_wrench(
     rotors: &[Rotor; N_ROTORS],
     throttles: &Throttles,
@@ -143,7 +143,7 @@ pub fn rotor_wrench(
 }
 
 /// As [`rotor_wrench`], at the throttles and rotor speeds of `actuators`.
-#[inline]
+#[inline(always)]
 pub fn rotor_wrench_of(
     rotors: &[Rotor; N_ROTORS],
     actuators: &Actuators,
@@ -154,6 +154,85 @@ pub fn rotor_wrench_of(
     let mut w = BodyWrench::zero();
     add_loads(rotors, &loads, &mut w);
     w
+}
+
+/// The rotors' wrench as an affine map of `[v; ω]` with `actuators` held: thrust and reaction
+/// torque with the inflow, and with `plane_terms` the H-force and flapping moment. Each is
+/// linear in the hub velocities once the rotor speeds are held, and the hub velocities are
+/// linear in `[v; ω]`: the same terms as [`rotor_loads`] and the plane terms, gathered by
+/// coefficient. The `full` model takes it from [`RotorThrust`] (with the plane terms), the
+/// `nonlinear` model directly (without: eqs 26-36 have none), so at equal states the two
+/// round their rotor forces alike.
+pub fn rotor_affine(
+    rotors: &[Rotor; N_ROTORS],
+    actuators: &Actuators,
+    plane_terms: bool,
+) -> AffineWrench {
+    let mut out = AffineWrench::zero();
+    let j = &mut out.jacobian;
+    for (i, r) in rotors.iter().enumerate() {
+        let (x, y, z) = (
+            r.position_body_m.x,
+            r.position_body_m.y,
+            r.position_body_m.z,
+        );
+        let speed = actuators.speed_radps(i, r);
+        // The same cases as `rotor_loads`: a stopped rotor exerts nothing.
+        let share_and_inflow = match (r.max_speed_radps, speed) {
+            (None, _) | (_, None) => (actuators.throttles[i] > 0.0)
+                .then_some((actuators.throttles[i], r.inflow_coeff_n_per_mps)),
+            (Some(w_max), Some(w)) => (w > 0.0).then(|| {
+                let ratio = w / w_max;
+                let f_w = r
+                    .inflow_coeff_kg_per_rad
+                    .map_or(r.inflow_coeff_n_per_mps, |k_z| -k_z * w);
+                (ratio * ratio, f_w)
+            }),
+        };
+        if let Some((share, f_w)) = share_and_inflow {
+            // Thrust f_tδ share + f_w inflow at the hub, along body z; the inflow
+            // w + p y - q x (eq 32) has this gradient over [u v w p q r].
+            let inflow = RowVector6::new(0.0, 0.0, 1.0, y, -x, 0.0);
+            let thrust0 = r.thrust_per_throttle_n * share;
+            out.at_rest.force_body_n.z += thrust0;
+            out.at_rest.torque_body_nm += Vector3::new(
+                y * thrust0,
+                -x * thrust0,
+                r.yaw_sign * (r.yaw_torque_per_throttle_nm * share),
+            );
+            let mut row = |k: usize, c: f64| {
+                let next = j.row(k) + inflow * c;
+                j.set_row(k, &next);
+            };
+            row(2, f_w);
+            row(3, y * f_w);
+            row(4, -x * f_w);
+            row(5, r.yaw_sign * r.inflow_yaw_torque_coeff_nm_per_mps);
+        }
+        let c = speed.map_or(0.0, |w| -r.rotor_drag_coeff_kg_per_rad * w);
+        let flap = speed.map_or(0.0, |w| -r.flapping_coeff_kg_m_per_rad * w);
+        if !plane_terms || (c == 0.0 && flap == 0.0) {
+            continue;
+        }
+        // Hub velocity v + ω × r: the gradients of its x and y components.
+        let hub_x = RowVector6::new(1.0, 0.0, 0.0, 0.0, z, -y);
+        let hub_y = RowVector6::new(0.0, 1.0, 0.0, -z, 0.0, x);
+        // The H-force c (hub_x, hub_y, 0) at the hub, its moment r × H, and the flapping
+        // moment flap (hub_y, -hub_x, 0).
+        let rows = [
+            hub_x * c,
+            hub_y * c,
+            RowVector6::zeros(),
+            hub_y * (-z * c + flap),
+            hub_x * (z * c - flap),
+            hub_y * (x * c) - hub_x * (y * c),
+        ];
+        for (k, add) in rows.iter().enumerate() {
+            let next = j.row(k) + add;
+            j.set_row(k, &next);
+        }
+    }
+    out
 }
 
 /// The rotors as a [`BodyForce`]: thrust and reaction torque, inflow from the air-relative
@@ -194,6 +273,10 @@ impl RotorThrust {
 }
 
 impl BodyForce for RotorThrust {
+    fn affine(&self, actuators: &Actuators) -> Option<AffineWrench> {
+        Some(rotor_affine(&self.rotors, actuators, self.plane_terms))
+    }
+
     #[inline]
     fn add_to(&self, ctx: &ForceContext<'_>, wrench: &mut BodyWrench) {
         add_loads(&self.rotors, &self.loads(ctx), wrench);

@@ -2,6 +2,7 @@
 
 use super::{Model, ModelKind};
 use crate::airframe::{Throttles, N_ROTORS};
+use crate::forces::AffineWrench;
 use crate::frames::{State, YawUnwrap};
 use crate::integrate::{Integrator, OdeSystem, Rk4};
 use nalgebra::Vector3;
@@ -16,6 +17,21 @@ pub struct StepInput {
     /// Rotor speeds, rad/s, where they are state ([`WithMotors`](super::WithMotors)); `None`:
     /// the steady speeds of the throttles.
     pub rotor_speeds_radps: Option<[f64; N_ROTORS]>,
+    /// The force list as one affine map of the motion, where the model found it affine with
+    /// these actuators held ([`Analytic::held`]); `None`: the list is evaluated at each stage.
+    pub affine_wrench: Option<AffineWrench>,
+}
+
+impl StepInput {
+    /// `throttles` held, in `wind_earth_mps`, at the throttles' steady rotor speeds.
+    pub fn new(throttles: Throttles, wind_earth_mps: Vector3<f64>) -> Self {
+        Self {
+            throttles,
+            wind_earth_mps,
+            rotor_speeds_radps: None,
+            affine_wrench: None,
+        }
+    }
 }
 
 /// An analytic model: an [`OdeSystem`] whose vector maps to and from [`State`].
@@ -40,7 +56,9 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send + Sync {
     ) -> Vector3<f64>;
     /// The input a step holds over its stages, from the step's `input` (default: as given).
     /// `full` and `nonlinear` fill in the rotors' steady speeds here, once per step, instead of
-    /// each of RK4's four stages taking the same square roots (the values are the same).
+    /// each of RK4's four stages taking the same square roots (the values are the same), and
+    /// `full` its affine force map. What it adds may depend on the throttles and rotor speeds
+    /// only, not on the wind: [`Model::step_n`] takes it once for n steps.
     #[inline]
     fn held(&self, input: StepInput) -> StepInput {
         input
@@ -93,11 +111,9 @@ where
 
     #[inline]
     fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
-        let input = self.system.held(StepInput {
-            throttles: *throttles,
-            wind_earth_mps: self.system.wind_earth_mps(t_s),
-            rotor_speeds_radps: None,
-        });
+        let input = self
+            .system
+            .held(StepInput::new(*throttles, self.system.wind_earth_mps(t_s)));
         self.x = Rk4.step(&self.system, t_s, &self.x, &input, dt_s);
         let mut s = self.system.to_state(&self.x);
         s.attitude.yaw_rad = self.yaw.unwrap(s.attitude.yaw_rad);
@@ -108,13 +124,16 @@ where
         if n == 0 {
             return;
         }
+        // What `held` adds depends on the throttles alone: taken once for all n steps.
+        let held = self
+            .system
+            .held(StepInput::new(*throttles, Vector3::zeros()));
         for k in 0..n {
             let t = t_s + k as f64 * dt_s;
-            let input = self.system.held(StepInput {
-                throttles: *throttles,
+            let input = StepInput {
                 wind_earth_mps: self.system.wind_earth_mps(t),
-                rotor_speeds_radps: None,
-            });
+                ..held
+            };
             self.x = Rk4.step(&self.system, t, &self.x, &input, dt_s);
         }
         // The state is reported once, at the end.
@@ -138,11 +157,7 @@ where
     }
 
     fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> Vector3<f64> {
-        let input = StepInput {
-            throttles: *throttles,
-            wind_earth_mps: self.system.wind_earth_mps(t_s),
-            rotor_speeds_radps: None,
-        };
+        let input = StepInput::new(*throttles, self.system.wind_earth_mps(t_s));
         self.system.specific_force_body_mps2(t_s, &self.x, &input)
     }
 }

@@ -65,17 +65,20 @@ impl FullModel {
     ) -> BodyAccelerations {
         let af = &self.airframe;
         let air = air_velocity_body_mps(velocity_body_mps, r_earth_body, &input.wind_earth_mps);
-        let wrench = self.forces.wrench(&ForceContext {
-            t_s,
-            position_earth_m,
-            r_earth_body,
-            air_velocity_body_mps: &air,
-            rates_body_radps,
-            actuators: &Actuators {
-                throttles: input.throttles,
-                rotor_speeds_radps: input.rotor_speeds_radps,
-            },
-        });
+        let wrench = match &input.affine_wrench {
+            Some(affine) => affine.at(&air, rates_body_radps),
+            None => self.forces.wrench(&ForceContext {
+                t_s,
+                position_earth_m,
+                r_earth_body,
+                air_velocity_body_mps: &air,
+                rates_body_radps,
+                actuators: &Actuators {
+                    throttles: input.throttles,
+                    rotor_speeds_radps: input.rotor_speeds_radps,
+                },
+            }),
+        };
         // Gravity in body axes: R^T (0, 0, -g) = (g sθ, -g cθ sφ, -g cθ cφ) (eqs 20-22).
         let g_body = r_earth_body.row(2).transpose() * -af.gravity_mps2;
         let w = rates_body_radps;
@@ -106,9 +109,8 @@ impl FullModel {
         actuators: &Actuators,
     ) -> StateVector {
         let input = StepInput {
-            throttles: actuators.throttles,
-            wind_earth_mps: self.forces.wind_earth_mps(t_s),
             rotor_speeds_radps: actuators.rotor_speeds_radps,
+            ..StepInput::new(actuators.throttles, self.forces.wind_earth_mps(t_s))
         };
         let s = State::from_vector(x);
         let r = s.attitude.r_earth_body();
@@ -176,11 +178,19 @@ impl Analytic for FullModel {
     }
 
     #[inline]
+    /// The steady rotor speeds, and the force list as one affine map when it is affine (no
+    /// ground effect, no body drag): the rotors' terms then cost RK4's stages 36
+    /// multiplications each instead of a pass over the rotors.
     fn held(&self, input: StepInput) -> StepInput {
+        let rotor_speeds_radps = input
+            .rotor_speeds_radps
+            .or_else(|| self.airframe.steady_speeds_radps(&input.throttles));
         StepInput {
-            rotor_speeds_radps: input
-                .rotor_speeds_radps
-                .or_else(|| self.airframe.steady_speeds_radps(&input.throttles)),
+            rotor_speeds_radps,
+            affine_wrench: self.forces.affine(&Actuators {
+                throttles: input.throttles,
+                rotor_speeds_radps,
+            }),
             ..input
         }
     }

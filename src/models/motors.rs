@@ -237,6 +237,8 @@ impl<S: Analytic> OdeSystem for WithMotors<S> {
         let speeds = array_of(&x.speeds_radps);
         let body_input = StepInput {
             rotor_speeds_radps: Some(self.motors.effective_radps(&speeds, &u.throttles)),
+            // The speeds move within the step: the forces are evaluated at each stage.
+            affine_wrench: None,
             ..*u
         };
         WithSpeeds {
@@ -280,6 +282,7 @@ where
                 self.motors
                     .effective_radps(&array_of(&x.speeds_radps), &input.throttles),
             ),
+            affine_wrench: None,
             ..*input
         };
         self.body

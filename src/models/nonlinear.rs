@@ -7,7 +7,7 @@
 
 use super::{Analytic, ModelKind, StepInput};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
-use crate::forces::{rotor_wrench_of, Actuators};
+use crate::forces::{rotor_affine, rotor_wrench_of, Actuators};
 use crate::frames::{idx, State, StateVector};
 use crate::integrate::OdeSystem;
 use nalgebra::Vector3;
@@ -44,15 +44,19 @@ impl OdeSystem for NonlinearModel {
         let m = af.mass_kg;
         let g = af.gravity_mps2;
         // τ + τ_w and f_t + f_wz (eqs 26-29, 33-36), f_wx = f_wy = 0.
-        let wrench = rotor_wrench_of(
-            &af.rotors,
-            &Actuators {
-                throttles: *throttles,
-                rotor_speeds_radps: input.rotor_speeds_radps,
-            },
-            &Vector3::new(u, v, w),
-            &Vector3::new(p, q, r),
-        );
+        let (velocity, rates) = (Vector3::new(u, v, w), Vector3::new(p, q, r));
+        let wrench = match &input.affine_wrench {
+            Some(affine) => affine.at(&velocity, &rates),
+            None => rotor_wrench_of(
+                &af.rotors,
+                &Actuators {
+                    throttles: *throttles,
+                    rotor_speeds_radps: input.rotor_speeds_radps,
+                },
+                &velocity,
+                &rates,
+            ),
+        };
         let tau = wrench.torque_body_nm;
         let fz = wrench.force_body_n.z;
         let mut d = StateVector::zeros();
@@ -78,11 +82,19 @@ impl Analytic for NonlinearModel {
     }
 
     #[inline]
+    /// The steady rotor speeds, and the rotors' thrust and reaction torque as one affine map
+    /// (eqs 26-36, without the plane terms), as `full` holds its own.
     fn held(&self, input: StepInput) -> StepInput {
+        let rotor_speeds_radps = input
+            .rotor_speeds_radps
+            .or_else(|| self.airframe.steady_speeds_radps(&input.throttles));
+        let actuators = Actuators {
+            throttles: input.throttles,
+            rotor_speeds_radps,
+        };
         StepInput {
-            rotor_speeds_radps: input
-                .rotor_speeds_radps
-                .or_else(|| self.airframe.steady_speeds_radps(&input.throttles)),
+            rotor_speeds_radps,
+            affine_wrench: Some(rotor_affine(&self.airframe.rotors, &actuators, false)),
             ..input
         }
     }
