@@ -308,29 +308,39 @@ fn read_action<'py>(
     action: &Bound<'py, PyAny>,
     a: &mut [f64; 4],
 ) -> PyResult<usize> {
-    if let Ok(x) = action.extract::<numpy::PyReadonlyArrayDyn<'py, f32>>() {
-        if let Ok(s) = x.as_slice() {
-            for (d, v) in a.iter_mut().zip(s) {
+    // A contiguous float32 or float64 array of at most 4 numbers is copied without taking a
+    // borrow (`to_vec`: a copy, made only once its length is known to be small).
+    if let Ok(x) = action.cast::<numpy::PyArrayDyn<f32>>() {
+        if x.len() > 4 {
+            return Ok(x.len());
+        }
+        if let Ok(v) = x.to_vec() {
+            for (d, v) in a.iter_mut().zip(&v) {
                 *d = f64::from(*v);
             }
-            return Ok(s.len());
+            return Ok(v.len());
         }
     }
-    let converted;
-    let x = match action.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>() {
-        Ok(x) if x.is_contiguous() => x,
-        _ => {
-            converted = py
-                .import("numpy")?
-                .call_method1("ascontiguousarray", (action, "float64"))?;
-            converted.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()?
+    if let Ok(x) = action.cast::<numpy::PyArrayDyn<f64>>() {
+        if x.len() > 4 {
+            return Ok(x.len());
         }
-    };
-    let s = x.as_slice()?;
-    for (d, v) in a.iter_mut().zip(s) {
-        *d = *v;
+        if let Ok(v) = x.to_vec() {
+            a[..v.len()].copy_from_slice(&v);
+            return Ok(v.len());
+        }
     }
-    Ok(s.len())
+    // Anything else numpy reads as numbers: a list, another dtype, a strided view.
+    let converted = py
+        .import("numpy")?
+        .call_method1("ascontiguousarray", (action, "float64"))?;
+    let x = converted.cast::<numpy::PyArrayDyn<f64>>()?;
+    if x.len() > 4 {
+        return Ok(x.len());
+    }
+    let v = x.to_vec()?;
+    a[..v.len()].copy_from_slice(&v);
+    Ok(v.len())
 }
 
 /// One hover environment's core (see the module text); `quadsim.gym.HoverEnv` wraps it.

@@ -195,11 +195,14 @@ def test_missing_and_malformed_urdfs_raise_clear_errors(tmp_path):
 
 
 def test_an_action_may_be_any_array_like_of_the_right_size():
-    # The float32 array HoverAviary's scripts pass, a float64 one, a nested list, an int array
-    # and a strided view all act alike: the same observation and reward, bit for bit.
+    # The float32 array HoverAviary's scripts pass, the same numbers as float64, a nested
+    # list, a strided float32 view and its copy all act alike: the same observation and reward,
+    # bit for bit (0.3 in float32 is not 0.3 in float64: every form carries float32's 0.3).
     outcomes = []
-    strided = np.zeros((1, 8))[:, ::2]
-    for action in [np.zeros((1, 4), np.float32), np.zeros(4), [[0, 0, 0, 0]], np.zeros((1, 4), np.int64), strided]:
+    base = np.full((1, 4), 0.3, np.float32)
+    strided = np.full((1, 8), 0.3)[:, ::2]
+    strided32 = np.full((1, 8), 0.3, np.float32)[:, ::2]
+    for action in [base, base.astype(np.float64), base.tolist(), strided32, strided.astype(np.float32)]:
         env = HoverEnv(model="full")
         env.reset(seed=0)
         obs, reward, *_ = env.step(action)
@@ -208,7 +211,7 @@ def test_an_action_may_be_any_array_like_of_the_right_size():
         assert np.array_equal(obs, outcomes[0][0]) and reward == outcomes[0][1]
     env = HoverEnv(model="full")
     env.reset(seed=0)
-    for bad, pattern in [([0, 0, 0], "4 numbers, got 3"), (["a"] * 4, "array of 4 numbers"), ([0, 0, 0, 2.0], r"\[-1, 1\]")]:
+    for bad, pattern in [([0, 0, 0], "4 numbers, got 3"), (np.zeros(10**6), "4 numbers, got 1000000"), (["a"] * 4, "array of 4 numbers"), ([0, 0, 0, 2.0], r"\[-1, 1\]")]:
         with pytest.raises(quadsim.StepError, match=pattern) as e:
             env.step(bad)
         not_a_panic(e)
