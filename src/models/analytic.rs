@@ -57,8 +57,8 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send + Sync {
     /// The input a step holds over its stages, from the step's `input` (default: as given).
     /// `full` and `nonlinear` fill in the rotors' steady speeds here, once per step, instead of
     /// each of RK4's four stages taking the same square roots (the values are the same), and
-    /// `full` its affine force map. What it adds may depend on the throttles and rotor speeds
-    /// only, not on the wind: [`Model::step_n`] takes it once for n steps.
+    /// `full` its affine force map. What it adds may depend on the throttles only, not on the
+    /// wind or the time: [`Integrated`] keeps it while the throttles stay the same.
     #[inline]
     fn held(&self, input: StepInput) -> StepInput {
         input
@@ -82,6 +82,9 @@ pub struct Integrated<S: Analytic> {
     x: S::Vector,
     reported: State,
     yaw: YawUnwrap,
+    /// The last [`Analytic::held`] input, kept while the throttles stay the same (a controller
+    /// holds them over several steps, an open-loop run for long stretches).
+    held: Option<StepInput>,
 }
 
 impl<S: Analytic> Integrated<S> {
@@ -93,6 +96,24 @@ impl<S: Analytic> Integrated<S> {
             yaw: YawUnwrap::new(initial.attitude.yaw_rad),
             system,
             x,
+            held: None,
+        }
+    }
+
+    /// One RK4 step from `t_s` with `throttles` held: the held input is taken again only when
+    /// the throttles changed (what `held` adds depends on them alone), and its wind is
+    /// updated in place, so the input (with its affine map) is not copied per step.
+    #[inline]
+    fn advance(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
+        if self.held.as_ref().is_none_or(|h| h.throttles != *throttles) {
+            self.held = Some(
+                self.system
+                    .held(StepInput::new(*throttles, Vector3::zeros())),
+            );
+        }
+        if let Some(input) = &mut self.held {
+            input.wind_earth_mps = self.system.wind_earth_mps(t_s);
+            self.x = Rk4.step(&self.system, t_s, &self.x, input, dt_s);
         }
     }
 }
@@ -111,10 +132,7 @@ where
 
     #[inline]
     fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
-        let input = self
-            .system
-            .held(StepInput::new(*throttles, self.system.wind_earth_mps(t_s)));
-        self.x = Rk4.step(&self.system, t_s, &self.x, &input, dt_s);
+        self.advance(t_s, throttles, dt_s);
         let mut s = self.system.to_state(&self.x);
         s.attitude.yaw_rad = self.yaw.unwrap(s.attitude.yaw_rad);
         self.reported = s;
@@ -124,17 +142,9 @@ where
         if n == 0 {
             return;
         }
-        // What `held` adds depends on the throttles alone: taken once for all n steps.
-        let held = self
-            .system
-            .held(StepInput::new(*throttles, Vector3::zeros()));
         for k in 0..n {
             let t = t_s + k as f64 * dt_s;
-            let input = StepInput {
-                wind_earth_mps: self.system.wind_earth_mps(t),
-                ..held
-            };
-            self.x = Rk4.step(&self.system, t, &self.x, &input, dt_s);
+            self.advance(t, throttles, dt_s);
         }
         // The state is reported once, at the end.
         let mut s = self.system.to_state(&self.x);
