@@ -113,6 +113,10 @@ class HoverEnv(gymnasium.Env):
             self._core.obs_size, self.act_type, self._core.act_size, int(ctrl_freq) // 2
         )
         self.model_kind = model
+        if type(self).step is HoverEnv.step:
+            # The Rust method itself, bound on the instance: one Python frame less per step
+            # (about 5 % of a `full` step). A subclass that overrides `step` keeps its own.
+            self.step = self._core.step_env
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)

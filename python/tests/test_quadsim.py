@@ -217,6 +217,20 @@ def test_an_action_may_be_any_array_like_of_the_right_size():
         not_a_panic(e)
 
 
+def test_a_subclass_that_overrides_step_keeps_its_own():
+    # HoverEnv binds the Rust step on the instance for speed; a subclass's step must win.
+    class Doubled(HoverEnv):
+        def step(self, action):
+            obs, reward, term, trunc, info = super().step(action)
+            return obs, 2 * reward, term, trunc, info
+
+    plain, doubled = HoverEnv(model="full"), Doubled(model="full")
+    plain.reset(seed=0)
+    doubled.reset(seed=0)
+    a = np.zeros((1, 4), np.float32)
+    assert doubled.step(a)[1] == 2 * plain.step(a)[1] > 0
+
+
 def test_bad_arrays_and_values_raise_clear_errors(reference):
     m = quadsim.Model("full", reference)
     cases = [

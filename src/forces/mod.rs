@@ -73,7 +73,7 @@ impl AffineWrench {
     }
 
     /// The wrench at air-relative velocity `v` and rates `ω`, body axes.
-    #[inline]
+    #[inline(always)]
     pub fn at(
         &self,
         air_velocity_body_mps: &Vector3<f64>,

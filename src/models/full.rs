@@ -21,6 +21,9 @@ pub struct FullModel {
     airframe: Airframe,
     forces: Forces,
     inertia_inv: Matrix3<f64>,
+    /// The principal moments and their inverses, kg·m² and 1/(kg·m²), when the tensor is
+    /// diagonal in body axes.
+    principal: Option<(Vector3<f64>, Vector3<f64>)>,
 }
 
 /// Accelerations of the exact equations, body axes.
@@ -40,14 +43,15 @@ impl FullModel {
 
     /// The model of `airframe` under `forces` (plus gravity).
     pub fn with_forces(airframe: &Airframe, forces: Forces) -> Self {
+        let inertia = airframe.inertia_body_kgm2;
+        // Validated airframes have a positive-definite tensor, so this inverse exists.
+        let inertia_inv = inertia.try_inverse().unwrap_or_else(Matrix3::zeros);
         Self {
             airframe: airframe.clone(),
             forces,
-            // Validated airframes have a positive-definite tensor, so this inverse exists.
-            inertia_inv: airframe
-                .inertia_body_kgm2
-                .try_inverse()
-                .unwrap_or_else(Matrix3::zeros),
+            inertia_inv,
+            principal: (inertia == Matrix3::from_diagonal(&inertia.diagonal()))
+                .then(|| (inertia.diagonal(), inertia_inv.diagonal())),
         }
     }
 
@@ -85,8 +89,16 @@ impl FullModel {
         BodyAccelerations {
             velocity_dot_body: wrench.force_body_n / af.mass_kg + g_body
                 - w.cross(velocity_body_mps),
-            rates_dot_body: self.inertia_inv
-                * (wrench.torque_body_nm - w.cross(&(self.airframe.inertia_body_kgm2 * w))),
+            rates_dot_body: match &self.principal {
+                // A diagonal tensor (every airframe shipped): three products, not nine.
+                Some((i, i_inv)) => {
+                    i_inv.component_mul(&(wrench.torque_body_nm - w.cross(&i.component_mul(w))))
+                }
+                None => {
+                    self.inertia_inv
+                        * (wrench.torque_body_nm - w.cross(&(af.inertia_body_kgm2 * w)))
+                }
+            },
         }
     }
 
