@@ -69,12 +69,20 @@ impl CollisionGeometry {
 
     /// Whether the geometry reaches z = 0 or below in `state` (false without collision
     /// geometry): [`CollisionGeometry::lowest_point_m`] `<= 0`, without computing it while the
-    /// centre of mass is higher than the geometry's reach (1 µm of margin for rounding).
+    /// centre of mass is higher than the geometry's reach.
     pub fn reaches_ground(&self, state: &State) -> bool {
+        self.lowest_point_near_ground_m(state)
+            .is_some_and(|z| z <= 0.0)
+    }
+
+    /// [`CollisionGeometry::lowest_point_m`] when it can be 1 µm or lower, `None` when the
+    /// centre of mass is higher than the geometry's reach plus 1 µm (the lowest point is then
+    /// surely above 1 µm) or there is no geometry.
+    pub fn lowest_point_near_ground_m(&self, state: &State) -> Option<f64> {
         if state.position_earth_m.z > self.reach_m + 1e-6 {
-            return false;
+            return None;
         }
-        self.lowest_point_m(state).is_some_and(|z| z <= 0.0)
+        self.lowest_point_m(state)
     }
 
     /// All primitives as one compound shape in the base-link frame (`None` without any).

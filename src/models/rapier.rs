@@ -245,7 +245,12 @@ impl RapierModel {
             .contact_pairs_with(ground)
             .map(|pair| pair.total_impulse_magnitude())
             .sum();
-        let lowest = self.geometry.lowest_point_m(state).unwrap_or(f64::INFINITY);
+        // Higher than the geometry reaches, the lowest point is above 1 µm: no contact, no
+        // penetration, the same as computing it.
+        let lowest = self
+            .geometry
+            .lowest_point_near_ground_m(state)
+            .unwrap_or(f64::INFINITY);
         let normal_force_n = if dt_s > 0.0 { impulse / dt_s } else { 0.0 };
         Some(Contact {
             // Touching: the ground pushes, or a collider reaches z = 0 (1 nm of rounding).
