@@ -153,7 +153,7 @@ impl OdeSystem for FullModel {
     type Vector = FullVector;
     type Input = StepInput;
 
-    #[inline]
+    #[inline(always)]
     fn derivative(&self, t_s: f64, x: &FullVector, input: &StepInput) -> FullVector {
         let q = quat_of(x);
         // Between RK4 stages q is slightly off unit length; normalising here keeps R a rotation.
