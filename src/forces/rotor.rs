@@ -37,6 +37,36 @@ pub struct RotorLoad {
     pub yaw_torque_nm: f64,
 }
 
+/// Rotor `i`'s thrust share (`δ`, or `(ω/ω_max)²` with a rotor speed) and inflow
+/// coefficient `f_w`, N/(m/s); `None` for a stopped rotor, which exerts nothing.
+#[inline(always)]
+fn share_and_inflow_coeff(i: usize, r: &Rotor, actuators: &Actuators) -> Option<(f64, f64)> {
+    match (r.max_speed_radps, actuators.speed_radps(i, r)) {
+        // The paper's rotor: thrust linear in throttle, a constant inflow coefficient.
+        // Throttle 0 is a stopped rotor: no thrust, no torque, no inflow term.
+        (None, _) | (_, None) => {
+            let throttle = actuators.throttles[i];
+            if throttle <= 0.0 {
+                return None;
+            }
+            Some((throttle, r.inflow_coeff_n_per_mps))
+        }
+        // With a rotor speed: thrust ∝ (ω/ω_max)² (at the steady ω = ω_max √δ without a
+        // motor lag), and RotorPy's inflow -k_z ω when k_z is given. A stopped rotor
+        // (ω = 0) exerts nothing.
+        (Some(w_max), Some(w)) => {
+            if w <= 0.0 {
+                return None;
+            }
+            let ratio = w / w_max;
+            let f_w = r
+                .inflow_coeff_kg_per_rad
+                .map_or(r.inflow_coeff_n_per_mps, |k_z| -k_z * w);
+            Some((ratio * ratio, f_w))
+        }
+    }
+}
+
 /// Thrust and reaction torque of each rotor, with the induced inflow, at the throttles and
 /// rotor speeds of `actuators`.
 #[inline(always)]
@@ -47,31 +77,10 @@ pub fn rotor_loads(
     rates_body_radps: &Vector3<f64>,
 ) -> [RotorLoad; N_ROTORS] {
     let inflow = hub_inflow_mps(rotors, velocity_body_mps, rates_body_radps);
-    let throttles = &actuators.throttles;
     let mut out = [RotorLoad::default(); N_ROTORS];
     for (i, r) in rotors.iter().enumerate() {
-        let (share, f_w) = match (r.max_speed_radps, actuators.speed_radps(i, r)) {
-            // The paper's rotor: thrust linear in throttle, a constant inflow coefficient.
-            // Throttle 0 is a stopped rotor: no thrust, no torque, no inflow term.
-            (None, _) | (_, None) => {
-                if throttles[i] <= 0.0 {
-                    continue;
-                }
-                (throttles[i], r.inflow_coeff_n_per_mps)
-            }
-            // With a rotor speed: thrust ∝ (ω/ω_max)² (at the steady ω = ω_max √δ without a
-            // motor lag), and RotorPy's inflow -k_z ω when k_z is given. A stopped rotor
-            // (ω = 0) exerts nothing.
-            (Some(w_max), Some(w)) => {
-                if w <= 0.0 {
-                    continue;
-                }
-                let ratio = w / w_max;
-                let f_w = r
-                    .inflow_coeff_kg_per_rad
-                    .map_or(r.inflow_coeff_n_per_mps, |k_z| -k_z * w);
-                (ratio * ratio, f_w)
-            }
+        let Some((share, f_w)) = share_and_inflow_coeff(i, r, actuators) else {
+            continue;
         };
         out[i] = RotorLoad {
             thrust_n: r.thrust_per_throttle_n * share + f_w * inflow[i],
@@ -177,19 +186,8 @@ pub fn rotor_affine(
             r.position_body_m.z,
         );
         let speed = actuators.speed_radps(i, r);
-        // The same cases as `rotor_loads`: a stopped rotor exerts nothing.
-        let share_and_inflow = match (r.max_speed_radps, speed) {
-            (None, _) | (_, None) => (actuators.throttles[i] > 0.0)
-                .then_some((actuators.throttles[i], r.inflow_coeff_n_per_mps)),
-            (Some(w_max), Some(w)) => (w > 0.0).then(|| {
-                let ratio = w / w_max;
-                let f_w = r
-                    .inflow_coeff_kg_per_rad
-                    .map_or(r.inflow_coeff_n_per_mps, |k_z| -k_z * w);
-                (ratio * ratio, f_w)
-            }),
-        };
-        if let Some((share, f_w)) = share_and_inflow {
+        // The same share and inflow as `rotor_loads`: a stopped rotor exerts no thrust.
+        if let Some((share, f_w)) = share_and_inflow_coeff(i, r, actuators) {
             // Thrust f_tδ share + f_w inflow at the hub, along body z; the inflow
             // w + p y - q x (eq 32) has this gradient over [u v w p q r].
             let inflow = RowVector6::new(0.0, 0.0, 1.0, y, -x, 0.0);
