@@ -511,9 +511,10 @@ fn rapier_and_full_fly_through_the_same_turbulence() {
 /// speeds, at any air-relative velocity up to 8 m/s and rates up to 12 rad/s, on the paper's
 /// rotors, the Crazyflie's (k_z inflow, rotor drag), the cf2x, and a Crazyflie with every
 /// term on (flapping, reaction torque of the inflow, hubs off the centre-of-mass plane). The
-/// wrenches are of order 1 N and 0.01 N·m and sum about 40 products, so rounding alone
-/// differs by ~1e-15: 1e-12 N (N·m) is rounding, and any dropped or mis-signed term is
-/// larger by orders of magnitude (dropping the flapping term errs by 7e-5 N·m here).
+/// forces reach about 2 N and sum some 40 products in another order, so rounding alone
+/// differs by a few tens of ulps of 2 N (4.4e-16 each): measured 7.1e-15. 1e-13 N (N·m) allows
+/// 200 ulps; any dropped or mis-signed term is larger by orders of magnitude (dropping the
+/// flapping term errs by 7e-5 N·m here).
 #[test]
 fn the_affine_force_map_equals_the_force_list_at_any_motion() {
     use quadsim::forces::{Actuators, ForceContext, ForceOptions, Forces};
@@ -528,7 +529,7 @@ fn the_affine_force_map_equals_the_force_list_at_any_motion() {
     let r_earth_body = *nalgebra::UnitQuaternion::from_euler_angles(0.3, -0.2, 1.0)
         .to_rotation_matrix()
         .matrix();
-    let mut checked = 0;
+    let (mut checked, mut worst) = (0, 0.0f64);
     for af in &airframes {
         let forces = Forces::new(af, ForceOptions::default());
         let trim = af.hover_trim();
@@ -566,15 +567,17 @@ fn the_affine_force_map_equals_the_force_list_at_any_motion() {
                         .norm()
                         .max((list.torque_body_nm - map.torque_body_nm).norm());
                     assert!(
-                        err < 1e-12,
+                        err < 1e-13,
                         "{}: {throttles:?}, speeds {speeds:?}, v {v}, w {w}: {err:e}",
                         af.name
                     );
+                    worst = worst.max(err);
                     checked += 1;
                 }
             }
         }
     }
+    println!("affine map against the force list: largest difference {worst:e}");
     // 4 airframes, 3 throttle sets, 2 speed cases (the paper rotor has no speed: twice None).
     assert_eq!(checked, 4 * 3 * 2 * 50);
     // Forces that depend on more than the motion are not affine: the list is evaluated then.
