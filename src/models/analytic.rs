@@ -77,7 +77,8 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send + Sync {
 /// An analytic model stepped by RK4.
 #[derive(Debug, Clone)]
 pub struct Integrated<S: Analytic> {
-    /// The equations.
+    /// The equations (after changing them, call `reset`: it drops the held input taken from
+    /// them).
     pub system: S,
     x: S::Vector,
     reported: State,
@@ -160,6 +161,7 @@ where
         self.x = self.system.vector_of(state);
         self.reported = self.system.to_state(&self.x);
         self.yaw = YawUnwrap::new(state.attitude.yaw_rad);
+        self.held = None;
     }
 
     fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
