@@ -19,7 +19,7 @@ use numpy::{
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quadsim::airframe::{Airframe, Throttles};
-use quadsim::frames::State;
+use quadsim::frames::{idx, State};
 use quadsim::models::{build_with, CollisionGeometry, Model, ModelKind};
 use quadsim::nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -93,29 +93,19 @@ impl Core {
 
     fn observation(&self) -> Vec<f32> {
         let s = self.model.state();
+        // The state vector's order, with velocity and rates turned into the earth frame.
         let r = s.attitude.r_earth_body();
-        let v = r * s.velocity_body_mps;
-        let w = r * s.rates_body_radps;
-        let p = s.position_earth_m;
-        let a = s.attitude;
+        let mut kinematic = s.to_vector();
+        kinematic
+            .fixed_rows_mut::<3>(idx::U)
+            .copy_from(&(r * s.velocity_body_mps));
+        kinematic
+            .fixed_rows_mut::<3>(idx::P)
+            .copy_from(&(r * s.rates_body_radps));
         let k = self.act.size();
         let mut obs = vec![0.0f32; 12 + self.buffer.len() * k];
-        let kinematic = [
-            p.x,
-            p.y,
-            p.z,
-            a.roll_rad,
-            a.pitch_rad,
-            a.yaw_rad,
-            v.x,
-            v.y,
-            v.z,
-            w.x,
-            w.y,
-            w.z,
-        ];
-        for (o, x) in obs.iter_mut().zip(kinematic) {
-            *o = x as f32;
+        for (o, x) in obs.iter_mut().zip(kinematic.iter()) {
+            *o = *x as f32;
         }
         for (chunk, b) in obs[12..].chunks_exact_mut(k).zip(&self.buffer) {
             for (o, x) in chunk.iter_mut().zip(b) {
@@ -308,39 +298,37 @@ fn read_action<'py>(
     action: &Bound<'py, PyAny>,
     a: &mut [f64; 4],
 ) -> PyResult<usize> {
-    // A contiguous float32 or float64 array of at most 4 numbers is copied without taking a
-    // borrow (`to_vec`: a copy, made only once its length is known to be small).
-    if let Ok(x) = action.cast::<numpy::PyArrayDyn<f32>>() {
-        if x.len() > 4 {
-            return Ok(x.len());
-        }
-        if let Ok(v) = x.to_vec() {
-            for (d, v) in a.iter_mut().zip(&v) {
-                *d = f64::from(*v);
-            }
-            return Ok(v.len());
-        }
+    if let Some(n) = copy_small::<f32>(action, a) {
+        return Ok(n);
     }
-    if let Ok(x) = action.cast::<numpy::PyArrayDyn<f64>>() {
-        if x.len() > 4 {
-            return Ok(x.len());
-        }
-        if let Ok(v) = x.to_vec() {
-            a[..v.len()].copy_from_slice(&v);
-            return Ok(v.len());
-        }
+    if let Some(n) = copy_small::<f64>(action, a) {
+        return Ok(n);
     }
     // Anything else numpy reads as numbers: a list, another dtype, a strided view.
     let converted = py
         .import("numpy")?
         .call_method1("ascontiguousarray", (action, "float64"))?;
-    let x = converted.cast::<numpy::PyArrayDyn<f64>>()?;
+    copy_small::<f64>(&converted, a).ok_or_else(|| {
+        StepError::new_err("numpy.ascontiguousarray gave no contiguous float64 array")
+    })
+}
+
+/// When `action` is an array of `T`: its length, and its numbers in `a` if it is contiguous
+/// and has at most 4 (copied with `to_vec`, no borrow taken, and only once the length is known
+/// to be small); `None` when it is not an array of `T`, or is a strided one.
+fn copy_small<T: numpy::Element + Copy + Into<f64>>(
+    action: &Bound<'_, PyAny>,
+    a: &mut [f64; 4],
+) -> Option<usize> {
+    let x = action.cast::<numpy::PyArrayDyn<T>>().ok()?;
     if x.len() > 4 {
-        return Ok(x.len());
+        return Some(x.len());
     }
-    let v = x.to_vec()?;
-    a[..v.len()].copy_from_slice(&v);
-    Ok(v.len())
+    let v = x.to_vec().ok()?;
+    for (d, v) in a.iter_mut().zip(&v) {
+        *d = (*v).into();
+    }
+    Some(v.len())
 }
 
 /// One hover environment's core (see the module text); `quadsim.gym.HoverEnv` wraps it.
