@@ -137,6 +137,19 @@ impl Actuators {
         }
     }
 
+    /// `throttles` at `speeds` where given (a motor-lag state), else at `airframe`'s steady
+    /// speeds when every rotor has a `max_speed_radps`: what a step holds over its stages.
+    pub fn held(
+        airframe: &Airframe,
+        throttles: Throttles,
+        speeds: Option<[f64; N_ROTORS]>,
+    ) -> Self {
+        Self {
+            throttles,
+            rotor_speeds_radps: speeds.or_else(|| airframe.steady_speeds_radps(&throttles)),
+        }
+    }
+
     /// Speed of rotor `i` (which is `rotor`), rad/s: `None` for the paper's throttle-only
     /// rotor (no `max_speed_radps`).
     #[inline(always)]

@@ -194,15 +194,10 @@ impl Analytic for FullModel {
     /// ground effect, no body drag): the rotors' terms then cost RK4's stages 36
     /// multiplications each instead of a pass over the rotors.
     fn held(&self, input: StepInput) -> StepInput {
-        let rotor_speeds_radps = input
-            .rotor_speeds_radps
-            .or_else(|| self.airframe.steady_speeds_radps(&input.throttles));
+        let actuators = Actuators::held(&self.airframe, input.throttles, input.rotor_speeds_radps);
         StepInput {
-            rotor_speeds_radps,
-            affine_wrench: self.forces.affine(&Actuators {
-                throttles: input.throttles,
-                rotor_speeds_radps,
-            }),
+            rotor_speeds_radps: actuators.rotor_speeds_radps,
+            affine_wrench: self.forces.affine(&actuators),
             ..input
         }
     }

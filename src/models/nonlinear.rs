@@ -85,15 +85,9 @@ impl Analytic for NonlinearModel {
     /// The steady rotor speeds, and the rotors' thrust and reaction torque as one affine map
     /// (eqs 26-36, without the plane terms), as `full` holds its own.
     fn held(&self, input: StepInput) -> StepInput {
-        let rotor_speeds_radps = input
-            .rotor_speeds_radps
-            .or_else(|| self.airframe.steady_speeds_radps(&input.throttles));
-        let actuators = Actuators {
-            throttles: input.throttles,
-            rotor_speeds_radps,
-        };
+        let actuators = Actuators::held(&self.airframe, input.throttles, input.rotor_speeds_radps);
         StepInput {
-            rotor_speeds_radps,
+            rotor_speeds_radps: actuators.rotor_speeds_radps,
             affine_wrench: Some(rotor_affine(&self.airframe.rotors, &actuators, false)),
             ..input
         }
