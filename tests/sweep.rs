@@ -369,7 +369,7 @@ fn an_interrupted_sweep_resumed_equals_an_uninterrupted_one() {
         "the complete runs are kept: {:?}",
         files_in(&cut)
     );
-    let (_, kept) = quadsim::report::read_table_parquet(&partial).expect("readable");
+    let (_, kept) = quadsim::sweep::read_table_parquet(&partial).expect("readable");
     let n_kept = kept.len();
     assert!(
         n_kept > 0 && n_kept < 600 && n_kept % quadsim::sweep::CHUNK_RUNS == 0,

@@ -12,10 +12,6 @@ mod plot;
 #[cfg(feature = "cli")]
 mod replay;
 mod summary;
-#[cfg(feature = "cli")]
-mod sweep_plot;
-#[cfg(feature = "cli")]
-mod table;
 
 pub use self::csv::{
     CsvColumns, CsvParts, CSV_CONTACT_HEADER, CSV_HEADER, CSV_MEASURED_HEADER,
@@ -23,21 +19,16 @@ pub use self::csv::{
 };
 pub use crate::text::format_number;
 pub use metrics::{Metrics, MetricsBuilder, Step};
+#[cfg(feature = "cli")]
+pub(crate) use output::output_file_builder;
 pub use output::{OutputSet, ReportError};
 #[cfg(feature = "cli")]
 pub use plot::{png, svg, Figure, ReferencePoint, FIGURE_SIZE};
+#[cfg(feature = "cli")]
+pub(crate) use plot::{register_font, svg_to_png, FONT, SVG_FONTS};
 #[cfg(feature = "cli")]
 pub use replay::{ReplayFrames, ReplayInfo, REPLAY_FPS};
 pub use summary::{
     contact_table, metrics_table, rotor_table, settling_time_s, summary_markdown, summary_table,
     Comparison, ModelSummary, RunInfo, Settling,
-};
-#[cfg(feature = "cli")]
-pub use sweep_plot::{
-    bands_png, bands_svg, histograms_png, histograms_svg, BANDS_SIZE, HISTOGRAM_SIZE,
-};
-#[cfg(feature = "cli")]
-pub use table::{
-    read_series_parquet, read_table_parquet, series_parquet, table_csv, table_parquet,
-    TableIdentity, TrajectoryWriter,
 };

@@ -4,7 +4,11 @@
 mod exec;
 mod file;
 mod params;
+#[cfg(feature = "cli")]
+mod plot;
 mod stats;
+#[cfg(feature = "cli")]
+mod table;
 
 pub use exec::{
     base_scenario, run_all, run_chunked, run_one, run_one_keeping, Execution, Progress, RunMetrics,
@@ -14,4 +18,11 @@ pub use file::{
     fingerprint, Distribution, Sweep, SweepError, SweepFile, Values, VarySpec, MAX_RUNS,
 };
 pub use params::Parameter;
+#[cfg(feature = "cli")]
+pub use plot::{bands_png, bands_svg, histograms_png, histograms_svg, BANDS_SIZE, HISTOGRAM_SIZE};
 pub use stats::{percentile, spearman, summary_markdown, wilson_95};
+#[cfg(feature = "cli")]
+pub use table::{
+    read_series_parquet, read_table_parquet, series_parquet, table_csv, table_parquet,
+    TableIdentity, TrajectoryWriter,
+};

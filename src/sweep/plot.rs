@@ -1,9 +1,10 @@
 //! A sweep's figure: a histogram of each metric over its runs, failed runs stacked in red.
 //! Drawn from the run table alone, so a merge of shards draws the same figure.
 
-use super::plot::{register_font, svg_to_png, FONT, SVG_FONTS};
+use super::exec::{RunRecord, RunSeries, METRIC_NAMES};
+use super::stats::percentile;
 use crate::models::ModelKind;
-use crate::sweep::{RunRecord, METRIC_NAMES};
+use crate::report::{register_font, svg_to_png, FONT, SVG_FONTS};
 use crate::text::escape_controls;
 use plotters::prelude::*;
 
@@ -134,7 +135,7 @@ const FAILED_LINES: usize = 50;
 pub fn bands_svg(
     title: &str,
     model: ModelKind,
-    series: &[crate::sweep::RunSeries],
+    series: &[RunSeries],
     failed: &std::collections::HashSet<u64>,
 ) -> Result<String, String> {
     register_font()?;
@@ -174,7 +175,7 @@ pub fn bands_svg(
                     .filter(|x| x.is_finite())
                     .collect();
                 v.sort_by(f64::total_cmp);
-                q.push([5.0, 25.0, 50.0, 75.0, 95.0].map(|p| crate::sweep::percentile(&v, p)));
+                q.push([5.0, 25.0, 50.0, 75.0, 95.0].map(|p| percentile(&v, p)));
             }
             let t_end = grid.last().copied().unwrap_or(1.0).max(1e-9);
             let lo = q

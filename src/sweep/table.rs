@@ -1,8 +1,8 @@
 //! A sweep's run table, one row per run and model: as CSV, and as Parquet (arrow) with the
 //! shard's identity in its key-value metadata, which `sweep merge` reads back exactly.
 
+use super::exec::{RunMetrics, RunRecord, RunSamples, RunSeries, METRIC_NAMES};
 use crate::models::ModelKind;
-use crate::sweep::{RunMetrics, RunRecord, METRIC_NAMES};
 use crate::text::format_number;
 use arrow_array::{
     Array, ArrayRef, BooleanArray, Float64Array, RecordBatch, StringArray, UInt64Array,
@@ -250,7 +250,7 @@ pub struct TrajectoryWriter {
 impl TrajectoryWriter {
     /// A writer into a new temporary file of `dir`.
     pub fn new(dir: &std::path::Path) -> Result<Self, String> {
-        let file = super::output::output_file_builder()
+        let file = crate::report::output_file_builder()
             .prefix(".quadsim-")
             .suffix(".trajectories.tmp")
             .tempfile_in(dir)
@@ -272,7 +272,7 @@ impl TrajectoryWriter {
     }
 
     /// Appends these runs' samples.
-    pub fn write(&mut self, runs: &[crate::sweep::RunSamples]) -> Result<(), String> {
+    pub fn write(&mut self, runs: &[RunSamples]) -> Result<(), String> {
         let mut run = Vec::new();
         let mut model = Vec::new();
         let mut cols: Vec<Vec<f64>> = vec![Vec::new(); crate::report::CSV_HEADER.len() - 1];
@@ -312,7 +312,7 @@ impl TrajectoryWriter {
 
 /// The band series of a sweep's runs (see [`crate::sweep::RunSeries`]) as Parquet, long
 /// format: `run, t, roll_deg, pitch_deg, yaw_deg, z_m, x_m, y_m`.
-pub fn series_parquet(series: &[crate::sweep::RunSeries]) -> Result<Vec<u8>, String> {
+pub fn series_parquet(series: &[RunSeries]) -> Result<Vec<u8>, String> {
     let names = ["roll_deg", "pitch_deg", "yaw_deg", "z_m", "x_m", "y_m"];
     let mut fields = vec![
         Field::new("run", DataType::UInt64, false),
@@ -352,13 +352,13 @@ pub fn series_parquet(series: &[crate::sweep::RunSeries]) -> Result<Vec<u8>, Str
 }
 
 /// Reads what [`series_parquet`] wrote.
-pub fn read_series_parquet(path: &std::path::Path) -> Result<Vec<crate::sweep::RunSeries>, String> {
+pub fn read_series_parquet(path: &std::path::Path) -> Result<Vec<RunSeries>, String> {
     let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
     let reader = ParquetRecordBatchReaderBuilder::try_new(file)
         .map_err(|e| e.to_string())?
         .build()
         .map_err(|e| e.to_string())?;
-    let mut out: Vec<crate::sweep::RunSeries> = Vec::new();
+    let mut out: Vec<RunSeries> = Vec::new();
     for batch in reader {
         let batch = batch.map_err(|e| e.to_string())?;
         let run = batch
@@ -383,7 +383,7 @@ pub fn read_series_parquet(path: &std::path::Path) -> Result<Vec<crate::sweep::R
         for r in 0..batch.num_rows() {
             let id = run.value(r);
             if out.last().is_none_or(|s| s.run != id) {
-                out.push(crate::sweep::RunSeries {
+                out.push(RunSeries {
                     run: id,
                     ..Default::default()
                 });

@@ -3,14 +3,12 @@
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use quadsim::report::{
-    bands_png, bands_svg, histograms_png, histograms_svg, read_series_parquet, read_table_parquet,
-    series_parquet, table_csv, table_parquet, OutputSet, ReplayFrames, ReplayInfo, TableIdentity,
-    TrajectoryWriter,
-};
+use quadsim::report::{OutputSet, ReplayFrames, ReplayInfo};
 use quadsim::sweep::{
-    base_scenario, run_chunked, run_one_keeping, summary_markdown, Execution, Progress, RunRecord,
-    RunSeries, Sweep,
+    bands_png, bands_svg, base_scenario, histograms_png, histograms_svg, read_series_parquet,
+    read_table_parquet, run_chunked, run_one_keeping, series_parquet, summary_markdown, table_csv,
+    table_parquet, Execution, Progress, RunRecord, RunSeries, Sweep, TableIdentity,
+    TrajectoryWriter,
 };
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
