@@ -1,15 +1,30 @@
 //! Scenarios: a file format for runs ([`Scenario`]), the scenarios built into the binary, and
 //! the runner that checks a scenario against its airframe and steps its models in lockstep.
+//!
+//! One file per table of the format, each with its spec, its conversion to runtime types and
+//! its checks: `controller`, `wind`, `sensors`, `motors`, `pulses`; `file` holds the scenario
+//! itself and `error` its errors.
 
 mod builtin;
+mod controller;
+mod de;
+mod error;
 mod file;
+mod motors;
+mod pulses;
 mod runner;
+mod sensors;
+mod wind;
 
-pub use builtin::{AirframeSource, BUILTIN_AIRFRAMES, BUILTIN_SCENARIOS, REFERENCE_AIRFRAME};
-pub use file::{
-    AttitudeDeg, ControllerChoice, ControllerKind, ControllerPlan, ControllerSpec, GroundSpec,
-    GustSpec, ImuSpec, LineSpec, LoopSpec, LqrSpec, MotorsSpec, Overrides, PathSpec, PoseSpec,
-    PulseSpec, Scenario, ScenarioError, ScenarioFile, SensorsSpec, SetpointSpec, StateValues,
-    WindSpec, STATE_NAMES,
+pub use builtin::BUILTIN_SCENARIOS;
+pub use controller::{
+    ControllerChoice, ControllerKind, ControllerPlan, ControllerSpec, LineSpec, LoopSpec, LqrSpec,
+    PathSpec, SetpointSpec, StateValues, STATE_NAMES,
 };
+pub use error::ScenarioError;
+pub use file::{AttitudeDeg, GroundSpec, Overrides, Scenario, ScenarioFile};
+pub use motors::MotorsSpec;
+pub use pulses::PulseSpec;
 pub use runner::{Hooks, ModelRun, Outcome, Prepared};
+pub use sensors::{ImuSpec, PoseSpec, SensorsSpec};
+pub use wind::{GustSpec, WindSpec};

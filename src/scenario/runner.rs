@@ -1,7 +1,9 @@
 //! Running a scenario: every check that needs the airframe, then all models stepped in
 //! lockstep, each sample streamed to the caller's sink and to the cross-model comparison.
 
-use super::file::{ControllerChoice, Scenario, ScenarioError};
+use super::controller::ControllerChoice;
+use super::error::ScenarioError;
+use super::file::Scenario;
 use crate::airframe::Airframe;
 use crate::control::ReferenceSchedule;
 use crate::control::{CascadedPid, Controller, LqrController, LqrDesign};

@@ -1,0 +1,477 @@
+//! The `[controller]` table: which controller (cascaded PID or LQR), its period, gains or
+//! weights, setpoints and path, turned into a [`ControllerPlan`] and checked.
+
+use super::de::{exactly, exactly_opt};
+use super::error::ScenarioError;
+use crate::control::{LqrWeights, PidGains, Reference, ReferencePath, ReferenceSchedule, Setpoint};
+use crate::sim::whole_steps;
+use nalgebra::Vector3;
+use serde::Deserialize;
+use std::path::Path;
+
+/// Which controller a `[controller]` table asks for.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// The cascaded PID; its gains in `[controller.pid]`.
+    CascadedPid,
+    /// Discrete LQR designed on the linear model; its weights in `[controller.lqr]`.
+    Lqr,
+}
+
+/// The `[controller]` table: which controller, its period and its reference; the gains of
+/// the kind in a sub-table named after it (`[controller.pid]` or `[controller.lqr]`), whose
+/// unknown keys are rejected.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerSpec {
+    /// `"cascaded_pid"` or `"lqr"`.
+    pub kind: ControllerKind,
+    /// Controller period, s, a whole number of steps (default 0.004: 250 Hz).
+    #[serde(default = "default_controller_period")]
+    pub period_s: f64,
+    /// Initial position reference x, earth frame, m (default: the initial x).
+    pub x_m: Option<f64>,
+    /// Initial position reference y, earth frame, m (default: the initial y).
+    pub y_m: Option<f64>,
+    /// Initial altitude reference, m (default: the initial elevation).
+    pub altitude_m: Option<f64>,
+    /// Initial heading reference, deg (default: the initial yaw).
+    pub yaw_deg: Option<f64>,
+    /// Changes of the reference over time.
+    #[serde(default, rename = "setpoint")]
+    pub setpoints: Vec<SetpointSpec>,
+    /// The PID's gains (kind `cascaded_pid`; default the reference airframe's tuning).
+    pub pid: Option<PidGains>,
+    /// The LQR's weights (kind `lqr`; default [`LqrWeights::default`]).
+    pub lqr: Option<LqrSpec>,
+    /// A path to follow from its `start_s` on (position, velocity and acceleration).
+    pub path: Option<PathSpec>,
+}
+
+/// The `[controller.path]` table, by `shape`.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(tag = "shape", rename_all = "snake_case")]
+pub enum PathSpec {
+    /// A straight segment at a given speed.
+    Line(LineSpec),
+    /// A horizontal circle.
+    Circle(LoopSpec),
+    /// A figure-8 (lemniscate of Gerono), width 2 radius_m along x.
+    Figure8(LoopSpec),
+}
+
+/// `shape = "line"`: from the reference position at `start_s` to `to_m`.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LineSpec {
+    /// When it starts, s.
+    pub start_s: f64,
+    /// End point, earth frame, m.
+    #[serde(deserialize_with = "exactly")]
+    pub to_m: [f64; 3],
+    /// Speed, m/s.
+    pub speed_mps: f64,
+}
+
+/// `shape = "circle"` or `"figure8"`.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LoopSpec {
+    /// When it starts, s.
+    pub start_s: f64,
+    /// Radius (circle) or half-width along x (figure-8), m.
+    pub radius_m: f64,
+    /// Time per lap, s.
+    pub period_s: f64,
+    /// Laps (default 1).
+    #[serde(default = "one")]
+    pub laps: f64,
+    /// Centre, earth frame, m (default: the reference position before the path; for a
+    /// circle, the start point is the centre plus radius_m along x).
+    #[serde(default, deserialize_with = "exactly_opt")]
+    pub center_m: Option<[f64; 3]>,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl PathSpec {
+    /// When it starts, s.
+    pub fn start_s(&self) -> f64 {
+        match self {
+            PathSpec::Line(l) => l.start_s,
+            PathSpec::Circle(c) | PathSpec::Figure8(c) => c.start_s,
+        }
+    }
+
+    /// The path, starting from `from` (the reference position before it), or the key at
+    /// fault and why.
+    pub fn path(&self, from: Vector3<f64>) -> Result<ReferencePath, (String, String)> {
+        let positive = |key: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err((
+                    format!("controller.path.{key}"),
+                    format!("must be a finite number > 0, got {v}"),
+                ))
+            }
+        };
+        let start = |v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(v)
+            } else {
+                Err((
+                    "controller.path.start_s".to_string(),
+                    format!("must be a finite number >= 0, got {v}"),
+                ))
+            }
+        };
+        let finite3 = |key: &str, v: [f64; 3]| {
+            if v.iter().all(|x| x.is_finite()) {
+                Ok(Vector3::from(v))
+            } else {
+                Err((
+                    format!("controller.path.{key}"),
+                    format!("must be finite, got {v:?}"),
+                ))
+            }
+        };
+        Ok(match self {
+            PathSpec::Line(l) => ReferencePath::Line {
+                from_m: from,
+                to_m: finite3("to_m", l.to_m)?,
+                speed_mps: positive("speed_mps", l.speed_mps)?,
+                start_s: start(l.start_s)?,
+            },
+            PathSpec::Circle(c) | PathSpec::Figure8(c) => {
+                let center_m = match c.center_m {
+                    Some(v) => finite3("center_m", v)?,
+                    None => from,
+                };
+                let (radius_m, period_s, laps, start_s) = (
+                    positive("radius_m", c.radius_m)?,
+                    positive("period_s", c.period_s)?,
+                    positive("laps", c.laps)?,
+                    start(c.start_s)?,
+                );
+                if matches!(self, PathSpec::Circle(_)) {
+                    ReferencePath::Circle {
+                        center_m,
+                        radius_m,
+                        period_s,
+                        laps,
+                        start_s,
+                    }
+                } else {
+                    ReferencePath::Figure8 {
+                        center_m,
+                        radius_m,
+                        period_s,
+                        laps,
+                        start_s,
+                    }
+                }
+            }
+        })
+    }
+}
+
+fn default_controller_period() -> f64 {
+    PidGains::default().period_s
+}
+
+/// Weights of the 12 states by name (unset: the default weight).
+#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct StateValues {
+    pub x: Option<f64>,
+    pub y: Option<f64>,
+    pub z: Option<f64>,
+    pub roll: Option<f64>,
+    pub pitch: Option<f64>,
+    pub yaw: Option<f64>,
+    pub u: Option<f64>,
+    pub v: Option<f64>,
+    pub w: Option<f64>,
+    pub p: Option<f64>,
+    pub q: Option<f64>,
+    pub r: Option<f64>,
+}
+
+impl StateValues {
+    fn fill(&self, defaults: [f64; 12]) -> [f64; 12] {
+        let given = [
+            self.x, self.y, self.z, self.roll, self.pitch, self.yaw, self.u, self.v, self.w,
+            self.p, self.q, self.r,
+        ];
+        let mut out = defaults;
+        for (o, g) in out.iter_mut().zip(given) {
+            if let Some(v) = g {
+                *o = v;
+            }
+        }
+        out
+    }
+}
+
+/// Names of the 12 states, in the order of [`crate::frames::idx`].
+pub const STATE_NAMES: [&str; 12] = [
+    "x", "y", "z", "roll", "pitch", "yaw", "u", "v", "w", "p", "q", "r",
+];
+
+/// Maximum deviations by state for Bryson's rule, in the state's units (m, rad, m/s, rad/s).
+pub type StateMaxima = StateValues;
+
+/// The `[controller.lqr]` table: the diagonal of Q by state name and of R by rotor, or
+/// Bryson-style maximum deviations (`Q_ii = 1/max_i²`); unset entries take
+/// [`LqrWeights::default`]'s.
+#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LqrSpec {
+    /// Diagonal of Q, by state (`q = { x = 100.0, roll = 25.0 }`).
+    pub q: Option<StateValues>,
+    /// Diagonal of R, one value for every rotor.
+    pub r: Option<f64>,
+    /// Bryson: largest acceptable deviation of each state, in its units (m, rad, m/s, rad/s).
+    pub max_deviation: Option<StateMaxima>,
+    /// Bryson: largest acceptable throttle change per rotor.
+    pub max_throttle_change: Option<f64>,
+}
+
+impl LqrSpec {
+    /// The weights, or the key at fault and why.
+    pub(crate) fn weights(&self) -> Result<LqrWeights, (String, String)> {
+        let d = LqrWeights::default();
+        if self.q.is_some() && self.max_deviation.is_some() {
+            return Err((
+                "controller.lqr".into(),
+                "give q or max_deviation, not both".into(),
+            ));
+        }
+        if self.r.is_some() && self.max_throttle_change.is_some() {
+            return Err((
+                "controller.lqr".into(),
+                "give r or max_throttle_change, not both".into(),
+            ));
+        }
+        let q_diag = match (&self.q, &self.max_deviation) {
+            (Some(q), _) => q.fill(d.q_diag),
+            (None, Some(m)) => {
+                let maxima = m.fill(d.q_diag.map(|q| 1.0 / q.sqrt()));
+                for (name, v) in STATE_NAMES.iter().zip(maxima) {
+                    if !(v.is_finite() && v > 0.0) {
+                        return Err((
+                            format!("controller.lqr.max_deviation.{name}"),
+                            format!("must be a finite number > 0, got {v}"),
+                        ));
+                    }
+                }
+                maxima.map(|m| 1.0 / (m * m))
+            }
+            (None, None) => d.q_diag,
+        };
+        for (name, v) in STATE_NAMES.iter().zip(q_diag) {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err((
+                    format!("controller.lqr.q.{name}"),
+                    format!("must be a finite number >= 0 (Q positive semidefinite), got {v}"),
+                ));
+            }
+        }
+        let r = match (self.r, self.max_throttle_change) {
+            (Some(r), _) => r,
+            (None, Some(m)) if m.is_finite() && m > 0.0 => 1.0 / (m * m),
+            (None, Some(m)) => {
+                return Err((
+                    "controller.lqr.max_throttle_change".into(),
+                    format!("must be a finite number > 0, got {m}"),
+                ))
+            }
+            (None, None) => d.r_diag[0],
+        };
+        if !(r.is_finite() && r > 0.0) {
+            return Err((
+                "controller.lqr.r".into(),
+                format!("must be a finite number > 0 (R positive definite), got {r}"),
+            ));
+        }
+        Ok(LqrWeights {
+            q_diag,
+            r_diag: [r; 4],
+        })
+    }
+}
+
+/// One `[[controller.setpoint]]`: from `at_s` on, hold these (unset keys keep their value).
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SetpointSpec {
+    /// When it takes effect, s.
+    pub at_s: f64,
+    /// Position reference x, m.
+    pub x_m: Option<f64>,
+    /// Position reference y, m.
+    pub y_m: Option<f64>,
+    /// Altitude reference, m.
+    pub altitude_m: Option<f64>,
+    /// Heading reference, deg.
+    pub yaw_deg: Option<f64>,
+    /// Land: descend at the landing rate and cut the motors at touch-down (default false;
+    /// cascaded PID only).
+    #[serde(default)]
+    pub land: bool,
+}
+
+/// The controller of a plan.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ControllerChoice {
+    /// The cascaded PID with these gains.
+    Pid(PidGains),
+    /// LQR with these weights, designed when the airframe is known.
+    Lqr(LqrWeights),
+}
+
+/// A controller ready to build.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControllerPlan {
+    /// Which controller, with its gains or weights.
+    pub choice: ControllerChoice,
+    /// Controller period, s.
+    pub period_s: f64,
+    /// Reference over time.
+    pub reference: ReferenceSchedule,
+}
+
+impl ControllerSpec {
+    /// The plan this table describes, for a vehicle that starts at `initial_position_m`
+    /// heading `initial_yaw_deg` (the defaults of the reference); `path` names the file in
+    /// errors.
+    pub(crate) fn plan(
+        &self,
+        path: &Path,
+        initial_position_m: [f64; 3],
+        initial_yaw_deg: f64,
+    ) -> Result<ControllerPlan, ScenarioError> {
+        let invalid = |key: &str, problem: String| ScenarioError::invalid(path, key, problem);
+        let choice = match self.kind {
+            ControllerKind::CascadedPid => {
+                if self.lqr.is_some() {
+                    return Err(invalid(
+                        "controller.lqr",
+                        "belongs to kind = \"lqr\"; this controller is cascaded_pid (its gains go in [controller.pid])".into(),
+                    ));
+                }
+                let gains = PidGains {
+                    period_s: self.period_s,
+                    ..self.pid.unwrap_or_default()
+                };
+                gains.check().map_err(|(key, v)| {
+                    invalid(
+                        &format!("controller.pid.{key}"),
+                        format!("must be a finite number >= 0 (> 0 for a limit, < 90 for a tilt), got {v}"),
+                    )
+                })?;
+                ControllerChoice::Pid(gains)
+            }
+            ControllerKind::Lqr => {
+                if self.pid.is_some() {
+                    return Err(invalid(
+                        "controller.pid",
+                        "belongs to kind = \"cascaded_pid\"; this controller is lqr (its weights go in [controller.lqr])".into(),
+                    ));
+                }
+                if let Some(i) = self.setpoints.iter().position(|s| s.land) {
+                    return Err(invalid(
+                        &format!("controller.setpoint[{}].land", i + 1),
+                        "landing is the cascaded PID's; the LQR holds hover points".into(),
+                    ));
+                }
+                let weights = self
+                    .lqr
+                    .unwrap_or_default()
+                    .weights()
+                    .map_err(|(key, problem)| invalid(&key, problem))?;
+                ControllerChoice::Lqr(weights)
+            }
+        };
+        let p0 = initial_position_m;
+        let mut current = Reference {
+            position_earth_m: Vector3::new(
+                self.x_m.unwrap_or(p0[0]),
+                self.y_m.unwrap_or(p0[1]),
+                self.altitude_m.unwrap_or(p0[2]),
+            ),
+            yaw_rad: self.yaw_deg.unwrap_or(initial_yaw_deg).to_radians(),
+            ..Reference::default()
+        };
+        let initial = current;
+        let mut sorted = self.setpoints.clone();
+        sorted.sort_by(|x, y| x.at_s.total_cmp(&y.at_s));
+        let setpoints = sorted
+            .iter()
+            .map(|sp| {
+                let p = &mut current.position_earth_m;
+                p.x = sp.x_m.unwrap_or(p.x);
+                p.y = sp.y_m.unwrap_or(p.y);
+                p.z = sp.altitude_m.unwrap_or(p.z);
+                current.yaw_rad = sp.yaw_deg.map(f64::to_radians).unwrap_or(current.yaw_rad);
+                current.land = sp.land;
+                Setpoint {
+                    at_s: sp.at_s,
+                    reference: current,
+                }
+            })
+            .collect();
+        let mut reference = ReferenceSchedule::new(initial, setpoints);
+        if let Some(p) = &self.path {
+            let from = reference.at(p.start_s()).position_earth_m;
+            let path = p
+                .path(from)
+                .map_err(|(key, problem)| invalid(&key, problem))?;
+            reference = reference.with_path(path);
+        }
+        Ok(ControllerPlan {
+            choice,
+            period_s: self.period_s,
+            reference,
+        })
+    }
+}
+
+impl ControllerPlan {
+    /// Checks the plan against the step `dt_s`: the period a whole number of steps, the
+    /// references finite, setpoint times finite and >= 0.
+    pub(crate) fn check(&self, path: &Path, dt_s: f64) -> Result<(), ScenarioError> {
+        let p = self.period_s;
+        if whole_steps(p, dt_s).is_none() {
+            return Err(ScenarioError::invalid(
+                path,
+                "controller.period_s",
+                format!("must be a whole multiple of dt_s = {dt_s}, got {p}"),
+            ));
+        }
+        let finite = |r: &Reference| {
+            r.position_earth_m.iter().all(|v| v.is_finite()) && r.yaw_rad.is_finite()
+        };
+        if !finite(&self.reference.at(0.0)) {
+            return Err(ScenarioError::invalid(
+                path,
+                "controller",
+                "x_m, y_m, altitude_m and yaw_deg must be finite",
+            ));
+        }
+        for (i, sp) in self.reference.setpoints().iter().enumerate() {
+            if !(sp.at_s.is_finite() && sp.at_s >= 0.0 && finite(&sp.reference)) {
+                return Err(ScenarioError::invalid(
+                    path,
+                    format!("controller.setpoint[{}]", i + 1),
+                    "at_s must be finite and >= 0, x_m, y_m, altitude_m and yaw_deg finite",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
