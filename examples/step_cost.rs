@@ -63,7 +63,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 "</robot>",
                 "<quadsim_body_drag coeff_n_per_mps2=\"1e-3 1e-3 2e-3\"/></robot>",
             );
-            let cf = Airframe::from_urdf_str(&text, "crazyflie_drag.urdf".as_ref())?;
+            let cf = Airframe::from_urdf_str(&text, "crazyflie_drag.urdf")?;
             let wind = WindField {
                 steady_earth_mps: Vector3::new(2.0, 0.0, 0.0),
                 gusts: vec![Gust {
@@ -113,12 +113,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             );
             (model, trim, aloft)
         }
-        // gym-pybullet-drones' cf2x (from ../shared), hovering at trim: what
+        // gym-pybullet-drones' cf2x (built in), hovering at trim: what
         // `quadsim.gym.HoverEnv` steps (its rotor speeds and rotor drag on).
         "full_cf2x" | "rapier_cf2x" => {
-            let cf2x = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../shared/urdf/gym-pybullet-drones/cf2x.urdf");
-            let cf2x = Airframe::from_urdf(&cf2x)?;
+            let cf2x = Airframe::builtin("cf2x")?;
             let kind = if which == "full_cf2x" {
                 ModelKind::Full
             } else {

@@ -21,7 +21,7 @@
 //! use quadsim::sim::{run, RunOptions};
 //!
 //! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/quadrotor.urdf");
-//! let af = Airframe::from_urdf(path.as_ref())?;
+//! let af = Airframe::from_urdf(path)?;
 //! // Hover trim m g / (4 f_tδ) = 1.2 * 9.81 / 32 on every rotor.
 //! assert!((af.hover_trim()[0] - 0.367875).abs() < 1e-12);
 //!
@@ -49,6 +49,7 @@ pub mod scenario;
 pub mod sensors;
 pub mod sim;
 pub mod sweep;
+pub mod tasks;
 mod text;
 pub mod wind;
 

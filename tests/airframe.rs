@@ -105,7 +105,7 @@ fn fixed_links_merge_by_the_parallel_axis_theorem() {
     // Base: m1 = 1 at the origin, diag(0.01, 0.02, 0.025). Payload: m2 = 0.5 at s = (0.1, 0, -0.05),
     // diag(0.001, 0.002, 0.003) turned 90° in yaw, i.e. diag(0.002, 0.001, 0.003) in base axes.
     // Two-body parallel-axis theorem: I = I1 + I2 + μ (|s|² E - s sᵀ), μ = m1 m2 / (m1 + m2).
-    let af = Airframe::from_urdf(&model_path("offset_body.urdf")).expect("offset_body loads");
+    let af = Airframe::from_urdf(model_path("offset_body.urdf")).expect("offset_body loads");
     let s = Vector3::new(0.1, 0.0, -0.05);
     let mu = 1.0 * 0.5 / 1.5;
     let expected = Matrix3::from_diagonal(&Vector3::new(0.012, 0.021, 0.028))
@@ -148,7 +148,7 @@ fn fixed_links_merge_by_the_parallel_axis_theorem() {
 
 #[test]
 fn gym_pybullet_drones_dialect_maps_as_the_notes_say() {
-    let af = Airframe::from_urdf(&model_path("gym_x.urdf")).expect("gym_x loads");
+    let af = Airframe::from_urdf(model_path("gym_x.urdf")).expect("gym_x loads");
     let (m, g, kf, km, t2w, dz): (f64, f64, f64, f64, f64, f64) =
         (0.5, 9.81, 2.0e-9, 4.0e-11, 2.0, 2.0e-6);
     // Full throttle = max thrust: kf * max_rpm², max_rpm² = t2w m g / (4 kf).
@@ -197,7 +197,7 @@ fn gym_pybullet_drones_dialect_maps_as_the_notes_say() {
     let text = std::fs::read_to_string(model_path("gym_x.urdf")).expect("readable");
     let racer = Airframe::from_urdf_str(
         &text.replace("name=\"gym_x\"", "name=\"racer\""),
-        &model_path("gym_x.urdf"),
+        model_path("gym_x.urdf"),
     )
     .expect("racer variant parses");
     for (r, s) in racer.rotors.iter().zip(signs) {
@@ -206,21 +206,21 @@ fn gym_pybullet_drones_dialect_maps_as_the_notes_say() {
 }
 
 #[test]
-fn shared_gym_pybullet_drones_files_load_unmodified() {
-    // The real files sit in ../shared beside the checkout (CI copies it there). They are not
-    // the project's own, so a checkout without them has nothing to check here.
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/urdf/gym-pybullet-drones");
-    if !dir.is_dir() {
-        eprintln!("{} not present: nothing to check", dir.display());
-        return;
-    }
+fn gym_pybullet_drones_files_load_unmodified() {
+    // gym-pybullet-drones' own files, vendored unmodified in models/gym-pybullet-drones/ and
+    // built in: by name, and from the file on disk, they give the same airframe. Mass and arm
+    // are the files' own <inertial> mass and prop0 origin.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/gym-pybullet-drones");
     for (file, mass, arm) in [
         ("cf2x.urdf", 0.027, 0.028),
         ("cf2p.urdf", 0.027, 0.0397),
         ("racer.urdf", 0.830, 0.085),
     ] {
-        let af = Airframe::from_urdf(&dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let mut af = Airframe::from_urdf(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let mut builtin = Airframe::builtin(file).unwrap_or_else(|e| panic!("{file}: {e}"));
+        af.source = None;
+        builtin.source = None;
+        assert_eq!(af, builtin, "{file}: built in and on disk");
         assert_eq!(af.mass_kg, mass, "{file} mass");
         let max_x = af
             .rotors
@@ -240,7 +240,7 @@ fn shared_gym_pybullet_drones_files_load_unmodified() {
 #[test]
 fn rapier_body_carries_the_airframe_mass_properties() {
     for file in ["quadrotor.urdf", "offset_body.urdf", "gym_x.urdf"] {
-        let af = Airframe::from_urdf(&model_path(file)).expect("loads");
+        let af = Airframe::from_urdf(model_path(file)).expect("loads");
         let model = RapierModel::new(&af, &paper_start(), RapierOptions::default());
         // Mass is stored as its inverse: one rounding, 1e-15 relative.
         assert!(

@@ -518,14 +518,14 @@ fn rapier_and_full_fly_through_the_same_turbulence() {
 #[test]
 fn the_affine_force_map_equals_the_force_list_at_any_motion() {
     use quadsim::forces::{Actuators, ForceContext, ForceOptions, Forces};
-    let crazyflie = Airframe::from_urdf(&model_path("crazyflie.urdf")).expect("crazyflie");
+    let crazyflie = Airframe::from_urdf(model_path("crazyflie.urdf")).expect("crazyflie");
     let mut every_term = crazyflie.clone();
     for (i, r) in every_term.rotors.iter_mut().enumerate() {
         r.flapping_coeff_kg_m_per_rad = 2e-9;
         r.inflow_yaw_torque_coeff_nm_per_mps = 1e-4 * (i as f64 + 1.0);
         r.position_body_m.z = 0.01 * (i as f64 - 1.5);
     }
-    let airframes = [reference(), crazyflie, shared_cf2x(), every_term];
+    let airframes = [reference(), crazyflie, cf2x(), every_term];
     let r_earth_body = *nalgebra::UnitQuaternion::from_euler_angles(0.3, -0.2, 1.0)
         .to_rotation_matrix()
         .matrix();

@@ -636,7 +636,7 @@ fn pid_saturates_without_winding_up() {
 /// lies farther below the centre of mass than the reach (a geometric bound, so no tolerance).
 #[test]
 fn reaches_ground_agrees_with_the_lowest_point_at_every_tilt_and_height() {
-    for af in [reference(), shared_cf2x()] {
+    for af in [reference(), cf2x()] {
         let geometry = CollisionGeometry::new(&af);
         let mut deepest_m: f64 = 0.0;
         let mut near_misses = 0;

@@ -5,7 +5,7 @@
 mod common;
 
 use common::{files_in, model_path, scenario_cmd, scratch, text};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -168,11 +168,9 @@ fn silent_wrong_results_are_errors_that_name_their_source() {
     let dir = scratch("hostile_wrong");
     let out = dir.join("out");
     let out_s = out.to_str().expect("utf-8");
-    let gym = std::fs::read_to_string(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("../shared/urdf/gym-pybullet-drones/cf2x.urdf"),
-    )
-    .expect("shared cf2x.urdf");
+    let gym = quadsim::airframe::BuiltinAirframe::find("cf2x")
+        .expect("cf2x is built in")
+        .urdf;
     // thrust2weight 0.5: the vehicle cannot hover; it used to "hover" at throttle 2.0.
     let weak = fixture(
         &dir,

@@ -15,7 +15,7 @@ use quadsim::models::{build, ModelKind};
 use quadsim::sim::run;
 
 fn holds_hover(file: &str) {
-    let af = Airframe::from_urdf(&model_path(file)).expect("loads");
+    let af = Airframe::from_urdf(model_path(file)).expect("loads");
     let options = paper_options(0.001);
     let schedule = InputSchedule::new(&af, &[], options.dt_s).expect("no pulses");
     for kind in ModelKind::ALL {

@@ -115,7 +115,7 @@ fn a_and_b_equal_the_hand_derived_matrices() {
     // its truncation and rounding errors are ~3e-12 of an entry, so 1e-9 relative is a real
     // check that the Jacobian is the one derived by hand.
     for file in ["quadrotor.urdf", "offset_body.urdf", "gym_x.urdf"] {
-        let af = Airframe::from_urdf(&model_path(file)).expect("loads");
+        let af = Airframe::from_urdf(model_path(file)).expect("loads");
         let (a, b) = linearize(&af);
         let (ha, hb) = hand_derived(&af);
         let (ea, eb) = (relative_error(&a, &ha), relative_error(&b, &hb));

@@ -214,7 +214,7 @@ fn the_linear_model_with_motors_matches_full_for_a_small_step() {
 
 /// The Crazyflie with a motor lag, in wind with a gust, as every effect's test vehicle.
 fn every_effect() -> (Airframe, WindField) {
-    let mut af = Airframe::from_urdf(&model_path("crazyflie.urdf")).expect("crazyflie");
+    let mut af = Airframe::from_urdf(model_path("crazyflie.urdf")).expect("crazyflie");
     af.body_drag_coeff_n_per_mps2 = Some(Vector3::new(1e-3, 1e-3, 2e-3));
     let wind = WindField {
         steady_earth_mps: Vector3::new(2.0, 0.0, 0.0),

@@ -8,7 +8,7 @@ use common::{files_in, read_csv, scenario_cmd, scratch, text};
 use quadsim::models::ModelKind;
 use quadsim::report;
 use quadsim::scenario::{Overrides, Scenario};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 #[test]
 fn every_builtin_scenario_parses_and_runs() {
@@ -238,9 +238,15 @@ fn list_shows_builtins_with_descriptions() {
         out.contains("pitch_impulse") && out.contains("paper, Fig. 5"),
         "{out}"
     );
+    // One line per scenario, a blank line and a heading, then one line per airframe.
     assert_eq!(
         out.lines().count(),
-        Scenario::builtin_names().len(),
+        Scenario::builtin_names().len() + 2 + quadsim::airframe::BUILTIN_AIRFRAMES.len(),
+        "{out}"
+    );
+    assert!(
+        out.lines()
+            .any(|l| l.split_whitespace().next() == Some("cf2x")),
         "{out}"
     );
 }
@@ -398,14 +404,34 @@ fn every_file_of_scenarios_and_models_is_built_into_the_binary() {
         .map(|n| n.trim_end_matches(".toml").to_string())
         .collect();
     assert_eq!(scenarios, Scenario::builtin_names());
-    let airframes: Vec<&str> = quadsim::scenario::BUILTIN_AIRFRAMES
+    // Every .urdf under models/ (its subfolders too) is built in under its stem.
+    let mut on_disk: Vec<String> = Vec::new();
+    let mut folders = vec![PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models")];
+    while let Some(dir) = folders.pop() {
+        for entry in std::fs::read_dir(&dir).expect("models/ readable") {
+            let path = entry.expect("entry").path();
+            if path.is_dir() {
+                folders.push(path);
+            } else if path.extension().is_some_and(|e| e == "urdf") {
+                let rel = path
+                    .strip_prefix(env!("CARGO_MANIFEST_DIR"))
+                    .expect("inside");
+                on_disk.push(rel.to_string_lossy().into_owned());
+            }
+        }
+    }
+    on_disk.sort();
+    let mut built_in: Vec<String> = quadsim::airframe::BUILTIN_AIRFRAMES
         .iter()
-        .map(|(n, _)| *n)
+        .map(|b| b.path.to_string())
         .collect();
-    assert_eq!(stems("models", ".urdf"), airframes);
-    // And each embedded text is the file's, byte for byte.
-    for (name, text) in quadsim::scenario::BUILTIN_AIRFRAMES {
-        let on_disk = std::fs::read_to_string(common::model_path(name)).expect("readable");
-        assert_eq!(&on_disk, text, "{name}");
+    built_in.sort();
+    assert_eq!(on_disk, built_in);
+    // Reached by their stems, and each embedded text is the file's, byte for byte.
+    for b in quadsim::airframe::BUILTIN_AIRFRAMES {
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(b.path);
+        assert_eq!(path.file_stem().and_then(|s| s.to_str()), Some(b.name));
+        let text = std::fs::read_to_string(&path).expect("readable");
+        assert_eq!(text, b.urdf, "{}", b.path);
     }
 }

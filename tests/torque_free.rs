@@ -23,7 +23,7 @@ fn tumble(kind: ModelKind, dt: f64) -> Tumble {
 }
 
 fn tumble_with(kind: ModelKind, dt: f64, rapier: RapierOptions) -> Tumble {
-    let af = Airframe::from_urdf(&model_path("tumbling_body.urdf")).expect("loads");
+    let af = Airframe::from_urdf(model_path("tumbling_body.urdf")).expect("loads");
     let inertia: Matrix3<f64> = af.inertia_body_kgm2;
     let w0 = Vector3::new(0.01, 2.0, 0.01);
     let start = State {

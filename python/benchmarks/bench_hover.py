@@ -11,7 +11,10 @@ Not a test: run it by hand, on a quiet machine, from the repository root:
 
     python -m venv /tmp/bench && /tmp/bench/bin/pip install ./python pybullet scipy pillow \\
         matplotlib transforms3d 'setuptools<81'
-    PYTHONPATH=../shared/peers/gym-pybullet-drones /tmp/bench/bin/python python/benchmarks/bench_hover.py
+    GYM_PYBULLET_DRONES=/path/to/gym-pybullet-drones /tmp/bench/bin/python python/benchmarks/bench_hover.py
+
+``GYM_PYBULLET_DRONES`` is the folder of the peer's source (a clone of utiasDSL/gym-pybullet-drones,
+the folder that holds ``gym_pybullet_drones/``). Without it, only quadsim's figures are printed.
 """
 
 from __future__ import annotations
@@ -50,11 +53,20 @@ def per_step(env, episodes: int) -> tuple:
 def main() -> None:
     rounds = int(os.environ.get("ROUNDS", "7"))
     episodes = int(os.environ.get("EPISODES", "20"))
-    try:
-        from gym_pybullet_drones.envs.HoverAviary import HoverAviary
-    except ImportError as e:  # the peer is optional: without it, quadsim's figures only
-        print(f"gym-pybullet-drones not importable ({e}); put its source on PYTHONPATH", file=sys.stderr)
-        HoverAviary = None
+    peer = os.environ.get("GYM_PYBULLET_DRONES")
+    HoverAviary = None
+    if not peer:  # the peer is optional: without it, quadsim's figures only
+        print(
+            "GYM_PYBULLET_DRONES is not set: no HoverAviary to compare with. Set it to the folder "
+            "of gym-pybullet-drones' source (the one holding gym_pybullet_drones/).",
+            file=sys.stderr,
+        )
+    else:
+        sys.path.insert(0, peer)
+        try:
+            from gym_pybullet_drones.envs.HoverAviary import HoverAviary
+        except ImportError as e:
+            sys.exit(f"GYM_PYBULLET_DRONES={peer}: gym_pybullet_drones not importable from there ({e})")
 
     envs = {"full": HoverEnv(model="full"), "rapier": HoverEnv(model="rapier")}
     # Check the state the benchmark claims: at hover RPM on the ground (rapier) the vehicle

@@ -3,8 +3,8 @@
 ``gymnasium.make("quadsim/Hover-v0", model="full")`` (or ``HoverEnv(...)``) takes HoverAviary's
 keyword arguments where they mean the same (``pyb_freq=240``, ``ctrl_freq=30``, ``obs="kin"``,
 ``act="rpm"``; ``initial_xyzs``, ``initial_rpys``) plus ``model`` ('rapier' by default, or
-'full', 'nonlinear', 'linear'), ``airframe`` (a URDF path; default gym-pybullet-drones' cf2x
-from ``../shared``) and ``ground`` (default: a ground plane for rapier, none for the others).
+'full', 'nonlinear', 'linear'), ``airframe`` (an ``Airframe``, a URDF path or a built-in
+airframe's name; default gym-pybullet-drones' cf2x, built into the package) and ``ground`` (default: a ground plane for rapier, none for the others).
 Observations, action bounds, reward, termination and truncation are HoverAviary's; the
 stepping runs in Rust (``HoverCore``), one call per environment step.
 """
@@ -12,33 +12,31 @@ stepping runs in Rust (``HoverCore``), one call per environment step.
 from __future__ import annotations
 
 import os
-from pathlib import Path
 from typing import Any, Optional
 
 import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from ._quadsim import Airframe, HoverBatch, HoverCore
+from ._quadsim import Airframe, HoverBatch, HoverConfig, HoverCore
 
 _ACTS = ("rpm", "one_d_rpm", "throttle")
 
 
-def default_airframe() -> str:
-    """gym-pybullet-drones' cf2x, from the project's ``shared/urdf`` (``QUADSIM_CF2X`` overrides)."""
-    env = os.environ.get("QUADSIM_CF2X")
-    if env:
-        return env
-    here = Path(__file__).resolve()
-    for parent in [*here.parents, *Path.cwd().resolve().parents, Path.cwd().resolve()]:
-        candidate = parent / "shared" / "urdf" / "gym-pybullet-drones" / "cf2x.urdf"
-        if candidate.exists():
-            return str(candidate)
-    raise FileNotFoundError(
-        "cf2x.urdf not found in a shared/urdf/gym-pybullet-drones above the package or the "
-        "current folder; "
-        "pass airframe=PATH or set QUADSIM_CF2X"
-    )
+DEFAULT_AIRFRAME = "cf2x"
+"""HoverAviary's vehicle, gym-pybullet-drones' ``cf2x.urdf``, built into the package."""
+
+
+def _airframe(airframe: Any) -> Airframe:
+    """An ``Airframe`` as given; else a URDF file that exists; else a built-in name (``cf2x``)."""
+    if airframe is None:
+        return Airframe.builtin(DEFAULT_AIRFRAME)
+    if isinstance(airframe, Airframe):
+        return airframe
+    path = os.fspath(airframe)
+    if not os.path.exists(path) and path.removesuffix(".urdf") in Airframe.builtin_names():
+        return Airframe.builtin(path)
+    return Airframe.from_urdf(path)
 
 
 def _act_name(act: Any) -> str:
@@ -63,10 +61,13 @@ def _first3(values: Optional[Any]) -> Optional[list]:
     return [float(v) for v in np.asarray(values, dtype=float).reshape(-1)[:3]]
 
 
-def _settings(obs: Any, act: Any, airframe: Optional[str], initial_xyzs: Any, initial_rpys: Any):
-    """The checked settings both environments share: act type, airframe, start."""
+def _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m):
+    """The checked settings both environments share, as one ``HoverConfig`` (checked in Rust)."""
     _obs_name(obs)
-    return _act_name(act), Airframe.from_urdf(airframe or default_airframe()), _first3(initial_xyzs), _first3(initial_rpys)
+    return HoverConfig(
+        model, _airframe(airframe), ground, _act_name(act), int(pyb_freq), int(ctrl_freq),
+        _first3(initial_xyzs), _first3(initial_rpys), float(initial_xyz_noise_m),
+    )
 
 
 def _spaces(core_obs: int, act: str, act_size: int, buffer: int):
@@ -94,7 +95,7 @@ class HoverEnv(gymnasium.Env):
     def __init__(
         self,
         model: str = "rapier",
-        airframe: Optional[str] = None,
+        airframe: Any = None,
         ground: Optional[bool] = None,
         pyb_freq: int = 240,
         ctrl_freq: int = 30,
@@ -105,10 +106,9 @@ class HoverEnv(gymnasium.Env):
         initial_xyz_noise_m: float = 0.0,
     ):
         super().__init__()
-        self.act_type, self.airframe, xyz, rpy = _settings(obs, act, airframe, initial_xyzs, initial_rpys)
-        self._core = HoverCore(
-            model, self.airframe, ground, self.act_type, int(pyb_freq), int(ctrl_freq), xyz, rpy, float(initial_xyz_noise_m)
-        )
+        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
+        self.act_type, self.airframe = _act_name(act), _airframe(airframe)
+        self._core = HoverCore(config)
         self.observation_space, self.action_space = _spaces(
             self._core.obs_size, self.act_type, self._core.act_size, int(ctrl_freq) // 2
         )
@@ -149,7 +149,7 @@ class HoverVectorEnv(gymnasium.vector.VectorEnv):
         self,
         num_envs: int,
         model: str = "rapier",
-        airframe: Optional[str] = None,
+        airframe: Any = None,
         ground: Optional[bool] = None,
         pyb_freq: int = 240,
         ctrl_freq: int = 30,
@@ -160,11 +160,9 @@ class HoverVectorEnv(gymnasium.vector.VectorEnv):
         initial_xyz_noise_m: float = 0.0,
         threads: Optional[int] = None,
     ):
-        self.act_type, self.airframe, xyz, rpy = _settings(obs, act, airframe, initial_xyzs, initial_rpys)
-        self._batch = HoverBatch(
-            int(num_envs), model, self.airframe, ground, self.act_type, int(pyb_freq), int(ctrl_freq),
-            xyz, rpy, float(initial_xyz_noise_m), threads,
-        )
+        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
+        self.act_type, self.airframe = _act_name(act), _airframe(airframe)
+        self._batch = HoverBatch(int(num_envs), config, threads)
         self.num_envs = int(num_envs)
         self.single_observation_space, self.single_action_space = _spaces(
             self._batch.obs_size, self.act_type, self._batch.act_size, int(ctrl_freq) // 2

@@ -49,7 +49,7 @@ create_exception!(
 /// The largest batch: 2^24 vehicles (2 GiB of state), so that a typo cannot exhaust memory.
 const MAX_BATCH: usize = 1 << 24;
 
-fn airframe_err(e: AirframeError) -> PyErr {
+pub(crate) fn airframe_err(e: AirframeError) -> PyErr {
     match &e {
         AirframeError::Io { error, .. } if error.kind() == std::io::ErrorKind::NotFound => {
             PyFileNotFoundError::new_err(e.to_string())
@@ -83,6 +83,22 @@ impl PyAirframe {
         Airframe::from_urdf(&path)
             .map(|inner| Self { inner })
             .map_err(airframe_err)
+    }
+
+    /// A built-in airframe by name (`quadrotor`, `crazyflie`, `cf2x`, `cf2p`, `racer`, ...;
+    /// `Airframe.builtin_names()` lists them): carried inside the package, so it needs no
+    /// file. AirframeInvalid for an unknown name.
+    #[staticmethod]
+    fn builtin(name: &str) -> PyResult<Self> {
+        Airframe::builtin(name)
+            .map(|inner| Self { inner })
+            .map_err(airframe_err)
+    }
+
+    /// The names of the built-in airframes, sorted.
+    #[staticmethod]
+    fn builtin_names() -> Vec<&'static str> {
+        quadsim::airframe::BuiltinAirframe::names().collect()
     }
 
     /// The robot's name.
@@ -650,6 +666,7 @@ fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyModel>()?;
     m.add_class::<PyBatchModel>()?;
     m.add_class::<PyPid>()?;
+    m.add_class::<hover::PyHoverConfig>()?;
     m.add_class::<hover::HoverCore>()?;
     m.add_class::<hover::HoverBatch>()?;
     m.add_function(wrap_pyfunction!(linearize, m)?)?;

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import subprocess
+import sys
 from pathlib import Path
 
 import gymnasium
@@ -299,3 +300,36 @@ def test_the_examples_run_and_reach_their_targets(example):
 
     done = subprocess.run([sys.executable, str(ROOT / "python" / "examples" / example)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+def test_the_package_carries_its_airframes_and_works_from_any_folder(tmp_path):
+    # A fresh interpreter in an empty folder, far from the repository: the default HoverEnv,
+    # gymnasium.make and a built-in airframe need no file on disk (the wheel carries them).
+    code = (
+        "import gymnasium, numpy as np, quadsim\n"
+        "from quadsim.gym import HoverEnv\n"
+        "e = HoverEnv(); o, _ = e.reset(seed=0); e.step(np.zeros((1, 4), np.float32))\n"
+        "g = gymnasium.make('quadsim/Hover-v0'); g.reset(seed=0)\n"
+        "print(e.airframe.name, quadsim.Airframe.builtin('cf2x').mass_kg, o.shape)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=tmp_path, check=True, capture_output=True, text=True
+    ).stdout.split()
+    # cf2x.urdf's robot name ("cf2") and its <inertial> mass; HoverAviary's (1, 72) observation.
+    assert out == ["cf2", "0.027", "(1,", "72)"]
+
+
+def test_builtin_airframes_equal_their_files_and_unknown_names_are_refused():
+    names = quadsim.Airframe.builtin_names()
+    assert {"quadrotor", "crazyflie", "cf2x", "cf2p", "racer"} <= set(names)
+    for name, rel in [("quadrotor", "models/quadrotor.urdf"), ("cf2x", "models/gym-pybullet-drones/cf2x.urdf")]:
+        a, b = quadsim.Airframe.builtin(name), quadsim.Airframe.from_urdf(str(ROOT / rel))
+        # The same text parsed the same way: every number equal, not close.
+        assert a.name == b.name and a.mass_kg == b.mass_kg
+        assert np.array_equal(a.inertia, b.inertia) and np.array_equal(a.hover_trim(), b.hover_trim())
+    with pytest.raises(quadsim.AirframeInvalid, match="cf2x"):
+        quadsim.Airframe.builtin("cf3x")
+    # The environment takes a built-in name, a path, or an Airframe alike.
+    obs = [HoverEnv(model="full", airframe=a).reset(seed=0)[0] for a in
+           ["cf2p", str(ROOT / "models/gym-pybullet-drones/cf2p.urdf"), quadsim.Airframe.builtin("cf2p")]]
+    assert np.array_equal(obs[0], obs[1]) and np.array_equal(obs[0], obs[2])

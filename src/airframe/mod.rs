@@ -4,7 +4,10 @@
 //! is the only one that sees XML) and every model is built from it. Rotor positions are
 //! relative to the centre of mass, in body axes.
 
+mod builtin;
 mod urdf;
+
+pub use builtin::{AirframeSource, BuiltinAirframe, BUILTIN_AIRFRAMES, REFERENCE_AIRFRAME};
 
 use nalgebra::{Isometry3, Matrix3, Matrix4, Vector3, Vector4};
 use std::path::PathBuf;
@@ -162,6 +165,8 @@ pub enum AirframeError {
          or use the gym-pybullet-drones <properties> dialect"
     )]
     NoRotors { path: PathBuf },
+    #[error("no built-in airframe '{name}': the built-in airframes are {known}")]
+    UnknownBuiltin { name: String, known: String },
 }
 
 impl AirframeError {
@@ -208,13 +213,16 @@ pub fn check_inertia(inertia: &Matrix3<f64>) -> Result<(), String> {
 impl Airframe {
     /// Reads and checks a URDF airframe file (quadsim's `<quadsim_rotor>` dialect or
     /// gym-pybullet-drones' `<properties>`; README, "Describing an airframe").
-    pub fn from_urdf(path: &std::path::Path) -> Result<Self, AirframeError> {
-        urdf::load(path)
+    pub fn from_urdf(path: impl AsRef<std::path::Path>) -> Result<Self, AirframeError> {
+        urdf::load(path.as_ref())
     }
 
     /// Parses URDF text; `path` names the file in errors only.
-    pub fn from_urdf_str(text: &str, path: &std::path::Path) -> Result<Self, AirframeError> {
-        urdf::parse(text, path)
+    pub fn from_urdf_str(
+        text: &str,
+        path: impl AsRef<std::path::Path>,
+    ) -> Result<Self, AirframeError> {
+        urdf::parse(text, path.as_ref())
     }
 
     /// Where an error about this airframe should point.

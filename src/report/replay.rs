@@ -350,7 +350,7 @@ mod tests {
     fn no_text_of_the_run_can_close_the_script_or_inject_markup(
     ) -> Result<(), Box<dyn std::error::Error>> {
         let af = Airframe::from_urdf(
-            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/quadrotor.urdf"),
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/quadrotor.urdf"),
         )?;
         let mut r = ReplayFrames::new(&[ModelKind::Full], 0.01);
         assert!(r.sample(ModelKind::Full, &sample(0.0)).is_ok());

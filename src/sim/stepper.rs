@@ -14,7 +14,7 @@ use crate::models::{Contact, ContactStats, Model, ModelKind};
 /// use quadsim::sim::Simulator;
 ///
 /// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/quadrotor.urdf");
-/// let af = Airframe::from_urdf(path.as_ref())?;
+/// let af = Airframe::from_urdf(path)?;
 /// let start = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 10.0));
 /// let mut sim = Simulator::new(build(ModelKind::Full, &af, &start), 0.001)?;
 /// for _ in 0..1000 {

@@ -19,14 +19,12 @@ pub fn model_path(name: &str) -> PathBuf {
 
 /// The reference airframe of the model notes.
 pub fn reference() -> Airframe {
-    Airframe::from_urdf(&model_path("quadrotor.urdf")).expect("models/quadrotor.urdf loads")
+    Airframe::from_urdf(model_path("quadrotor.urdf")).expect("models/quadrotor.urdf loads")
 }
 
-/// gym-pybullet-drones' cf2x, from `../shared` (what `quadsim.gym.HoverEnv` flies).
-pub fn shared_cf2x() -> Airframe {
-    let path =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/urdf/gym-pybullet-drones/cf2x.urdf");
-    Airframe::from_urdf(&path).expect("../shared/urdf/gym-pybullet-drones/cf2x.urdf loads")
+/// gym-pybullet-drones' cf2x, built in (what `quadsim.gym.HoverEnv` flies).
+pub fn cf2x() -> Airframe {
+    Airframe::builtin("cf2x").expect("the built-in cf2x loads")
 }
 
 /// Start of every paper experiment: at rest, level, 10 m up.

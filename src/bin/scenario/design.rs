@@ -3,9 +3,10 @@
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
+use quadsim::airframe::AirframeSource;
 use quadsim::control::{eigenvalues, LqrDesign, LqrWeights};
 use quadsim::report::{format_number, OutputSet};
-use quadsim::scenario::{AirframeSource, ControllerChoice, Overrides, Scenario, STATE_NAMES};
+use quadsim::scenario::{ControllerChoice, Overrides, Scenario, STATE_NAMES};
 use std::path::PathBuf;
 
 /// What can be designed.
@@ -21,7 +22,8 @@ pub struct DesignArgs {
     /// What to design.
     kind: DesignKind,
 
-    /// Airframe URDF (default: the built-in reference airframe; ignored with --scenario).
+    /// Airframe: a URDF file or a built-in airframe's name such as cf2x (default: the
+    /// built-in reference airframe, quadrotor).
     #[arg(long, value_name = "PATH")]
     airframe: Option<PathBuf>,
 
@@ -96,8 +98,8 @@ fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrWeights, f64)> {
     }
     let airframe = args
         .airframe
-        .clone()
-        .map(AirframeSource::File)
+        .as_deref()
+        .map(AirframeSource::named)
         .unwrap_or_else(AirframeSource::reference);
     let period = args.period.unwrap_or(0.004);
     Ok((airframe, weights, period))

@@ -9,6 +9,7 @@ mod design;
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use quadsim::airframe::BUILTIN_AIRFRAMES;
 use quadsim::models::ModelKind;
 use quadsim::report::{
     self, CsvParts, Figure, OutputSet, ReferencePoint, ReplayFrames, ReplayInfo, RunInfo,
@@ -41,7 +42,8 @@ struct LowArgs {
     #[command(subcommand)]
     command: Option<Command>,
 
-    /// List the built-in scenarios with their descriptions and exit.
+    /// List the built-in scenarios with their descriptions, then the built-in airframes, and
+    /// exit.
     #[arg(long)]
     list: bool,
 
@@ -54,7 +56,8 @@ struct LowArgs {
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     models: Option<Vec<ModelKind>>,
 
-    /// Airframe URDF (overrides the file's `airframe`).
+    /// Airframe: a URDF file, or a built-in airframe's name (quadrotor, crazyflie, cf2x, cf2p,
+    /// racer, ...; `--list` shows them). Overrides the file's `airframe`.
     #[arg(long, value_name = "PATH")]
     airframe: Option<PathBuf>,
 
@@ -273,6 +276,12 @@ fn run() -> Result<()> {
                 None => String::new(),
             };
             println!("{name:width$}  {description}");
+        }
+        println!(
+            "\nbuilt-in airframes (--airframe NAME, or airframe = \"NAME\" in a scenario file):"
+        );
+        for b in BUILTIN_AIRFRAMES {
+            println!("{:width$}  {}", b.name, b.path);
         }
         return Ok(());
     }

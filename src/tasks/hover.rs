@@ -1,0 +1,424 @@
+//! gym-pybullet-drones' `HoverAviary` task (`envs/HoverAviary.py` and `envs/BaseRLAviary.py`)
+//! on a quadsim model, one environment step (several physics steps) per call.
+//!
+//! As HoverAviary: the observation is `[x y z, roll pitch yaw, vx vy vz (earth), wx wy wz
+//! (earth)]` followed by the last `ctrl_freq // 2` actions; `rpm` actions `a ∈ [-1, 1]⁴` mean
+//! `rpm = hover_rpm (1 + 0.05 a)`, i.e. throttle `δ = δ_hover (1 + 0.05 a)²` (thrust `kf rpm²`,
+//! full throttle at `max_rpm`); `one_d_rpm` the same on all four rotors; the reward is
+//! `max(0, 2 - |p_target - p|⁴)`, terminated within 1e-4 m of the target (0, 0, 1), truncated
+//! beyond |x|, |y| > 1.5 m, z > 2 m, |roll|, |pitch| > 0.4 rad or after 8 s. quadsim's own
+//! `throttle` actions are the four throttles in [0, 1]; a model without a ground is also
+//! truncated when its collision geometry reaches z = 0.
+
+use crate::airframe::{Airframe, AirframeError, Throttles};
+use crate::frames::{idx, State};
+use crate::models::{
+    build_with, CollisionGeometry, GroundOptions, Model, ModelKind, RapierOptions,
+};
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::collections::VecDeque;
+use std::str::FromStr;
+
+/// The target of HoverAviary, m.
+const TARGET_M: [f64; 3] = [0.0, 0.0, 1.0];
+/// HoverAviary's episode, s.
+const EPISODE_S: f64 = 8.0;
+/// The highest physics rate accepted, Hz (a 10 µs step).
+pub const MAX_PHYSICS_HZ: u32 = 100_000;
+
+/// What an action means.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum HoverAction {
+    /// HoverAviary's `rpm`: four numbers in [-1, 1], `rpm = hover_rpm (1 + 0.05 a)`.
+    #[default]
+    Rpm,
+    /// HoverAviary's `one_d_rpm`: one number in [-1, 1] for all four rotors.
+    OneDRpm,
+    /// quadsim's own: the four throttles in [0, 1].
+    Throttle,
+}
+
+impl HoverAction {
+    /// How many numbers an action has.
+    pub fn size(&self) -> usize {
+        match self {
+            HoverAction::OneDRpm => 1,
+            _ => 4,
+        }
+    }
+
+    /// The action space's bounds, each number's `(low, high)`.
+    pub fn bounds(&self) -> (f64, f64) {
+        match self {
+            HoverAction::Throttle => (0.0, 1.0),
+            _ => (-1.0, 1.0),
+        }
+    }
+
+    /// Its name, as HoverAviary's `ActionType` values spell it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            HoverAction::Rpm => "rpm",
+            HoverAction::OneDRpm => "one_d_rpm",
+            HoverAction::Throttle => "throttle",
+        }
+    }
+}
+
+impl FromStr for HoverAction {
+    type Err = HoverError;
+    fn from_str(s: &str) -> Result<Self, HoverError> {
+        match s {
+            "rpm" => Ok(HoverAction::Rpm),
+            "one_d_rpm" => Ok(HoverAction::OneDRpm),
+            "throttle" => Ok(HoverAction::Throttle),
+            _ => Err(HoverError::Config {
+                field: "act",
+                problem: format!("unknown act '{s}'; known: rpm, one_d_rpm, throttle"),
+            }),
+        }
+    }
+}
+
+/// Why a hover task could not be made or stepped.
+#[derive(Debug, thiserror::Error)]
+pub enum HoverError {
+    /// A setting is refused.
+    #[error("{field}: {problem}")]
+    Config {
+        field: &'static str,
+        problem: String,
+    },
+    /// The airframe could not be loaded.
+    #[error(transparent)]
+    Airframe(#[from] AirframeError),
+    /// An action outside the action space.
+    #[error("{0}")]
+    Action(String),
+    /// A step after the episode ended.
+    #[error("the episode has ended (terminated or truncated): call reset() first")]
+    Ended,
+    /// The model diverged.
+    #[error("the model's state is no longer finite")]
+    NotFinite,
+}
+
+/// A hover task's settings, HoverAviary's keyword arguments where they mean the same.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HoverConfig {
+    /// The model flown (default rapier, as PyBullet is a rigid-body engine).
+    pub model: ModelKind,
+    /// The vehicle (default gym-pybullet-drones' cf2x, built in).
+    pub airframe: Airframe,
+    /// A ground plane at z = 0 (default: on for rapier, off for the analytic models, which
+    /// have none).
+    pub ground: Option<bool>,
+    /// What an action means (default [`HoverAction::Rpm`]).
+    pub act: HoverAction,
+    /// Physics steps per second, Hz (`pyb_freq`, default 240).
+    pub pyb_freq_hz: u32,
+    /// Environment steps per second, Hz (`ctrl_freq`, default 30); divides `pyb_freq_hz`.
+    pub ctrl_freq_hz: u32,
+    /// Start position, earth frame, m (default HoverAviary's: level, the collision geometry's
+    /// bottom 0.1 m above the ground).
+    pub initial_xyz_m: Option<[f64; 3]>,
+    /// Start attitude roll, pitch, yaw, rad (default level).
+    pub initial_rpy_rad: Option<[f64; 3]>,
+    /// Half-width of the uniform noise added to each start coordinate at reset, m (default 0;
+    /// seeded by [`HoverTask::reset`]).
+    pub initial_xyz_noise_m: f64,
+}
+
+impl HoverConfig {
+    /// HoverAviary's defaults on `model` and `airframe`.
+    pub fn new(model: ModelKind, airframe: Airframe) -> Self {
+        Self {
+            model,
+            airframe,
+            ground: None,
+            act: HoverAction::Rpm,
+            pyb_freq_hz: 240,
+            ctrl_freq_hz: 30,
+            initial_xyz_m: None,
+            initial_rpy_rad: None,
+            initial_xyz_noise_m: 0.0,
+        }
+    }
+
+    /// HoverAviary's defaults on rapier with the built-in cf2x.
+    pub fn hover_aviary() -> Result<Self, HoverError> {
+        Ok(Self::new(ModelKind::Rapier, Airframe::builtin("cf2x")?))
+    }
+
+    /// Whether the model has a ground plane.
+    pub fn has_ground(&self) -> bool {
+        self.ground.unwrap_or(self.model == ModelKind::Rapier)
+    }
+
+    /// Length of an observation: 12 kinematic numbers and `ctrl_freq // 2` past actions.
+    pub fn obs_size(&self) -> usize {
+        12 + (self.ctrl_freq_hz / 2) as usize * self.act.size()
+    }
+
+    /// Checks every setting: the rates, the noise, the ground, that the airframe can hover,
+    /// and a finite start.
+    pub fn validate(&self) -> Result<(), HoverError> {
+        self.start().map(|_| ())
+    }
+
+    /// The start state, every setting checked.
+    fn start(&self) -> Result<State, HoverError> {
+        let bad = |field, problem| Err(HoverError::Config { field, problem });
+        let (pyb, ctrl) = (self.pyb_freq_hz, self.ctrl_freq_hz);
+        if ctrl == 0 || pyb == 0 || !pyb.is_multiple_of(ctrl) || pyb > MAX_PHYSICS_HZ {
+            return bad(
+                "pyb_freq",
+                format!(
+                    "pyb_freq ({pyb}) must be a multiple of ctrl_freq ({ctrl}), both > 0, pyb_freq at most {MAX_PHYSICS_HZ}"
+                ),
+            );
+        }
+        let noise = self.initial_xyz_noise_m;
+        if !(noise.is_finite() && (0.0..=1.0).contains(&noise)) {
+            return bad(
+                "initial_xyz_noise_m",
+                format!("must be in [0, 1] m, got {noise}"),
+            );
+        }
+        if self.has_ground() && self.model != ModelKind::Rapier {
+            return bad(
+                "ground",
+                format!(
+                    "ground=True needs model 'rapier': the {} model has no ground",
+                    self.model
+                ),
+            );
+        }
+        let af = &self.airframe;
+        let trim = af.hover_trim();
+        if trim
+            .iter()
+            .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
+        {
+            return bad(
+                "airframe",
+                format!("airframe {} cannot hover (trim {trim:?})", af.name),
+            );
+        }
+        // HoverAviary's start: the collision geometry's bottom 0.1 m above the ground, level.
+        let rest = CollisionGeometry::new(af)
+            .lowest_point_m(&State::at_rest(Vector3::zeros()))
+            .unwrap_or(0.0);
+        let xyz = self.initial_xyz_m.unwrap_or([0.0, 0.0, 0.1 - rest]);
+        let rpy = self.initial_rpy_rad.unwrap_or([0.0; 3]);
+        let x = [
+            xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        ];
+        if x.iter().any(|v| !v.is_finite()) {
+            return bad(
+                "initial_xyzs",
+                format!("the start must be finite, got {xyz:?} and {rpy:?}"),
+            );
+        }
+        Ok(State::from_vector(
+            &crate::frames::StateVector::from_column_slice(&x),
+        ))
+    }
+}
+
+/// What a step gives, as Gymnasium's `step` without `info`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HoverStep {
+    /// The observation ([`HoverConfig::obs_size`] numbers).
+    pub observation: Vec<f32>,
+    /// `max(0, 2 - |p_target - p|⁴)`.
+    pub reward: f64,
+    /// Within 1e-4 m of the target.
+    pub terminated: bool,
+    /// Out of bounds, tilted past 0.4 rad, on the ground (no-ground models) or out of time.
+    pub truncated: bool,
+}
+
+/// One hover environment.
+pub struct HoverTask {
+    model: Box<dyn Model>,
+    geometry: CollisionGeometry,
+    has_ground: bool,
+    act: HoverAction,
+    trim: Throttles,
+    dt_s: f64,
+    physics_per_step: u64,
+    buffer: VecDeque<[f64; 4]>,
+    buffer_len: usize,
+    step_counter: u64,
+    pyb_freq_hz: f64,
+    start: State,
+    noise_m: f64,
+    rng: ChaCha8Rng,
+    done: bool,
+}
+
+impl HoverTask {
+    /// The task `config` describes, ready to [`reset`](Self::reset) (its noise seeded with 0).
+    pub fn new(config: &HoverConfig) -> Result<Self, HoverError> {
+        let start = config.start()?;
+        let has_ground = config.has_ground();
+        let options = RapierOptions {
+            ground: has_ground.then(GroundOptions::default),
+            ..RapierOptions::default()
+        };
+        let model = build_with(config.model, &config.airframe, &start, options);
+        let buffer_len = (config.ctrl_freq_hz / 2) as usize;
+        Ok(Self {
+            model,
+            geometry: CollisionGeometry::new(&config.airframe),
+            has_ground,
+            act: config.act,
+            trim: config.airframe.hover_trim(),
+            dt_s: 1.0 / f64::from(config.pyb_freq_hz),
+            physics_per_step: u64::from(config.pyb_freq_hz / config.ctrl_freq_hz),
+            buffer: std::iter::repeat_n([0.0; 4], buffer_len).collect(),
+            buffer_len,
+            step_counter: 0,
+            pyb_freq_hz: f64::from(config.pyb_freq_hz),
+            start,
+            noise_m: config.initial_xyz_noise_m,
+            rng: ChaCha8Rng::seed_from_u64(0),
+            done: false,
+        })
+    }
+
+    /// What an action means.
+    pub fn act(&self) -> HoverAction {
+        self.act
+    }
+
+    /// Length of an observation.
+    pub fn obs_size(&self) -> usize {
+        12 + self.buffer_len * self.act.size()
+    }
+
+    /// The model's state.
+    pub fn state(&self) -> State {
+        self.model.state()
+    }
+
+    /// Checks an action against the action space: its length and each number's bounds.
+    pub fn check_action(&self, a: &[f64]) -> Result<(), HoverError> {
+        let k = self.act.size();
+        if a.len() != k {
+            return Err(HoverError::Action(format!(
+                "an action has {k} numbers, got {}",
+                a.len()
+            )));
+        }
+        let (lo, hi) = self.act.bounds();
+        if a.iter().any(|v| !(v.is_finite() && (lo..=hi).contains(v))) {
+            return Err(HoverError::Action(format!(
+                "each action number must be finite and in [{lo}, {hi}], got {a:?}"
+            )));
+        }
+        Ok(())
+    }
+
+    fn throttles_of(&self, a: &[f64]) -> Throttles {
+        match self.act {
+            HoverAction::Rpm => std::array::from_fn(|i| self.trim[i] * (1.0 + 0.05 * a[i]).powi(2)),
+            HoverAction::OneDRpm => {
+                std::array::from_fn(|i| self.trim[i] * (1.0 + 0.05 * a[0]).powi(2))
+            }
+            HoverAction::Throttle => [a[0], a[1], a[2], a[3]],
+        }
+    }
+
+    /// The observation: position, roll-pitch-yaw, earth-frame velocity and angular velocity,
+    /// then the past actions, oldest first.
+    pub fn observation(&self) -> Vec<f32> {
+        let s = self.model.state();
+        // The state vector's order, with velocity and rates turned into the earth frame.
+        let r = s.attitude.r_earth_body();
+        let mut kinematic = s.to_vector();
+        kinematic
+            .fixed_rows_mut::<3>(idx::U)
+            .copy_from(&(r * s.velocity_body_mps));
+        kinematic
+            .fixed_rows_mut::<3>(idx::P)
+            .copy_from(&(r * s.rates_body_radps));
+        let k = self.act.size();
+        let mut obs = vec![0.0f32; 12 + self.buffer.len() * k];
+        for (o, x) in obs.iter_mut().zip(kinematic.iter()) {
+            *o = *x as f32;
+        }
+        for (chunk, b) in obs[12..].chunks_exact_mut(k).zip(&self.buffer) {
+            for (o, x) in chunk.iter_mut().zip(b) {
+                *o = *x as f32;
+            }
+        }
+        obs
+    }
+
+    /// Starts a new episode and returns its first observation; `seed` reseeds the start's
+    /// noise (a ChaCha8 stream), else the stream goes on.
+    pub fn reset(&mut self, seed: Option<u64>) -> Vec<f32> {
+        if let Some(seed) = seed {
+            self.rng = ChaCha8Rng::seed_from_u64(seed);
+        }
+        let mut start = self.start;
+        if self.noise_m > 0.0 {
+            for c in start.position_earth_m.iter_mut() {
+                *c += self.rng.random_range(-self.noise_m..=self.noise_m);
+            }
+        }
+        self.model.reset(&start);
+        self.buffer = std::iter::repeat_n([0.0; 4], self.buffer_len).collect();
+        self.step_counter = 0;
+        self.done = false;
+        self.observation()
+    }
+
+    /// One environment step with action `a` (checked: [`check_action`](Self::check_action)).
+    pub fn step(&mut self, a: &[f64]) -> Result<HoverStep, HoverError> {
+        self.check_action(a)?;
+        if self.done {
+            return Err(HoverError::Ended);
+        }
+        let throttles = self.throttles_of(a);
+        let mut entry = [0.0; 4];
+        entry[..a.len()].copy_from_slice(a);
+        self.buffer.push_back(entry);
+        while self.buffer.len() > self.buffer_len {
+            self.buffer.pop_front();
+        }
+        let t0 = self.step_counter as f64 * self.dt_s;
+        self.model
+            .step_n(t0, &throttles, self.dt_s, self.physics_per_step);
+        let s = self.model.state();
+        if !s.is_finite() {
+            self.done = true;
+            return Err(HoverError::NotFinite);
+        }
+        let p = s.position_earth_m;
+        let dist = (Vector3::from(TARGET_M) - p).norm();
+        let reward = (2.0 - dist.powi(4)).max(0.0);
+        let terminated = dist < 1e-4;
+        let a_ = s.attitude;
+        let below = !self.has_ground && self.geometry.reaches_ground(&s);
+        let truncated = p.x.abs() > 1.5
+            || p.y.abs() > 1.5
+            || p.z > 2.0
+            || a_.roll_rad.abs() > 0.4
+            || a_.pitch_rad.abs() > 0.4
+            || below
+            || self.step_counter as f64 / self.pyb_freq_hz > EPISODE_S;
+        self.step_counter += self.physics_per_step;
+        self.done = terminated || truncated;
+        Ok(HoverStep {
+            observation: self.observation(),
+            reward,
+            terminated,
+            truncated,
+        })
+    }
+}

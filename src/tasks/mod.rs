@@ -1,0 +1,7 @@
+//! Tasks for learning controllers: the environments' own logic (actions, observation, reward,
+//! termination), in Rust so that any caller can run and test them; the Python package wraps
+//! them as Gymnasium environments.
+
+mod hover;
+
+pub use hover::{HoverAction, HoverConfig, HoverError, HoverStep, HoverTask, MAX_PHYSICS_HZ};

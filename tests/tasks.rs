@@ -1,0 +1,191 @@
+//! The HoverAviary task in the core library (`quadsim::tasks`): its start, action map,
+//! observation, reward, termination and truncation, against HoverAviary's definitions
+//! (gym-pybullet-drones `envs/HoverAviary.py`, `envs/BaseRLAviary.py`).
+
+use quadsim::airframe::{Airframe, STANDARD_GRAVITY_MPS2};
+use quadsim::models::ModelKind;
+use quadsim::tasks::{HoverAction, HoverConfig, HoverError, HoverTask};
+
+fn config(model: ModelKind) -> HoverConfig {
+    HoverConfig::new(model, Airframe::builtin("cf2x").expect("cf2x is built in"))
+}
+
+#[test]
+fn the_start_is_hover_aviarys_and_the_observation_has_its_shape() {
+    let mut task = HoverTask::new(&config(ModelKind::Full)).expect("valid");
+    let obs = task.reset(Some(0));
+    // 12 kinematic numbers and ctrl_freq // 2 = 15 past actions of 4.
+    assert_eq!(obs.len(), 72);
+    assert_eq!(task.obs_size(), 72);
+    // The collision cylinder's bottom 0.1 m above the ground: cf2x's cylinder is 25 mm high,
+    // so the centre starts at 0.1125 m (float32 of it), level and at rest.
+    assert_eq!(obs[2], 0.1125f32);
+    assert!(
+        obs[..2].iter().chain(&obs[3..]).all(|v| *v == 0.0),
+        "{obs:?}"
+    );
+}
+
+#[test]
+fn hover_rpm_holds_and_the_reward_is_hover_aviarys() {
+    // Zero action is hover RPM: on full (no ground) the vehicle stays where it started, and
+    // the reward is max(0, 2 - d⁴) with d its distance from (0, 0, 1).
+    let mut task = HoverTask::new(&config(ModelKind::Full)).expect("valid");
+    task.reset(Some(0));
+    let out = task.step(&[0.0; 4]).expect("steps");
+    let p = task.state().position_earth_m;
+    // Trim holds the weight exactly; what is left over 8 physics steps is rounding.
+    assert!((p.z - 0.1125).abs() < 1e-12, "z {}", p.z);
+    let d = ((p.x).powi(2) + (p.y).powi(2) + (1.0 - p.z).powi(2)).sqrt();
+    assert!(
+        (out.reward - (2.0 - d.powi(4))).abs() < 1e-12,
+        "{}",
+        out.reward
+    );
+    assert!(!out.terminated && !out.truncated);
+}
+
+#[test]
+fn an_rpm_action_scales_rotor_speed_by_five_percent() {
+    // a = +1 on every rotor: rpm 1.05 × hover, thrust 1.05² = 1.1025 × weight, so the vehicle
+    // climbs at a = 0.1025 g from rest, less cf2x's axial drag -drag_coeff_z Σω w (read at
+    // hover rpm as each rotor's inflow coefficient f_w): z̈ = a - k ż with k = -Σ f_w / m, so
+    // Δz = (a/k) (t - (1 - e^{-kt})/k). Over one environment step (1/30 s, 8 physics steps at
+    // 240 Hz) RK4's error on this linear ODE is of order (k dt)⁵ a t², far below 1e-12 m.
+    let af = Airframe::builtin("cf2x").expect("built in");
+    let mut task = HoverTask::new(&config(ModelKind::Full)).expect("valid");
+    task.reset(Some(0));
+    task.step(&[1.0; 4]).expect("steps");
+    let t = 1.0 / 30.0;
+    let k = -af
+        .rotors
+        .iter()
+        .map(|r| r.inflow_coeff_n_per_mps)
+        .sum::<f64>()
+        / af.mass_kg;
+    assert!(k > 0.1, "cf2x's axial drag: k = {k} 1/s");
+    let a = 0.1025 * STANDARD_GRAVITY_MPS2;
+    let expected = a / k * (t - (1.0 - (-k * t).exp()) / k);
+    let dz = task.state().position_earth_m.z - 0.1125;
+    assert!((dz - expected).abs() < 1e-12, "dz {dz} vs {expected}");
+    // Without the drag the climb would be a t²/2, 0.27% more: the test tells them apart.
+    assert!((dz - 0.5 * a * t * t).abs() > 1e-6);
+    // one_d_rpm: one number for the four rotors, the same climb.
+    let mut one = HoverTask::new(&HoverConfig {
+        act: HoverAction::OneDRpm,
+        ..config(ModelKind::Full)
+    })
+    .expect("valid");
+    one.reset(Some(0));
+    one.step(&[1.0]).expect("steps");
+    assert_eq!(
+        one.state().position_earth_m.z,
+        task.state().position_earth_m.z
+    );
+}
+
+#[test]
+fn an_episode_truncates_after_eight_seconds_and_then_refuses_to_step() {
+    // HoverAviary truncates once step_counter / pyb_freq > 8 s: at 30 Hz the 242nd step (its
+    // counter 241 × 8 at the check, 8.03 s).
+    for model in [ModelKind::Rapier, ModelKind::Full] {
+        let mut task = HoverTask::new(&config(model)).expect("valid");
+        task.reset(Some(0));
+        let mut steps = 0;
+        loop {
+            steps += 1;
+            let out = task.step(&[0.0; 4]).expect("steps");
+            if out.truncated || out.terminated {
+                assert!(out.truncated && !out.terminated, "{model}");
+                break;
+            }
+            assert!(steps < 1000, "{model}: never truncated");
+        }
+        assert_eq!(steps, 242, "{model}");
+        assert!(matches!(task.step(&[0.0; 4]), Err(HoverError::Ended)));
+        // reset starts again.
+        task.reset(None);
+        assert!(task.step(&[0.0; 4]).is_ok());
+    }
+}
+
+#[test]
+fn a_tilt_past_point_four_radians_truncates() {
+    // Rotors 1 and 2 (rear right, front right) at +1, 3 and 4 at -1: a roll moment that tips
+    // the vehicle past 0.4 rad within a second; HoverAviary truncates there.
+    let mut task = HoverTask::new(&config(ModelKind::Full)).expect("valid");
+    task.reset(Some(0));
+    for _ in 0..60 {
+        let out = task.step(&[1.0, 1.0, -1.0, -1.0]).expect("steps");
+        if out.truncated {
+            let a = task.state().attitude;
+            assert!(a.roll_rad.abs() > 0.4 || a.pitch_rad.abs() > 0.4, "{a:?}");
+            return;
+        }
+    }
+    panic!("a full differential roll input never truncated");
+}
+
+#[test]
+fn seeded_starts_reproduce_and_stay_within_their_noise() {
+    let cfg = HoverConfig {
+        initial_xyz_noise_m: 0.05,
+        ..config(ModelKind::Full)
+    };
+    let mut a = HoverTask::new(&cfg).expect("valid");
+    let mut b = HoverTask::new(&cfg).expect("valid");
+    let (x, y) = (a.reset(Some(7)), b.reset(Some(7)));
+    assert_eq!(x, y);
+    assert_ne!(a.reset(Some(8)), x);
+    // Uniform in ±0.05 m about the start (float32 rounding of 0.1125 and of the sum).
+    for (v, c) in x[..3].iter().zip([0.0f32, 0.0, 0.1125]) {
+        assert!((v - c).abs() <= 0.05 + 1e-6, "{x:?}");
+    }
+}
+
+#[test]
+fn bad_settings_and_actions_are_errors_not_panics() {
+    let bad = [
+        HoverConfig {
+            pyb_freq_hz: 100,
+            ..config(ModelKind::Full)
+        },
+        HoverConfig {
+            ctrl_freq_hz: 0,
+            ..config(ModelKind::Full)
+        },
+        HoverConfig {
+            pyb_freq_hz: u32::MAX,
+            ctrl_freq_hz: 1,
+            ..config(ModelKind::Full)
+        },
+        HoverConfig {
+            initial_xyz_noise_m: f64::NAN,
+            ..config(ModelKind::Full)
+        },
+        HoverConfig {
+            ground: Some(true),
+            ..config(ModelKind::Linear)
+        },
+        HoverConfig {
+            initial_xyz_m: Some([0.0, f64::INFINITY, 1.0]),
+            ..config(ModelKind::Full)
+        },
+    ];
+    for cfg in bad {
+        assert!(
+            matches!(HoverTask::new(&cfg), Err(HoverError::Config { .. })),
+            "{cfg:?}"
+        );
+    }
+    assert!("warp".parse::<HoverAction>().is_err());
+    let mut task = HoverTask::new(&config(ModelKind::Full)).expect("valid");
+    task.reset(Some(0));
+    for a in [
+        &[0.0; 3][..],
+        &[0.0, 0.0, 0.0, 1.5],
+        &[0.0, f64::NAN, 0.0, 0.0],
+    ] {
+        assert!(matches!(task.step(a), Err(HoverError::Action(_))), "{a:?}");
+    }
+}
