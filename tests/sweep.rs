@@ -157,6 +157,37 @@ fn the_failure_rate_matches_the_mass_beyond_which_hover_is_impossible() {
     let summary = std::fs::read_to_string(out.join("mass.summary.md")).expect("summary");
     assert!(summary.contains("Wilson 95% interval"), "{summary}");
     assert!(summary.contains("| airframe.mass_scale | 0."), "{summary}");
+    // Every failure here is the vehicle sinking away from its reference: one kind, counted
+    // once per failed run, whatever distance each run ended at.
+    assert!(
+        summary.contains(&format!("| ended beyond 1 m from its reference | {k} |")),
+        "{summary}"
+    );
+    assert!(!summary.contains("distinct"), "{summary}");
+}
+
+#[test]
+fn failure_reasons_are_counted_by_kind_without_their_numbers() {
+    use quadsim::sweep::failure_kind;
+    assert_eq!(
+        failure_kind("full: ended 1.066 m from its reference (beyond 1 m)"),
+        "ended beyond 1 m from its reference"
+    );
+    assert_eq!(
+        failure_kind("rapier: tipped to 123.4 deg (beyond 90)"),
+        "tipped beyond 90 deg"
+    );
+    // Other reasons keep their words; numbers (signed, with exponents) become N, names with
+    // digits in them (rotor1, cf2x) stay.
+    assert_eq!(
+        failure_kind("linear: diverged at t = 3.25 s: rotor1 speed -1.5e+3 rad/s"),
+        "diverged at t = N s: rotor1 speed N rad/s"
+    );
+    assert_eq!(
+        failure_kind("airframe.mass_scale: must be > 0, got -2"),
+        "airframe.mass_scale: must be > N, got N"
+    );
+    assert_eq!(failure_kind("full: no sample"), "no sample");
 }
 
 #[test]

@@ -23,9 +23,9 @@ pub use metrics::{Metrics, MetricsBuilder, Step};
 pub(crate) use output::output_file_builder;
 pub use output::{OutputSet, ReportError};
 #[cfg(feature = "cli")]
-pub use plot::{png, svg, Figure, ReferencePoint, FIGURE_SIZE};
+pub(crate) use plot::{padded_range, register_font, svg_to_png, FONT, SVG_FONTS};
 #[cfg(feature = "cli")]
-pub(crate) use plot::{register_font, svg_to_png, FONT, SVG_FONTS};
+pub use plot::{png, svg, Figure, ReferencePoint, FIGURE_SIZE};
 #[cfg(feature = "cli")]
 pub use replay::{ReplayFrames, ReplayInfo, REPLAY_FPS};
 pub use summary::{

@@ -205,6 +205,14 @@ fn y_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
         lo = lo.min(v);
         hi = hi.max(v);
     }
+    padded_range(lo, hi, 0.08)
+}
+
+/// The axis range for data spanning `lo..hi`, padded by `pad` of the span on each side; a
+/// span of rounding noise (under 1e-9 of the values, or of 1) is drawn flat, ±0.5 about its
+/// middle, so its noise is not blown up; a range plotters cannot divide into ticks (none, or
+/// past ±1e150) is a unit range. Shared by the scenario figures and the sweep bands.
+pub(crate) fn padded_range(lo: f64, hi: f64, pad: f64) -> (f64, f64) {
     if !(lo.is_finite() && hi.is_finite() && lo.abs().max(hi.abs()) < 1e150) {
         return (-1.0, 1.0);
     }
@@ -212,7 +220,7 @@ fn y_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
         let mid = 0.5 * (hi + lo);
         return (mid - 0.5, mid + 0.5);
     }
-    let pad = (hi - lo) * 0.08;
+    let pad = (hi - lo) * pad;
     (lo - pad, hi + pad)
 }
 

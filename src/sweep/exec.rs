@@ -372,6 +372,52 @@ fn run_inner(
         .collect()
 }
 
+/// What kind of failure `reason` (a [`RunRecord::reason`]) is, its run's own numbers left
+/// out, so that failures can be counted by kind: `ended 1.066 m from its reference (beyond
+/// 1 m)` is `ended beyond 1 m from its reference`. The model's name in front is dropped (the
+/// summary counts per model); reasons of other forms keep their words, each number shown
+/// as `N`.
+pub fn failure_kind(reason: &str) -> String {
+    let rest = match reason.split_once(": ") {
+        Some((model, rest)) if model.parse::<ModelKind>().is_ok() => rest,
+        _ => reason,
+    };
+    if rest.starts_with("tipped to ") {
+        return format!("tipped beyond {FLIP_DEG} deg");
+    }
+    if rest.starts_with("ended ") && rest.contains(" from its reference") {
+        return format!("ended beyond {LOST_M} m from its reference");
+    }
+    // Every number (a sign, digits, a point, an exponent) not inside a word becomes N.
+    let c: Vec<char> = rest.chars().collect();
+    let digit = |i: usize| c.get(i).is_some_and(|x| x.is_ascii_digit());
+    let mut out = String::new();
+    let mut i = 0;
+    while i < c.len() {
+        let in_word = i > 0 && (c[i - 1].is_alphanumeric() || c[i - 1] == '_');
+        let signed = matches!(c[i], '-' | '+' | '.') && digit(i + 1);
+        if !in_word && (digit(i) || signed) {
+            i += 1;
+            while digit(i) || (c.get(i) == Some(&'.') && digit(i + 1)) {
+                i += 1;
+            }
+            if matches!(c.get(i), Some('e' | 'E'))
+                && (digit(i + 1) || (matches!(c.get(i + 1), Some('-' | '+')) && digit(i + 2)))
+            {
+                i += 2;
+                while digit(i) {
+                    i += 1;
+                }
+            }
+            out.push('N');
+        } else {
+            out.push(c[i]);
+            i += 1;
+        }
+    }
+    out
+}
+
 /// Progress of a sweep in flight, for a progress bar.
 #[derive(Debug, Default)]
 pub struct Progress {

@@ -11,8 +11,9 @@ mod stats;
 mod table;
 
 pub use exec::{
-    base_scenario, run_all, run_chunked, run_one, run_one_keeping, Execution, Progress, RunMetrics,
-    RunRecord, RunSamples, RunSeries, BAND_POINTS, CHUNK_RUNS, FLIP_DEG, LOST_M, METRIC_NAMES,
+    base_scenario, failure_kind, run_all, run_chunked, run_one, run_one_keeping, Execution,
+    Progress, RunMetrics, RunRecord, RunSamples, RunSeries, BAND_POINTS, CHUNK_RUNS, FLIP_DEG,
+    LOST_M, METRIC_NAMES,
 };
 pub use file::{
     fingerprint, Distribution, Sweep, SweepError, SweepFile, Values, VarySpec, MAX_RUNS,

@@ -4,14 +4,17 @@
 use super::exec::{RunRecord, RunSeries, METRIC_NAMES};
 use super::stats::percentile;
 use crate::models::ModelKind;
-use crate::report::{register_font, svg_to_png, FONT, SVG_FONTS};
+use crate::report::{padded_range, register_font, svg_to_png, FONT, SVG_FONTS};
 use crate::text::escape_controls;
 use plotters::prelude::*;
 
 /// A tick label: three decimals for ordinary magnitudes, else exponent notation (so that a
-/// band of 1e-12 deg is not labelled "0.0" throughout).
+/// band of 1e-9 deg is not labelled "0.0" throughout). Below 1e-12 it is zero: a tick that
+/// should sit at 0 lands there only to rounding (-5.6e-17), and a panel whose data spans
+/// less than 1e-9 is drawn flat, ±0.5, so no real tick is that small.
 fn tick(v: f64) -> String {
-    if v == 0.0 || (1e-2..1e4).contains(&v.abs()) {
+    if v.abs() < 1e-12 || (1e-2..1e4).contains(&v.abs()) {
+        let v = if v.abs() < 1e-12 { 0.0 } else { v };
         format!("{v:.3}")
     } else {
         format!("{v:.1e}")
@@ -188,14 +191,8 @@ pub fn bands_svg(
                 .map(|x| x[4])
                 .filter(|x| x.is_finite())
                 .fold(f64::NEG_INFINITY, f64::max);
-            let (lo, hi) = if hi > lo {
-                let pad = 0.05 * (hi - lo);
-                (lo - pad, hi + pad)
-            } else if lo.is_finite() {
-                (lo - 0.5, lo + 0.5)
-            } else {
-                (-1.0, 1.0)
-            };
+            // A spread of rounding noise (roll of ±1e-14 deg) is drawn as a flat panel.
+            let (lo, hi) = padded_range(lo, hi, 0.05);
             let mut chart = ChartBuilder::on(panel)
                 .caption(label, (FONT, 18))
                 .margin(12)

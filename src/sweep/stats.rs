@@ -1,7 +1,7 @@
 //! Statistics over a sweep's runs: metric percentiles, the failure rate with its Wilson
 //! interval, and the parameters' rank correlation with failure; the summary in Markdown.
 
-use super::exec::{RunRecord, METRIC_NAMES};
+use super::exec::{failure_kind, RunRecord, METRIC_NAMES};
 use super::file::Sweep;
 use crate::models::ModelKind;
 use crate::text::escape_controls;
@@ -146,19 +146,22 @@ pub fn summary_markdown(sweep: &Sweep, rows: &[RunRecord]) -> String {
                 out += &format!("| {} | {} |\n", escape_controls(&name), num(rho));
             }
         }
-        let mut reasons: Vec<&str> = mine
-            .iter()
-            .filter(|r| r.failed)
-            .map(|r| r.reason.as_str())
-            .collect();
-        reasons.sort();
-        reasons.dedup();
-        if let Some(first) = reasons.first() {
-            out += &format!(
-                "\n{} distinct failure reason(s); the first: {}\n",
-                reasons.len(),
-                escape_controls(first)
-            );
+        // Failures by kind, most frequent first (ties by name): each run's own numbers are
+        // left out, so 283 runs that ended at 283 distances count as one kind.
+        let mut kinds: Vec<(String, usize)> = Vec::new();
+        for r in mine.iter().filter(|r| r.failed) {
+            let kind = failure_kind(&r.reason);
+            match kinds.iter_mut().find(|(k, _)| *k == kind) {
+                Some((_, n)) => *n += 1,
+                None => kinds.push((kind, 1)),
+            }
+        }
+        kinds.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+        if !kinds.is_empty() {
+            out += "\nFailures by kind:\n\n| kind | runs |\n|---|---|\n";
+            for (kind, n) in kinds {
+                out += &format!("| {} | {n} |\n", escape_controls(&kind).replace('|', "\\|"));
+            }
         }
     }
     out += &format!(
