@@ -11,7 +11,7 @@
 //! `rapier` and `full` take their forces from one list ([`forces::Forces`]). A
 //! [`sim::Simulator`] steps any model; runs stream their samples into [`sim::SampleSink`]s.
 //! Conventions (earth and body z up, Z-Y-X Euler angles, rotor numbering) follow
-//! `docs/model-notes.md` of the project; see the README.
+//! `docs/model-notes.md`; the README and `docs/` are the manual.
 //!
 //! ```
 //! use quadsim::airframe::Airframe;
@@ -53,10 +53,38 @@ pub mod tasks;
 mod text;
 pub mod wind;
 
-/// The README's Rust examples, run as doctests.
+/// The README's and the docs' Rust examples, run as doctests.
 #[cfg(doctest)]
-#[doc = include_str!("../README.md")]
-mod readme {}
+mod docs {
+    #[doc = include_str!("../README.md")]
+    mod readme {}
+    #[doc = include_str!("../docs/architecture.md")]
+    mod architecture {}
+    #[doc = include_str!("../docs/benchmarks.md")]
+    mod benchmarks {}
+    #[doc = include_str!("../docs/control.md")]
+    mod control {}
+    #[doc = include_str!("../docs/conventions.md")]
+    mod conventions {}
+    #[doc = include_str!("../docs/effects.md")]
+    mod effects {}
+    #[doc = include_str!("../docs/model-notes.md")]
+    mod model_notes {}
+    #[doc = include_str!("../docs/models.md")]
+    mod models {}
+    #[doc = include_str!("../docs/python.md")]
+    mod python {}
+    #[doc = include_str!("../docs/replay.md")]
+    mod replay {}
+    #[doc = include_str!("../docs/scenarios.md")]
+    mod scenarios {}
+    #[doc = include_str!("../docs/sweeps.md")]
+    mod sweeps {}
+    #[doc = include_str!("../docs/urdf.md")]
+    mod urdf {}
+    #[doc = include_str!("../docs/validation.md")]
+    mod validation {}
+}
 
 /// The linear-algebra crate of every vector and matrix in the API.
 pub use nalgebra;

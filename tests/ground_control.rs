@@ -256,7 +256,7 @@ fn bounce_rises_to_e_squared_h_on_a_single_contact() {
     // the contact points one after another, which sets the body spinning (about 2.8 rad/s
     // at e = 0.5) and sends it up a little higher: the lowest point rises 3% (e = 0.3) to 10%
     // (e = 0.5) above e²h. We
-    // allow 15% for this multi-point case (README, "Ground contact").
+    // allow 15% for this multi-point case (docs/control.md).
     let af = reference();
     for e in [0.3, 0.5] {
         let mut m = on_ground(

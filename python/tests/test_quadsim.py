@@ -333,3 +333,33 @@ def test_builtin_airframes_equal_their_files_and_unknown_names_are_refused():
     obs = [HoverEnv(model="full", airframe=a).reset(seed=0)[0] for a in
            ["cf2p", str(ROOT / "models/gym-pybullet-drones/cf2p.urdf"), quadsim.Airframe.builtin("cf2p")]]
     assert np.array_equal(obs[0], obs[1]) and np.array_equal(obs[0], obs[2])
+
+
+def _python_snippets():
+    """Every ```python block of the README and of docs/*.md, with where it starts."""
+    out = []
+    for page in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]:
+        lines = page.read_text().splitlines()
+        i = 0
+        while i < len(lines):
+            if lines[i].strip() == "```python":
+                start = i + 1
+                i += 1
+                while lines[i].strip() != "```":
+                    i += 1
+                out.append((f"{page.name}:{start}", "\n".join(lines[start:i])))
+            i += 1
+    return out
+
+
+@pytest.mark.parametrize("where,code", [pytest.param(w, c, id=w) for w, c in _python_snippets()])
+def test_the_docs_python_snippets_run(where, code, tmp_path):
+    # Each snippet runs as a user would paste it, in a fresh interpreter in an empty folder;
+    # a snippet that raises fails here, with its page and line.
+    r = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0, f"{where}:\n{r.stderr}"
+
+
+def test_the_docs_have_python_snippets():
+    # The README's six-line example and docs/python.md's tour, at least.
+    assert len(_python_snippets()) >= 2

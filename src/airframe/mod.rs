@@ -161,7 +161,7 @@ pub enum AirframeError {
     #[error("{path}: no <inertial> element in any link: quadsim needs the mass and inertia")]
     NoInertial { path: PathBuf },
     #[error(
-        "{path}: no rotors: describe them with <quadsim_rotor> elements (README, 'Describing an airframe') \
+        "{path}: no rotors: describe them with <quadsim_rotor> elements (docs/urdf.md) \
          or use the gym-pybullet-drones <properties> dialect"
     )]
     NoRotors { path: PathBuf },
@@ -212,7 +212,7 @@ pub fn check_inertia(inertia: &Matrix3<f64>) -> Result<(), String> {
 
 impl Airframe {
     /// Reads and checks a URDF airframe file (quadsim's `<quadsim_rotor>` dialect or
-    /// gym-pybullet-drones' `<properties>`; README, "Describing an airframe").
+    /// gym-pybullet-drones' `<properties>`; docs/urdf.md).
     pub fn from_urdf(path: impl AsRef<std::path::Path>) -> Result<Self, AirframeError> {
         urdf::load(path.as_ref())
     }

@@ -31,7 +31,7 @@ pub struct RapierOptions {
     /// step. Default 4 (rapier's own default): it shrinks the pose's half-step lag, e.g. 2x in
     /// attitude and 4x in elevation on the combined impulse, at no measurable cost for one body;
     /// the rate error, from holding the inflow-dependent forces over the step, is unchanged
-    /// (README, "rapier").
+    /// (docs/models.md, "rapier's substeps").
     pub substeps: usize,
     /// Gyroscopic term `ω × Iω` (default on; off only to show its effect, as `tests/torque_free.rs` does).
     pub gyroscopic: bool,
