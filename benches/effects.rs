@@ -19,7 +19,7 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
 use quadsim::airframe::Airframe;
 use quadsim::frames::State;
-use quadsim::models::{build, build_in, ModelKind, RapierOptions};
+use quadsim::models::{build, ModelKind, ModelOptions, RapierOptions};
 use quadsim::sensors::{ImuNoise, PoseNoise, SensorOptions, Sensors};
 use quadsim::sim::Simulator;
 use quadsim::wind::{Dryden, DrydenParams, Gust, WindField};
@@ -58,7 +58,11 @@ fn bench_effects(c: &mut Criterion) {
     let trim = paper.hover_trim();
 
     // The paper's rapier step.
-    let mut sim = Simulator::new(build(ModelKind::Rapier, &paper, &aloft), DT_S).expect("dt");
+    let mut sim = Simulator::new(
+        build(ModelKind::Rapier, &paper, &aloft, &ModelOptions::default()),
+        DT_S,
+    )
+    .expect("dt");
     c.bench_function("effects/rapier_paper", |b| {
         b.iter(|| {
             if sim.steps() == EPISODE {
@@ -84,12 +88,15 @@ fn bench_effects(c: &mut Criterion) {
         turbulence: Some(turbulence(42)),
     };
     let cf_trim = cf.hover_trim();
-    let model = build_in(
+    let model = build(
         ModelKind::Rapier,
         &cf,
         &aloft,
-        RapierOptions::default(),
-        Some(&windy),
+        &ModelOptions {
+            rapier: RapierOptions::default(),
+            wind: Some(&windy),
+            ..ModelOptions::default()
+        },
     );
     let mut sim = Simulator::new(model, DT_S).expect("dt");
     c.bench_function("effects/rapier_every_effect", |b| {
@@ -116,7 +123,11 @@ fn bench_effects(c: &mut Criterion) {
         r.motor_time_constant_down_s = 0.05;
     }
     for (name, af) in [("full_paper", &paper), ("full_motor_lag", &lagged)] {
-        let mut sim = Simulator::new(build(ModelKind::Full, af, &aloft), DT_S).expect("dt");
+        let mut sim = Simulator::new(
+            build(ModelKind::Full, af, &aloft, &ModelOptions::default()),
+            DT_S,
+        )
+        .expect("dt");
         let t = af.hover_trim();
         c.bench_function(&format!("effects/{name}"), |b| {
             b.iter(|| {
@@ -141,12 +152,15 @@ fn bench_effects(c: &mut Criterion) {
         turbulence: Some(turbulence(7)),
         ..WindField::default()
     };
-    let model = build_in(
+    let model = build(
         ModelKind::Rapier,
         &paper,
         &aloft,
-        RapierOptions::default(),
-        Some(&turbulent),
+        &ModelOptions {
+            rapier: RapierOptions::default(),
+            wind: Some(&turbulent),
+            ..ModelOptions::default()
+        },
     );
     let mut sim = Simulator::new(model, DT_S).expect("dt");
     let options = SensorOptions {

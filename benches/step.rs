@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 use quadsim::airframe::Airframe;
 use quadsim::forces::Forces;
 use quadsim::frames::State;
-use quadsim::models::{build, build_with, GroundOptions, ModelKind, RapierModel, RapierOptions};
+use quadsim::models::{build, GroundOptions, ModelKind, ModelOptions, RapierModel, RapierOptions};
 use quadsim::sim::Simulator;
 
 /// Steps of one episode: criterion runs millions of steps, and over hours of simulated time
@@ -30,7 +30,8 @@ fn bench_steps(c: &mut Criterion) {
     let aloft = State::at_rest(Vector3::new(0.0, 0.0, 10.0));
     let trim = af.hover_trim();
     for kind in ModelKind::ALL {
-        let mut sim = Simulator::new(build(kind, &af, &aloft), 0.001).expect("dt");
+        let mut sim =
+            Simulator::new(build(kind, &af, &aloft, &ModelOptions::default()), 0.001).expect("dt");
         c.bench_function(&format!("hover/{kind}"), |b| {
             b.iter(|| {
                 if sim.steps() == EPISODE {
@@ -73,8 +74,19 @@ fn bench_steps(c: &mut Criterion) {
         ground: Some(GroundOptions::default()),
         ..RapierOptions::default()
     };
-    let mut rest =
-        Simulator::new(build_with(ModelKind::Rapier, &af, &on_feet, ground), 0.001).expect("dt");
+    let mut rest = Simulator::new(
+        build(
+            ModelKind::Rapier,
+            &af,
+            &on_feet,
+            &ModelOptions {
+                rapier: ground,
+                ..ModelOptions::default()
+            },
+        ),
+        0.001,
+    )
+    .expect("dt");
     c.bench_function("ground/rapier", |b| {
         b.iter(|| {
             if rest.steps() == EPISODE {

@@ -13,7 +13,7 @@ use quadsim::airframe::Airframe;
 use quadsim::forces::Forces;
 use quadsim::frames::State;
 use quadsim::models::{
-    build, build_in, build_with, GroundOptions, Model, ModelKind, RapierModel, RapierOptions,
+    build, GroundOptions, Model, ModelKind, ModelOptions, RapierModel, RapierOptions,
 };
 use quadsim::sensors::{ImuNoise, PoseNoise, SensorOptions, Sensors};
 use quadsim::sim::Simulator;
@@ -43,13 +43,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ),
         // Half the weight on the rotors, half on the feet: contact at every step.
         "rapier_ground" => (
-            build_with(
+            build(
                 ModelKind::Rapier,
                 &af,
                 &on_feet,
-                RapierOptions {
-                    ground: Some(GroundOptions::default()),
-                    ..RapierOptions::default()
+                &ModelOptions {
+                    rapier: RapierOptions {
+                        ground: Some(GroundOptions::default()),
+                        ..RapierOptions::default()
+                    },
+                    ..ModelOptions::default()
                 },
             ),
             trim.map(|d| 0.5 * d),
@@ -78,7 +81,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             } else {
                 ModelKind::Full
             };
-            let model = build_in(kind, &cf, &aloft, RapierOptions::default(), Some(&wind));
+            let model = build(
+                kind,
+                &cf,
+                &aloft,
+                &ModelOptions {
+                    rapier: RapierOptions::default(),
+                    wind: Some(&wind),
+                    ..ModelOptions::default()
+                },
+            );
             (model, cf.hover_trim(), aloft)
         }
         // The rotor speeds as RK4 state (τ = 50 ms), hovering at trim.
@@ -89,7 +101,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 r.motor_time_constant_s = 0.05;
                 r.motor_time_constant_down_s = 0.05;
             }
-            (build(ModelKind::Full, &lagged, &aloft), trim, aloft)
+            (
+                build(ModelKind::Full, &lagged, &aloft, &ModelOptions::default()),
+                trim,
+                aloft,
+            )
         }
         // Dryden turbulence, and (with `_sensors`) the sensors read every step (below).
         "rapier_turbulence" | "rapier_turbulence_sensors" => {
@@ -104,12 +120,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 })),
                 ..WindField::default()
             };
-            let model = build_in(
+            let model = build(
                 ModelKind::Rapier,
                 &af,
                 &aloft,
-                RapierOptions::default(),
-                Some(&wind),
+                &ModelOptions {
+                    rapier: RapierOptions::default(),
+                    wind: Some(&wind),
+                    ..ModelOptions::default()
+                },
             );
             (model, trim, aloft)
         }
@@ -122,10 +141,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             } else {
                 ModelKind::Rapier
             };
-            (build(kind, &cf2x, &aloft), cf2x.hover_trim(), aloft)
+            (
+                build(kind, &cf2x, &aloft, &ModelOptions::default()),
+                cf2x.hover_trim(),
+                aloft,
+            )
         }
         // Hovering at trim.
-        name => (build(name.parse::<ModelKind>()?, &af, &aloft), trim, aloft),
+        name => (
+            build(
+                name.parse::<ModelKind>()?,
+                &af,
+                &aloft,
+                &ModelOptions::default(),
+            ),
+            trim,
+            aloft,
+        ),
     };
     let mut sim = Simulator::new(model, 0.001)?;
     let mut sensors = (which == "rapier_turbulence_sensors")

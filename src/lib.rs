@@ -17,7 +17,7 @@
 //! use quadsim::airframe::Airframe;
 //! use quadsim::frames::State;
 //! use quadsim::input::{Channel, InputSchedule, Pulse};
-//! use quadsim::models::{build, ModelKind};
+//! use quadsim::models::{build, ModelKind, ModelOptions};
 //! use quadsim::sim::{run, RunOptions};
 //!
 //! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/quadrotor.urdf");
@@ -29,7 +29,7 @@
 //! let pulse = Pulse { channel: Channel::Yaw, start_s: 0.0, duration_s: 0.1, amplitude: 0.02 };
 //! let schedule = InputSchedule::new(&af, &[pulse], options.dt_s)?;
 //! let start = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 10.0));
-//! let mut model = build(ModelKind::Full, &af, &start);
+//! let mut model = build(ModelKind::Full, &af, &start, &ModelOptions::default());
 //! let trajectory = run(model.as_mut(), &schedule, &options)?;
 //! // No yaw damping: after the pulse r = τ_zδ δ_y T / I_z.
 //! let r = trajectory.samples[trajectory.samples.len() - 1].state.rates_body_radps.z;

@@ -435,20 +435,22 @@ fn a_force_of_the_shared_list_is_cross_validated_rapier_against_full() {
     // at trim with the hubs 0.3 m up (3 rotor radii), it adds (k - 1) = 0.7% thrust, so the
     // vehicle climbs, by ~2 cm in 1 s. If either model lacked the force, the two would differ by
     // the whole climb; sharing it, they differ by rapier's first-order error, under 1% of it.
+    use quadsim::forces::ForceOptions;
     use quadsim::frames::State;
-    use quadsim::models::{build_with, GroundOptions, RapierOptions};
+    use quadsim::models::{build, GroundOptions, ModelOptions, RapierOptions};
     use quadsim::sim::Simulator;
     let af = reference();
     let start = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 0.3));
     let climb = |kind: ModelKind, ground_effect: bool| {
-        let options = RapierOptions {
-            ground: Some(GroundOptions {
-                ground_effect,
-                ..GroundOptions::default()
-            }),
-            ..RapierOptions::default()
+        let options = ModelOptions {
+            rapier: RapierOptions {
+                ground: Some(GroundOptions::default()),
+                ..RapierOptions::default()
+            },
+            forces: ForceOptions { ground_effect },
+            wind: None,
         };
-        let mut sim = Simulator::new(build_with(kind, &af, &start, options), 0.001).expect("dt");
+        let mut sim = Simulator::new(build(kind, &af, &start, &options), 0.001).expect("dt");
         for _ in 0..1000 {
             sim.step(&af.hover_trim()).expect("step");
         }

@@ -7,7 +7,7 @@ use common::*;
 use nalgebra::Vector3;
 use quadsim::airframe::Airframe;
 use quadsim::frames::State;
-use quadsim::models::{build_in, ModelKind, RapierOptions};
+use quadsim::models::{build, ModelKind, ModelOptions, RapierOptions};
 use quadsim::scenario::{Overrides, Scenario};
 use quadsim::sim::Simulator;
 use quadsim::wind::{Gust, WindField};
@@ -36,7 +36,16 @@ fn fly(
     seconds: f64,
     dt: f64,
 ) -> State {
-    let model = build_in(kind, af, start, RapierOptions::default(), wind);
+    let model = build(
+        kind,
+        af,
+        start,
+        &ModelOptions {
+            rapier: RapierOptions::default(),
+            wind,
+            ..ModelOptions::default()
+        },
+    );
     let mut sim = Simulator::new(model, dt).expect("dt");
     for _ in 0..(seconds / dt).round() as u64 {
         sim.step(&throttles).expect("step");

@@ -9,7 +9,7 @@ use quadsim::control::{Controller, Measurement, Reference, ReferenceSchedule};
 use quadsim::frames::State;
 use quadsim::input::InputSchedule;
 use quadsim::models::{
-    build, CollisionGeometry, GroundOptions, ModelKind, RapierModel, RapierOptions,
+    build, CollisionGeometry, GroundOptions, ModelKind, ModelOptions, RapierModel, RapierOptions,
 };
 use quadsim::report::settling_time_s;
 use quadsim::scenario::{Outcome, Overrides, Scenario};
@@ -51,7 +51,6 @@ fn on_ground(
             ground: Some(GroundOptions {
                 friction,
                 restitution,
-                ground_effect: false,
             }),
             ..RapierOptions::default()
         },
@@ -467,7 +466,7 @@ fn bad_controller_output_is_caught() {
     let reference = ReferenceSchedule::new(Reference::default(), vec![]);
     for bad in [f64::NAN, 1.5, -0.1] {
         for kind in ModelKind::ALL {
-            let mut model = build(kind, &af, &paper_start());
+            let mut model = build(kind, &af, &paper_start(), &ModelOptions::default());
             let mut ctrl = Broken(bad);
             let drive = Drive::ClosedLoop {
                 controller: &mut ctrl,
@@ -579,7 +578,12 @@ fn pid_saturates_without_winding_up() {
                 ..PidGains::default()
             },
         );
-        let mut model = build(ModelKind::Full, &af, &paper_start());
+        let mut model = build(
+            ModelKind::Full,
+            &af,
+            &paper_start(),
+            &ModelOptions::default(),
+        );
         let drive = Drive::ClosedLoop {
             controller: &mut pid,
             reference: &reference,

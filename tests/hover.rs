@@ -11,7 +11,7 @@ mod common;
 use common::*;
 use quadsim::airframe::Airframe;
 use quadsim::input::InputSchedule;
-use quadsim::models::{build, ModelKind};
+use quadsim::models::{build, ModelKind, ModelOptions};
 use quadsim::sim::run;
 
 fn holds_hover(file: &str) {
@@ -20,7 +20,7 @@ fn holds_hover(file: &str) {
     let schedule = InputSchedule::new(&af, &[], options.dt_s).expect("no pulses");
     for kind in ModelKind::ALL {
         let start = paper_start();
-        let mut model = build(kind, &af, &start);
+        let mut model = build(kind, &af, &start, &ModelOptions::default());
         let t = run(model.as_mut(), &schedule, &options).expect("runs");
         let worst_pos = t
             .samples
@@ -81,8 +81,8 @@ fn step_n_is_n_steps_bit_for_bit_on_every_model() {
     }
     for af in [common::reference(), lagged] {
         for kind in quadsim::models::ModelKind::ALL {
-            let mut a = quadsim::models::build(kind, &af, &start);
-            let mut b = quadsim::models::build(kind, &af, &start);
+            let mut a = quadsim::models::build(kind, &af, &start, &Default::default());
+            let mut b = quadsim::models::build(kind, &af, &start, &Default::default());
             for round in 0..5 {
                 let t0 = round as f64 * 8.0 * dt;
                 for k in 0..8 {

@@ -11,7 +11,7 @@ use quadsim::control::{
 };
 use quadsim::frames::{idx, State, StateVector};
 use quadsim::input::{Channel, InputSchedule, Pulse};
-use quadsim::models::{build, linearize, MatrixA, ModelKind};
+use quadsim::models::{build, linearize, MatrixA, ModelKind, ModelOptions};
 use quadsim::scenario::{Overrides, Scenario};
 use quadsim::sim::{run_with, Drive, RunOptions, Trajectory};
 
@@ -104,7 +104,7 @@ fn lqr_run(
     let af = common::reference();
     let schedule = InputSchedule::new(&af, pulses, options.dt_s).expect("schedule");
     let mut lqr = LqrController::new(d.clone());
-    let mut model = build(kind, &af, start);
+    let mut model = build(kind, &af, start, &ModelOptions::default());
     let drive = Drive::ClosedLoop {
         controller: &mut lqr,
         reference,
@@ -250,7 +250,7 @@ fn pid_and_lqr_on_rapier_reject_the_paper_impulse_holding_position() {
     );
     let schedule = InputSchedule::new(&af, &impulse, options.dt_s).expect("schedule");
     let mut pid = quadsim::control::CascadedPid::new(&af, quadsim::control::PidGains::default());
-    let mut model = build(ModelKind::Rapier, &af, &start);
+    let mut model = build(ModelKind::Rapier, &af, &start, &ModelOptions::default());
     let pid_run = run_with(
         model.as_mut(),
         Drive::ClosedLoop {

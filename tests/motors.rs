@@ -7,7 +7,7 @@ use common::*;
 use nalgebra::Vector3;
 use quadsim::airframe::Airframe;
 use quadsim::models::{
-    build, build_in, linearize, linearize_with_motors, ModelKind, RapierOptions,
+    build, linearize, linearize_with_motors, ModelKind, ModelOptions, RapierOptions,
 };
 use quadsim::sim::Simulator;
 use quadsim::wind::{Gust, WindField};
@@ -52,7 +52,11 @@ fn a_motor_step_follows_the_first_order_lag_up_and_down() {
     let dt = 0.001;
     let up = |d: f64| [d, d0, d0, d0];
     for kind in ModelKind::ALL {
-        let mut sim = Simulator::new(build(kind, &af, &paper_start()), dt).expect("dt");
+        let mut sim = Simulator::new(
+            build(kind, &af, &paper_start(), &ModelOptions::default()),
+            dt,
+        )
+        .expect("dt");
         let speeds = sim.rotor_speeds_radps(&up(0.6)).expect("rotor speeds");
         // Hover trim solves the allocation matrix, so its four entries agree to rounding.
         assert!(
@@ -118,7 +122,16 @@ fn a_lagging_motor_delays_the_thrust_the_body_feels() {
     };
     let dt = 0.001;
     let climb = |af: &Airframe, steps: u64| {
-        let mut sim = Simulator::new(build(ModelKind::Full, af, &paper_start()), dt).expect("dt");
+        let mut sim = Simulator::new(
+            build(
+                ModelKind::Full,
+                af,
+                &paper_start(),
+                &ModelOptions::default(),
+            ),
+            dt,
+        )
+        .expect("dt");
         let mut w = Vec::new();
         for _ in 0..steps {
             sim.step(&[0.5; 4]).expect("step");
@@ -200,7 +213,11 @@ fn the_linear_model_with_motors_matches_full_for_a_small_step() {
     let af = with_motors(0.05, 0.05);
     let d = af.hover_trim()[0] + 1e-3;
     let climb = |kind| {
-        let mut sim = Simulator::new(build(kind, &af, &paper_start()), 0.001).expect("dt");
+        let mut sim = Simulator::new(
+            build(kind, &af, &paper_start(), &ModelOptions::default()),
+            0.001,
+        )
+        .expect("dt");
         for _ in 0..500 {
             sim.step(&[d; 4]).expect("step");
         }
@@ -239,7 +256,16 @@ fn rapier_and_full_agree_with_every_effect_on_to_first_order_in_dt() {
     assert!(af.has_motor_dynamics());
     let start = paper_start();
     let fly = |kind, dt: f64| {
-        let model = build_in(kind, &af, &start, RapierOptions::default(), Some(&wind));
+        let model = build(
+            kind,
+            &af,
+            &start,
+            &ModelOptions {
+                rapier: RapierOptions::default(),
+                wind: Some(&wind),
+                ..ModelOptions::default()
+            },
+        );
         let mut sim = Simulator::new(model, dt).expect("dt");
         for _ in 0..(2.0 / dt).round() as u64 {
             sim.step(&af.hover_trim()).expect("step");

@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use quadsim::airframe::{Airframe, Throttles};
 use quadsim::frames::State;
 use quadsim::input::{Channel, InputSchedule, Pulse};
-use quadsim::models::{build, build_with, GroundOptions, ModelKind, RapierOptions};
+use quadsim::models::{build, GroundOptions, ModelKind, ModelOptions, RapierOptions};
 use quadsim::sensors::{ImuNoise, PoseNoise, Reading, SensorOptions, Sensors};
 use quadsim::sim::{Drive, RunOptions, Runner, Sample, Simulator};
 
@@ -31,7 +31,7 @@ fn sensed(
         duration_s: seconds,
         sample_s: dt,
     };
-    let sim = Simulator::new(build(kind, af, start), dt).expect("dt");
+    let sim = Simulator::new(build(kind, af, start, &ModelOptions::default()), dt).expect("dt");
     let mut runner = Runner::new(sim, Drive::OpenLoop(&schedule), &options, None)
         .expect("run")
         .with_sensors(Sensors::new(sensors, dt).expect("sensors"), base);
@@ -114,13 +114,16 @@ fn the_accelerometer_of_a_vehicle_resting_on_the_ground_reads_g() {
     let af = reference();
     let dt = 0.001;
     let start = State::at_rest(Vector3::new(0.0, 0.0, 0.0505));
-    let model = build_with(
+    let model = build(
         ModelKind::Rapier,
         &af,
         &start,
-        RapierOptions {
-            ground: Some(GroundOptions::default()),
-            ..RapierOptions::default()
+        &ModelOptions {
+            rapier: RapierOptions {
+                ground: Some(GroundOptions::default()),
+                ..RapierOptions::default()
+            },
+            ..ModelOptions::default()
         },
     );
     let mut sim = Simulator::new(model, dt).expect("dt");

@@ -9,7 +9,7 @@ use common::*;
 use nalgebra::{Matrix3, Vector3};
 use quadsim::airframe::Airframe;
 use quadsim::frames::State;
-use quadsim::models::{build_with, ModelKind, RapierOptions};
+use quadsim::models::{build, ModelKind, ModelOptions, RapierOptions};
 
 struct Tumble {
     energy_drift: f64,
@@ -30,7 +30,15 @@ fn tumble_with(kind: ModelKind, dt: f64, rapier: RapierOptions) -> Tumble {
         rates_body_radps: w0,
         ..paper_start()
     };
-    let mut model = build_with(kind, &af, &start, rapier);
+    let mut model = build(
+        kind,
+        &af,
+        &start,
+        &ModelOptions {
+            rapier,
+            ..ModelOptions::default()
+        },
+    );
     let energy = |w: &Vector3<f64>| 0.5 * w.dot(&(inertia * w));
     let momentum = |s: &State| s.attitude.q_earth_body() * (inertia * s.rates_body_radps);
     let (e0, l0) = (energy(&w0), momentum(&start));

@@ -11,7 +11,7 @@ rear right, counter-clockwise seen from above.
 
 from __future__ import annotations
 
-from typing import Any, Dict, Optional, Sequence
+import typing as _typing
 
 from ._quadsim import (  # noqa: F401  (re-exported)
     Airframe,
@@ -66,8 +66,8 @@ class ScenarioResult(dict):
 
 def run_scenario(
     name_or_path: str,
-    models: Optional[Sequence[str]] = None,
-    **overrides: Any,
+    models: "_typing.Optional[_typing.Sequence[str]]" = None,
+    **overrides: "_typing.Any",
 ) -> ScenarioResult:
     """Runs a built-in scenario (by name) or a scenario file (by path).
 
@@ -79,12 +79,18 @@ def run_scenario(
     unknown = set(overrides) - known
     if unknown:
         raise TypeError(f"unknown override(s) {sorted(unknown)}; known: {sorted(known)}")
-    out: Dict[str, Dict[str, Any]] = _run_scenario(
+    out = _run_scenario(
         str(name_or_path), list(models) if models is not None else None, **overrides
     )
     return ScenarioResult(out)
 
 
-from . import gym as _gym  # noqa: E402  (registers the environments)
+from . import gym  # noqa: E402  (registers the environments)
 
-_gym.register_envs()
+gym.register_envs()
+__all__.append("gym")
+
+
+def __dir__():
+    """quadsim's own names only (PEP 562): what ``__all__`` lists, not the helpers it imports."""
+    return sorted(__all__)

@@ -13,7 +13,7 @@ use pyo3::types::PyDict;
 use quadsim::airframe::{Airframe, AirframeError, Throttles};
 use quadsim::control::{CascadedPid, Controller, Measurement, PidGains, Reference};
 use quadsim::frames::{EulerZyx, State, StateVector};
-use quadsim::models::{build_with, GroundOptions, Model, ModelKind, RapierOptions};
+use quadsim::models::{build, GroundOptions, Model, ModelKind, ModelOptions, RapierOptions};
 use quadsim::nalgebra::Vector3;
 use quadsim::scenario::{Overrides, Scenario, ScenarioError};
 use rayon::prelude::*;
@@ -305,7 +305,15 @@ impl PyModel {
             Some(s) => state_of(s.as_slice()?)?,
             None => default_state(),
         };
-        let model = build_with(kind, &airframe.inner, &start, options_for(kind, ground)?);
+        let model = build(
+            kind,
+            &airframe.inner,
+            &start,
+            &ModelOptions {
+                rapier: options_for(kind, ground)?,
+                ..ModelOptions::default()
+            },
+        );
         Ok(Self {
             model,
             kind,
@@ -440,7 +448,17 @@ impl PyBatchModel {
         let pool = pool_of(threads)?;
         let models = starts
             .iter()
-            .map(|s| build_with(kind, &airframe.inner, s, options))
+            .map(|s| {
+                build(
+                    kind,
+                    &airframe.inner,
+                    s,
+                    &ModelOptions {
+                        rapier: options,
+                        ..ModelOptions::default()
+                    },
+                )
+            })
             .collect();
         Ok(Self {
             models,

@@ -363,3 +363,12 @@ def test_the_docs_python_snippets_run(where, code, tmp_path):
 def test_the_docs_have_python_snippets():
     # The README's six-line example and docs/python.md's tour, at least.
     assert len(_python_snippets()) >= 2
+
+
+def test_dir_shows_quadsims_own_names_only():
+    names = dir(quadsim)
+    assert names == sorted(quadsim.__all__)
+    assert not {"Any", "Dict", "Optional", "Sequence", "annotations"} & set(names)
+    # Everything listed is there.
+    assert all(hasattr(quadsim, n) for n in quadsim.__all__)
+    assert {"Airframe", "Model", "BatchModel", "run_scenario", "gym"} <= set(names)

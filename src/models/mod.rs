@@ -190,40 +190,32 @@ impl FromStr for ModelKind {
     }
 }
 
-/// Builds a model of `kind` for `airframe`, starting from `initial` (open air, no extra
-/// forces).
-pub fn build(kind: ModelKind, airframe: &Airframe, initial: &State) -> Box<dyn Model> {
-    build_with(kind, airframe, initial, RapierOptions::default())
+/// What a model is built with besides its kind, airframe and start; the default is the
+/// paper's setting: open air, still, the rotor forces alone.
+#[derive(Debug, Clone, Default)]
+pub struct ModelOptions<'a> {
+    /// The rapier world: substeps, gyroscopic term, ground plane (rapier only; default
+    /// [`RapierOptions::default`]).
+    pub rapier: RapierOptions,
+    /// The optional forces of the list that `rapier` and `full` share, such as ground effect
+    /// (default none; the small-angle models keep the paper's rotor forces alone).
+    pub forces: ForceOptions,
+    /// Wind that `rapier` and `full` fly through (default none: still air; the paper's
+    /// small-angle models have no wind).
+    pub wind: Option<&'a WindField>,
 }
 
-/// As [`build`], with the rapier world's options (substeps, ground). The ground's
-/// `ground_effect` enters the force list of both `rapier` and `full`; the small-angle models
-/// keep the paper's rotor forces alone.
-pub fn build_with(
+/// Builds a model of `kind` for `airframe`, starting from `initial`, with `options`
+/// (`&ModelOptions::default()`: the paper's open air).
+pub fn build(
     kind: ModelKind,
     airframe: &Airframe,
     initial: &State,
-    rapier: RapierOptions,
+    options: &ModelOptions<'_>,
 ) -> Box<dyn Model> {
-    build_in(kind, airframe, initial, rapier, None)
-}
-
-/// As [`build_with`], in `wind` (which `rapier` and `full` fly through; the paper's small-angle
-/// models have no wind).
-pub fn build_in(
-    kind: ModelKind,
-    airframe: &Airframe,
-    initial: &State,
-    rapier: RapierOptions,
-    wind: Option<&WindField>,
-) -> Box<dyn Model> {
-    let mut forces = Forces::new(
-        airframe,
-        ForceOptions {
-            ground_effect: rapier.ground.is_some_and(|g| g.ground_effect),
-        },
-    );
-    if let Some(w) = wind {
+    let rapier = options.rapier;
+    let mut forces = Forces::new(airframe, options.forces);
+    if let Some(w) = options.wind {
         forces = forces.with_wind(w.clone());
     }
     // With motor lag the analytic models gain the rotor speeds as state (the linear model

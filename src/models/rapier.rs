@@ -47,9 +47,6 @@ pub struct GroundOptions {
     pub friction: f64,
     /// Restitution coefficient e in [0, 1] (default 0: no bounce).
     pub restitution: f64,
-    /// Cheeseman-Bennett ground effect on each rotor with a radius (default off). `models::build_with`
-    /// puts it in the force list of both rapier and full.
-    pub ground_effect: bool,
 }
 
 impl Default for GroundOptions {
@@ -57,7 +54,6 @@ impl Default for GroundOptions {
         Self {
             friction: 0.8,
             restitution: 0.0,
-            ground_effect: false,
         }
     }
 }
@@ -94,14 +90,9 @@ pub struct RapierModel {
 
 impl RapierModel {
     /// One dynamic body for `airframe`, centre of mass at `initial`'s position, under the
-    /// rotor forces (and ground effect when the options' ground asks for it).
+    /// rotor forces.
     pub fn new(airframe: &Airframe, initial: &State, options: RapierOptions) -> Self {
-        let forces = Forces::new(
-            airframe,
-            ForceOptions {
-                ground_effect: options.ground.is_some_and(|g| g.ground_effect),
-            },
-        );
+        let forces = Forces::new(airframe, ForceOptions::default());
         Self::with_forces(airframe, initial, options, forces)
     }
 

@@ -26,6 +26,7 @@ use super::pulses::{self, PulseSpec};
 use super::sensors::{self, SensorsSpec};
 use super::wind::{self, WindSpec};
 use crate::airframe::AirframeSource;
+use crate::forces::ForceOptions;
 use crate::frames::{EulerZyx, State};
 use crate::input::{InputError, Pulse};
 use crate::models::{GroundOptions, ModelKind};
@@ -159,6 +160,8 @@ pub struct Scenario {
     pub base_throttles: Option<[f64; 4]>,
     /// Ground plane for the rapier model.
     pub ground: Option<GroundOptions>,
+    /// Optional forces for rapier and full: ground effect (`[ground] ground_effect`).
+    pub forces: ForceOptions,
     /// Wind, for rapier and full.
     pub wind: Option<WindField>,
     /// Controller in the loop.
@@ -287,8 +290,10 @@ impl Scenario {
             ground: file.ground.map(|g| GroundOptions {
                 friction: g.friction,
                 restitution: g.restitution,
-                ground_effect: g.ground_effect,
             }),
+            forces: ForceOptions {
+                ground_effect: file.ground.is_some_and(|g| g.ground_effect),
+            },
             wind,
             controller,
             motors: file.motors,

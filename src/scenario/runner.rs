@@ -9,7 +9,7 @@ use crate::control::ReferenceSchedule;
 use crate::control::{CascadedPid, Controller, LqrController, LqrDesign};
 use crate::frames::State;
 use crate::input::InputSchedule;
-use crate::models::{build_in, CollisionGeometry, ModelKind, RapierOptions};
+use crate::models::{build, CollisionGeometry, ModelKind, ModelOptions, RapierOptions};
 use crate::report::{Comparison, Metrics, MetricsBuilder, Settling, Step};
 use crate::sensors::Sensors;
 use crate::sim::{
@@ -71,7 +71,7 @@ impl Scenario {
             .iter()
             .map(|w| format!("airframe {}: {w}", label.display()))
             .collect();
-        if self.ground.is_some_and(|g| g.ground_effect) {
+        if self.forces.ground_effect {
             if let Some((i, r)) = airframe
                 .rotors
                 .iter()
@@ -427,11 +427,15 @@ impl Prepared {
             .collect();
         let mut runners = Vec::new();
         for (kind, pid) in kinds.iter().zip(controllers.iter_mut()) {
-            let rapier = RapierOptions {
-                ground: sc.ground,
-                ..RapierOptions::default()
+            let options = ModelOptions {
+                rapier: RapierOptions {
+                    ground: sc.ground,
+                    ..RapierOptions::default()
+                },
+                forces: sc.forces,
+                wind: sc.wind.as_ref(),
             };
-            let model = build_in(*kind, &self.airframe, &sc.initial, rapier, sc.wind.as_ref());
+            let model = build(*kind, &self.airframe, &sc.initial, &options);
             let stop: Option<crate::sim::StopCondition<'_>> =
                 if sc.ground.is_some() && *kind != ModelKind::Rapier {
                     Some(&no_ground)

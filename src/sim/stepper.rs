@@ -10,13 +10,13 @@ use crate::models::{Contact, ContactStats, Model, ModelKind};
 /// ```
 /// use quadsim::airframe::Airframe;
 /// use quadsim::frames::State;
-/// use quadsim::models::{build, ModelKind};
+/// use quadsim::models::{build, ModelKind, ModelOptions};
 /// use quadsim::sim::Simulator;
 ///
 /// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/quadrotor.urdf");
 /// let af = Airframe::from_urdf(path)?;
 /// let start = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 10.0));
-/// let mut sim = Simulator::new(build(ModelKind::Full, &af, &start), 0.001)?;
+/// let mut sim = Simulator::new(build(ModelKind::Full, &af, &start, &ModelOptions::default()), 0.001)?;
 /// for _ in 0..1000 {
 ///     sim.step(&af.hover_trim())?;
 /// }

@@ -13,7 +13,7 @@
 use crate::airframe::{Airframe, AirframeError, Throttles};
 use crate::frames::{idx, State};
 use crate::models::{
-    build_with, CollisionGeometry, GroundOptions, Model, ModelKind, RapierOptions,
+    build, CollisionGeometry, GroundOptions, Model, ModelKind, ModelOptions, RapierOptions,
 };
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -269,7 +269,15 @@ impl HoverTask {
             ground: has_ground.then(GroundOptions::default),
             ..RapierOptions::default()
         };
-        let model = build_with(config.model, &config.airframe, &start, options);
+        let model = build(
+            config.model,
+            &config.airframe,
+            &start,
+            &ModelOptions {
+                rapier: options,
+                ..ModelOptions::default()
+            },
+        );
         let buffer_len = (config.ctrl_freq_hz / 2) as usize;
         Ok(Self {
             model,

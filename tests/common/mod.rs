@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 use quadsim::airframe::Airframe;
 use quadsim::frames::State;
 use quadsim::input::{Channel, InputSchedule, Pulse};
-use quadsim::models::{build, ModelKind};
+use quadsim::models::{build, ModelKind, ModelOptions};
 use quadsim::sim::{run, RunOptions, Trajectory};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -65,7 +65,7 @@ pub fn fly(
     options: &RunOptions,
 ) -> Trajectory {
     let schedule = InputSchedule::new(airframe, pulses, options.dt_s).expect("valid pulses");
-    let mut model = build(kind, airframe, &paper_start());
+    let mut model = build(kind, airframe, &paper_start(), &ModelOptions::default());
     run(model.as_mut(), &schedule, options).expect("run completes")
 }
 
