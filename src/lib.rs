@@ -38,6 +38,8 @@
 //! ```
 
 pub mod airframe;
+#[cfg(feature = "cli")]
+pub mod cli;
 pub mod control;
 pub mod forces;
 pub mod frames;

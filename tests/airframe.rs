@@ -268,6 +268,6 @@ fn rapier_body_carries_the_airframe_mass_properties() {
         // URDF primitives form one compound collider, so rapier solves their ground contacts
         // as one manifold.
         let expected = usize::from(!af.collision.is_empty());
-        assert_eq!(model.world().colliders.len(), expected, "{file} colliders");
+        assert_eq!(model.collider_count(), expected, "{file} colliders");
     }
 }

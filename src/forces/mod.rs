@@ -14,10 +14,8 @@ mod rotor;
 
 pub use body_drag::BodyDrag;
 pub use ground_effect::{ground_effect_factor, GroundEffect};
-pub use rotor::{
-    hub_inflow_mps, rotor_affine, rotor_loads, rotor_wrench, rotor_wrench_of, RotorLoad,
-    RotorThrust,
-};
+pub use rotor::{hub_inflow_mps, rotor_wrench, RotorLoad, RotorThrust};
+pub(crate) use rotor::{rotor_affine, rotor_wrench_of};
 
 use crate::airframe::{Airframe, Rotor, Throttles, N_ROTORS};
 use crate::wind::WindField;

@@ -16,7 +16,8 @@ mod motors;
 mod nonlinear;
 mod rapier;
 
-pub use analytic::{Analytic, Integrated, StepInput};
+pub use analytic::Analytic;
+pub(crate) use analytic::{Integrated, StepInput};
 pub use full::{BodyAccelerations, FullModel, FullVector};
 pub use geometry::CollisionGeometry;
 pub use linear::{

@@ -221,9 +221,10 @@ impl RapierModel {
         vec_from_rapier(self.world.bodies[self.body].local_center_of_mass())
     }
 
-    /// The rapier world, for inspection.
-    pub fn world(&self) -> &PhysicsWorld {
-        &self.world
+    /// How many colliders the world holds: one compound collider for the airframe's URDF
+    /// primitives (none without collision shapes), plus the ground plane when there is one.
+    pub fn collider_count(&self) -> usize {
+        self.world.colliders.len()
     }
 }
 

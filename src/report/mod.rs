@@ -25,7 +25,7 @@ pub use output::{OutputSet, ReportError};
 #[cfg(feature = "cli")]
 pub(crate) use plot::{padded_range, register_font, svg_to_png, FONT, SVG_FONTS};
 #[cfg(feature = "cli")]
-pub use plot::{png, svg, Figure, ReferencePoint, FIGURE_SIZE};
+pub use plot::{png, svg, Figure, FigureError, ReferencePoint, FIGURE_SIZE};
 #[cfg(feature = "cli")]
 pub use replay::{ReplayFrames, ReplayInfo, REPLAY_FPS};
 pub use summary::{

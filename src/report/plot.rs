@@ -439,8 +439,25 @@ fn draw_panel<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Why a figure could not be drawn or rasterised (plotters' or resvg's message).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct FigureError(String);
+
+impl From<String> for FigureError {
+    fn from(message: String) -> Self {
+        Self(message)
+    }
+}
+
+impl From<&str> for FigureError {
+    fn from(message: &str) -> Self {
+        Self(message.to_string())
+    }
+}
+
 /// The figure as SVG text.
-pub fn svg(fig: &Figure<'_>) -> Result<String, String> {
+pub fn svg(fig: &Figure<'_>) -> Result<String, FigureError> {
     register_font()?;
     let mut out = String::new();
     {
@@ -466,8 +483,8 @@ fn fonts() -> Arc<resvg::usvg::fontdb::Database> {
 }
 
 /// The figure as PNG bytes: the SVG, rasterised anti-aliased.
-pub fn png(fig: &Figure<'_>) -> Result<Vec<u8>, String> {
-    svg_to_png(&svg(fig)?, FIGURE_SIZE)
+pub fn png(fig: &Figure<'_>) -> Result<Vec<u8>, FigureError> {
+    Ok(svg_to_png(&svg(fig)?, FIGURE_SIZE)?)
 }
 
 /// An SVG of `size` pixels rasterised anti-aliased with the embedded font.

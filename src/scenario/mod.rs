@@ -3,7 +3,9 @@
 //!
 //! One file per table of the format, each with its spec, its conversion to runtime types and
 //! its checks: `controller`, `wind`, `sensors`, `motors`, `pulses`; `file` holds the scenario
-//! itself and `error` its errors.
+//! itself and `error` its errors. The tables' own types (`ScenarioFile`, `ControllerSpec`,
+//! ...) stay inside: what the library hands out is the checked [`Scenario`], built from a file
+//! or a built-in by name.
 
 mod builtin;
 mod controller;
@@ -17,14 +19,8 @@ mod sensors;
 mod wind;
 
 pub use builtin::BUILTIN_SCENARIOS;
-pub use controller::{
-    ControllerChoice, ControllerKind, ControllerPlan, ControllerSpec, LineSpec, LoopSpec, LqrSpec,
-    PathSpec, SetpointSpec, StateValues, STATE_NAMES,
-};
+pub use controller::{ControllerChoice, ControllerPlan, STATE_NAMES};
 pub use error::ScenarioError;
-pub use file::{AttitudeDeg, GroundSpec, Overrides, Scenario, ScenarioFile};
+pub use file::{Overrides, Scenario};
 pub use motors::MotorsSpec;
-pub use pulses::PulseSpec;
 pub use runner::{Hooks, ModelRun, Outcome, Prepared};
-pub use sensors::{ImuSpec, PoseSpec, SensorsSpec};
-pub use wind::{GustSpec, WindSpec};

@@ -3,6 +3,8 @@
 
 mod exec;
 mod file;
+#[cfg(feature = "cli")]
+mod outputs;
 mod params;
 #[cfg(feature = "cli")]
 mod plot;
@@ -18,12 +20,16 @@ pub use exec::{
 pub use file::{
     fingerprint, Distribution, Sweep, SweepError, SweepFile, Values, VarySpec, MAX_RUNS,
 };
+#[cfg(feature = "cli")]
+pub use outputs::{
+    identity, merge, replay_page, stage_whole, Destination, Merged, OutputError, Shard, REPLAY_RUNS,
+};
 pub use params::Parameter;
 #[cfg(feature = "cli")]
 pub use plot::{bands_png, bands_svg, histograms_png, histograms_svg, BANDS_SIZE, HISTOGRAM_SIZE};
 pub use stats::{percentile, spearman, summary_markdown, wilson_95};
 #[cfg(feature = "cli")]
 pub use table::{
-    read_series_parquet, read_table_parquet, series_parquet, table_csv, table_parquet,
+    read_series_parquet, read_table_parquet, series_parquet, table_csv, table_parquet, TableError,
     TableIdentity, TrajectoryWriter,
 };

@@ -4,31 +4,38 @@
 use super::exec::{RunRecord, RunSeries, METRIC_NAMES};
 use super::stats::percentile;
 use crate::models::ModelKind;
-use crate::report::{padded_range, register_font, svg_to_png, FONT, SVG_FONTS};
+use crate::report::{padded_range, register_font, svg_to_png, FigureError, FONT, SVG_FONTS};
 use crate::text::escape_controls;
 use plotters::prelude::*;
 
 /// A tick label: three decimals for ordinary magnitudes, else exponent notation (so that a
-/// band of 1e-9 deg is not labelled "0.0" throughout). Below 1e-12 it is zero: a tick that
-/// should sit at 0 lands there only to rounding (-5.6e-17), and a panel whose data spans
-/// less than 1e-9 is drawn flat, ±0.5, so no real tick is that small.
+/// band of 1e-12 deg is not labelled "0.0" throughout).
 fn tick(v: f64) -> String {
-    if v.abs() < 1e-12 || (1e-2..1e4).contains(&v.abs()) {
-        let v = if v.abs() < 1e-12 { 0.0 } else { v };
+    if v == 0.0 || (1e-2..1e4).contains(&v.abs()) {
         format!("{v:.3}")
     } else {
         format!("{v:.1e}")
     }
 }
 
-/// Size of the histogram figure, pixels.
+/// A band panel's tick label: as [`tick`], but below 1e-12 it is zero. A tick that should sit
+/// at 0 lands there only to rounding (-5.6e-17), and a band panel whose data spans less than
+/// 1e-9 is drawn flat, ±0.5 ([`padded_range`]), so no real tick of one is that small.
+fn band_tick(v: f64) -> String {
+    tick(if v.abs() < 1e-12 { 0.0 } else { v })
+}
+
 pub const HISTOGRAM_SIZE: (u32, u32) = (1400, 1100);
 const BINS: usize = 30;
 const OK: RGBColor = RGBColor(70, 120, 180);
 const FAILED: RGBColor = RGBColor(210, 40, 40);
 
 /// The histograms of `model`'s rows as SVG text.
-pub fn histograms_svg(title: &str, model: ModelKind, rows: &[RunRecord]) -> Result<String, String> {
+pub fn histograms_svg(
+    title: &str,
+    model: ModelKind,
+    rows: &[RunRecord],
+) -> Result<String, FigureError> {
     register_font()?;
     let mine: Vec<&RunRecord> = rows.iter().filter(|r| r.model == model).collect();
     let metrics: Vec<(usize, &str)> = METRIC_NAMES
@@ -124,8 +131,8 @@ pub fn histograms_svg(title: &str, model: ModelKind, rows: &[RunRecord]) -> Resu
 }
 
 /// The same as PNG.
-pub fn histograms_png(svg: &str) -> Result<Vec<u8>, String> {
-    svg_to_png(svg, HISTOGRAM_SIZE)
+pub fn histograms_png(svg: &str) -> Result<Vec<u8>, FigureError> {
+    Ok(svg_to_png(svg, HISTOGRAM_SIZE)?)
 }
 
 /// Size of the percentile-band figure, pixels.
@@ -140,7 +147,7 @@ pub fn bands_svg(
     model: ModelKind,
     series: &[RunSeries],
     failed: &std::collections::HashSet<u64>,
-) -> Result<String, String> {
+) -> Result<String, FigureError> {
     register_font()?;
     let panels_info = [
         "roll (deg)",
@@ -205,7 +212,7 @@ pub fn bands_svg(
                 .x_desc("t (s)")
                 .x_labels(6)
                 .y_labels(6)
-                .y_label_formatter(&|v| tick(*v))
+                .y_label_formatter(&|v| band_tick(*v))
                 .label_style((FONT, 13))
                 .draw()
                 .map_err(|e| e.to_string())?;
@@ -248,6 +255,6 @@ pub fn bands_svg(
 }
 
 /// The bands as PNG.
-pub fn bands_png(svg: &str) -> Result<Vec<u8>, String> {
-    svg_to_png(svg, BANDS_SIZE)
+pub fn bands_png(svg: &str) -> Result<Vec<u8>, FigureError> {
+    Ok(svg_to_png(svg, BANDS_SIZE)?)
 }

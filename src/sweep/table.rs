@@ -2,6 +2,24 @@
 //! shard's identity in its key-value metadata, which `sweep merge` reads back exactly.
 
 use super::exec::{RunMetrics, RunRecord, RunSamples, RunSeries, METRIC_NAMES};
+
+/// Why a run table or series could not be written or read back (Parquet's, Arrow's or the
+/// CSV writer's message, or what in the file is not what a sweep writes).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct TableError(String);
+
+impl From<String> for TableError {
+    fn from(message: String) -> Self {
+        Self(message)
+    }
+}
+
+impl From<&str> for TableError {
+    fn from(message: &str) -> Self {
+        Self(message.to_string())
+    }
+}
 use crate::models::ModelKind;
 use crate::text::format_number;
 use arrow_array::{
@@ -35,7 +53,7 @@ pub struct TableIdentity {
 
 /// The run table as CSV: `run, model, seed, <parameters>, failed, reason, <metrics>`; numbers
 /// are the shortest decimals that read back exactly, a metric that does not apply is empty.
-pub fn table_csv(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>, String> {
+pub fn table_csv(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>, TableError> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let mut header = vec!["run".to_string(), "model".into(), "seed".into()];
     header.extend(identity.parameters.iter().cloned());
@@ -61,7 +79,7 @@ pub fn table_csv(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>
         rec.extend(r.metrics.values().iter().map(|x| cell(*x)));
         w.write_record(&rec).map_err(|e| e.to_string())?;
     }
-    w.into_inner().map_err(|e| e.to_string())
+    Ok(w.into_inner().map_err(|e| e.to_string())?)
 }
 
 fn schema(identity: &TableIdentity) -> Schema {
@@ -87,7 +105,7 @@ fn schema(identity: &TableIdentity) -> Schema {
 }
 
 /// The run table as Parquet (snappy), with the identity in the key-value metadata.
-pub fn table_parquet(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>, String> {
+pub fn table_parquet(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>, TableError> {
     let schema = Arc::new(schema(identity));
     let mut columns: Vec<ArrayRef> = vec![
         Arc::new(UInt64Array::from_iter_values(rows.iter().map(|r| r.run))),
@@ -141,7 +159,7 @@ pub fn table_parquet(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec
 /// Reads a run table written by [`table_parquet`] from `path`: its identity and rows.
 pub fn read_table_parquet(
     path: &std::path::Path,
-) -> Result<(TableIdentity, Vec<RunRecord>), String> {
+) -> Result<(TableIdentity, Vec<RunRecord>), TableError> {
     let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
     let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| e.to_string())?;
     let meta = builder
@@ -249,7 +267,7 @@ pub struct TrajectoryWriter {
 
 impl TrajectoryWriter {
     /// A writer into a new temporary file of `dir`.
-    pub fn new(dir: &std::path::Path) -> Result<Self, String> {
+    pub fn new(dir: &std::path::Path) -> Result<Self, TableError> {
         let file = crate::report::output_file_builder()
             .prefix(".quadsim-")
             .suffix(".trajectories.tmp")
@@ -272,7 +290,7 @@ impl TrajectoryWriter {
     }
 
     /// Appends these runs' samples.
-    pub fn write(&mut self, runs: &[RunSamples]) -> Result<(), String> {
+    pub fn write(&mut self, runs: &[RunSamples]) -> Result<(), TableError> {
         let mut run = Vec::new();
         let mut model = Vec::new();
         let mut cols: Vec<Vec<f64>> = vec![Vec::new(); crate::report::CSV_HEADER.len() - 1];
@@ -301,18 +319,18 @@ impl TrajectoryWriter {
         );
         let batch =
             RecordBatch::try_new(self.schema.clone(), columns).map_err(|e| e.to_string())?;
-        self.writer.write(&batch).map_err(|e| e.to_string())
+        Ok(self.writer.write(&batch).map_err(|e| e.to_string())?)
     }
 
     /// Closes the file, ready to stage in an [`OutputSet`](crate::report::OutputSet).
-    pub fn finish(self) -> Result<tempfile::NamedTempFile, String> {
-        self.writer.into_inner().map_err(|e| e.to_string())
+    pub fn finish(self) -> Result<tempfile::NamedTempFile, TableError> {
+        Ok(self.writer.into_inner().map_err(|e| e.to_string())?)
     }
 }
 
 /// The band series of a sweep's runs (see [`crate::sweep::RunSeries`]) as Parquet, long
 /// format: `run, t, roll_deg, pitch_deg, yaw_deg, z_m, x_m, y_m`.
-pub fn series_parquet(series: &[RunSeries]) -> Result<Vec<u8>, String> {
+pub fn series_parquet(series: &[RunSeries]) -> Result<Vec<u8>, TableError> {
     let names = ["roll_deg", "pitch_deg", "yaw_deg", "z_m", "x_m", "y_m"];
     let mut fields = vec![
         Field::new("run", DataType::UInt64, false),
@@ -352,7 +370,7 @@ pub fn series_parquet(series: &[RunSeries]) -> Result<Vec<u8>, String> {
 }
 
 /// Reads what [`series_parquet`] wrote.
-pub fn read_series_parquet(path: &std::path::Path) -> Result<Vec<RunSeries>, String> {
+pub fn read_series_parquet(path: &std::path::Path) -> Result<Vec<RunSeries>, TableError> {
     let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
     let reader = ParquetRecordBatchReaderBuilder::try_new(file)
         .map_err(|e| e.to_string())?

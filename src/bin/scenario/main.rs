@@ -19,7 +19,6 @@ use quadsim::sim::{Decimated, RunError, Sample, SampleSink, Trajectory};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// Run quadrotor scenarios on the rapier, full, nonlinear and linear models and write, per
@@ -112,21 +111,14 @@ Numbers are the shortest decimals that read back exactly.
 Exit status: 0 on success, 1 on an error (nothing of that scenario is written), 130 on
 Ctrl-C (the files of the interrupted scenario are left as they were).";
 
-/// Set by the Ctrl-C handler.
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
 fn main() -> ExitCode {
-    match run() {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(err) => {
-            if INTERRUPTED.load(Ordering::Relaxed) {
-                eprintln!("interrupted: the interrupted scenario's files were left as they were");
-                return ExitCode::from(130);
-            }
-            eprintln!("error: {err:#}");
-            ExitCode::FAILURE
+    quadsim::cli::exit_code(run().map_err(|e| {
+        if quadsim::cli::interrupted() {
+            anyhow::anyhow!("the interrupted scenario's files were left as they were")
+        } else {
+            e
         }
-    }
+    }))
 }
 
 /// Checked configuration: every scenario loaded, overridden, checked against its airframe.
@@ -286,8 +278,7 @@ fn run() -> Result<()> {
         return Ok(());
     }
     let hi = HiArgs::from_low(low)?;
-    ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed))
-        .context("cannot install the Ctrl-C handler")?;
+    quadsim::cli::catch_interrupts()?;
     for p in &hi.prepared {
         run_one(p, &hi)?;
     }
@@ -309,7 +300,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
     let outcome = p.run(
         &mut sink,
         Hooks {
-            cancel: Some(&INTERRUPTED),
+            cancel: Some(&quadsim::cli::INTERRUPTED),
             progress: Some(&mut on_progress),
         },
     );
@@ -368,8 +359,8 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
         path: hi.out.join(name),
         message,
     };
-    let svg = report::svg(&figure).map_err(|m| plot_error(&names[1], m))?;
-    let png = report::png(&figure).map_err(|m| plot_error(&names[2], m))?;
+    let svg = report::svg(&figure).map_err(|m| plot_error(&names[1], m.to_string()))?;
+    let png = report::png(&figure).map_err(|m| plot_error(&names[2], m.to_string()))?;
     let info = RunInfo {
         name: &sc.name,
         description: &sc.description,
