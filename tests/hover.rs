@@ -95,3 +95,27 @@ fn step_n_is_n_steps_bit_for_bit_on_every_model() {
         }
     }
 }
+
+#[test]
+fn the_simulators_step_changes_only_before_an_episodes_first_step() {
+    // The clock is steps × dt: a new dt is accepted at the start (and after a reset), refused
+    // within an episode, where it would make t wrong by (dt' - dt) × steps.
+    use quadsim::sim::{RunError, Simulator};
+    let af = reference();
+    let start = paper_start();
+    let model = build(ModelKind::Full, &af, &start, &ModelOptions::default());
+    let mut sim = Simulator::new(model, 0.001).expect("dt");
+    sim.set_dt_s(0.002).expect("before the first step");
+    sim.step(&af.hover_trim()).expect("step");
+    assert_eq!(sim.t_s(), 0.002);
+    sim.set_dt_s(0.002).expect("the same dt is fine");
+    assert!(matches!(
+        sim.set_dt_s(0.001),
+        Err(RunError::StepChanged { .. })
+    ));
+    assert!(matches!(sim.set_dt_s(f64::NAN), Err(RunError::BadStep(_))));
+    sim.reset(&start);
+    sim.set_dt_s(0.0005).expect("after a reset");
+    sim.step(&af.hover_trim()).expect("step");
+    assert_eq!(sim.t_s(), 0.0005);
+}

@@ -3,7 +3,9 @@
 //! step, and N of them in parallel with auto-reset. The task itself (actions, observation,
 //! reward, termination) lives and is tested in the core library.
 
-use crate::{airframe_err, kind_of, pool_of, PyAirframe, StepError};
+use crate::airframe::PyAirframe;
+use crate::errors::{airframe_err, StepError};
+use crate::model::{kind_of, pool_of};
 use numpy::{
     IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
     PyUntypedArrayMethods, ToPyArray,

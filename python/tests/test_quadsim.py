@@ -240,6 +240,7 @@ def test_bad_arrays_and_values_raise_clear_errors(reference):
         (lambda: m.step(np.array([0.4, 0.4, 1.5, 0.4]), 0.001), quadsim.StepError, r"\[0, 1\]"),
         (lambda: m.step(np.full(4, 0.4), float("nan")), quadsim.StepError, "dt"),
         (lambda: m.step(np.full(4, 0.4), -1.0), quadsim.StepError, "dt"),
+        (lambda: (m.reset(np.r_[0, 0, 10, np.zeros(9)]), m.step(np.full(4, 0.4), 0.001), m.step(np.full(4, 0.4), 0.002)), quadsim.StepError, "dt changed"),
         (lambda: m.step(np.full(4, 1, dtype=np.int64), 0.001), TypeError, None),
         (lambda: m.reset(np.zeros(11)), ValueError, "12 entries"),
         (lambda: m.reset(np.full(12, np.inf)), ValueError, "finite"),

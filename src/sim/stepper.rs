@@ -56,6 +56,22 @@ impl<M: Model + ?Sized> Simulator<M> {
         self.was_in_contact = contact.is_some_and(|c| c.in_contact);
     }
 
+    /// Changes the step to `dt_s` (finite, > 0) before the first step after a start or a
+    /// reset; refused after it, since the clock counts steps of one `dt_s`.
+    pub fn set_dt_s(&mut self, dt_s: f64) -> Result<(), RunError> {
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            return Err(RunError::BadStep(dt_s));
+        }
+        if self.k > 0 && dt_s != self.dt_s {
+            return Err(RunError::StepChanged {
+                from_s: self.dt_s,
+                to_s: dt_s,
+            });
+        }
+        self.dt_s = dt_s;
+        Ok(())
+    }
+
     /// Starts again from `state` at t = 0.
     pub fn reset(&mut self, state: &State) {
         self.model.reset(state);

@@ -37,6 +37,8 @@ impl Default for RunOptions {
 pub enum RunError {
     #[error("dt_s must be a finite number > 0, got {}", num(*.0))]
     BadStep(f64),
+    #[error("dt changed from {} s to {} s within a run: the clock counts steps of one dt; reset to start again with another", num(*.from_s), num(*.to_s))]
+    StepChanged { from_s: f64, to_s: f64 },
     #[error("duration_s must be a finite number >= 0, got {}", num(*.0))]
     BadDuration(f64),
     #[error("sample_s = {} s is not a whole multiple (>= 1) of dt_s = {} s{hint}", num(*.sample_s), num(*.dt_s))]

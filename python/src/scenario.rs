@@ -1,0 +1,68 @@
+//! `quadsim.run_scenario`: a built-in or file scenario, its CSV columns as numpy arrays.
+
+use crate::errors::scenario_err;
+use crate::model::kind_of;
+use numpy::PyArray1;
+use pyo3::exceptions::PyFileNotFoundError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use quadsim::scenario::{Overrides, Scenario};
+use std::path::PathBuf;
+
+/// Runs a scenario (a built-in name or a path) and returns, per model, its CSV columns as
+/// numpy arrays (`t`, `x`, ..., `delta4`, and the optional columns).
+#[pyfunction]
+#[pyo3(signature = (name_or_path, models=None, dt_s=None, duration_s=None, sample_s=None, airframe=None))]
+pub(crate) fn run_scenario<'py>(
+    py: Python<'py>,
+    name_or_path: &str,
+    models: Option<Vec<String>>,
+    dt_s: Option<f64>,
+    duration_s: Option<f64>,
+    sample_s: Option<f64>,
+    airframe: Option<PathBuf>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let models = models
+        .map(|m| m.iter().map(|k| kind_of(k)).collect::<PyResult<Vec<_>>>())
+        .transpose()?;
+    let overrides = Overrides {
+        models,
+        airframe,
+        dt_s,
+        duration_s,
+        sample_s,
+        ..Overrides::default()
+    };
+    let scenario = match Scenario::builtin(name_or_path, &overrides) {
+        Some(s) => s,
+        None => {
+            let path = PathBuf::from(name_or_path);
+            if !path.exists() {
+                return Err(PyFileNotFoundError::new_err(format!(
+                    "no built-in scenario or file named '{name_or_path}'; built-in: {}",
+                    Scenario::builtin_names().join(", ")
+                )));
+            }
+            Scenario::load_with(&path, &overrides)
+        }
+    }
+    .map_err(scenario_err)?;
+    let outcome = py.detach(|| scenario.simulate()).map_err(scenario_err)?;
+    let columns = outcome.csv_columns();
+    let header = columns.header();
+    let out = PyDict::new(py);
+    for t in &outcome.trajectories {
+        let mut cols: Vec<Vec<f64>> = vec![Vec::new(); header.len() - 1];
+        for s in &t.samples {
+            for (c, v) in cols.iter_mut().zip(columns.values(s)) {
+                c.push(v);
+            }
+        }
+        let d = PyDict::new(py);
+        for (name, c) in header[1..].iter().zip(cols) {
+            d.set_item(*name, PyArray1::from_vec(py, c))?;
+        }
+        out.set_item(t.model.name(), d)?;
+    }
+    Ok(out)
+}
