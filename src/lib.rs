@@ -46,6 +46,7 @@ pub mod frames;
 pub mod input;
 pub mod integrate;
 pub mod models;
+pub mod prelude;
 pub mod report;
 pub mod scenario;
 pub mod sensors;

@@ -44,7 +44,7 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send + Sync {
     }
     /// The model's vector for a state.
     fn vector_of(&self, state: &State) -> Self::Vector;
-    /// The state for a model vector (yaw may be wrapped; [`Integrated`] unwraps it).
+    /// The state for a model vector (yaw may be wrapped; `Integrated` unwraps it).
     fn to_state(&self, x: &Self::Vector) -> State;
     /// What an accelerometer at the centre of mass reads at `x` under `input`: the
     /// acceleration less gravity, body axes, m/s² (`+g` up at hover, 0 in free fall).
@@ -58,7 +58,7 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send + Sync {
     /// `full` and `nonlinear` fill in the rotors' steady speeds here, once per step, instead of
     /// each of RK4's four stages taking the same square roots (the values are the same), and
     /// `full` its affine force map. What it adds may depend on the throttles only, not on the
-    /// wind or the time: [`Integrated`] keeps it while the throttles stay the same.
+    /// wind or the time: `Integrated` keeps it while the throttles stay the same.
     #[inline]
     fn held(&self, input: StepInput) -> StepInput {
         input

@@ -2,7 +2,7 @@
 //!
 //! Every model takes the four throttles, held constant over a step, and reports the same
 //! [`State`]. The analytic models are [`OdeSystem`](crate::integrate::OdeSystem)s stepped by
-//! RK4 through [`Integrated`]; the rapier model steps its own physics world. `rapier` and
+//! RK4 through `Integrated`; the rapier model steps its own physics world. `rapier` and
 //! `full` take their forces from one [`Forces`] list; the linear model's `A` and `B` are the
 //! Jacobian of `full` ([`linearize`]). A new model implements [`Model`] and gets a
 //! [`ModelKind`].

@@ -213,12 +213,13 @@ impl Overrides {
 
 impl Scenario {
     /// Reads and checks a scenario file.
-    pub fn load(path: &Path) -> Result<Self, ScenarioError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
         Self::load_with(path, &Overrides::default())
     }
 
     /// Reads a scenario file, applies `overrides`, and checks the result.
-    pub fn load_with(path: &Path, overrides: &Overrides) -> Result<Self, ScenarioError> {
+    pub fn load_with(path: impl AsRef<Path>, overrides: &Overrides) -> Result<Self, ScenarioError> {
+        let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Io {
             path: path.to_path_buf(),
             error,
@@ -227,8 +228,8 @@ impl Scenario {
     }
 
     /// Parses scenario text; `path` names the file in errors and anchors the airframe path.
-    pub fn parse(text: &str, path: &Path) -> Result<Self, ScenarioError> {
-        Self::parse_with(text, path, &Overrides::default(), false)
+    pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
+        Self::parse_with(text, path.as_ref(), &Overrides::default(), false)
     }
 
     /// Parses scenario text, applies `overrides`, and checks the result. `builtin` scenarios

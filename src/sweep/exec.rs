@@ -216,16 +216,11 @@ pub fn base_scenario(sweep: &Sweep) -> Result<Scenario, ScenarioError> {
         return s;
     }
     let dir = sweep.source.parent().unwrap_or(Path::new("."));
-    Scenario::load_with(&dir.join(&sweep.scenario), &overrides)
+    Scenario::load_with(dir.join(&sweep.scenario), &overrides)
 }
 
 /// Runs run `i` of `sweep` on `base`: every model's row (one failed row per model when the
-/// run cannot start).
-pub fn run_one(sweep: &Sweep, base: &Scenario, i: u64) -> Vec<RunRecord> {
-    run_one_keeping(sweep, base, i, false).0
-}
-
-/// As [`run_one`], also returning the run's samples when `keep` is set, and its band series.
+/// run cannot start), the run's samples when `keep` is set, and its band series.
 pub fn run_one_keeping(
     sweep: &Sweep,
     base: &Scenario,
@@ -272,7 +267,7 @@ fn run_inner(
     };
     let params = match sweep.draw(i) {
         Ok(p) => p,
-        Err(why) => return failed_rows(vec![f64::NAN; sweep.vary.len()], why),
+        Err(why) => return failed_rows(vec![f64::NAN; sweep.vary.len()], why.to_string()),
     };
     let mut scenario = base.clone();
     let mut airframe = match scenario.airframe.load() {

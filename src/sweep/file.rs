@@ -1,6 +1,6 @@
 //! The sweep file (TOML) and its checks; the draws of each run from (seed, run index).
 
-use super::params::Parameter;
+use super::params::{Parameter, ParameterError};
 use crate::models::ModelKind;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -122,7 +122,8 @@ pub fn fingerprint(bytes: &[u8]) -> String {
 
 impl Sweep {
     /// Reads and checks the sweep file at `path`.
-    pub fn load(path: &Path) -> Result<Self, SweepError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, SweepError> {
+        let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|error| SweepError::Io {
             path: path.to_path_buf(),
             error,
@@ -240,7 +241,7 @@ impl Sweep {
     /// The parameter values of run `i`, in file order: a function of (seed, i) alone (a ChaCha8
     /// stream keyed by the seed, the run index its stream number), so the same whatever the
     /// thread count, order or sharding. `Err` when a truncated normal finds no value.
-    pub fn draw(&self, i: u64) -> Result<Vec<f64>, String> {
+    pub fn draw(&self, i: u64) -> Result<Vec<f64>, ParameterError> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         rng.set_stream(i);
         self.vary
@@ -251,7 +252,9 @@ impl Sweep {
                     Ok(values[((i / stride) % n) as usize])
                 }
                 Values::Drawn(d) => draw_one(d, &mut rng).ok_or_else(|| {
-                    format!("{name}: no draw inside [min, max] after {MAX_REJECTIONS} tries")
+                    ParameterError(format!(
+                        "{name}: no draw inside [min, max] after {MAX_REJECTIONS} tries"
+                    ))
                 }),
             })
             .collect()

@@ -13,23 +13,13 @@ mod stats;
 mod table;
 
 pub use exec::{
-    base_scenario, failure_kind, run_all, run_chunked, run_one, run_one_keeping, Execution,
-    Progress, RunMetrics, RunRecord, RunSamples, RunSeries, BAND_POINTS, CHUNK_RUNS, FLIP_DEG,
-    LOST_M, METRIC_NAMES,
+    base_scenario, failure_kind, run_all, run_chunked, Execution, Progress, RunMetrics, RunRecord,
+    RunSamples, RunSeries, CHUNK_RUNS, FLIP_DEG, LOST_M, METRIC_NAMES,
 };
-pub use file::{
-    fingerprint, Distribution, Sweep, SweepError, SweepFile, Values, VarySpec, MAX_RUNS,
-};
+pub use file::{Distribution, Sweep, SweepError, Values, MAX_RUNS};
 #[cfg(feature = "cli")]
-pub use outputs::{
-    identity, merge, replay_page, stage_whole, Destination, Merged, OutputError, Shard, REPLAY_RUNS,
-};
-pub use params::Parameter;
+pub use outputs::{identity, merge, replay_page, Destination, Merged, OutputError, Shard};
+pub use params::{Parameter, ParameterError};
+pub use stats::{summary_markdown, wilson_95};
 #[cfg(feature = "cli")]
-pub use plot::{bands_png, bands_svg, histograms_png, histograms_svg, BANDS_SIZE, HISTOGRAM_SIZE};
-pub use stats::{percentile, spearman, summary_markdown, wilson_95};
-#[cfg(feature = "cli")]
-pub use table::{
-    read_series_parquet, read_table_parquet, series_parquet, table_csv, table_parquet, TableError,
-    TableIdentity, TrajectoryWriter,
-};
+pub use table::{read_table_parquet, TableError, TableIdentity, TrajectoryWriter};

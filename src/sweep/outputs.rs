@@ -217,7 +217,7 @@ impl Destination {
     }
 
     /// Stages a finished run's files: a shard's table, its sweep file (`text`, for the
-    /// merge's summary) and band series; or the whole sweep's files ([`stage_whole`]).
+    /// merge's summary) and band series; or the whole sweep's files (`stage_whole`).
     pub fn stage_finished(
         &self,
         set: &mut OutputSet,
@@ -399,7 +399,7 @@ pub fn merge(dirs: &[PathBuf], set: &mut OutputSet) -> Result<Merged, OutputErro
 /// At most this many runs are overlaid in the replay.
 pub const REPLAY_RUNS: u64 = 50;
 
-/// The replay page of the sweep's first [`REPLAY_RUNS`] runs: each run again (a run is a
+/// The replay page of the sweep's first `REPLAY_RUNS` (50) runs: each run again (a run is a
 /// function of its index, so these are the same runs), its first model's samples as one
 /// vehicle; failed runs in red.
 pub fn replay_page(

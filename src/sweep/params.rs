@@ -4,6 +4,24 @@ use crate::airframe::Airframe;
 use crate::control::PidGains;
 use crate::scenario::{ControllerChoice, Scenario};
 
+/// Why a run's parameters could not be drawn or applied; the run is then a failed run with
+/// this reason.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct ParameterError(pub(crate) String);
+
+impl From<String> for ParameterError {
+    fn from(message: String) -> Self {
+        Self(message)
+    }
+}
+
+impl From<&str> for ParameterError {
+    fn from(message: &str) -> Self {
+        Self(message.to_string())
+    }
+}
+
 /// A quantity of a run that a sweep sets.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Parameter {
@@ -200,7 +218,11 @@ impl Parameter {
     }
 
     /// Sets this parameter to `value` on `scenario`; an error names what the scenario lacks.
-    pub fn apply_to_scenario(&self, scenario: &mut Scenario, value: f64) -> Result<(), String> {
+    pub fn apply_to_scenario(
+        &self,
+        scenario: &mut Scenario,
+        value: f64,
+    ) -> Result<(), ParameterError> {
         let s = &mut scenario.initial;
         match *self {
             Self::InitialPosition(a) => s.position_earth_m[a] = value,
@@ -223,7 +245,8 @@ impl Parameter {
                 let ControllerChoice::Pid(g) = &mut plan.choice else {
                     return Err(format!(
                         "controller.pid.{key}: the scenario's controller is not the cascaded PID"
-                    ));
+                    )
+                    .into());
                 };
                 if let Some(v) = pid_gain(g, key) {
                     *v = value;
@@ -238,7 +261,7 @@ impl Parameter {
                     && value.fract() == 0.0
                     && value < 2f64.powi(53))
                 {
-                    return Err(format!("a seed must be a whole number >= 0, got {value}"));
+                    return Err(format!("a seed must be a whole number >= 0, got {value}").into());
                 }
                 let seed = value as u64;
                 if *self == Self::SensorSeed {

@@ -156,7 +156,7 @@ pub fn table_parquet(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec
     Ok(buf)
 }
 
-/// Reads a run table written by [`table_parquet`] from `path`: its identity and rows.
+/// Reads a run table written by `table_parquet` (a sweep's or a shard's) from `path`: its identity and rows.
 pub fn read_table_parquet(
     path: &std::path::Path,
 ) -> Result<(TableIdentity, Vec<RunRecord>), TableError> {

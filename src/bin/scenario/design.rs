@@ -56,7 +56,7 @@ fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrWeights, f64)> {
     if let Some(word) = &args.scenario {
         let sc = match Scenario::builtin(word, &Overrides::default()) {
             Some(s) => s?,
-            None => Scenario::load(word.as_ref())?,
+            None => Scenario::load(word)?,
         };
         let Some(plan) = &sc.controller else {
             bail!("{word}: has no [controller]; give one with kind = \"lqr\"");
