@@ -6,7 +6,7 @@
 //! [`linearize`]: every force of the exact model is in them. For the reference airframe they
 //! are eq 61 with the corrections of the model notes (`(ṗ,p) = 4 f_w l_y²/I_x`,
 //! `(q̇,q) = 4 f_w l_x²/I_y`, `(ẇ,w) = 4 f_w/m`, row q̇ of B `± f_tδ l_x/I_y`);
-//! `tests/linearization.rs` checks them against the hand-derived matrices.
+//! `tests/suite/linearization.rs` checks them against the hand-derived matrices.
 
 use super::{Analytic, FullModel, ModelKind, StepInput};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};

@@ -33,7 +33,7 @@ pub struct RapierOptions {
     /// the rate error, from holding the inflow-dependent forces over the step, is unchanged
     /// (docs/models.md, "rapier's substeps").
     pub substeps: usize,
-    /// Gyroscopic term `ω × Iω` (default on; off only to show its effect, as `tests/torque_free.rs` does).
+    /// Gyroscopic term `ω × Iω` (default on; off only to show its effect, as `tests/suite/torque_free.rs` does).
     pub gyroscopic: bool,
     /// A ground plane at z = 0 (default none: open air).
     pub ground: Option<GroundOptions>,

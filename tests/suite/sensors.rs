@@ -2,9 +2,7 @@
 //! random walk) and a motion-capture pose, delayed by whole steps, between model and
 //! controller.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::Vector3;
 use quadsim::airframe::{Airframe, Throttles};
 use quadsim::frames::State;

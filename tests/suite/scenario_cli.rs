@@ -2,9 +2,7 @@
 //! with the documented header and row count, figures and summaries are produced, and bad input
 //! gets a clear error, a non-zero exit status and no output file.
 
-mod common;
-
-use common::{files_in, read_csv, scenario_cmd, scratch, text};
+use crate::common::{files_in, read_csv, scenario_cmd, scratch, text};
 use quadsim::models::ModelKind;
 use quadsim::report;
 use quadsim::scenario::{Overrides, Scenario};
@@ -75,7 +73,7 @@ fn paper_scenarios_match_the_model_notes() {
             .expect("built-in")
             .expect("parses");
         assert_eq!((sc.run.duration_s, sc.run.dt_s), (20.0, 0.001), "{name}");
-        assert_eq!(sc.initial, common::paper_start(), "{name}");
+        assert_eq!(sc.initial, crate::common::paper_start(), "{name}");
         assert_eq!(sc.models, ModelKind::ALL.to_vec(), "{name}");
         assert_eq!(sc.pulses.len(), pulses.len(), "{name}");
         for (p, (channel, amp)) in sc.pulses.iter().zip(pulses) {
@@ -277,7 +275,7 @@ fn bad_input_fails_clearly_and_writes_nothing() {
                 "ground_effect_no_radius.toml",
                 &format!(
                     "airframe = \"{}\"\n[ground]\nground_effect = true\n",
-                    common::model_path("offset_body.urdf").display()
+                    crate::common::model_path("offset_body.urdf").display()
                 ),
             ),
             vec!["ground.ground_effect", "radius_m", "rotor 1"],

@@ -1,9 +1,7 @@
 //! Motor dynamics (issue 9): the rotor speeds as model state, `ω̇ = (ω_max √δ - ω)/τ`, in all
 //! four models, and the 16-state linear model.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::Vector3;
 use quadsim::airframe::Airframe;
 use quadsim::models::{

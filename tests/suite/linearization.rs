@@ -1,9 +1,7 @@
 //! The linear model: its `A` and `B` are the Jacobian of the exact model at hover, they hold the
 //! corrected entries of eq 61, and its pulse response equals the closed-form solution.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
 use quadsim::airframe::{Airframe, N_ROTORS};
 use quadsim::frames::idx;

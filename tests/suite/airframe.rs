@@ -2,9 +2,7 @@
 //! fixed-joint links merge by the parallel-axis theorem, the gym-pybullet-drones dialect maps
 //! as the notes say, and the rapier body carries the airframe's mass properties.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::{Matrix3, Vector3};
 use quadsim::airframe::{Airframe, Shape};
 use quadsim::models::{RapierModel, RapierOptions};

@@ -1,9 +1,7 @@
 //! Effects beyond the paper (issue 9): wind (steady and gusts) and body drag, through the one
 //! force list that rapier and full share.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::Vector3;
 use quadsim::airframe::Airframe;
 use quadsim::frames::State;

@@ -1,9 +1,7 @@
 //! LQR designed on the linear model (issue 8): the zero-order hold, the Riccati solution, the
 //! closed loop's prediction on the linear model, and the same gain on the other models.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::{SVector, Vector3};
 use quadsim::control::{
     dare_residual, eigenvalues, solve_dare, zero_order_hold, LqrController, LqrDesign, LqrWeights,
@@ -101,7 +99,7 @@ fn lqr_run(
     pulses: &[Pulse],
     options: &RunOptions,
 ) -> Trajectory {
-    let af = common::reference();
+    let af = crate::common::reference();
     let schedule = InputSchedule::new(&af, pulses, options.dt_s).expect("schedule");
     let mut lqr = LqrController::new(d.clone());
     let mut model = build(kind, &af, start, &ModelOptions::default());

@@ -1,14 +1,12 @@
 //! Pulse timing is counted in whole steps, so floating-point time never adds or drops a step.
 
-mod common;
-
 use quadsim::input::{Channel, InputSchedule, Pulse};
 
 #[test]
 fn pulse_length_is_exact_in_steps() {
     // 0.1 s at 1 ms is 100 steps although 0.1/0.001 = 100.00000000000001 in f64; a pulse from
     // 5 s is on for steps 5000..5099 exactly.
-    let af = common::reference();
+    let af = crate::common::reference();
     for (dt, start, len, first, count) in [
         (0.001, 5.0, 0.1, 5000u64, 100usize),
         (0.0005, 5.0, 0.1, 10_000, 200),
@@ -37,7 +35,7 @@ fn pulse_length_is_exact_in_steps() {
 #[test]
 fn maneuver_pulses_map_through_the_inverse_of_eq_62() {
     // M⁻¹ = Mᵀ/4 for the reference airframe: a unit roll maneuver is (-1, -1, 1, 1)/4 per rotor.
-    let af = common::reference();
+    let af = crate::common::reference();
     let expect = [
         (Channel::Roll, [-1.0, -1.0, 1.0, 1.0]),
         (Channel::Pitch, [1.0, -1.0, -1.0, 1.0]),
@@ -58,7 +56,7 @@ fn maneuver_pulses_map_through_the_inverse_of_eq_62() {
 
 #[test]
 fn bad_pulses_and_steps_are_refused() {
-    let af = common::reference();
+    let af = crate::common::reference();
     let ok = Pulse {
         channel: Channel::Roll,
         start_s: 1.0,

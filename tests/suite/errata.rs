@@ -6,9 +6,7 @@
 //! `Σ s_i τ_zw (w + p y_i - q x_i)`, which vanishes for the paper's layout because
 //! `Σ s_i = Σ s_i x_i = Σ s_i y_i = 0`. quadsim carries `τ_zw` per rotor with that sign.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::Vector3;
 use quadsim::forces::{hub_inflow_mps, rotor_wrench};
 use quadsim::frames::idx;

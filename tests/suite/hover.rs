@@ -6,9 +6,7 @@
 //! channels amplified by g·t²: we allow 1e-8 m and 1e-10 rad, far below anything physical and
 //! far above rounding, so a wrong sign or a missing gravity term (metres) cannot pass.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use quadsim::airframe::Airframe;
 use quadsim::input::InputSchedule;
 use quadsim::models::{build, ModelKind, ModelOptions};
@@ -68,18 +66,18 @@ fn step_n_is_n_steps_bit_for_bit_on_every_model() {
     // Model::step_n may skip reporting the state between its steps, never the dynamics: after
     // 8 steps of 1/240 s (HoverAviary's physics per control step) from a tumbling start, the
     // state equals 8 calls of step exactly, on all four models, with motor lag too.
-    let mut start = common::paper_start();
+    let mut start = crate::common::paper_start();
     start.rates_body_radps = nalgebra::Vector3::new(0.3, -0.2, 0.5);
     start.attitude.roll_rad = 0.1;
     let d = [0.4, 0.35, 0.38, 0.36];
     let dt = 1.0 / 240.0;
-    let mut lagged = common::reference();
+    let mut lagged = crate::common::reference();
     for r in &mut lagged.rotors {
         r.max_speed_radps = Some(1000.0);
         r.motor_time_constant_s = 0.03;
         r.motor_time_constant_down_s = 0.03;
     }
-    for af in [common::reference(), lagged] {
+    for af in [crate::common::reference(), lagged] {
         for kind in quadsim::models::ModelKind::ALL {
             let mut a = quadsim::models::build(kind, &af, &start, &Default::default());
             let mut b = quadsim::models::build(kind, &af, &start, &Default::default());

@@ -1,8 +1,6 @@
 //! Ground contact, landing and closed-loop control (issue 4), on the scenarios in `scenarios/`.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::Vector3;
 use quadsim::airframe::Throttles;
 use quadsim::control::{Controller, Measurement, Reference, ReferenceSchedule};

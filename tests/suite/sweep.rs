@@ -1,9 +1,7 @@
 //! Sweeps (issue 10): draws from (seed, run index), determinism across threads and shards,
 //! failure statistics against a computable boundary, and bad input.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use quadsim::sweep::{wilson_95, Sweep};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -373,12 +371,14 @@ fn bad_sweeps_are_refused_by_key_and_bad_draws_become_failed_runs() {
 
 #[test]
 fn an_interrupted_sweep_resumed_equals_an_uninterrupted_one() {
-    // 600 runs of hover_step on rapier take several seconds; Ctrl-C (SIGINT) after 1.5 s stops
-    // after the chunk in flight (exit 130) and keeps the complete runs in
+    // 600 runs of hover_step on full: three chunks of 256, 256 and 88 runs, about 0.6 s a
+    // chunk on two cores (twice that with a test beside it). Ctrl-C (SIGINT) at 0.4 s lands
+    // in the first or second chunk, well after the handler is installed (milliseconds in);
+    // the sweep stops after the chunk in flight (exit 130) and keeps the complete runs in
     // NAME.partial.parquet; --resume runs the rest. The final files equal a sweep run through.
     let long = SMALL
         .replace("runs = 24", "runs = 600")
-        .replace("models = [\"rapier\", \"full\"]", "models = [\"rapier\"]");
+        .replace("models = [\"rapier\", \"full\"]", "models = [\"full\"]");
     let dir = folder("sweep_resume", &[("long.toml", &long)]);
     let file = dir.join("long.toml");
     let (cut, whole) = (dir.join("cut"), dir.join("whole"));
@@ -386,7 +386,7 @@ fn an_interrupted_sweep_resumed_equals_an_uninterrupted_one() {
         .args([s(&file), "--quiet", "--out", s(&cut)])
         .spawn()
         .expect("starts");
-    std::thread::sleep(std::time::Duration::from_millis(1500));
+    std::thread::sleep(std::time::Duration::from_millis(400));
     let killed = Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status()

@@ -3,9 +3,7 @@
 //! earth-frame angular momentum R I ω are conserved, and a spin about the intermediate axis is
 //! unstable: it flips (the Dzhanibekov effect). Checked on full (RK4) and rapier.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use nalgebra::{Matrix3, Vector3};
 use quadsim::airframe::Airframe;
 use quadsim::frames::State;

@@ -1,7 +1,5 @@
 //! Bad airframes get clear errors, never a panic: each error names the file and the field.
 
-mod common;
-
 use quadsim::airframe::{Airframe, AirframeError};
 use std::path::Path;
 
@@ -9,7 +7,8 @@ const FILE: &str = "models/broken.urdf";
 
 /// The reference airframe's text with one substitution.
 fn reference_with(from: &str, to: &str) -> String {
-    let text = std::fs::read_to_string(common::model_path("quadrotor.urdf")).expect("readable");
+    let text =
+        std::fs::read_to_string(crate::common::model_path("quadrotor.urdf")).expect("readable");
     assert!(
         text.contains(from),
         "fixture text '{from}' is in the reference airframe"
@@ -125,7 +124,8 @@ fn nan_is_refused_wherever_it_appears() {
 
 #[test]
 fn missing_or_bad_rotors_are_refused() {
-    let text = std::fs::read_to_string(common::model_path("quadrotor.urdf")).expect("readable");
+    let text =
+        std::fs::read_to_string(crate::common::model_path("quadrotor.urdf")).expect("readable");
     let no_rotors: String = text
         .lines()
         .filter(|l| !l.contains("<quadsim_rotor"))

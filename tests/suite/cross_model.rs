@@ -2,9 +2,7 @@
 //! start at rest at 10 m): rapier against full, full against nonlinear, nonlinear against
 //! linear, and the paper's claims C1-C6 (model notes) as assertions with numbers.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use quadsim::input::{Channel, Pulse};
 use quadsim::models::ModelKind;
 use quadsim::sim::Trajectory;

@@ -2,9 +2,7 @@
 //! warning, where a user may mean it), a non-zero exit status, no panic or abort, and no
 //! output file; and the outputs that are written are safe and whole.
 
-mod common;
-
-use common::{files_in, model_path, scenario_cmd, scratch, text};
+use crate::common::{files_in, model_path, scenario_cmd, scratch, text};
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};

@@ -1,0 +1,23 @@
+//! The integration tests, one module per subject (`airframe`, `cross_model`, `sweep`, ...),
+//! in one test binary: one link instead of one per file, which takes a third off the test
+//! command's build (CHANGES.md, issue 17). `cargo test --release MODULE::` runs one subject.
+
+mod common;
+
+mod airframe;
+mod bad_airframes;
+mod cross_model;
+mod effects;
+mod errata;
+mod ground_control;
+mod hostile_input;
+mod hover;
+mod inputs;
+mod linearization;
+mod lqr;
+mod motors;
+mod scenario_cli;
+mod sensors;
+mod sweep;
+mod tasks;
+mod torque_free;
