@@ -116,7 +116,7 @@ fn the_failure_rate_matches_the_mass_beyond_which_hover_is_impossible() {
     // more than 1 m low (a failed run) once s > 2.7214 (the 1 m in 30 s, less the 3 s time
     // constant). The expected failure rate is 1 - (s0 - 2) = 0.2817 (0.2786 with that
     // margin); over 600 runs the Wilson 95% interval of the measured rate must contain it.
-    let hold = "duration_s = 30.0\ninitial_position_m = [0.0, 0.0, 10.0]\nmodels = [\"full\"]\n\n[controller]\nkind = \"cascaded_pid\"\n";
+    let hold = "duration_s = 30.0\ndt_s = 0.004\nsample_s = 0.02\ninitial_position_m = [0.0, 0.0, 10.0]\nmodels = [\"full\"]\n\n[controller]\nkind = \"cascaded_pid\"\n";
     let sweep = "scenario = \"hold.toml\"\nruns = 600\nseed = 3\n\n[[vary]]\nparameter = \"airframe.mass_scale\"\ndistribution = { uniform = { min = 2.0, max = 3.0 } }\n";
     let dir = folder(
         "sweep_failures",
