@@ -163,7 +163,19 @@ impl AirframeSource {
     /// Reads and checks the airframe.
     pub fn load(&self) -> Result<Airframe, AirframeError> {
         match self {
-            AirframeSource::File(p) => Airframe::from_urdf(p),
+            // A bare name that is neither a file nor a built-in: say both.
+            AirframeSource::File(p) => Airframe::from_urdf(p).map_err(|e| match e {
+                AirframeError::Io { ref error, .. }
+                    if error.kind() == std::io::ErrorKind::NotFound
+                        && p.components().count() == 1 =>
+                {
+                    AirframeError::NotFileNorBuiltin {
+                        name: p.display().to_string(),
+                        known: BuiltinAirframe::names().collect::<Vec<_>>().join(", "),
+                    }
+                }
+                e => e,
+            }),
             AirframeSource::Builtin(b) => b.load(),
         }
     }

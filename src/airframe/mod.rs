@@ -167,6 +167,8 @@ pub enum AirframeError {
     NoRotors { path: PathBuf },
     #[error("no built-in airframe '{name}': the built-in airframes are {known}")]
     UnknownBuiltin { name: String, known: String },
+    #[error("{name}: no such file, and no built-in airframe of that name (built in: {known})")]
+    NotFileNorBuiltin { name: String, known: String },
 }
 
 impl AirframeError {
@@ -185,7 +187,7 @@ impl AirframeError {
 
 /// Checks that an inertia tensor is symmetric, positive definite and obeys the triangle
 /// inequality on its principal moments. Returns the reason when it does not.
-pub fn check_inertia(inertia: &Matrix3<f64>) -> Result<(), String> {
+pub(crate) fn check_inertia(inertia: &Matrix3<f64>) -> Result<(), String> {
     if inertia.iter().any(|v| !v.is_finite()) {
         return Err("has a non-finite entry".into());
     }

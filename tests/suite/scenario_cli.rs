@@ -433,3 +433,53 @@ fn every_file_of_scenarios_and_models_is_built_into_the_binary() {
         assert_eq!(text, b.urdf, "{}", b.path);
     }
 }
+
+#[test]
+fn a_builtin_airframe_is_flown_by_name_from_any_folder() {
+    // `--airframe cf2x` names the built-in gym-pybullet-drones file, from a folder that has
+    // no models/ (the binary carries it); an unknown name is an error that lists the known
+    // ones and writes nothing.
+    let dir = scratch("builtin_airframe");
+    std::fs::create_dir_all(&dir).expect("scratch folder");
+    let out = dir.join("out");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_scenario"))
+        .args([
+            "hover",
+            "--airframe",
+            "cf2x",
+            "--duration",
+            "1",
+            "--models",
+            "full",
+        ])
+        .args(["--quiet", "--out", out.to_str().expect("utf-8")])
+        .current_dir(&dir)
+        .output()
+        .expect("runs");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let summary = std::fs::read_to_string(out.join("hover.summary.md")).expect("summary");
+    assert!(
+        summary.contains("models/gym-pybullet-drones/cf2x.urdf (built in)"),
+        "{summary}"
+    );
+    // Hover trim holds the cf2x where it started: the last row's z is the start's 10 m, to
+    // the rounding of its trim over 1000 steps (far below a millimetre).
+    let (header, rows) = read_csv(&out.join("hover.csv"));
+    let z = header.iter().position(|h| h == "z").expect("z column");
+    let last: f64 = rows.last().expect("rows")[z].parse().expect("number");
+    assert!((last - 10.0).abs() < 1e-6, "z {last}");
+    let bad = dir.join("bad");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_scenario"))
+        .args(["hover", "--airframe", "cf3x", "--quiet", "--out"])
+        .arg(&bad)
+        .current_dir(&dir)
+        .output()
+        .expect("runs");
+    assert!(!o.status.success());
+    let err = text(&o.stderr);
+    assert!(err.contains("cf3x") && err.contains("cf2x"), "{err}");
+    assert!(
+        !bad.exists() || files_in(&bad).is_empty(),
+        "nothing written"
+    );
+}
