@@ -468,6 +468,25 @@ fn a_builtin_airframe_is_flown_by_name_from_any_folder() {
     let z = header.iter().position(|h| h == "z").expect("z column");
     let last: f64 = rows.last().expect("rows")[z].parse().expect("number");
     assert!((last - 10.0).abs() < 1e-6, "z {last}");
+    // The same name in a scenario file.
+    std::fs::write(
+        dir.join("named.toml"),
+        "airframe = \"cf2x\"\nduration_s = 1.0\nmodels = [\"full\"]\n",
+    )
+    .expect("writes");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_scenario"))
+        .args([
+            "named.toml",
+            "--quiet",
+            "--out",
+            out.to_str().expect("utf-8"),
+        ])
+        .current_dir(&dir)
+        .output()
+        .expect("runs");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let summary = std::fs::read_to_string(out.join("named.summary.md")).expect("summary");
+    assert!(summary.contains("cf2x.urdf (built in)"), "{summary}");
     let bad = dir.join("bad");
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_scenario"))
         .args(["hover", "--airframe", "cf3x", "--quiet", "--out"])
