@@ -29,6 +29,31 @@ pub fn escape_controls(text: &str) -> String {
     out
 }
 
+/// An error type that carries a message from below (a plotters, Parquet or parser message)
+/// under its own name: the struct, its `Display` (the message) and `From<String>` and
+/// `From<&str>`, so `?` lifts a `Result<_, String>` into it.
+macro_rules! message_error {
+    ($(#[$meta:meta])* $name:ident) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+        #[error("{0}")]
+        pub struct $name(String);
+
+        impl From<String> for $name {
+            fn from(message: String) -> Self {
+                Self(message)
+            }
+        }
+
+        impl From<&str> for $name {
+            fn from(message: &str) -> Self {
+                Self(message.to_string())
+            }
+        }
+    };
+}
+pub(crate) use message_error;
+
 #[cfg(test)]
 mod tests {
     use super::*;

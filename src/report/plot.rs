@@ -439,22 +439,10 @@ fn draw_panel<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Why a figure could not be drawn or rasterised (plotters' or resvg's message).
-#[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct FigureError(String);
-
-impl From<String> for FigureError {
-    fn from(message: String) -> Self {
-        Self(message)
-    }
-}
-
-impl From<&str> for FigureError {
-    fn from(message: &str) -> Self {
-        Self(message.to_string())
-    }
-}
+crate::text::message_error!(
+    /// Why a figure could not be drawn or rasterised (plotters' or resvg's message).
+    FigureError
+);
 
 /// The figure as SVG text.
 pub fn svg(fig: &Figure<'_>) -> Result<String, FigureError> {

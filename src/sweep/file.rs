@@ -252,7 +252,7 @@ impl Sweep {
                     Ok(values[((i / stride) % n) as usize])
                 }
                 Values::Drawn(d) => draw_one(d, &mut rng).ok_or_else(|| {
-                    ParameterError(format!(
+                    ParameterError::from(format!(
                         "{name}: no draw inside [min, max] after {MAX_REJECTIONS} tries"
                     ))
                 }),

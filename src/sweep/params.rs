@@ -4,23 +4,11 @@ use crate::airframe::Airframe;
 use crate::control::PidGains;
 use crate::scenario::{ControllerChoice, Scenario};
 
-/// Why a run's parameters could not be drawn or applied; the run is then a failed run with
-/// this reason.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct ParameterError(pub(crate) String);
-
-impl From<String> for ParameterError {
-    fn from(message: String) -> Self {
-        Self(message)
-    }
-}
-
-impl From<&str> for ParameterError {
-    fn from(message: &str) -> Self {
-        Self(message.to_string())
-    }
-}
+crate::text::message_error!(
+    /// Why a run's parameters could not be drawn or applied; the run is then a failed run
+    /// with this reason.
+    ParameterError
+);
 
 /// A quantity of a run that a sweep sets.
 #[derive(Debug, Clone, Copy, PartialEq)]

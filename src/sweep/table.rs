@@ -3,23 +3,11 @@
 
 use super::exec::{RunMetrics, RunRecord, RunSamples, RunSeries, METRIC_NAMES};
 
-/// Why a run table or series could not be written or read back (Parquet's, Arrow's or the
-/// CSV writer's message, or what in the file is not what a sweep writes).
-#[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct TableError(String);
-
-impl From<String> for TableError {
-    fn from(message: String) -> Self {
-        Self(message)
-    }
-}
-
-impl From<&str> for TableError {
-    fn from(message: &str) -> Self {
-        Self(message.to_string())
-    }
-}
+crate::text::message_error!(
+    /// Why a run table or series could not be written or read back (Parquet's, Arrow's or
+    /// the CSV writer's message, or what in the file is not what a sweep writes).
+    TableError
+);
 use crate::models::ModelKind;
 use crate::text::format_number;
 use arrow_array::{
