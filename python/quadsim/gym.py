@@ -106,8 +106,8 @@ class HoverEnv(gymnasium.Env):
         initial_xyz_noise_m: float = 0.0,
     ):
         super().__init__()
-        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
         self.act_type, self.airframe = _act_name(act), _airframe(airframe)
+        config = _config(model, self.airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
         self._core = HoverCore(config)
         self.observation_space, self.action_space = _spaces(
             self._core.obs_size, self.act_type, self._core.act_size, int(ctrl_freq) // 2
@@ -160,8 +160,8 @@ class HoverVectorEnv(gymnasium.vector.VectorEnv):
         initial_xyz_noise_m: float = 0.0,
         threads: Optional[int] = None,
     ):
-        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
         self.act_type, self.airframe = _act_name(act), _airframe(airframe)
+        config = _config(model, self.airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
         self._batch = HoverBatch(int(num_envs), config, threads)
         self.num_envs = int(num_envs)
         self.single_observation_space, self.single_action_space = _spaces(
