@@ -1,6 +1,7 @@
 //! Running a sweep's runs, on all cores (rayon), each a function of its index alone.
 
 use super::file::Sweep;
+use crate::airframe::Airframe;
 use crate::control::ReferenceSchedule;
 use crate::models::ModelKind;
 use crate::scenario::{Hooks, Overrides, Scenario, ScenarioError};
@@ -219,11 +220,23 @@ pub fn base_scenario(sweep: &Sweep) -> Result<Scenario, ScenarioError> {
     Scenario::load_with(dir.join(&sweep.scenario), &overrides)
 }
 
-/// Runs run `i` of `sweep` on `base`: every model's row (one failed row per model when the
-/// run cannot start), the run's samples when `keep` is set, and its band series.
-pub fn run_one_keeping(
+/// The base scenario's airframe, read and parsed once per sweep (issue 22: a URDF parse costs
+/// about 2 M instructions, more than a short run); every run starts from a clone of it. An
+/// airframe that cannot be loaded fails every run with its reason.
+pub(crate) type BaseAirframe = Result<Airframe, String>;
+
+/// Loads the base scenario's airframe once, for [`run_one_keeping`].
+pub(crate) fn base_airframe(base: &Scenario) -> BaseAirframe {
+    base.airframe.load().map_err(|e| e.to_string())
+}
+
+/// Runs run `i` of `sweep` on `base` and its loaded `airframe`: every model's row (one failed
+/// row per model when the run cannot start), the run's samples when `keep` is set, and its
+/// band series.
+pub(crate) fn run_one_keeping(
     sweep: &Sweep,
     base: &Scenario,
+    airframe: &BaseAirframe,
     i: u64,
     keep: bool,
 ) -> (Vec<RunRecord>, RunSamples, RunSeries) {
@@ -238,6 +251,7 @@ pub fn run_one_keeping(
     let rows = run_inner(
         sweep,
         base,
+        airframe,
         i,
         keep.then_some(&mut samples.samples),
         &mut series,
@@ -248,6 +262,7 @@ pub fn run_one_keeping(
 fn run_inner(
     sweep: &Sweep,
     base: &Scenario,
+    base_airframe: &BaseAirframe,
     i: u64,
     keep: Option<&mut Vec<(ModelKind, Sample)>>,
     series_out: &mut RunSeries,
@@ -270,9 +285,9 @@ fn run_inner(
         Err(why) => return failed_rows(vec![f64::NAN; sweep.vary.len()], why.to_string()),
     };
     let mut scenario = base.clone();
-    let mut airframe = match scenario.airframe.load() {
-        Ok(a) => a,
-        Err(e) => return failed_rows(params, e.to_string()),
+    let mut airframe = match base_airframe {
+        Ok(a) => a.clone(),
+        Err(e) => return failed_rows(params, e.clone()),
     };
     for ((name, p, _), v) in sweep.vary.iter().zip(&params) {
         if p.is_airframe() {
@@ -461,6 +476,7 @@ pub fn run_chunked(
         ),
         None => None,
     };
+    let airframe = base_airframe(base);
     for chunk in indices.chunks(CHUNK_RUNS) {
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return Ok(false);
@@ -469,7 +485,7 @@ pub fn run_chunked(
             chunk
                 .par_iter()
                 .map(|&i| {
-                    let out = run_one_keeping(sweep, base, i, keep);
+                    let out = run_one_keeping(sweep, base, &airframe, i, keep);
                     progress.done.fetch_add(1, Ordering::Relaxed);
                     if out.0.iter().any(|r| r.failed) {
                         progress.failed.fetch_add(1, Ordering::Relaxed);

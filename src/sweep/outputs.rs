@@ -3,7 +3,7 @@
 //! replay of its first runs. The `sweep` command keeps only its arguments, progress bar and
 //! Ctrl-C; everything it writes is decided here.
 
-use super::exec::{run_one_keeping, RunRecord, RunSeries};
+use super::exec::{base_airframe, run_one_keeping, RunRecord, RunSeries};
 use super::file::{fingerprint, Sweep, SweepError};
 use super::plot::{bands_png, bands_svg, histograms_png, histograms_svg};
 use super::stats::summary_markdown;
@@ -432,8 +432,9 @@ pub fn replay_page(
         })
         .collect();
     let mut frames = ReplayFrames::for_vehicles(&vehicles, base.run.sample_s);
+    let loaded = base_airframe(base);
     for (k, &i) in runs.iter().enumerate() {
-        let (_, samples, _) = run_one_keeping(sweep, base, i, true);
+        let (_, samples, _) = run_one_keeping(sweep, base, &loaded, i, true);
         for (m, s) in &samples.samples {
             if *m == model {
                 frames.push(k, s);
