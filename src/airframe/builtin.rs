@@ -59,6 +59,13 @@ impl BuiltinAirframe {
         BUILTIN_AIRFRAMES.iter().map(|b| b.name)
     }
 
+    /// The built-in a bare name stands for (`cf2x`, `crazyflie.urdf`: one path component).
+    fn by_bare_name(path: &Path) -> Option<&'static BuiltinAirframe> {
+        (path.components().count() == 1)
+            .then(|| path.to_str().and_then(BuiltinAirframe::find))
+            .flatten()
+    }
+
     /// The built-in whose repository path `path` ends with (`../models/quadrotor.urdf`, a
     /// built-in scenario's path in a copy saved elsewhere).
     fn by_path_suffix(path: &Path) -> Option<&'static BuiltinAirframe> {
@@ -114,10 +121,7 @@ impl AirframeSource {
         if airframe.is_file() {
             return AirframeSource::File(airframe.to_path_buf());
         }
-        let builtin = (airframe.components().count() == 1)
-            .then(|| airframe.to_str().and_then(BuiltinAirframe::find))
-            .flatten();
-        match builtin {
+        match BuiltinAirframe::by_bare_name(airframe) {
             Some(b) => AirframeSource::Builtin(b),
             None => AirframeSource::File(airframe.to_path_buf()),
         }
@@ -132,11 +136,7 @@ impl AirframeSource {
     pub fn resolve(airframe: &Path, scenario_file: &Path, builtin: bool) -> Self {
         let embedded = || {
             BuiltinAirframe::by_path_suffix(airframe)
-                .or_else(|| {
-                    (airframe.components().count() == 1)
-                        .then(|| airframe.to_str().and_then(BuiltinAirframe::find))
-                        .flatten()
-                })
+                .or_else(|| BuiltinAirframe::by_bare_name(airframe))
                 .map(AirframeSource::Builtin)
         };
         if builtin {
