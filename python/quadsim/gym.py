@@ -23,15 +23,10 @@ from ._quadsim import Airframe, HoverBatch, HoverConfig, HoverCore
 _ACTS = ("rpm", "one_d_rpm", "throttle")
 
 
-DEFAULT_AIRFRAME = "cf2x"
-"""HoverAviary's vehicle, gym-pybullet-drones' ``cf2x.urdf``, built into the package."""
-
-
-def _airframe(airframe: Any) -> Airframe:
-    """An ``Airframe`` as given; else a URDF file that exists; else a built-in name (``cf2x``)."""
-    if airframe is None:
-        return Airframe.builtin(DEFAULT_AIRFRAME)
-    if isinstance(airframe, Airframe):
+def _airframe(airframe: Any) -> Optional[Airframe]:
+    """An ``Airframe`` as given; else a URDF file that exists; else a built-in name (``cf2x``);
+    ``None`` stays ``None``: ``HoverConfig`` then takes HoverAviary's cf2x."""
+    if airframe is None or isinstance(airframe, Airframe):
         return airframe
     path = os.fspath(airframe)
     if not os.path.exists(path) and path.removesuffix(".urdf") in Airframe.builtin_names():
@@ -106,8 +101,8 @@ class HoverEnv(gymnasium.Env):
         initial_xyz_noise_m: float = 0.0,
     ):
         super().__init__()
-        self.act_type, self.airframe = _act_name(act), _airframe(airframe)
-        config = _config(model, self.airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
+        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
+        self.act_type, self.airframe = _act_name(act), config.airframe
         self._core = HoverCore(config)
         self.observation_space, self.action_space = _spaces(
             self._core.obs_size, self.act_type, self._core.act_size, int(ctrl_freq) // 2
@@ -160,8 +155,8 @@ class HoverVectorEnv(gymnasium.vector.VectorEnv):
         initial_xyz_noise_m: float = 0.0,
         threads: Optional[int] = None,
     ):
-        self.act_type, self.airframe = _act_name(act), _airframe(airframe)
-        config = _config(model, self.airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
+        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
+        self.act_type, self.airframe = _act_name(act), config.airframe
         self._batch = HoverBatch(int(num_envs), config, threads)
         self.num_envs = int(num_envs)
         self.single_observation_space, self.single_action_space = _spaces(

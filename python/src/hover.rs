@@ -12,7 +12,7 @@ use numpy::{
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use quadsim::airframe::Airframe;
+use quadsim::models::ModelKind;
 use quadsim::tasks::{HoverConfig, HoverError, HoverStep, HoverTask};
 use rayon::prelude::*;
 
@@ -51,11 +51,12 @@ impl PyHoverConfig {
         initial_rpy: Option<[f64; 3]>,
         initial_xyz_noise_m: f64,
     ) -> PyResult<Self> {
-        let airframe = match airframe {
-            Some(a) => a.inner.clone(),
-            None => Airframe::builtin("cf2x").map_err(airframe_err)?,
+        let defaults = match airframe {
+            Some(a) => HoverConfig::new(ModelKind::Rapier, a.inner.clone()),
+            None => HoverConfig::hover_aviary().map_err(hover_err)?,
         };
         let inner = HoverConfig {
+            model: kind_of(model)?,
             ground,
             act: act.parse().map_err(hover_err)?,
             pyb_freq_hz: pyb_freq,
@@ -63,10 +64,18 @@ impl PyHoverConfig {
             initial_xyz_m: initial_xyz,
             initial_rpy_rad: initial_rpy,
             initial_xyz_noise_m,
-            ..HoverConfig::new(kind_of(model)?, airframe)
+            ..defaults
         };
         inner.validate().map_err(hover_err)?;
         Ok(Self { inner })
+    }
+
+    /// The airframe flown (HoverAviary's cf2x unless one was given).
+    #[getter]
+    fn airframe(&self) -> PyAirframe {
+        PyAirframe {
+            inner: self.inner.airframe.clone(),
+        }
     }
 
     /// Length of an observation.

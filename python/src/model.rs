@@ -104,7 +104,6 @@ fn default_state() -> State {
 #[pyclass(name = "Model", module = "quadsim")]
 pub struct PyModel {
     sim: Simulator,
-    kind: ModelKind,
     ended: Option<String>,
 }
 
@@ -113,7 +112,7 @@ impl PyModel {
         if let Some(why) = &self.ended {
             return Err(StepError::new_err(format!(
                 "the {} model ended ({why}): call reset(state) before stepping again",
-                self.kind
+                self.sim.kind()
             )));
         }
         // Any dt before an episode's first step; the same one after it.
@@ -156,11 +155,7 @@ impl PyModel {
         );
         // The step is the first call's dt ([`Simulator::set_dt_s`]); 1 ms until then.
         let sim = Simulator::new(model, 0.001).map_err(|e| StepError::new_err(e.to_string()))?;
-        Ok(Self {
-            sim,
-            kind,
-            ended: None,
-        })
+        Ok(Self { sim, ended: None })
     }
 
     /// Starts again from `state` (12 numbers) at t = 0.
@@ -232,11 +227,15 @@ impl PyModel {
     /// Which model this is.
     #[getter]
     fn kind(&self) -> &'static str {
-        self.kind.name()
+        self.sim.kind().name()
     }
 
     fn __repr__(&self) -> String {
-        format!("Model(kind={:?}, t={})", self.kind.name(), self.sim.t_s())
+        format!(
+            "Model(kind={:?}, t={})",
+            self.sim.kind().name(),
+            self.sim.t_s()
+        )
     }
 }
 

@@ -45,7 +45,7 @@ pub const BUILTIN_AIRFRAMES: &[BuiltinAirframe] = &[
 const QUADROTOR: BuiltinAirframe = builtin!("quadrotor", "models/quadrotor.urdf");
 
 /// The reference airframe's name (the model notes' airframe), used when a scenario names none.
-pub const REFERENCE_AIRFRAME: &str = "quadrotor";
+pub const REFERENCE_AIRFRAME: &str = QUADROTOR.name;
 
 impl BuiltinAirframe {
     /// The built-in airframe called `name`: its file stem, with or without `.urdf`.
@@ -57,6 +57,11 @@ impl BuiltinAirframe {
     /// The names of the built-in airframes, sorted.
     pub fn names() -> impl Iterator<Item = &'static str> {
         BUILTIN_AIRFRAMES.iter().map(|b| b.name)
+    }
+
+    /// The names, comma-separated, for errors that list them.
+    fn known() -> String {
+        Self::names().collect::<Vec<_>>().join(", ")
     }
 
     /// The built-in a bare name stands for (`cf2x`, `crazyflie.urdf`: one path component).
@@ -93,7 +98,7 @@ impl Airframe {
             Some(b) => b.load(),
             None => Err(AirframeError::UnknownBuiltin {
                 name: name.to_string(),
-                known: BuiltinAirframe::names().collect::<Vec<_>>().join(", "),
+                known: BuiltinAirframe::known(),
             }),
         }
     }
@@ -171,7 +176,7 @@ impl AirframeSource {
                 {
                     AirframeError::NotFileNorBuiltin {
                         name: p.display().to_string(),
-                        known: BuiltinAirframe::names().collect::<Vec<_>>().join(", "),
+                        known: BuiltinAirframe::known(),
                     }
                 }
                 e => e,

@@ -11,7 +11,6 @@ use super::table::{
     read_series_parquet, read_table_parquet, series_parquet, table_csv, table_parquet, TableError,
     TableIdentity,
 };
-use crate::airframe::AirframeError;
 use crate::report::{FigureError, OutputSet, ReplayFrames, ReplayInfo, ReportError};
 use crate::scenario::Scenario;
 use std::collections::HashSet;
@@ -37,8 +36,6 @@ pub enum OutputError {
     Output(#[from] ReportError),
     #[error(transparent)]
     Sweep(#[from] SweepError),
-    #[error(transparent)]
-    Airframe(#[from] AirframeError),
     #[error("{path}: {what}: {error}")]
     Io {
         path: PathBuf,
@@ -431,8 +428,12 @@ pub fn replay_page(
             }
         })
         .collect();
-    let mut frames = ReplayFrames::for_vehicles(&vehicles, base.run.sample_s);
+    // Loaded once, for the runs and the page's vehicle alike.
     let loaded = base_airframe(base);
+    let airframe = loaded
+        .as_ref()
+        .map_err(|e| OutputError::Refused(e.clone()))?;
+    let mut frames = ReplayFrames::for_vehicles(&vehicles, base.run.sample_s);
     for (k, &i) in runs.iter().enumerate() {
         let (_, samples, _) = run_one_keeping(sweep, base, &loaded, i, true);
         for (m, s) in &samples.samples {
@@ -441,7 +442,6 @@ pub fn replay_page(
             }
         }
     }
-    let airframe = base.airframe.load()?;
     let description = format!(
         "sweep of {}: the first {} runs, {model}; failed runs in red",
         sweep.scenario,
@@ -450,7 +450,7 @@ pub fn replay_page(
     Ok(frames.into_html(&ReplayInfo {
         name: &sweep.name,
         description: &description,
-        airframe: &airframe,
+        airframe,
         ground: base.ground.is_some(),
         wind: base.wind.is_some(),
     }))

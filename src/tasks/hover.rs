@@ -27,6 +27,13 @@ const TARGET_M: [f64; 3] = [0.0, 0.0, 1.0];
 const EPISODE_S: f64 = 8.0;
 /// The highest physics rate accepted, Hz (a 10 µs step).
 pub const MAX_PHYSICS_HZ: u32 = 100_000;
+/// HoverAviary's vehicle: gym-pybullet-drones' `cf2x.urdf`, built in.
+pub const HOVER_AVIARY_AIRFRAME: &str = "cf2x";
+
+/// An observation's length: 12 kinematic numbers and `history` past actions of `act`.
+fn obs_len(history: usize, act: HoverAction) -> usize {
+    12 + history * act.size()
+}
 
 /// What an action means.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -149,7 +156,10 @@ impl HoverConfig {
 
     /// HoverAviary's defaults on rapier with the built-in cf2x.
     pub fn hover_aviary() -> Result<Self, HoverError> {
-        Ok(Self::new(ModelKind::Rapier, Airframe::builtin("cf2x")?))
+        Ok(Self::new(
+            ModelKind::Rapier,
+            Airframe::builtin(HOVER_AVIARY_AIRFRAME)?,
+        ))
     }
 
     /// Whether the model has a ground plane.
@@ -157,9 +167,14 @@ impl HoverConfig {
         self.ground.unwrap_or(self.model == ModelKind::Rapier)
     }
 
+    /// How many past actions an observation carries: `ctrl_freq // 2`, as HoverAviary's.
+    fn history_len(&self) -> usize {
+        (self.ctrl_freq_hz / 2) as usize
+    }
+
     /// Length of an observation: 12 kinematic numbers and `ctrl_freq // 2` past actions.
     pub fn obs_size(&self) -> usize {
-        12 + (self.ctrl_freq_hz / 2) as usize * self.act.size()
+        obs_len(self.history_len(), self.act)
     }
 
     /// Checks every setting: the rates, the noise, the ground, that the airframe can hover,
@@ -278,7 +293,7 @@ impl HoverTask {
                 ..ModelOptions::default()
             },
         );
-        let buffer_len = (config.ctrl_freq_hz / 2) as usize;
+        let buffer_len = config.history_len();
         Ok(Self {
             model,
             geometry: CollisionGeometry::new(&config.airframe),
@@ -305,7 +320,7 @@ impl HoverTask {
 
     /// Length of an observation.
     pub fn obs_size(&self) -> usize {
-        12 + self.buffer_len * self.act.size()
+        obs_len(self.buffer_len, self.act)
     }
 
     /// The model's state.
@@ -355,7 +370,7 @@ impl HoverTask {
             .fixed_rows_mut::<3>(idx::P)
             .copy_from(&(r * s.rates_body_radps));
         let k = self.act.size();
-        let mut obs = vec![0.0f32; 12 + self.buffer.len() * k];
+        let mut obs = vec![0.0f32; self.obs_size()];
         for (o, x) in obs.iter_mut().zip(kinematic.iter()) {
             *o = *x as f32;
         }

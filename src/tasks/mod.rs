@@ -4,4 +4,7 @@
 
 mod hover;
 
-pub use hover::{HoverAction, HoverConfig, HoverError, HoverStep, HoverTask, MAX_PHYSICS_HZ};
+pub use hover::{
+    HoverAction, HoverConfig, HoverError, HoverStep, HoverTask, HOVER_AVIARY_AIRFRAME,
+    MAX_PHYSICS_HZ,
+};
