@@ -24,6 +24,7 @@ from ._quadsim import (  # noqa: F401  (re-exported)
     StepError,
     linearize,
 )
+from ._quadsim import design_lqr as _design_lqr
 from ._quadsim import run_scenario as _run_scenario
 
 __all__ = [
@@ -36,6 +37,7 @@ __all__ = [
     "ScenarioInvalid",
     "StepError",
     "ScenarioResult",
+    "design_lqr",
     "linearize",
     "run_scenario",
 ]
@@ -83,6 +85,34 @@ def run_scenario(
         str(name_or_path), list(models) if models is not None else None, **overrides
     )
     return ScenarioResult(out)
+
+
+def design_lqr(airframe, period_s: float = 0.004, **options: "_typing.Any") -> dict:
+    """The LQR of ``scenario design lqr`` for ``airframe`` (an ``Airframe``, a URDF path or a
+    built-in name such as ``"crazyflie"``), and the loop it closes on the airframe's full
+    linear plant.
+
+    ``options``: ``model`` (16: body states and rotor speeds, the default when every rotor
+    lags; 12: body states only), ``integral`` (axes among ``"x" "y" "z" "yaw"``),
+    ``integral_weights`` (``{axis: Q entry}``, default 100), ``computation_delay`` (bool),
+    ``q`` (``{state name: Q entry}``), ``r`` (the diagonal of R).
+
+    Returns a dict of numpy arrays and floats: ``K``, ``A``, ``B``, ``A_d``, ``B_d``, ``Q``,
+    ``R``, ``P``, ``state_order``, ``input_order``, ``period_s``, ``delta0``,
+    ``dare_residual``, ``eigenvalues`` (the design model's closed loop), ``loop_eigenvalues``
+    (the loop that will fly), ``spectral_radius``, ``stable``, ``margins`` (per rotor: gain
+    margins up and down as factors and dB, phase margin in degrees, crossover in rad/s,
+    delay margin in s, disk margin) and ``warnings``.
+    """
+    from .gym import _airframe
+
+    known = {"model", "integral", "integral_weights", "computation_delay", "q", "r"}
+    unknown = set(options) - known
+    if unknown:
+        raise TypeError(f"unknown option(s) {sorted(unknown)}; known: {sorted(known)}")
+    if "integral" in options:
+        options["integral"] = list(options["integral"])
+    return _design_lqr(_airframe(airframe), float(period_s), **options)
 
 
 from . import gym  # noqa: E402  (registers the environments)

@@ -1,7 +1,7 @@
 """Type stubs of quadsim's Rust extension (see the package docstring for units and orders)."""
 
 from os import PathLike
-from typing import Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -32,6 +32,16 @@ class Airframe:
     def hover_trim(self) -> F64: ...
 
 def linearize(airframe: Airframe) -> Tuple[F64, F64]: ...
+def design_lqr(
+    airframe: Airframe,
+    period_s: float = 0.004,
+    model: Optional[int] = None,
+    integral: Sequence[str] = ...,
+    integral_weights: Optional[Dict[str, float]] = None,
+    computation_delay: bool = False,
+    q: Optional[Dict[str, float]] = None,
+    r: Optional[float] = None,
+) -> Dict[str, Any]: ...
 
 class Model:
     def __init__(self, kind: str, airframe: Airframe, state: Optional[F64] = None, ground: bool = False) -> None: ...

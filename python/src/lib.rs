@@ -5,6 +5,7 @@
 
 mod airframe;
 mod control;
+mod design;
 mod errors;
 mod hover;
 mod model;
@@ -24,6 +25,7 @@ fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<hover::HoverCore>()?;
     m.add_class::<hover::HoverBatch>()?;
     m.add_function(wrap_pyfunction!(airframe::linearize, m)?)?;
+    m.add_function(wrap_pyfunction!(design::design_lqr, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::run_scenario, m)?)?;
     m.add("QuadsimError", m.py().get_type::<QuadsimError>())?;
     m.add("AirframeInvalid", m.py().get_type::<AirframeInvalid>())?;

@@ -2,13 +2,17 @@
 //! four throttles; it runs at its own rate (sample and hold) on any of the four models.
 
 mod lqr;
+mod margins;
 mod path;
 mod pid;
 
 pub use lqr::{
-    dare_residual, eigenvalues, lqr_gain, solve_dare, zero_order_hold, LqrController, LqrDesign,
-    LqrError, LqrWeights, MatrixK, MatrixR,
+    analyse, dare_residual, eigenvalues, lqr_gain, solve_dare, spectral_radius, zero_order_hold,
+    DesignModel, LoopAnalysis, LqrController, LqrDesign, LqrError, LqrOptions, LqrWeights,
+    StateLayout, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
+    MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG,
 };
+pub use margins::{loop_margins, LoopMargins};
 pub use path::{PathPoint, ReferencePath};
 pub use pid::{CascadedPid, PidGains};
 

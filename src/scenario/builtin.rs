@@ -18,6 +18,14 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/attitude_impulse_closed_loop.toml"),
     ),
     (
+        "crazyflie_lqr12_wind",
+        include_str!("../../scenarios/crazyflie_lqr12_wind.toml"),
+    ),
+    (
+        "crazyflie_lqr_wind",
+        include_str!("../../scenarios/crazyflie_lqr_wind.toml"),
+    ),
+    (
         "crazyflie_wind",
         include_str!("../../scenarios/crazyflie_wind.toml"),
     ),

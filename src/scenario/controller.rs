@@ -3,7 +3,10 @@
 
 use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
-use crate::control::{LqrWeights, PidGains, Reference, ReferencePath, ReferenceSchedule, Setpoint};
+use crate::control::{
+    DesignModel, LqrOptions, LqrWeights, PidGains, Reference, ReferencePath, ReferenceSchedule,
+    Setpoint, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INTEGRAL_AXES,
+};
 use crate::sim::whole_steps;
 use nalgebra::Vector3;
 use serde::Deserialize;
@@ -218,17 +221,26 @@ impl StateValues {
 }
 
 /// Names of the 12 states, in the order of [`crate::frames::idx`].
-pub const STATE_NAMES: [&str; 12] = [
-    "x", "y", "z", "roll", "pitch", "yaw", "u", "v", "w", "p", "q", "r",
-];
+pub const STATE_NAMES: [&str; 12] = BODY_STATE_NAMES;
+
+/// Weights of the integrated errors by axis (unset: [`DEFAULT_INTEGRAL_WEIGHT`]).
+#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct IntegralValues {
+    pub x: Option<f64>,
+    pub y: Option<f64>,
+    pub z: Option<f64>,
+    pub yaw: Option<f64>,
+}
 
 /// Maximum deviations by state for Bryson's rule, in the state's units (m, rad, m/s, rad/s).
 pub type StateMaxima = StateValues;
 
 /// The `[controller.lqr]` table: the diagonal of Q by state name and of R by rotor, or
 /// Bryson-style maximum deviations (`Q_ii = 1/max_i²`); unset entries take
-/// [`LqrWeights::default`]'s.
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
+/// [`LqrWeights::default`]'s. Also the model designed on, integral action and the
+/// computation delay.
+#[derive(Debug, Clone, Default, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct LqrSpec {
     /// Diagonal of Q, by state (`q = { x = 100.0, roll = 25.0 }`).
@@ -239,11 +251,84 @@ pub struct LqrSpec {
     pub max_deviation: Option<StateMaxima>,
     /// Bryson: largest acceptable throttle change per rotor.
     pub max_throttle_change: Option<f64>,
+    /// The model designed on: 12 (body states only, the motor lag left out) or 16 (with the
+    /// rotor speeds; the default when every rotor lags).
+    pub model: Option<u32>,
+    /// Integral action on these axes, any of `"x"`, `"y"`, `"z"`, `"yaw"` (default none).
+    pub integral: Option<Vec<String>>,
+    /// Weights of the integrated errors, 1/(m·s)² or 1/(rad·s)², by axis (default
+    /// [`DEFAULT_INTEGRAL_WEIGHT`] each: Bryson with 0.1 m·s).
+    pub integral_weights: Option<IntegralValues>,
+    /// Weight of each rotor speed's deviation in 16-state designs, 1/(rad/s)² (default 0).
+    pub speed_weight: Option<f64>,
+    /// The one-period computation delay: the throttles computed at `t_k` are sent at
+    /// `t_k + T` (default false).
+    #[serde(default)]
+    pub computation_delay: bool,
 }
 
 impl LqrSpec {
+    /// The design options, or the key at fault and why.
+    pub(crate) fn options(&self) -> Result<LqrOptions, (String, String)> {
+        let weights = self.weights()?;
+        let model = match self.model {
+            None => DesignModel::Auto,
+            Some(12) => DesignModel::Body12,
+            Some(16) => DesignModel::WithMotors16,
+            Some(n) => {
+                return Err((
+                    "controller.lqr.model".into(),
+                    format!("must be 12 (body states) or 16 (with the rotor speeds), got {n}"),
+                ))
+            }
+        };
+        let mut integral = [None; 4];
+        for name in self.integral.iter().flatten() {
+            let Some(i) = INTEGRAL_AXES.iter().position(|a| a == name) else {
+                return Err((
+                    "controller.lqr.integral".into(),
+                    format!("unknown axis '{name}'; axes: {}", INTEGRAL_AXES.join(", ")),
+                ));
+            };
+            if integral[i].is_some() {
+                return Err((
+                    "controller.lqr.integral".into(),
+                    format!("'{name}' is listed twice"),
+                ));
+            }
+            integral[i] = Some(DEFAULT_INTEGRAL_WEIGHT);
+        }
+        if let Some(w) = &self.integral_weights {
+            for (i, (axis, v)) in INTEGRAL_AXES.iter().zip([w.x, w.y, w.z, w.yaw]).enumerate() {
+                let Some(v) = v else { continue };
+                let key = format!("controller.lqr.integral_weights.{axis}");
+                if integral[i].is_none() {
+                    return Err((key, format!("weighs an integrator that controller.lqr.integral does not list ('{axis}')")));
+                }
+                if !(v.is_finite() && v > 0.0) {
+                    return Err((key, format!("must be a finite number > 0, got {v}")));
+                }
+                integral[i] = Some(v);
+            }
+        }
+        let speed_weight = self.speed_weight.unwrap_or(0.0);
+        if !(speed_weight.is_finite() && speed_weight >= 0.0) {
+            return Err((
+                "controller.lqr.speed_weight".into(),
+                format!("must be a finite number >= 0, got {speed_weight}"),
+            ));
+        }
+        Ok(LqrOptions {
+            weights,
+            model,
+            speed_weight,
+            integral,
+            computation_delay: self.computation_delay,
+        })
+    }
+
     /// The weights, or the key at fault and why.
-    pub(crate) fn weights(&self) -> Result<LqrWeights, (String, String)> {
+    fn weights(&self) -> Result<LqrWeights, (String, String)> {
         let d = LqrWeights::default();
         if self.q.is_some() && self.max_deviation.is_some() {
             return Err((
@@ -330,8 +415,8 @@ pub struct SetpointSpec {
 pub enum ControllerChoice {
     /// The cascaded PID with these gains.
     Pid(PidGains),
-    /// LQR with these weights, designed when the airframe is known.
-    Lqr(LqrWeights),
+    /// LQR with these options, designed when the airframe is known.
+    Lqr(LqrOptions),
 }
 
 /// A controller ready to build.
@@ -389,12 +474,13 @@ impl ControllerSpec {
                         "landing is the cascaded PID's; the LQR holds hover points".into(),
                     ));
                 }
-                let weights = self
+                let options = self
                     .lqr
+                    .clone()
                     .unwrap_or_default()
-                    .weights()
+                    .options()
                     .map_err(|(key, problem)| invalid(&key, problem))?;
-                ControllerChoice::Lqr(weights)
+                ControllerChoice::Lqr(options)
             }
         };
         let p0 = initial_position_m;

@@ -6,7 +6,7 @@ use super::error::ScenarioError;
 use super::file::Scenario;
 use crate::airframe::Airframe;
 use crate::control::ReferenceSchedule;
-use crate::control::{CascadedPid, Controller, LqrController, LqrDesign};
+use crate::control::{analyse, CascadedPid, Controller, LqrController, LqrDesign};
 use crate::frames::State;
 use crate::input::InputSchedule;
 use crate::models::{build, CollisionGeometry, ModelKind, ModelOptions, RapierOptions};
@@ -230,14 +230,19 @@ impl Scenario {
         }
         let lqr = match &self.controller {
             Some(plan) => match &plan.choice {
-                ControllerChoice::Lqr(weights) => Some(
-                    LqrDesign::new(&airframe, weights, plan.period_s)
+                ControllerChoice::Lqr(options) => Some(
+                    LqrDesign::new(&airframe, options, plan.period_s)
                         .map_err(|e| self.invalid("controller.lqr", e.to_string()))?,
                 ),
                 ControllerChoice::Pid(_) => None,
             },
             None => None,
         };
+        if let Some(design) = &lqr {
+            // The loop that will fly, on the airframe's full linear plant: unstable or thin
+            // margins go to the summary.
+            warnings.extend(analyse(design, &airframe).warnings);
+        }
         Ok(Prepared {
             scenario: self.clone(),
             airframe,
@@ -418,7 +423,7 @@ impl Prepared {
                         Box::new(CascadedPid::new(&self.airframe, *gains)) as Box<dyn Controller>
                     }
                     (ControllerChoice::Lqr(_), Some(design)) => {
-                        Box::new(LqrController::new(design.clone()))
+                        Box::new(LqrController::new(design.clone(), &self.airframe))
                     }
                     // prepare() designs every LQR it plans; without one, open loop.
                     (ControllerChoice::Lqr(_), None) => return None,

@@ -4,8 +4,8 @@
 use crate::common::*;
 use nalgebra::{SVector, Vector3};
 use quadsim::control::{
-    dare_residual, eigenvalues, solve_dare, zero_order_hold, LqrController, LqrDesign, LqrWeights,
-    MatrixR, Reference, ReferenceSchedule, Setpoint,
+    dare_residual, eigenvalues, solve_dare, zero_order_hold, LqrController, LqrDesign, LqrOptions,
+    LqrWeights, Reference, ReferenceSchedule, Setpoint,
 };
 use quadsim::frames::{idx, State, StateVector};
 use quadsim::input::{Channel, InputSchedule, Pulse};
@@ -16,7 +16,7 @@ use quadsim::sim::{run_with, Drive, RunOptions, Trajectory};
 const PERIOD_S: f64 = 0.004;
 
 fn design() -> LqrDesign {
-    LqrDesign::new(&reference(), &LqrWeights::default(), PERIOD_S).expect("a design")
+    LqrDesign::new(&reference(), &LqrOptions::default(), PERIOD_S).expect("a design")
 }
 
 #[test]
@@ -25,7 +25,15 @@ fn the_zero_order_hold_matches_integrating_the_continuous_model() {
     // 1e-5 s has a global error ~(|A| h)⁴ ≈ 1e-16 of the state: 1e-12 checks the matrix
     // exponential to its own rounding.
     let (a, b) = linearize(&reference());
-    let (ad, bd) = zero_order_hold(&a, &b, PERIOD_S);
+    let (ad, bd) = zero_order_hold(
+        &nalgebra::DMatrix::from_column_slice(12, 12, a.as_slice()),
+        &nalgebra::DMatrix::from_column_slice(12, 4, b.as_slice()),
+        PERIOD_S,
+    );
+    let (ad, bd) = (
+        MatrixA::from_column_slice(ad.as_slice()),
+        nalgebra::SMatrix::<f64, 12, 4>::from_column_slice(bd.as_slice()),
+    );
     let x0 = StateVector::from_fn(|i, _| 0.1 * (i as f64 + 1.0).sin());
     let u = SVector::<f64, 4>::new(0.01, -0.02, 0.015, -0.005);
     let f = |x: &StateVector| a * x + b * u;
@@ -50,10 +58,10 @@ fn the_riccati_solution_is_stabilising_and_the_check_can_fail() {
     println!("DARE residual {residual:e}");
     assert!(residual < 1e-10, "residual {residual:e}");
     assert!(
-        (d.p - d.p.transpose()).amax() <= 1e-12 * d.p.amax(),
+        (&d.p - d.p.transpose()).amax() <= 1e-12 * d.p.amax(),
         "P symmetric"
     );
-    let p_min = d.p.symmetric_eigenvalues().min();
+    let p_min = d.p.clone().symmetric_eigenvalues().min();
     assert!(
         p_min > 0.0,
         "P positive definite: smallest eigenvalue {p_min:e}"
@@ -66,7 +74,7 @@ fn the_riccati_solution_is_stabilising_and_the_check_can_fail() {
         "closed loop unstable: spectral radius {radius}"
     );
     // The check itself can fail: P scaled by 1 + 1e-6 leaves a residual of ~1e-6 ≫ 1e-10.
-    let off = d.p * (1.0 + 1e-6);
+    let off = &d.p * (1.0 + 1e-6);
     let bad = dare_residual(&d.a_d, &d.b_d, &d.q, &d.r, &off);
     assert!(bad > 1e-8, "a perturbed P passes: {bad:e}");
 }
@@ -74,15 +82,15 @@ fn the_riccati_solution_is_stabilising_and_the_check_can_fail() {
 #[test]
 fn weights_that_are_not_definite_are_refused() {
     let d = design();
-    let mut q = d.q;
+    let mut q = d.q.clone();
     q[(idx::ROLL, idx::ROLL)] = -1.0;
     assert!(
         solve_dare(&d.a_d, &d.b_d, &q, &d.r).is_err(),
         "Q indefinite"
     );
-    let r = MatrixR::zeros();
+    let r = nalgebra::DMatrix::zeros(4, 4);
     assert!(solve_dare(&d.a_d, &d.b_d, &d.q, &r).is_err(), "R singular");
-    let mut asym = d.q;
+    let mut asym = d.q.clone();
     asym[(0, 1)] = 1.0;
     assert!(
         solve_dare(&d.a_d, &d.b_d, &asym, &d.r).is_err(),
@@ -101,7 +109,7 @@ fn lqr_run(
 ) -> Trajectory {
     let af = crate::common::reference();
     let schedule = InputSchedule::new(&af, pulses, options.dt_s).expect("schedule");
-    let mut lqr = LqrController::new(d.clone());
+    let mut lqr = LqrController::new(d.clone(), &af);
     let mut model = build(kind, &af, start, &ModelOptions::default());
     let drive = Drive::ClosedLoop {
         controller: &mut lqr,
@@ -132,7 +140,7 @@ fn the_linear_model_follows_the_designed_closed_loop() {
         sample_s: PERIOD_S,
     };
     let t = lqr_run(ModelKind::Linear, &d, &start, &hold(hover), &[], &options);
-    let closed = d.closed_loop();
+    let closed = MatrixA::from_column_slice(d.closed_loop().as_slice());
     let mut x = start.to_vector() - State::at_rest(hover).to_vector();
     let scale = x.amax();
     let mut worst = 0.0f64;
@@ -321,7 +329,11 @@ fn the_design_command_writes_what_reproduces_the_design() {
     weights.q_diag[idx::X] = 50.0;
     weights.q_diag[idx::YAW] = 10.0;
     weights.r_diag = [80.0; 4];
-    let d = LqrDesign::new(&reference(), &weights, PERIOD_S).expect("design");
+    let options = LqrOptions {
+        weights,
+        ..LqrOptions::default()
+    };
+    let d = LqrDesign::new(&reference(), &options, PERIOD_S).expect("design");
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("lqr_design.json")).expect("json"))
             .expect("valid JSON");

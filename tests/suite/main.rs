@@ -15,6 +15,7 @@ mod hover;
 mod inputs;
 mod linearization;
 mod lqr;
+mod lqr_motors;
 mod motors;
 mod scenario_cli;
 mod sensors;

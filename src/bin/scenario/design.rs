@@ -1,10 +1,14 @@
-//! `scenario design lqr`: an LQR designed on the linear model, printed and written as CSV and
-//! JSON for MATLAB and Python users.
+//! `scenario design lqr`: an LQR designed on the linear model, analysed on the loop that will
+//! fly, printed and written as CSV and JSON for MATLAB and Python users.
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
+use nalgebra::{Complex, DMatrix};
 use quadsim::airframe::AirframeSource;
-use quadsim::control::{eigenvalues, LqrDesign, LqrWeights};
+use quadsim::control::{
+    analyse, eigenvalues, DesignModel, LoopAnalysis, LqrDesign, LqrOptions, INPUT_NAMES,
+    INTEGRAL_AXES,
+};
 use quadsim::report::{format_number, OutputSet};
 use quadsim::scenario::{ControllerChoice, Overrides, Scenario, STATE_NAMES};
 use std::path::PathBuf;
@@ -16,20 +20,22 @@ pub enum DesignKind {
     Lqr,
 }
 
-/// Design a controller on the linear model and write A, B, A_d, B_d and K as CSV and JSON.
+/// Design a controller on the linear model, analyse the loop it closes on the airframe's full
+/// linear plant (motor lag, zero-order hold, computation delay), and write A, B, A_d, B_d, K,
+/// the eigenvalues and the margins as CSV and JSON.
 #[derive(Debug, Args)]
 pub struct DesignArgs {
     /// What to design.
     kind: DesignKind,
 
-    /// Airframe: a URDF file or a built-in airframe's name such as cf2x (default: the
+    /// Airframe: a URDF file or a built-in airframe's name such as crazyflie (default: the
     /// built-in reference airframe, quadrotor).
     #[arg(long, value_name = "PATH")]
     airframe: Option<PathBuf>,
 
-    /// Take the airframe, period and [controller.lqr] weights from this scenario file (or
+    /// Take the airframe, period and [controller.lqr] options from this scenario file (or
     /// built-in name).
-    #[arg(long, value_name = "SCENARIO", conflicts_with_all = ["airframe", "q", "r", "period"])]
+    #[arg(long, value_name = "SCENARIO", conflicts_with_all = ["airframe", "q", "r", "period", "model", "integral", "delay"])]
     scenario: Option<String>,
 
     /// Diagonal entries of Q by state name, comma-separated: `x=100,roll=25` (names: x y z
@@ -46,13 +52,28 @@ pub struct DesignArgs {
     #[arg(long, value_name = "SECONDS")]
     period: Option<f64>,
 
+    /// The model designed on: 16 (body states and rotor speeds: the default when every
+    /// rotor lags) or 12 (body states only: the motor lag left out, for comparison).
+    #[arg(long, value_name = "STATES", value_parser = ["12", "16"])]
+    model: Option<String>,
+
+    /// Integral action on these axes, comma-separated (x, y, z, yaw), each with the default
+    /// weight (0.1 m·s of integrated error: 100).
+    #[arg(long, value_name = "AXIS,...", value_delimiter = ',')]
+    integral: Vec<String>,
+
+    /// Design for a one-period computation delay (the throttles computed at t_k reach the
+    /// motors at t_k + T).
+    #[arg(long)]
+    delay: bool,
+
     /// Output folder, created if missing.
     #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
 }
 
-/// The weights, airframe and period the arguments name.
-fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrWeights, f64)> {
+/// The options, airframe and period the arguments name.
+fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrOptions, f64)> {
     if let Some(word) = &args.scenario {
         let sc = match Scenario::builtin(word, &Overrides::default()) {
             Some(s) => s?,
@@ -61,12 +82,12 @@ fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrWeights, f64)> {
         let Some(plan) = &sc.controller else {
             bail!("{word}: has no [controller]; give one with kind = \"lqr\"");
         };
-        let ControllerChoice::Lqr(weights) = &plan.choice else {
+        let ControllerChoice::Lqr(options) = &plan.choice else {
             bail!("{word}: its controller is not kind = \"lqr\"");
         };
-        return Ok((sc.airframe.clone(), *weights, plan.period_s));
+        return Ok((sc.airframe.clone(), *options, plan.period_s));
     }
-    let mut weights = LqrWeights::default();
+    let mut options = LqrOptions::default();
     for item in &args.q {
         let (name, value) = item
             .split_once('=')
@@ -88,36 +109,50 @@ fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrWeights, f64)> {
         if !(v.is_finite() && v >= 0.0) {
             bail!("--q: {name} must be a finite number >= 0 (Q positive semidefinite), got {v}");
         }
-        weights.q_diag[i] = v;
+        options.weights.q_diag[i] = v;
     }
     if let Some(r) = args.r {
         if !(r.is_finite() && r > 0.0) {
             bail!("--r must be a finite number > 0 (R positive definite), got {r}");
         }
-        weights.r_diag = [r; 4];
+        options.weights.r_diag = [r; 4];
     }
+    options.model = match args.model.as_deref() {
+        Some("12") => DesignModel::Body12,
+        Some("16") => DesignModel::WithMotors16,
+        _ => DesignModel::Auto,
+    };
+    for axis in &args.integral {
+        let Some(i) = INTEGRAL_AXES.iter().position(|a| a == &axis.trim()) else {
+            bail!(
+                "--integral: unknown axis '{}'; axes: {}",
+                axis.trim(),
+                INTEGRAL_AXES.join(", ")
+            );
+        };
+        options.integral[i] = Some(quadsim::control::DEFAULT_INTEGRAL_WEIGHT);
+    }
+    options.computation_delay = args.delay;
     let airframe = args
         .airframe
         .as_deref()
         .map(AirframeSource::named)
         .unwrap_or_else(AirframeSource::reference);
     let period = args.period.unwrap_or(0.004);
-    Ok((airframe, weights, period))
+    Ok((airframe, options, period))
 }
 
 /// Rows of a matrix.
-fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
-    (0..R)
-        .map(|i| (0..C).map(|j| m[(i, j)]).collect())
+fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
         .collect()
 }
 
 /// A matrix as CSV: a header of column names, then one line per row.
-fn csv<const R: usize, const C: usize>(
-    m: &nalgebra::SMatrix<f64, R, C>,
-    columns: &[&str],
-) -> String {
-    let mut s = columns.join(",");
+fn csv<S: AsRef<str>>(m: &DMatrix<f64>, columns: &[S]) -> String {
+    let names: Vec<&str> = columns.iter().map(|c| c.as_ref()).collect();
+    let mut s = names.join(",");
     s.push('\n');
     for row in rows(m) {
         let cells: Vec<String> = row.iter().map(|v| format_number(*v)).collect();
@@ -127,51 +162,144 @@ fn csv<const R: usize, const C: usize>(
     s
 }
 
-const INPUTS: [&str; 4] = ["delta1", "delta2", "delta3", "delta4"];
+/// `[re, im]` pairs.
+fn pairs(v: &[Complex<f64>]) -> Vec<[f64; 2]> {
+    v.iter().map(|z| [z.re, z.im]).collect()
+}
+
+/// A number for JSON: `null` for ±∞ and NaN.
+fn finite(v: f64) -> serde_json::Value {
+    if v.is_finite() {
+        serde_json::json!(v)
+    } else {
+        serde_json::Value::Null
+    }
+}
+
+/// The margins as JSON, one object per rotor.
+fn margins_json(analysis: &LoopAnalysis) -> serde_json::Value {
+    let Some(m) = &analysis.margins else {
+        return serde_json::Value::Null;
+    };
+    m.iter()
+        .enumerate()
+        .map(|(j, c)| {
+            let (lo, hi) = c.disk_gain_range();
+            serde_json::json!({
+                "rotor": j + 1,
+                "gain_margin_up": c.gain_up,
+                "gain_margin_up_db": finite(c.gain_up_db()),
+                "gain_margin_down": c.gain_down,
+                "gain_margin_down_db": finite(c.gain_down_db()),
+                "phase_margin_deg": c.phase_deg,
+                "crossover_radps": c.crossover_radps,
+                "delay_margin_ms": c.delay_s.map(|d| d * 1e3),
+                "disk_margin_alpha": c.disk_alpha,
+                "disk_gain_range": [finite(lo), finite(hi)],
+                "disk_phase_deg": c.disk_phase_deg(),
+            })
+        })
+        .collect()
+}
+
+/// A design's closed-loop eigenvalues, printed as `|z|` and `s = ln z / T`.
+fn print_eigenvalues(title: &str, eig: &[Complex<f64>], period_s: f64) {
+    println!("{title}");
+    let mut sorted: Vec<Complex<f64>> = eig.to_vec();
+    sorted.sort_by(|a, b| b.norm().total_cmp(&a.norm()).then(b.im.total_cmp(&a.im)));
+    for z in sorted {
+        let s = z.ln() / period_s;
+        println!("  |z| = {:.6}  s = {:9.4} {:+9.4}i", z.norm(), s.re, s.im);
+    }
+}
 
 pub fn run(args: DesignArgs) -> Result<()> {
     let DesignKind::Lqr = args.kind;
-    let (source, weights, period_s) = inputs(&args)?;
+    let (source, options, period_s) = inputs(&args)?;
     let airframe = source.load()?;
-    let design = LqrDesign::new(&airframe, &weights, period_s)
+    let design = LqrDesign::new(&airframe, &options, period_s)
         .with_context(|| format!("LQR design for {source}"))?;
     let residual = design.residual();
     let discrete = eigenvalues(&design.closed_loop()).context("eigenvalues of A_d - B_d K")?;
-    // Continuous-time equivalents s = ln(z) / T.
-    let continuous: Vec<(f64, f64)> = discrete
-        .iter()
-        .map(|z| {
-            let l = z.ln() / period_s;
-            (l.re, l.im)
-        })
-        .collect();
+    let analysis = analyse(&design, &airframe);
+    let names = design.state_names();
+    let n = names.len();
     println!(
-        "LQR for {} ({source}) at hover, period {} s (zero-order hold)",
+        "LQR for {} ({source}) at hover, period {} s (zero-order hold), designed on the {}-state model{}{}",
         airframe.name,
-        format_number(period_s)
+        format_number(period_s),
+        design.layout.plant(),
+        if design.layout.integrators() > 0 {
+            format!(" with {} integrator(s)", design.layout.integrators())
+        } else {
+            String::new()
+        },
+        if design.layout.delay {
+            " and the one-period computation delay"
+        } else {
+            ""
+        }
     );
     println!(
-        "state order: {}; inputs: {}",
-        STATE_NAMES.join(" "),
-        INPUTS.join(" ")
+        "state order ({n}): {}; inputs: {}",
+        names.join(" "),
+        INPUT_NAMES.join(" ")
     );
-    println!("K (4 × 12, u = δ0 - K (x - x_ref)):");
+    println!("K (4 × {n}, u = δ0 - K (z - z_ref)):");
     for row in rows(&design.k) {
         let cells: Vec<String> = row.iter().map(|v| format!("{v:10.4}")).collect();
         println!("  {}", cells.join(" "));
     }
-    println!("closed-loop eigenvalues (discrete |z|, continuous s = ln z / T in 1/s):");
-    for (z, (re, im)) in discrete.iter().zip(&continuous) {
-        println!("  |z| = {:.6}  s = {re:9.4} {:+9.4}i", z.norm(), im);
-    }
+    print_eigenvalues(
+        "design model's closed-loop eigenvalues (discrete |z|, continuous s = ln z / T in 1/s):",
+        &discrete,
+        period_s,
+    );
     println!("DARE residual ‖AᵀPA - P - AᵀPB(R + BᵀPB)⁻¹BᵀPA + Q‖ / ‖P‖ = {residual:.3e}");
+    print_eigenvalues(
+        &format!(
+            "the loop that will fly ({}-state plant, {} controller state(s)): eigenvalues, spectral radius {:.6} ({}):",
+            analysis.plant_states,
+            analysis.controller_states,
+            analysis.spectral_radius,
+            if analysis.stable() { "stable" } else { "UNSTABLE" }
+        ),
+        &analysis.eigenvalues,
+        period_s,
+    );
+    if let Some(m) = &analysis.margins {
+        println!("margins at the plant input, one throttle channel broken at a time:");
+        println!("  rotor  gain margin (dB)   phase margin  crossover   delay margin  disk margin α (gain range, phase)");
+        for (j, c) in m.iter().enumerate() {
+            let (lo, hi) = c.disk_gain_range();
+            println!(
+                "  {}      {:+6.2} / {:+6.2}    {:>7}      {:>9}   {:>9}     {:.3} ({:.2}..{:.2}, ±{:.1}°)",
+                j + 1,
+                c.gain_down_db(),
+                c.gain_up_db(),
+                c.phase_deg.map_or("-".into(), |p| format!("{p:.1}°")),
+                c.crossover_radps.map_or("-".into(), |w| format!("{w:.1} rad/s")),
+                c.delay_s.map_or("-".into(), |d| format!("{:.1} ms", d * 1e3)),
+                c.disk_alpha,
+                lo,
+                hi,
+                c.disk_phase_deg()
+            );
+        }
+    }
+    for w in &analysis.warnings {
+        eprintln!("warning: {w}");
+    }
     let json = serde_json::json!({
         "airframe": source.to_string(),
         "period_s": period_s,
-        "state_order": STATE_NAMES,
-        "input_order": INPUTS,
-        "controller": "u = delta0 - K (x - x_ref), each rotor saturated to [0, 1], yaw error wrapped",
+        "design_model_states": design.layout.plant(),
+        "computation_delay": design.layout.delay,
+        "state_order": names,
+        "input_order": INPUT_NAMES,
+        "controller": "u = delta0 - K (z - z_ref), each rotor saturated to [0, 1], yaw error wrapped; z: the body states, the observer's rotor speeds (omega*), the integrated errors (int_*), the command in flight (delta*_prev)",
         "delta0": design.trim,
+        "omega0_radps": design.trim_speeds_radps,
         "Q": rows(&design.q),
         "R": rows(&design.r),
         "A": rows(&design.a),
@@ -181,15 +309,26 @@ pub fn run(args: DesignArgs) -> Result<()> {
         "P": rows(&design.p),
         "K": rows(&design.k),
         "dare_residual": residual,
-        "eigenvalues_discrete": discrete.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>(),
-        "eigenvalues_continuous_per_s": continuous.iter().map(|(re, im)| [*re, *im]).collect::<Vec<_>>(),
+        "eigenvalues_discrete": pairs(&discrete),
+        "eigenvalues_continuous_per_s": discrete.iter().map(|z| { let s = z.ln() / period_s; [s.re, s.im] }).collect::<Vec<_>>(),
+        "loop": {
+            "plant_states": analysis.plant_states,
+            "controller_states": analysis.controller_states,
+            "eigenvalues_discrete": pairs(&analysis.eigenvalues),
+            "eigenvalues_continuous_per_s": pairs(&analysis.continuous_eigenvalues(period_s)),
+            "spectral_radius": analysis.spectral_radius,
+            "stable": analysis.stable(),
+            "margins": margins_json(&analysis),
+        },
+        "warnings": analysis.warnings,
     });
+    let plant_names: Vec<String> = names[..design.layout.plant()].to_vec();
     let mut set = OutputSet::new(&args.out)?;
-    set.stage_bytes("lqr_A.csv", csv(&design.a, &STATE_NAMES).as_bytes())?;
-    set.stage_bytes("lqr_B.csv", csv(&design.b, &INPUTS).as_bytes())?;
-    set.stage_bytes("lqr_A_d.csv", csv(&design.a_d, &STATE_NAMES).as_bytes())?;
-    set.stage_bytes("lqr_B_d.csv", csv(&design.b_d, &INPUTS).as_bytes())?;
-    set.stage_bytes("lqr_K.csv", csv(&design.k, &STATE_NAMES).as_bytes())?;
+    set.stage_bytes("lqr_A.csv", csv(&design.a, &plant_names).as_bytes())?;
+    set.stage_bytes("lqr_B.csv", csv(&design.b, &INPUT_NAMES).as_bytes())?;
+    set.stage_bytes("lqr_A_d.csv", csv(&design.a_d, &names).as_bytes())?;
+    set.stage_bytes("lqr_B_d.csv", csv(&design.b_d, &INPUT_NAMES).as_bytes())?;
+    set.stage_bytes("lqr_K.csv", csv(&design.k, &names).as_bytes())?;
     let text = serde_json::to_string_pretty(&json).context("JSON")?;
     set.stage_bytes("lqr_design.json", text.as_bytes())?;
     for p in set.commit()? {

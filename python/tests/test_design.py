@@ -1,0 +1,57 @@
+"""quadsim.design_lqr (issue 20): the motor-aware LQR, checked against scipy's Riccati solver,
+and the analysis of the loop that will fly."""
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+import quadsim
+
+
+def test_the_16_state_gain_is_scipys_dare_solution():
+    # scipy.linalg.solve_discrete_are (a Schur-vector method, nothing shared with quadsim's
+    # doubling algorithm) on the returned A_d, B_d, Q, R; its K = (R + BᵀPB)⁻¹BᵀPA must equal
+    # quadsim's to 1e-9 of K's largest entry (the issue's figure; both solvers are backward
+    # stable, and the problem's condition leaves ~1e-12 here).
+    d = quadsim.design_lqr("crazyflie", integral=["x", "y", "z", "yaw"])
+    assert d["state_order"][12:16] == ["omega1", "omega2", "omega3", "omega4"]
+    assert d["K"].shape == (4, 20)
+    a, b, q, r = d["A_d"], d["B_d"], d["Q"], d["R"]
+    p = scipy.linalg.solve_discrete_are(a, b, q, r)
+    k = np.linalg.solve(r + b.T @ p @ b, b.T @ p @ a)
+    err = np.abs(k - d["K"]).max() / np.abs(k).max()
+    assert err < 1e-9, err
+    assert d["dare_residual"] < 1e-12
+    assert d["stable"] and d["spectral_radius"] < 1.0
+    assert not d["warnings"]
+    for m in d["margins"]:
+        assert m["gain_margin_up_db"] > 6.0 and m["gain_margin_down_db"] < -6.0
+        assert m["phase_margin_deg"] > 30.0
+        # The delay margin is the phase margin spent at the crossover frequency.
+        assert m["delay_margin_s"] == pytest.approx(
+            np.radians(m["phase_margin_deg"]) / m["crossover_radps"], rel=1e-9
+        )
+
+
+def test_the_12_state_design_on_the_crazyflie_is_flagged_unstable():
+    # The design model leaves out the 72 ms motor lag: the loop on the real plant has a pair
+    # outside the unit circle, no margins, and a warning that names the lag.
+    d = quadsim.design_lqr(quadsim.Airframe.builtin("crazyflie"), model=12)
+    assert d["K"].shape == (4, 12)
+    assert not d["stable"] and d["spectral_radius"] > 1.0
+    assert np.abs(d["loop_eigenvalues"]).max() == pytest.approx(d["spectral_radius"])
+    assert d["margins"] is None
+    assert any("motor lag" in w for w in d["warnings"])
+
+
+def test_bad_options_are_refused():
+    with pytest.raises(quadsim.QuadsimError, match="model must be 12 or 16"):
+        quadsim.design_lqr("crazyflie", model=14)
+    with pytest.raises(quadsim.QuadsimError, match="unknown axis"):
+        quadsim.design_lqr("crazyflie", integral=["w"])
+    with pytest.raises(quadsim.QuadsimError, match="16-state model needs every rotor to lag"):
+        quadsim.design_lqr("quadrotor", model=16)
+    with pytest.raises(quadsim.QuadsimError, match="period"):
+        quadsim.design_lqr("crazyflie", period_s=float("nan"))
+    with pytest.raises(TypeError, match="unknown option"):
+        quadsim.design_lqr("crazyflie", weights=1)
