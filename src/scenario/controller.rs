@@ -4,8 +4,8 @@
 use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
 use crate::control::{
-    DesignModel, LqrOptions, LqrWeights, PidGains, Reference, ReferencePath, ReferenceSchedule,
-    Setpoint, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INTEGRAL_AXES,
+    DesignModel, LqrDesign, LqrOptions, LqrWeights, PidGains, Reference, ReferencePath,
+    ReferenceSchedule, Setpoint, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INTEGRAL_AXES,
 };
 use crate::sim::whole_steps;
 use nalgebra::Vector3;
@@ -417,6 +417,10 @@ pub enum ControllerChoice {
     Pid(PidGains),
     /// LQR with these options, designed when the airframe is known.
     Lqr(LqrOptions),
+    /// An LQR designed beforehand, flown as it is whatever the airframe: the gains and the
+    /// observer's motor model stay those of the airframe it was designed for (a robustness
+    /// check flies a nominal design on perturbed airframes).
+    LqrDesigned(Box<LqrDesign>),
 }
 
 /// A controller ready to build.

@@ -234,11 +234,16 @@ impl Scenario {
                     LqrDesign::new(&airframe, options, plan.period_s)
                         .map_err(|e| self.invalid("controller.lqr", e.to_string()))?,
                 ),
+                ControllerChoice::LqrDesigned(design) => Some((**design).clone()),
                 ControllerChoice::Pid(_) => None,
             },
             None => None,
         };
-        if let Some(design) = &lqr {
+        let designed_here = self
+            .controller
+            .as_ref()
+            .is_some_and(|p| matches!(p.choice, ControllerChoice::Lqr(_)));
+        if let (Some(design), true) = (&lqr, designed_here) {
             // The loop that will fly, on the airframe's full linear plant: unstable or thin
             // margins go to the summary.
             warnings.extend(analyse(design, &airframe).warnings);
@@ -422,11 +427,13 @@ impl Prepared {
                     (ControllerChoice::Pid(gains), _) => {
                         Box::new(CascadedPid::new(&self.airframe, *gains)) as Box<dyn Controller>
                     }
-                    (ControllerChoice::Lqr(_), Some(design)) => {
-                        Box::new(LqrController::new(design.clone(), &self.airframe))
+                    (ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_), Some(design)) => {
+                        Box::new(LqrController::new(design.clone()))
                     }
                     // prepare() designs every LQR it plans; without one, open loop.
-                    (ControllerChoice::Lqr(_), None) => return None,
+                    (ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_), None) => {
+                        return None
+                    }
                 })
             })
             .collect();

@@ -11,6 +11,7 @@ mod plot;
 mod stats;
 #[cfg(feature = "cli")]
 mod table;
+mod verify;
 
 pub use exec::{
     base_scenario, failure_kind, run_all, run_chunked, Execution, Progress, RunMetrics, RunRecord,
@@ -20,6 +21,10 @@ pub use file::{Distribution, Sweep, SweepError, Values, MAX_RUNS};
 #[cfg(feature = "cli")]
 pub use outputs::{identity, merge, replay_page, Destination, Merged, OutputError, Shard};
 pub use params::{Parameter, ParameterError};
-pub use stats::{summary_markdown, wilson_95};
+pub use stats::{spearman, summary_markdown, wilson_95};
 #[cfg(feature = "cli")]
 pub use table::{read_table_parquet, TableError, TableIdentity, TrajectoryWriter};
+pub use verify::{
+    verify_lqr, Verdict, VerifyError, VERIFY_INERTIA, VERIFY_MASS, VERIFY_MOTOR, VERIFY_PULSE,
+    VERIFY_WIND_MPS,
+};

@@ -17,6 +17,9 @@ pub enum Parameter {
     MassScale,
     /// Multiplies one diagonal entry of the inertia tensor (0: xx, 1: yy, 2: zz).
     InertiaScale(usize),
+    /// Multiplies the whole inertia tensor (a heavier or lighter build of the same shape:
+    /// unlike one moment alone, it never breaks the triangle inequality of a flat airframe).
+    InertiaScaleAll,
     /// Moves the centre of mass along a body axis, m (the rotors stay where they are).
     ComOffset(usize),
     /// Multiplies rotor `i`'s (0-based) thrust per throttle.
@@ -39,6 +42,12 @@ pub enum Parameter {
     PidGain(&'static str),
     /// The steady wind along earth axis `a`, m/s.
     WindSteady(usize),
+    /// Multiplies the scenario's steady wind (all three components).
+    WindScale,
+    /// Turns the scenario's steady wind about the earth's vertical, deg (counter-clockwise
+    /// seen from above; with a wind along x, the direction it blows towards). With
+    /// `WindScale` it draws a wind of any speed from any direction; the two commute.
+    WindRotate,
     /// Every rotor's motor time constant (both ways), s.
     MotorTimeConstant,
     /// The seed of the scenario's sensor noise (a whole number >= 0).
@@ -100,6 +109,7 @@ impl Parameter {
     pub fn known_names() -> Vec<String> {
         let mut v = vec!["airframe.mass_scale".to_string()];
         v.extend(INERTIA.map(|a| format!("airframe.inertia_{a}_scale")));
+        v.push("airframe.inertia_scale".into());
         v.extend(AXES.map(|a| format!("airframe.com_offset_{a}_m")));
         for coeff in [
             "thrust_per_throttle_n_scale",
@@ -115,6 +125,8 @@ impl Parameter {
         v.push("pulse1...amplitude".into());
         v.extend(PID_KEYS.map(|k| format!("controller.pid.{k}")));
         v.extend(AXES.map(|a| format!("wind.steady_{a}_mps")));
+        v.push("wind.steady_scale".into());
+        v.push("wind.steady_rotate_deg".into());
         v.push("motors.time_constant_s".into());
         v.push("sensors.seed".into());
         v.push("wind.turbulence.seed".into());
@@ -130,6 +142,9 @@ impl Parameter {
         if name == "airframe.mass_scale" {
             return Some(Self::MassScale);
         }
+        if name == "airframe.inertia_scale" {
+            return Some(Self::InertiaScaleAll);
+        }
         if name == "motors.time_constant_s" {
             return Some(Self::MotorTimeConstant);
         }
@@ -138,6 +153,12 @@ impl Parameter {
         }
         if name == "wind.turbulence.seed" {
             return Some(Self::TurbulenceSeed);
+        }
+        if name == "wind.steady_scale" {
+            return Some(Self::WindScale);
+        }
+        if name == "wind.steady_rotate_deg" {
+            return Some(Self::WindRotate);
         }
         if let Some(i) = axis(&INERTIA, "airframe.inertia_", "_scale") {
             return Some(Self::InertiaScale(i));
@@ -197,6 +218,7 @@ impl Parameter {
             self,
             Self::MassScale
                 | Self::InertiaScale(_)
+                | Self::InertiaScaleAll
                 | Self::ComOffset(_)
                 | Self::ThrustScale(_)
                 | Self::YawTorqueScale(_)
@@ -275,6 +297,24 @@ impl Parameter {
                     .get_or_insert_with(Default::default)
                     .steady_earth_mps[a] = value;
             }
+            Self::WindScale | Self::WindRotate => {
+                let name = if *self == Self::WindScale {
+                    "wind.steady_scale"
+                } else {
+                    "wind.steady_rotate_deg"
+                };
+                let w = scenario
+                    .wind
+                    .as_mut()
+                    .ok_or_else(|| format!("{name}: the scenario has no [wind] to change"))?;
+                let v = &mut w.steady_earth_mps;
+                if *self == Self::WindScale {
+                    *v *= value;
+                } else {
+                    let (s, c) = value.to_radians().sin_cos();
+                    (v.x, v.y) = (c * v.x - s * v.y, s * v.x + c * v.y);
+                }
+            }
             _ => {}
         }
         Ok(())
@@ -285,6 +325,7 @@ impl Parameter {
         match *self {
             Self::MassScale => airframe.mass_kg *= value,
             Self::InertiaScale(a) => airframe.inertia_body_kgm2[(a, a)] *= value,
+            Self::InertiaScaleAll => airframe.inertia_body_kgm2 *= value,
             Self::ComOffset(a) => {
                 airframe.com_base_m[a] += value;
                 for r in &mut airframe.rotors {

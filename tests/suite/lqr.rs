@@ -109,7 +109,7 @@ fn lqr_run(
 ) -> Trajectory {
     let af = crate::common::reference();
     let schedule = InputSchedule::new(&af, pulses, options.dt_s).expect("schedule");
-    let mut lqr = LqrController::new(d.clone(), &af);
+    let mut lqr = LqrController::new(d.clone());
     let mut model = build(kind, &af, start, &ModelOptions::default());
     let drive = Drive::ClosedLoop {
         controller: &mut lqr,

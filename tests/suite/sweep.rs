@@ -502,3 +502,43 @@ fn seeds_of_the_turbulence_and_the_sensors_are_sweep_parameters() {
         .iter()
         .all(|r| r[column(&header, "reason")].contains("no [sensors]")));
 }
+
+#[test]
+fn the_wind_scale_and_turn_commute_and_need_a_wind() {
+    // wind.steady_scale and wind.steady_rotate_deg draw a wind of any speed from any
+    // direction (the robustness verdict uses them): a scaling and a rotation about the
+    // vertical commute, so the file order of the two does not matter. crazyflie_wind blows
+    // 2 m/s along x: scaled by 0.75 and turned by 120° it is 1.5 m/s towards 120°, to
+    // rounding (1e-15).
+    use quadsim::scenario::{Overrides, Scenario};
+    use quadsim::sweep::Parameter;
+    let base = Scenario::builtin("crazyflie_wind", &Overrides::default())
+        .expect("built in")
+        .expect("loads");
+    let scale = Parameter::parse("wind.steady_scale").expect("a parameter");
+    let turn = Parameter::parse("wind.steady_rotate_deg").expect("a parameter");
+    let (mut a, mut b) = (base.clone(), base.clone());
+    scale.apply_to_scenario(&mut a, 0.75).expect("applies");
+    turn.apply_to_scenario(&mut a, 120.0).expect("applies");
+    turn.apply_to_scenario(&mut b, 120.0).expect("applies");
+    scale.apply_to_scenario(&mut b, 0.75).expect("applies");
+    let wa = a.wind.expect("wind").steady_earth_mps;
+    let wb = b.wind.expect("wind").steady_earth_mps;
+    let want = nalgebra::Vector3::new(
+        1.5 * 120f64.to_radians().cos(),
+        1.5 * 120f64.to_radians().sin(),
+        0.0,
+    );
+    assert!(
+        (wa - want).amax() < 1e-15 && (wb - want).amax() < 1e-15,
+        "{wa} {wb}"
+    );
+    // Without a [wind] there is nothing to scale: the run fails with that reason.
+    let mut still = Scenario::builtin("hover", &Overrides::default())
+        .expect("built in")
+        .expect("loads");
+    let err = scale
+        .apply_to_scenario(&mut still, 2.0)
+        .expect_err("no wind");
+    assert!(err.to_string().contains("has no [wind]"), "{err}");
+}

@@ -11,6 +11,7 @@ use quadsim::control::{
 };
 use quadsim::report::{format_number, OutputSet};
 use quadsim::scenario::{ControllerChoice, Overrides, Scenario, STATE_NAMES};
+use quadsim::sweep::{verify_lqr, Execution};
 use std::path::PathBuf;
 
 /// What can be designed.
@@ -67,9 +68,56 @@ pub struct DesignArgs {
     #[arg(long)]
     delay: bool,
 
+    /// Robustness verdict: fly the design as it is, on `full`, in N seeded runs of its
+    /// scenario (or of a 10 s hover at 2 m) with mass ±10%, the inertia tensor ±20%, the motor time
+    /// constant ±30%, a 0-2 m/s wind from any direction and roll and pitch impulses of up to
+    /// 0.01 for 50 ms; report the failure rate with its Wilson interval and the parameter most
+    /// correlated with failure, and write lqr_verify.summary.md.
+    #[arg(long, value_name = "N")]
+    verify: Option<u64>,
+
+    /// The verification's seed: its draws depend on (seed, run) alone.
+    #[arg(long, value_name = "S", default_value_t = 1, requires = "verify")]
+    seed: u64,
+
+    /// Worker threads for the verification (default: every core).
+    #[arg(long, value_name = "N", requires = "verify")]
+    threads: Option<usize>,
+
     /// Output folder, created if missing.
     #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
+}
+
+/// The scenario a verification flies when the design names none: hover at 2 m for 10 s.
+const VERIFY_SCENARIO: &str = r#"
+description = "LQR robustness check: hold 2 m for 10 s"
+duration_s = 10.0
+dt_s = 0.001
+sample_s = 0.01
+initial_position_m = [0.0, 0.0, 2.0]
+models = ["full"]
+
+[controller]
+kind = "lqr"
+"#;
+
+/// The scenario of the verification: the design's own, or [`VERIFY_SCENARIO`] for its
+/// airframe and period.
+fn verify_base(args: &DesignArgs, source: &AirframeSource, period_s: f64) -> Result<Scenario> {
+    if let Some(word) = &args.scenario {
+        return Ok(match Scenario::builtin(word, &Overrides::default()) {
+            Some(s) => s?,
+            None => Scenario::load(word)?,
+        });
+    }
+    let mut sc = Scenario::parse(
+        &format!("{VERIFY_SCENARIO}period_s = {period_s:?}\n"),
+        "lqr_verify.toml",
+    )?;
+    sc.name = "lqr".into();
+    sc.airframe = source.clone();
+    Ok(sc)
 }
 
 /// The options, airframe and period the arguments name.
@@ -290,6 +338,37 @@ pub fn run(args: DesignArgs) -> Result<()> {
     for w in &analysis.warnings {
         eprintln!("warning: {w}");
     }
+    let verdict = match args.verify {
+        Some(n) => {
+            let base = verify_base(&args, &source, period_s)?;
+            let exec = Execution {
+                threads: args.threads,
+                cancel: Some(&quadsim::cli::INTERRUPTED),
+                ..Execution::default()
+            };
+            let v = verify_lqr(&base, &airframe, &design, n, args.seed, &exec)?;
+            let (lo, hi) = v.wilson_95;
+            println!(
+                "robustness verdict ({} runs on full, seed {}): {} failed, {:.2}% (Wilson 95% {:.2}% to {:.2}%)",
+                v.runs(),
+                args.seed,
+                v.failed,
+                100.0 * v.rate(),
+                100.0 * lo,
+                100.0 * hi
+            );
+            match &v.most_correlated {
+                Some((name, c)) => {
+                    println!("  most correlated with failure: {name} (Spearman {c:+.3})")
+                }
+                None => println!(
+                    "  most correlated with failure: none (no run failed, or every run did)"
+                ),
+            }
+            Some(v)
+        }
+        None => None,
+    };
     let json = serde_json::json!({
         "airframe": source.to_string(),
         "period_s": period_s,
@@ -321,6 +400,16 @@ pub fn run(args: DesignArgs) -> Result<()> {
             "margins": margins_json(&analysis),
         },
         "warnings": analysis.warnings,
+        "verify": verdict.as_ref().map(|v| serde_json::json!({
+            "runs": v.runs(),
+            "seed": args.seed,
+            "model": "full",
+            "failed": v.failed,
+            "failure_rate": v.rate(),
+            "wilson_95": [v.wilson_95.0, v.wilson_95.1],
+            "most_correlated": v.most_correlated.as_ref().map(|(n, c)| serde_json::json!({"parameter": n, "spearman": c})),
+            "varied": v.sweep.vary.iter().map(|(n, _, _)| n.clone()).collect::<Vec<_>>(),
+        })),
     });
     let plant_names: Vec<String> = names[..design.layout.plant()].to_vec();
     let mut set = OutputSet::new(&args.out)?;
@@ -331,6 +420,9 @@ pub fn run(args: DesignArgs) -> Result<()> {
     set.stage_bytes("lqr_K.csv", csv(&design.k, &names).as_bytes())?;
     let text = serde_json::to_string_pretty(&json).context("JSON")?;
     set.stage_bytes("lqr_design.json", text.as_bytes())?;
+    if let Some(v) = &verdict {
+        set.stage_bytes("lqr_verify.summary.md", v.summary.as_bytes())?;
+    }
     for p in set.commit()? {
         println!("  wrote {}", p.display());
     }

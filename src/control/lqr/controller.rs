@@ -3,7 +3,7 @@
 //! in flight.
 
 use super::design::{LqrDesign, INTEGRAL_STATES};
-use crate::airframe::{Airframe, Throttles, N_ROTORS};
+use crate::airframe::{Throttles, N_ROTORS};
 use crate::control::{Controller, Measurement, Reference};
 use crate::frames::{idx, wrap_pi};
 use crate::models::MotorLag;
@@ -38,14 +38,9 @@ pub struct LqrController {
 }
 
 impl LqrController {
-    /// A controller from a design for `airframe` (whose motor model the rotor-speed observer
-    /// runs).
-    pub fn new(design: LqrDesign, airframe: &Airframe) -> Self {
-        let motors = if design.layout.speeds {
-            MotorLag::new(airframe)
-        } else {
-            None
-        };
+    /// A controller from a design (whose motor model the rotor-speed observer runs).
+    pub fn new(design: LqrDesign) -> Self {
+        let motors = design.motors;
         let n = design.layout.len();
         let mut c = Self {
             speeds_radps: design.trim_speeds_radps.unwrap_or([0.0; N_ROTORS]),

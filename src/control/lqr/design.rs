@@ -5,7 +5,7 @@
 use super::riccati::{dare_residual, lqr_gain, solve_dare, zero_order_hold};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::frames::idx;
-use crate::models::{linearize, linearize_with_motors};
+use crate::models::{linearize, linearize_with_motors, MotorLag};
 use nalgebra::{DMatrix, DVector};
 
 /// Names of the 12 body states, in the order of [`crate::frames::idx`].
@@ -204,6 +204,10 @@ pub struct LqrDesign {
     pub trim_speeds_radps: Option<[f64; N_ROTORS]>,
     /// Gravity of the airframe, m/s² (for the tilt a moving reference needs).
     pub gravity_mps2: f64,
+    /// The motor model of the airframe designed for, which the controller's rotor-speed
+    /// observer runs (16-state designs); a design flown on another airframe (a robustness
+    /// check) keeps the one it was made for, as a flight controller would.
+    pub motors: Option<MotorLag>,
 }
 
 /// Why the airframe has no 16-state model, or `None` if it has one.
@@ -293,6 +297,11 @@ impl LqrDesign {
             trim,
             trim_speeds_radps: airframe.steady_speeds_radps(&trim),
             gravity_mps2: airframe.gravity_mps2,
+            motors: if speeds {
+                MotorLag::new(airframe)
+            } else {
+                None
+            },
         })
     }
 
