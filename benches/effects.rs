@@ -177,6 +177,7 @@ fn bench_effects(c: &mut Criterion) {
             attitude_noise_std_rad: 0.002,
             velocity_noise_std_mps: 0.0,
         },
+        ..SensorOptions::default()
     };
     let mut sensors = Sensors::new(options, DT_S).expect("sensors");
     let mut last = None;

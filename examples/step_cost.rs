@@ -177,6 +177,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                         attitude_noise_std_rad: 0.002,
                         velocity_noise_std_mps: 0.0,
                     },
+                    ..SensorOptions::default()
                 },
                 0.001,
             )

@@ -95,7 +95,8 @@ def design_lqr(airframe, period_s: float = 0.004, **options: "_typing.Any") -> d
     ``options``: ``model`` (16: body states and rotor speeds, the default when every rotor
     lags; 12: body states only), ``integral`` (axes among ``"x" "y" "z" "yaw"``),
     ``integral_weights`` (``{axis: Q entry}``, default 100), ``computation_delay`` (bool),
-    ``q`` (``{state name: Q entry}``), ``r`` (the diagonal of R).
+    ``q`` (``{state name: Q entry}``), ``r`` (the diagonal of R), ``rotor_speeds``
+    (``"observer"``, the default, or ``"telemetry"``: where the controller gets the speeds).
 
     Returns a dict of numpy arrays and floats: ``K``, ``A``, ``B``, ``A_d``, ``B_d``, ``Q``,
     ``R``, ``P``, ``state_order``, ``input_order``, ``period_s``, ``delta0``,
@@ -106,7 +107,7 @@ def design_lqr(airframe, period_s: float = 0.004, **options: "_typing.Any") -> d
     """
     from .gym import _airframe
 
-    known = {"model", "integral", "integral_weights", "computation_delay", "q", "r"}
+    known = {"model", "integral", "integral_weights", "computation_delay", "q", "r", "rotor_speeds"}
     unknown = set(options) - known
     if unknown:
         raise TypeError(f"unknown option(s) {sorted(unknown)}; known: {sorted(known)}")

@@ -41,6 +41,7 @@ def design_lqr(
     computation_delay: bool = False,
     q: Optional[Dict[str, float]] = None,
     r: Optional[float] = None,
+    rotor_speeds: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 
 class Model:

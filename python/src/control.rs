@@ -51,6 +51,7 @@ impl PyPid {
         let measured = Measurement {
             state: s,
             specific_force_body_mps2: None,
+            rotor_speeds_radps: None,
             contact: None,
         };
         let r = Reference::hold(Vector3::from(position_earth_m), yaw_rad);

@@ -7,7 +7,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use quadsim::control::{
-    analyse, eigenvalues, DesignModel, LqrDesign, LqrOptions, BODY_STATE_NAMES,
+    analyse, eigenvalues, DesignModel, LqrDesign, LqrOptions, SpeedSource, BODY_STATE_NAMES,
     DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
 };
 use quadsim::nalgebra::{Complex, DMatrix};
@@ -39,6 +39,8 @@ fn complex<'py>(py: Python<'py>, v: &[Complex<f64>]) -> Bound<'py, PyArray1<nump
 /// - ``integral``: axes with integral action, any of ``"x" "y" "z" "yaw"``; ``integral_weights``
 ///   their Q entries by axis (default 100 each: 0.1 m·s).
 /// - ``computation_delay``: design for a one-period computation delay.
+/// - ``rotor_speeds``: ``"observer"`` (default) or ``"telemetry"``: where the controller gets
+///   the rotor speeds, which changes the loop analysed.
 /// - ``q``: diagonal entries of Q by state name (``{"x": 50.0}``), ``r``: the diagonal of R.
 ///
 /// Returns a dict: ``K`` (4 × n), ``A``, ``B`` (the continuous plant), ``A_d``, ``B_d`` (the
@@ -47,7 +49,7 @@ fn complex<'py>(py: Python<'py>, v: &[Complex<f64>]) -> Bound<'py, PyArray1<nump
 /// ``loop_eigenvalues`` (the loop that will fly), ``spectral_radius``, ``stable``,
 /// ``margins`` (one dict per rotor, or None when the loop is unstable) and ``warnings``.
 #[pyfunction]
-#[pyo3(signature = (airframe, period_s=0.004, model=None, integral=Vec::new(), integral_weights=None, computation_delay=false, q=None, r=None))]
+#[pyo3(signature = (airframe, period_s=0.004, model=None, integral=Vec::new(), integral_weights=None, computation_delay=false, q=None, r=None, rotor_speeds=None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn design_lqr<'py>(
     py: Python<'py>,
@@ -59,6 +61,7 @@ pub(crate) fn design_lqr<'py>(
     computation_delay: bool,
     q: Option<HashMap<String, f64>>,
     r: Option<f64>,
+    rotor_speeds: Option<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let bad = |m: String| QuadsimError::new_err(m);
     let mut options = LqrOptions {
@@ -123,6 +126,15 @@ pub(crate) fn design_lqr<'py>(
         }
         options.weights.r_diag = [r; 4];
     }
+    options.rotor_speeds = match rotor_speeds.as_deref() {
+        None | Some("observer") => SpeedSource::Observer,
+        Some("telemetry") => SpeedSource::Telemetry,
+        Some(other) => {
+            return Err(bad(format!(
+                "rotor_speeds must be \"observer\" or \"telemetry\", got {other:?}"
+            )))
+        }
+    };
     let af = &airframe.inner;
     let d = LqrDesign::new(af, &options, period_s)
         .map_err(|e| bad(format!("LQR design for {}: {e}", af.name)))?;

@@ -53,5 +53,22 @@ def test_bad_options_are_refused():
         quadsim.design_lqr("quadrotor", model=16)
     with pytest.raises(quadsim.QuadsimError, match="period"):
         quadsim.design_lqr("crazyflie", period_s=float("nan"))
+    with pytest.raises(quadsim.QuadsimError, match="rotor_speeds must be"):
+        quadsim.design_lqr("crazyflie", rotor_speeds="esc")
     with pytest.raises(TypeError, match="unknown option"):
         quadsim.design_lqr("crazyflie", weights=1)
+
+
+def test_telemetry_closes_the_loop_without_the_observer():
+    # With the rotor speeds measured, the loop that flies is the design model's closed loop:
+    # the same eigenvalues, and the observer's four poles at e^{-T/tau} gone.
+    obs = quadsim.design_lqr("crazyflie")
+    tel = quadsim.design_lqr("crazyflie", rotor_speeds="telemetry")
+    np.testing.assert_array_equal(obs["K"], tel["K"])
+    design = np.sort_complex(tel["eigenvalues"])
+    loop = np.sort_complex(tel["loop_eigenvalues"])
+    assert loop.shape == design.shape
+    assert np.abs(loop - design).max() < 1e-9
+    observer_pole = np.exp(-0.004 / 0.072)
+    assert np.sum(np.abs(obs["loop_eigenvalues"] - observer_pole) < 1e-9) == 4
+    assert np.sum(np.abs(tel["loop_eigenvalues"] - observer_pole) < 1e-9) == 0

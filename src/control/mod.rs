@@ -9,8 +9,8 @@ mod pid;
 pub use lqr::{
     analyse, dare_residual, eigenvalues, lqr_gain, solve_dare, spectral_radius, zero_order_hold,
     DesignModel, LoopAnalysis, LqrController, LqrDesign, LqrError, LqrOptions, LqrWeights,
-    StateLayout, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
-    MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG,
+    SpeedSource, StateLayout, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES,
+    INTEGRAL_AXES, MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG,
 };
 pub use margins::{loop_margins, LoopMargins};
 pub use path::{PathPoint, ReferencePath};
@@ -45,6 +45,9 @@ pub struct Measurement {
     pub state: State,
     /// The accelerometer's specific force, body axes, m/s², when the run has sensors.
     pub specific_force_body_mps2: Option<Vector3<f64>>,
+    /// The rotor speeds, rad/s, where the model has them: ESC telemetry, from the sensors
+    /// (with their noise and latency) when the run has them, else the true speeds.
+    pub rotor_speeds_radps: Option<[f64; crate::airframe::N_ROTORS]>,
     /// Ground contact, where the model has a ground (rapier with `[ground]`); `in_contact` is
     /// true when any step since the last update ended in contact.
     pub contact: Option<Contact>,

@@ -5,7 +5,8 @@ use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
 use crate::control::{
     DesignModel, LqrDesign, LqrOptions, LqrWeights, PidGains, Reference, ReferencePath,
-    ReferenceSchedule, Setpoint, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INTEGRAL_AXES,
+    ReferenceSchedule, Setpoint, SpeedSource, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT,
+    INTEGRAL_AXES,
 };
 use crate::sim::whole_steps;
 use nalgebra::Vector3;
@@ -265,6 +266,10 @@ pub struct LqrSpec {
     /// `t_k + T` (default false).
     #[serde(default)]
     pub computation_delay: bool,
+    /// Where a 16-state design gets the rotor speeds: `"observer"` (the default: the motor
+    /// model run on the controller's commands) or `"telemetry"` (ESC telemetry, with the
+    /// `[sensors.esc]` noise).
+    pub rotor_speeds: Option<String>,
 }
 
 impl LqrSpec {
@@ -318,9 +323,26 @@ impl LqrSpec {
                 format!("must be a finite number >= 0, got {speed_weight}"),
             ));
         }
+        let rotor_speeds = match self.rotor_speeds.as_deref() {
+            None | Some("observer") => SpeedSource::Observer,
+            Some("telemetry") => SpeedSource::Telemetry,
+            Some(other) => {
+                return Err((
+                    "controller.lqr.rotor_speeds".into(),
+                    format!("must be \"observer\" or \"telemetry\", got \"{other}\""),
+                ))
+            }
+        };
+        if rotor_speeds == SpeedSource::Telemetry && model == DesignModel::Body12 {
+            return Err((
+                "controller.lqr.rotor_speeds".into(),
+                "a 12-state design (model = 12) has no rotor speeds to read".into(),
+            ));
+        }
         Ok(LqrOptions {
             weights,
             model,
+            rotor_speeds,
             speed_weight,
             integral,
             computation_delay: self.computation_delay,

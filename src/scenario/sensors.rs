@@ -1,8 +1,10 @@
-//! The `[sensors]` table: IMU and motion-capture noise, latency and seed, between the model and
+//! The `[sensors]` table: IMU, motion-capture and ESC-telemetry noise, latency and seed, between the model and
 //! the controller.
 
 use super::error::ScenarioError;
-use crate::sensors::{ImuNoise, PoseNoise, SensorError, SensorOptions, MAX_LATENCY_STEPS};
+use crate::sensors::{
+    EscNoise, ImuNoise, PoseNoise, SensorError, SensorOptions, MAX_LATENCY_STEPS,
+};
 use serde::Deserialize;
 use std::path::Path;
 
@@ -22,6 +24,17 @@ pub struct SensorsSpec {
     /// `[sensors.pose]` motion-capture noise (default none).
     #[serde(default)]
     pub pose: PoseSpec,
+    /// `[sensors.esc]` ESC telemetry noise (default none).
+    #[serde(default)]
+    pub esc: EscSpec,
+}
+
+/// `[sensors.esc]`: ESC telemetry of the rotor speeds, default 0.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct EscSpec {
+    /// Rotor-speed noise, standard deviation per rotor, rad/s.
+    pub speed_noise_std_radps: f64,
 }
 
 /// `[sensors.imu]`: noise densities and bias random walks, each default 0.
@@ -68,6 +81,9 @@ impl SensorsSpec {
                 position_noise_std_m: p.position_noise_std_m,
                 attitude_noise_std_rad: p.attitude_noise_std_rad,
                 velocity_noise_std_mps: p.velocity_noise_std_mps,
+            },
+            esc: EscNoise {
+                speed_noise_std_radps: self.esc.speed_noise_std_radps,
             },
         }
     }

@@ -8,6 +8,8 @@
 //!   from 0. These are RotorPy's `sensors/imu.py` forms.
 //! - Pose (motion capture): position `p + n_p`, attitude `q ⊗ exp(n_θ)` (a body-axes rotation
 //!   vector of standard deviation `σ_θ` per axis), velocity `v + n_v`.
+//! - ESC telemetry: the rotor speeds `ω + n_ω`, rad/s, for a controller that reads them
+//!   (the LQR with `rotor_speeds = "telemetry"`).
 //! - Latency: the controller and the CSV get the reading taken `latency_s` earlier; before
 //!   the first reading is that old, the first reading.
 //!
@@ -49,6 +51,13 @@ pub struct PoseNoise {
     pub velocity_noise_std_mps: f64,
 }
 
+/// ESC telemetry noise (default 0: the true rotor speeds).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EscNoise {
+    /// Rotor-speed noise, standard deviation per rotor, rad/s (default 0).
+    pub speed_noise_std_radps: f64,
+}
+
 /// The sensors of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SensorOptions {
@@ -60,6 +69,8 @@ pub struct SensorOptions {
     pub imu: ImuNoise,
     /// Motion-capture noise (default none).
     pub pose: PoseNoise,
+    /// ESC telemetry noise (default none).
+    pub esc: EscNoise,
 }
 
 /// Sensor options that cannot be used.
@@ -98,6 +109,7 @@ impl SensorOptions {
             ("pose.position_noise_std_m", p.position_noise_std_m),
             ("pose.attitude_noise_std_rad", p.attitude_noise_std_rad),
             ("pose.velocity_noise_std_mps", p.velocity_noise_std_mps),
+            ("esc.speed_noise_std_radps", self.esc.speed_noise_std_radps),
         ] {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(SensorError::BadNoise { key, value });
@@ -130,6 +142,8 @@ pub struct Reading {
     pub state: State,
     /// Accelerometer: specific force, body axes, m/s².
     pub specific_force_body_mps2: Vector3<f64>,
+    /// ESC telemetry: the rotor speeds, rad/s, when the model has them.
+    pub rotor_speeds_radps: Option<[f64; 4]>,
 }
 
 /// One noise channel: three axes of unit normals from its own stream.
@@ -170,6 +184,7 @@ pub struct Sensors {
     position: Channel,
     attitude: Channel,
     velocity: Channel,
+    esc: [Channel; 2],
     gyro_bias_radps: Vector3<f64>,
     accel_bias_mps2: Vector3<f64>,
     line: VecDeque<Taken>,
@@ -193,6 +208,11 @@ impl Sensors {
             position: Channel::new(seed, 4, p.position_noise_std_m),
             attitude: Channel::new(seed, 5, p.attitude_noise_std_rad),
             velocity: Channel::new(seed, 6, p.velocity_noise_std_mps),
+            // Rotors 1-3 and rotor 4 (with two unused draws): four numbers per step.
+            esc: [
+                Channel::new(seed, 7, options.esc.speed_noise_std_radps),
+                Channel::new(seed, 8, options.esc.speed_noise_std_radps),
+            ],
             gyro_bias_radps: Vector3::zeros(),
             accel_bias_mps2: Vector3::zeros(),
             line: VecDeque::new(),
@@ -220,7 +240,22 @@ impl Sensors {
     /// (noise drawn now, biases as they are now); [`Sensors::reading`] delivers it `latency`
     /// steps later.
     pub fn measure(&mut self, state: &State, specific_force_body_mps2: &Vector3<f64>) {
+        self.measure_with_speeds(state, specific_force_body_mps2, None);
+    }
+
+    /// [`Sensors::measure`], with the true rotor speeds for the ESC telemetry.
+    pub fn measure_with_speeds(
+        &mut self,
+        state: &State,
+        specific_force_body_mps2: &Vector3<f64>,
+        rotor_speeds_radps: Option<[f64; 4]>,
+    ) {
+        let rotor_speeds_radps = rotor_speeds_radps.map(|w| {
+            let (a, b) = (self.esc[0].draw(), self.esc[1].draw());
+            [w[0] + a.x, w[1] + a.y, w[2] + a.z, w[3] + b.x]
+        });
         let taken = Taken {
+            rotor_speeds_radps,
             position_earth_m: state.position_earth_m + self.position.draw(),
             attitude: state.attitude,
             attitude_noise_body_rad: self.attitude.draw(),
@@ -264,6 +299,7 @@ impl Sensors {
                 rates_body_radps: m.rates_body_radps,
             },
             specific_force_body_mps2: m.specific_force_body_mps2,
+            rotor_speeds_radps: m.rotor_speeds_radps,
         })
     }
 }
@@ -277,4 +313,5 @@ struct Taken {
     velocity_body_mps: Vector3<f64>,
     rates_body_radps: Vector3<f64>,
     specific_force_body_mps2: Vector3<f64>,
+    rotor_speeds_radps: Option<[f64; 4]>,
 }

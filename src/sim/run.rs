@@ -107,7 +107,8 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
         if let Some((sensors, before)) = self.sensors.as_mut() {
             let throttles = held.unwrap_or(before);
             let force = self.sim.specific_force_body_mps2(throttles);
-            sensors.measure(&self.sim.state(), &force);
+            let speeds = self.sim.rotor_speeds_radps(throttles);
+            sensors.measure_with_speeds(&self.sim.state(), &force, speeds);
         }
     }
 
@@ -132,6 +133,10 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
                     let measured = Measurement {
                         state: reading.map_or_else(|| sim.state(), |r| r.state),
                         specific_force_body_mps2: reading.map(|r| r.specific_force_body_mps2),
+                        rotor_speeds_radps: match reading {
+                            Some(r) => r.rotor_speeds_radps,
+                            None => sim.rotor_speeds_radps(&self.held),
+                        },
                         contact: sim.contact().map(|c| Contact {
                             in_contact: self.touched,
                             ..c

@@ -9,13 +9,13 @@ use nalgebra::{DMatrix, Vector3};
 use quadsim::airframe::{Airframe, Throttles};
 use quadsim::control::{
     analyse, eigenvalues, Controller, DesignModel, LqrController, LqrDesign, LqrOptions,
-    Measurement, Reference, ReferenceSchedule, DEFAULT_INTEGRAL_WEIGHT,
+    Measurement, Reference, ReferenceSchedule, SpeedSource, DEFAULT_INTEGRAL_WEIGHT,
 };
 use quadsim::frames::State;
 use quadsim::input::InputSchedule;
 use quadsim::models::{build, ModelKind, ModelOptions};
 use quadsim::scenario::Scenario;
-use quadsim::sim::{run_with, Drive, RunOptions, Trajectory};
+use quadsim::sim::{run_with, Drive, RunError, RunOptions, Trajectory};
 
 const PERIOD_S: f64 = 0.004;
 
@@ -24,8 +24,13 @@ fn crazyflie() -> Airframe {
 }
 
 fn design(model: DesignModel, integral: bool, delay: bool) -> LqrDesign {
+    design_with(model, integral, delay, SpeedSource::Observer)
+}
+
+fn design_with(model: DesignModel, integral: bool, delay: bool, speeds: SpeedSource) -> LqrDesign {
     let options = LqrOptions {
         model,
+        rotor_speeds: speeds,
         integral: if integral {
             [Some(DEFAULT_INTEGRAL_WEIGHT); 4]
         } else {
@@ -111,6 +116,23 @@ fn the_16_state_loop_has_the_design_poles_and_the_observer_poles() {
             );
         }
         assert!(a.stable() && a.warnings.is_empty(), "{:?}", a.warnings);
+        // With ESC telemetry there is no observer: the loop is the design's, eigenvalue for
+        // eigenvalue.
+        let dt = design_with(DesignModel::Auto, integral, delay, SpeedSource::Telemetry);
+        let at = analyse(&dt, &crazyflie());
+        let design_only = eigenvalues(&dt.closed_loop()).expect("design eigenvalues");
+        assert_eq!(at.eigenvalues.len(), design_only.len());
+        assert_eq!(at.controller_states, a.controller_states - 4);
+        for z in &at.eigenvalues {
+            let nearest = design_only
+                .iter()
+                .map(|e| (e - z).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                nearest < 1e-9,
+                "telemetry: {z} is {nearest:e} from the design's"
+            );
+        }
         let m = a.margins.expect("margins");
         for (j, c) in m.iter().enumerate() {
             // Conventional margins, and the disk margin within them: it guarantees any gain
@@ -172,7 +194,7 @@ fn envelope(t: &Trajectory, hover: &State, from: f64, to: f64) -> f64 {
 
 /// Flies the linear model (with its motor lag) under `d` with channel `j` scaled by `gain`,
 /// from a small roll and yaw offset, and returns the envelope's growth from [2, 6) s to
-/// [16, 20) s.
+/// [16, 20) s (infinite when a throttle leaves [0, 1]).
 fn growth(d: &LqrDesign, j: usize, gain: f64) -> f64 {
     let af = crazyflie();
     let hover_at = Vector3::new(0.0, 0.0, 2.0);
@@ -200,8 +222,12 @@ fn growth(d: &LqrDesign, j: usize, gain: f64) -> f64 {
         reference: &reference,
         disturbance: &schedule,
     };
-    let t = run_with(model.as_mut(), drive, &options, None).expect("runs");
-    envelope(&t, &hover, 16.0, 20.0) / envelope(&t, &hover, 2.0, 6.0)
+    match run_with(model.as_mut(), drive, &options, None) {
+        Ok(t) => envelope(&t, &hover, 16.0, 20.0) / envelope(&t, &hover, 2.0, 6.0),
+        // A throttle driven out of [0, 1] from a 1e-5 rad offset: it grew by 1e4 and more.
+        Err(RunError::BadControllerOutput { .. }) => f64::INFINITY,
+        Err(e) => panic!("the run failed: {e}"),
+    }
 }
 
 #[test]
@@ -213,8 +239,12 @@ fn each_gain_margin_is_where_a_simulation_turns_unstable() {
     // (RK4 at 1 ms on the continuous model, held over 4 ms) matches the zero-order hold to
     // ~1e-12, so only the band decides. Both the upper margin and, with integral action,
     // the lower one are checked, on every channel.
-    for integral in [false, true] {
-        let d = design(DesignModel::Auto, integral, false);
+    for (integral, speeds) in [
+        (false, SpeedSource::Observer),
+        (true, SpeedSource::Observer),
+        (true, SpeedSource::Telemetry),
+    ] {
+        let d = design_with(DesignModel::Auto, integral, false, speeds);
         let m = analyse(&d, &crazyflie()).margins.expect("a stable loop");
         for (j, c) in m.iter().enumerate() {
             let mut cases = vec![(c.gain_up.expect("an upper margin"), "up")];
@@ -229,7 +259,7 @@ fn each_gain_margin_is_where_a_simulation_turns_unstable() {
                 };
                 let (g_in, g_out) = (growth(&d, j, inside), growth(&d, j, outside));
                 println!(
-                    "integral {integral}, rotor {}, {side} margin {k:.4}: growth {g_in:.3e} at {inside:.4}, {g_out:.3e} at {outside:.4}",
+                    "integral {integral}, {speeds:?}, rotor {}, {side} margin {k:.4}: growth {g_in:.3e} at {inside:.4}, {g_out:.3e} at {outside:.4}",
                     j + 1
                 );
                 assert!(
@@ -301,6 +331,24 @@ fn the_motor_aware_lqi_holds_the_crazyflie_in_wind_and_the_12_state_design_diver
         );
         assert!(worst < 0.1, "{}: {worst} m off", t.model);
         assert!(steady < 0.01, "{}: steady error {steady} m", t.model);
+    }
+    // The same with ESC telemetry of 20 rad/s noise (1.4% of the hover speed) in place of
+    // the observer: the noise moves the position by well under the 0.1 m band.
+    let telemetry = lqi.replace(
+        "integral = [\"x\", \"y\", \"z\", \"yaw\"]",
+        "integral = [\"x\", \"y\", \"z\", \"yaw\"]\nrotor_speeds = \"telemetry\"\n\n[sensors]\nseed = 3\n[sensors.esc]\nspeed_noise_std_radps = 20.0",
+    );
+    assert_ne!(telemetry, lqi);
+    let out = run(&telemetry);
+    assert!(out.warnings.is_empty(), "{:?}", out.warnings);
+    for t in &out.trajectories {
+        let (worst, steady) = hold_errors(t, setpoint, 5.0);
+        println!("LQI with noisy telemetry, {}: within {worst:.4} m after 5 s, steady error {steady:.2e} m", t.model);
+        assert!(
+            worst < 0.1 && steady < 0.01,
+            "{}: {worst}, {steady}",
+            t.model
+        );
     }
     let no_integral = lqi.replace("integral = [\"x\", \"y\", \"z\", \"yaw\"]", "");
     assert_ne!(no_integral, lqi);
@@ -434,6 +482,18 @@ fn bad_design_options_are_refused_by_key() {
             format!("{cf}{lqr}speed_weight = nan\n"),
             "controller.lqr.speed_weight",
         ),
+        (
+            format!("{cf}{lqr}rotor_speeds = \"esc\"\n"),
+            "must be \"observer\" or \"telemetry\"",
+        ),
+        (
+            format!("{cf}{lqr}model = 12\nrotor_speeds = \"telemetry\"\n"),
+            "has no rotor speeds to read",
+        ),
+        (
+            format!("{cf}[sensors.esc]\nspeed_noise_std_radps = -1.0\n"),
+            "esc.speed_noise_std_radps",
+        ),
         // The reference airframe's rotors do not lag: no 16-state model to design on.
         (
             format!("{lqr}model = 16\n"),
@@ -446,6 +506,10 @@ fn bad_design_options_are_refused_by_key() {
     for (args, needle) in [
         (vec!["--model", "14"], "possible values: 12, 16"),
         (vec!["--integral", "w"], "unknown axis 'w'"),
+        (
+            vec!["--airframe", "crazyflie", "--model", "12", "--telemetry"],
+            "no rotor speeds to read",
+        ),
         (
             vec!["--airframe", "quadrotor", "--model", "16"],
             "needs every rotor to lag",

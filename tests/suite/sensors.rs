@@ -8,7 +8,7 @@ use quadsim::airframe::{Airframe, Throttles};
 use quadsim::frames::State;
 use quadsim::input::{Channel, InputSchedule, Pulse};
 use quadsim::models::{build, GroundOptions, ModelKind, ModelOptions, RapierOptions};
-use quadsim::sensors::{ImuNoise, PoseNoise, Reading, SensorOptions, Sensors};
+use quadsim::sensors::{EscNoise, ImuNoise, PoseNoise, Reading, SensorOptions, Sensors};
 use quadsim::sim::{Drive, RunOptions, Runner, Sample, Simulator};
 
 /// Every sample of `kind` flying `schedule` from `start` for `seconds`, sampled every step,
@@ -206,6 +206,7 @@ fn white_noise_has_the_standard_deviation_of_its_density() {
     // Attitude noise is a rotation vector; at level its Euler angles equal it to O(σ²), a
     // relative 2e-3, so 1.5 % there.
     let dt = 0.001;
+    // ESC telemetry (20 rad/s) likewise, over 80,000 draws (4 rotors): 1.0 %.
     let options = SensorOptions {
         seed: 11,
         latency_s: 0.0,
@@ -219,16 +220,30 @@ fn white_noise_has_the_standard_deviation_of_its_density() {
             attitude_noise_std_rad: 0.002,
             velocity_noise_std_mps: 0.005,
         },
+        esc: EscNoise {
+            speed_noise_std_radps: 20.0,
+        },
     };
     let mut sensors = Sensors::new(options, dt).expect("sensors");
     let truth = paper_start();
     let g = Vector3::new(0.0, 0.0, 9.81);
+    let speeds = [1400.0, 1410.0, 1420.0, 1430.0];
     let readings: Vec<Reading> = (0..20_000)
         .map(|_| {
-            sensors.measure(&truth, &g);
+            sensors.measure_with_speeds(&truth, &g, Some(speeds));
             sensors.reading().expect("a reading")
         })
         .collect();
+    let esc: Vec<f64> = readings
+        .iter()
+        .flat_map(|r| {
+            let w = r.rotor_speeds_radps.expect("telemetry");
+            (0..4).map(move |i| w[i] - speeds[i])
+        })
+        .collect();
+    let esc_std = (esc.iter().map(|x| x * x).sum::<f64>() / esc.len() as f64).sqrt();
+    println!("esc: std {esc_std:.4}, expected 20");
+    assert!((esc_std / 20.0 - 1.0).abs() < 0.01, "esc: {esc_std}");
     let channel = |f: &dyn Fn(&Reading) -> Vector3<f64>| readings.iter().map(f).collect::<Vec<_>>();
     let cases: [(&str, Vector3<f64>, f64, f64); 5] = [
         ("gyro", Vector3::zeros(), 1.6e-4 / dt.sqrt(), 0.012),
@@ -330,6 +345,7 @@ fn latency_shifts_every_reading_by_exactly_k_steps() {
             attitude_noise_std_rad: 0.002,
             velocity_noise_std_mps: 0.0,
         },
+        ..SensorOptions::default()
     };
     for kind in ModelKind::ALL {
         let now = sensed(

@@ -6,8 +6,8 @@ use clap::{Args, ValueEnum};
 use nalgebra::{Complex, DMatrix};
 use quadsim::airframe::AirframeSource;
 use quadsim::control::{
-    analyse, eigenvalues, DesignModel, LoopAnalysis, LqrDesign, LqrOptions, INPUT_NAMES,
-    INTEGRAL_AXES,
+    analyse, eigenvalues, DesignModel, LoopAnalysis, LqrDesign, LqrOptions, SpeedSource,
+    INPUT_NAMES, INTEGRAL_AXES,
 };
 use quadsim::report::{format_number, OutputSet};
 use quadsim::scenario::{ControllerChoice, Overrides, Scenario, STATE_NAMES};
@@ -36,7 +36,7 @@ pub struct DesignArgs {
 
     /// Take the airframe, period and [controller.lqr] options from this scenario file (or
     /// built-in name).
-    #[arg(long, value_name = "SCENARIO", conflicts_with_all = ["airframe", "q", "r", "period", "model", "integral", "delay"])]
+    #[arg(long, value_name = "SCENARIO", conflicts_with_all = ["airframe", "q", "r", "period", "model", "integral", "delay", "telemetry"])]
     scenario: Option<String>,
 
     /// Diagonal entries of Q by state name, comma-separated: `x=100,roll=25` (names: x y z
@@ -62,6 +62,11 @@ pub struct DesignArgs {
     /// weight (0.1 m·s of integrated error: 100).
     #[arg(long, value_name = "AXIS,...", value_delimiter = ',')]
     integral: Vec<String>,
+
+    /// The controller reads the rotor speeds from ESC telemetry instead of estimating them
+    /// (16-state designs).
+    #[arg(long)]
+    telemetry: bool,
 
     /// Design for a one-period computation delay (the throttles computed at t_k reach the
     /// motors at t_k + T).
@@ -181,6 +186,12 @@ fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrOptions, f64)> {
         options.integral[i] = Some(quadsim::control::DEFAULT_INTEGRAL_WEIGHT);
     }
     options.computation_delay = args.delay;
+    if args.telemetry {
+        if options.model == DesignModel::Body12 {
+            bail!("--telemetry: a 12-state design (--model 12) has no rotor speeds to read");
+        }
+        options.rotor_speeds = SpeedSource::Telemetry;
+    }
     let airframe = args
         .airframe
         .as_deref()
@@ -374,6 +385,7 @@ pub fn run(args: DesignArgs) -> Result<()> {
         "period_s": period_s,
         "design_model_states": design.layout.plant(),
         "computation_delay": design.layout.delay,
+        "rotor_speeds": if design.layout.speeds { Some(match design.options.rotor_speeds { SpeedSource::Observer => "observer", SpeedSource::Telemetry => "telemetry" }) } else { None },
         "state_order": names,
         "input_order": INPUT_NAMES,
         "controller": "u = delta0 - K (z - z_ref), each rotor saturated to [0, 1], yaw error wrapped; z: the body states, the observer's rotor speeds (omega*), the integrated errors (int_*), the command in flight (delta*_prev)",

@@ -1,10 +1,10 @@
-//! The loop that will fly: a design's controller, as it runs (its rotor-speed observer,
-//! integrators and computation delay), closed around the full linear plant of the airframe
+//! The loop that will fly: a design's controller, as it runs (its rotor-speed observer or
+//! telemetry, integrators and computation delay), closed around the full linear plant of the airframe
 //! (the rotor speeds whenever its motors lag), sampled with a zero-order hold. Its
 //! eigenvalues, its loop-at-a-time margins at the plant input, and the warnings they call
 //! for.
 
-use super::design::{plant, LqrDesign, INTEGRAL_STATES};
+use super::design::{plant, LqrDesign, SpeedSource, INTEGRAL_STATES};
 use super::riccati::{eigenvalues, zero_order_hold};
 use crate::airframe::{Airframe, N_ROTORS};
 use crate::control::margins::{loop_margins, LoopMargins};
@@ -53,7 +53,8 @@ impl LoopAnalysis {
 struct Interconnection {
     ap: DMatrix<f64>,
     bp: DMatrix<f64>,
-    /// Controller: `x_c⁺ = A_c x_c + B_c y`, `y_c = Y_x x_c + Y_y y`, `y` the 12 body states.
+    /// Controller: `x_c⁺ = A_c x_c + B_c y`, `y_c = Y_x x_c + Y_y y`, `y` the 12 body states
+    /// (and the 4 rotor speeds with telemetry).
     ac: DMatrix<f64>,
     bc: DMatrix<f64>,
     yx: DMatrix<f64>,
@@ -65,11 +66,12 @@ impl Interconnection {
         (self.ap.nrows(), self.ac.nrows())
     }
 
-    /// `C_p`: the body states of the plant state.
+    /// `C_p`: what the controller measures of the plant state, its first `y` entries (the
+    /// body states, and the rotor speeds with telemetry).
     fn cp(&self) -> DMatrix<f64> {
-        let np = self.ap.nrows();
-        let mut c = DMatrix::zeros(12, np);
-        for i in 0..12 {
+        let (np, ny) = (self.ap.nrows(), self.yy.ncols());
+        let mut c = DMatrix::zeros(ny, np);
+        for i in 0..ny {
             c[(i, i)] = 1.0;
         }
         c
@@ -121,8 +123,16 @@ fn interconnection(design: &LqrDesign, airframe: &Airframe) -> Interconnection {
         && airframe.steady_speeds_radps(&[0.0; N_ROTORS]).is_some();
     let (a, b) = plant(airframe, truth_speeds);
     let (ap, bp) = zero_order_hold(&a, &b, t);
-    // Controller states: observer speeds, integrators, command in flight.
-    let n_obs = if layout.speeds { N_ROTORS } else { 0 };
+    // Measured: the body states, and the rotor speeds with telemetry. Controller states:
+    // observer speeds (without telemetry), integrators, command in flight.
+    let telemetry =
+        layout.speeds && truth_speeds && design.options.rotor_speeds == SpeedSource::Telemetry;
+    let ny = if telemetry { 16 } else { 12 };
+    let n_obs = if layout.speeds && !telemetry {
+        N_ROTORS
+    } else {
+        0
+    };
     let (n_int, n_del) = (
         layout.integrators(),
         if layout.delay { N_ROTORS } else { 0 },
@@ -130,7 +140,7 @@ fn interconnection(design: &LqrDesign, airframe: &Airframe) -> Interconnection {
     let nc = n_obs + n_int + n_del;
     let k = &design.k;
     // u_c = -K_x y - K_ω ω̂ - K_ξ ξ - K_d d = U_y y + U_x x_c.
-    let uy = -k.columns(0, 12);
+    let uy = -k.columns(0, ny);
     let mut ux = DMatrix::zeros(N_ROTORS, nc);
     if n_obs > 0 {
         ux.columns_mut(0, n_obs)
@@ -147,12 +157,12 @@ fn interconnection(design: &LqrDesign, airframe: &Airframe) -> Interconnection {
         for i in 0..N_ROTORS {
             yx[(i, n_obs + n_int + i)] = 1.0;
         }
-        (yx, DMatrix::zeros(N_ROTORS, 12))
+        (yx, DMatrix::zeros(N_ROTORS, ny))
     } else {
         (ux.clone(), uy.clone_owned())
     };
     let mut ac = DMatrix::zeros(nc, nc);
-    let mut bc = DMatrix::zeros(nc, 12);
+    let mut bc = DMatrix::zeros(nc, ny);
     if n_obs > 0 {
         // The observer: the motor block of the 16-state model, held over the period, driven
         // by what the controller sends.

@@ -2,7 +2,7 @@
 //! measured body state, its own estimate of the rotor speeds, its integrators and the command
 //! in flight.
 
-use super::design::{LqrDesign, INTEGRAL_STATES};
+use super::design::{LqrDesign, SpeedSource, INTEGRAL_STATES};
 use crate::airframe::{Throttles, N_ROTORS};
 use crate::control::{Controller, Measurement, Reference};
 use crate::frames::{idx, wrap_pi};
@@ -15,7 +15,8 @@ use nalgebra::DVector;
 ///   moving reference enters with its velocity and the tilt its acceleration needs.
 /// - Rotor speeds (16-state designs): an observer that runs the airframe's motor model
 ///   (`ω_cmd = ω_max √δ`, the lag exact over each period) on the throttles the controller
-///   sends; a flight controller knows its commands, not its rotor speeds.
+///   sends; a flight controller knows its commands, not its rotor speeds. Or, with
+///   [`SpeedSource::Telemetry`], the measured speeds.
 /// - Integrators (`ξ⁺ = ξ + T e` on the chosen axes), frozen while a throttle saturates
 ///   (anti-windup by conditional integration).
 /// - The computation delay, when the design has it: the throttles computed at `t_k` are sent
@@ -101,8 +102,15 @@ impl Controller for LqrController {
         z.rows_mut(0, 12).copy_from(&dx);
         if layout.speeds {
             let w0 = self.design.trim_speeds_radps.unwrap_or([0.0; N_ROTORS]);
+            let speeds = match (
+                self.design.options.rotor_speeds,
+                measured.rotor_speeds_radps,
+            ) {
+                (SpeedSource::Telemetry, Some(w)) => w,
+                _ => self.speeds_radps,
+            };
             for i in 0..N_ROTORS {
-                z[12 + i] = self.speeds_radps[i] - w0[i];
+                z[12 + i] = speeds[i] - w0[i];
             }
         }
         let mut row = layout.integral_start();

@@ -81,6 +81,18 @@ pub enum DesignModel {
     WithMotors16,
 }
 
+/// Where a 16-state design's controller gets the rotor speeds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SpeedSource {
+    /// An observer that runs the motor model on the controller's own commands (default: a
+    /// flight controller knows its commands, not its rotor speeds).
+    #[default]
+    Observer,
+    /// ESC telemetry: the measured speeds (`Measurement::rotor_speeds_radps`, with the
+    /// `[sensors.esc]` noise), the observer's estimate where a model gives none.
+    Telemetry,
+}
+
 /// The axes integral action can hold, in the order of [`LqrOptions::integral`].
 pub const INTEGRAL_AXES: [&str; 4] = ["x", "y", "z", "yaw"];
 
@@ -98,6 +110,8 @@ pub struct LqrOptions {
     pub weights: LqrWeights,
     /// The model designed on (default [`DesignModel::Auto`]).
     pub model: DesignModel,
+    /// Where the controller gets the rotor speeds (16-state designs; default the observer).
+    pub rotor_speeds: SpeedSource,
     /// `Q` of each rotor speed's deviation, 1/(rad/s)² (default 0: the speeds are left free;
     /// their own poles are stable, so the design stays detectable).
     pub speed_weight: f64,
