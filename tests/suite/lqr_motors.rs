@@ -599,3 +599,36 @@ fn the_robustness_verdict_separates_the_designs_and_names_the_lag() {
     ]);
     assert!(!o.status.success() && text(&o.stderr).contains("run count must be 1 to"));
 }
+
+#[test]
+fn the_integrators_freeze_while_a_throttle_saturates() {
+    // Anti-windup by conditional integration: an update whose command saturates a rotor
+    // leaves every integral as it was; one inside [0, 1] adds T·e on each axis. A 1 cm
+    // altitude error moves the throttles by ~0.005 (no saturation); a 10 m error asks for
+    // far more than the rotors have. The integral after one unsaturated period is exactly
+    // T·e = 0.004 · (1.99 - 2) m·s (the same floating-point product).
+    let d = design(DesignModel::Auto, true, false);
+    let hover_at = Vector3::new(0.0, 0.0, 2.0);
+    let reference = Reference::hold(hover_at, 0.0);
+    let measure = |z: f64| Measurement {
+        state: State::at_rest(Vector3::new(0.0, 0.0, z)),
+        specific_force_body_mps2: None,
+        rotor_speeds_radps: None,
+        contact: None,
+    };
+    let mut c = LqrController::new(d.clone());
+    let u = c.update(0.0, &measure(1.99), &reference);
+    assert!(u.iter().all(|d| *d > 0.0 && *d < 1.0), "{u:?}");
+    assert_eq!(c.integrals(), [0.0, 0.0, PERIOD_S * (1.99 - 2.0), 0.0]);
+    let before = c.integrals();
+    let u = c.update(PERIOD_S, &measure(-8.0), &reference);
+    assert!(u.contains(&1.0), "10 m below must saturate: {u:?}");
+    assert_eq!(
+        c.integrals(),
+        before,
+        "an integrator wound up while saturated"
+    );
+    // And reset() forgets them.
+    c.reset();
+    assert_eq!(c.integrals(), [0.0; 4]);
+}

@@ -60,6 +60,12 @@ impl LqrController {
         &self.design
     }
 
+    /// The integrated errors of `x y z yaw` ([`super::INTEGRAL_AXES`]), m·s and rad·s (0 on
+    /// the axes without an integrator).
+    pub fn integrals(&self) -> [f64; 4] {
+        self.integral
+    }
+
     /// The observer's rotor speeds, rad/s (the trim speeds for a 12-state design).
     pub fn estimated_speeds_radps(&self) -> [f64; N_ROTORS] {
         self.speeds_radps
