@@ -13,6 +13,9 @@ Not a test: run it by hand, on a quiet machine, from the repository root:
         matplotlib transforms3d 'setuptools<81'
     GYM_PYBULLET_DRONES=/path/to/gym-pybullet-drones /tmp/bench/bin/python python/benchmarks/bench_hover.py
 
+``PHYSICS`` picks the physics modes, comma-separated (default ``pyb``; for example
+``PHYSICS=pyb,pyb_drag,pyb_gnd``): each runs HoverAviary and HoverEnv with that ``physics``.
+
 ``GYM_PYBULLET_DRONES`` is the folder of the peer's source (a clone of utiasDSL/gym-pybullet-drones,
 the folder that holds ``gym_pybullet_drones/``). Without it, only quadsim's figures are printed.
 """
@@ -50,6 +53,49 @@ def per_step(env, episodes: int) -> tuple:
     return total / steps, (total - in_resets) / steps
 
 
+def bench_mode(mode: str, HoverAviary, rounds: int, episodes: int) -> None:
+    """HoverAviary and HoverEnv on 'full' and 'rapier', both with physics `mode`."""
+    envs = {
+        "full": HoverEnv(model="full", physics=mode),
+        "rapier": HoverEnv(model="rapier", physics=mode),
+    }
+    # Check the state the benchmark claims: at hover RPM the vehicle stays within 1 cm of its
+    # start (on the ground on rapier; 'full' has no ground and hovers where it starts), except
+    # that ground effect lifts it: then it climbs.
+    for name, env in envs.items():
+        env.reset(seed=0)
+        for _ in range(30):
+            env.step(np.zeros((1, 4), np.float32))
+        z = env.state[2]
+        if "gnd" in mode:
+            assert z > 0.1125, f"{mode}, {name}: z = {z}, ground effect did not lift it"
+        else:
+            assert abs(z - 0.1125) < 0.01, f"{mode}, {name}: z = {z}, not hovering at its start"
+    peer = None
+    if HoverAviary is not None:
+        from gym_pybullet_drones.utils.enums import Physics
+
+        peer = HoverAviary(physics=Physics(mode))
+    times: dict = {k: [] for k in ["HoverAviary", "full", "rapier"]}
+    for _ in range(rounds):
+        if peer is not None:
+            # A tenth of the episodes (at least 2): HoverAviary is about 100x slower.
+            times["HoverAviary"].append(per_step(peer, max(episodes // 10, 2)))
+        for name, env in envs.items():
+            times[name].append(per_step(env, episodes))
+    print(f"physics={mode!r}, machine: {os.cpu_count()} cores; {rounds} interleaved rounds")
+    med = {}
+    for i, what in enumerate(["with resets (as in training)", "steps alone"]):
+        med[what] = {k: statistics.median(t[i] for t in v) for k, v in times.items() if v}
+        print(f" {what}:")
+        for k, v in med[what].items():
+            print(f"  {k:12s} {v * 1e6:9.2f} µs per environment step  ({1 / v:10.0f} steps/s)")
+        if "HoverAviary" in med[what]:
+            for k in ["full", "rapier"]:
+                ratio = med[what]["HoverAviary"] / med[what][k]
+                print(f"  HoverEnv(model={k!r}) is {ratio:.1f}x HoverAviary")
+
+
 def main() -> None:
     rounds = int(os.environ.get("ROUNDS", "7"))
     episodes = int(os.environ.get("EPISODES", "20"))
@@ -68,34 +114,9 @@ def main() -> None:
         except ImportError as e:
             sys.exit(f"GYM_PYBULLET_DRONES={peer}: gym_pybullet_drones not importable from there ({e})")
 
-    envs = {"full": HoverEnv(model="full"), "rapier": HoverEnv(model="rapier")}
-    # Check the state the benchmark claims: at hover RPM on the ground (rapier) the vehicle
-    # sits within 1 cm of its start; 'full' has no ground and hovers where it starts.
-    for name, env in envs.items():
-        env.reset(seed=0)
-        for _ in range(30):
-            env.step(np.zeros((1, 4), np.float32))
-        z = env.state[2]
-        assert abs(z - 0.1125) < 0.01, f"{name}: z = {z}, not hovering at its start"
-    peer = HoverAviary() if HoverAviary else None
-    times: dict = {k: [] for k in ["HoverAviary", "full", "rapier"]}
-    for _ in range(rounds):
-        if peer is not None:
-            # A tenth of the episodes (at least 2): HoverAviary is about 100x slower.
-            times["HoverAviary"].append(per_step(peer, max(episodes // 10, 2)))
-        for name, env in envs.items():
-            times[name].append(per_step(env, episodes))
-    print(f"machine: {os.cpu_count()} cores; {rounds} interleaved rounds")
-    med = {}
-    for i, what in enumerate(["with resets (as in training)", "steps alone"]):
-        med[what] = {k: statistics.median(t[i] for t in v) for k, v in times.items() if v}
-        print(f" {what}:")
-        for k, v in med[what].items():
-            print(f"  {k:12s} {v * 1e6:9.2f} µs per environment step  ({1 / v:10.0f} steps/s)")
-        if "HoverAviary" in med[what]:
-            for k in ["full", "rapier"]:
-                ratio = med[what]["HoverAviary"] / med[what][k]
-                print(f"  HoverEnv(model={k!r}) is {ratio:.1f}x HoverAviary")
+    modes = os.environ.get("PHYSICS", "pyb").split(",")
+    for mode in modes:
+        bench_mode(mode, HoverAviary, rounds, episodes)
 
     n = 1024
     for model in ["full", "rapier"]:

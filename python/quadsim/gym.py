@@ -56,13 +56,40 @@ def _first3(values: Optional[Any]) -> Optional[list]:
     return [float(v) for v in np.asarray(values, dtype=float).reshape(-1)[:3]]
 
 
-def _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m):
+def _physics_name(physics: Any) -> Optional[str]:
+    # gym-pybullet-drones' Physics enum values are these strings; accept the enum too.
+    return None if physics is None else str(getattr(physics, "value", physics))
+
+
+def _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m, physics=None):
     """The checked settings both environments share, as one ``HoverConfig`` (checked in Rust)."""
     _obs_name(obs)
     return HoverConfig(
         model, _airframe(airframe), ground, _act_name(act), int(pyb_freq), int(ctrl_freq),
         _first3(initial_xyzs), _first3(initial_rpys), float(initial_xyz_noise_m),
+        _physics_name(physics),
     )
+
+
+_PHYSICS_DOC = """
+    ``physics`` picks the forces, by gym-pybullet-drones' ``Physics`` names (default: "pyb" for
+    its airframes, as HoverAviary; "quadsim" for any other):
+
+    - "pyb": thrust ``kf rpm²`` and reaction torque ``km rpm²``, with PyBullet's default body
+      damping (0.04 linear and angular, which gym-pybullet-drones leaves on), g = 9.8 m/s².
+    - "pyb_drag": plus ``BaseAviary._drag`` (``-Σω · drag_coeff · v``), g = 9.8.
+    - "pyb_gnd": plus ``BaseAviary._groundEffect`` (``gnd_eff_coeff``, ``prop_radius``), g = 9.8.
+    - "pyb_dw": plus downwash from other vehicles: with one vehicle, none (as "pyb"), g = 9.8.
+    - "pyb_gnd_drag_dw": ground effect, drag and downwash, g = 9.8.
+    - "quadsim": quadsim's reading of the airframe (rotor drag and inflow from the drag
+      coefficients, motor lag where it has one, no damping), g = 9.80665 m/s².
+
+    Where the pyb modes still differ from gym-pybullet-drones: rapier's integrator and ground
+    contact are not Bullet's (the analytic models integrate with RK4 and have no ground), and
+    the drag of the first physics step of a control step uses the current action, not the
+    previous one. Flown on rapier from HoverAviary's start, they follow its recorded
+    trajectories within about 3% and truncate at the same step (docs/gym-pybullet-drones.md).
+"""
 
 
 def _spaces(core_obs: int, act: str, act_size: int, buffer: int):
@@ -99,9 +126,11 @@ class HoverEnv(gymnasium.Env):
         initial_xyzs: Optional[Any] = None,
         initial_rpys: Optional[Any] = None,
         initial_xyz_noise_m: float = 0.0,
+        physics: Any = None,
     ):
         super().__init__()
-        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
+        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m, physics)
+        self.physics = config.physics
         self.act_type, self.airframe = _act_name(act), config.airframe
         self._core = HoverCore(config)
         self.observation_space, self.action_space = _spaces(
@@ -133,6 +162,9 @@ class HoverEnv(gymnasium.Env):
         return self._core.state
 
 
+HoverEnv.__doc__ += _PHYSICS_DOC
+
+
 class HoverVectorEnv(gymnasium.vector.VectorEnv):
     """``num_envs`` copies of :class:`HoverEnv` stepped in Rust in one call (in parallel, the
     GIL released), each auto-reset on the step after its episode ends (next-step mode).
@@ -154,8 +186,10 @@ class HoverVectorEnv(gymnasium.vector.VectorEnv):
         initial_rpys: Optional[Any] = None,
         initial_xyz_noise_m: float = 0.0,
         threads: Optional[int] = None,
+        physics: Any = None,
     ):
-        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m)
+        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, initial_xyzs, initial_rpys, initial_xyz_noise_m, physics)
+        self.physics = config.physics
         self.act_type, self.airframe = _act_name(act), config.airframe
         self._batch = HoverBatch(int(num_envs), config, threads)
         self.num_envs = int(num_envs)
@@ -190,3 +224,6 @@ def register_envs() -> None:
             entry_point="quadsim.gym:HoverEnv",
             vector_entry_point="quadsim.gym:HoverVectorEnv",
         )
+
+
+HoverVectorEnv.__doc__ += _PHYSICS_DOC

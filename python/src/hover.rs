@@ -13,7 +13,7 @@ use numpy::{
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quadsim::models::ModelKind;
-use quadsim::tasks::{HoverConfig, HoverError, HoverStep, HoverTask};
+use quadsim::tasks::{HoverConfig, HoverError, HoverStep, HoverTask, Physics};
 use rayon::prelude::*;
 
 /// The largest vector environment.
@@ -38,7 +38,7 @@ pub struct PyHoverConfig {
 #[pymethods]
 impl PyHoverConfig {
     #[new]
-    #[pyo3(signature = (model="rapier", airframe=None, ground=None, act="rpm", pyb_freq=240, ctrl_freq=30, initial_xyz=None, initial_rpy=None, initial_xyz_noise_m=0.0))]
+    #[pyo3(signature = (model="rapier", airframe=None, ground=None, act="rpm", pyb_freq=240, ctrl_freq=30, initial_xyz=None, initial_rpy=None, initial_xyz_noise_m=0.0, physics=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         model: &str,
@@ -50,6 +50,7 @@ impl PyHoverConfig {
         initial_xyz: Option<[f64; 3]>,
         initial_rpy: Option<[f64; 3]>,
         initial_xyz_noise_m: f64,
+        physics: Option<&str>,
     ) -> PyResult<Self> {
         let defaults = match airframe {
             Some(a) => HoverConfig::new(ModelKind::Rapier, a.inner.clone()),
@@ -64,6 +65,15 @@ impl PyHoverConfig {
             initial_xyz_m: initial_xyz,
             initial_rpy_rad: initial_rpy,
             initial_xyz_noise_m,
+            physics: physics
+                .map(|p| p.parse::<Physics>())
+                .transpose()
+                .map_err(|problem| {
+                    hover_err(HoverError::Config {
+                        field: "physics",
+                        problem,
+                    })
+                })?,
             ..defaults
         };
         inner.validate().map_err(hover_err)?;
@@ -76,6 +86,18 @@ impl PyHoverConfig {
         PyAirframe {
             inner: self.inner.airframe.clone(),
         }
+    }
+
+    /// The physics mode flown (gym-pybullet-drones' `Physics` name, or "quadsim").
+    #[getter]
+    fn physics(&self) -> &'static str {
+        self.inner.physics().name()
+    }
+
+    /// The gravity flown, m/s² (9.8 in the pyb modes, as gym-pybullet-drones).
+    #[getter]
+    fn gravity_mps2(&self) -> f64 {
+        self.inner.physics().gravity_mps2(&self.inner.airframe)
     }
 
     /// Length of an observation.

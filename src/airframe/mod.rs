@@ -131,8 +131,34 @@ pub struct Airframe {
     /// Quadratic body drag `c = (c_x, c_y, c_z)`, N/(m/s)², body axes, at the centre of mass
     /// (`<quadsim_body_drag coeff_n_per_mps2="cx cy cz"/>`; default none).
     pub body_drag_coeff_n_per_mps2: Option<Vector3<f64>>,
+    /// gym-pybullet-drones' `<properties>`, for airframes in its dialect (default none):
+    /// what its own physics modes need (`tasks::Physics`).
+    pub gym: Option<GymProperties>,
     /// What was read but not used (for example mesh collision shapes).
     pub warnings: Vec<String>,
+}
+
+/// gym-pybullet-drones' `<properties>` of an airframe in its dialect, as written (its
+/// `BaseAviary._parseURDFParameters`); a missing optional one is 0.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GymProperties {
+    /// Thrust per rpm², N/rpm² (`kf`).
+    pub kf: f64,
+    /// Reaction torque per rpm², N·m/rpm² (`km`).
+    pub km: f64,
+    /// Full thrust over weight (`thrust2weight`).
+    pub thrust2weight: f64,
+    /// Ground-effect coefficient (`gnd_eff_coeff`).
+    pub gnd_eff_coeff: f64,
+    /// Propeller radius, m (`prop_radius`).
+    pub prop_radius_m: f64,
+    /// Drag per (rad/s of summed rotor speed) per (m/s), horizontal, N·s²/(m·rad)
+    /// (`drag_coeff_xy`).
+    pub drag_coeff_xy: f64,
+    /// The same, vertical (`drag_coeff_z`).
+    pub drag_coeff_z: f64,
+    /// Downwash coefficients (`dw_coeff_1..3`).
+    pub dw_coeff: [f64; 3],
 }
 
 /// Why an airframe was refused. Every variant names the file and, where there is one, the field.

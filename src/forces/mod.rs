@@ -10,10 +10,12 @@
 
 mod body_drag;
 mod ground_effect;
+mod gym;
 mod rotor;
 
 pub use body_drag::BodyDrag;
 pub use ground_effect::{ground_effect_factor, GroundEffect};
+pub use gym::{GymDrag, GymGroundEffect, PybulletDamping, PYBULLET_DAMPING};
 pub use rotor::{hub_inflow_mps, rotor_wrench, RotorLoad, RotorThrust};
 pub(crate) use rotor::{rotor_affine, rotor_wrench_of};
 
@@ -196,6 +198,13 @@ pub trait BodyForce: Send + Sync + std::fmt::Debug {
 pub struct ForceOptions {
     /// Cheeseman-Bennett ground effect on every rotor with a radius (default off).
     pub ground_effect: bool,
+    /// gym-pybullet-drones' drag ([`GymDrag`]), for airframes with its `<properties>`
+    /// (default off).
+    pub gym_drag: bool,
+    /// gym-pybullet-drones' ground effect ([`GymGroundEffect`]), likewise (default off).
+    pub gym_ground_effect: bool,
+    /// PyBullet's default damping of the body ([`PybulletDamping`], default off).
+    pub pybullet_damping: bool,
 }
 
 /// The forces on one airframe, in the order they are added, and the wind they all see.
@@ -218,6 +227,17 @@ impl Forces {
         }
         if let Some(c) = airframe.body_drag_coeff_n_per_mps2 {
             list.push(Arc::new(BodyDrag::new(c)));
+        }
+        if options.pybullet_damping {
+            list.push(Arc::new(PybulletDamping::new(airframe)));
+        }
+        if let Some(g) = &airframe.gym {
+            if options.gym_ground_effect {
+                list.push(Arc::new(GymGroundEffect::new(airframe, g)));
+            }
+            if options.gym_drag {
+                list.push(Arc::new(GymDrag::new(airframe, g)));
+            }
         }
         Self {
             rotors: Some(RotorThrust::new(airframe)),

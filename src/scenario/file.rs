@@ -294,6 +294,7 @@ impl Scenario {
             }),
             forces: ForceOptions {
                 ground_effect: file.ground.is_some_and(|g| g.ground_effect),
+                ..ForceOptions::default()
             },
             wind,
             controller,

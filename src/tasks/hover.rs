@@ -10,7 +10,9 @@
 //! `throttle` actions are the four throttles in [0, 1]; a model without a ground is also
 //! truncated when its collision geometry reaches z = 0.
 
+use super::physics::Physics;
 use crate::airframe::{Airframe, AirframeError, Throttles};
+use crate::forces::ForceOptions;
 use crate::frames::{idx, State};
 use crate::models::{
     build, CollisionGeometry, GroundOptions, Model, ModelKind, ModelOptions, RapierOptions,
@@ -136,6 +138,9 @@ pub struct HoverConfig {
     /// Half-width of the uniform noise added to each start coordinate at reset, m (default 0;
     /// seeded by [`HoverTask::reset`]).
     pub initial_xyz_noise_m: f64,
+    /// Which forces act, by gym-pybullet-drones' `Physics` name (default `None`:
+    /// [`Physics::default_for`] the airframe, `pyb` for cf2x as in HoverAviary).
+    pub physics: Option<Physics>,
 }
 
 impl HoverConfig {
@@ -151,7 +156,24 @@ impl HoverConfig {
             initial_xyz_m: None,
             initial_rpy_rad: None,
             initial_xyz_noise_m: 0.0,
+            physics: None,
         }
+    }
+
+    /// The physics mode flown: the one set, or the airframe's default.
+    pub fn physics(&self) -> Physics {
+        self.physics
+            .unwrap_or_else(|| Physics::default_for(&self.airframe))
+    }
+
+    /// The airframe as the physics mode flies it, and its extra forces.
+    fn flown(&self) -> Result<(Airframe, ForceOptions), HoverError> {
+        self.physics()
+            .apply(&self.airframe)
+            .map_err(|problem| HoverError::Config {
+                field: "physics",
+                problem,
+            })
     }
 
     /// HoverAviary's defaults on rapier with the built-in cf2x.
@@ -211,7 +233,8 @@ impl HoverConfig {
                 ),
             );
         }
-        let af = &self.airframe;
+        let (af, _) = self.flown()?;
+        let af = &af;
         let trim = af.hover_trim();
         if trim
             .iter()
@@ -279,6 +302,7 @@ impl HoverTask {
     /// The task `config` describes, ready to [`reset`](Self::reset) (its noise seeded with 0).
     pub fn new(config: &HoverConfig) -> Result<Self, HoverError> {
         let start = config.start()?;
+        let (airframe, forces) = config.flown()?;
         let has_ground = config.has_ground();
         let options = RapierOptions {
             ground: has_ground.then(GroundOptions::default),
@@ -286,20 +310,21 @@ impl HoverTask {
         };
         let model = build(
             config.model,
-            &config.airframe,
+            &airframe,
             &start,
             &ModelOptions {
                 rapier: options,
+                forces,
                 ..ModelOptions::default()
             },
         );
         let buffer_len = config.history_len();
         Ok(Self {
             model,
-            geometry: CollisionGeometry::new(&config.airframe),
+            geometry: CollisionGeometry::new(&airframe),
             has_ground,
             act: config.act,
-            trim: config.airframe.hover_trim(),
+            trim: airframe.hover_trim(),
             dt_s: 1.0 / f64::from(config.pyb_freq_hz),
             physics_per_step: u64::from(config.pyb_freq_hz / config.ctrl_freq_hz),
             buffer: std::iter::repeat_n([0.0; 4], buffer_len).collect(),

@@ -3,8 +3,10 @@
 //! them as Gymnasium environments.
 
 mod hover;
+mod physics;
 
 pub use hover::{
     HoverAction, HoverConfig, HoverError, HoverStep, HoverTask, HOVER_AVIARY_AIRFRAME,
     MAX_PHYSICS_HZ,
 };
+pub use physics::{Physics, GYM_GRAVITY_MPS2};

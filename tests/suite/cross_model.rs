@@ -445,7 +445,10 @@ fn a_force_of_the_shared_list_is_cross_validated_rapier_against_full() {
                 ground: Some(GroundOptions::default()),
                 ..RapierOptions::default()
             },
-            forces: ForceOptions { ground_effect },
+            forces: ForceOptions {
+                ground_effect,
+                ..ForceOptions::default()
+            },
             wind: None,
         };
         let mut sim = Simulator::new(build(kind, &af, &start, &options), 0.001).expect("dt");

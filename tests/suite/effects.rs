@@ -597,6 +597,7 @@ fn the_affine_force_map_equals_the_force_list_at_any_motion() {
         &reference(),
         ForceOptions {
             ground_effect: true,
+            ..ForceOptions::default()
         },
     );
     assert!(gnd.affine(&actuators).is_none());

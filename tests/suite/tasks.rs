@@ -52,8 +52,13 @@ fn an_rpm_action_scales_rotor_speed_by_five_percent() {
     // hover rpm as each rotor's inflow coefficient f_w): z̈ = a - k ż with k = -Σ f_w / m, so
     // Δz = (a/k) (t - (1 - e^{-kt})/k). Over one environment step (1/30 s, 8 physics steps at
     // 240 Hz) RK4's error on this linear ODE is of order (k dt)⁵ a t², far below 1e-12 m.
+    // This is quadsim's reading of cf2x (physics "quadsim", g = 9.80665).
     let af = Airframe::builtin("cf2x").expect("built in");
-    let mut task = HoverTask::new(&config(ModelKind::Full)).expect("valid");
+    let quadsim_mode = |c: HoverConfig| HoverConfig {
+        physics: Some(quadsim::tasks::Physics::Quadsim),
+        ..c
+    };
+    let mut task = HoverTask::new(&quadsim_mode(config(ModelKind::Full))).expect("valid");
     task.reset(Some(0));
     task.step(&[1.0; 4]).expect("steps");
     let t = 1.0 / 30.0;
@@ -71,10 +76,10 @@ fn an_rpm_action_scales_rotor_speed_by_five_percent() {
     // Without the drag the climb would be a t²/2, 0.27% more: the test tells them apart.
     assert!((dz - 0.5 * a * t * t).abs() > 1e-6);
     // one_d_rpm: one number for the four rotors, the same climb.
-    let mut one = HoverTask::new(&HoverConfig {
+    let mut one = HoverTask::new(&quadsim_mode(HoverConfig {
         act: HoverAction::OneDRpm,
         ..config(ModelKind::Full)
-    })
+    }))
     .expect("valid");
     one.reset(Some(0));
     one.step(&[1.0]).expect("steps");

@@ -1,7 +1,7 @@
 //! gym-pybullet-drones' dialect: `<properties kf km thrust2weight ..>` and the massless links
 //! `prop0_link` .. `prop3_link` (model notes, "URDFs of gym-pybullet-drones").
 
-use super::super::{AirframeError, Rotor, N_ROTORS, STANDARD_GRAVITY_MPS2};
+use super::super::{AirframeError, GymProperties, Rotor, N_ROTORS, STANDARD_GRAVITY_MPS2};
 use super::tree::{pose_of, Ctx};
 use nalgebra::{Isometry3, Vector3};
 use std::collections::HashMap;
@@ -15,7 +15,7 @@ impl Ctx<'_> {
         poses: &HashMap<String, Isometry3<f64>>,
         com: &Vector3<f64>,
         mass_kg: f64,
-    ) -> Result<[Rotor; N_ROTORS], AirframeError> {
+    ) -> Result<([Rotor; N_ROTORS], GymProperties), AirframeError> {
         let get = |k: &str| -> Result<f64, AirframeError> {
             let field = format!("<properties {k}> (line {line})");
             let s = props.get(k).ok_or_else(|| self.err(&field, "is missing"))?;
@@ -86,8 +86,39 @@ impl Ctx<'_> {
                 motor_time_constant_down_s: 0.0,
             });
         }
+        let optional = |k: &str| -> Result<f64, AirframeError> {
+            match props.get(k) {
+                Some(_) => get(k),
+                None => Ok(0.0),
+            }
+        };
+        // dw_coeff_3 is negative in cf2x (-0.11): read it as written, finite.
+        let signed = |k: &str| -> Result<f64, AirframeError> {
+            let Some(s) = props.get(k) else {
+                return Ok(0.0);
+            };
+            let field = format!("<properties {k}> (line {line})");
+            match s.trim().parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(self.err(&field, format!("is not a finite number: '{s}'"))),
+            }
+        };
+        let properties = GymProperties {
+            kf,
+            km,
+            thrust2weight: t2w,
+            gnd_eff_coeff: optional("gnd_eff_coeff")?,
+            prop_radius_m: optional("prop_radius")?,
+            drag_coeff_xy: drag_xy,
+            drag_coeff_z: drag_z,
+            dw_coeff: [
+                signed("dw_coeff_1")?,
+                signed("dw_coeff_2")?,
+                signed("dw_coeff_3")?,
+            ],
+        };
         match rotors {
-            [Some(a), Some(b), Some(c), Some(d)] => Ok([a, b, c, d]),
+            [Some(a), Some(b), Some(c), Some(d)] => Ok(([a, b, c, d], properties)),
             _ => Err(self.err("<properties>", "prop0_link..prop3_link were not all read")),
         }
     }

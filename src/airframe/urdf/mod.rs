@@ -49,10 +49,14 @@ pub(super) fn parse(text: &str, path: &Path) -> Result<Airframe, AirframeError> 
     let ctx = Ctx { path };
     let poses = ctx.link_poses(&robot)?;
     let (mass_kg, com_base_m, inertia) = ctx.merge_inertia(&robot, &poses, &extras.has_inertial)?;
+    let mut gym = None;
     let rotors = if !extras.quadsim_rotors.is_empty() {
         ctx.quadsim_rotors(&extras.quadsim_rotors, &poses, &com_base_m)?
     } else if let Some((line, props)) = &extras.gym_properties {
-        ctx.gym_rotors(&robot, *line, props, &poses, &com_base_m, mass_kg)?
+        let (rotors, properties) =
+            ctx.gym_rotors(&robot, *line, props, &poses, &com_base_m, mass_kg)?;
+        gym = Some(properties);
+        rotors
     } else {
         return Err(AirframeError::NoRotors {
             path: path.to_path_buf(),
@@ -70,6 +74,7 @@ pub(super) fn parse(text: &str, path: &Path) -> Result<Airframe, AirframeError> 
         collision,
         gravity_mps2: STANDARD_GRAVITY_MPS2,
         body_drag_coeff_n_per_mps2: extras.body_drag,
+        gym,
         warnings,
     };
     airframe.validate()?;
