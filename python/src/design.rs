@@ -7,8 +7,8 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use quadsim::control::{
-    analyse, eigenvalues, DesignModel, LqrDesign, LqrOptions, SpeedSource, BODY_STATE_NAMES,
-    DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
+    analyse, eigenvalues, integral_axis, DesignModel, LqrDesign, LqrOptions, BODY_STATE_NAMES,
+    DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES,
 };
 use quadsim::nalgebra::{Complex, DMatrix};
 use std::collections::HashMap;
@@ -68,34 +68,15 @@ pub(crate) fn design_lqr<'py>(
         computation_delay,
         ..LqrOptions::default()
     };
-    options.model = match model {
-        None => DesignModel::Auto,
-        Some(12) => DesignModel::Body12,
-        Some(16) => DesignModel::WithMotors16,
-        Some(n) => return Err(bad(format!("model must be 12 or 16, got {n}"))),
-    };
+    if let Some(n) = model {
+        options.model = DesignModel::from_states(n).map_err(|e| bad(format!("model {e}")))?;
+    }
     for axis in &integral {
-        let i = INTEGRAL_AXES
-            .iter()
-            .position(|a| a == axis)
-            .ok_or_else(|| {
-                bad(format!(
-                    "integral: unknown axis {axis:?}; axes: {}",
-                    INTEGRAL_AXES.join(", ")
-                ))
-            })?;
+        let i = integral_axis(axis).map_err(|e| bad(format!("integral: {e}")))?;
         options.integral[i] = Some(DEFAULT_INTEGRAL_WEIGHT);
     }
     for (axis, w) in integral_weights.unwrap_or_default() {
-        let i = INTEGRAL_AXES
-            .iter()
-            .position(|a| *a == axis)
-            .ok_or_else(|| {
-                bad(format!(
-                    "integral_weights: unknown axis {axis:?}; axes: {}",
-                    INTEGRAL_AXES.join(", ")
-                ))
-            })?;
+        let i = integral_axis(&axis).map_err(|e| bad(format!("integral_weights: {e}")))?;
         if options.integral[i].is_none() {
             return Err(bad(format!(
                 "integral_weights: {axis:?} is not in integral"
@@ -126,15 +107,9 @@ pub(crate) fn design_lqr<'py>(
         }
         options.weights.r_diag = [r; 4];
     }
-    options.rotor_speeds = match rotor_speeds.as_deref() {
-        None | Some("observer") => SpeedSource::Observer,
-        Some("telemetry") => SpeedSource::Telemetry,
-        Some(other) => {
-            return Err(bad(format!(
-                "rotor_speeds must be \"observer\" or \"telemetry\", got {other:?}"
-            )))
-        }
-    };
+    if let Some(word) = rotor_speeds.as_deref() {
+        options.rotor_speeds = word.parse().map_err(|e| bad(format!("rotor_speeds {e}")))?;
+    }
     let af = &airframe.inner;
     let d = LqrDesign::new(af, &options, period_s)
         .map_err(|e| bad(format!("LQR design for {}: {e}", af.name)))?;

@@ -45,7 +45,7 @@ def test_the_12_state_design_on_the_crazyflie_is_flagged_unstable():
 
 
 def test_bad_options_are_refused():
-    with pytest.raises(quadsim.QuadsimError, match="model must be 12 or 16"):
+    with pytest.raises(quadsim.QuadsimError, match="model must be 12"):
         quadsim.design_lqr("crazyflie", model=14)
     with pytest.raises(quadsim.QuadsimError, match="unknown axis"):
         quadsim.design_lqr("crazyflie", integral=["w"])

@@ -4,9 +4,9 @@
 use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
 use crate::control::{
-    DesignModel, LqrDesign, LqrOptions, LqrWeights, PidGains, Reference, ReferencePath,
-    ReferenceSchedule, Setpoint, SpeedSource, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT,
-    INTEGRAL_AXES,
+    integral_axis, DesignModel, LqrDesign, LqrOptions, LqrWeights, PidGains, Reference,
+    ReferencePath, ReferenceSchedule, Setpoint, SpeedSource, BODY_STATE_NAMES,
+    DEFAULT_INTEGRAL_WEIGHT, INTEGRAL_AXES,
 };
 use crate::sim::whole_steps;
 use nalgebra::Vector3;
@@ -278,23 +278,13 @@ impl LqrSpec {
         let weights = self.weights()?;
         let model = match self.model {
             None => DesignModel::Auto,
-            Some(12) => DesignModel::Body12,
-            Some(16) => DesignModel::WithMotors16,
-            Some(n) => {
-                return Err((
-                    "controller.lqr.model".into(),
-                    format!("must be 12 (body states) or 16 (with the rotor speeds), got {n}"),
-                ))
-            }
+            Some(n) => DesignModel::from_states(n)
+                .map_err(|problem| ("controller.lqr.model".to_string(), problem))?,
         };
         let mut integral = [None; 4];
         for name in self.integral.iter().flatten() {
-            let Some(i) = INTEGRAL_AXES.iter().position(|a| a == name) else {
-                return Err((
-                    "controller.lqr.integral".into(),
-                    format!("unknown axis '{name}'; axes: {}", INTEGRAL_AXES.join(", ")),
-                ));
-            };
+            let i = integral_axis(name)
+                .map_err(|problem| ("controller.lqr.integral".to_string(), problem))?;
             if integral[i].is_some() {
                 return Err((
                     "controller.lqr.integral".into(),
@@ -324,21 +314,11 @@ impl LqrSpec {
             ));
         }
         let rotor_speeds = match self.rotor_speeds.as_deref() {
-            None | Some("observer") => SpeedSource::Observer,
-            Some("telemetry") => SpeedSource::Telemetry,
-            Some(other) => {
-                return Err((
-                    "controller.lqr.rotor_speeds".into(),
-                    format!("must be \"observer\" or \"telemetry\", got \"{other}\""),
-                ))
-            }
+            None => SpeedSource::Observer,
+            Some(word) => word
+                .parse()
+                .map_err(|problem| ("controller.lqr.rotor_speeds".to_string(), problem))?,
         };
-        if rotor_speeds == SpeedSource::Telemetry && model == DesignModel::Body12 {
-            return Err((
-                "controller.lqr.rotor_speeds".into(),
-                "a 12-state design (model = 12) has no rotor speeds to read".into(),
-            ));
-        }
         Ok(LqrOptions {
             weights,
             model,

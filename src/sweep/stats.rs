@@ -68,6 +68,21 @@ pub fn spearman(x: &[f64], y: &[f64]) -> f64 {
     sxy / (sxx * syy).sqrt()
 }
 
+/// Each varied parameter's Spearman correlation with failure over `rows`, in the sweep's
+/// order (NaN where either is constant).
+pub(crate) fn failure_correlations(sweep: &Sweep, rows: &[&RunRecord]) -> Vec<(String, f64)> {
+    let failed: Vec<f64> = rows.iter().map(|r| f64::from(u8::from(r.failed))).collect();
+    sweep
+        .vary
+        .iter()
+        .enumerate()
+        .map(|(j, (name, _, _))| {
+            let x: Vec<f64> = rows.iter().map(|r| r.params[j]).collect();
+            (name.clone(), spearman(&x, &failed))
+        })
+        .collect()
+}
+
 fn num(x: f64) -> String {
     if x.is_nan() {
         "-".into()
@@ -130,16 +145,7 @@ pub fn summary_markdown(sweep: &Sweep, rows: &[RunRecord]) -> String {
             );
         }
         if !sweep.vary.is_empty() {
-            let failed: Vec<f64> = mine.iter().map(|r| f64::from(u8::from(r.failed))).collect();
-            let mut corr: Vec<(String, f64)> = sweep
-                .vary
-                .iter()
-                .enumerate()
-                .map(|(j, (name, _, _))| {
-                    let x: Vec<f64> = mine.iter().map(|r| r.params[j]).collect();
-                    (name.clone(), spearman(&x, &failed))
-                })
-                .collect();
+            let mut corr = failure_correlations(sweep, &mine);
             corr.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
             out += "\nParameters by rank correlation with failure (Spearman):\n\n| parameter | ρ |\n|---|---|\n";
             for (name, rho) in corr {

@@ -6,7 +6,7 @@
 use super::exec::{run_all, Execution, RunRecord};
 use super::file::{fingerprint, Distribution, Sweep, Values, MAX_RUNS};
 use super::params::Parameter;
-use super::stats::{spearman, summary_markdown, wilson_95};
+use super::stats::{failure_correlations, summary_markdown, wilson_95};
 use crate::airframe::Airframe;
 use crate::control::LqrDesign;
 use crate::input::{Channel, Pulse};
@@ -165,15 +165,9 @@ pub fn verify_lqr(
         .map_err(VerifyError::Run)?
         .ok_or_else(|| VerifyError::Run("interrupted".into()))?;
     let failed = rows.iter().filter(|r| r.failed).count() as u64;
-    let flags: Vec<f64> = rows.iter().map(|r| f64::from(u8::from(r.failed))).collect();
-    let most_correlated = sweep
-        .vary
-        .iter()
-        .enumerate()
-        .map(|(j, (name, _, _))| {
-            let x: Vec<f64> = rows.iter().map(|r| r.params[j]).collect();
-            (name.clone(), spearman(&x, &flags))
-        })
+    let all: Vec<&RunRecord> = rows.iter().collect();
+    let most_correlated = failure_correlations(&sweep, &all)
+        .into_iter()
         .filter(|(_, c)| c.is_finite())
         .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
     let summary = summary_markdown(&sweep, &rows);

@@ -6,8 +6,8 @@ use clap::{Args, ValueEnum};
 use nalgebra::{Complex, DMatrix};
 use quadsim::airframe::AirframeSource;
 use quadsim::control::{
-    analyse, eigenvalues, DesignModel, LoopAnalysis, LqrDesign, LqrOptions, SpeedSource,
-    INPUT_NAMES, INTEGRAL_AXES,
+    analyse, eigenvalues, integral_axis, DesignModel, LoopAnalysis, LqrDesign, LqrOptions,
+    SpeedSource, INPUT_NAMES,
 };
 use quadsim::report::{format_number, OutputSet};
 use quadsim::scenario::{ControllerChoice, Overrides, Scenario, STATE_NAMES};
@@ -176,20 +176,11 @@ fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrOptions, f64)> {
         _ => DesignModel::Auto,
     };
     for axis in &args.integral {
-        let Some(i) = INTEGRAL_AXES.iter().position(|a| a == &axis.trim()) else {
-            bail!(
-                "--integral: unknown axis '{}'; axes: {}",
-                axis.trim(),
-                INTEGRAL_AXES.join(", ")
-            );
-        };
+        let i = integral_axis(axis.trim()).map_err(|e| anyhow::anyhow!("--integral: {e}"))?;
         options.integral[i] = Some(quadsim::control::DEFAULT_INTEGRAL_WEIGHT);
     }
     options.computation_delay = args.delay;
     if args.telemetry {
-        if options.model == DesignModel::Body12 {
-            bail!("--telemetry: a 12-state design (--model 12) has no rotor speeds to read");
-        }
         options.rotor_speeds = SpeedSource::Telemetry;
     }
     let airframe = args

@@ -35,6 +35,10 @@ pub enum LqrError {
     BadIntegralWeight(&'static str, f64),
     #[error("the rotor-speed weight must be a finite number >= 0, got {0}")]
     BadSpeedWeight(f64),
+    #[error(
+        "rotor speeds from telemetry: a 12-state design (model = 12) has no rotor speeds to read"
+    )]
+    TelemetryWithoutSpeeds,
 }
 
 /// The weights of the body states and the inputs: the diagonals of `Q` (12, state order
@@ -91,6 +95,40 @@ pub enum SpeedSource {
     /// ESC telemetry: the measured speeds (`Measurement::rotor_speeds_radps`, with the
     /// `[sensors.esc]` noise), the observer's estimate where a model gives none.
     Telemetry,
+}
+
+impl std::str::FromStr for SpeedSource {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "observer" => Ok(SpeedSource::Observer),
+            "telemetry" => Ok(SpeedSource::Telemetry),
+            _ => Err(format!(
+                "must be \"observer\" or \"telemetry\", got \"{s}\""
+            )),
+        }
+    }
+}
+
+impl DesignModel {
+    /// The model of `states` states: 12 or 16.
+    pub fn from_states(states: u32) -> Result<Self, String> {
+        match states {
+            12 => Ok(DesignModel::Body12),
+            16 => Ok(DesignModel::WithMotors16),
+            n => Err(format!(
+                "must be 12 (body states) or 16 (with the rotor speeds), got {n}"
+            )),
+        }
+    }
+}
+
+/// The index in [`INTEGRAL_AXES`] of the axis `name`, or why there is none.
+pub fn integral_axis(name: &str) -> Result<usize, String> {
+    INTEGRAL_AXES
+        .iter()
+        .position(|a| *a == name)
+        .ok_or_else(|| format!("unknown axis '{name}'; axes: {}", INTEGRAL_AXES.join(", ")))
 }
 
 /// The axes integral action can hold, in the order of [`LqrOptions::integral`].
@@ -261,6 +299,9 @@ impl LqrDesign {
         }
         if !(options.speed_weight.is_finite() && options.speed_weight >= 0.0) {
             return Err(LqrError::BadSpeedWeight(options.speed_weight));
+        }
+        if options.rotor_speeds == SpeedSource::Telemetry && options.model == DesignModel::Body12 {
+            return Err(LqrError::TelemetryWithoutSpeeds);
         }
         let speeds = match options.model {
             DesignModel::Body12 => false,

@@ -9,8 +9,8 @@ mod riccati;
 pub use analysis::{analyse, LoopAnalysis, MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG};
 pub use controller::LqrController;
 pub use design::{
-    DesignModel, LqrDesign, LqrError, LqrOptions, LqrWeights, SpeedSource, StateLayout,
-    BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
+    integral_axis, DesignModel, LqrDesign, LqrError, LqrOptions, LqrWeights, SpeedSource,
+    StateLayout, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
 };
 pub use riccati::{
     dare_residual, eigenvalues, lqr_gain, solve_dare, spectral_radius, zero_order_hold,
