@@ -61,3 +61,30 @@ def test_the_modes_and_their_gravity():
         HoverEnv(airframe="quadrotor", model="full", physics="pyb")
     with pytest.raises(ValueError, match="unknown physics 'pyb_dyn'"):
         HoverEnv(physics="pyb_dyn")
+
+
+def test_the_vector_env_and_gymnasium_make_take_the_mode():
+    # The same Rust task under HoverVectorEnv and gymnasium.make: each copy equals a single
+    # HoverEnv of that mode bit for bit through the recorded actions (no tolerance: the same
+    # code, the same operations).
+    import gymnasium
+
+    from quadsim.gym import HoverVectorEnv
+
+    rows = CASES[("pyb_drag", 2)][:10]
+    actions = [np.array([[float(r[f"a{i}"]) for i in range(4)]], dtype=np.float32) for r in rows]
+    single = HoverEnv(physics="pyb_drag")
+    made = gymnasium.make("quadsim/Hover-v0", physics="pyb_drag")
+    vector = HoverVectorEnv(2, physics="pyb_drag")
+    assert vector.physics == "pyb_drag" and made.unwrapped.physics == "pyb_drag"
+    single.reset(seed=0)
+    made.reset(seed=0)
+    vector.reset(seed=0)
+    for a in actions:
+        o1, r1, *_ = single.step(a)
+        o2, r2, *_ = made.step(a)
+        ov, rv, *_ = vector.step(np.stack([a, a]))
+        np.testing.assert_array_equal(o1, o2)
+        np.testing.assert_array_equal(o1, ov[0])
+        np.testing.assert_array_equal(o1, ov[1])
+        assert r1 == r2 == rv[0] == rv[1]
