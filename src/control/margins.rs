@@ -62,11 +62,14 @@ impl LoopMargins {
     }
 }
 
-/// A single-input single-output discrete loop in Hessenberg form.
+/// A single-input single-output discrete loop in Hessenberg form, with the scratch space of
+/// its solves (reused: the margins take a few thousand of them).
 struct Loop {
     h: DMatrix<f64>,
     b: DVector<f64>,
     c: DVector<f64>,
+    m: Vec<Complex<f64>>,
+    y: Vec<Complex<f64>>,
 }
 
 impl Loop {
@@ -76,36 +79,41 @@ impl Loop {
             b: q.transpose() * b,
             c: q.transpose() * c,
             h,
+            m: Vec::new(),
+            y: Vec::new(),
         }
     }
 
     /// `G(e^{jθ})`.
-    fn at(&self, theta: f64) -> Complex<f64> {
+    fn at(&mut self, theta: f64) -> Complex<f64> {
         let z = Complex::from_polar(1.0, theta);
         let n = self.h.nrows();
         // (zI - H) y = b by Gaussian elimination with partial pivoting; H is upper
-        // Hessenberg, so each column has one entry below the diagonal.
-        let mut m: Vec<Complex<f64>> = (0..n * n)
-            .map(|k| {
-                let (i, j) = (k / n, k % n);
-                let e = Complex::new(-self.h[(i, j)], 0.0);
-                if i == j {
-                    e + z
-                } else {
-                    e
-                }
-            })
-            .collect();
-        let mut y: Vec<Complex<f64>> = self.b.iter().map(|v| Complex::new(*v, 0.0)).collect();
+        // Hessenberg, so each column has one entry below the diagonal. Pivots are compared
+        // by their squared modulus (the same order as the modulus, without a hypot).
+        let h = &self.h;
+        let (m, y) = (&mut self.m, &mut self.y);
+        m.clear();
+        m.extend((0..n * n).map(|k| {
+            let (i, j) = (k / n, k % n);
+            let e = Complex::new(-h[(i, j)], 0.0);
+            if i == j {
+                e + z
+            } else {
+                e
+            }
+        }));
+        y.clear();
+        y.extend(self.b.iter().map(|v| Complex::new(*v, 0.0)));
         for k in 0..n.saturating_sub(1) {
-            if m[(k + 1) * n + k].norm() > m[k * n + k].norm() {
+            if m[(k + 1) * n + k].norm_sqr() > m[k * n + k].norm_sqr() {
                 for j in k..n {
                     m.swap(k * n + j, (k + 1) * n + j);
                 }
                 y.swap(k, k + 1);
             }
             let pivot = m[k * n + k];
-            if pivot.norm() == 0.0 {
+            if pivot.norm_sqr() == 0.0 {
                 return Complex::new(f64::INFINITY, 0.0);
             }
             let f = m[(k + 1) * n + k] / pivot;
@@ -122,7 +130,7 @@ impl Loop {
                 s -= m[i * n + j] * y[j];
             }
             let d = m[i * n + i];
-            if d.norm() == 0.0 {
+            if d.norm_sqr() == 0.0 {
                 return Complex::new(f64::INFINITY, 0.0);
             }
             y[i] = s / d;
@@ -141,7 +149,7 @@ fn grid() -> Vec<f64> {
 }
 
 /// The root of `f` between `a` and `b` (`f(a)`, `f(b)` of opposite signs), by bisection.
-fn bisect(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> f64 {
+fn bisect(mut a: f64, mut b: f64, mut f: impl FnMut(f64) -> f64) -> f64 {
     let fa0 = f(a);
     for _ in 0..80 {
         let m = 0.5 * (a + b);
@@ -162,7 +170,7 @@ pub fn loop_margins(
     c: &DVector<f64>,
     period_s: f64,
 ) -> LoopMargins {
-    let l = Loop::new(a_open, b, c);
+    let mut l = Loop::new(a_open, b, c);
     let thetas = grid();
     let values: Vec<Complex<f64>> = thetas.iter().map(|t| l.at(*t)).collect();
     let (mut up, mut down): (Option<f64>, Option<f64>) = (None, None);
@@ -182,10 +190,15 @@ pub fn loop_margins(
     let mut phase: Option<(f64, f64)> = None;
     let mut delay: Option<f64> = None;
     let mut worst_s = 0.0_f64;
+    // The grid point of the largest |S - 1/2| (the last of equals, in total order).
+    let mut peak: Option<(usize, f64)> = None;
     for w in 0..thetas.len() {
         let (t1, g1) = (thetas[w], values[w]);
         let s = ((1.0 + g1) / (2.0 * (1.0 - g1))).norm();
         worst_s = worst_s.max(if s.is_finite() { s } else { f64::INFINITY });
+        if peak.is_none_or(|(_, p)| s.total_cmp(&p) != std::cmp::Ordering::Less) {
+            peak = Some((w, s));
+        }
         if w == 0 {
             continue;
         }
@@ -216,14 +229,12 @@ pub fn loop_margins(
     consider(l.at(0.0));
     consider(values[thetas.len() - 1]);
     // Refine the disk margin's peak around the grid's largest |S - 1/2|.
-    let s_of = |t: f64| {
+    let mut s_of = |t: f64| {
         let g = l.at(t);
         ((1.0 + g) / (2.0 * (1.0 - g))).norm()
     };
     if worst_s.is_finite() {
-        let best = (0..thetas.len())
-            .max_by(|i, j| s_of(thetas[*i]).total_cmp(&s_of(thetas[*j])))
-            .unwrap_or(0);
+        let best = peak.map_or(0, |(w, _)| w);
         let (mut a, mut b) = (
             thetas[best.saturating_sub(1)],
             thetas[(best + 1).min(thetas.len() - 1)],

@@ -49,13 +49,18 @@ const SMALL_ANGLE_LIMIT_DEG: f64 = 30.0;
 
 impl Scenario {
     /// Loads the airframe and checks everything that depends on it, before anything runs.
+    /// An LQR's loop is analysed on the airframe's full linear plant: an unstable loop or
+    /// thin margins add a warning.
     pub fn prepare(&self) -> Result<Prepared, ScenarioError> {
         self.validate()?;
-        self.prepare_with(self.airframe.load()?)
+        let mut prepared = self.prepare_with(self.airframe.load()?)?;
+        prepared.warn_about_the_loop();
+        Ok(prepared)
     }
 
     /// As [`Scenario::prepare`], on `airframe` (already loaded, perhaps changed; checked
-    /// again here) instead of the scenario's own.
+    /// again here) instead of the scenario's own, without the LQR loop's analysis: a sweep's
+    /// runs, which report no warnings, call it per run.
     pub fn prepare_with(&self, mut airframe: Airframe) -> Result<Prepared, ScenarioError> {
         self.validate()?;
         airframe.validate()?;
@@ -239,15 +244,6 @@ impl Scenario {
             },
             None => None,
         };
-        let designed_here = self
-            .controller
-            .as_ref()
-            .is_some_and(|p| matches!(p.choice, ControllerChoice::Lqr(_)));
-        if let (Some(design), true) = (&lqr, designed_here) {
-            // The loop that will fly, on the airframe's full linear plant: unstable or thin
-            // margins go to the summary.
-            warnings.extend(analyse(design, &airframe).warnings);
-        }
         Ok(Prepared {
             scenario: self.clone(),
             airframe,
@@ -381,6 +377,20 @@ impl Outcome {
 }
 
 impl Prepared {
+    /// Adds the warnings of the loop an LQR designed here will fly (an unstable loop, thin
+    /// margins); a design brought in whole (`LqrDesigned`) was analysed where it was made.
+    fn warn_about_the_loop(&mut self) {
+        let designed_here = self
+            .scenario
+            .controller
+            .as_ref()
+            .is_some_and(|p| matches!(p.choice, ControllerChoice::Lqr(_)));
+        if let (Some(design), true) = (&self.lqr, designed_here) {
+            self.warnings
+                .extend(analyse(design, &self.airframe).warnings);
+        }
+    }
+
     /// Runs every model in lockstep, a sample at a time, streaming each sample to `sink`.
     /// With a ground, the analytic models (which have none) run only until their collision
     /// geometry reaches z = 0, and not at all when they start on the ground;

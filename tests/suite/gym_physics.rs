@@ -5,12 +5,11 @@
 
 use crate::common::*;
 use nalgebra::{Matrix3, Rotation3, Vector3};
-use quadsim::forces::{Actuators, BodyWrench, ForceContext, Forces};
+use quadsim::forces::{Actuators, BodyWrench, ForceContext, Forces, GymGroundEffect};
 use quadsim::tasks::{HoverConfig, HoverTask, Physics, GYM_GRAVITY_MPS2};
 
 /// gym-pybullet-drones' figures of cf2x (its `<properties>`), and its derived ones.
 struct Gpd {
-    m: f64,
     kf: f64,
     km: f64,
     hover_rpm: f64,
@@ -26,7 +25,6 @@ fn gpd() -> Gpd {
     let max_thrust = 4.0 * kf * max_rpm * max_rpm;
     let (gnd, r) = (11.36859, 2.31348e-2);
     Gpd {
-        m,
         kf,
         km: 7.94e-12,
         hover_rpm: (m * g / (4.0 * kf)).sqrt(),
@@ -78,7 +76,7 @@ fn each_pyb_mode_adds_gym_pybullet_drones_own_forces() {
         let err = (a - b).norm();
         assert!(err <= 1e-12 * b.norm(), "{what}: {a} against {b} ({err:e})");
     };
-    let mut previous: Option<BodyWrench> = None;
+    let mut pyb: Option<BodyWrench> = None;
     for physics in [
         Physics::Pyb,
         Physics::PybDrag,
@@ -146,24 +144,34 @@ fn each_pyb_mode_adds_gym_pybullet_drones_own_forces() {
             &format!("{physics}: torque"),
         );
         // Each extra force is really there: the modes differ from pyb by more than rounding.
-        if let Some(p) = previous {
-            if physics != Physics::Pyb {
-                assert!(
-                    (w.force_body_n - p.force_body_n).norm() > 1e-9,
-                    "{physics} adds nothing"
-                );
-            }
-        } else {
-            previous = Some(w);
+        match &pyb {
+            Some(p) => assert!(
+                (w.force_body_n - p.force_body_n).norm() > 1e-9,
+                "{physics} adds nothing"
+            ),
+            None => pyb = Some(w),
         }
     }
-    // The clip: at 3 cm the third prop is below GND_EFF_H_CLIP (about 1.3 cm) only when the
-    // vehicle is lower; the clip height itself is gym-pybullet-drones'.
+    // The clip is gym-pybullet-drones' (3.8 cm for cf2x), and the state above tests both
+    // sides of it: tilted at 3 cm, some hubs are below it (the clipped height is the one
+    // compared) and some above.
+    let (af, _) = Physics::PybGnd.apply(&cf2x).expect("cf2x");
+    let props = af.gym.expect("gym properties");
+    let clip = GymGroundEffect::new(&af, &props).clip_height_m();
     assert!(
-        (g.gnd_eff_h_clip - 0.25 * g.prop_radius * (15.0 * g.gnd_eff_coeff / 4.0f64).sqrt()).abs()
-            < 1e-15
+        (clip - g.gnd_eff_h_clip).abs() <= 1e-15 * clip,
+        "{clip} against {}",
+        g.gnd_eff_h_clip
     );
-    let _ = g.m;
+    let heights: Vec<f64> = af
+        .rotors
+        .iter()
+        .map(|rotor| (position + r * rotor.position_body_m).z)
+        .collect();
+    assert!(
+        heights.iter().any(|h| *h < clip) && heights.iter().any(|h| *h > clip),
+        "hub heights {heights:?} against the clip {clip}"
+    );
 }
 
 #[test]

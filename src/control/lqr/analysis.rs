@@ -115,13 +115,10 @@ impl Interconnection {
 fn interconnection(design: &LqrDesign, airframe: &Airframe) -> Interconnection {
     let layout = design.layout;
     let t = design.period_s;
-    // The truth: the rotor speeds whenever every rotor lags.
-    let truth_speeds = airframe
-        .rotors
-        .iter()
-        .all(|r| r.motor_time_constant_s > 0.0)
-        && airframe.steady_speeds_radps(&[0.0; N_ROTORS]).is_some();
-    let (a, b) = plant(airframe, truth_speeds);
+    // The truth: the rotor speeds whenever the airframe has them (`plant` falls back to the
+    // 12 body states otherwise).
+    let (a, b) = plant(airframe, true);
+    let truth_speeds = a.nrows() == 16;
     let (ap, bp) = zero_order_hold(&a, &b, t);
     // Measured: the body states, and the rotor speeds with telemetry. Controller states:
     // observer speeds (without telemetry), integrators, command in flight.
@@ -159,17 +156,16 @@ fn interconnection(design: &LqrDesign, airframe: &Airframe) -> Interconnection {
         }
         (yx, DMatrix::zeros(N_ROTORS, ny))
     } else {
-        (ux.clone(), uy.clone_owned())
+        (ux.clone(), uy.clone())
     };
     let mut ac = DMatrix::zeros(nc, nc);
     let mut bc = DMatrix::zeros(nc, ny);
     if n_obs > 0 {
-        // The observer: the motor block of the 16-state model, held over the period, driven
-        // by what the controller sends.
-        let (am, bm) = plant(airframe, true);
+        // The observer: the motor block of the design's own 16-state model (the motors the
+        // controller believes in), held over the period, driven by what it sends.
         let (phi, gamma) = zero_order_hold(
-            &am.view((12, 12), (N_ROTORS, N_ROTORS)).into_owned(),
-            &bm.view((12, 0), (N_ROTORS, N_ROTORS)).into_owned(),
+            &design.a.view((12, 12), (N_ROTORS, N_ROTORS)).into_owned(),
+            &design.b.view((12, 0), (N_ROTORS, N_ROTORS)).into_owned(),
             t,
         );
         let rows = &phi * DMatrix::<f64>::identity(N_ROTORS, N_ROTORS).resize(N_ROTORS, nc, 0.0)
@@ -195,7 +191,7 @@ fn interconnection(design: &LqrDesign, airframe: &Airframe) -> Interconnection {
         ac,
         bc,
         yx,
-        yy: yy.clone_owned(),
+        yy,
     }
 }
 

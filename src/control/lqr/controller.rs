@@ -6,7 +6,6 @@ use super::design::{LqrDesign, SpeedSource, INTEGRAL_STATES};
 use crate::airframe::{Throttles, N_ROTORS};
 use crate::control::{Controller, Measurement, Reference};
 use crate::frames::{idx, wrap_pi};
-use crate::models::MotorLag;
 use nalgebra::DVector;
 
 /// The LQR controller.
@@ -26,8 +25,6 @@ use nalgebra::DVector;
 #[derive(Debug, Clone)]
 pub struct LqrController {
     design: LqrDesign,
-    /// The observer's motor model.
-    motors: Option<MotorLag>,
     /// The estimated rotor speeds, rad/s.
     speeds_radps: [f64; N_ROTORS],
     /// The integrated errors, in [`super::INTEGRAL_AXES`] order.
@@ -36,20 +33,21 @@ pub struct LqrController {
     in_flight: Throttles,
     /// The design's state, reused.
     z: DVector<f64>,
+    /// `K z`, reused (no allocation per update).
+    du: DVector<f64>,
 }
 
 impl LqrController {
     /// A controller from a design (whose motor model the rotor-speed observer runs).
     pub fn new(design: LqrDesign) -> Self {
-        let motors = design.motors;
         let n = design.layout.len();
         let mut c = Self {
-            speeds_radps: design.trim_speeds_radps.unwrap_or([0.0; N_ROTORS]),
-            in_flight: design.trim,
+            speeds_radps: [0.0; N_ROTORS],
+            in_flight: [0.0; N_ROTORS],
             integral: [0.0; 4],
             design,
-            motors,
             z: DVector::zeros(n),
+            du: DVector::zeros(N_ROTORS),
         };
         c.reset();
         c
@@ -64,11 +62,6 @@ impl LqrController {
     /// the axes without an integrator).
     pub fn integrals(&self) -> [f64; 4] {
         self.integral
-    }
-
-    /// The observer's rotor speeds, rad/s (the trim speeds for a 12-state design).
-    pub fn estimated_speeds_radps(&self) -> [f64; N_ROTORS] {
-        self.speeds_radps
     }
 }
 
@@ -132,7 +125,8 @@ impl Controller for LqrController {
                 z[d + i] = self.in_flight[i] - t[i];
             }
         }
-        let du = &self.design.k * &*z;
+        self.design.k.mul_to(&*z, &mut self.du);
+        let du = &self.du;
         let raw = [0, 1, 2, 3].map(|j| t[j] - du[j]);
         // A NaN (from a NaN state) passes through clamp and is caught by the run loop.
         let command = raw.map(|d| d.clamp(0.0, 1.0));
@@ -154,7 +148,7 @@ impl Controller for LqrController {
         } else {
             command
         };
-        if let Some(m) = &self.motors {
+        if let Some(m) = &self.design.motors {
             self.speeds_radps = m.step_exact(&self.speeds_radps, &sent, self.design.period_s);
         }
         sent

@@ -12,6 +12,4 @@ pub use design::{
     integral_axis, DesignModel, LqrDesign, LqrError, LqrOptions, LqrWeights, SpeedSource,
     StateLayout, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
 };
-pub use riccati::{
-    dare_residual, eigenvalues, lqr_gain, solve_dare, spectral_radius, zero_order_hold,
-};
+pub use riccati::{dare_residual, eigenvalues, lqr_gain, solve_dare, zero_order_hold};

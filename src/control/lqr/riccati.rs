@@ -115,8 +115,3 @@ pub fn eigenvalues(m: &DMatrix<f64>) -> Option<Vec<Complex<f64>>> {
             .map(|s| s.complex_eigenvalues().iter().copied().collect())
     })
 }
-
-/// The largest `|z|` of the eigenvalues (`NaN` if they cannot be computed).
-pub fn spectral_radius(m: &DMatrix<f64>) -> f64 {
-    eigenvalues(m).map_or(f64::NAN, |e| e.iter().map(|z| z.norm()).fold(0.0, f64::max))
-}
