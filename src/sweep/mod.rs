@@ -1,6 +1,8 @@
 //! Monte Carlo and parameter sweeps: a sweep file's runs drawn from (seed, run index), run on
 //! all cores, with per-run metrics, failure statistics, and shards that merge bit for bit.
 
+#[cfg(feature = "cli")]
+mod collect;
 mod exec;
 mod file;
 #[cfg(feature = "cli")]
@@ -13,15 +15,17 @@ mod stats;
 mod table;
 mod verify;
 
+#[cfg(feature = "cli")]
+pub use collect::{Collector, Counts, OutputError, RunSource, REPLAY_RUNS};
 pub use exec::{
     base_scenario, failure_kind, run_all, run_chunked, Execution, Progress, RunMetrics, RunRecord,
     RunSamples, RunSeries, CHUNK_RUNS, FLIP_DEG, LOST_M, METRIC_NAMES,
 };
 pub use file::{Distribution, Sweep, SweepError, Values, MAX_RUNS};
 #[cfg(feature = "cli")]
-pub use outputs::{identity, merge, replay_page, Destination, Merged, OutputError, Shard};
+pub use outputs::{identity, merge, replay_page, Destination, Merged, Shard};
 pub use params::{Parameter, ParameterError};
-pub use stats::{spearman, summary_markdown, wilson_95};
+pub use stats::{spearman, wilson_95};
 #[cfg(feature = "cli")]
 pub use table::{read_table_parquet, TableError, TableIdentity, TrajectoryWriter};
 pub use verify::{

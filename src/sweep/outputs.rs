@@ -3,59 +3,15 @@
 //! replay of its first runs. The `sweep` command keeps only its arguments, progress bar and
 //! Ctrl-C; everything it writes is decided here.
 
-use super::exec::{base_airframe, run_one_keeping, RunRecord, RunSeries};
-use super::file::{fingerprint, Sweep, SweepError};
-use super::plot::{bands_png, bands_svg, histograms_png, histograms_svg};
-use super::stats::summary_markdown;
-use super::table::{
-    read_series_parquet, read_table_parquet, series_parquet, table_csv, table_parquet, TableError,
-    TableIdentity,
-};
-use crate::report::{FigureError, OutputSet, ReplayFrames, ReplayInfo, ReportError};
+use super::collect::{Collector, Counts, OutputError, RunSource, REPLAY_RUNS};
+use super::exec::{base_airframe, run_one_keeping};
+use super::file::{fingerprint, Sweep};
+use super::table::{TableIdentity, TableReader};
+use crate::report::{OutputSet, ReplayFrames, ReplayInfo};
 use crate::scenario::Scenario;
-use std::collections::HashSet;
 use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::str::FromStr;
-
-/// Why a sweep's files could not be written, read back or merged.
-#[derive(Debug, thiserror::Error)]
-pub enum OutputError {
-    /// A file that is not what it should be, or a combination that cannot be merged.
-    #[error("{0}")]
-    Refused(String),
-    /// A table or series, with the file it came from when it was read.
-    #[error("{}{error}", path.as_ref().map(|p| format!("{}: ", p.display())).unwrap_or_default())]
-    Table {
-        path: Option<PathBuf>,
-        error: TableError,
-    },
-    #[error(transparent)]
-    Figure(#[from] FigureError),
-    #[error(transparent)]
-    Output(#[from] ReportError),
-    #[error(transparent)]
-    Sweep(#[from] SweepError),
-    #[error("{path}: {what}: {error}")]
-    Io {
-        path: PathBuf,
-        what: &'static str,
-        error: std::io::Error,
-    },
-}
-
-impl From<TableError> for OutputError {
-    fn from(error: TableError) -> Self {
-        OutputError::Table { path: None, error }
-    }
-}
-
-fn read_error(path: &Path) -> impl Fn(TableError) -> OutputError + '_ {
-    move |error| OutputError::Table {
-        path: Some(path.to_path_buf()),
-        error,
-    }
-}
 
 /// Shard `k` of `n`: the runs with `i mod n = k`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -70,11 +26,12 @@ impl Shard {
     /// The whole sweep, one shard.
     pub const WHOLE: Shard = Shard { k: 0, n: 1 };
 
-    /// The run indices of this shard below `runs`, in order, without those in `done`.
-    pub fn indices(&self, runs: u64, done: &HashSet<u64>) -> Vec<u64> {
+    /// The run indices of this shard below `runs`, in order, without those in `done`
+    /// (sorted).
+    pub fn indices(&self, runs: u64, done: &[u64]) -> Vec<u64> {
         (self.k..runs)
             .step_by(self.n as usize)
-            .filter(|i| !done.contains(i))
+            .filter(|i| done.binary_search(i).is_err())
             .collect()
     }
 
@@ -160,25 +117,26 @@ impl Destination {
             .join(format!("{}.partial.series.parquet", self.stem()))
     }
 
-    /// The runs a stopped sweep kept, for `--resume`: refused when they belong to another
-    /// sweep file, version or shard.
-    pub fn resume(
-        &self,
-        identity: &TableIdentity,
-    ) -> Result<(Vec<RunRecord>, Vec<RunSeries>), OutputError> {
+    /// The runs a stopped sweep kept, for `--resume`: their indices (sorted) and the runs
+    /// themselves, to merge into the new ones; refused when they belong to another sweep
+    /// file, version or shard.
+    pub fn resume(&self, identity: &TableIdentity) -> Result<(Vec<u64>, RunSource), OutputError> {
         let (table, series) = (self.partial_table(), self.partial_series());
-        let (id, rows) = read_table_parquet(&table).map_err(read_error(&table))?;
+        let (id, source) = RunSource::open(&table, &series)?;
         if id.sweep_sha256 != identity.sweep_sha256
             || id.version != identity.version
             || id.shard != identity.shard
+            || id.parameters != identity.parameters
         {
             return Err(OutputError::Refused(format!(
                 "{} belongs to another sweep file, version or shard",
                 table.display()
             )));
         }
-        let kept_series = read_series_parquet(&series).map_err(read_error(&series))?;
-        Ok((rows, kept_series))
+        let mut done = TableReader::runs(&table).map_err(OutputError::read(&table))?;
+        done.sort_unstable();
+        done.dedup();
+        Ok((done, source))
     }
 
     /// Removes the partial files after a resumed sweep completed.
@@ -193,46 +151,36 @@ impl Destination {
         Ok(())
     }
 
+    /// The collector of this invocation's runs, writing into `set`'s folder.
+    pub fn collector(
+        &self,
+        set: &OutputSet,
+        identity: &TableIdentity,
+    ) -> Result<Collector, OutputError> {
+        Collector::new(set.dir(), identity, self.shard.is_none())
+    }
+
     /// Stages the complete runs of a stopped sweep as its partial table and series.
     pub fn stage_partial(
         &self,
         set: &mut OutputSet,
-        identity: &TableIdentity,
-        rows: &[RunRecord],
-        series: &[RunSeries],
-    ) -> Result<(), OutputError> {
-        let stem = self.stem();
-        set.stage_bytes(
-            &format!("{stem}.partial.parquet"),
-            &table_parquet(identity, rows)?,
-        )?;
-        set.stage_bytes(
-            &format!("{stem}.partial.series.parquet"),
-            &series_parquet(series)?,
-        )?;
-        Ok(())
+        runs: Collector,
+    ) -> Result<Counts, OutputError> {
+        runs.stage_table(set, &format!("{}.partial", self.stem()), None)
     }
 
     /// Stages a finished run's files: a shard's table, its sweep file (`text`, for the
-    /// merge's summary) and band series; or the whole sweep's files (`stage_whole`).
+    /// merge's summary) and band series; or the whole sweep's files.
     pub fn stage_finished(
         &self,
         set: &mut OutputSet,
         sweep: &Sweep,
         text: &str,
-        identity: &TableIdentity,
-        rows: &[RunRecord],
-        series: &[RunSeries],
-    ) -> Result<(), OutputError> {
+        runs: Collector,
+    ) -> Result<Counts, OutputError> {
         match self.shard {
-            Some(_) => {
-                let stem = self.stem();
-                set.stage_bytes(&format!("{stem}.parquet"), &table_parquet(identity, rows)?)?;
-                set.stage_bytes(&format!("{stem}.toml"), text.as_bytes())?;
-                set.stage_bytes(&format!("{stem}.series.parquet"), &series_parquet(series)?)?;
-                Ok(())
-            }
-            None => stage_whole(set, sweep, identity, rows, series),
+            Some(_) => runs.stage_table(set, &self.stem(), Some(text)),
+            None => runs.stage_whole(set, sweep),
         }
     }
 }
@@ -248,43 +196,6 @@ pub fn identity(sweep: &Sweep, shard: Shard) -> TableIdentity {
         shard: (shard.k, shard.n),
         parameters: sweep.vary.iter().map(|(name, _, _)| name.clone()).collect(),
     }
-}
-
-/// Stages the files of a whole sweep: `NAME.runs.csv` and `.parquet`, `NAME.summary.md`, and
-/// the first model's histograms and bands (SVG and PNG).
-pub fn stage_whole(
-    set: &mut OutputSet,
-    sweep: &Sweep,
-    identity: &TableIdentity,
-    rows: &[RunRecord],
-    series: &[RunSeries],
-) -> Result<(), OutputError> {
-    let mut id = identity.clone();
-    id.shard = (0, 1);
-    let csv = table_csv(&id, rows)?;
-    let parquet = table_parquet(&id, rows)?;
-    let summary = summary_markdown(sweep, rows);
-    // The histograms of the first model (in the scenario's order) of the table.
-    if let Some(model) = rows.first().map(|r| r.model) {
-        let title = format!("{}: sweep of {}", sweep.name, sweep.scenario);
-        let svg = histograms_svg(&title, model, rows)?;
-        let png = histograms_png(&svg)?;
-        set.stage_bytes(&format!("{}.histograms.svg", sweep.name), svg.as_bytes())?;
-        set.stage_bytes(&format!("{}.histograms.png", sweep.name), &png)?;
-        let failed: HashSet<u64> = rows
-            .iter()
-            .filter(|r| r.model == model && r.failed)
-            .map(|r| r.run)
-            .collect();
-        let svg = bands_svg(&title, model, series, &failed)?;
-        let png = bands_png(&svg)?;
-        set.stage_bytes(&format!("{}.bands.svg", sweep.name), svg.as_bytes())?;
-        set.stage_bytes(&format!("{}.bands.png", sweep.name), &png)?;
-    }
-    set.stage_bytes(&format!("{}.runs.csv", sweep.name), &csv)?;
-    set.stage_bytes(&format!("{}.runs.parquet", sweep.name), &parquet)?;
-    set.stage_bytes(&format!("{}.summary.md", sweep.name), summary.as_bytes())?;
-    Ok(())
 }
 
 /// What a merge found.
@@ -316,20 +227,24 @@ pub fn merge(dirs: &[PathBuf], set: &mut OutputSet) -> Result<Merged, OutputErro
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default();
             if Shard::is_table(&name) {
-                let (id, rows) = read_table_parquet(&path).map_err(read_error(&path))?;
-                shards.push((path, id, rows));
+                let id = TableReader::open(&path)
+                    .map_err(OutputError::read(&path))?
+                    .identity;
+                shards.push((path, id));
             }
         }
     }
-    let Some((first_path, first, _)) = shards.first() else {
+    // In the order of their shard numbers, so that the error for a shard twice is the same
+    // whatever order the folder lists them in.
+    shards.sort_by(|a, b| a.1.shard.cmp(&b.1.shard).then_with(|| a.0.cmp(&b.0)));
+    let Some((first_path, first)) = shards.first().cloned() else {
         return Err(OutputError::Refused(format!(
             "no NAME.shard-K-of-N.parquet file in {dirs:?}"
         )));
     };
-    let (first_path, first) = (first_path.clone(), first.clone());
     let n = first.shard.1;
     let mut seen = vec![false; n.min(1 << 20) as usize];
-    for (path, id, _) in &shards {
+    for (path, id) in &shards {
         let same = id.sweep_sha256 == first.sweep_sha256
             && id.version == first.version
             && id.shard.1 == n
@@ -377,33 +292,25 @@ pub fn merge(dirs: &[PathBuf], set: &mut OutputSet) -> Result<Merged, OutputErro
         )));
     }
     let sweep = Sweep::from_str(&text, &PathBuf::from(format!("{}.toml", first.name)))?;
-    let mut series: Vec<RunSeries> = Vec::new();
-    for (path, _, _) in &shards {
-        let s = path.with_extension("series.parquet");
-        series.extend(read_series_parquet(&s).map_err(read_error(&s))?);
+    let mut whole = first.clone();
+    whole.shard = (0, 1);
+    let mut runs = Collector::new(set.dir(), &whole, true)?;
+    for (path, _) in &shards {
+        let (_, source) = RunSource::open(path, &path.with_extension("series.parquet"))?;
+        runs.merge_in(source);
     }
-    series.sort_by_key(|s| s.run);
-    let mut rows: Vec<RunRecord> = shards.into_iter().flat_map(|(_, _, r)| r).collect();
-    rows.sort_by_key(|r| r.run);
-    stage_whole(set, &sweep, &first, &rows, &series)?;
+    let counts = runs.stage_whole(set, &sweep)?;
     Ok(Merged {
         sweep,
         shards: n,
-        rows: rows.len(),
+        rows: counts.rows,
     })
 }
 
-/// At most this many runs are overlaid in the replay.
-pub const REPLAY_RUNS: u64 = 50;
-
 /// The replay page of the sweep's first `REPLAY_RUNS` (50) runs: each run again (a run is a
 /// function of its index, so these are the same runs), its first model's samples as one
-/// vehicle; failed runs in red.
-pub fn replay_page(
-    sweep: &Sweep,
-    base: &Scenario,
-    rows: &[RunRecord],
-) -> Result<String, OutputError> {
+/// vehicle; the runs in `failed` (those whose first model failed) in red.
+pub fn replay_page(sweep: &Sweep, base: &Scenario, failed: &[u64]) -> Result<String, OutputError> {
     let palette = [
         "#1f78b4", "#33a02c", "#6a3d9a", "#ff7f00", "#b15928", "#202020",
     ];
@@ -411,10 +318,7 @@ pub fn replay_page(
     let Some(model) = base.models.first().copied() else {
         return Err(OutputError::Refused("the scenario runs no model".into()));
     };
-    let failed = |i: u64| {
-        rows.iter()
-            .any(|r| r.run == i && r.model == model && r.failed)
-    };
+    let failed = |i: u64| failed.contains(&i);
     let vehicles: Vec<(String, String)> = runs
         .iter()
         .map(|&i| {

@@ -1,8 +1,8 @@
 //! A sweep's figure: a histogram of each metric over its runs, failed runs stacked in red.
 //! Drawn from the run table alone, so a merge of shards draws the same figure.
 
-use super::exec::{RunRecord, RunSeries, METRIC_NAMES};
-use super::stats::percentile;
+use super::exec::{RunSeries, METRIC_NAMES};
+use super::stats::{percentile, ModelTally};
 use crate::models::ModelKind;
 use crate::report::{padded_range, register_font, svg_to_png, FigureError, FONT, SVG_FONTS};
 use crate::text::escape_controls;
@@ -30,29 +30,25 @@ const BINS: usize = 30;
 const OK: RGBColor = RGBColor(70, 120, 180);
 const FAILED: RGBColor = RGBColor(210, 40, 40);
 
-/// The histograms of `model`'s rows as SVG text.
-pub fn histograms_svg(
-    title: &str,
-    model: ModelKind,
-    rows: &[RunRecord],
-) -> Result<String, FigureError> {
+/// The histograms of one model's rows as SVG text.
+pub(crate) fn histograms_svg(title: &str, mine: &ModelTally) -> Result<String, FigureError> {
     register_font()?;
-    let mine: Vec<&RunRecord> = rows.iter().filter(|r| r.model == model).collect();
+    let model = mine.model;
     let metrics: Vec<(usize, &str)> = METRIC_NAMES
         .iter()
         .enumerate()
-        .filter(|(j, _)| mine.iter().any(|r| r.metrics.values()[*j].is_finite()))
+        .filter(|(j, _)| mine.metrics[*j].iter().any(|v| v.is_finite()))
         .map(|(j, n)| (j, *n))
         .collect();
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, HISTOGRAM_SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let failed = mine.iter().filter(|r| r.failed).count();
+        let failed = mine.failed.iter().filter(|f| **f).count();
         let head = format!(
             "{} — {model}: {} runs, {failed} failed (red)",
             escape_controls(title),
-            mine.len()
+            mine.rows()
         );
         let (top, body) = root.split_vertically(60);
         top.draw_text(&head, &(FONT, 24).into_font().color(&BLACK), (20, 18))
@@ -61,9 +57,10 @@ pub fn histograms_svg(
         let rows_n = metrics.len().div_ceil(cols).max(1);
         let panels = body.split_evenly((rows_n, cols));
         for (panel, (j, name)) in panels.iter().zip(&metrics) {
-            let values: Vec<(f64, bool)> = mine
+            let values: Vec<(f64, bool)> = mine.metrics[*j]
                 .iter()
-                .map(|r| (r.metrics.values()[*j], r.failed))
+                .zip(&mine.failed)
+                .map(|(v, f)| (*v, *f))
                 .filter(|(v, _)| v.is_finite())
                 .collect();
             let lo = values.iter().map(|v| v.0).fold(f64::INFINITY, f64::min);
@@ -138,15 +135,36 @@ pub fn histograms_png(svg: &str) -> Result<Vec<u8>, FigureError> {
 /// Size of the percentile-band figure, pixels.
 pub const BANDS_SIZE: (u32, u32) = (1400, 1100);
 /// At most this many failed runs are drawn as red lines over the bands.
-const FAILED_LINES: usize = 50;
+pub(crate) const FAILED_LINES: usize = 50;
+
+/// What the percentile-band figure draws, gathered from the runs' series (see
+/// [`RunSeries`]) by the sweep's writer.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Bands {
+    /// The time grid: the longest run's sample times (the last of equally long runs), s.
+    pub grid_s: Vec<f64>,
+    /// Per panel (roll, pitch, yaw, z, x, y), per grid point: p5, p25, p50, p75, p95 over
+    /// the runs that reach that point ([`band_quantiles`]).
+    pub quantiles: [Vec<[f64; 5]>; 6],
+    /// Runs.
+    pub runs: usize,
+    /// The first [`FAILED_LINES`] failed runs' series, in run order.
+    pub failed: Vec<RunSeries>,
+}
+
+/// p5, p25, p50, p75 and p95 of one grid point's values over the runs (the finite ones).
+pub(crate) fn band_quantiles(values: impl Iterator<Item = f32>) -> [f64; 5] {
+    let mut v: Vec<f64> = values.map(f64::from).filter(|x| x.is_finite()).collect();
+    v.sort_by(f64::total_cmp);
+    [5.0, 25.0, 50.0, 75.0, 95.0].map(|p| percentile(&v, p))
+}
 
 /// Percentile bands of the first model's states over time across runs: p5-p95 (light),
 /// p25-p75 (darker), the median (line), and up to 50 failed runs in red.
-pub fn bands_svg(
+pub(crate) fn bands_svg(
     title: &str,
     model: ModelKind,
-    series: &[RunSeries],
-    failed: &std::collections::HashSet<u64>,
+    bands: &Bands,
 ) -> Result<String, FigureError> {
     register_font()?;
     let panels_info = [
@@ -157,12 +175,7 @@ pub fn bands_svg(
         "x (m)",
         "y (m)",
     ];
-    // The time grid: the longest run's.
-    let grid: Vec<f64> = series
-        .iter()
-        .max_by_key(|s| s.times_s.len())
-        .map(|s| s.times_s.clone())
-        .unwrap_or_default();
+    let grid = &bands.grid_s;
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, BANDS_SIZE).into_drawing_area();
@@ -170,23 +183,14 @@ pub fn bands_svg(
         let head = format!(
             "{} — {model}: {} runs; p5-p95, p25-p75, median; failed runs in red",
             escape_controls(title),
-            series.len()
+            bands.runs
         );
         let (top, body) = root.split_vertically(60);
         top.draw_text(&head, &(FONT, 24).into_font().color(&BLACK), (20, 18))
             .map_err(|e| e.to_string())?;
         let panels = body.split_evenly((3, 2));
         for (c, (panel, label)) in panels.iter().zip(panels_info).enumerate() {
-            let mut q: Vec<[f64; 5]> = Vec::new();
-            for k in 0..grid.len() {
-                let mut v: Vec<f64> = series
-                    .iter()
-                    .filter_map(|s| s.values.get(k).map(|x| f64::from(x[c])))
-                    .filter(|x| x.is_finite())
-                    .collect();
-                v.sort_by(f64::total_cmp);
-                q.push([5.0, 25.0, 50.0, 75.0, 95.0].map(|p| percentile(&v, p)));
-            }
+            let q = &bands.quantiles[c];
             let t_end = grid.last().copied().unwrap_or(1.0).max(1e-9);
             let lo = q
                 .iter()
@@ -218,23 +222,19 @@ pub fn bands_svg(
                 .map_err(|e| e.to_string())?;
             for (a, b, shade) in [(0usize, 4usize, 0.18), (1, 3, 0.38)] {
                 let mut poly: Vec<(f64, f64)> =
-                    grid.iter().zip(&q).map(|(t, x)| (*t, x[a])).collect();
-                poly.extend(grid.iter().zip(&q).rev().map(|(t, x)| (*t, x[b])));
+                    grid.iter().zip(q).map(|(t, x)| (*t, x[a])).collect();
+                poly.extend(grid.iter().zip(q).rev().map(|(t, x)| (*t, x[b])));
                 chart
                     .draw_series(std::iter::once(Polygon::new(poly, OK.mix(shade).filled())))
                     .map_err(|e| e.to_string())?;
             }
             chart
                 .draw_series(LineSeries::new(
-                    grid.iter().zip(&q).map(|(t, x)| (*t, x[2])),
+                    grid.iter().zip(q).map(|(t, x)| (*t, x[2])),
                     OK.stroke_width(2),
                 ))
                 .map_err(|e| e.to_string())?;
-            for s in series
-                .iter()
-                .filter(|s| failed.contains(&s.run))
-                .take(FAILED_LINES)
-            {
+            for s in &bands.failed {
                 chart
                     .draw_series(LineSeries::new(
                         s.times_s

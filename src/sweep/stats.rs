@@ -68,18 +68,98 @@ pub fn spearman(x: &[f64], y: &[f64]) -> f64 {
     sxy / (sxx * syy).sqrt()
 }
 
-/// Each varied parameter's Spearman correlation with failure over `rows`, in the sweep's
-/// order (NaN where either is constant).
-pub(crate) fn failure_correlations(sweep: &Sweep, rows: &[&RunRecord]) -> Vec<(String, f64)> {
-    let failed: Vec<f64> = rows.iter().map(|r| f64::from(u8::from(r.failed))).collect();
+/// What a sweep's summary and histograms need of one model's rows, in run order: the
+/// failure flags, each metric and each parameter as a column (exact quantiles and rank
+/// correlations), and the failures counted by kind. About 81 + 8 x parameters bytes a row,
+/// whatever the run's length, where a row itself holds its reason text and vectors.
+#[derive(Debug, Clone)]
+pub(crate) struct ModelTally {
+    /// The model.
+    pub model: ModelKind,
+    /// Each row's failure flag.
+    pub failed: Vec<bool>,
+    /// Each metric's values, in [`METRIC_NAMES`]' order.
+    pub metrics: [Vec<f64>; 10],
+    /// Each varied parameter's values, in the sweep's order.
+    pub params: Vec<Vec<f64>>,
+    /// Failures by kind ([`failure_kind`]), in order of first appearance.
+    pub kinds: Vec<(String, usize)>,
+}
+
+impl ModelTally {
+    fn new(model: ModelKind, parameters: usize) -> Self {
+        Self {
+            model,
+            failed: Vec::new(),
+            metrics: Default::default(),
+            params: vec![Vec::new(); parameters],
+            kinds: Vec::new(),
+        }
+    }
+
+    /// Rows tallied.
+    pub fn rows(&self) -> usize {
+        self.failed.len()
+    }
+}
+
+/// A sweep's rows tallied per model, in the order the models first appear.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Tally {
+    /// Per model.
+    pub models: Vec<ModelTally>,
+}
+
+impl Tally {
+    /// Tallies `r` (rows come in run order).
+    pub fn push(&mut self, r: &RunRecord) {
+        let at = match self.models.iter().position(|m| m.model == r.model) {
+            Some(at) => at,
+            None => {
+                self.models.push(ModelTally::new(r.model, r.params.len()));
+                self.models.len() - 1
+            }
+        };
+        let m = &mut self.models[at];
+        m.failed.push(r.failed);
+        for (c, v) in m.metrics.iter_mut().zip(r.metrics.values()) {
+            c.push(v);
+        }
+        for (j, c) in m.params.iter_mut().enumerate() {
+            c.push(r.params.get(j).copied().unwrap_or(f64::NAN));
+        }
+        if r.failed {
+            let kind = failure_kind(&r.reason);
+            match m.kinds.iter_mut().find(|(k, _)| *k == kind) {
+                Some((_, n)) => *n += 1,
+                None => m.kinds.push((kind, 1)),
+            }
+        }
+    }
+
+    /// The tally of `rows`.
+    pub fn from_rows(rows: &[RunRecord]) -> Self {
+        let mut t = Self::default();
+        for r in rows {
+            t.push(r);
+        }
+        t
+    }
+}
+
+/// Each varied parameter's Spearman correlation with failure over one model's rows, in the
+/// sweep's order (NaN where either is constant).
+pub(crate) fn failure_correlations(sweep: &Sweep, rows: &ModelTally) -> Vec<(String, f64)> {
+    let failed: Vec<f64> = rows
+        .failed
+        .iter()
+        .map(|f| f64::from(u8::from(*f)))
+        .collect();
     sweep
         .vary
         .iter()
-        .enumerate()
-        .map(|(j, (name, _, _))| {
-            let x: Vec<f64> = rows.iter().map(|r| r.params[j]).collect();
-            (name.clone(), spearman(&x, &failed))
-        })
+        .zip(&rows.params)
+        .map(|((name, _, _), x)| (name.clone(), spearman(x, &failed)))
         .collect()
 }
 
@@ -94,7 +174,7 @@ fn num(x: f64) -> String {
 /// `SWEEP.summary.md`: per model, the failure rate with its 95% interval, each metric's mean,
 /// std, p5, p50 and p95 (over the runs where it is defined), and the parameters ranked by
 /// the size of their rank correlation with failure.
-pub fn summary_markdown(sweep: &Sweep, rows: &[RunRecord]) -> String {
+pub(crate) fn summary_markdown(sweep: &Sweep, tally: &Tally) -> String {
     let mut out = format!(
         "# {}\n\nSweep of `{}`: {} runs, seed {}, {} parameter(s) varied.\n",
         escape_controls(&sweep.name),
@@ -103,13 +183,12 @@ pub fn summary_markdown(sweep: &Sweep, rows: &[RunRecord]) -> String {
         sweep.seed,
         sweep.vary.len()
     );
-    let mut models: Vec<ModelKind> = rows.iter().map(|r| r.model).collect();
-    models.sort();
-    models.dedup();
-    for model in models {
-        let mine: Vec<&RunRecord> = rows.iter().filter(|r| r.model == model).collect();
-        let n = mine.len() as u64;
-        let k = mine.iter().filter(|r| r.failed).count() as u64;
+    let mut models: Vec<&ModelTally> = tally.models.iter().collect();
+    models.sort_by_key(|m| m.model);
+    for mine in models {
+        let model = mine.model;
+        let n = mine.rows() as u64;
+        let k = mine.failed.iter().filter(|f| **f).count() as u64;
         let (lo, hi) = wilson_95(k, n);
         out += &format!(
             "\n## {model}\n\nFailed: {k} of {n} runs ({:.2}%), Wilson 95% interval {:.2}% to {:.2}%.\n\n",
@@ -118,12 +197,8 @@ pub fn summary_markdown(sweep: &Sweep, rows: &[RunRecord]) -> String {
             100.0 * hi
         );
         out += "| metric | runs | mean | std | p5 | p50 | p95 |\n|---|---|---|---|---|---|---|\n";
-        for (j, name) in METRIC_NAMES.iter().enumerate() {
-            let mut v: Vec<f64> = mine
-                .iter()
-                .map(|r| r.metrics.values()[j])
-                .filter(|x| x.is_finite())
-                .collect();
+        for (name, column) in METRIC_NAMES.iter().zip(&mine.metrics) {
+            let mut v: Vec<f64> = column.iter().copied().filter(|x| x.is_finite()).collect();
             if v.is_empty() {
                 continue;
             }
@@ -145,7 +220,7 @@ pub fn summary_markdown(sweep: &Sweep, rows: &[RunRecord]) -> String {
             );
         }
         if !sweep.vary.is_empty() {
-            let mut corr = failure_correlations(sweep, &mine);
+            let mut corr = failure_correlations(sweep, mine);
             corr.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
             out += "\nParameters by rank correlation with failure (Spearman):\n\n| parameter | ρ |\n|---|---|\n";
             for (name, rho) in corr {
@@ -154,14 +229,7 @@ pub fn summary_markdown(sweep: &Sweep, rows: &[RunRecord]) -> String {
         }
         // Failures by kind, most frequent first (ties by name): each run's own numbers are
         // left out, so 283 runs that ended at 283 distances count as one kind.
-        let mut kinds: Vec<(String, usize)> = Vec::new();
-        for r in mine.iter().filter(|r| r.failed) {
-            let kind = failure_kind(&r.reason);
-            match kinds.iter_mut().find(|(k, _)| *k == kind) {
-                Some((_, n)) => *n += 1,
-                None => kinds.push((kind, 1)),
-            }
-        }
+        let mut kinds = mine.kinds.clone();
         kinds.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
         if !kinds.is_empty() {
             out += "\nFailures by kind:\n\n| kind | runs |\n|---|---|\n";

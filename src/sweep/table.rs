@@ -39,35 +39,59 @@ pub struct TableIdentity {
     pub parameters: Vec<String>,
 }
 
-/// The run table as CSV: `run, model, seed, <parameters>, failed, reason, <metrics>`; numbers
-/// are the shortest decimals that read back exactly, a metric that does not apply is empty.
-pub fn table_csv(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>, TableError> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let mut header = vec!["run".to_string(), "model".into(), "seed".into()];
-    header.extend(identity.parameters.iter().cloned());
-    header.extend(["failed".into(), "reason".into()]);
-    header.extend(METRIC_NAMES.iter().map(|s| s.to_string()));
-    w.write_record(&header).map_err(|e| e.to_string())?;
-    let cell = |x: f64| {
-        if x.is_nan() {
-            String::new()
-        } else {
-            format_number(x)
-        }
-    };
-    for r in rows {
+/// Rows per batch handed to a Parquet writer. A multiple of the writer's 1024-value
+/// mini-batches (at which it checks its page and dictionary limits), so that a table written
+/// a batch at a time is byte for byte the table written in one batch.
+const BATCH_ROWS: usize = 8 * 1024;
+
+/// The run table as CSV, a row at a time: `run, model, seed, <parameters>, failed, reason,
+/// <metrics>`; numbers are the shortest decimals that read back exactly, a metric that does
+/// not apply is empty.
+pub struct CsvTable<W: std::io::Write> {
+    writer: csv::Writer<W>,
+    seed: String,
+}
+
+impl<W: std::io::Write> CsvTable<W> {
+    /// Writes the header of `identity`'s table into `out`.
+    pub fn new(out: W, identity: &TableIdentity) -> Result<Self, TableError> {
+        let mut writer = csv::Writer::from_writer(out);
+        let mut header = vec!["run".to_string(), "model".into(), "seed".into()];
+        header.extend(identity.parameters.iter().cloned());
+        header.extend(["failed".into(), "reason".into()]);
+        header.extend(METRIC_NAMES.iter().map(|s| s.to_string()));
+        writer.write_record(&header).map_err(|e| e.to_string())?;
+        Ok(Self {
+            writer,
+            seed: identity.seed.to_string(),
+        })
+    }
+
+    /// Appends `r`.
+    pub fn push(&mut self, r: &RunRecord) -> Result<(), TableError> {
+        let cell = |x: f64| {
+            if x.is_nan() {
+                String::new()
+            } else {
+                format_number(x)
+            }
+        };
         let mut rec = vec![
             r.run.to_string(),
             r.model.name().to_string(),
-            identity.seed.to_string(),
+            self.seed.clone(),
         ];
         rec.extend(r.params.iter().map(|x| cell(*x)));
         rec.push(if r.failed { "1" } else { "0" }.into());
         rec.push(r.reason.clone());
         rec.extend(r.metrics.values().iter().map(|x| cell(*x)));
-        w.write_record(&rec).map_err(|e| e.to_string())?;
+        Ok(self.writer.write_record(&rec).map_err(|e| e.to_string())?)
     }
-    Ok(w.into_inner().map_err(|e| e.to_string())?)
+
+    /// Flushes and returns the output.
+    pub fn finish(self) -> Result<W, TableError> {
+        Ok(self.writer.into_inner().map_err(|e| e.to_string())?)
+    }
 }
 
 fn schema(identity: &TableIdentity) -> Schema {
@@ -92,106 +116,169 @@ fn schema(identity: &TableIdentity) -> Schema {
     Schema::new(fields)
 }
 
-/// The run table as Parquet (snappy), with the identity in the key-value metadata.
-pub fn table_parquet(identity: &TableIdentity, rows: &[RunRecord]) -> Result<Vec<u8>, TableError> {
-    let schema = Arc::new(schema(identity));
-    let mut columns: Vec<ArrayRef> = vec![
-        Arc::new(UInt64Array::from_iter_values(rows.iter().map(|r| r.run))),
-        Arc::new(StringArray::from_iter_values(
-            rows.iter().map(|r| r.model.name()),
-        )),
-        Arc::new(UInt64Array::from_iter_values(
-            rows.iter().map(|_| identity.seed),
-        )),
-    ];
-    for j in 0..identity.parameters.len() {
-        columns.push(Arc::new(Float64Array::from_iter_values(
-            rows.iter()
-                .map(|r| r.params.get(j).copied().unwrap_or(f64::NAN)),
-        )));
-    }
-    columns.push(Arc::new(BooleanArray::from(
-        rows.iter().map(|r| r.failed).collect::<Vec<_>>(),
-    )));
-    columns.push(Arc::new(StringArray::from_iter_values(
-        rows.iter().map(|r| r.reason.as_str()),
-    )));
-    for j in 0..METRIC_NAMES.len() {
-        columns.push(Arc::new(Float64Array::from_iter_values(
-            rows.iter().map(|r| r.metrics.values()[j]),
-        )));
-    }
-    let batch = RecordBatch::try_new(schema.clone(), columns).map_err(|e| e.to_string())?;
-    let kv = |k: &str, v: String| KeyValue::new(format!("quadsim.{k}"), v);
-    let props = WriterProperties::builder()
-        .set_compression(parquet::basic::Compression::SNAPPY)
-        .set_key_value_metadata(Some(vec![
-            kv("sweep_sha256", identity.sweep_sha256.clone()),
-            kv("version", identity.version.clone()),
-            kv("name", identity.name.clone()),
-            kv("seed", identity.seed.to_string()),
-            kv("runs", identity.runs.to_string()),
-            kv(
-                "shard",
-                format!("{}/{}", identity.shard.0, identity.shard.1),
-            ),
-        ]))
-        .build();
-    let mut buf = Vec::new();
-    let mut w = ArrowWriter::try_new(&mut buf, schema, Some(props)).map_err(|e| e.to_string())?;
-    w.write(&batch).map_err(|e| e.to_string())?;
-    w.close().map_err(|e| e.to_string())?;
-    Ok(buf)
+/// The run table as Parquet (snappy), with the identity in the key-value metadata, written
+/// [`BATCH_ROWS`] rows at a time.
+pub struct ParquetTable<W: std::io::Write + Send> {
+    writer: ArrowWriter<W>,
+    schema: Arc<Schema>,
+    seed: u64,
+    parameters: usize,
+    rows: Vec<RunRecord>,
 }
 
-/// Reads a run table written by `table_parquet` (a sweep's or a shard's) from `path`: its identity and rows.
-pub fn read_table_parquet(
-    path: &std::path::Path,
-) -> Result<(TableIdentity, Vec<RunRecord>), TableError> {
-    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| e.to_string())?;
-    let meta = builder
-        .metadata()
-        .file_metadata()
-        .key_value_metadata()
-        .cloned()
-        .unwrap_or_default();
-    let get = |k: &str| -> Result<String, String> {
-        meta.iter()
-            .find(|kv| kv.key == format!("quadsim.{k}"))
-            .and_then(|kv| kv.value.clone())
-            .ok_or_else(|| format!("not a quadsim run table: no quadsim.{k} in its metadata"))
-    };
-    let num = |k: &str| -> Result<u64, String> {
-        get(k)?
-            .parse()
-            .map_err(|_| format!("quadsim.{k} is not a number"))
-    };
-    let shard = get("shard")?;
-    let (k, n) = shard
-        .split_once('/')
-        .and_then(|(a, b)| Some((a.parse().ok()?, b.parse().ok()?)))
-        .ok_or_else(|| format!("quadsim.shard '{shard}' is not K/N"))?;
-    let schema = builder.schema().clone();
-    let names: Vec<String> = schema.fields().iter().map(|f| f.name().clone()).collect();
-    let failed_at = names
-        .iter()
-        .position(|n| n == "failed")
-        .ok_or("no 'failed' column")?;
-    let parameters: Vec<String> = names[3..failed_at].to_vec();
-    let identity = TableIdentity {
-        sweep_sha256: get("sweep_sha256")?,
-        version: get("version")?,
-        name: get("name")?,
-        seed: num("seed")?,
-        runs: num("runs")?,
-        shard: (k, n),
-        parameters: parameters.clone(),
-    };
-    let reader = builder.build().map_err(|e| e.to_string())?;
-    let mut rows = Vec::new();
-    for batch in reader {
-        let batch = batch.map_err(|e| e.to_string())?;
+impl<W: std::io::Write + Send> ParquetTable<W> {
+    /// A table of `identity`'s sweep into `out`.
+    pub fn new(out: W, identity: &TableIdentity) -> Result<Self, TableError> {
+        let schema = Arc::new(schema(identity));
+        let kv = |k: &str, v: String| KeyValue::new(format!("quadsim.{k}"), v);
+        let props = WriterProperties::builder()
+            .set_compression(parquet::basic::Compression::SNAPPY)
+            .set_key_value_metadata(Some(vec![
+                kv("sweep_sha256", identity.sweep_sha256.clone()),
+                kv("version", identity.version.clone()),
+                kv("name", identity.name.clone()),
+                kv("seed", identity.seed.to_string()),
+                kv("runs", identity.runs.to_string()),
+                kv(
+                    "shard",
+                    format!("{}/{}", identity.shard.0, identity.shard.1),
+                ),
+            ]))
+            .build();
+        let writer =
+            ArrowWriter::try_new(out, schema.clone(), Some(props)).map_err(|e| e.to_string())?;
+        Ok(Self {
+            writer,
+            schema,
+            seed: identity.seed,
+            parameters: identity.parameters.len(),
+            rows: Vec::with_capacity(BATCH_ROWS),
+        })
+    }
+
+    /// Appends `r`.
+    pub fn push(&mut self, r: RunRecord) -> Result<(), TableError> {
+        self.rows.push(r);
+        if self.rows.len() == BATCH_ROWS {
+            self.flush()?;
+        }
+        Ok(())
+    }
+
+    fn flush(&mut self) -> Result<(), TableError> {
+        if self.rows.is_empty() {
+            return Ok(());
+        }
+        let rows = &self.rows;
+        let mut columns: Vec<ArrayRef> = vec![
+            Arc::new(UInt64Array::from_iter_values(rows.iter().map(|r| r.run))),
+            Arc::new(StringArray::from_iter_values(
+                rows.iter().map(|r| r.model.name()),
+            )),
+            Arc::new(UInt64Array::from_iter_values(
+                rows.iter().map(|_| self.seed),
+            )),
+        ];
+        for j in 0..self.parameters {
+            columns.push(Arc::new(Float64Array::from_iter_values(
+                rows.iter()
+                    .map(|r| r.params.get(j).copied().unwrap_or(f64::NAN)),
+            )));
+        }
+        columns.push(Arc::new(BooleanArray::from(
+            rows.iter().map(|r| r.failed).collect::<Vec<_>>(),
+        )));
+        columns.push(Arc::new(StringArray::from_iter_values(
+            rows.iter().map(|r| r.reason.as_str()),
+        )));
+        for j in 0..METRIC_NAMES.len() {
+            columns.push(Arc::new(Float64Array::from_iter_values(
+                rows.iter().map(|r| r.metrics.values()[j]),
+            )));
+        }
+        let batch =
+            RecordBatch::try_new(self.schema.clone(), columns).map_err(|e| e.to_string())?;
+        self.writer.write(&batch).map_err(|e| e.to_string())?;
+        self.rows.clear();
+        Ok(())
+    }
+
+    /// Writes the rest and the footer, and returns the output.
+    pub fn finish(mut self) -> Result<W, TableError> {
+        self.flush()?;
+        Ok(self.writer.into_inner().map_err(|e| e.to_string())?)
+    }
+}
+
+/// A run table written by [`ParquetTable`] (a sweep's or a shard's), read a batch at a time:
+/// its identity, then its rows in order.
+pub struct TableReader {
+    /// What the table says of its sweep.
+    pub identity: TableIdentity,
+    reader: parquet::arrow::arrow_reader::ParquetRecordBatchReader,
+    names: Vec<String>,
+    failed_at: usize,
+    rows: std::collections::VecDeque<RunRecord>,
+}
+
+impl TableReader {
+    /// Opens the table at `path` and reads its identity.
+    pub fn open(path: &std::path::Path) -> Result<Self, TableError> {
+        let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+        let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| e.to_string())?;
+        let meta = builder
+            .metadata()
+            .file_metadata()
+            .key_value_metadata()
+            .cloned()
+            .unwrap_or_default();
+        let get = |k: &str| -> Result<String, String> {
+            meta.iter()
+                .find(|kv| kv.key == format!("quadsim.{k}"))
+                .and_then(|kv| kv.value.clone())
+                .ok_or_else(|| format!("not a quadsim run table: no quadsim.{k} in its metadata"))
+        };
+        let num = |k: &str| -> Result<u64, String> {
+            get(k)?
+                .parse()
+                .map_err(|_| format!("quadsim.{k} is not a number"))
+        };
+        let shard = get("shard")?;
+        let (k, n) = shard
+            .split_once('/')
+            .and_then(|(a, b)| Some((a.parse().ok()?, b.parse().ok()?)))
+            .ok_or_else(|| format!("quadsim.shard '{shard}' is not K/N"))?;
+        let names: Vec<String> = builder
+            .schema()
+            .fields()
+            .iter()
+            .map(|f| f.name().clone())
+            .collect();
+        let failed_at = names
+            .iter()
+            .position(|n| n == "failed")
+            .filter(|at| *at >= 3 && names.len() == at + 2 + METRIC_NAMES.len())
+            .ok_or("not a quadsim run table: its columns are not run, model, seed, the parameters, failed, reason and the metrics")?;
+        let identity = TableIdentity {
+            sweep_sha256: get("sweep_sha256")?,
+            version: get("version")?,
+            name: get("name")?,
+            seed: num("seed")?,
+            runs: num("runs")?,
+            shard: (k, n),
+            parameters: names[3..failed_at].to_vec(),
+        };
+        Ok(Self {
+            identity,
+            reader: builder.build().map_err(|e| e.to_string())?,
+            names,
+            failed_at,
+            rows: Default::default(),
+        })
+    }
+
+    fn read_batch(&mut self, batch: &RecordBatch) -> Result<(), String> {
+        let (names, failed_at) = (&self.names, self.failed_at);
         let col = |i: usize| batch.column(i).clone();
         let u64s = |i: usize| -> Result<Vec<u64>, String> {
             col(i)
@@ -228,21 +315,60 @@ pub fn read_table_parquet(
             .collect::<Result<_, _>>()?;
         for r in 0..batch.num_rows() {
             let model: ModelKind = models[r].parse().map_err(|e| format!("{e}"))?;
-            let mut m = [0.0; 10];
-            for (j, v) in m.iter_mut().enumerate() {
-                *v = metrics[j][r];
-            }
-            rows.push(RunRecord {
+            self.rows.push_back(RunRecord {
                 run: runs[r],
                 model,
                 params: params.iter().map(|c| c[r]).collect(),
                 failed: failed[r],
                 reason: reasons[r].clone(),
-                metrics: RunMetrics::from_values(m),
+                metrics: RunMetrics::from_values(std::array::from_fn(|j| metrics[j][r])),
             });
         }
+        Ok(())
     }
-    Ok((identity, rows))
+
+    /// The run column alone, in order (for `--resume`, which skips these runs).
+    pub fn runs(path: &std::path::Path) -> Result<Vec<u64>, TableError> {
+        let mut t = Self::open(path)?;
+        let mut runs = Vec::new();
+        for batch in t.reader.by_ref() {
+            let batch = batch.map_err(|e| e.to_string())?;
+            let a = batch
+                .column(0)
+                .as_any()
+                .downcast_ref::<UInt64Array>()
+                .ok_or("column run is not u64")?;
+            runs.extend(a.values().iter());
+        }
+        Ok(runs)
+    }
+}
+
+impl Iterator for TableReader {
+    type Item = Result<RunRecord, TableError>;
+    fn next(&mut self) -> Option<Self::Item> {
+        while self.rows.is_empty() {
+            match self.reader.next()? {
+                Ok(batch) => {
+                    if let Err(e) = self.read_batch(&batch) {
+                        return Some(Err(e.into()));
+                    }
+                }
+                Err(e) => return Some(Err(e.to_string().into())),
+            }
+        }
+        self.rows.pop_front().map(Ok)
+    }
+}
+
+/// Reads a whole run table written by [`ParquetTable`] (a sweep's or a shard's) from
+/// `path`: its identity and rows.
+pub fn read_table_parquet(
+    path: &std::path::Path,
+) -> Result<(TableIdentity, Vec<RunRecord>), TableError> {
+    let mut t = TableReader::open(path)?;
+    let rows = t.by_ref().collect::<Result<Vec<_>, _>>()?;
+    Ok((t.identity, rows))
 }
 
 /// The trajectories of a sweep's runs in long format, streamed into a Parquet file of the
@@ -317,88 +443,183 @@ impl TrajectoryWriter {
 }
 
 /// The band series of a sweep's runs (see [`crate::sweep::RunSeries`]) as Parquet, long
-/// format: `run, t, roll_deg, pitch_deg, yaw_deg, z_m, x_m, y_m`.
-pub fn series_parquet(series: &[RunSeries]) -> Result<Vec<u8>, TableError> {
-    let names = ["roll_deg", "pitch_deg", "yaw_deg", "z_m", "x_m", "y_m"];
-    let mut fields = vec![
-        Field::new("run", DataType::UInt64, false),
-        Field::new("t", DataType::Float64, false),
-    ];
-    fields.extend(
-        names
-            .iter()
-            .map(|n| Field::new(*n, DataType::Float32, false)),
-    );
-    let schema = Arc::new(Schema::new(fields));
-    let mut run = Vec::new();
-    let mut t = Vec::new();
-    let mut cols: [Vec<f32>; 6] = Default::default();
-    for s in series {
-        for (ti, v) in s.times_s.iter().zip(&s.values) {
-            run.push(s.run);
-            t.push(*ti);
-            for (c, x) in cols.iter_mut().zip(v) {
-                c.push(*x);
-            }
-        }
-    }
-    let mut columns: Vec<ArrayRef> = vec![
-        Arc::new(UInt64Array::from(run)),
-        Arc::new(Float64Array::from(t)),
-    ];
-    for c in cols {
-        columns.push(Arc::new(arrow_array::Float32Array::from(c)));
-    }
-    let batch = RecordBatch::try_new(schema.clone(), columns).map_err(|e| e.to_string())?;
-    let mut buf = Vec::new();
-    let mut w = ArrowWriter::try_new(&mut buf, schema, None).map_err(|e| e.to_string())?;
-    w.write(&batch).map_err(|e| e.to_string())?;
-    w.close().map_err(|e| e.to_string())?;
-    Ok(buf)
+/// format, a run at a time: `run, t, roll_deg, pitch_deg, yaw_deg, z_m, x_m, y_m`.
+pub struct SeriesWriter<W: std::io::Write + Send> {
+    writer: ArrowWriter<W>,
+    schema: Arc<Schema>,
+    run: Vec<u64>,
+    t: Vec<f64>,
+    cols: [Vec<f32>; 6],
 }
 
-/// Reads what [`series_parquet`] wrote.
-pub fn read_series_parquet(path: &std::path::Path) -> Result<Vec<RunSeries>, TableError> {
-    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
-    let reader = ParquetRecordBatchReaderBuilder::try_new(file)
-        .map_err(|e| e.to_string())?
-        .build()
-        .map_err(|e| e.to_string())?;
-    let mut out: Vec<RunSeries> = Vec::new();
-    for batch in reader {
-        let batch = batch.map_err(|e| e.to_string())?;
-        let run = batch
-            .column(0)
-            .as_any()
-            .downcast_ref::<UInt64Array>()
-            .ok_or("run is not u64")?;
-        let t = batch
-            .column(1)
-            .as_any()
-            .downcast_ref::<Float64Array>()
-            .ok_or("t is not f64")?;
-        let cols: Vec<&arrow_array::Float32Array> = (2..8)
-            .map(|c| {
-                batch
-                    .column(c)
-                    .as_any()
-                    .downcast_ref::<arrow_array::Float32Array>()
-                    .ok_or("a series column is not f32")
-            })
-            .collect::<Result<_, _>>()?;
-        for r in 0..batch.num_rows() {
-            let id = run.value(r);
-            if out.last().is_none_or(|s| s.run != id) {
-                out.push(RunSeries {
-                    run: id,
-                    ..Default::default()
-                });
+const SERIES_NAMES: [&str; 6] = ["roll_deg", "pitch_deg", "yaw_deg", "z_m", "x_m", "y_m"];
+
+impl<W: std::io::Write + Send> SeriesWriter<W> {
+    /// A series file into `out`.
+    pub fn new(out: W) -> Result<Self, TableError> {
+        let mut fields = vec![
+            Field::new("run", DataType::UInt64, false),
+            Field::new("t", DataType::Float64, false),
+        ];
+        fields.extend(
+            SERIES_NAMES
+                .iter()
+                .map(|n| Field::new(*n, DataType::Float32, false)),
+        );
+        let schema = Arc::new(Schema::new(fields));
+        let writer = ArrowWriter::try_new(out, schema.clone(), None).map_err(|e| e.to_string())?;
+        Ok(Self {
+            writer,
+            schema,
+            run: Vec::new(),
+            t: Vec::new(),
+            cols: Default::default(),
+        })
+    }
+
+    /// Appends run `s`'s points.
+    pub fn push(&mut self, s: &RunSeries) -> Result<(), TableError> {
+        for (ti, v) in s.times_s.iter().zip(&s.values) {
+            self.run.push(s.run);
+            self.t.push(*ti);
+            for (c, x) in self.cols.iter_mut().zip(v) {
+                c.push(*x);
             }
-            if let Some(s) = out.last_mut() {
-                s.times_s.push(t.value(r));
-                s.values.push(std::array::from_fn(|c| cols[c].value(r)));
+            if self.run.len() == BATCH_ROWS {
+                self.flush()?;
             }
         }
+        Ok(())
     }
-    Ok(out)
+
+    fn flush(&mut self) -> Result<(), TableError> {
+        if self.run.is_empty() {
+            return Ok(());
+        }
+        let mut columns: Vec<ArrayRef> = vec![
+            Arc::new(UInt64Array::from(std::mem::take(&mut self.run))),
+            Arc::new(Float64Array::from(std::mem::take(&mut self.t))),
+        ];
+        for c in &mut self.cols {
+            columns.push(Arc::new(arrow_array::Float32Array::from(std::mem::take(c))));
+        }
+        let batch =
+            RecordBatch::try_new(self.schema.clone(), columns).map_err(|e| e.to_string())?;
+        Ok(self.writer.write(&batch).map_err(|e| e.to_string())?)
+    }
+
+    /// Writes the rest and the footer, and returns the output.
+    pub fn finish(mut self) -> Result<W, TableError> {
+        self.flush()?;
+        Ok(self.writer.into_inner().map_err(|e| e.to_string())?)
+    }
+}
+
+type SeriesColumns = (UInt64Array, Float64Array, Vec<arrow_array::Float32Array>);
+
+/// Reads what [`SeriesWriter`] wrote, a run at a time (a run without points is not in the
+/// file).
+pub struct SeriesReader {
+    reader: parquet::arrow::arrow_reader::ParquetRecordBatchReader,
+    /// The batch being read: its run, time and six value columns.
+    batch: Option<SeriesColumns>,
+    at: usize,
+    /// The first point of the next run, read with the run before.
+    held: Option<(u64, f64, [f32; 6])>,
+}
+
+impl SeriesReader {
+    /// Opens the series at `path`.
+    pub fn open(path: &std::path::Path) -> Result<Self, TableError> {
+        let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+        let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| e.to_string())?;
+        let names: Vec<&str> = builder
+            .schema()
+            .fields()
+            .iter()
+            .map(|f| f.name().as_str())
+            .collect();
+        if names.len() != 8 || names[0] != "run" || names[1] != "t" || names[2..] != SERIES_NAMES {
+            return Err(format!("not a quadsim band series: its columns are {names:?}").into());
+        }
+        Ok(Self {
+            reader: builder.build().map_err(|e| e.to_string())?,
+            batch: None,
+            at: 0,
+            held: None,
+        })
+    }
+
+    /// The next point: `(run, t, values)`.
+    fn point(&mut self) -> Result<Option<(u64, f64, [f32; 6])>, TableError> {
+        loop {
+            if let Some((run, t, cols)) = &self.batch {
+                if self.at < run.len() {
+                    let r = self.at;
+                    self.at += 1;
+                    return Ok(Some((
+                        run.value(r),
+                        t.value(r),
+                        std::array::from_fn(|c| cols[c].value(r)),
+                    )));
+                }
+            }
+            let Some(b) = self.reader.next() else {
+                return Ok(None);
+            };
+            let b = b.map_err(|e| e.to_string())?;
+            let column = |c: usize| b.column(c).as_any();
+            let run = column(0)
+                .downcast_ref::<UInt64Array>()
+                .ok_or("run is not u64")?
+                .clone();
+            let t = column(1)
+                .downcast_ref::<Float64Array>()
+                .ok_or("t is not f64")?
+                .clone();
+            let mut cols = Vec::with_capacity(6);
+            for c in 2..8 {
+                cols.push(
+                    column(c)
+                        .downcast_ref::<arrow_array::Float32Array>()
+                        .ok_or("a series column is not f32")?
+                        .clone(),
+                );
+            }
+            self.batch = Some((run, t, cols));
+            self.at = 0;
+        }
+    }
+
+    /// The next run's series, `None` at the end.
+    fn next_run(&mut self) -> Result<Option<RunSeries>, TableError> {
+        let first = match self.held.take() {
+            Some(p) => p,
+            None => match self.point()? {
+                Some(p) => p,
+                None => return Ok(None),
+            },
+        };
+        let mut s = RunSeries {
+            run: first.0,
+            times_s: vec![first.1],
+            values: vec![first.2],
+        };
+        while let Some(p) = self.point()? {
+            if p.0 != s.run {
+                self.held = Some(p);
+                break;
+            }
+            s.times_s.push(p.1);
+            s.values.push(p.2);
+        }
+        Ok(Some(s))
+    }
+}
+
+impl Iterator for SeriesReader {
+    type Item = Result<RunSeries, TableError>;
+    fn next(&mut self) -> Option<Self::Item> {
+        self.next_run().transpose()
+    }
 }

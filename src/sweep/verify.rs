@@ -6,7 +6,7 @@
 use super::exec::{run_all, Execution, RunRecord};
 use super::file::{fingerprint, Distribution, Sweep, Values, MAX_RUNS};
 use super::params::Parameter;
-use super::stats::{failure_correlations, summary_markdown, wilson_95};
+use super::stats::{failure_correlations, summary_markdown, wilson_95, Tally};
 use crate::airframe::Airframe;
 use crate::control::LqrDesign;
 use crate::input::{Channel, Pulse};
@@ -165,12 +165,17 @@ pub fn verify_lqr(
         .map_err(VerifyError::Run)?
         .ok_or_else(|| VerifyError::Run("interrupted".into()))?;
     let failed = rows.iter().filter(|r| r.failed).count() as u64;
-    let all: Vec<&RunRecord> = rows.iter().collect();
-    let most_correlated = failure_correlations(&sweep, &all)
+    // One model (full), so its tally's rows are all the rows.
+    let tally = Tally::from_rows(&rows);
+    let most_correlated = tally
+        .models
+        .first()
+        .map(|m| failure_correlations(&sweep, m))
+        .unwrap_or_default()
         .into_iter()
         .filter(|(_, c)| c.is_finite())
         .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
-    let summary = summary_markdown(&sweep, &rows);
+    let summary = summary_markdown(&sweep, &tally);
     Ok(Verdict {
         wilson_95: wilson_95(failed, rows.len() as u64),
         sweep,

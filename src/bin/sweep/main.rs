@@ -7,7 +7,7 @@ use quadsim::cli::INTERRUPTED;
 use quadsim::report::OutputSet;
 use quadsim::sweep::{
     base_scenario, identity, merge, replay_page, run_chunked, Destination, Execution, Progress,
-    RunRecord, RunSeries, Shard, Sweep, TrajectoryWriter,
+    RunSamples, Shard, Sweep, TrajectoryWriter,
 };
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -149,23 +149,26 @@ fn run() -> Result<()> {
         shard,
     };
     let identity = identity(&sweep, shard.unwrap_or(Shard::WHOLE));
-    let (mut rows, mut series): (Vec<RunRecord>, Vec<RunSeries>) = (Vec::new(), Vec::new());
+    let mut set = OutputSet::new(&low.out)?;
+    // The runs stream into their files as they finish, in run order.
+    let mut collector = dest.collector(&set, &identity)?;
+    let mut done = Vec::new();
     if low.resume {
         if low.trajectories {
             bail!(
                 "--resume cannot continue --trajectories yet: run the sweep again without --resume"
             );
         }
-        (rows, series) = dest.resume(&identity).context("--resume")?;
+        let (kept, source) = dest.resume(&identity).context("--resume")?;
+        collector.merge_in(source);
+        done = kept;
     }
-    let done: std::collections::HashSet<u64> = rows.iter().map(|r| r.run).collect();
     let indices = shard.unwrap_or(Shard::WHOLE).indices(sweep.runs, &done);
     quadsim::cli::catch_interrupts()?;
     let progress = Progress::default();
     let started = Instant::now();
     let show = !low.quiet && std::io::stderr().is_terminal();
-    let mut set = OutputSet::new(&low.out)?;
-    let mut traj = if low.trajectories {
+    let traj = if low.trajectories {
         Some(TrajectoryWriter::new(set.dir())?)
     } else {
         None
@@ -198,41 +201,54 @@ fn run() -> Result<()> {
             cancel: Some(&INTERRUPTED),
             keep_samples: traj.is_some(),
         };
+        // The results are written on a thread of their own while the next chunk runs; at
+        // most two chunks wait for it.
+        let (tx, rx) = std::sync::mpsc::sync_channel::<(_, Vec<RunSamples>, _)>(2);
+        let (mut collector, mut traj) = (collector, traj);
+        let writer = scope.spawn(move || -> Result<_> {
+            for (chunk, samples, bands) in rx {
+                collector.push_chunk(chunk, bands)?;
+                if let Some(t) = traj.as_mut() {
+                    t.write(&samples)?;
+                }
+            }
+            Ok((collector, traj))
+        });
         let r = run_chunked(
             &sweep,
             &base,
             &indices,
             &exec,
             &mut |chunk, samples, bands| {
-                rows.extend(chunk);
-                series.extend(bands);
-                match traj.as_mut() {
-                    Some(t) => t.write(&samples).map_err(|e| e.to_string()),
-                    None => Ok(()),
-                }
+                tx.send((chunk, samples, bands))
+                    .map_err(|_| "the writer of the results stopped".to_string())
             },
         );
+        drop(tx);
+        let written = writer
+            .join()
+            .unwrap_or_else(|_| Err(anyhow::anyhow!("the writer of the results panicked")));
         finished.store(true, Ordering::Relaxed);
         let _ = bar.join();
-        r
-    })
-    .map_err(|e| anyhow::anyhow!(e))?;
-    rows.sort_by_key(|r| r.run);
-    series.sort_by_key(|s| s.run);
+        // The writer's own error first: it is why the runs could not be handed over.
+        let (collector, traj) = written?;
+        Ok::<_, anyhow::Error>((r.map_err(|e| anyhow::anyhow!(e))?, collector, traj))
+    })?;
+    let (completed, mut collector, traj) = completed;
     if !completed {
         // Only complete runs: each chunk is whole or absent.
-        dest.stage_partial(&mut set, &identity, &rows, &series)?;
+        let kept = dest.stage_partial(&mut set, collector)?;
         set.commit()?;
-        let runs: std::collections::HashSet<u64> = rows.iter().map(|r| r.run).collect();
         bail!(
             "stopped after {} complete runs, kept in {}; the same command with --resume runs the rest",
-            runs.len(),
+            kept.runs,
             dest.partial_table().display()
         );
     }
     let wall = started.elapsed().as_secs_f64();
+    let counts = collector.complete()?;
     if low.replay && shard.is_none() {
-        let html = replay_page(&sweep, &base, &rows)?;
+        let html = replay_page(&sweep, &base, collector.replay_failed())?;
         set.stage_bytes(&format!("{}.html", sweep.name), html.as_bytes())?;
     }
     if let Some(t) = traj {
@@ -241,13 +257,13 @@ fn run() -> Result<()> {
             t.finish()?,
         );
     }
-    dest.stage_finished(&mut set, &sweep, &text, &identity, &rows, &series)?;
-    let failed = rows.iter().filter(|r| r.failed).count();
+    dest.stage_finished(&mut set, &sweep, &text, collector)?;
     println!(
-        "{}: {} runs ({} rows, {failed} failed) in {wall:.2} s, {:.1} runs/s",
+        "{}: {} runs ({} rows, {} failed) in {wall:.2} s, {:.1} runs/s",
         sweep.name,
         indices.len(),
-        rows.len(),
+        counts.rows,
+        counts.failed,
         indices.len() as f64 / wall.max(1e-9)
     );
     for p in set.commit()? {
