@@ -574,6 +574,14 @@ mod tests {
             .collect()
     }
 
+    fn spill_of(dir: &Path, all: &[RunSeries]) -> Spill {
+        let mut spill = Spill::new(temp(dir, "series.spill").expect("a spill file"));
+        for s in all {
+            spill.push(s).expect("written");
+        }
+        spill
+    }
+
     #[test]
     fn the_bands_read_in_passes_are_the_percentiles_of_all_runs_in_memory() {
         // The spill is read one grid point per pass, a few per pass, or all at once; each
@@ -582,11 +590,7 @@ mod tests {
         // are then those of the old in-memory figure.
         let all = series(300);
         let dir = tempfile::tempdir().expect("a temporary folder");
-        let mut spill = Spill::new(temp(dir.path(), "series.spill").expect("a spill file"));
-        for s in &all {
-            spill.push(s).expect("written");
-        }
-        let spill = spill.finish().expect("finished");
+        let spill = spill_of(dir.path(), &all).finish().expect("finished");
         let points = all.iter().map(|s| s.times_s.len()).max().unwrap_or(0);
         assert_eq!(points, 12);
         let expect: Vec<Vec<[f64; 5]>> = (0..6)
@@ -627,11 +631,7 @@ mod tests {
         // absent (a series file has no row for them).
         let all = series(40);
         let dir = tempfile::tempdir().expect("a temporary folder");
-        let mut spill = Spill::new(temp(dir.path(), "series.spill").expect("a spill file"));
-        for s in &all {
-            spill.push(s).expect("written");
-        }
-        let file = spill
+        let file = spill_of(dir.path(), &all)
             .into_parquet(temp(dir.path(), "series.parquet").expect("a file"))
             .expect("converted");
         let back: Vec<RunSeries> = SeriesReader::open(file.path())

@@ -367,6 +367,31 @@ fn bad_sweeps_are_refused_by_key_and_bad_draws_become_failed_runs() {
         text(&o.stderr)
     );
     assert!(files_in(&dir.join("merged")).is_empty());
+    // A shard whose band series is not one (here its run table in its place) is refused by
+    // name, with nothing written: the merge streams the series, and must not panic on them.
+    let c = dir.join("c");
+    let o = sweep_cmd(&[
+        s(&dir.join("a.toml")),
+        "--quiet",
+        "--shard",
+        "0/1",
+        "--out",
+        s(&c),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    std::fs::copy(
+        c.join("a.shard-0-of-1.parquet"),
+        c.join("a.shard-0-of-1.series.parquet"),
+    )
+    .expect("copy");
+    let o = sweep_cmd(&["merge", s(&c), "--out", s(&dir.join("merged"))]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("a.shard-0-of-1.series.parquet") && err.contains("not a quadsim band series"),
+        "{err}"
+    );
+    assert!(files_in(&dir.join("merged")).is_empty());
 }
 
 #[test]
