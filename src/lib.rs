@@ -55,6 +55,7 @@ pub mod sweep;
 pub mod tasks;
 mod text;
 pub mod wind;
+pub mod world;
 
 /// The README's and the docs' Rust examples, run as doctests.
 #[cfg(doctest)]
@@ -89,6 +90,8 @@ mod docs {
     mod urdf {}
     #[doc = include_str!("../docs/validation.md")]
     mod validation {}
+    #[doc = include_str!("../docs/world.md")]
+    mod world {}
 }
 
 /// The linear-algebra crate of every vector and matrix in the API.

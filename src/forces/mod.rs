@@ -9,11 +9,13 @@
 //! [`Forces::new`] behind an option whose default leaves it out.
 
 mod body_drag;
+mod downwash;
 mod ground_effect;
 mod gym;
 mod rotor;
 
 pub use body_drag::BodyDrag;
+pub use downwash::{Downwash, DOWNWASH_RANGE_M};
 pub use ground_effect::{ground_effect_factor, GroundEffect};
 pub use gym::{GymDrag, GymGroundEffect, PybulletDamping, PYBULLET_DAMPING};
 pub use rotor::{hub_inflow_mps, rotor_wrench, RotorLoad, RotorThrust};
@@ -216,6 +218,9 @@ pub struct Forces {
     /// Everything after the rotors, in order.
     list: Vec<Arc<dyn BodyForce>>,
     wind: Option<WindField>,
+    /// The push of the other vehicles of a world (their downwash), body axes, held over the
+    /// step; set before each step by the world, `None` for a vehicle alone.
+    interaction: Option<BodyWrench>,
 }
 
 impl Forces {
@@ -243,6 +248,7 @@ impl Forces {
             rotors: Some(RotorThrust::new(airframe)),
             list,
             wind: None,
+            interaction: None,
         }
     }
 
@@ -252,6 +258,27 @@ impl Forces {
             rotors: None,
             list: Vec::new(),
             wind: None,
+            interaction: None,
+        }
+    }
+
+    /// Sets the push of the other vehicles held over the next steps, body axes (`None`: none).
+    /// Not part of [`Forces::wrench`] or [`Forces::affine`], whose maps a model keeps while
+    /// the throttles hold: `rapier` and `full` add it to their sum, with [`Forces::total`].
+    pub fn set_interaction(&mut self, wrench: Option<BodyWrench>) {
+        self.interaction = wrench;
+    }
+
+    /// `wrench` with the other vehicles' push added, when there is one (alone: `wrench`
+    /// itself, with no arithmetic, so a lone vehicle is unchanged bit for bit).
+    #[inline(always)]
+    pub fn total(&self, wrench: BodyWrench) -> BodyWrench {
+        match &self.interaction {
+            None => wrench,
+            Some(i) => BodyWrench {
+                force_body_n: wrench.force_body_n + i.force_body_n,
+                torque_body_nm: wrench.torque_body_nm + i.torque_body_nm,
+            },
         }
     }
 

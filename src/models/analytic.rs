@@ -2,7 +2,7 @@
 
 use super::{Model, ModelKind};
 use crate::airframe::{Throttles, N_ROTORS};
-use crate::forces::AffineWrench;
+use crate::forces::{AffineWrench, BodyWrench};
 use crate::frames::{State, YawUnwrap};
 use crate::integrate::{Integrator, OdeSystem, Rk4};
 use nalgebra::Vector3;
@@ -42,6 +42,9 @@ pub trait Analytic: OdeSystem<Input = StepInput> + Send + Sync {
     fn wind_earth_mps(&self, _t_s: f64) -> Vector3<f64> {
         Vector3::zeros()
     }
+    /// Sets the push of a world's other vehicles, body axes, held over the next steps
+    /// (default: ignored, as the small-angle models, which fly alone, do).
+    fn set_interaction(&mut self, _wrench: Option<BodyWrench>) {}
     /// The model's vector for a state.
     fn vector_of(&self, state: &State) -> Self::Vector;
     /// The state for a model vector (yaw may be wrapped; `Integrated` unwraps it).
@@ -166,6 +169,10 @@ where
 
     fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
         self.system.rotor_speeds_radps(&self.x, throttles)
+    }
+
+    fn set_interaction(&mut self, wrench: Option<BodyWrench>) {
+        self.system.set_interaction(wrench);
     }
 
     fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> Vector3<f64> {

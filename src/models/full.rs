@@ -7,7 +7,9 @@
 
 use super::{Analytic, ModelKind, StepInput};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
-use crate::forces::{air_velocity_body_mps, Actuators, ForceContext, ForceOptions, Forces};
+use crate::forces::{
+    air_velocity_body_mps, Actuators, BodyWrench, ForceContext, ForceOptions, Forces,
+};
 use crate::frames::{EulerZyx, State, StateVector};
 use crate::integrate::OdeSystem;
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
@@ -69,7 +71,7 @@ impl FullModel {
     ) -> BodyAccelerations {
         let af = &self.airframe;
         let air = air_velocity_body_mps(velocity_body_mps, r_earth_body, &input.wind_earth_mps);
-        let wrench = match &input.affine_wrench {
+        let wrench = self.forces.total(match &input.affine_wrench {
             Some(affine) => affine.at(&air, rates_body_radps),
             None => self.forces.wrench(&ForceContext {
                 t_s,
@@ -82,7 +84,7 @@ impl FullModel {
                     rotor_speeds_radps: input.rotor_speeds_radps,
                 },
             }),
-        };
+        });
         // Gravity in body axes: R^T (0, 0, -g) = (g sθ, -g cθ sφ, -g cθ cφ) (eqs 20-22).
         let g_body = r_earth_body.row(2).transpose() * -af.gravity_mps2;
         let w = rates_body_radps;
@@ -206,6 +208,10 @@ impl Analytic for FullModel {
         self.forces.wind_earth_mps(t_s)
     }
 
+    fn set_interaction(&mut self, wrench: Option<BodyWrench>) {
+        self.forces.set_interaction(wrench);
+    }
+
     fn vector_of(&self, s: &State) -> FullVector {
         let q = s.attitude.q_earth_body();
         let mut x = FullVector::zeros();
@@ -232,7 +238,7 @@ impl Analytic for FullModel {
         let v = x.fixed_rows::<3>(7).into_owned();
         let w = x.fixed_rows::<3>(10).into_owned();
         let air = air_velocity_body_mps(&v, &r, &input.wind_earth_mps);
-        let wrench = self.forces.wrench(&ForceContext {
+        let wrench = self.forces.total(self.forces.wrench(&ForceContext {
             t_s,
             position_earth_m: &p,
             r_earth_body: &r,
@@ -242,7 +248,7 @@ impl Analytic for FullModel {
                 throttles: input.throttles,
                 rotor_speeds_radps: input.rotor_speeds_radps,
             },
-        });
+        }));
         wrench.force_body_n / self.airframe.mass_kg
     }
 

@@ -25,10 +25,11 @@ pub use linear::{
 };
 pub use motors::{hover_speeds_radps, MotorLag, WithMotors, WithSpeeds};
 pub use nonlinear::NonlinearModel;
+pub(crate) use rapier::{insert_ground, new_world, RapierBody};
 pub use rapier::{GroundOptions, RapierModel, RapierOptions};
 
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
-use crate::forces::{ForceOptions, Forces};
+use crate::forces::{BodyWrench, ForceOptions, Forces};
 use crate::frames::State;
 use crate::wind::WindField;
 use std::fmt;
@@ -78,6 +79,10 @@ pub trait Model: Send + Sync {
     }
     /// Start again from `state` (at rest on the ground, in the air, anywhere).
     fn reset(&mut self, state: &State);
+    /// Sets the push of a world's other vehicles on this one (their downwash), body axes,
+    /// held over the next steps (`None`: none). `rapier` and `full` add it to their force
+    /// list's sum; the small-angle models, which fly each vehicle alone, ignore it (default).
+    fn set_interaction(&mut self, _wrench: Option<BodyWrench>) {}
     /// Ground contact after the last step; `None` for models without a ground.
     fn contact(&self) -> Option<Contact> {
         None
@@ -116,6 +121,9 @@ impl<T: Model + ?Sized> Model for &mut T {
     }
     fn reset(&mut self, state: &State) {
         (**self).reset(state)
+    }
+    fn set_interaction(&mut self, wrench: Option<BodyWrench>) {
+        (**self).set_interaction(wrench)
     }
     fn contact(&self) -> Option<Contact> {
         (**self).contact()

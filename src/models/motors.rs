@@ -262,6 +262,9 @@ where
     fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
         self.body.wind_earth_mps(t_s)
     }
+    fn set_interaction(&mut self, wrench: Option<crate::forces::BodyWrench>) {
+        self.body.set_interaction(wrench);
+    }
     fn vector_of(&self, state: &State) -> Self::Vector {
         WithSpeeds {
             body: self.body.vector_of(state),

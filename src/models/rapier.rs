@@ -68,16 +68,23 @@ impl Default for RapierOptions {
     }
 }
 
-/// The rapier model.
+/// The rapier model: one vehicle alone in its world.
 pub struct RapierModel {
-    airframe: Airframe,
     options: RapierOptions,
-    forces: Forces,
     world: PhysicsWorld,
-    body: RigidBodyHandle,
-    geometry: CollisionGeometry,
+    vehicle: RapierBody,
     ground: Option<ColliderHandle>,
     contact: Option<Contact>,
+}
+
+/// One vehicle of a rapier world: its body and collider, its force list and motors, and its
+/// state as last read. [`RapierModel`] is one of them alone in a world; a world of many
+/// vehicles (`crate::world`) holds several in one.
+pub(crate) struct RapierBody {
+    airframe: Airframe,
+    forces: Forces,
+    body: RigidBodyHandle,
+    geometry: CollisionGeometry,
     reported: State,
     yaw: YawUnwrap,
     /// The motor lag, when the airframe has one, and the rotor speeds it integrates, rad/s.
@@ -86,6 +93,233 @@ pub struct RapierModel {
     /// The force list's force applied over the last step, earth frame, N (`None` before the
     /// first step), for the accelerometer.
     applied_force_earth_n: Option<Vector3<f64>>,
+}
+
+/// A rapier world with the integration settings of `options`, gravity `gravity_mps2` down.
+pub(crate) fn new_world(options: &RapierOptions, gravity_mps2: f64) -> PhysicsWorld {
+    let mut world = PhysicsWorld::new();
+    world.gravity = vec_to_rapier(&Vector3::new(0.0, 0.0, -gravity_mps2));
+    world.integration_parameters.num_solver_iterations = options.substeps.max(1);
+    if options.ground.is_some() {
+        // Speculative contacts 2 mm ahead instead of rapier's 20 mm, and no stabilisation
+        // pass: at touch-down speeds of metres per second the wide margin applies contact
+        // impulses early and unevenly across the feet. Measured on the 0.5 m drop with
+        // restitution 0: 0.10 m/s spurious rebound and 0.9 rad/s spin with rapier's
+        // defaults, 0.013 m/s and 0.19 rad/s with these.
+        world.integration_parameters.normalized_prediction_distance = 0.002;
+        world
+            .integration_parameters
+            .num_internal_stabilization_iterations = 0;
+    }
+    world
+}
+
+/// Adds the ground of `options` to `world`: the top face of a fixed slab at z = 0, 2 km
+/// across.
+pub(crate) fn insert_ground(
+    world: &mut PhysicsWorld,
+    options: &RapierOptions,
+) -> Option<ColliderHandle> {
+    options.ground.map(|g| {
+        let slab = ColliderBuilder::cuboid(1000.0, 1000.0, 1.0)
+            .translation(vec_to_rapier(&Vector3::new(0.0, 0.0, -1.0)))
+            .friction(g.friction)
+            .restitution(g.restitution)
+            .build();
+        world.insert_collider(slab, None)
+    })
+}
+
+impl RapierBody {
+    /// One dynamic body for `airframe` in `world`, centre of mass at `initial`'s position,
+    /// under `forces` (plus gravity and contact). `world`'s gravity is scaled to the
+    /// airframe's when they differ. Call [`RapierBody::complete`] once every collider of the
+    /// world is in.
+    pub(crate) fn insert(
+        world: &mut PhysicsWorld,
+        airframe: &Airframe,
+        initial: &State,
+        options: &RapierOptions,
+        forces: Forces,
+    ) -> Self {
+        let q_earth_body = initial.attitude.q_earth_body();
+        let com_earth = initial.position_earth_m;
+        let origin_earth = com_earth - q_earth_body * airframe.com_base_m;
+        let inertia = airframe.inertia_body_kgm2;
+        let com = vec_to_rapier(&airframe.com_base_m);
+        let off_diagonal = inertia - nalgebra::Matrix3::from_diagonal(&inertia.diagonal());
+        let mass_props = if off_diagonal.iter().all(|v| *v == 0.0) {
+            // Already principal: no eigen-decomposition, no rounding.
+            MassProperties::new(com, airframe.mass_kg, vec_to_rapier(&inertia.diagonal()))
+        } else {
+            MassProperties::with_inertia_matrix(com, airframe.mass_kg, mat_to_rapier(&inertia))
+        };
+        let mut builder = RigidBodyBuilder::dynamic()
+            .pose(rapier3d::math::Pose::from_parts(
+                vec_to_rapier(&origin_earth),
+                rot_to_rapier(&q_earth_body),
+            ))
+            .linvel(vec_to_rapier(&(q_earth_body * initial.velocity_body_mps)))
+            .angvel(vec_to_rapier(&(q_earth_body * initial.rates_body_radps)))
+            .additional_mass_properties(mass_props)
+            .gyroscopic_forces_enabled(options.gyroscopic)
+            .can_sleep(false);
+        let world_g = -world.gravity.z;
+        if world_g != airframe.gravity_mps2 && world_g != 0.0 {
+            builder = builder.gravity_scale(airframe.gravity_mps2 / world_g);
+        }
+        let body = world.insert_body(builder.build());
+        let friction = options.ground.map(|g| g.friction).unwrap_or(0.5);
+        let restitution = options.ground.map(|g| g.restitution).unwrap_or(0.0);
+        let geometry = CollisionGeometry::new(airframe);
+        if let Some(compound) = geometry.compound() {
+            let collider = ColliderBuilder::new(compound)
+                .density(0.0)
+                .friction(friction)
+                .restitution(restitution)
+                .build();
+            world.insert_collider(collider, Some(body));
+        }
+        Self {
+            airframe: airframe.clone(),
+            forces,
+            body,
+            geometry,
+            reported: *initial,
+            yaw: YawUnwrap::new(initial.attitude.yaw_rad),
+            motors: MotorLag::new(airframe),
+            speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
+            applied_force_earth_n: None,
+        }
+    }
+
+    /// Folds the additional mass properties in (rapier does it lazily; now, so that the body
+    /// is complete before the first step) and reads the state.
+    pub(crate) fn complete(&mut self, world: &mut PhysicsWorld) {
+        let PhysicsWorld {
+            bodies, colliders, ..
+        } = world;
+        bodies[self.body].recompute_mass_properties_from_colliders(colliders);
+        self.reported = self.read_state(world);
+        self.reported.attitude.yaw_rad = self.yaw.unwrap(self.reported.attitude.yaw_rad);
+    }
+
+    fn read_state(&self, world: &PhysicsWorld) -> State {
+        let rb = &world.bodies[self.body];
+        let q_earth_body = rot_from_rapier(rb.rotation());
+        let q_body_earth = q_earth_body.inverse();
+        State {
+            position_earth_m: vec_from_rapier(rb.center_of_mass()),
+            attitude: EulerZyx::from_q_earth_body(&q_earth_body),
+            velocity_body_mps: q_body_earth * vec_from_rapier(rb.linvel()),
+            rates_body_radps: q_body_earth * vec_from_rapier(rb.angvel()),
+        }
+    }
+
+    /// The state as last read.
+    pub(crate) fn state(&self) -> State {
+        self.reported
+    }
+
+    /// Sets the other vehicles' push held over the next steps.
+    pub(crate) fn set_interaction(&mut self, wrench: Option<BodyWrench>) {
+        self.forces.set_interaction(wrench);
+    }
+
+    /// The force list's wrench on the body as it is now, with `throttles` from now on, and
+    /// the rotation body → earth it was taken at.
+    fn wrench_at(
+        &self,
+        world: &PhysicsWorld,
+        t_s: f64,
+        throttles: &Throttles,
+    ) -> (BodyWrench, Matrix3<f64>) {
+        let s = &self.reported;
+        let q_earth_body = rot_from_rapier(world.bodies[self.body].rotation());
+        let r_earth_body = *q_earth_body.to_rotation_matrix().matrix();
+        // The wind sampled at the step's start and held over it, as in `full`.
+        let wind = self.forces.wind_earth_mps(t_s);
+        let air = air_velocity_body_mps(&s.velocity_body_mps, &r_earth_body, &wind);
+        let wrench = self.forces.total(
+            self.forces.wrench(&ForceContext {
+                t_s,
+                position_earth_m: &s.position_earth_m,
+                r_earth_body: &r_earth_body,
+                air_velocity_body_mps: &air,
+                rates_body_radps: &s.rates_body_radps,
+                actuators: &Actuators {
+                    throttles: *throttles,
+                    rotor_speeds_radps: self
+                        .motors
+                        .map(|m| m.effective_radps(&self.speeds_radps, throttles)),
+                },
+            }),
+        );
+        (wrench, r_earth_body)
+    }
+
+    /// Before the world's step from `t_s` by `dt_s`: the force list's force and torque with
+    /// `throttles` held, applied to the body, and the rotor speeds advanced over the step.
+    pub(crate) fn apply(
+        &mut self,
+        world: &mut PhysicsWorld,
+        t_s: f64,
+        throttles: &Throttles,
+        dt_s: f64,
+    ) {
+        let (wrench, r_earth_body) = self.wrench_at(world, t_s, throttles);
+        let rb = &mut world.bodies[self.body];
+        rb.reset_forces(false);
+        rb.reset_torques(false);
+        // The rotor speeds advance exactly over the step (a first-order lag under a held
+        // command); the forces above used those at its start, as for the body's motion.
+        if let Some(m) = &self.motors {
+            self.speeds_radps = m.step_exact(&self.speeds_radps, throttles, dt_s);
+        }
+        let force_earth_n = r_earth_body * wrench.force_body_n;
+        self.applied_force_earth_n = Some(force_earth_n);
+        rb.add_force(vec_to_rapier(&force_earth_n), false);
+        rb.add_torque(
+            vec_to_rapier(&(r_earth_body * wrench.torque_body_nm)),
+            false,
+        );
+    }
+
+    /// After the world's step: reads the new state.
+    pub(crate) fn read_back(&mut self, world: &PhysicsWorld) {
+        let mut next = self.read_state(world);
+        next.attitude.yaw_rad = self.yaw.unwrap(next.attitude.yaw_rad);
+        self.reported = next;
+    }
+
+    /// What an accelerometer at the centre of mass reads (see
+    /// [`Model::specific_force_body_mps2`]), with the ground's normal force `normal_n`.
+    fn specific_force_body_mps2(
+        &self,
+        world: &PhysicsWorld,
+        t_s: f64,
+        throttles: &Throttles,
+        normal_n: f64,
+    ) -> Vector3<f64> {
+        let normal_earth_n = Vector3::new(0.0, 0.0, normal_n);
+        let q_earth_body = rot_from_rapier(world.bodies[self.body].rotation());
+        let force_earth_n = match self.applied_force_earth_n {
+            Some(f) => f,
+            None => {
+                let (wrench, r_earth_body) = self.wrench_at(world, t_s, throttles);
+                r_earth_body * wrench.force_body_n
+            }
+        };
+        q_earth_body.inverse() * (force_earth_n + normal_earth_n) / self.airframe.mass_kg
+    }
+
+    /// Rotor speeds now, rad/s (see [`Model::rotor_speeds_radps`]).
+    fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
+        match &self.motors {
+            Some(m) => Some(m.effective_radps(&self.speeds_radps, throttles)),
+            None => self.airframe.steady_speeds_radps(throttles),
+        }
+    }
 }
 
 impl RapierModel {
@@ -104,111 +338,29 @@ impl RapierModel {
         options: RapierOptions,
         forces: Forces,
     ) -> Self {
-        let mut world = PhysicsWorld::new();
-        world.gravity = vec_to_rapier(&Vector3::new(0.0, 0.0, -airframe.gravity_mps2));
-        world.integration_parameters.num_solver_iterations = options.substeps.max(1);
-        if options.ground.is_some() {
-            // Speculative contacts 2 mm ahead instead of rapier's 20 mm, and no stabilisation
-            // pass: at touch-down speeds of metres per second the wide margin applies contact
-            // impulses early and unevenly across the feet. Measured on the 0.5 m drop with
-            // restitution 0: 0.10 m/s spurious rebound and 0.9 rad/s spin with rapier's
-            // defaults, 0.013 m/s and 0.19 rad/s with these.
-            world.integration_parameters.normalized_prediction_distance = 0.002;
-            world
-                .integration_parameters
-                .num_internal_stabilization_iterations = 0;
-        }
-        let q_earth_body = initial.attitude.q_earth_body();
-        let com_earth = initial.position_earth_m;
-        let origin_earth = com_earth - q_earth_body * airframe.com_base_m;
-        let inertia = airframe.inertia_body_kgm2;
-        let com = vec_to_rapier(&airframe.com_base_m);
-        let off_diagonal = inertia - nalgebra::Matrix3::from_diagonal(&inertia.diagonal());
-        let mass_props = if off_diagonal.iter().all(|v| *v == 0.0) {
-            // Already principal: no eigen-decomposition, no rounding.
-            MassProperties::new(com, airframe.mass_kg, vec_to_rapier(&inertia.diagonal()))
-        } else {
-            MassProperties::with_inertia_matrix(com, airframe.mass_kg, mat_to_rapier(&inertia))
-        };
-        let body = RigidBodyBuilder::dynamic()
-            .pose(rapier3d::math::Pose::from_parts(
-                vec_to_rapier(&origin_earth),
-                rot_to_rapier(&q_earth_body),
-            ))
-            .linvel(vec_to_rapier(&(q_earth_body * initial.velocity_body_mps)))
-            .angvel(vec_to_rapier(&(q_earth_body * initial.rates_body_radps)))
-            .additional_mass_properties(mass_props)
-            .gyroscopic_forces_enabled(options.gyroscopic)
-            .can_sleep(false)
-            .build();
-        let body = world.insert_body(body);
-        let friction = options.ground.map(|g| g.friction).unwrap_or(0.5);
-        let restitution = options.ground.map(|g| g.restitution).unwrap_or(0.0);
-        let geometry = CollisionGeometry::new(airframe);
-        if let Some(compound) = geometry.compound() {
-            let collider = ColliderBuilder::new(compound)
-                .density(0.0)
-                .friction(friction)
-                .restitution(restitution)
-                .build();
-            world.insert_collider(collider, Some(body));
-        }
-        // The ground: the top face of a fixed slab at z = 0, 2 km across.
-        let ground = options.ground.map(|g| {
-            let slab = ColliderBuilder::cuboid(1000.0, 1000.0, 1.0)
-                .translation(vec_to_rapier(&Vector3::new(0.0, 0.0, -1.0)))
-                .friction(g.friction)
-                .restitution(g.restitution)
-                .build();
-            world.insert_collider(slab, None)
-        });
-        // rapier folds the additional mass properties in lazily; do it now so the body is
-        // complete before the first step.
-        let PhysicsWorld {
-            bodies, colliders, ..
-        } = &mut world;
-        bodies[body].recompute_mass_properties_from_colliders(colliders);
+        let mut world = new_world(&options, airframe.gravity_mps2);
+        let vehicle = RapierBody::insert(&mut world, airframe, initial, &options, forces);
+        let ground = insert_ground(&mut world, &options);
         let mut model = Self {
-            airframe: airframe.clone(),
             options,
-            forces,
             world,
-            body,
-            geometry,
+            vehicle,
             ground,
             contact: None,
-            reported: *initial,
-            yaw: YawUnwrap::new(initial.attitude.yaw_rad),
-            motors: MotorLag::new(airframe),
-            speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
-            applied_force_earth_n: None,
         };
-        model.reported = model.read_state();
-        model.reported.attitude.yaw_rad = model.yaw.unwrap(model.reported.attitude.yaw_rad);
-        model.contact = model.read_contact(&model.reported, 0.0);
+        model.vehicle.complete(&mut model.world);
+        model.contact = model.read_contact(&model.vehicle.reported, 0.0);
         model
-    }
-
-    fn read_state(&self) -> State {
-        let rb = &self.world.bodies[self.body];
-        let q_earth_body = rot_from_rapier(rb.rotation());
-        let q_body_earth = q_earth_body.inverse();
-        State {
-            position_earth_m: vec_from_rapier(rb.center_of_mass()),
-            attitude: EulerZyx::from_q_earth_body(&q_earth_body),
-            velocity_body_mps: q_body_earth * vec_from_rapier(rb.linvel()),
-            rates_body_radps: q_body_earth * vec_from_rapier(rb.angvel()),
-        }
     }
 
     /// Mass the rapier body ended up with, kg.
     pub fn body_mass_kg(&self) -> f64 {
-        self.world.bodies[self.body].mass()
+        self.world.bodies[self.vehicle.body].mass()
     }
 
     /// Inertia tensor of the rapier body about its centre of mass, in body axes, kg·m².
     pub fn body_inertia_kgm2(&self) -> nalgebra::Matrix3<f64> {
-        let rb = &self.world.bodies[self.body];
+        let rb = &self.world.bodies[self.vehicle.body];
         let mp = rb.mass_properties().local_mprops;
         let frame = rot_from_rapier(&mp.principal_inertia_local_frame);
         let d = vec_from_rapier(mp.principal_inertia());
@@ -218,7 +370,7 @@ impl RapierModel {
 
     /// Centre of mass of the rapier body in the base-link frame, m.
     pub fn body_local_com_m(&self) -> Vector3<f64> {
-        vec_from_rapier(self.world.bodies[self.body].local_center_of_mass())
+        vec_from_rapier(self.world.bodies[self.vehicle.body].local_center_of_mass())
     }
 
     /// How many colliders the world holds: one compound collider for the airframe's URDF
@@ -240,6 +392,7 @@ impl RapierModel {
         // Higher than the geometry reaches, the lowest point is above 1 µm: no contact, no
         // penetration, the same as computing it.
         let lowest = self
+            .vehicle
             .geometry
             .lowest_point_near_ground_m(state)
             .unwrap_or(f64::INFINITY);
@@ -253,71 +406,36 @@ impl RapierModel {
     }
 }
 
-impl RapierModel {
-    /// The force list's wrench on the body as it is now, with `throttles` from now on, and
-    /// the rotation body → earth it was taken at.
-    fn wrench_at(&self, t_s: f64, throttles: &Throttles) -> (BodyWrench, Matrix3<f64>) {
-        let s = &self.reported;
-        let q_earth_body = rot_from_rapier(self.world.bodies[self.body].rotation());
-        let r_earth_body = *q_earth_body.to_rotation_matrix().matrix();
-        // The wind sampled at the step's start and held over it, as in `full`.
-        let wind = self.forces.wind_earth_mps(t_s);
-        let air = air_velocity_body_mps(&s.velocity_body_mps, &r_earth_body, &wind);
-        let wrench = self.forces.wrench(&ForceContext {
-            t_s,
-            position_earth_m: &s.position_earth_m,
-            r_earth_body: &r_earth_body,
-            air_velocity_body_mps: &air,
-            rates_body_radps: &s.rates_body_radps,
-            actuators: &Actuators {
-                throttles: *throttles,
-                rotor_speeds_radps: self
-                    .motors
-                    .map(|m| m.effective_radps(&self.speeds_radps, throttles)),
-            },
-        });
-        (wrench, r_earth_body)
-    }
-}
-
 impl Model for RapierModel {
     fn kind(&self) -> ModelKind {
         ModelKind::Rapier
     }
 
     fn state(&self) -> State {
-        self.reported
+        self.vehicle.reported
     }
 
     fn step(&mut self, t_s: f64, throttles: &Throttles, dt_s: f64) {
-        let (wrench, r_earth_body) = self.wrench_at(t_s, throttles);
-        let rb = &mut self.world.bodies[self.body];
-        rb.reset_forces(false);
-        rb.reset_torques(false);
-        // The rotor speeds advance exactly over the step (a first-order lag under a held
-        // command); the forces above used those at its start, as for the body's motion.
-        if let Some(m) = &self.motors {
-            self.speeds_radps = m.step_exact(&self.speeds_radps, throttles, dt_s);
-        }
-        let force_earth_n = r_earth_body * wrench.force_body_n;
-        self.applied_force_earth_n = Some(force_earth_n);
-        rb.add_force(vec_to_rapier(&force_earth_n), false);
-        rb.add_torque(
-            vec_to_rapier(&(r_earth_body * wrench.torque_body_nm)),
-            false,
-        );
+        self.vehicle.apply(&mut self.world, t_s, throttles, dt_s);
         self.world.integration_parameters.dt = dt_s;
         self.world.step();
-        let mut next = self.read_state();
-        next.attitude.yaw_rad = self.yaw.unwrap(next.attitude.yaw_rad);
-        self.reported = next;
-        self.contact = self.read_contact(&next, dt_s);
+        self.vehicle.read_back(&self.world);
+        self.contact = self.read_contact(&self.vehicle.reported, dt_s);
     }
 
     fn reset(&mut self, state: &State) {
         // A new world: nothing of the old one (contact pairs, warm-start impulses) carries
         // over, so a reset run repeats a fresh one bit for bit.
-        *self = Self::with_forces(&self.airframe, state, self.options, self.forces.clone());
+        *self = Self::with_forces(
+            &self.vehicle.airframe,
+            state,
+            self.options,
+            self.vehicle.forces.clone(),
+        );
+    }
+
+    fn set_interaction(&mut self, wrench: Option<BodyWrench>) {
+        self.vehicle.set_interaction(wrench);
     }
 
     fn contact(&self) -> Option<Contact> {
@@ -325,29 +443,19 @@ impl Model for RapierModel {
     }
 
     fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
-        self.forces.wind_earth_mps(t_s)
+        self.vehicle.forces.wind_earth_mps(t_s)
     }
 
     fn specific_force_body_mps2(&self, t_s: f64, throttles: &Throttles) -> Vector3<f64> {
         // What rapier integrated over the last step: the force list's force held over it, plus
         // the ground's normal force along earth z (its friction left out); before the first
         // step, the force list's at `throttles`.
-        let normal_earth_n = Vector3::new(0.0, 0.0, self.contact.map_or(0.0, |c| c.normal_force_n));
-        let q_earth_body = rot_from_rapier(self.world.bodies[self.body].rotation());
-        let force_earth_n = match self.applied_force_earth_n {
-            Some(f) => f,
-            None => {
-                let (wrench, r_earth_body) = self.wrench_at(t_s, throttles);
-                r_earth_body * wrench.force_body_n
-            }
-        };
-        q_earth_body.inverse() * (force_earth_n + normal_earth_n) / self.airframe.mass_kg
+        let normal_n = self.contact.map_or(0.0, |c| c.normal_force_n);
+        self.vehicle
+            .specific_force_body_mps2(&self.world, t_s, throttles, normal_n)
     }
 
     fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
-        match &self.motors {
-            Some(m) => Some(m.effective_radps(&self.speeds_radps, throttles)),
-            None => self.airframe.steady_speeds_radps(throttles),
-        }
+        self.vehicle.rotor_speeds_radps(throttles)
     }
 }

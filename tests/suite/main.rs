@@ -23,3 +23,4 @@ mod sensors;
 mod sweep;
 mod tasks;
 mod torque_free;
+mod world;

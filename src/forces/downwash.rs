@@ -1,0 +1,110 @@
+//! gym-pybullet-drones' downwash: the push of a vehicle's wake on a vehicle below it.
+//!
+//! `BaseAviary._downwash` (`Physics.PYB_DW`), for vehicle j under vehicle i (Δz = z_i − z_j > 0,
+//! horizontal distance Δxy < 10 m): a force −α·exp(−½(Δxy/β)²) along j's body z at its centre
+//! of mass, with α = c1·(r_prop/(4 Δz))² and β = c2·Δz + c3, summed over every such i. c1..c3
+//! are the airframe's `dw_coeff_1..3` and r_prop its `prop_radius` (gym-pybullet-drones'
+//! `<properties>`). It is an empirical fit to the Crazyflie's wake ("Learning to Fly", Panerati
+//! et al. 2021), not a flow model: it has no wake transport delay, no dependence on the upper
+//! vehicle's thrust, and no torque. Where the vehicles have different airframes, the wake is
+//! the upper vehicle's, so its coefficients are the ones used.
+//!
+//! **The zero-width limit.** For the cf2x (c2 = 0.16, c3 = −0.11) β is 0 at
+//! Δz = −c3/c2 = 0.6875 m, where the formula is 0/0 on the axis. It is taken as its limit as
+//! β → 0: α directly below (Δxy = 0), 0 anywhere else. Below that height β is negative; only β²
+//! enters, so the wake is as wide as |β|.
+
+use crate::airframe::Airframe;
+
+/// Vehicles farther apart than this horizontally do not feel each other's wake, m
+/// (gym-pybullet-drones' cut-off).
+pub const DOWNWASH_RANGE_M: f64 = 10.0;
+
+/// One airframe's downwash coefficients.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Downwash {
+    /// `dw_coeff_1`, `dw_coeff_2` (1/m·m = 1), `dw_coeff_3` (m): c1 in N, c2 dimensionless,
+    /// c3 in m.
+    pub coefficients: [f64; 3],
+    /// `prop_radius`, m.
+    pub prop_radius_m: f64,
+}
+
+impl Downwash {
+    /// The coefficients of `airframe`, when it has gym-pybullet-drones' `<properties>`.
+    pub fn of(airframe: &Airframe) -> Option<Self> {
+        airframe.gym.as_ref().map(|g| Self {
+            coefficients: g.dw_coeff,
+            prop_radius_m: g.prop_radius_m,
+        })
+    }
+
+    /// The push of this airframe's wake on a vehicle `dz_m` below its centre of mass and
+    /// `dxy_m` beside it, N, along the lower vehicle's body −z (0 when the vehicle is not
+    /// below, or is beyond [`DOWNWASH_RANGE_M`]).
+    pub fn force_n(&self, dz_m: f64, dxy_m: f64) -> f64 {
+        if !(dz_m > 0.0 && dxy_m < DOWNWASH_RANGE_M) {
+            return 0.0;
+        }
+        let [c1, c2, c3] = self.coefficients;
+        let alpha = c1 * (self.prop_radius_m / (4.0 * dz_m)).powi(2);
+        let beta = c2 * dz_m + c3;
+        if beta == 0.0 {
+            // The limit of exp(−½(Δxy/β)²) as β → 0.
+            return if dxy_m == 0.0 { alpha } else { 0.0 };
+        }
+        alpha * (-0.5 * (dxy_m / beta).powi(2)).exp()
+    }
+
+    /// The height difference at which the wake has zero width (β = 0), m: −c3/c2, when it
+    /// is positive.
+    pub fn zero_width_dz_m(&self) -> Option<f64> {
+        let [_, c2, c3] = self.coefficients;
+        let dz = -c3 / c2;
+        (dz.is_finite() && dz > 0.0).then_some(dz)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// cf2x.urdf's values.
+    const CF2X: Downwash = Downwash {
+        coefficients: [2267.18, 0.16, -0.11],
+        prop_radius_m: 2.31348e-2,
+    };
+
+    #[test]
+    fn the_push_is_gym_pybullet_drones_formula_and_its_zero_width_limit() {
+        // BaseAviary._downwash at Δz = 0.5 m, Δxy = 0.01 m, worked by hand:
+        // α = 2267.18 (0.0231348 / 2)² = 0.303359 N, β = 0.16·0.5 − 0.11 = −0.03 m,
+        // exp(−½ (0.01/0.03)²) = 0.945959: 0.286966 N.
+        let f = CF2X.force_n(0.5, 0.01);
+        let alpha = 2267.18 * (0.0231348f64 / 2.0).powi(2);
+        assert!((alpha - 0.303359).abs() < 1e-6, "{alpha}");
+        assert!(
+            (f - alpha * (-0.5f64 * (1.0 / 9.0)).exp()).abs() < 1e-15,
+            "{f}"
+        );
+        assert!((f - 0.286966).abs() < 1e-6, "{f}");
+        // Not below, or beyond 10 m: nothing.
+        assert_eq!(CF2X.force_n(0.0, 0.0), 0.0);
+        assert_eq!(CF2X.force_n(-0.5, 0.0), 0.0);
+        assert_eq!(CF2X.force_n(0.5, 10.0), 0.0);
+        // β = 0 at Δz = 0.11 / 0.16 = 0.6875 m: α on the axis, 0 beside it, and the
+        // formula's values approach both from either side.
+        let dz0 = CF2X.zero_width_dz_m().expect("cf2x has one");
+        assert!((dz0 - 0.6875).abs() < 1e-15, "{dz0}");
+        let alpha0 = 2267.18 * (0.0231348f64 / (4.0 * dz0)).powi(2);
+        assert_eq!(CF2X.force_n(dz0, 0.0), alpha0);
+        assert_eq!(CF2X.force_n(dz0, 1e-3), 0.0);
+        for side in [-1e-9, 1e-9] {
+            // Within 1e-9 m of the limit height the wake is 1.6e-10 m wide: 1e-6 m beside
+            // the axis it is gone, on the axis it is α to 1e-8 relative.
+            let on_axis = CF2X.force_n(dz0 + side, 0.0);
+            assert!((on_axis / alpha0 - 1.0).abs() < 1e-8, "{on_axis}");
+            assert!(CF2X.force_n(dz0 + side, 1e-6) < 1e-300);
+        }
+    }
+}

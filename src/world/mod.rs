@@ -1,0 +1,271 @@
+//! Many vehicles in one world, stepped together: on `rapier` one physics world with a body
+//! each, on `full` each vehicle's own equations, coupled through the downwash.
+//!
+//! Each vehicle has its own airframe (mixed airframes are allowed), initial state, throttles
+//! and motor state. The other vehicles' push on a vehicle ([`Downwash`], gym-pybullet-drones'
+//! model, when [`WorldOptions::downwash`] is set) is computed from the positions at the start
+//! of each step and held over it, like the wind, and enters the force list of `rapier` and of
+//! `full` alike ([`crate::forces::Forces::set_interaction`]), so the two cross-validate it.
+//! A vehicle far from the others flies as it would alone: bit for bit on `full`, to rounding
+//! on `rapier` (its body shares the world's solver).
+
+use crate::airframe::{Airframe, Throttles};
+use crate::forces::{BodyWrench, Downwash, ForceOptions, Forces, DOWNWASH_RANGE_M};
+use crate::frames::State;
+use crate::models::{
+    build, insert_ground, new_world, Model, ModelKind, ModelOptions, RapierBody, RapierOptions,
+};
+use nalgebra::Vector3;
+use rapier3d::prelude::PhysicsWorld;
+
+/// The most vehicles one world holds.
+pub const MAX_VEHICLES: usize = 10_000;
+
+/// One vehicle of a world as it starts.
+#[derive(Debug, Clone)]
+pub struct VehicleSpec {
+    /// Its name (unique in the world).
+    pub name: String,
+    /// Its airframe.
+    pub airframe: Airframe,
+    /// Its state at t = 0.
+    pub initial: State,
+}
+
+/// How a world is built.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WorldOptions {
+    /// The rapier world: substeps, gyroscopic term, ground plane (`rapier` only; default
+    /// [`RapierOptions::default`], open air).
+    pub rapier: RapierOptions,
+    /// The optional forces of every vehicle's list (default none).
+    pub forces: ForceOptions,
+    /// gym-pybullet-drones' downwash between the vehicles (default off).
+    pub downwash: bool,
+}
+
+/// Why a world cannot be built or stepped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum WorldError {
+    /// No vehicle.
+    #[error("a world needs at least one vehicle")]
+    Empty,
+    /// More than [`MAX_VEHICLES`].
+    #[error("{0} vehicles: a world holds at most {MAX_VEHICLES}")]
+    TooMany(usize),
+    /// Two vehicles with one name.
+    #[error("two vehicles are named '{0}'")]
+    DuplicateName(String),
+    /// A model without the vehicles' interactions.
+    #[error(
+        "a world of vehicles runs on rapier or full, not {0} (which flies each vehicle alone)"
+    )]
+    Model(ModelKind),
+    /// The downwash asked for a vehicle whose airframe has no coefficients.
+    #[error("vehicle '{vehicle}': the downwash needs gym-pybullet-drones' dw_coeff_1..3 and prop_radius in its airframe's <properties>, which {airframe} has not")]
+    NoDownwash { vehicle: String, airframe: String },
+    /// Throttles for another number of vehicles.
+    #[error("{given} throttle sets for {vehicles} vehicles")]
+    Throttles { given: usize, vehicles: usize },
+}
+
+enum Engine {
+    /// One rapier world, a body each.
+    Rapier {
+        world: Box<PhysicsWorld>,
+        bodies: Vec<RapierBody>,
+    },
+    /// Each vehicle's own `full` model.
+    Full { models: Vec<Box<dyn Model>> },
+}
+
+/// N vehicles stepped together.
+pub struct World {
+    kind: ModelKind,
+    names: Vec<String>,
+    /// Each vehicle's downwash coefficients, when the downwash is on.
+    downwash: Option<Vec<Downwash>>,
+    engine: Engine,
+}
+
+impl World {
+    /// A world of `vehicles` on `kind` (`rapier` or `full`).
+    pub fn new(
+        kind: ModelKind,
+        vehicles: &[VehicleSpec],
+        options: &WorldOptions,
+    ) -> Result<Self, WorldError> {
+        if vehicles.is_empty() {
+            return Err(WorldError::Empty);
+        }
+        if vehicles.len() > MAX_VEHICLES {
+            return Err(WorldError::TooMany(vehicles.len()));
+        }
+        let mut names: Vec<&str> = vehicles.iter().map(|v| v.name.as_str()).collect();
+        names.sort_unstable();
+        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+            return Err(WorldError::DuplicateName(w[0].to_string()));
+        }
+        let downwash = if options.downwash {
+            Some(
+                vehicles
+                    .iter()
+                    .map(|v| {
+                        Downwash::of(&v.airframe).ok_or_else(|| WorldError::NoDownwash {
+                            vehicle: v.name.clone(),
+                            airframe: v.airframe.name.clone(),
+                        })
+                    })
+                    .collect::<Result<Vec<_>, _>>()?,
+            )
+        } else {
+            None
+        };
+        let engine = match kind {
+            ModelKind::Rapier => {
+                let mut world = Box::new(new_world(
+                    &options.rapier,
+                    vehicles[0].airframe.gravity_mps2,
+                ));
+                let mut bodies: Vec<RapierBody> = vehicles
+                    .iter()
+                    .map(|v| {
+                        RapierBody::insert(
+                            &mut world,
+                            &v.airframe,
+                            &v.initial,
+                            &options.rapier,
+                            Forces::new(&v.airframe, options.forces),
+                        )
+                    })
+                    .collect();
+                insert_ground(&mut world, &options.rapier);
+                for b in &mut bodies {
+                    b.complete(&mut world);
+                }
+                Engine::Rapier { world, bodies }
+            }
+            ModelKind::Full => Engine::Full {
+                models: vehicles
+                    .iter()
+                    .map(|v| {
+                        build(
+                            ModelKind::Full,
+                            &v.airframe,
+                            &v.initial,
+                            &ModelOptions {
+                                rapier: options.rapier,
+                                forces: options.forces,
+                                wind: None,
+                            },
+                        )
+                    })
+                    .collect(),
+            },
+            other => return Err(WorldError::Model(other)),
+        };
+        Ok(Self {
+            kind,
+            names: vehicles.iter().map(|v| v.name.clone()).collect(),
+            downwash,
+            engine,
+        })
+    }
+
+    /// Which model the world runs on.
+    pub fn kind(&self) -> ModelKind {
+        self.kind
+    }
+
+    /// How many vehicles.
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Whether it has no vehicle (never: a world is built with at least one).
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+
+    /// The vehicles' names, in order.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// Vehicle `i`'s state now.
+    pub fn state(&self, i: usize) -> Option<State> {
+        match &self.engine {
+            Engine::Rapier { bodies, .. } => bodies.get(i).map(|b| b.state()),
+            Engine::Full { models } => models.get(i).map(|m| m.state()),
+        }
+    }
+
+    /// Every vehicle's state now, in order.
+    pub fn states(&self) -> Vec<State> {
+        (0..self.len()).filter_map(|i| self.state(i)).collect()
+    }
+
+    /// The push of the other vehicles on each vehicle at the states now, body axes (`None`
+    /// where there is none): the downwash of every vehicle above within
+    /// [`DOWNWASH_RANGE_M`], along the vehicle's body −z at its centre of mass.
+    pub fn interactions(&self) -> Vec<Option<BodyWrench>> {
+        let states = self.states();
+        let Some(coefficients) = &self.downwash else {
+            return vec![None; states.len()];
+        };
+        let positions: Vec<Vector3<f64>> = states.iter().map(|s| s.position_earth_m).collect();
+        positions
+            .iter()
+            .enumerate()
+            .map(|(j, pj)| {
+                // In vehicle order, so that the sum is the same whatever the world's layout.
+                let mut push_n = 0.0;
+                let mut any = false;
+                for (i, pi) in positions.iter().enumerate() {
+                    let dz = pi.z - pj.z;
+                    let dxy = (pi.x - pj.x).hypot(pi.y - pj.y);
+                    if i != j && dz > 0.0 && dxy < DOWNWASH_RANGE_M {
+                        push_n += coefficients[i].force_n(dz, dxy);
+                        any = true;
+                    }
+                }
+                any.then(|| BodyWrench {
+                    force_body_n: Vector3::new(0.0, 0.0, -push_n),
+                    torque_body_nm: Vector3::zeros(),
+                })
+            })
+            .collect()
+    }
+
+    /// Advances every vehicle from `t_s` by `dt_s`, vehicle `i` with `throttles[i]` held, and
+    /// the other vehicles' push taken at the states now and held over the step.
+    pub fn step(&mut self, t_s: f64, throttles: &[Throttles], dt_s: f64) -> Result<(), WorldError> {
+        if throttles.len() != self.len() {
+            return Err(WorldError::Throttles {
+                given: throttles.len(),
+                vehicles: self.len(),
+            });
+        }
+        let pushes = self.interactions();
+        match &mut self.engine {
+            Engine::Rapier { world, bodies } => {
+                for ((b, u), push) in bodies.iter_mut().zip(throttles).zip(pushes) {
+                    b.set_interaction(push);
+                    b.apply(world, t_s, u, dt_s);
+                }
+                world.integration_parameters.dt = dt_s;
+                world.step();
+                for b in bodies.iter_mut() {
+                    b.read_back(world);
+                }
+            }
+            Engine::Full { models } => {
+                for ((m, u), push) in models.iter_mut().zip(throttles).zip(pushes) {
+                    m.set_interaction(push);
+                    m.step(t_s, u, dt_s);
+                }
+            }
+        }
+        Ok(())
+    }
+}
