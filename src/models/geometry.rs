@@ -10,7 +10,7 @@ use rapier3d::prelude::SharedShape;
 
 /// A collision primitive as a parry shape, with its pose in the base-link frame (URDF
 /// cylinders run along z, parry's along y: the pose turns y onto z).
-fn collision_shape(c: &CollisionShape) -> (SharedShape, Isometry3<f64>) {
+pub(crate) fn collision_shape(c: &CollisionShape) -> (SharedShape, Isometry3<f64>) {
     let turn = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
     match c.shape {
         Shape::Box { size_m } => (
@@ -85,6 +85,11 @@ impl CollisionGeometry {
         self.lowest_point_m(state)
     }
 
+    /// The primitives, each with its pose in the base-link frame.
+    pub(crate) fn parts(&self) -> &[(SharedShape, Isometry3<f64>)] {
+        &self.parts
+    }
+
     /// All primitives as one compound shape in the base-link frame (`None` without any).
     pub(crate) fn compound(&self) -> Option<SharedShape> {
         (!self.parts.is_empty()).then(|| {
@@ -97,15 +102,55 @@ impl CollisionGeometry {
         })
     }
 
+    /// The base link's pose, earth frame, with the centre of mass as `state` says.
+    fn base_pose(&self, state: &State) -> Isometry3<f64> {
+        let q = state.attitude.q_earth_body();
+        Isometry3::from_parts(
+            Translation3::from(state.position_earth_m - q * self.com_base_m),
+            q,
+        )
+    }
+
+    /// Whether some primitive of the geometry in `state` overlaps `shape` placed at
+    /// `pose_earth` (false without collision geometry).
+    pub(crate) fn overlaps_shape(
+        &self,
+        state: &State,
+        shape: &SharedShape,
+        pose_earth: &Isometry3<f64>,
+    ) -> bool {
+        let base = self.base_pose(state);
+        let other = pose_to_rapier(pose_earth);
+        self.parts.iter().any(|(part, pose)| {
+            rapier3d::parry::query::intersection_test(
+                &pose_to_rapier(&(base * pose)),
+                part.as_ref(),
+                &other,
+                shape.as_ref(),
+            )
+            .is_ok_and(|i| i.intersecting)
+        })
+    }
+
+    /// Whether the geometry in `state` overlaps `other`'s in `other_state`.
+    pub(crate) fn overlaps(
+        &self,
+        state: &State,
+        other: &CollisionGeometry,
+        other_state: &State,
+    ) -> bool {
+        let base = other.base_pose(other_state);
+        other
+            .parts
+            .iter()
+            .any(|(part, pose)| self.overlaps_shape(state, part, &(base * pose)))
+    }
+
     /// Elevation of the lowest point of the geometry in `state`, m (`None` without collision
     /// geometry). Taken per primitive: a compound's own bounding box is loose once tilted. A
     /// model without a ground is valid while this is > 0.
     pub fn lowest_point_m(&self, state: &State) -> Option<f64> {
-        let q = state.attitude.q_earth_body();
-        let base = Isometry3::from_parts(
-            Translation3::from(state.position_earth_m - q * self.com_base_m),
-            q,
-        );
+        let base = self.base_pose(state);
         self.parts
             .iter()
             .map(|(shape, pose)| shape.compute_aabb(&pose_to_rapier(&(base * pose))).mins.z)

@@ -19,7 +19,9 @@ mod rapier;
 pub use analytic::Analytic;
 pub(crate) use analytic::{Integrated, StepInput};
 pub use full::{BodyAccelerations, FullModel, FullVector};
+pub(crate) use geometry::collision_shape;
 pub use geometry::CollisionGeometry;
+pub(crate) use glam::{pose_to_rapier, vec_from_rapier};
 pub use linear::{
     linearize, linearize_with_motors, LinearModel, MatrixA, MatrixA16, MatrixB, MatrixB16,
 };

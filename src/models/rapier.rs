@@ -9,7 +9,9 @@
 //! `dt`.
 
 use super::geometry::CollisionGeometry;
-use super::glam::{mat_to_rapier, rot_from_rapier, rot_to_rapier, vec_from_rapier, vec_to_rapier};
+use super::glam::{
+    mat_to_rapier, pose_to_rapier, rot_from_rapier, rot_to_rapier, vec_from_rapier, vec_to_rapier,
+};
 use super::motors::{hover_speeds_radps, MotorLag};
 use super::{Contact, Model, ModelKind};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
@@ -18,9 +20,10 @@ use crate::forces::{
 };
 use crate::frames::{EulerZyx, State, YawUnwrap};
 use nalgebra::{Matrix3, Vector3};
+use rapier3d::math::Pose;
 use rapier3d::prelude::{
     ColliderBuilder, ColliderHandle, MassProperties, PhysicsWorld, RigidBodyBuilder,
-    RigidBodyHandle,
+    RigidBodyHandle, SharedShape,
 };
 
 /// Settings of the rapier world.
@@ -84,6 +87,9 @@ pub(crate) struct RapierBody {
     airframe: Airframe,
     forces: Forces,
     body: RigidBodyHandle,
+    /// Its colliders: one compound, or one per primitive (none for an airframe without
+    /// collision shapes).
+    colliders: Vec<ColliderHandle>,
     geometry: CollisionGeometry,
     reported: State,
     yaw: YawUnwrap,
@@ -133,14 +139,18 @@ pub(crate) fn insert_ground(
 impl RapierBody {
     /// One dynamic body for `airframe` in `world`, centre of mass at `initial`'s position,
     /// under `forces` (plus gravity and contact). `world`'s gravity is scaled to the
-    /// airframe's when they differ. Call [`RapierBody::complete`] once every collider of the
-    /// world is in.
+    /// airframe's when they differ. With `ccd`, rapier's continuous collision detection sweeps
+    /// the body against every other body too (not only fixed ones), and the body gets one
+    /// collider per primitive instead of one compound: rapier's sweep skips compound
+    /// colliders (measured: a compound disc at 10 m/s passes a 1 cm wall at 50 Hz, a lone
+    /// one does not). Call [`RapierBody::complete`] once every collider of the world is in.
     pub(crate) fn insert(
         world: &mut PhysicsWorld,
         airframe: &Airframe,
         initial: &State,
         options: &RapierOptions,
         forces: Forces,
+        ccd: bool,
     ) -> Self {
         let q_earth_body = initial.attitude.q_earth_body();
         let com_earth = initial.position_earth_m;
@@ -164,6 +174,9 @@ impl RapierBody {
             .additional_mass_properties(mass_props)
             .gyroscopic_forces_enabled(options.gyroscopic)
             .can_sleep(false);
+        if ccd {
+            builder = builder.ccd_enabled(true);
+        }
         let world_g = -world.gravity.z;
         if world_g != airframe.gravity_mps2 && world_g != 0.0 {
             builder = builder.gravity_scale(airframe.gravity_mps2 / world_g);
@@ -172,18 +185,36 @@ impl RapierBody {
         let friction = options.ground.map(|g| g.friction).unwrap_or(0.5);
         let restitution = options.ground.map(|g| g.restitution).unwrap_or(0.0);
         let geometry = CollisionGeometry::new(airframe);
-        if let Some(compound) = geometry.compound() {
-            let collider = ColliderBuilder::new(compound)
-                .density(0.0)
-                .friction(friction)
-                .restitution(restitution)
-                .build();
-            world.insert_collider(collider, Some(body));
-        }
+        let shapes: Vec<(SharedShape, Pose)> = if ccd {
+            geometry
+                .parts()
+                .iter()
+                .map(|(shape, pose)| (shape.clone(), pose_to_rapier(pose)))
+                .collect()
+        } else {
+            geometry
+                .compound()
+                .map(|c| (c, Pose::IDENTITY))
+                .into_iter()
+                .collect()
+        };
+        let colliders = shapes
+            .into_iter()
+            .map(|(shape, pose)| {
+                let collider = ColliderBuilder::new(shape)
+                    .position(pose)
+                    .density(0.0)
+                    .friction(friction)
+                    .restitution(restitution)
+                    .build();
+                world.insert_collider(collider, Some(body))
+            })
+            .collect();
         Self {
             airframe: airframe.clone(),
             forces,
             body,
+            colliders,
             geometry,
             reported: *initial,
             yaw: YawUnwrap::new(initial.attitude.yaw_rad),
@@ -219,6 +250,11 @@ impl RapierBody {
     /// The state as last read.
     pub(crate) fn state(&self) -> State {
         self.reported
+    }
+
+    /// Its colliders (none if its airframe has no collision shapes).
+    pub(crate) fn colliders(&self) -> &[ColliderHandle] {
+        &self.colliders
     }
 
     /// Sets the other vehicles' push held over the next steps.
@@ -339,7 +375,7 @@ impl RapierModel {
         forces: Forces,
     ) -> Self {
         let mut world = new_world(&options, airframe.gravity_mps2);
-        let vehicle = RapierBody::insert(&mut world, airframe, initial, &options, forces);
+        let vehicle = RapierBody::insert(&mut world, airframe, initial, &options, forces, false);
         let ground = insert_ground(&mut world, &options);
         let mut model = Self {
             options,

@@ -9,14 +9,22 @@
 //! A vehicle far from the others flies as it would alone: bit for bit on `full`, to rounding
 //! on `rapier` (its body shares the world's solver).
 
-use crate::airframe::{Airframe, Throttles};
+mod contacts;
+mod obstacle;
+
+pub use contacts::ContactEvent;
+pub use obstacle::Obstacle;
+
+use crate::airframe::{Airframe, Shape, Throttles};
 use crate::forces::{BodyWrench, Downwash, ForceOptions, Forces, DOWNWASH_RANGE_M};
 use crate::frames::State;
 use crate::models::{
-    build, insert_ground, new_world, Model, ModelKind, ModelOptions, RapierBody, RapierOptions,
+    build, collision_shape, insert_ground, new_world, pose_to_rapier, CollisionGeometry, Model,
+    ModelKind, ModelOptions, RapierBody, RapierOptions,
 };
+use contacts::{ContactTracker, Part};
 use nalgebra::Vector3;
-use rapier3d::prelude::PhysicsWorld;
+use rapier3d::prelude::{ColliderBuilder, PhysicsWorld};
 
 /// The most vehicles one world holds.
 pub const MAX_VEHICLES: usize = 10_000;
@@ -33,7 +41,7 @@ pub struct VehicleSpec {
 }
 
 /// How a world is built.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WorldOptions {
     /// The rapier world: substeps, gyroscopic term, ground plane (`rapier` only; default
     /// [`RapierOptions::default`], open air).
@@ -42,6 +50,21 @@ pub struct WorldOptions {
     pub forces: ForceOptions,
     /// gym-pybullet-drones' downwash between the vehicles (default off).
     pub downwash: bool,
+    /// rapier's continuous collision detection on every vehicle, so that a vehicle crossing
+    /// more than its own thickness (or an obstacle's) in one step does not pass through it
+    /// (`rapier` only; default on).
+    pub ccd: bool,
+}
+
+impl Default for WorldOptions {
+    fn default() -> Self {
+        Self {
+            rapier: RapierOptions::default(),
+            forces: ForceOptions::default(),
+            downwash: false,
+            ccd: true,
+        }
+    }
 }
 
 /// Why a world cannot be built or stepped.
@@ -53,9 +76,15 @@ pub enum WorldError {
     /// More than [`MAX_VEHICLES`].
     #[error("{0} vehicles: a world holds at most {MAX_VEHICLES}")]
     TooMany(usize),
-    /// Two vehicles with one name.
-    #[error("two vehicles are named '{0}'")]
+    /// Two vehicles or obstacles with one name, or one named `ground`.
+    #[error("two vehicles or obstacles are named '{0}' (and 'ground' is the ground's)")]
     DuplicateName(String),
+    /// An obstacle that cannot be.
+    #[error("obstacle '{name}': {why}")]
+    Obstacle { name: String, why: String },
+    /// Two vehicles, or a vehicle and an obstacle, overlap at the start.
+    #[error("vehicle '{vehicle}' starts inside {other}")]
+    Overlap { vehicle: String, other: String },
     /// A model without the vehicles' interactions.
     #[error(
         "a world of vehicles runs on rapier or full, not {0} (which flies each vehicle alone)"
@@ -74,25 +103,86 @@ enum Engine {
     Rapier {
         world: Box<PhysicsWorld>,
         bodies: Vec<RapierBody>,
+        contacts: ContactTracker,
     },
     /// Each vehicle's own `full` model.
     Full { models: Vec<Box<dyn Model>> },
 }
 
-/// N vehicles stepped together.
+/// N vehicles stepped together, among static obstacles.
 pub struct World {
     kind: ModelKind,
     names: Vec<String>,
+    obstacles: Vec<String>,
     /// Each vehicle's downwash coefficients, when the downwash is on.
     downwash: Option<Vec<Downwash>>,
     engine: Engine,
+    /// The contacts that started so far, in time order.
+    contacts: Vec<ContactEvent>,
+}
+
+/// The bounding radius of a primitive about its frame's origin, m.
+fn bounding_radius_m(shape: &Shape) -> f64 {
+    match shape {
+        Shape::Box { size_m } => size_m.norm() / 2.0,
+        Shape::Sphere { radius_m } => *radius_m,
+        Shape::Cylinder { radius_m, length_m } => radius_m.hypot(length_m / 2.0),
+        Shape::Capsule { radius_m, length_m } => radius_m + length_m / 2.0,
+    }
+}
+
+/// Refuses vehicles that start overlapping one another or an obstacle. The vehicles are swept
+/// along x by their reach, so only near pairs are tested exactly.
+fn check_overlaps(vehicles: &[VehicleSpec], obstacles: &[Obstacle]) -> Result<(), WorldError> {
+    let geometry: Vec<CollisionGeometry> = vehicles
+        .iter()
+        .map(|v| CollisionGeometry::new(&v.airframe))
+        .collect();
+    let mut order: Vec<usize> = (0..vehicles.len()).collect();
+    let lo = |i: usize| vehicles[i].initial.position_earth_m.x - geometry[i].reach_m();
+    order.sort_by(|a, b| lo(*a).total_cmp(&lo(*b)).then(a.cmp(b)));
+    for (k, &i) in order.iter().enumerate() {
+        let (pi, ri) = (vehicles[i].initial.position_earth_m, geometry[i].reach_m());
+        for &j in &order[k + 1..] {
+            if lo(j) > pi.x + ri {
+                break;
+            }
+            let pj = vehicles[j].initial.position_earth_m;
+            if (pi - pj).norm() <= ri + geometry[j].reach_m()
+                && geometry[i].overlaps(&vehicles[i].initial, &geometry[j], &vehicles[j].initial)
+            {
+                let (a, b) = (i.min(j), i.max(j));
+                return Err(WorldError::Overlap {
+                    vehicle: vehicles[b].name.clone(),
+                    other: format!("vehicle '{}'", vehicles[a].name),
+                });
+            }
+        }
+    }
+    for o in obstacles {
+        let (shape, pose) = collision_shape(&o.primitive());
+        let reach = bounding_radius_m(&o.shape);
+        for (v, g) in vehicles.iter().zip(&geometry) {
+            if (v.initial.position_earth_m - o.position_m).norm() <= reach + g.reach_m()
+                && g.overlaps_shape(&v.initial, &shape, &pose)
+            {
+                return Err(WorldError::Overlap {
+                    vehicle: v.name.clone(),
+                    other: format!("obstacle '{}'", o.name),
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 impl World {
-    /// A world of `vehicles` on `kind` (`rapier` or `full`).
+    /// A world of `vehicles` among `obstacles` on `kind` (`rapier` or `full`; on `full`
+    /// the obstacles and the vehicles' contact with them and each other are not modelled).
     pub fn new(
         kind: ModelKind,
         vehicles: &[VehicleSpec],
+        obstacles: &[Obstacle],
         options: &WorldOptions,
     ) -> Result<Self, WorldError> {
         if vehicles.is_empty() {
@@ -101,11 +191,31 @@ impl World {
         if vehicles.len() > MAX_VEHICLES {
             return Err(WorldError::TooMany(vehicles.len()));
         }
-        let mut names: Vec<&str> = vehicles.iter().map(|v| v.name.as_str()).collect();
+        if obstacles.len() > MAX_VEHICLES {
+            return Err(WorldError::Obstacle {
+                name: obstacles[MAX_VEHICLES].name.clone(),
+                why: format!("a world holds at most {MAX_VEHICLES} obstacles"),
+            });
+        }
+        let mut names: Vec<&str> = vehicles
+            .iter()
+            .map(|v| v.name.as_str())
+            .chain(obstacles.iter().map(|o| o.name.as_str()))
+            .chain(["ground"])
+            .collect();
         names.sort_unstable();
         if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
             return Err(WorldError::DuplicateName(w[0].to_string()));
         }
+        for o in obstacles {
+            if let Some(why) = o.problem() {
+                return Err(WorldError::Obstacle {
+                    name: o.name.clone(),
+                    why,
+                });
+            }
+        }
+        check_overlaps(vehicles, obstacles)?;
         let downwash = if options.downwash {
             Some(
                 vehicles
@@ -127,23 +237,49 @@ impl World {
                     &options.rapier,
                     vehicles[0].airframe.gravity_mps2,
                 ));
-                let mut bodies: Vec<RapierBody> = vehicles
-                    .iter()
-                    .map(|v| {
-                        RapierBody::insert(
-                            &mut world,
-                            &v.airframe,
-                            &v.initial,
-                            &options.rapier,
-                            Forces::new(&v.airframe, options.forces),
-                        )
-                    })
-                    .collect();
-                insert_ground(&mut world, &options.rapier);
+                if !options.ccd {
+                    // rapier sweeps fast bodies against fixed colliders unless its continuous
+                    // pass is off altogether.
+                    world.integration_parameters.max_ccd_substeps = 0;
+                }
+                let mut tracker = ContactTracker::default();
+                let mut bodies: Vec<RapierBody> = Vec::new();
+                for (i, v) in vehicles.iter().enumerate() {
+                    let b = RapierBody::insert(
+                        &mut world,
+                        &v.airframe,
+                        &v.initial,
+                        &options.rapier,
+                        Forces::new(&v.airframe, options.forces),
+                        options.ccd,
+                    );
+                    for c in b.colliders() {
+                        tracker.add(*c, Part::Vehicle(i));
+                    }
+                    bodies.push(b);
+                }
+                // The obstacles have the ground's friction and restitution.
+                let ground = options.rapier.ground.unwrap_or_default();
+                for (k, o) in obstacles.iter().enumerate() {
+                    let (shape, pose) = collision_shape(&o.primitive());
+                    let collider = ColliderBuilder::new(shape)
+                        .position(pose_to_rapier(&pose))
+                        .friction(ground.friction)
+                        .restitution(ground.restitution)
+                        .build();
+                    tracker.add(world.insert_collider(collider, None), Part::Obstacle(k));
+                }
+                if let Some(g) = insert_ground(&mut world, &options.rapier) {
+                    tracker.add(g, Part::Ground);
+                }
                 for b in &mut bodies {
                     b.complete(&mut world);
                 }
-                Engine::Rapier { world, bodies }
+                Engine::Rapier {
+                    world,
+                    bodies,
+                    contacts: tracker,
+                }
             }
             ModelKind::Full => Engine::Full {
                 models: vehicles
@@ -167,8 +303,10 @@ impl World {
         Ok(Self {
             kind,
             names: vehicles.iter().map(|v| v.name.clone()).collect(),
+            obstacles: obstacles.iter().map(|o| o.name.clone()).collect(),
             downwash,
             engine,
+            contacts: Vec::new(),
         })
     }
 
@@ -195,9 +333,20 @@ impl World {
     /// Vehicle `i`'s state now.
     pub fn state(&self, i: usize) -> Option<State> {
         match &self.engine {
-            Engine::Rapier { bodies, .. } => bodies.get(i).map(|b| b.state()),
+            Engine::Rapier { bodies, .. } => bodies.get(i).map(RapierBody::state),
             Engine::Full { models } => models.get(i).map(|m| m.state()),
         }
+    }
+
+    /// Whether contact with the obstacles, the ground and the other vehicles is modelled:
+    /// on `rapier`, not on `full`.
+    pub fn models_contact(&self) -> bool {
+        matches!(self.engine, Engine::Rapier { .. })
+    }
+
+    /// The contacts that started so far, in time order (none on `full`).
+    pub fn contacts(&self) -> &[ContactEvent] {
+        &self.contacts
     }
 
     /// Every vehicle's state now, in order.
@@ -248,7 +397,11 @@ impl World {
         }
         let pushes = self.interactions();
         match &mut self.engine {
-            Engine::Rapier { world, bodies } => {
+            Engine::Rapier {
+                world,
+                bodies,
+                contacts,
+            } => {
                 for ((b, u), push) in bodies.iter_mut().zip(throttles).zip(pushes) {
                     b.set_interaction(push);
                     b.apply(world, t_s, u, dt_s);
@@ -258,6 +411,13 @@ impl World {
                 for b in bodies.iter_mut() {
                     b.read_back(world);
                 }
+                let (names, obstacles) = (&self.names, &self.obstacles);
+                let name = |p: Part| match p {
+                    Part::Vehicle(i) => names[i].clone(),
+                    Part::Obstacle(k) => obstacles[k].clone(),
+                    Part::Ground => "ground".to_string(),
+                };
+                self.contacts.extend(contacts.after_step(world, t_s, &name));
             }
             Engine::Full { models } => {
                 for ((m, u), push) in models.iter_mut().zip(throttles).zip(pushes) {

@@ -3,12 +3,13 @@
 
 use crate::common::{cf2x, reference};
 use nalgebra::Vector3;
+use quadsim::airframe::Shape;
 use quadsim::airframe::{Airframe, Throttles};
 use quadsim::forces::Downwash;
 use quadsim::frames::State;
 use quadsim::models::{build, Model, ModelKind, ModelOptions};
 use quadsim::tasks::Physics;
-use quadsim::world::{VehicleSpec, World, WorldError, WorldOptions, MAX_VEHICLES};
+use quadsim::world::{Obstacle, VehicleSpec, World, WorldError, WorldOptions, MAX_VEHICLES};
 
 fn spec(name: &str, airframe: &Airframe, position_m: [f64; 3]) -> VehicleSpec {
     VehicleSpec {
@@ -52,7 +53,7 @@ fn vehicles_far_apart_fly_as_they_would_alone() {
     let (trim_a, trim_b) = (a.hover_trim(), b.hover_trim());
     let dt = 0.001;
     for kind in [ModelKind::Full, ModelKind::Rapier] {
-        let mut world = World::new(kind, &specs, &WorldOptions::default()).expect("a world");
+        let mut world = World::new(kind, &specs, &[], &WorldOptions::default()).expect("a world");
         let mut alone: Vec<Box<dyn Model>> = specs
             .iter()
             .map(|s| build(kind, &s.airframe, &s.initial, &ModelOptions::default()))
@@ -133,7 +134,7 @@ fn a_vehicle_under_another_falls_as_the_closed_form_downwash_says() {
     };
     let duration_s = 0.5;
     let fly = |kind: ModelKind, dt: f64| -> (f64, f64) {
-        let mut world = World::new(kind, &specs, &options).expect("a world");
+        let mut world = World::new(kind, &specs, &[], &options).expect("a world");
         let steps = (duration_s / dt).round() as u64;
         for k in 0..steps {
             world
@@ -167,7 +168,8 @@ fn a_vehicle_under_another_falls_as_the_closed_form_downwash_says() {
         assert!((1.6..2.5).contains(&ratio), "rapier errors {errors:?}");
     }
     // Without the downwash nothing falls: the test sees the push, not something else.
-    let mut still = World::new(ModelKind::Full, &specs, &WorldOptions::default()).expect("world");
+    let mut still =
+        World::new(ModelKind::Full, &specs, &[], &WorldOptions::default()).expect("world");
     for k in 0..500 {
         still
             .step(k as f64 * dt, &[trim, trim], dt)
@@ -182,7 +184,10 @@ fn impossible_worlds_are_refused_by_name() {
     let af = cf2x_pyb();
     let one = [spec("a", &af, [0.0, 0.0, 1.0])];
     let err = |kind, specs: &[VehicleSpec], options: &WorldOptions| match World::new(
-        kind, specs, options,
+        kind,
+        specs,
+        &[],
+        options,
     ) {
         Ok(_) => panic!("accepted"),
         Err(e) => e,
@@ -219,7 +224,7 @@ fn impossible_worlds_are_refused_by_name() {
     };
     let e = err(ModelKind::Rapier, &mixed, &dw);
     assert!(e.to_string().contains("vehicle 'ref'"), "{e}");
-    let mut world = World::new(ModelKind::Full, &one, &d).expect("one vehicle");
+    let mut world = World::new(ModelKind::Full, &one, &[], &d).expect("one vehicle");
     assert_eq!(
         world.step(0.0, &[], 0.001),
         Err(WorldError::Throttles {
@@ -252,7 +257,7 @@ fn rapier_and_full_agree_on_eight_vehicles_in_each_others_wake_to_first_order() 
         ..WorldOptions::default()
     };
     let fly = |kind: ModelKind, dt: f64| -> Vec<State> {
-        let mut world = World::new(kind, &specs, &options).expect("a world");
+        let mut world = World::new(kind, &specs, &[], &options).expect("a world");
         let steps = (0.5 / dt).round() as u64;
         let ms = (0.001 / dt).round() as u64;
         for k in 0..steps {
@@ -287,4 +292,123 @@ fn rapier_and_full_agree_on_eight_vehicles_in_each_others_wake_to_first_order() 
     let states = fly(ModelKind::Full, 0.001);
     assert!(states[0].position_earth_m.z < 0.5, "{:?}", states[0]);
     assert!(states.iter().any(|s| s.attitude.roll_rad.abs() > 1e-3));
+}
+
+/// A 1 cm wall across x = 1 m, 4 m wide and high, centred at 1 m up.
+fn wall() -> Obstacle {
+    Obstacle {
+        name: "wall".into(),
+        shape: Shape::Box {
+            size_m: Vector3::new(0.01, 4.0, 4.0),
+        },
+        position_m: Vector3::new(1.0, 0.0, 1.0),
+        rotation_rpy_rad: [0.0; 3],
+    }
+}
+
+/// A cf2x at trim flying at `speed_mps` along +x from the origin at 1 m up into [`wall`] for
+/// 0.3 s of steps of `dt_s`, with CCD `ccd`: its largest x, and the contacts.
+fn strike(speed_mps: f64, dt_s: f64, ccd: bool) -> (f64, Vec<quadsim::world::ContactEvent>) {
+    let af = cf2x_pyb();
+    let mut v = spec("cf", &af, [0.0, 0.0, 1.0]);
+    v.initial.velocity_body_mps = Vector3::new(speed_mps, 0.0, 0.0);
+    let options = WorldOptions {
+        ccd,
+        ..WorldOptions::default()
+    };
+    let mut world = World::new(ModelKind::Rapier, &[v], &[wall()], &options).expect("a world");
+    let trim = af.hover_trim();
+    let mut max_x = f64::NEG_INFINITY;
+    for k in 0..(0.3 / dt_s).round() as u64 {
+        world.step(k as f64 * dt_s, &[trim], dt_s).expect("a step");
+        max_x = max_x.max(world.state(0).expect("cf").position_earth_m.x);
+    }
+    (max_x, world.contacts().to_vec())
+}
+
+#[test]
+fn a_thin_wall_stops_a_fast_vehicle_with_ccd_and_not_without() {
+    // At 50 Hz a vehicle at 10 m/s covers 20 cm a step and at 20 m/s 40 cm: more than the
+    // cf2x's 12 cm (its rotor disc collider) plus the wall's 1 cm, so from one step to the
+    // next it can be wholly in front of the wall and then wholly behind it. With CCD the wall
+    // must stop it: its centre never reaches the wall's face (x = 0.995 m). Its leading edge
+    // (6 cm ahead of its centre) reaches the face at t = (0.995 - 0.06) / v, in the middle of
+    // a step; CCD stops it there, and the next step's contact detection finds it touching, so
+    // the contact is recorded at the end of the step it struck in: at most one step after the
+    // predicted time. Without CCD the same vehicle must pass through.
+    let dt = 0.02;
+    let edge_m = 0.06;
+    for speed in [10.0, 20.0] {
+        let (max_x, contacts) = strike(speed, dt, true);
+        assert!(max_x < 0.995, "{speed} m/s: reached x = {max_x}");
+        let first = contacts.first().expect("a contact");
+        assert_eq!(
+            (first.vehicle.as_str(), first.other.as_str()),
+            ("cf", "wall")
+        );
+        let predicted = (0.995 - edge_m) / speed;
+        assert!(
+            first.t_s >= predicted && first.t_s <= predicted + dt + 1e-12,
+            "{speed} m/s: contact at {} s, predicted {predicted} s",
+            first.t_s
+        );
+        // The wall takes the vehicle's momentum in the step it strikes (restitution 0): its
+        // impulse is m v, to 10% (what the rotors and the contact's softness add or take).
+        let momentum = cf2x_pyb().mass_kg * speed;
+        assert!(
+            (first.impulse_ns / momentum - 1.0).abs() < 0.1,
+            "{speed} m/s: impulse {} N s against m v = {momentum}",
+            first.impulse_ns
+        );
+        assert!((first.position_earth_m.x - 0.995).abs() < 0.01, "{first:?}");
+        let (max_x, _) = strike(speed, dt, false);
+        assert!(max_x > 1.005, "{speed} m/s without CCD: x = {max_x}");
+    }
+}
+
+#[test]
+fn vehicles_inside_each_other_or_an_obstacle_and_bad_obstacles_are_refused() {
+    let af = cf2x_pyb();
+    let d = WorldOptions::default();
+    let refuse = |vehicles: &[VehicleSpec], obstacles: &[Obstacle]| -> String {
+        match World::new(ModelKind::Rapier, vehicles, obstacles, &d) {
+            Ok(_) => panic!("accepted"),
+            Err(e) => e.to_string(),
+        }
+    };
+    // 5 cm apart: the 12 cm rotor discs overlap; 20 cm apart they do not.
+    let e = refuse(
+        &[
+            spec("a", &af, [0.0, 0.0, 1.0]),
+            spec("b", &af, [0.05, 0.0, 1.0]),
+        ],
+        &[],
+    );
+    assert!(e.contains("vehicle 'b' starts inside vehicle 'a'"), "{e}");
+    World::new(
+        ModelKind::Rapier,
+        &[
+            spec("a", &af, [0.0, 0.0, 1.0]),
+            spec("b", &af, [0.2, 0.0, 1.0]),
+        ],
+        &[],
+        &d,
+    )
+    .expect("20 cm apart is clear");
+    let e = refuse(&[spec("a", &af, [1.0, 0.0, 1.0])], &[wall()]);
+    assert!(
+        e.contains("vehicle 'a' starts inside obstacle 'wall'"),
+        "{e}"
+    );
+    let mut thin = wall();
+    thin.shape = Shape::Sphere { radius_m: -1.0 };
+    let e = refuse(&[spec("a", &af, [0.0, 0.0, 1.0])], &[thin]);
+    assert!(
+        e.contains("obstacle 'wall': radius_m must be a positive number"),
+        "{e}"
+    );
+    let mut ground = wall();
+    ground.name = "ground".into();
+    let e = refuse(&[spec("a", &af, [0.0, 0.0, 1.0])], &[ground]);
+    assert!(e.contains("'ground'"), "{e}");
 }

@@ -1,0 +1,104 @@
+//! Contacts as they start in a rapier world: who touched what, when, how hard and where.
+
+use crate::models::vec_from_rapier;
+use nalgebra::Vector3;
+use rapier3d::prelude::{ColliderHandle, PhysicsWorld};
+use std::collections::HashMap;
+
+/// One contact as it started.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactEvent {
+    /// When it started, s: the start of the step whose contact detection (on the poses at
+    /// that time) first found the two touching.
+    pub t_s: f64,
+    /// The vehicle (the first of two vehicles, in the world's order).
+    pub vehicle: String,
+    /// What it touched: `ground`, an obstacle's name, or another vehicle's.
+    pub other: String,
+    /// The contact's impulse over that step, N·s.
+    pub impulse_ns: f64,
+    /// Its deepest point, earth frame, m.
+    pub position_earth_m: Vector3<f64>,
+}
+
+/// What a collider of a world belongs to, in the order a contact names them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub(crate) enum Part {
+    Vehicle(usize),
+    Obstacle(usize),
+    Ground,
+}
+
+/// The pairs touching after the last step, to tell the contacts that start.
+#[derive(Debug, Default)]
+pub(crate) struct ContactTracker {
+    owner: HashMap<ColliderHandle, Part>,
+    touching: Vec<(Part, Part)>,
+}
+
+impl ContactTracker {
+    /// Collider `c` belongs to `part`.
+    pub(crate) fn add(&mut self, c: ColliderHandle, part: Part) {
+        self.owner.insert(c, part);
+    }
+
+    /// The contacts that started in the step from `t_s`, in the order of their parts, each
+    /// named by `name`: the pairs whose deepest point is within `touch_m` (rapier's allowed
+    /// linear error) of touching, where rapier's pairs also hold speculative contacts a
+    /// little apart.
+    pub(crate) fn after_step(
+        &mut self,
+        world: &PhysicsWorld,
+        t_s: f64,
+        name: &dyn Fn(Part) -> String,
+    ) -> Vec<ContactEvent> {
+        let touch_m = world.integration_parameters.allowed_linear_error();
+        let mut now: Vec<(Part, Part, f64, Vector3<f64>)> = Vec::new();
+        for pair in world.narrow_phase.contact_pairs() {
+            let deepest = pair.find_deepest_contact();
+            if !deepest.is_some_and(|(_, c)| c.dist <= touch_m) {
+                continue;
+            }
+            let (Some(a), Some(b)) = (
+                self.owner.get(&pair.collider1).copied(),
+                self.owner.get(&pair.collider2).copied(),
+            ) else {
+                continue;
+            };
+            let point = deepest
+                .and_then(|(_, c)| {
+                    world
+                        .colliders
+                        .get(pair.collider1)
+                        .map(|col| vec_from_rapier(col.position().transform_point(c.local_p1)))
+                })
+                .unwrap_or_else(Vector3::zeros);
+            let impulse = pair.total_impulse_magnitude();
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            now.push((a, b, impulse, point));
+        }
+        // A vehicle has a collider per primitive: its pairs with one part are one contact,
+        // their impulses summed, at the deepest point of the first.
+        now.sort_by_key(|x| (x.0, x.1));
+        now.dedup_by(|later, first| {
+            let same = (later.0, later.1) == (first.0, first.1);
+            if same {
+                first.2 += later.2;
+            }
+            same
+        });
+        let events = now
+            .iter()
+            .filter(|(a, b, _, _)| self.touching.binary_search(&(*a, *b)).is_err())
+            .map(|(a, b, impulse, point)| ContactEvent {
+                t_s,
+                vehicle: name(*a),
+                other: name(*b),
+                impulse_ns: *impulse,
+                position_earth_m: *point,
+            })
+            .collect();
+        self.touching = now.into_iter().map(|(a, b, _, _)| (a, b)).collect();
+        events
+    }
+}
