@@ -121,6 +121,85 @@ pub struct World {
     contacts: Vec<ContactEvent>,
 }
 
+/// Beyond this many wake widths |β| to the side, exp(−½(Δxy/β)²) is exactly 0 in f64
+/// (exp(−748.8) underflows), so the pair adds exactly nothing and need not be evaluated.
+const WAKE_WIDTHS_TO_ZERO: f64 = 38.7;
+
+/// The horizontal distance within which `upper`'s wake can push at height difference `dz_m`,
+/// m: [`DOWNWASH_RANGE_M`], or less where the wake's Gaussian is exactly 0 beyond.
+fn wake_reach_m(upper: &Downwash, dz_m: f64) -> f64 {
+    let [_, c2, c3] = upper.coefficients;
+    (WAKE_WIDTHS_TO_ZERO * (c2 * dz_m + c3).abs()).min(DOWNWASH_RANGE_M)
+}
+
+/// The downwash push on each vehicle at `positions` from every other vehicle above it within
+/// [`DOWNWASH_RANGE_M`] horizontally, each upper vehicle with its own `coefficients`: the
+/// sum over every such pair, in vehicle order, bit for bit, but at the cost of the pairs
+/// within reach. The vehicles go into square cells as wide as the farthest reach any pair of
+/// the world's height range can have, and a vehicle looks for the vehicles above it in its
+/// own and the eight neighbouring cells only; a pair farther apart than the upper wake's
+/// reach at their height difference adds exactly 0 and is skipped.
+fn downwash_pushes(
+    positions: &[Vector3<f64>],
+    coefficients: &[Downwash],
+) -> Vec<Option<BodyWrench>> {
+    let n = positions.len();
+    let (z_lo, z_hi) = positions
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.z), hi.max(p.z))
+        });
+    // |β| is largest at one end of the heights' range (it is affine in Δz).
+    let cell_m = coefficients
+        .iter()
+        .map(|c| wake_reach_m(c, 0.0).max(wake_reach_m(c, (z_hi - z_lo).max(0.0))))
+        .fold(0.0, f64::max)
+        .max(1e-6);
+    let cell = |p: &Vector3<f64>| {
+        // Clamped so that a vehicle far out cannot overflow the cell index.
+        let c = |v: f64| (v / cell_m).floor().clamp(-1e15, 1e15) as i64;
+        (c(p.x), c(p.y))
+    };
+    let mut by_cell: Vec<((i64, i64), usize)> = positions.iter().map(cell).zip(0..n).collect();
+    by_cell.sort_unstable();
+    let mut near: Vec<usize> = Vec::new();
+    positions
+        .iter()
+        .enumerate()
+        .map(|(j, pj)| {
+            let (cx, cy) = cell(pj);
+            near.clear();
+            for x in cx.saturating_sub(1)..=cx.saturating_add(1) {
+                let from = by_cell.partition_point(|(c, _)| *c < (x, cy.saturating_sub(1)));
+                let to = by_cell.partition_point(|(c, _)| *c <= (x, cy.saturating_add(1)));
+                near.extend(by_cell[from..to].iter().map(|(_, i)| *i).filter(|i| {
+                    let pi = positions[*i];
+                    let dz = pi.z - pj.z;
+                    *i != j
+                        && dz > 0.0
+                        && (pi.x - pj.x).hypot(pi.y - pj.y) < wake_reach_m(&coefficients[*i], dz)
+                }));
+            }
+            if near.is_empty() {
+                return None;
+            }
+            // In vehicle order, so that the sum is the same whatever the world's layout.
+            near.sort_unstable();
+            let push_n: f64 = near
+                .iter()
+                .map(|i| {
+                    let pi = positions[*i];
+                    coefficients[*i].force_n(pi.z - pj.z, (pi.x - pj.x).hypot(pi.y - pj.y))
+                })
+                .fold(0.0, |sum, f| sum + f);
+            Some(BodyWrench {
+                force_body_n: Vector3::new(0.0, 0.0, -push_n),
+                torque_body_nm: Vector3::zeros(),
+            })
+        })
+        .collect()
+}
+
 /// The bounding radius of a primitive about its frame's origin, m.
 fn bounding_radius_m(shape: &Shape) -> f64 {
     match shape {
@@ -363,27 +442,7 @@ impl World {
             return vec![None; states.len()];
         };
         let positions: Vec<Vector3<f64>> = states.iter().map(|s| s.position_earth_m).collect();
-        positions
-            .iter()
-            .enumerate()
-            .map(|(j, pj)| {
-                // In vehicle order, so that the sum is the same whatever the world's layout.
-                let mut push_n = 0.0;
-                let mut any = false;
-                for (i, pi) in positions.iter().enumerate() {
-                    let dz = pi.z - pj.z;
-                    let dxy = (pi.x - pj.x).hypot(pi.y - pj.y);
-                    if i != j && dz > 0.0 && dxy < DOWNWASH_RANGE_M {
-                        push_n += coefficients[i].force_n(dz, dxy);
-                        any = true;
-                    }
-                }
-                any.then(|| BodyWrench {
-                    force_body_n: Vector3::new(0.0, 0.0, -push_n),
-                    torque_body_nm: Vector3::zeros(),
-                })
-            })
-            .collect()
+        downwash_pushes(&positions, coefficients)
     }
 
     /// Advances every vehicle from `t_s` by `dt_s`, vehicle `i` with `throttles[i]` held, and
@@ -427,5 +486,72 @@ impl World {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_downwash_in_cells_is_every_pairs_sum_bit_for_bit() {
+        // 500 vehicles scattered over 60 m x 40 m and 3 m of height (a fixed pseudo-random
+        // pattern), some exactly 10 m apart in x, at the edge of the range, and 25 stacks of
+        // four 1 cm to the side of one another: the cells must find every pair that testing
+        // all N² finds with a push that is not exactly 0, and sum in the same order. A pair
+        // they skip adds exactly 0 (+0 to a sum of non-negative terms), so the pushes must
+        // be equal bit for bit, a vehicle with none counting as 0.
+        let cf2x = Downwash {
+            coefficients: [2267.18, 0.16, -0.11],
+            prop_radius_m: 2.31348e-2,
+        };
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let positions: Vec<Vector3<f64>> = (0..600)
+            .map(|i| {
+                if i >= 500 {
+                    let (stack, level) = ((i - 500) / 4, (i - 500) % 4);
+                    return Vector3::new(
+                        3.0 * stack as f64 + 0.01 * level as f64,
+                        20.0,
+                        1.0 + 0.3 * level as f64,
+                    );
+                }
+                let x = if i % 50 == 0 {
+                    10.0 * (i / 50) as f64
+                } else {
+                    60.0 * next()
+                };
+                Vector3::new(x, 40.0 * next(), 1.0 + 3.0 * next())
+            })
+            .collect();
+        let coefficients = vec![cf2x; positions.len()];
+        let cells = downwash_pushes(&positions, &coefficients);
+        let (mut pairs, mut pushed) = (0, 0);
+        for (j, pj) in positions.iter().enumerate() {
+            let mut sum = 0.0;
+            for (i, pi) in positions.iter().enumerate() {
+                let (dz, dxy) = (pi.z - pj.z, (pi.x - pj.x).hypot(pi.y - pj.y));
+                if i != j && dz > 0.0 && dxy < DOWNWASH_RANGE_M {
+                    sum += cf2x.force_n(dz, dxy);
+                    pairs += 1;
+                }
+            }
+            let got = cells[j].map_or(0.0, |w| -w.force_body_n.z);
+            assert_eq!(got.to_bits(), sum.to_bits(), "vehicle {j}: {got} vs {sum}");
+            pushed += usize::from(sum > 0.0);
+        }
+        // Pairs in range, and vehicles truly pushed (the 75 lower ones of the stacks, and
+        // any of the scattered that happen to be in a wake): a test of vehicles out of each
+        // other's range, or of none in a wake, would prove nothing.
+        assert!(
+            pairs > 10_000 && pushed >= 75,
+            "{pairs} pairs, {pushed} pushed"
+        );
     }
 }
