@@ -330,7 +330,7 @@ impl RapierBody {
 
     /// What an accelerometer at the centre of mass reads (see
     /// [`Model::specific_force_body_mps2`]), with the ground's normal force `normal_n`.
-    fn specific_force_body_mps2(
+    pub(crate) fn specific_force_body_mps2(
         &self,
         world: &PhysicsWorld,
         t_s: f64,
@@ -350,7 +350,7 @@ impl RapierBody {
     }
 
     /// Rotor speeds now, rad/s (see [`Model::rotor_speeds_radps`]).
-    fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
+    pub(crate) fn rotor_speeds_radps(&self, throttles: &Throttles) -> Option<[f64; N_ROTORS]> {
         match &self.motors {
             Some(m) => Some(m.effective_radps(&self.speeds_radps, throttles)),
             None => self.airframe.steady_speeds_radps(throttles),

@@ -10,9 +10,9 @@ mod sink;
 mod stepper;
 mod types;
 
-pub use run::{run, run_into, run_with, Drive, Runner, StopCondition};
+pub use run::{run, run_into, run_with, Drive, Pilot, Plant, Runner, StopCondition};
 pub use sink::{Decimated, SampleSink};
 pub use stepper::Simulator;
 pub use types::{RunError, RunOptions, RunSummary, Sample, StopReason, Trajectory, MAX_STEPS};
 
-pub(crate) use types::whole_steps;
+pub(crate) use types::{time_of, whole_steps};

@@ -32,24 +32,187 @@ pub enum Drive<'a> {
 /// A state at which a run stops early, with the reason.
 pub type StopCondition<'a> = &'a (dyn Fn(&State) -> Option<StopReason> + Sync);
 
-/// One model's run, a sample at a time: a loop over a [`Simulator`].
-pub struct Runner<'a, M: Model + ?Sized = dyn Model> {
-    sim: Simulator<M>,
+/// What a [`Pilot`] reads of the vehicle it flies: a [`Simulator`], or one vehicle of a world
+/// of many.
+pub trait Plant {
+    /// Which model steps it.
+    fn kind(&self) -> crate::models::ModelKind;
+    /// Its state now.
+    fn state(&self) -> State;
+    /// Time now, s.
+    fn t_s(&self) -> f64;
+    /// The step, s.
+    fn dt_s(&self) -> f64;
+    /// Ground contact now, for models with a ground.
+    fn contact(&self) -> Option<Contact>;
+    /// The wind now, earth frame, m/s.
+    fn wind_earth_mps(&self) -> nalgebra::Vector3<f64>;
+    /// Rotor speeds now with `throttles` applied from now on, rad/s.
+    fn rotor_speeds_radps(&self, throttles: &Throttles)
+        -> Option<[f64; crate::airframe::N_ROTORS]>;
+    /// What an accelerometer reads now with `throttles` applied, body axes, m/s².
+    fn specific_force_body_mps2(&self, throttles: &Throttles) -> nalgebra::Vector3<f64>;
+}
+
+impl<M: Model + ?Sized> Plant for Simulator<M> {
+    fn kind(&self) -> crate::models::ModelKind {
+        Simulator::kind(self)
+    }
+    fn state(&self) -> State {
+        Simulator::state(self)
+    }
+    fn t_s(&self) -> f64 {
+        Simulator::t_s(self)
+    }
+    fn dt_s(&self) -> f64 {
+        Simulator::dt_s(self)
+    }
+    fn contact(&self) -> Option<Contact> {
+        Simulator::contact(self)
+    }
+    fn wind_earth_mps(&self) -> nalgebra::Vector3<f64> {
+        Simulator::wind_earth_mps(self)
+    }
+    fn rotor_speeds_radps(
+        &self,
+        throttles: &Throttles,
+    ) -> Option<[f64; crate::airframe::N_ROTORS]> {
+        Simulator::rotor_speeds_radps(self, throttles)
+    }
+    fn specific_force_body_mps2(&self, throttles: &Throttles) -> nalgebra::Vector3<f64> {
+        Simulator::specific_force_body_mps2(self, throttles)
+    }
+}
+
+/// What sets one vehicle's throttles step by step: its [`Drive`], the controller's held
+/// output and period, and its sensors. A [`Runner`] is a pilot and a [`Simulator`]; a world
+/// of many vehicles has a pilot each.
+pub struct Pilot<'a> {
     drive: Drive<'a>,
-    stop: Option<StopCondition<'a>>,
-    steps: u64,
-    every: u64,
     ctrl_every: u64,
     held: Throttles,
     /// Contact seen at any step since the controller's last update: a touch shorter than the
     /// controller period is not missed.
     touched: bool,
+    /// The sensors, and the throttles held before t = 0.
+    sensors: Option<(Sensors, Throttles)>,
+}
+
+impl<'a> Pilot<'a> {
+    /// A pilot for `drive` at step `dt_s`: refused when a controller's period is not a whole
+    /// number of steps.
+    pub fn new(drive: Drive<'a>, dt_s: f64) -> Result<Self, RunError> {
+        let ctrl_every = match &drive {
+            Drive::ClosedLoop { controller, .. } => whole_steps(controller.period_s(), dt_s)
+                .ok_or(RunError::BadControllerPeriod {
+                    period_s: controller.period_s(),
+                    dt_s,
+                })?,
+            Drive::OpenLoop(_) => 1,
+        };
+        Ok(Self {
+            drive,
+            ctrl_every,
+            held: [0.0; 4],
+            touched: false,
+            sensors: None,
+        })
+    }
+
+    /// The same pilot with `sensors` between the vehicle and the controller (see
+    /// [`Runner::with_sensors`]).
+    pub fn with_sensors(mut self, sensors: Sensors, before_start: Throttles) -> Self {
+        self.sensors = Some((sensors, before_start));
+        self
+    }
+
+    /// The sensors measure the vehicle now, `held` the throttles of the step that led here
+    /// (`None` at the start).
+    pub fn read_sensors(&mut self, plant: &dyn Plant, held: Option<&Throttles>) {
+        if let Some((sensors, before)) = self.sensors.as_mut() {
+            let throttles = held.unwrap_or(before);
+            let force = plant.specific_force_body_mps2(throttles);
+            let speeds = plant.rotor_speeds_radps(throttles);
+            sensors.measure_with_speeds(&plant.state(), &force, speeds);
+        }
+    }
+
+    /// What the sensors deliver now (`None` without sensors).
+    fn reading(&self) -> Option<Reading> {
+        self.sensors.as_ref().and_then(|(s, _)| s.reading())
+    }
+
+    /// The throttles from step `k` on, the vehicle being as `plant` says.
+    pub fn throttles_for(&mut self, k: u64, plant: &dyn Plant) -> Result<Throttles, RunError> {
+        self.touched |= plant.contact().is_some_and(|c| c.in_contact);
+        match &mut self.drive {
+            Drive::OpenLoop(s) => Ok(s.throttles_at(k)),
+            Drive::ClosedLoop {
+                controller,
+                reference,
+                disturbance,
+            } => {
+                if k.is_multiple_of(self.ctrl_every) {
+                    let t_s = time_of(k, plant.dt_s());
+                    let reading = self.sensors.as_ref().and_then(|(s, _)| s.reading());
+                    let measured = Measurement {
+                        state: reading.map_or_else(|| plant.state(), |r| r.state),
+                        specific_force_body_mps2: reading.map(|r| r.specific_force_body_mps2),
+                        rotor_speeds_radps: match reading {
+                            Some(r) => r.rotor_speeds_radps,
+                            None => plant.rotor_speeds_radps(&self.held),
+                        },
+                        contact: plant.contact().map(|c| Contact {
+                            in_contact: self.touched,
+                            ..c
+                        }),
+                    };
+                    self.touched = false;
+                    let out = controller.update(t_s, &measured, &reference.at(t_s));
+                    if out
+                        .iter()
+                        .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
+                    {
+                        return Err(RunError::BadControllerOutput {
+                            model: plant.kind(),
+                            t_s,
+                            throttles: out,
+                        });
+                    }
+                    self.held = out;
+                }
+                let d = disturbance.pulses_at(k);
+                let h = self.held;
+                Ok([h[0] + d[0], h[1] + d[1], h[2] + d[2], h[3] + d[3]])
+            }
+        }
+    }
+
+    /// The sample of the vehicle now, with `throttles` applied from now on.
+    pub fn sample(&self, plant: &dyn Plant, throttles: Throttles) -> Sample {
+        Sample {
+            t_s: plant.t_s(),
+            state: plant.state(),
+            throttles,
+            contact: plant.contact(),
+            wind_earth_mps: plant.wind_earth_mps(),
+            rotor_speeds_radps: plant.rotor_speeds_radps(&throttles),
+            measured: self.reading(),
+        }
+    }
+}
+
+/// One model's run, a sample at a time: a loop over a [`Simulator`].
+pub struct Runner<'a, M: Model + ?Sized = dyn Model> {
+    sim: Simulator<M>,
+    pilot: Pilot<'a>,
+    stop: Option<StopCondition<'a>>,
+    steps: u64,
+    every: u64,
     /// The throttles from the current step on.
     next: Option<Throttles>,
     stopped: Option<StopReason>,
     done: bool,
-    /// The sensors, and the throttles held before t = 0.
-    sensors: Option<(Sensors, Throttles)>,
 }
 
 impl<'a, M: Model + ?Sized> Runner<'a, M> {
@@ -69,28 +232,15 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
                 run_s: dt,
             });
         }
-        let ctrl_every = match &drive {
-            Drive::ClosedLoop { controller, .. } => {
-                whole_steps(controller.period_s(), dt).ok_or(RunError::BadControllerPeriod {
-                    period_s: controller.period_s(),
-                    dt_s: dt,
-                })?
-            }
-            Drive::OpenLoop(_) => 1,
-        };
         Ok(Self {
             sim,
-            drive,
+            pilot: Pilot::new(drive, dt)?,
             stop,
             steps,
             every,
-            ctrl_every,
-            held: [0.0; 4],
-            touched: false,
             next: None,
             stopped: None,
             done: false,
-            sensors: None,
         })
     }
 
@@ -98,81 +248,8 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
     /// `before_start` are the throttles held before t = 0, for the accelerometer's first
     /// reading (hover trim for a vehicle that was flying).
     pub fn with_sensors(mut self, sensors: Sensors, before_start: Throttles) -> Self {
-        self.sensors = Some((sensors, before_start));
+        self.pilot = self.pilot.with_sensors(sensors, before_start);
         self
-    }
-
-    /// The sensors measure the current step, `held` the throttles of the step that led here.
-    fn read_sensors(&mut self, held: Option<&Throttles>) {
-        if let Some((sensors, before)) = self.sensors.as_mut() {
-            let throttles = held.unwrap_or(before);
-            let force = self.sim.specific_force_body_mps2(throttles);
-            let speeds = self.sim.rotor_speeds_radps(throttles);
-            sensors.measure_with_speeds(&self.sim.state(), &force, speeds);
-        }
-    }
-
-    /// What the sensors deliver now (`None` without sensors).
-    fn reading(&self) -> Option<Reading> {
-        self.sensors.as_ref().and_then(|(s, _)| s.reading())
-    }
-
-    fn throttles_for(&mut self, k: u64) -> Result<Throttles, RunError> {
-        let sim = &self.sim;
-        self.touched |= sim.contact().is_some_and(|c| c.in_contact);
-        match &mut self.drive {
-            Drive::OpenLoop(s) => Ok(s.throttles_at(k)),
-            Drive::ClosedLoop {
-                controller,
-                reference,
-                disturbance,
-            } => {
-                if k.is_multiple_of(self.ctrl_every) {
-                    let t_s = time_of(k, sim.dt_s());
-                    let reading = self.sensors.as_ref().and_then(|(s, _)| s.reading());
-                    let measured = Measurement {
-                        state: reading.map_or_else(|| sim.state(), |r| r.state),
-                        specific_force_body_mps2: reading.map(|r| r.specific_force_body_mps2),
-                        rotor_speeds_radps: match reading {
-                            Some(r) => r.rotor_speeds_radps,
-                            None => sim.rotor_speeds_radps(&self.held),
-                        },
-                        contact: sim.contact().map(|c| Contact {
-                            in_contact: self.touched,
-                            ..c
-                        }),
-                    };
-                    self.touched = false;
-                    let out = controller.update(t_s, &measured, &reference.at(t_s));
-                    if out
-                        .iter()
-                        .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
-                    {
-                        return Err(RunError::BadControllerOutput {
-                            model: sim.kind(),
-                            t_s,
-                            throttles: out,
-                        });
-                    }
-                    self.held = out;
-                }
-                let d = disturbance.pulses_at(k);
-                let h = self.held;
-                Ok([h[0] + d[0], h[1] + d[1], h[2] + d[2], h[3] + d[3]])
-            }
-        }
-    }
-
-    fn sample(&self, throttles: Throttles) -> Sample {
-        Sample {
-            t_s: self.sim.t_s(),
-            state: self.sim.state(),
-            throttles,
-            contact: self.sim.contact(),
-            wind_earth_mps: self.sim.wind_earth_mps(),
-            rotor_speeds_radps: self.sim.rotor_speeds_radps(&throttles),
-            measured: self.reading(),
-        }
     }
 
     /// The next sample (t = 0 first, then every `sample_s`, and the last step always), or
@@ -182,28 +259,28 @@ impl<'a, M: Model + ?Sized> Runner<'a, M> {
             return Ok(None);
         }
         let Some(mut u) = self.next else {
-            self.read_sensors(None);
-            let u = self.throttles_for(0)?;
+            self.pilot.read_sensors(&self.sim, None);
+            let u = self.pilot.throttles_for(0, &self.sim)?;
             self.next = Some(u);
             self.stopped = self.stop.and_then(|f| f(&self.sim.state()));
             self.done = self.steps == 0 || self.stopped.is_some();
-            return Ok(Some(self.sample(u)));
+            return Ok(Some(self.pilot.sample(&self.sim, u)));
         };
         loop {
             self.sim.step(&u)?;
-            self.read_sensors(Some(&u));
+            self.pilot.read_sensors(&self.sim, Some(&u));
             let k = self.sim.steps();
             self.stopped = self.stop.and_then(|f| f(&self.sim.state()));
             let last = k == self.steps || self.stopped.is_some();
             // The throttles from this step on (at the last step: what would be applied
             // next, so the last sample shows it like every other).
-            u = self.throttles_for(k)?;
+            u = self.pilot.throttles_for(k, &self.sim)?;
             self.next = Some(u);
             if last {
                 self.done = true;
             }
             if k.is_multiple_of(self.every) || last {
-                return Ok(Some(self.sample(u)));
+                return Ok(Some(self.pilot.sample(&self.sim, u)));
             }
         }
     }

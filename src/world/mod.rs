@@ -11,9 +11,11 @@
 
 mod contacts;
 mod obstacle;
+mod run;
 
 pub use contacts::ContactEvent;
 pub use obstacle::Obstacle;
+pub use run::{fly, FlyError};
 
 use crate::airframe::{Airframe, Shape, Throttles};
 use crate::forces::{BodyWrench, Downwash, ForceOptions, Forces, DOWNWASH_RANGE_M};
@@ -426,6 +428,39 @@ impl World {
     /// The contacts that started so far, in time order (none on `full`).
     pub fn contacts(&self) -> &[ContactEvent] {
         &self.contacts
+    }
+
+    /// Vehicle `i`'s rotor speeds now with `throttles` applied from now on, rad/s, for
+    /// airframes whose rotors have a top speed.
+    pub fn rotor_speeds_radps(
+        &self,
+        i: usize,
+        throttles: &Throttles,
+    ) -> Option<[f64; crate::airframe::N_ROTORS]> {
+        match &self.engine {
+            Engine::Rapier { bodies, .. } => bodies.get(i)?.rotor_speeds_radps(throttles),
+            Engine::Full { models } => models.get(i)?.rotor_speeds_radps(throttles),
+        }
+    }
+
+    /// What an accelerometer at vehicle `i`'s centre of mass reads now with `throttles`
+    /// applied (see [`Model::specific_force_body_mps2`]), body axes, m/s².
+    pub fn specific_force_body_mps2(
+        &self,
+        i: usize,
+        t_s: f64,
+        throttles: &Throttles,
+    ) -> Vector3<f64> {
+        match &self.engine {
+            Engine::Rapier { world, bodies, .. } => {
+                bodies.get(i).map_or_else(Vector3::zeros, |b| {
+                    b.specific_force_body_mps2(world, t_s, throttles, 0.0)
+                })
+            }
+            Engine::Full { models } => models.get(i).map_or_else(Vector3::zeros, |m| {
+                m.specific_force_body_mps2(t_s, throttles)
+            }),
+        }
     }
 
     /// Every vehicle's state now, in order.

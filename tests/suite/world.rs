@@ -412,3 +412,159 @@ fn vehicles_inside_each_other_or_an_obstacle_and_bad_obstacles_are_refused() {
     let e = refuse(&[spec("a", &af, [0.0, 0.0, 1.0])], &[ground]);
     assert!(e.contains("'ground'"), "{e}");
 }
+
+#[test]
+fn pilots_fly_each_vehicle_of_a_world_as_its_lone_run_does() {
+    // Two vehicles 20 m apart: one under the cascaded PID through noisy sensors (IMU and
+    // motion capture with a 4 ms latency) stepping up 1 m at t = 0.5 s, the other open loop
+    // under a roll pulse. Flown together by world::fly, each one's samples (states, throttles,
+    // the sensors' readings) must equal its single-vehicle Runner's with the same pilot: bit
+    // for bit on full, where the pilot is the same code and the world steps each vehicle's
+    // own model; to 1e-12 on rapier (m, rad, m/s, rad/s and throttle), whose world has CCD on
+    // and a collider per primitive, which moves the last bits of the PID's vehicle (measured: at
+    // most 2.4e-14).
+    use quadsim::control::{CascadedPid, PidGains, Reference, ReferenceSchedule, Setpoint};
+    use quadsim::input::{Channel, InputSchedule, Pulse};
+    use quadsim::sensors::{ImuNoise, PoseNoise, SensorOptions, Sensors};
+    use quadsim::sim::{Drive, Pilot, RunOptions, Runner, Sample, Simulator};
+    let (a, b) = (reference(), cf2x_pyb());
+    let specs = [
+        spec("pid", &a, [0.0, 0.0, 10.0]),
+        spec("open", &b, [20.0, 0.0, 10.0]),
+    ];
+    let options = RunOptions {
+        dt_s: 0.001,
+        duration_s: 1.5,
+        sample_s: 0.01,
+    };
+    let start = Reference::hold(Vector3::new(0.0, 0.0, 10.0), 0.0);
+    let reference = ReferenceSchedule::new(
+        start,
+        vec![Setpoint {
+            at_s: 0.5,
+            reference: Reference::hold(Vector3::new(0.0, 0.0, 11.0), 0.0),
+        }],
+    );
+    let none = InputSchedule::new(&a, &[], options.dt_s).expect("no pulses");
+    let pulse = [Pulse {
+        channel: Channel::Roll,
+        start_s: 0.2,
+        duration_s: 0.1,
+        amplitude: 0.005,
+    }];
+    let open = InputSchedule::new(&b, &pulse, options.dt_s).expect("a pulse");
+    let sensors = || {
+        Sensors::new(
+            SensorOptions {
+                seed: 11,
+                latency_s: 0.004,
+                imu: ImuNoise {
+                    gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
+                    accel_noise_density_mps2_per_sqrt_hz: 2.0e-3,
+                    ..ImuNoise::default()
+                },
+                pose: PoseNoise {
+                    position_noise_std_m: 0.001,
+                    attitude_noise_std_rad: 0.002,
+                    velocity_noise_std_mps: 0.0,
+                },
+                ..SensorOptions::default()
+            },
+            options.dt_s,
+        )
+        .expect("sensors")
+    };
+    for kind in [ModelKind::Full, ModelKind::Rapier] {
+        let (mut pid_w, mut pid_l) = (
+            CascadedPid::new(&a, PidGains::default()),
+            CascadedPid::new(&a, PidGains::default()),
+        );
+        let mut pilots = vec![
+            Pilot::new(
+                Drive::ClosedLoop {
+                    controller: &mut pid_w,
+                    reference: &reference,
+                    disturbance: &none,
+                },
+                options.dt_s,
+            )
+            .expect("pilot")
+            .with_sensors(sensors(), a.hover_trim()),
+            Pilot::new(Drive::OpenLoop(&open), options.dt_s).expect("pilot"),
+        ];
+        let mut world = World::new(kind, &specs, &[], &WorldOptions::default()).expect("world");
+        let mut together: Vec<Vec<Sample>> = vec![Vec::new(), Vec::new()];
+        quadsim::world::fly(&mut world, &mut pilots, &options, &mut |i, s| {
+            together[i].push(*s);
+            Ok(())
+        })
+        .expect("flown");
+        let lone = |spec: &VehicleSpec, drive: Drive<'_>, with: Option<Sensors>| -> Vec<Sample> {
+            let model = build(
+                kind,
+                &spec.airframe,
+                &spec.initial,
+                &ModelOptions::default(),
+            );
+            let sim = Simulator::new(model, options.dt_s).expect("sim");
+            let mut r = Runner::new(sim, drive, &options, None).expect("runner");
+            if let Some(s) = with {
+                r = r.with_sensors(s, spec.airframe.hover_trim());
+            }
+            let mut out = Vec::new();
+            while let Some(s) = r.next_sample().expect("sample") {
+                out.push(s);
+            }
+            out
+        };
+        let pid_alone = lone(
+            &specs[0],
+            Drive::ClosedLoop {
+                controller: &mut pid_l,
+                reference: &reference,
+                disturbance: &none,
+            },
+            Some(sensors()),
+        );
+        let open_alone = lone(&specs[1], Drive::OpenLoop(&open), None);
+        for (i, alone) in [pid_alone, open_alone].iter().enumerate() {
+            assert_eq!(together[i].len(), 151, "{kind}: vehicle {i}");
+            for (w, l) in together[i].iter().zip(alone) {
+                // A world reports contacts as events, not as the single-vehicle ground
+                // contact: open air has neither.
+                if kind == ModelKind::Full {
+                    assert!(w == l, "{kind}: vehicle {i} at {} s:\n{w:?}\n{l:?}", w.t_s);
+                    continue;
+                }
+                let numbers = |s: &Sample| -> Vec<f64> {
+                    let mut v = s.state.to_vector().as_slice().to_vec();
+                    v.extend(s.throttles);
+                    if let Some(m) = s.measured {
+                        v.extend(m.state.to_vector().as_slice());
+                    }
+                    v
+                };
+                let (nw, nl) = (numbers(w), numbers(l));
+                assert_eq!(nw.len(), nl.len());
+                let worst = nw
+                    .iter()
+                    .zip(&nl)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    worst <= 1e-12 && w.t_s == l.t_s,
+                    "{kind}: vehicle {i} at {} s: {worst:e}",
+                    w.t_s
+                );
+            }
+        }
+        // The PID climbed to its new setpoint, the open-loop vehicle rolled.
+        let last = |i: usize| together[i].last().expect("samples").state;
+        assert!(last(0).position_earth_m.z > 10.5, "{kind}: {:?}", last(0));
+        assert!(
+            last(1).attitude.roll_rad.abs() > 1e-3,
+            "{kind}: {:?}",
+            last(1)
+        );
+    }
+}
