@@ -18,7 +18,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from ._quadsim import Airframe, HoverBatch, HoverConfig, HoverCore
+from ._quadsim import Airframe, HoverBatch, HoverConfig, HoverCore, MultiHoverCore
 
 _ACTS = ("rpm", "one_d_rpm", "throttle")
 
@@ -92,18 +92,19 @@ _PHYSICS_DOC = """
 """
 
 
-def _spaces(core_obs: int, act: str, act_size: int, buffer: int):
-    lo = np.full((1, 12), -np.inf, dtype=np.float32)
-    lo[0, 2] = 0.0
-    hi = np.full((1, 12), np.inf, dtype=np.float32)
+def _spaces(core_obs: int, act: str, act_size: int, buffer: int, drones: int = 1):
+    """BaseRLAviary's kinematic observation and action spaces, a row per drone."""
+    lo = np.full((drones, 12), -np.inf, dtype=np.float32)
+    lo[:, 2] = 0.0
+    hi = np.full((drones, 12), np.inf, dtype=np.float32)
     a_lo, a_hi = (0.0, 1.0) if act == "throttle" else (-1.0, 1.0)
-    lo = np.hstack([lo, np.full((1, buffer * act_size), a_lo, dtype=np.float32)])
-    hi = np.hstack([hi, np.full((1, buffer * act_size), a_hi, dtype=np.float32)])
+    lo = np.hstack([lo, np.full((drones, buffer * act_size), a_lo, dtype=np.float32)])
+    hi = np.hstack([hi, np.full((drones, buffer * act_size), a_hi, dtype=np.float32)])
     assert lo.shape[1] == core_obs
     obs_space = spaces.Box(low=lo, high=hi, dtype=np.float32)
     act_space = spaces.Box(
-        low=np.full((1, act_size), a_lo, dtype=np.float32),
-        high=np.full((1, act_size), a_hi, dtype=np.float32),
+        low=np.full((drones, act_size), a_lo, dtype=np.float32),
+        high=np.full((drones, act_size), a_hi, dtype=np.float32),
         dtype=np.float32,
     )
     return obs_space, act_space
@@ -216,14 +217,83 @@ class HoverVectorEnv(gymnasium.vector.VectorEnv):
         return self._batch.states
 
 
+class MultiHoverEnv(gymnasium.Env):
+    """gym-pybullet-drones' ``MultiHoverAviary`` task: ``num_drones`` drones in one world
+    (one rapier world, or each drone's ``full`` model), drone i to hover 1/(i+1) m above its
+    start. Observation (num_drones, 12 + buffer) and action (num_drones, 4) as
+    MultiHoverAviary's with ``obs="kin"``; the reward is the sum of each drone's
+    ``max(0, 2 - |target - p|⁴)``; terminated when the distances sum to under 1e-4 m;
+    truncated when a drone leaves |x|, |y| <= 2 m, z <= 2 m or tilts past 0.4 rad, or after
+    8 s. With ``physics="pyb_dw"`` (or "pyb_gnd_drag_dw") the drones feel each other's
+    downwash. ``model`` is "rapier" (default) or "full"; the other keywords are
+    :class:`HoverEnv`'s, and ``initial_xyzs`` is (num_drones, 3) (default
+    MultiHoverAviary's: drone i at x = y = 4 i L, L the arm)."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(
+        self,
+        model: str = "rapier",
+        num_drones: int = 2,
+        airframe: Any = None,
+        ground: Optional[bool] = None,
+        pyb_freq: int = 240,
+        ctrl_freq: int = 30,
+        obs: Any = "kin",
+        act: Any = "rpm",
+        initial_xyzs: Optional[Any] = None,
+        initial_rpys: Optional[Any] = None,
+        physics: Any = None,
+    ):
+        super().__init__()
+        config = _config(model, airframe, ground, pyb_freq, ctrl_freq, obs, act, None, initial_rpys, 0.0, physics)
+        xyzs = None
+        if initial_xyzs is not None:
+            xyzs = [[float(v) for v in row] for row in np.asarray(initial_xyzs, dtype=float).reshape(-1, 3)]
+        self.physics = config.physics
+        self.act_type, self.airframe = _act_name(act), config.airframe
+        self._core = MultiHoverCore(config, int(num_drones), xyzs)
+        self.num_drones = self._core.num_drones
+        self.observation_space, self.action_space = _spaces(
+            self._core.obs_size, self.act_type, self._core.act_size, int(ctrl_freq) // 2, self.num_drones
+        )
+        self.model_kind = model
+
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        super().reset(seed=seed)
+        # MultiHoverAviary's starts have no noise: the seed changes nothing.
+        return self._core.reset(), {}
+
+    def step(self, action):
+        a = np.ascontiguousarray(action, dtype=np.float64).reshape(self.num_drones, -1)
+        obs, reward, terminated, truncated = self._core.step(a)
+        return obs, reward, terminated, truncated, {}
+
+    @property
+    def states(self) -> np.ndarray:
+        """The drones' states (num_drones, 12): x y z phi theta psi u v w p q r."""
+        return self._core.states
+
+    @property
+    def targets(self) -> np.ndarray:
+        """The drones' targets (num_drones, 3), m."""
+        return self._core.targets
+
+
+MultiHoverEnv.__doc__ += _PHYSICS_DOC
+
+
 def register_envs() -> None:
-    """Registers ``quadsim/Hover-v0`` (and its vector form) with Gymnasium."""
+    """Registers ``quadsim/Hover-v0`` (and its vector form) and ``quadsim/MultiHover-v0``
+    with Gymnasium."""
     if "quadsim/Hover-v0" not in gymnasium.registry:
         gymnasium.register(
             id="quadsim/Hover-v0",
             entry_point="quadsim.gym:HoverEnv",
             vector_entry_point="quadsim.gym:HoverVectorEnv",
         )
+    if "quadsim/MultiHover-v0" not in gymnasium.registry:
+        gymnasium.register(id="quadsim/MultiHover-v0", entry_point="quadsim.gym:MultiHoverEnv")
 
 
 HoverVectorEnv.__doc__ += _PHYSICS_DOC

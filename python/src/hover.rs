@@ -19,7 +19,7 @@ use rayon::prelude::*;
 /// The largest vector environment.
 const MAX_ENVS: usize = 1 << 20;
 
-fn hover_err(e: HoverError) -> PyErr {
+pub(crate) fn hover_err(e: HoverError) -> PyErr {
     match e {
         HoverError::Config { .. } => PyValueError::new_err(e.to_string()),
         HoverError::Airframe(a) => airframe_err(a),
@@ -32,7 +32,7 @@ fn hover_err(e: HoverError) -> PyErr {
 #[pyclass(name = "HoverConfig", module = "quadsim", frozen)]
 #[derive(Clone)]
 pub struct PyHoverConfig {
-    inner: HoverConfig,
+    pub(crate) inner: HoverConfig,
 }
 
 #[pymethods]

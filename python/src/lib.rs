@@ -9,6 +9,7 @@ mod design;
 mod errors;
 mod hover;
 mod model;
+mod multi_hover;
 mod scenario;
 
 use errors::{AirframeInvalid, QuadsimError, ScenarioInvalid, StepError};
@@ -24,6 +25,7 @@ fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<hover::PyHoverConfig>()?;
     m.add_class::<hover::HoverCore>()?;
     m.add_class::<hover::HoverBatch>()?;
+    m.add_class::<multi_hover::MultiHoverCore>()?;
     m.add_function(wrap_pyfunction!(airframe::linearize, m)?)?;
     m.add_function(wrap_pyfunction!(design::design_lqr, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::run_scenario, m)?)?;

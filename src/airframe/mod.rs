@@ -148,6 +148,9 @@ pub struct GymProperties {
     pub km: f64,
     /// Full thrust over weight (`thrust2weight`).
     pub thrust2weight: f64,
+    /// Arm length, m (`arm`: gym-pybullet-drones' `L`, which spaces its drones' default
+    /// starts).
+    pub arm_m: f64,
     /// Ground-effect coefficient (`gnd_eff_coeff`).
     pub gnd_eff_coeff: f64,
     /// Propeller radius, m (`prop_radius`).

@@ -33,7 +33,7 @@ pub const MAX_PHYSICS_HZ: u32 = 100_000;
 pub const HOVER_AVIARY_AIRFRAME: &str = "cf2x";
 
 /// An observation's length: 12 kinematic numbers and `history` past actions of `act`.
-fn obs_len(history: usize, act: HoverAction) -> usize {
+pub(crate) fn obs_len(history: usize, act: HoverAction) -> usize {
     12 + history * act.size()
 }
 
@@ -114,6 +114,69 @@ pub enum HoverError {
     NotFinite,
 }
 
+/// Checks an action against `act`'s space: its length and each number's bounds.
+pub(crate) fn check_action(act: HoverAction, a: &[f64]) -> Result<(), HoverError> {
+    let k = act.size();
+    if a.len() != k {
+        return Err(HoverError::Action(format!(
+            "an action has {k} numbers, got {}",
+            a.len()
+        )));
+    }
+    let (lo, hi) = act.bounds();
+    if a.iter().any(|v| !(v.is_finite() && (lo..=hi).contains(v))) {
+        return Err(HoverError::Action(format!(
+            "each action number must be finite and in [{lo}, {hi}], got {a:?}"
+        )));
+    }
+    Ok(())
+}
+
+/// The throttles of action `a` under `act` about hover trim `trim` (gym-pybullet-drones'
+/// `HOVER_RPM * (1 + 0.05 a)`, as throttles).
+pub(crate) fn throttles_of(act: HoverAction, trim: &Throttles, a: &[f64]) -> Throttles {
+    match act {
+        HoverAction::Rpm => std::array::from_fn(|i| trim[i] * (1.0 + 0.05 * a[i]).powi(2)),
+        HoverAction::OneDRpm => std::array::from_fn(|i| trim[i] * (1.0 + 0.05 * a[0]).powi(2)),
+        HoverAction::Throttle => [a[0], a[1], a[2], a[3]],
+    }
+}
+
+/// Appends action `a` to the past actions, keeping the last `len`.
+pub(crate) fn remember(buffer: &mut VecDeque<[f64; 4]>, len: usize, a: &[f64]) {
+    let mut entry = [0.0; 4];
+    entry[..a.len()].copy_from_slice(a);
+    buffer.push_back(entry);
+    while buffer.len() > len {
+        buffer.pop_front();
+    }
+}
+
+/// A vehicle's observation in `s`: position, roll-pitch-yaw, earth-frame velocity and
+/// angular velocity, then the past actions of `buffer`, oldest first.
+pub(crate) fn observation_of(s: &State, buffer: &VecDeque<[f64; 4]>, act: HoverAction) -> Vec<f32> {
+    // The state vector's order, with velocity and rates turned into the earth frame.
+    let r = s.attitude.r_earth_body();
+    let mut kinematic = s.to_vector();
+    kinematic
+        .fixed_rows_mut::<3>(idx::U)
+        .copy_from(&(r * s.velocity_body_mps));
+    kinematic
+        .fixed_rows_mut::<3>(idx::P)
+        .copy_from(&(r * s.rates_body_radps));
+    let k = act.size();
+    let mut obs = vec![0.0f32; obs_len(buffer.len(), act)];
+    for (o, x) in obs.iter_mut().zip(kinematic.iter()) {
+        *o = *x as f32;
+    }
+    for (chunk, b) in obs[12..].chunks_exact_mut(k).zip(buffer) {
+        for (o, x) in chunk.iter_mut().zip(b) {
+            *o = *x as f32;
+        }
+    }
+    obs
+}
+
 /// A hover task's settings, HoverAviary's keyword arguments where they mean the same.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HoverConfig {
@@ -167,7 +230,7 @@ impl HoverConfig {
     }
 
     /// The airframe as the physics mode flies it, and its extra forces.
-    fn flown(&self) -> Result<(Airframe, ForceOptions), HoverError> {
+    pub(crate) fn flown(&self) -> Result<(Airframe, ForceOptions), HoverError> {
         self.physics()
             .apply(&self.airframe)
             .map_err(|problem| HoverError::Config {
@@ -190,7 +253,7 @@ impl HoverConfig {
     }
 
     /// How many past actions an observation carries: `ctrl_freq // 2`, as HoverAviary's.
-    fn history_len(&self) -> usize {
+    pub(crate) fn history_len(&self) -> usize {
         (self.ctrl_freq_hz / 2) as usize
     }
 
@@ -206,7 +269,7 @@ impl HoverConfig {
     }
 
     /// The start state, every setting checked.
-    fn start(&self) -> Result<State, HoverError> {
+    pub(crate) fn start(&self) -> Result<State, HoverError> {
         let bad = |field, problem| Err(HoverError::Config { field, problem });
         let (pyb, ctrl) = (self.pyb_freq_hz, self.ctrl_freq_hz);
         if ctrl == 0 || pyb == 0 || !pyb.is_multiple_of(ctrl) || pyb > MAX_PHYSICS_HZ {
@@ -355,56 +418,13 @@ impl HoverTask {
 
     /// Checks an action against the action space: its length and each number's bounds.
     pub fn check_action(&self, a: &[f64]) -> Result<(), HoverError> {
-        let k = self.act.size();
-        if a.len() != k {
-            return Err(HoverError::Action(format!(
-                "an action has {k} numbers, got {}",
-                a.len()
-            )));
-        }
-        let (lo, hi) = self.act.bounds();
-        if a.iter().any(|v| !(v.is_finite() && (lo..=hi).contains(v))) {
-            return Err(HoverError::Action(format!(
-                "each action number must be finite and in [{lo}, {hi}], got {a:?}"
-            )));
-        }
-        Ok(())
-    }
-
-    fn throttles_of(&self, a: &[f64]) -> Throttles {
-        match self.act {
-            HoverAction::Rpm => std::array::from_fn(|i| self.trim[i] * (1.0 + 0.05 * a[i]).powi(2)),
-            HoverAction::OneDRpm => {
-                std::array::from_fn(|i| self.trim[i] * (1.0 + 0.05 * a[0]).powi(2))
-            }
-            HoverAction::Throttle => [a[0], a[1], a[2], a[3]],
-        }
+        check_action(self.act, a)
     }
 
     /// The observation: position, roll-pitch-yaw, earth-frame velocity and angular velocity,
     /// then the past actions, oldest first.
     pub fn observation(&self) -> Vec<f32> {
-        let s = self.model.state();
-        // The state vector's order, with velocity and rates turned into the earth frame.
-        let r = s.attitude.r_earth_body();
-        let mut kinematic = s.to_vector();
-        kinematic
-            .fixed_rows_mut::<3>(idx::U)
-            .copy_from(&(r * s.velocity_body_mps));
-        kinematic
-            .fixed_rows_mut::<3>(idx::P)
-            .copy_from(&(r * s.rates_body_radps));
-        let k = self.act.size();
-        let mut obs = vec![0.0f32; self.obs_size()];
-        for (o, x) in obs.iter_mut().zip(kinematic.iter()) {
-            *o = *x as f32;
-        }
-        for (chunk, b) in obs[12..].chunks_exact_mut(k).zip(&self.buffer) {
-            for (o, x) in chunk.iter_mut().zip(b) {
-                *o = *x as f32;
-            }
-        }
-        obs
+        observation_of(&self.model.state(), &self.buffer, self.act)
     }
 
     /// Starts a new episode and returns its first observation; `seed` reseeds the start's
@@ -432,13 +452,8 @@ impl HoverTask {
         if self.done {
             return Err(HoverError::Ended);
         }
-        let throttles = self.throttles_of(a);
-        let mut entry = [0.0; 4];
-        entry[..a.len()].copy_from_slice(a);
-        self.buffer.push_back(entry);
-        while self.buffer.len() > self.buffer_len {
-            self.buffer.pop_front();
-        }
+        let throttles = throttles_of(self.act, &self.trim, a);
+        remember(&mut self.buffer, self.buffer_len, a);
         let t0 = self.step_counter as f64 * self.dt_s;
         self.model
             .step_n(t0, &throttles, self.dt_s, self.physics_per_step);

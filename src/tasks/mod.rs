@@ -3,10 +3,12 @@
 //! them as Gymnasium environments.
 
 mod hover;
+mod multi_hover;
 mod physics;
 
 pub use hover::{
     HoverAction, HoverConfig, HoverError, HoverStep, HoverTask, HOVER_AVIARY_AIRFRAME,
     MAX_PHYSICS_HZ,
 };
+pub use multi_hover::{MultiHoverConfig, MultiHoverStep, MultiHoverTask};
 pub use physics::{Physics, GYM_GRAVITY_MPS2};

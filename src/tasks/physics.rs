@@ -73,6 +73,12 @@ impl Physics {
         }
     }
 
+    /// Whether it has the downwash between vehicles (`pyb_dw`, `pyb_gnd_drag_dw`): a world
+    /// of several vehicles turns it on; a vehicle alone has none above it.
+    pub fn downwash(&self) -> bool {
+        matches!(self, Physics::PybDw | Physics::PybGndDragDw)
+    }
+
     /// The gravity it flies with, m/s².
     pub fn gravity_mps2(&self, airframe: &Airframe) -> f64 {
         match self {

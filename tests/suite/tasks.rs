@@ -194,3 +194,112 @@ fn bad_settings_and_actions_are_errors_not_panics() {
         assert!(matches!(task.step(a), Err(HoverError::Action(_))), "{a:?}");
     }
 }
+
+#[test]
+fn each_drone_of_a_multi_hover_task_flies_as_a_lone_hover_task_does() {
+    // MultiHoverAviary's default starts are 4 arm lengths apart along the diagonal (22 cm
+    // between centres, more than the cf2x's 12 cm disc), so without the downwash (physics
+    // `pyb`) nothing couples them: under the same actions, each drone's observation must be
+    // that of a lone HoverTask started where it starts, bit for bit on `full`, and to 1e-5
+    // on `rapier` in the air (observations are f32; the world's CCD and collider per
+    // primitive move the last bits of f64, which can flip an f32 rounding). Its reward is then MultiHoverAviary's:
+    // the sum of each drone's max(0, 2 - |target - p|⁴) with target i 1/(i+1) m above start i.
+    use quadsim::tasks::{MultiHoverConfig, MultiHoverTask};
+    let af = Airframe::builtin("cf2x").expect("cf2x");
+    for model in [ModelKind::Full, ModelKind::Rapier] {
+        let mut config = MultiHoverConfig::new(model, af.clone(), 3);
+        config.hover.ground = Some(model == ModelKind::Rapier);
+        let mut multi = MultiHoverTask::new(&config).expect("a task");
+        let starts: Vec<_> = multi.states().iter().map(|s| s.position_earth_m).collect();
+        assert!(
+            (starts[1] - starts[0] - nalgebra::Vector3::new(0.1588, 0.1588, 0.0)).norm() < 1e-12,
+            "{starts:?}"
+        );
+        let mut lone: Vec<HoverTask> = starts
+            .iter()
+            .map(|p| {
+                let mut c = config.hover.clone();
+                c.initial_xyz_m = Some([p.x, p.y, p.z]);
+                HoverTask::new(&c).expect("a lone task")
+            })
+            .collect();
+        let n = multi.obs_size();
+        let first = multi.reset().expect("reset");
+        for (i, l) in lone.iter_mut().enumerate() {
+            assert_eq!(
+                &first[i * n..(i + 1) * n],
+                &l.reset(None)[..],
+                "{model}: drone {i}"
+            );
+        }
+        // A lone task ends at HoverAviary's own bounds (1.5 m): compared while it flies.
+        let mut flying = [true; 3];
+        let mut compared = 0;
+        for k in 0..60 {
+            // Each drone its own action, changing every step, 1 to 3% above hover rpm: they
+            // climb clear of the ground (on rapier a drone sliding on the ground touches it
+            // with a collider per primitive in a world and one compound alone, which differ).
+            let actions: Vec<f64> = (0..3 * 4)
+                .map(|j| 0.4 + 0.4 * (((k * 7 + j * 3) % 11) as f64 / 10.0 - 0.5))
+                .collect();
+            let step = multi.step(&actions).expect("a step");
+            let mut reward = 0.0;
+            for (i, l) in lone.iter_mut().enumerate() {
+                let p = multi.states()[i].position_earth_m;
+                reward += (2.0 - (multi.targets()[i] - p).norm().powi(4)).max(0.0);
+                if !flying[i] {
+                    continue;
+                }
+                let s = l.step(&actions[i * 4..(i + 1) * 4]).expect("a lone step");
+                flying[i] = !(s.truncated || s.terminated);
+                compared += 1;
+                let mine = &step.observation[i * n..(i + 1) * n];
+                let worst = mine
+                    .iter()
+                    .zip(&s.observation)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0f32, f32::max);
+                match model {
+                    ModelKind::Full => assert!(worst == 0.0, "{model}: drone {i}, step {k}"),
+                    _ => assert!(worst <= 1e-5, "{model}: drone {i}, step {k}: {worst}"),
+                }
+            }
+            assert_eq!(step.reward, reward, "{model}, step {k}");
+            if step.truncated || step.terminated {
+                break;
+            }
+        }
+        // Enough flight compared to mean something: over a second of each drone's.
+        assert!(compared >= 90, "{model}: {compared} drone-steps compared");
+    }
+}
+
+#[test]
+fn the_multi_hover_tasks_downwash_mode_pushes_a_lower_drone_down() {
+    // Two drones 0.5 m apart in height, one above the other, at hover rpm (action 0) in
+    // `pyb_dw`: the lower one sinks in the upper's wake (0.30 N against its 0.26 N weight),
+    // the upper holds. In `pyb` neither moves. 30 environment steps at 30 Hz: 1 s.
+    use quadsim::tasks::{MultiHoverConfig, MultiHoverTask, Physics};
+    let af = Airframe::builtin("cf2x").expect("cf2x");
+    let fly = |physics| {
+        let mut config = MultiHoverConfig::new(ModelKind::Full, af.clone(), 2);
+        config.hover.physics = Some(physics);
+        config.hover.ground = Some(false);
+        config.initial_xyzs_m = Some(vec![[0.0, 0.0, 1.0], [0.0, 0.0, 1.5]]);
+        let mut task = MultiHoverTask::new(&config).expect("a task");
+        for _ in 0..30 {
+            if task.step(&[0.0; 8]).expect("a step").truncated {
+                break;
+            }
+        }
+        task.states()
+    };
+    let (dw, plain) = (fly(Physics::PybDw), fly(Physics::Pyb));
+    assert!(dw[0].position_earth_m.z < 0.9, "{:?}", dw[0]);
+    assert!((dw[1].position_earth_m.z - 1.5).abs() < 1e-9, "{:?}", dw[1]);
+    for s in &plain {
+        assert!(
+            (s.position_earth_m.z - [1.0, 1.5][(s.position_earth_m.z > 1.2) as usize]).abs() < 1e-9
+        );
+    }
+}

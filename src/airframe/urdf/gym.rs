@@ -107,6 +107,7 @@ impl Ctx<'_> {
             kf,
             km,
             thrust2weight: t2w,
+            arm_m: optional("arm")?,
             gnd_eff_coeff: optional("gnd_eff_coeff")?,
             prop_radius_m: optional("prop_radius")?,
             drag_coeff_xy: drag_xy,

@@ -1,0 +1,119 @@
+//! The multi-drone environment's binding: `quadsim.gym.MultiHoverEnv` wraps the core
+//! library's MultiHoverAviary task ([`quadsim::tasks::MultiHoverTask`]), one call per
+//! environment step. The task itself lives and is tested in the core library.
+
+use crate::errors::StepError;
+use crate::hover::{hover_err, PyHoverConfig};
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use quadsim::tasks::{MultiHoverConfig, MultiHoverTask};
+
+/// One multi-drone hover environment (see the module text).
+#[pyclass(module = "quadsim")]
+pub struct MultiHoverCore {
+    task: MultiHoverTask,
+}
+
+fn rows<'py>(py: Python<'py>, n: usize, flat: Vec<f32>) -> PyResult<Bound<'py, PyArray2<f32>>> {
+    let k = flat.len() / n.max(1);
+    Ok(numpy::ndarray::Array2::from_shape_vec((n, k), flat)
+        .map_err(|e| StepError::new_err(e.to_string()))?
+        .into_pyarray(py))
+}
+
+#[pymethods]
+impl MultiHoverCore {
+    /// `config`'s settings for `num_drones` drones starting at `initial_xyzs` (an (N, 3)
+    /// list; default MultiHoverAviary's).
+    #[new]
+    #[pyo3(signature = (config, num_drones=2, initial_xyzs=None))]
+    fn new(
+        config: &PyHoverConfig,
+        num_drones: usize,
+        initial_xyzs: Option<Vec<[f64; 3]>>,
+    ) -> PyResult<Self> {
+        let config = MultiHoverConfig {
+            hover: config.inner.clone(),
+            num_drones,
+            initial_xyzs_m: initial_xyzs,
+        };
+        Ok(Self {
+            task: MultiHoverTask::new(&config).map_err(hover_err)?,
+        })
+    }
+
+    /// How many drones.
+    #[getter]
+    fn num_drones(&self) -> usize {
+        self.task.num_drones()
+    }
+
+    /// Length of one drone's observation.
+    #[getter]
+    fn obs_size(&self) -> usize {
+        self.task.obs_size()
+    }
+
+    /// Length of one drone's action.
+    #[getter]
+    fn act_size(&self) -> usize {
+        self.task.act().size()
+    }
+
+    /// Starts a new episode: the observations, (num_drones, obs_size).
+    fn reset<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        let obs = self.task.reset().map_err(hover_err)?;
+        rows(py, self.task.num_drones(), obs)
+    }
+
+    /// One environment step with `actions` (num_drones, act_size), float64:
+    /// `(obs (num_drones, obs_size), reward, terminated, truncated)`.
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        actions: PyReadonlyArray2<'_, f64>,
+    ) -> PyResult<(Bound<'py, PyArray2<f32>>, f64, bool, bool)> {
+        let (n, k) = (self.task.num_drones(), self.task.act().size());
+        if actions.shape() != [n, k] {
+            return Err(StepError::new_err(format!(
+                "actions must be ({n}, {k}), got {:?}",
+                actions.shape()
+            )));
+        }
+        let a = actions
+            .as_slice()
+            .map_err(|e| StepError::new_err(e.to_string()))?;
+        let out = self.task.step(a).map_err(hover_err)?;
+        Ok((
+            rows(py, n, out.observation)?,
+            out.reward,
+            out.terminated,
+            out.truncated,
+        ))
+    }
+
+    /// The drones' states (num_drones, 12), `quadsim.Model.state`'s order.
+    #[getter]
+    fn states<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let states = self.task.states();
+        let flat: Vec<f64> = states
+            .iter()
+            .flat_map(|s| s.to_vector().as_slice().to_vec())
+            .collect();
+        Ok(
+            numpy::ndarray::Array2::from_shape_vec((states.len(), 12), flat)
+                .map_err(|e| StepError::new_err(e.to_string()))?
+                .into_pyarray(py),
+        )
+    }
+
+    /// The drones' targets (num_drones, 3), m: each 1/(i+1) m above its start.
+    #[getter]
+    fn targets<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let t = self.task.targets();
+        let flat: Vec<f64> = t.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
+        Ok(numpy::ndarray::Array2::from_shape_vec((t.len(), 3), flat)
+            .map_err(|e| StepError::new_err(e.to_string()))?
+            .into_pyarray(py))
+    }
+}
