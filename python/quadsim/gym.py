@@ -258,6 +258,9 @@ class MultiHoverEnv(gymnasium.Env):
             self._core.obs_size, self.act_type, self._core.act_size, int(ctrl_freq) // 2, self.num_drones
         )
         self.model_kind = model
+        if type(self).step is MultiHoverEnv.step:
+            # The Rust method itself, bound on the instance: one Python frame less per step.
+            self.step = self._core.step_env
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
@@ -265,9 +268,8 @@ class MultiHoverEnv(gymnasium.Env):
         return self._core.reset(), {}
 
     def step(self, action):
-        a = np.ascontiguousarray(action, dtype=np.float64).reshape(self.num_drones, -1)
-        obs, reward, terminated, truncated = self._core.step(a)
-        return obs, reward, terminated, truncated, {}
+        # One call into Rust: the actions checked, the physics steps, observation, reward.
+        return self._core.step_env(action)
 
     @property
     def states(self) -> np.ndarray:

@@ -4,7 +4,7 @@
 
 use crate::errors::StepError;
 use crate::hover::{hover_err, PyHoverConfig};
-use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use quadsim::tasks::{MultiHoverConfig, MultiHoverTask};
 
@@ -89,6 +89,60 @@ impl MultiHoverCore {
             out.reward,
             out.terminated,
             out.truncated,
+        ))
+    }
+
+    /// Gymnasium's step in one call: `actions` any (num_drones, act_size) array (float32 or
+    /// float64 read as they are, anything else through `numpy.ascontiguousarray`); returns
+    /// `(obs, reward, terminated, truncated, {})`.
+    #[allow(clippy::type_complexity)]
+    fn step_env<'py>(
+        &mut self,
+        py: Python<'py>,
+        actions: &Bound<'py, PyAny>,
+    ) -> PyResult<(
+        Bound<'py, PyArray2<f32>>,
+        f64,
+        bool,
+        bool,
+        Bound<'py, pyo3::types::PyDict>,
+    )> {
+        let (n, k) = (self.task.num_drones(), self.task.act().size());
+        let f32s = actions
+            .cast::<numpy::PyArrayDyn<f32>>()
+            .ok()
+            .and_then(|x| x.to_vec().ok());
+        let f64s = actions
+            .cast::<numpy::PyArrayDyn<f64>>()
+            .ok()
+            .and_then(|x| x.to_vec().ok());
+        let a: Vec<f64> = if let Some(v) = f32s {
+            v.into_iter().map(f64::from).collect()
+        } else if let Some(v) = f64s {
+            v
+        } else {
+            let converted = py
+                .import("numpy")?
+                .call_method1("ascontiguousarray", (actions, "float64"))?;
+            converted
+                .cast::<numpy::PyArrayDyn<f64>>()
+                .map_err(|e| StepError::new_err(e.to_string()))?
+                .to_vec()
+                .map_err(|e| StepError::new_err(e.to_string()))?
+        };
+        if a.len() != n * k {
+            return Err(StepError::new_err(format!(
+                "actions must be {n} x {k} numbers, got {}",
+                a.len()
+            )));
+        }
+        let out = self.task.step(&a).map_err(hover_err)?;
+        Ok((
+            rows(py, n, out.observation)?,
+            out.reward,
+            out.terminated,
+            out.truncated,
+            pyo3::types::PyDict::new(py),
         ))
     }
 

@@ -472,12 +472,15 @@ impl World {
     /// where there is none): the downwash of every vehicle above within
     /// [`DOWNWASH_RANGE_M`], along the vehicle's body −z at its centre of mass.
     pub fn interactions(&self) -> Vec<Option<BodyWrench>> {
-        let states = self.states();
-        let Some(coefficients) = &self.downwash else {
-            return vec![None; states.len()];
-        };
-        let positions: Vec<Vector3<f64>> = states.iter().map(|s| s.position_earth_m).collect();
-        downwash_pushes(&positions, coefficients)
+        self.pushes().unwrap_or_else(|| vec![None; self.len()])
+    }
+
+    /// [`World::interactions`], `None` when the downwash is off (nothing to compute).
+    fn pushes(&self) -> Option<Vec<Option<BodyWrench>>> {
+        let coefficients = self.downwash.as_ref()?;
+        let positions: Vec<Vector3<f64>> =
+            self.states().iter().map(|s| s.position_earth_m).collect();
+        Some(downwash_pushes(&positions, coefficients))
     }
 
     /// Advances every vehicle from `t_s` by `dt_s`, vehicle `i` with `throttles[i]` held, and
@@ -489,15 +492,16 @@ impl World {
                 vehicles: self.len(),
             });
         }
-        let pushes = self.interactions();
+        let pushes = self.pushes();
+        let push = |i: usize| pushes.as_ref().and_then(|p| p[i]);
         match &mut self.engine {
             Engine::Rapier {
                 world,
                 bodies,
                 contacts,
             } => {
-                for ((b, u), push) in bodies.iter_mut().zip(throttles).zip(pushes) {
-                    b.set_interaction(push);
+                for (i, (b, u)) in bodies.iter_mut().zip(throttles).enumerate() {
+                    b.set_interaction(push(i));
                     b.apply(world, t_s, u, dt_s);
                 }
                 world.integration_parameters.dt = dt_s;
@@ -514,8 +518,8 @@ impl World {
                 self.contacts.extend(contacts.after_step(world, t_s, &name));
             }
             Engine::Full { models } => {
-                for ((m, u), push) in models.iter_mut().zip(throttles).zip(pushes) {
-                    m.set_interaction(push);
+                for (i, (m, u)) in models.iter_mut().zip(throttles).enumerate() {
+                    m.set_interaction(push(i));
                     m.step(t_s, u, dt_s);
                 }
             }
