@@ -266,12 +266,10 @@ impl MultiHoverTask {
         for (b, a) in self.buffers.iter_mut().zip(actions.chunks_exact(k)) {
             remember(b, self.buffer_len, a);
         }
-        for j in 0..self.physics_per_step {
-            let t = (self.step_counter + j) as f64 * self.dt_s;
-            self.world
-                .step(t, &throttles, self.dt_s)
-                .map_err(|e| HoverError::Action(e.to_string()))?;
-        }
+        let t0 = self.step_counter as f64 * self.dt_s;
+        self.world
+            .step_n(t0, &throttles, self.dt_s, self.physics_per_step)
+            .map_err(|e| HoverError::Action(e.to_string()))?;
         let states = self.world.states();
         if states.iter().any(|s| !s.is_finite()) {
             self.done = true;

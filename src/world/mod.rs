@@ -483,6 +483,36 @@ impl World {
         Some(downwash_pushes(&positions, coefficients))
     }
 
+    /// `n` steps of `dt_s` from `t_s` with `throttles` held: the same as `n` calls of
+    /// [`World::step`] (at `t_s + k dt_s`), except that on `full` without the downwash, where
+    /// nothing couples the vehicles within the steps, each vehicle's model steps all `n` at
+    /// once and reports its state only at the end ([`Model::step_n`]).
+    pub fn step_n(
+        &mut self,
+        t_s: f64,
+        throttles: &[Throttles],
+        dt_s: f64,
+        n: u64,
+    ) -> Result<(), WorldError> {
+        if let (Engine::Full { models }, None) = (&mut self.engine, &self.downwash) {
+            if throttles.len() != models.len() {
+                return Err(WorldError::Throttles {
+                    given: throttles.len(),
+                    vehicles: models.len(),
+                });
+            }
+            for (m, u) in models.iter_mut().zip(throttles) {
+                m.set_interaction(None);
+                m.step_n(t_s, u, dt_s, n);
+            }
+            return Ok(());
+        }
+        for k in 0..n {
+            self.step(t_s + k as f64 * dt_s, throttles, dt_s)?;
+        }
+        Ok(())
+    }
+
     /// Advances every vehicle from `t_s` by `dt_s`, vehicle `i` with `throttles[i]` held, and
     /// the other vehicles' push taken at the states now and held over the step.
     pub fn step(&mut self, t_s: f64, throttles: &[Throttles], dt_s: f64) -> Result<(), WorldError> {
