@@ -18,6 +18,9 @@ pub enum FlyError {
     /// The world's own.
     #[error(transparent)]
     World(#[from] WorldError),
+    /// The run's step, duration and sample period.
+    #[error(transparent)]
+    Options(RunError),
     /// A pilot for each vehicle is needed.
     #[error("{pilots} pilots for {vehicles} vehicles")]
     Pilots { pilots: usize, vehicles: usize },
@@ -91,7 +94,7 @@ pub fn fly(
         let vehicle = names[i].clone();
         move |error| FlyError::Run { vehicle, error }
     };
-    let (steps, every) = options.steps().map_err(run(0))?;
+    let (steps, every) = options.steps().map_err(FlyError::Options)?;
     let dt = options.dt_s;
     let mut u: Vec<Throttles> = Vec::with_capacity(n);
     for (i, pilot) in pilots.iter_mut().enumerate() {
