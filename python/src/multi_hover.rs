@@ -4,7 +4,7 @@
 
 use crate::errors::StepError;
 use crate::hover::{hover_err, PyHoverConfig};
-use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use quadsim::tasks::{MultiHoverConfig, MultiHoverTask};
 
@@ -14,7 +14,12 @@ pub struct MultiHoverCore {
     task: MultiHoverTask,
 }
 
-fn rows<'py>(py: Python<'py>, n: usize, flat: Vec<f32>) -> PyResult<Bound<'py, PyArray2<f32>>> {
+/// `flat` as an array of `n` rows.
+fn rows<'py, T: numpy::Element>(
+    py: Python<'py>,
+    n: usize,
+    flat: Vec<T>,
+) -> PyResult<Bound<'py, PyArray2<T>>> {
     let k = flat.len() / n.max(1);
     Ok(numpy::ndarray::Array2::from_shape_vec((n, k), flat)
         .map_err(|e| StepError::new_err(e.to_string()))?
@@ -64,32 +69,6 @@ impl MultiHoverCore {
     fn reset<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f32>>> {
         let obs = self.task.reset().map_err(hover_err)?;
         rows(py, self.task.num_drones(), obs)
-    }
-
-    /// One environment step with `actions` (num_drones, act_size), float64:
-    /// `(obs (num_drones, obs_size), reward, terminated, truncated)`.
-    fn step<'py>(
-        &mut self,
-        py: Python<'py>,
-        actions: PyReadonlyArray2<'_, f64>,
-    ) -> PyResult<(Bound<'py, PyArray2<f32>>, f64, bool, bool)> {
-        let (n, k) = (self.task.num_drones(), self.task.act().size());
-        if actions.shape() != [n, k] {
-            return Err(StepError::new_err(format!(
-                "actions must be ({n}, {k}), got {:?}",
-                actions.shape()
-            )));
-        }
-        let a = actions
-            .as_slice()
-            .map_err(|e| StepError::new_err(e.to_string()))?;
-        let out = self.task.step(a).map_err(hover_err)?;
-        Ok((
-            rows(py, n, out.observation)?,
-            out.reward,
-            out.terminated,
-            out.truncated,
-        ))
     }
 
     /// Gymnasium's step in one call: `actions` any (num_drones, act_size) array (float32 or
@@ -166,8 +145,6 @@ impl MultiHoverCore {
     fn targets<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let t = self.task.targets();
         let flat: Vec<f64> = t.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-        Ok(numpy::ndarray::Array2::from_shape_vec((t.len(), 3), flat)
-            .map_err(|e| StepError::new_err(e.to_string()))?
-            .into_pyarray(py))
+        rows(py, t.len(), flat)
     }
 }

@@ -4,8 +4,7 @@
 //! sweep's memory grows by about 100 bytes a run whatever its runs' length (issue 22).
 
 use super::exec::{RunRecord, RunSeries};
-use super::file::Sweep;
-use super::file::SweepError;
+use super::file::{Sweep, SweepError};
 use super::plot::{
     band_quantiles, bands_png, bands_svg, histograms_png, histograms_svg, Bands, FAILED_LINES,
 };
@@ -14,13 +13,11 @@ use super::table::{
     CsvTable, ParquetTable, SeriesReader, SeriesWriter, TableError, TableIdentity, TableReader,
 };
 use crate::models::ModelKind;
-use crate::report::{output_file_builder, OutputSet};
-use crate::report::{FigureError, ReportError};
+use crate::report::{output_file_builder, FigureError, OutputSet, ReportError};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, VecDeque};
 use std::iter::Peekable;
-use std::path::Path;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use tempfile::NamedTempFile;
 
 /// Why a sweep's files could not be written, read back or merged.
@@ -77,6 +74,8 @@ pub const REPLAY_RUNS: u64 = 50;
 pub struct RunSource {
     table: Peekable<TableReader>,
     series: Peekable<SeriesReader>,
+    /// The two files, for the errors of reading them.
+    paths: (PathBuf, PathBuf),
 }
 
 impl RunSource {
@@ -89,6 +88,7 @@ impl RunSource {
             Self {
                 table: t.peekable(),
                 series: s.peekable(),
+                paths: (table.to_path_buf(), series.to_path_buf()),
             },
         ))
     }
@@ -99,7 +99,7 @@ impl RunSource {
             None => Ok(None),
             Some(Ok(r)) => Ok(Some(r.run)),
             Some(Err(_)) => match self.table.next() {
-                Some(Err(e)) => Err(e.into()),
+                Some(Err(e)) => Err(OutputError::read(&self.paths.0)(e)),
                 _ => Ok(None),
             },
         }
@@ -113,22 +113,24 @@ impl RunSource {
         let mut rows = Vec::new();
         while self.peek_run()? == Some(run) {
             if let Some(r) = self.table.next() {
-                rows.push(r?);
+                rows.push(r.map_err(OutputError::read(&self.paths.0))?);
             }
         }
         let series = match self.series.peek() {
             Some(Ok(s)) if s.run == run => self.series.next(),
             Some(Ok(s)) if s.run < run => {
                 return Err(OutputError::Refused(format!(
-                    "the band series has run {} that its table lacks",
-                    s.run
+                    "{}: run {} is not in its table {}",
+                    self.paths.1.display(),
+                    s.run,
+                    self.paths.0.display()
                 )))
             }
             Some(Err(_)) => self.series.next(),
             _ => None,
         };
         let series = match series {
-            Some(s) => s?,
+            Some(s) => s.map_err(OutputError::read(&self.paths.1))?,
             None => RunSeries {
                 run,
                 ..RunSeries::default()
@@ -151,9 +153,9 @@ pub struct Counts {
 
 /// Collects a sweep's (or a shard's) runs, in run order, into its files.
 pub struct Collector {
-    /// Whole sweep (tables, summary and figures) or a shard or partial (table and series).
-    whole: bool,
     table: ParquetTable<NamedTempFile>,
+    /// The CSV table: a whole sweep's (which also tallies the summary and draws the bands),
+    /// none for a shard or a partial table.
     csv: Option<CsvTable<NamedTempFile>>,
     series: SeriesOut,
     tally: Tally,
@@ -193,7 +195,6 @@ impl Collector {
     /// (with `identity`'s shard 0/1), else a shard's or a partial table and series.
     pub fn new(dir: &Path, identity: &TableIdentity, whole: bool) -> Result<Self, OutputError> {
         Ok(Self {
-            whole,
             table: ParquetTable::new(temp(dir, "runs.parquet")?, identity)?,
             csv: if whole {
                 Some(CsvTable::new(temp(dir, "runs.csv")?, identity)?)
@@ -286,10 +287,11 @@ impl Collector {
             .iter()
             .any(|r| Some(r.model) == self.first_model && r.failed);
         self.counts.runs += 1;
+        let whole = self.csv.is_some();
         for r in rows {
             self.counts.rows += 1;
             self.counts.failed += usize::from(r.failed);
-            if self.whole {
+            if whole {
                 self.tally.push(&r);
             }
             if let Some(c) = self.csv.as_mut() {
@@ -297,7 +299,7 @@ impl Collector {
             }
             self.table.push(r)?;
         }
-        if self.whole {
+        if whole {
             // The grid is the longest run's times, the last of equally long runs.
             if series.times_s.len() >= self.grid_s.len() {
                 self.grid_s.clone_from(&series.times_s);
@@ -438,7 +440,7 @@ impl Spill {
         use std::io::Write;
         let n = u32::try_from(s.times_s.len().min(s.values.len()))
             .map_err(|_| OutputError::Refused("a run's band series is too long".into()))?;
-        let mut bytes = Vec::with_capacity(12 + 8 + n as usize * 32);
+        let mut bytes = Vec::new();
         bytes.extend(s.run.to_le_bytes());
         bytes.extend(n.to_le_bytes());
         for (t, v) in s.times_s.iter().zip(&s.values) {

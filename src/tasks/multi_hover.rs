@@ -218,8 +218,12 @@ impl MultiHoverTask {
 
     /// Every drone's observation, one after another.
     pub fn observation(&self) -> Vec<f32> {
-        self.world
-            .states()
+        self.observation_at(&self.world.states())
+    }
+
+    /// Every drone's observation in `states` (the world's now).
+    fn observation_at(&self, states: &[State]) -> Vec<f32> {
+        states
             .iter()
             .zip(&self.buffers)
             .flat_map(|(s, b)| observation_of(s, b, self.act))
@@ -297,7 +301,7 @@ impl MultiHoverTask {
         self.step_counter += self.physics_per_step;
         self.done = terminated || truncated;
         Ok(MultiHoverStep {
-            observation: self.observation(),
+            observation: self.observation_at(&states),
             reward,
             terminated,
             truncated,

@@ -113,7 +113,6 @@ enum Engine {
 
 /// N vehicles stepped together, among static obstacles.
 pub struct World {
-    kind: ModelKind,
     names: Vec<String>,
     obstacles: Vec<String>,
     /// Each vehicle's downwash coefficients, when the downwash is on.
@@ -382,7 +381,6 @@ impl World {
             other => return Err(WorldError::Model(other)),
         };
         Ok(Self {
-            kind,
             names: vehicles.iter().map(|v| v.name.clone()).collect(),
             obstacles: obstacles.iter().map(|o| o.name.clone()).collect(),
             downwash,
@@ -393,7 +391,10 @@ impl World {
 
     /// Which model the world runs on.
     pub fn kind(&self) -> ModelKind {
-        self.kind
+        match self.engine {
+            Engine::Rapier { .. } => ModelKind::Rapier,
+            Engine::Full { .. } => ModelKind::Full,
+        }
     }
 
     /// How many vehicles.

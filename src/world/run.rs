@@ -96,7 +96,7 @@ pub fn fly(
     };
     let (steps, every) = options.steps().map_err(FlyError::Options)?;
     let dt = options.dt_s;
-    let mut u: Vec<Throttles> = Vec::with_capacity(n);
+    let mut u: Vec<Throttles> = Vec::new();
     for (i, pilot) in pilots.iter_mut().enumerate() {
         let seat = Seat {
             world,

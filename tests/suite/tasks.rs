@@ -297,9 +297,14 @@ fn the_multi_hover_tasks_downwash_mode_pushes_a_lower_drone_down() {
     let (dw, plain) = (fly(Physics::PybDw), fly(Physics::Pyb));
     assert!(dw[0].position_earth_m.z < 0.9, "{:?}", dw[0]);
     assert!((dw[1].position_earth_m.z - 1.5).abs() < 1e-9, "{:?}", dw[1]);
-    for s in &plain {
-        assert!(
-            (s.position_earth_m.z - [1.0, 1.5][(s.position_earth_m.z > 1.2) as usize]).abs() < 1e-9
-        );
-    }
+    assert!(
+        (plain[0].position_earth_m.z - 1.0).abs() < 1e-9,
+        "{:?}",
+        plain[0]
+    );
+    assert!(
+        (plain[1].position_earth_m.z - 1.5).abs() < 1e-9,
+        "{:?}",
+        plain[1]
+    );
 }

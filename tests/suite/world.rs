@@ -241,7 +241,8 @@ fn rapier_and_full_agree_on_eight_vehicles_in_each_others_wake_to_first_order() 
     // pulse tilts it: the interactions and the bodies' motion differ per vehicle. rapier
     // (symplectic Euler) and full (RK4) differ by a first-order error in dt, so halving dt
     // must halve their largest difference over every vehicle (a ratio of 1.6 to 2.5), and
-    // it must be small (below 1 cm at 1 ms, where the lower vehicles fall about 0.9 m).
+    // it must be small: below 0.5 mm at 1 ms, where the lower vehicles fall about 0.9 m
+    // (measured 91 µm).
     let af = cf2x_pyb();
     let trim = af.hover_trim();
     let mut specs = Vec::new();
@@ -285,7 +286,7 @@ fn rapier_and_full_agree_on_eight_vehicles_in_each_others_wake_to_first_order() 
             .fold(0.0, f64::max)
     };
     let (coarse, fine) = (gap(0.001), gap(0.0005));
-    assert!(coarse < 0.01, "{coarse}");
+    assert!(coarse < 5e-4, "{coarse}");
     let ratio = coarse / fine;
     assert!((1.6..2.5).contains(&ratio), "{coarse} {fine}");
     // The lower vehicles did fall, and tipped.
@@ -353,10 +354,11 @@ fn a_thin_wall_stops_a_fast_vehicle_with_ccd_and_not_without() {
             first.t_s
         );
         // The wall takes the vehicle's momentum in the step it strikes (restitution 0): its
-        // impulse is m v, to 10% (what the rotors and the contact's softness add or take).
+        // impulse is m v, to 2% (measured -0.47% at 10 m/s and 0.000% at 20: what the step's
+        // other forces and the contact's softness add or take).
         let momentum = cf2x_pyb().mass_kg * speed;
         assert!(
-            (first.impulse_ns / momentum - 1.0).abs() < 0.1,
+            (first.impulse_ns / momentum - 1.0).abs() < 0.02,
             "{speed} m/s: impulse {} N s against m v = {momentum}",
             first.impulse_ns
         );
