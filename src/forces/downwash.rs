@@ -9,6 +9,14 @@
 //! vehicle's thrust, and no torque. Where the vehicles have different airframes, the wake is
 //! the upper vehicle's, so its coefficients are the ones used.
 //!
+//! **The near limit.** α grows as 1/Δz²: two vehicles at one altitude, whose Δz is a
+//! rounding error of their controllers, would push each other with thousands of newtons
+//! (2,300 N at Δz = 1 µm and Δxy = 0.77 m for the cf2x, against its 0.26 N weight).
+//! gym-pybullet-drones applies the fit at any Δz > 0; quadsim leaves the push out below
+//! [`DOWNWASH_MIN_DZ_M`] (0.1 m, three cf2x body heights), where the vehicles are beside
+//! each other rather than one in the other's wake, and where the fit, made on vehicles
+//! stacked farther apart, has no data.
+//!
 //! **The zero-width limit.** For the cf2x (c2 = 0.16, c3 = −0.11) β is 0 at
 //! Δz = −c3/c2 = 0.6875 m, where the formula is 0/0 on the axis. It is taken as its limit as
 //! β → 0: α directly below (Δxy = 0), 0 anywhere else. Below that height β is negative; only β²
@@ -19,6 +27,10 @@ use crate::airframe::Airframe;
 /// Vehicles farther apart than this horizontally do not feel each other's wake, m
 /// (gym-pybullet-drones' cut-off).
 pub const DOWNWASH_RANGE_M: f64 = 10.0;
+
+/// The smallest height difference at which the wake pushes, m: below it the push is left
+/// out (see the module's "near limit").
+pub const DOWNWASH_MIN_DZ_M: f64 = 0.1;
 
 /// One airframe's downwash coefficients.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,9 +53,9 @@ impl Downwash {
 
     /// The push of this airframe's wake on a vehicle `dz_m` below its centre of mass and
     /// `dxy_m` beside it, N, along the lower vehicle's body −z (0 when the vehicle is not
-    /// below, or is beyond [`DOWNWASH_RANGE_M`]).
+    /// at least [`DOWNWASH_MIN_DZ_M`] below, or is beyond [`DOWNWASH_RANGE_M`]).
     pub fn force_n(&self, dz_m: f64, dxy_m: f64) -> f64 {
-        if !(dz_m > 0.0 && dxy_m < DOWNWASH_RANGE_M) {
+        if !(dz_m >= DOWNWASH_MIN_DZ_M && dxy_m < DOWNWASH_RANGE_M) {
             return 0.0;
         }
         let [c1, c2, c3] = self.coefficients;
@@ -90,6 +102,13 @@ mod tests {
         assert!((f - 0.286966).abs() < 1e-6, "{f}");
         // Not below, or beyond 10 m: nothing.
         assert_eq!(CF2X.force_n(0.0, 0.0), 0.0);
+        // Beside rather than below: GPD's formula gives 2,300 N at Δz = 1 µm, Δxy = 0.765 m
+        // (α = 7.6e13 N, exp(−½(0.765/0.11)²) = 3e-11); quadsim gives nothing below 0.1 m,
+        // and GPD's value from there on.
+        assert_eq!(CF2X.force_n(1e-6, 0.765), 0.0);
+        assert_eq!(CF2X.force_n(0.0999, 0.0), 0.0);
+        let at = 2267.18 * (2.31348e-2f64 / 0.4).powi(2);
+        assert!((CF2X.force_n(0.1, 0.0) / at - 1.0).abs() < 1e-12);
         assert_eq!(CF2X.force_n(-0.5, 0.0), 0.0);
         assert_eq!(CF2X.force_n(0.5, 10.0), 0.0);
         // β = 0 at Δz = 0.11 / 0.16 = 0.6875 m: α on the axis, 0 beside it, and the

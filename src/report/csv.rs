@@ -47,6 +47,8 @@ pub const CSV_MEASURED_HEADER: [&str; 15] = [
 /// Which optional columns a CSV has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct CsvColumns {
+    /// A `vehicle` column after `model` (worlds of several vehicles).
+    pub vehicle: bool,
     /// [`CSV_CONTACT_HEADER`] after the throttles.
     pub contact: bool,
     /// [`CSV_WIND_HEADER`] after those.
@@ -63,6 +65,9 @@ impl CsvColumns {
     /// The header, `model` first, in the CSV's order.
     pub fn header(&self) -> Vec<&'static str> {
         let mut header: Vec<&str> = CSV_HEADER.to_vec();
+        if self.vehicle {
+            header.insert(1, "vehicle");
+        }
         if self.contact {
             header.extend(CSV_CONTACT_HEADER);
         }
@@ -78,7 +83,8 @@ impl CsvColumns {
         header
     }
 
-    /// One sample's numbers in the order of [`CsvColumns::header`] after `model` (`t` first);
+    /// One sample's numbers in the order of [`CsvColumns::header`] after `model` and
+    /// `vehicle` (`t` first);
     /// what the CSV leaves empty is NaN, `in_contact` is 0 or 1.
     pub fn values(&self, s: &Sample) -> Vec<f64> {
         let mut out = vec![s.t_s];
@@ -110,9 +116,18 @@ impl CsvColumns {
 }
 
 /// One row of the CSV for `model` at `s`.
-fn row(model: ModelKind, s: &Sample, columns: CsvColumns, out: &mut Vec<String>) {
+fn row(
+    model: ModelKind,
+    vehicle: Option<&str>,
+    s: &Sample,
+    columns: CsvColumns,
+    out: &mut Vec<String>,
+) {
     out.clear();
     out.push(model.name().to_string());
+    if let Some(v) = vehicle {
+        out.push(v.to_string());
+    }
     out.push(format_number(s.t_s));
     out.extend(s.state.to_vector().iter().map(|v| format_number(*v)));
     out.extend(s.throttles.iter().map(|v| format_number(*v)));
@@ -206,12 +221,29 @@ impl CsvParts {
     }
 }
 
+impl CsvParts {
+    /// Writes `vehicle`'s `sample` on `model` (a CSV with the `vehicle` column).
+    pub fn sample_of(
+        &mut self,
+        model: ModelKind,
+        vehicle: &str,
+        sample: &Sample,
+    ) -> Result<(), RunError> {
+        let Some((_, w)) = self.parts.iter_mut().find(|(m, _)| *m == model) else {
+            return Ok(());
+        };
+        row(model, Some(vehicle), sample, self.columns, &mut self.record);
+        w.write_record(&self.record)
+            .map_err(|e| RunError::Sink(format!("{}: {e}", self.dir.display())))
+    }
+}
+
 impl SampleSink for CsvParts {
     fn sample(&mut self, model: ModelKind, sample: &Sample) -> Result<(), RunError> {
         let Some((_, w)) = self.parts.iter_mut().find(|(m, _)| *m == model) else {
             return Ok(());
         };
-        row(model, sample, self.columns, &mut self.record);
+        row(model, None, sample, self.columns, &mut self.record);
         w.write_record(&self.record)
             .map_err(|e| RunError::Sink(format!("{}: {e}", self.dir.display())))
     }

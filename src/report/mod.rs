@@ -12,6 +12,9 @@ mod plot;
 #[cfg(feature = "cli")]
 mod replay;
 mod summary;
+mod world;
+#[cfg(feature = "cli")]
+mod world_plot;
 
 pub use self::csv::{
     CsvColumns, CsvParts, CSV_CONTACT_HEADER, CSV_HEADER, CSV_MEASURED_HEADER,
@@ -32,3 +35,9 @@ pub use summary::{
     contact_table, metrics_table, rotor_table, settling_time_s, summary_markdown, summary_table,
     Comparison, ModelSummary, RunInfo, Settling,
 };
+pub use world::{
+    contacts_csv, world_summary_markdown, world_table, WorldRow, WorldRunInfo, WorldVehicleInfo,
+    CONTACTS_HEADER,
+};
+#[cfg(feature = "cli")]
+pub use world_plot::{world_png, world_svg, WorldFigure, WORLD_FIGURE_SIZE};

@@ -225,7 +225,7 @@ pub(crate) fn padded_range(lo: f64, hi: f64, pad: f64) -> (f64, f64) {
 }
 
 /// Greedy word wrap of `text` into lines no wider than `max_px` in `font`.
-fn wrap<DB: DrawingBackend>(
+pub(crate) fn wrap<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     text: &str,
     font: &TextStyle<'_>,

@@ -284,7 +284,7 @@ pub fn rotor_table(airframe: &Airframe) -> String {
     s
 }
 
-fn escape_markdown(text: &str) -> String {
+pub(crate) fn escape_markdown(text: &str) -> String {
     crate::text::escape_controls(text).replace('|', "\\|")
 }
 

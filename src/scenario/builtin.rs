@@ -54,6 +54,7 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         "gust_hover",
         include_str!("../../scenarios/gust_hover.toml"),
     ),
+    ("head_on", include_str!("../../scenarios/head_on.toml")),
     ("hover", include_str!("../../scenarios/hover.toml")),
     (
         "hover_step",
@@ -100,12 +101,24 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/roll_impulse_closed_loop.toml"),
     ),
     (
+        "stacked_hover",
+        include_str!("../../scenarios/stacked_hover.toml"),
+    ),
+    (
+        "swarm_swap",
+        include_str!("../../scenarios/swarm_swap.toml"),
+    ),
+    (
         "takeoff_hover_land",
         include_str!("../../scenarios/takeoff_hover_land.toml"),
     ),
     (
         "takeoff_hover_land_ground_effect",
         include_str!("../../scenarios/takeoff_hover_land_ground_effect.toml"),
+    ),
+    (
+        "wall_strike",
+        include_str!("../../scenarios/wall_strike.toml"),
     ),
     (
         "yaw_impulse",

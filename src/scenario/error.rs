@@ -23,6 +23,11 @@ pub enum ScenarioError {
     },
     #[error(transparent)]
     Airframe(#[from] AirframeError),
+    #[error("vehicle '{name}': {error}")]
+    Vehicle {
+        name: String,
+        error: Box<ScenarioError>,
+    },
     #[error("{path}: {error}")]
     Run { path: PathBuf, error: RunError },
     #[error("two scenarios of this invocation are named '{name}' ({first} and {second}): their outputs would overwrite each other; rename one file")]

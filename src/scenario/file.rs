@@ -19,11 +19,12 @@
 //! ```
 
 use super::controller::{ControllerPlan, ControllerSpec};
-use super::de::{exactly, exactly_opt};
+use super::de::{exactly, exactly_opt, AttitudeDeg};
 use super::error::ScenarioError;
 use super::motors::MotorsSpec;
 use super::pulses::{self, PulseSpec};
 use super::sensors::{self, SensorsSpec};
+use super::vehicles::{self, DownwashSpec, ObstacleTable, VehicleTable, VEHICLE_KEYS};
 use super::wind::{self, WindSpec};
 use crate::airframe::AirframeSource;
 use crate::forces::ForceOptions;
@@ -33,6 +34,7 @@ use crate::models::{GroundOptions, ModelKind};
 use crate::sensors::SensorOptions;
 use crate::sim::RunOptions;
 use crate::wind::WindField;
+use crate::world::Obstacle;
 use nalgebra::Vector3;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -49,21 +51,6 @@ fn default_sample() -> f64 {
 /// The paper's start: 10 m up.
 fn default_position() -> [f64; 3] {
     [0.0, 0.0, 10.0]
-}
-
-/// Initial attitude by name, degrees.
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct AttitudeDeg {
-    /// Roll φ, deg (default 0).
-    #[serde(default)]
-    pub roll: f64,
-    /// Pitch θ, deg (default 0).
-    #[serde(default)]
-    pub pitch: f64,
-    /// Yaw ψ, deg (default 0).
-    #[serde(default)]
-    pub yaw: f64,
 }
 
 /// A scenario file as written.
@@ -116,6 +103,14 @@ pub struct ScenarioFile {
     /// Sensors between the model and the controller (default none: the controller sees the
     /// true state).
     pub sensors: Option<SensorsSpec>,
+    /// The vehicles of a world of several (default none: one vehicle, set by the keys above).
+    #[serde(default, rename = "vehicle")]
+    pub vehicles: Vec<VehicleTable>,
+    /// Static obstacles (worlds of `[[vehicle]]` tables only).
+    #[serde(default, rename = "obstacle")]
+    pub obstacles: Vec<ObstacleTable>,
+    /// The vehicles' downwash on each other (worlds only; default none).
+    pub downwash: Option<DownwashSpec>,
 }
 
 /// The `[ground]` table.
@@ -170,6 +165,23 @@ pub struct Scenario {
     pub motors: Option<MotorsSpec>,
     /// Sensors between the model and the controller.
     pub sensors: Option<SensorOptions>,
+    /// A world of several vehicles, from `[[vehicle]]` tables (`None`: the one vehicle the
+    /// fields above describe). In a world the fields above that belong to a vehicle
+    /// (airframe, initial state, pulses, throttles, controller) are the defaults each
+    /// vehicle's own scenario was built from.
+    pub world: Option<WorldPlan>,
+}
+
+/// The vehicles, obstacles and downwash of a world scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WorldPlan {
+    /// Each vehicle's name and its own scenario: the file's shared settings (run, models,
+    /// ground, motors, sensors) with its airframe, start, controller and pulses.
+    pub vehicles: Vec<(String, Scenario)>,
+    /// The obstacles.
+    pub obstacles: Vec<Obstacle>,
+    /// gym-pybullet-drones' downwash between the vehicles.
+    pub downwash: bool,
 }
 
 /// Values given on the command line, which replace the file's.
@@ -249,6 +261,106 @@ impl Scenario {
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "scenario".into());
+        if file.vehicles.is_empty() {
+            if let Some(key) = [
+                (!file.obstacles.is_empty()).then_some("obstacle"),
+                file.downwash.is_some().then_some("downwash"),
+            ]
+            .into_iter()
+            .flatten()
+            .next()
+            {
+                return Err(ScenarioError::invalid(
+                    path,
+                    key,
+                    "belongs to a world of [[vehicle]] tables; this file has none",
+                ));
+            }
+            return Self::from_file(file, name, path, overrides, builtin);
+        }
+        // A world: the keys of one vehicle belong in its [[vehicle]] table.
+        let table: toml::Table = toml::from_str(text).map_err(|e| ScenarioError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string().trim_end().to_string(),
+        })?;
+        if let Some(key) = VEHICLE_KEYS.iter().find(|k| table.contains_key(**k)) {
+            return Err(ScenarioError::invalid(
+                path,
+                *key,
+                "belongs in each [[vehicle]] table when the file has them (the file's airframe and [controller] are the vehicles' defaults)",
+            ));
+        }
+        if file.wind.is_some() {
+            return Err(ScenarioError::invalid(
+                path,
+                "wind",
+                "a world of [[vehicle]] tables flies in still air: wind is not modelled there yet",
+            ));
+        }
+        vehicles::check_names(path, &file.vehicles, &file.obstacles)?;
+        let obstacles = file
+            .obstacles
+            .iter()
+            .map(|o| o.obstacle(path))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut plans = Vec::new();
+        for (i, v) in file.vehicles.iter().enumerate() {
+            let mut one = file.clone();
+            one.vehicles = Vec::new();
+            one.obstacles = Vec::new();
+            one.downwash = None;
+            if v.airframe.is_some() {
+                one.airframe = v.airframe.clone();
+            }
+            one.initial_position_m = v.initial_position_m;
+            one.initial_attitude_deg = v.initial_attitude_deg;
+            if v.controller.is_some() {
+                one.controller = v.controller.clone();
+            }
+            one.pulses = v.pulses.clone();
+            one.base_throttles = v.base_throttles;
+            if let Some(s) = one.sensors.as_mut() {
+                // Each vehicle's own noise: the file's seed plus its index.
+                s.seed = s.seed.wrapping_add(i as u64);
+            }
+            if !v.initial_velocity_earth_mps.iter().all(|x| x.is_finite()) {
+                return Err(ScenarioError::invalid(
+                    path,
+                    format!("vehicle '{}' initial_velocity_earth_mps", v.name),
+                    format!("must be finite, got {:?}", v.initial_velocity_earth_mps),
+                ));
+            }
+            let a = v.initial_attitude_deg;
+            let q = EulerZyx {
+                roll_rad: a.roll.to_radians(),
+                pitch_rad: a.pitch.to_radians(),
+                yaw_rad: a.yaw.to_radians(),
+            }
+            .q_earth_body();
+            let body = q.inverse() * Vector3::from(v.initial_velocity_earth_mps);
+            one.initial_velocity_body_mps = [body.x, body.y, body.z];
+            let scenario = Self::from_file(one, name.clone(), path, overrides, builtin)
+                .map_err(|e| vehicles::in_vehicle(&v.name, e))?;
+            plans.push((v.name.clone(), scenario));
+        }
+        let downwash = file.downwash.is_some();
+        let mut world = Self::from_file(file, name, path, overrides, builtin)?;
+        world.world = Some(WorldPlan {
+            vehicles: plans,
+            obstacles,
+            downwash,
+        });
+        Ok(world)
+    }
+
+    /// The scenario of a parsed single-vehicle `file` (a world's vehicle, or its defaults).
+    fn from_file(
+        file: ScenarioFile,
+        name: String,
+        path: &Path,
+        overrides: &Overrides,
+        builtin: bool,
+    ) -> Result<Self, ScenarioError> {
         let airframe = match (&overrides.airframe, &file.airframe) {
             (Some(p), _) => AirframeSource::named(p),
             (None, Some(p)) => AirframeSource::resolve(p, path, builtin),
@@ -300,6 +412,7 @@ impl Scenario {
             controller,
             motors: file.motors,
             sensors: file.sensors.map(|s| s.options()),
+            world: None,
         };
         scenario.validate()?;
         Ok(scenario)

@@ -16,11 +16,16 @@ mod motors;
 mod pulses;
 mod runner;
 mod sensors;
+mod vehicles;
 mod wind;
+mod world;
 
 pub use builtin::BUILTIN_SCENARIOS;
 pub use controller::{ControllerChoice, ControllerPlan, STATE_NAMES};
 pub use error::ScenarioError;
-pub use file::{Overrides, Scenario};
+pub use file::{Overrides, Scenario, WorldPlan};
 pub use motors::MotorsSpec;
 pub use runner::{Hooks, ModelRun, Outcome, Prepared};
+pub use world::{
+    PreparedWorld, Separation, VehicleOutcome, WorldModelRun, WorldOutcome, WorldSink,
+};

@@ -4,7 +4,7 @@
 use super::controller::ControllerChoice;
 use super::error::ScenarioError;
 use super::file::Scenario;
-use crate::airframe::Airframe;
+use crate::airframe::{Airframe, Throttles};
 use crate::control::ReferenceSchedule;
 use crate::control::{analyse, CascadedPid, Controller, LqrController, LqrDesign};
 use crate::frames::State;
@@ -45,7 +45,7 @@ fn list(v: &[f64]) -> String {
 
 /// Largest roll or pitch at which the small-angle models are trusted, deg: at 30° the
 /// small-angle sine is 4.7% off.
-const SMALL_ANGLE_LIMIT_DEG: f64 = 30.0;
+pub(super) const SMALL_ANGLE_LIMIT_DEG: f64 = 30.0;
 
 impl Scenario {
     /// Loads the airframe and checks everything that depends on it, before anything runs.
@@ -63,6 +63,12 @@ impl Scenario {
     /// runs, which report no warnings, call it per run.
     pub fn prepare_with(&self, mut airframe: Airframe) -> Result<Prepared, ScenarioError> {
         self.validate()?;
+        if self.world.is_some() {
+            return Err(self.invalid(
+                "vehicle",
+                "this scenario is a world of [[vehicle]] tables: it runs with Scenario::prepare_world (as the scenario command does), not as one vehicle",
+            ));
+        }
         airframe.validate()?;
         let label = self.airframe.label();
         if let Some(m) = &self.motors {
@@ -391,6 +397,72 @@ impl Prepared {
         }
     }
 
+    /// A new controller of the scenario's plan (`None`: open loop).
+    pub(super) fn controller(&self) -> Option<Box<dyn Controller>> {
+        let plan = self.scenario.controller.as_ref()?;
+        Some(match (&plan.choice, &self.lqr) {
+            (ControllerChoice::Pid(gains), _) => {
+                Box::new(CascadedPid::new(&self.airframe, *gains)) as Box<dyn Controller>
+            }
+            (ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_), Some(design)) => {
+                Box::new(LqrController::new(design.clone()))
+            }
+            // prepare() designs every LQR it plans; without one, open loop.
+            (ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_), None) => return None,
+        })
+    }
+
+    /// What sets the throttles: `controller` (from [`Prepared::controller`]) with the
+    /// pulses as its disturbance, or the open-loop schedule.
+    pub(super) fn drive<'a>(
+        &'a self,
+        controller: Option<&'a mut Box<dyn Controller>>,
+    ) -> Drive<'a> {
+        match (controller, &self.scenario.controller) {
+            (Some(controller), Some(plan)) => Drive::ClosedLoop {
+                controller: controller.as_mut(),
+                reference: &plan.reference,
+                disturbance: &self.schedule,
+            },
+            _ => Drive::OpenLoop(&self.schedule),
+        }
+    }
+
+    /// The scenario's sensors, with the throttles held before t = 0 (the base throttles)
+    /// for the accelerometer's first reading.
+    pub(super) fn sensors(&self) -> Result<Option<(Sensors, Throttles)>, ScenarioError> {
+        let sc = &self.scenario;
+        let Some(options) = &sc.sensors else {
+            return Ok(None);
+        };
+        let sensors = Sensors::new(*options, sc.run.dt_s)
+            .map_err(|e| sc.invalid("sensors", e.to_string()))?;
+        let before = sc
+            .base_throttles
+            .unwrap_or_else(|| self.airframe.hover_trim());
+        Ok(Some((sensors, before)))
+    }
+
+    /// The closed-loop metrics' builder for one model's run (`None`: open loop).
+    pub(super) fn metrics_builder(&self) -> Option<MetricsBuilder> {
+        let sc = &self.scenario;
+        let plan = sc.controller.as_ref()?;
+        let step = last_altitude_step(&plan.reference);
+        // Position error along the path, or over the whole run when the reference holds
+        // still (a step's transient is measured by the step's figures).
+        let window = match (plan.reference.path(), step) {
+            (Some(p), _) => Some((p.start_s(), p.start_s() + p.duration_s())),
+            (None, None) if plan.reference.setpoints().is_empty() => Some((0.0, sc.run.duration_s)),
+            _ => None,
+        };
+        Some(MetricsBuilder::new(step, window, sc.run.sample_s))
+    }
+
+    /// The collision geometry of the airframe.
+    pub(super) fn geometry(&self) -> &CollisionGeometry {
+        &self.geometry
+    }
+
     /// Runs every model in lockstep, a sample at a time, streaming each sample to `sink`.
     /// With a ground, the analytic models (which have none) run only until their collision
     /// geometry reaches z = 0, and not at all when they start on the ground;
@@ -429,24 +501,8 @@ impl Prepared {
             }
             kinds.push(*kind);
         }
-        let mut controllers: Vec<Option<Box<dyn Controller>>> = kinds
-            .iter()
-            .map(|_| {
-                let plan = sc.controller.as_ref()?;
-                Some(match (&plan.choice, &self.lqr) {
-                    (ControllerChoice::Pid(gains), _) => {
-                        Box::new(CascadedPid::new(&self.airframe, *gains)) as Box<dyn Controller>
-                    }
-                    (ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_), Some(design)) => {
-                        Box::new(LqrController::new(design.clone()))
-                    }
-                    // prepare() designs every LQR it plans; without one, open loop.
-                    (ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_), None) => {
-                        return None
-                    }
-                })
-            })
-            .collect();
+        let mut controllers: Vec<Option<Box<dyn Controller>>> =
+            kinds.iter().map(|_| self.controller()).collect();
         let mut runners = Vec::new();
         for (kind, pid) in kinds.iter().zip(controllers.iter_mut()) {
             let options = ModelOptions {
@@ -464,24 +520,12 @@ impl Prepared {
                 } else {
                     None
                 };
-            let drive = match (pid.as_mut(), &sc.controller) {
-                (Some(controller), Some(plan)) => Drive::ClosedLoop {
-                    controller: controller.as_mut(),
-                    reference: &plan.reference,
-                    disturbance: &self.schedule,
-                },
-                _ => Drive::OpenLoop(&self.schedule),
-            };
+            let drive = self.drive(pid.as_mut());
             let sim = Simulator::new(model, sc.run.dt_s).map_err(err)?;
             let mut runner = Runner::new(sim, drive, &sc.run, stop).map_err(err)?;
-            if let Some(options) = &sc.sensors {
-                // Every model gets the same seed, so the same noise: differences between
-                // models stay the models'. Before t = 0 the vehicle held the base throttles.
-                let sensors = Sensors::new(*options, sc.run.dt_s)
-                    .map_err(|e| sc.invalid("sensors", e.to_string()))?;
-                let before = sc
-                    .base_throttles
-                    .unwrap_or_else(|| self.airframe.hover_trim());
+            // Every model gets the same seed, so the same noise: differences between models
+            // stay the models'.
+            if let Some((sensors, before)) = self.sensors()? {
                 runner = runner.with_sensors(sensors, before);
             }
             runners.push(runner);
@@ -493,23 +537,8 @@ impl Prepared {
             order.sort_by_key(|&i| kinds[i] != r);
         }
         let mut settling = vec![Settling::new(1e-3); kinds.len()];
-        let mut metrics: Vec<Option<MetricsBuilder>> = kinds
-            .iter()
-            .map(|_| {
-                let plan = sc.controller.as_ref()?;
-                let step = last_altitude_step(&plan.reference);
-                // Position error along the path, or over the whole run when the reference
-                // holds still (a step's transient is measured by the step's figures).
-                let window = match (plan.reference.path(), step) {
-                    (Some(p), _) => Some((p.start_s(), p.start_s() + p.duration_s())),
-                    (None, None) if plan.reference.setpoints().is_empty() => {
-                        Some((0.0, sc.run.duration_s))
-                    }
-                    _ => None,
-                };
-                Some(MetricsBuilder::new(step, window, sc.run.sample_s))
-            })
-            .collect();
+        let mut metrics: Vec<Option<MetricsBuilder>> =
+            kinds.iter().map(|_| self.metrics_builder()).collect();
         let mut tilt = vec![0.0f64; kinds.len()];
         let duration = sc.run.duration_s;
         loop {
@@ -583,6 +612,7 @@ impl Prepared {
 /// The CSV columns of `scenario` run on `airframe`.
 fn csv_columns(scenario: &Scenario, airframe: &Airframe) -> crate::report::CsvColumns {
     crate::report::CsvColumns {
+        vehicle: false,
         contact: scenario.ground.is_some(),
         wind: scenario.wind.is_some(),
         rotor_speeds: airframe.steady_speeds_radps(&[0.0; 4]).is_some(),

@@ -15,7 +15,9 @@ pub struct ContactEvent {
     pub vehicle: String,
     /// What it touched: `ground`, an obstacle's name, or another vehicle's.
     pub other: String,
-    /// The contact's impulse over that step, N·s.
+    /// The contact's impulse, N·s: summed over every step from its start while the two
+    /// stay in touch, so the momentum it took (a step's impulse alone can be 0: rapier's
+    /// solver pushes from the step after the two come within touching distance).
     pub impulse_ns: f64,
     /// Its deepest point, earth frame, m.
     pub position_earth_m: Vector3<f64>,
@@ -33,7 +35,8 @@ pub(crate) enum Part {
 #[derive(Debug, Default)]
 pub(crate) struct ContactTracker {
     owner: HashMap<ColliderHandle, Part>,
-    touching: Vec<(Part, Part)>,
+    /// The pairs touching, in order, each with the index of its event in the world's list.
+    touching: Vec<((Part, Part), usize)>,
 }
 
 impl ContactTracker {
@@ -42,16 +45,17 @@ impl ContactTracker {
         self.owner.insert(c, part);
     }
 
-    /// The contacts that started in the step from `t_s`, in the order of their parts, each
-    /// named by `name`: the pairs whose deepest point is within `touch_m` (rapier's allowed
-    /// linear error) of touching, where rapier's pairs also hold speculative contacts a
-    /// little apart.
+    /// Adds the contacts that started in the step from `t_s` to `events`, in the order of
+    /// their parts, each named by `name`, and the step's impulse to those that go on: the
+    /// pairs whose deepest point is within `touch_m` (rapier's allowed linear error) of
+    /// touching, where rapier's pairs also hold speculative contacts a little apart.
     pub(crate) fn after_step(
         &mut self,
         world: &PhysicsWorld,
         t_s: f64,
         name: &dyn Fn(Part) -> String,
-    ) -> Vec<ContactEvent> {
+        events: &mut Vec<ContactEvent>,
+    ) {
         let touch_m = world.integration_parameters.allowed_linear_error();
         let mut now: Vec<(Part, Part, f64, Vector3<f64>)> = Vec::new();
         for pair in world.narrow_phase.contact_pairs() {
@@ -87,18 +91,29 @@ impl ContactTracker {
             }
             same
         });
-        let events = now
-            .iter()
-            .filter(|(a, b, _, _)| self.touching.binary_search(&(*a, *b)).is_err())
-            .map(|(a, b, impulse, point)| ContactEvent {
-                t_s,
-                vehicle: name(*a),
-                other: name(*b),
-                impulse_ns: *impulse,
-                position_earth_m: *point,
-            })
-            .collect();
-        self.touching = now.into_iter().map(|(a, b, _, _)| (a, b)).collect();
-        events
+        let mut touching = Vec::new();
+        for (a, b, impulse, point) in now {
+            let index = match self.touching.binary_search_by_key(&(a, b), |(p, _)| *p) {
+                Ok(k) => {
+                    let index = self.touching[k].1;
+                    if let Some(e) = events.get_mut(index) {
+                        e.impulse_ns += impulse;
+                    }
+                    index
+                }
+                Err(_) => {
+                    events.push(ContactEvent {
+                        t_s,
+                        vehicle: name(a),
+                        other: name(b),
+                        impulse_ns: impulse,
+                        position_earth_m: point,
+                    });
+                    events.len() - 1
+                }
+            };
+            touching.push(((a, b), index));
+        }
+        self.touching = touching;
     }
 }

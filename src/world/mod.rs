@@ -15,7 +15,7 @@ mod run;
 
 pub use contacts::ContactEvent;
 pub use obstacle::Obstacle;
-pub use run::{fly, FlyError};
+pub use run::{fly, Flight, FlyError, WorldStop};
 
 use crate::airframe::{Airframe, Shape, Throttles};
 use crate::forces::{BodyWrench, Downwash, ForceOptions, Forces, DOWNWASH_RANGE_M};
@@ -546,7 +546,7 @@ impl World {
                     Part::Obstacle(k) => obstacles[k].clone(),
                     Part::Ground => "ground".to_string(),
                 };
-                self.contacts.extend(contacts.after_step(world, t_s, &name));
+                contacts.after_step(world, t_s, &name, &mut self.contacts);
             }
             Engine::Full { models } => {
                 for (i, (m, u)) in models.iter_mut().zip(throttles).enumerate() {

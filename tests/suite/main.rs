@@ -24,3 +24,4 @@ mod sweep;
 mod tasks;
 mod torque_free;
 mod world;
+mod world_scenarios;

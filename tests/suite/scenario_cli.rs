@@ -32,6 +32,42 @@ fn every_builtin_scenario_parses_and_runs() {
         assert!(!sc.description.is_empty(), "{name} has a description");
         // Shortened: past the 5 s pulse and 0.4 s more.
         sc.run.duration_s = sc.run.duration_s.min(5.5);
+        if let Some(plan) = sc.world.as_mut() {
+            // A world: every model's flight reaches the end with every vehicle finite.
+            for (_, v) in plan.vehicles.iter_mut() {
+                v.run.duration_s = sc.run.duration_s;
+            }
+            let w = sc.prepare_world().unwrap_or_else(|e| panic!("{name}: {e}"));
+            let mut last = std::collections::HashMap::new();
+            struct Last<'a>(
+                &'a mut std::collections::HashMap<(ModelKind, usize), quadsim::sim::Sample>,
+            );
+            impl quadsim::scenario::WorldSink for Last<'_> {
+                fn sample(
+                    &mut self,
+                    m: ModelKind,
+                    v: usize,
+                    s: &quadsim::sim::Sample,
+                ) -> Result<(), quadsim::sim::RunError> {
+                    self.0.insert((m, v), *s);
+                    Ok(())
+                }
+            }
+            let out = w
+                .run(&mut Last(&mut last), quadsim::scenario::Hooks::default())
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert_eq!(out.models.len(), sc.models.len(), "{name}");
+            assert_eq!(last.len(), sc.models.len() * w.vehicles.len(), "{name}");
+            for ((m, v), s) in &last {
+                assert!(
+                    (s.t_s - sc.run.duration_s).abs() < 1e-9,
+                    "{name} {m} {v}: ends at {}",
+                    s.t_s
+                );
+                assert!(s.state.is_finite(), "{name} {m} {v}");
+            }
+            continue;
+        }
         let out = sc.simulate().unwrap_or_else(|e| panic!("{name}: {e}"));
         // Every model runs to the end, except analytic models in ground scenarios, which stop
         // at the ground (or do not start on it) and say so in a note.

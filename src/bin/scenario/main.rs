@@ -5,10 +5,13 @@
 //! loaded and checked before the first run writes anything.
 
 mod design;
+mod progress;
+mod world;
+
+use progress::Progress;
 
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use quadsim::airframe::BUILTIN_AIRFRAMES;
 use quadsim::models::ModelKind;
 use quadsim::report::{
@@ -19,7 +22,6 @@ use quadsim::sim::{Decimated, RunError, Sample, SampleSink, Trajectory};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
 
 /// Run quadrotor scenarios on the rapier, full, nonlinear and linear models and write, per
 /// scenario, DIR/NAME.csv (tidy: one row per model per sample), DIR/NAME.svg and DIR/NAME.png
@@ -121,9 +123,15 @@ fn main() -> ExitCode {
     }))
 }
 
+/// A scenario ready to run: one vehicle, or a world of several.
+enum Job {
+    One(Box<Prepared>),
+    World(Box<quadsim::scenario::PreparedWorld>),
+}
+
 /// Checked configuration: every scenario loaded, overridden, checked against its airframe.
 struct HiArgs {
-    prepared: Vec<Prepared>,
+    prepared: Vec<Job>,
     out: PathBuf,
     progress: bool,
     replay: bool,
@@ -155,7 +163,10 @@ impl HiArgs {
         }
         let mut prepared = Vec::new();
         for sc in &scenarios {
-            prepared.push(sc.prepare()?);
+            prepared.push(match sc.world {
+                Some(_) => Job::World(Box::new(sc.prepare_world()?)),
+                None => Job::One(Box::new(sc.prepare()?)),
+            });
         }
         Ok(Self {
             prepared,
@@ -212,47 +223,6 @@ impl SampleSink for Outputs {
     }
 }
 
-/// A progress bar on stderr that appears once a run has taken more than a second.
-struct Progress {
-    enabled: bool,
-    started: Instant,
-    bar: Option<ProgressBar>,
-    name: String,
-}
-
-impl Progress {
-    fn new(enabled: bool, name: &str) -> Self {
-        Self {
-            enabled,
-            started: Instant::now(),
-            bar: None,
-            name: name.to_string(),
-        }
-    }
-
-    fn update(&mut self, fraction: f64) {
-        if !self.enabled || self.started.elapsed() < Duration::from_secs(1) {
-            return;
-        }
-        let bar = self.bar.get_or_insert_with(|| {
-            let b = ProgressBar::with_draw_target(Some(1000), ProgressDrawTarget::stderr());
-            b.set_style(
-                ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% eta {eta}")
-                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
-            );
-            b.set_message(self.name.clone());
-            b
-        });
-        bar.set_position((fraction * 1000.0) as u64);
-    }
-
-    fn finish(self) {
-        if let Some(b) = self.bar {
-            b.finish_and_clear();
-        }
-    }
-}
-
 fn run() -> Result<()> {
     let low = LowArgs::parse();
     if let Some(Command::Design(args)) = low.command {
@@ -263,7 +233,15 @@ fn run() -> Result<()> {
         let width = names.iter().map(|n| n.len()).max().unwrap_or(0);
         for name in names {
             let description = match Scenario::builtin(name, &Overrides::default()) {
-                Some(Ok(s)) => s.description,
+                Some(Ok(s)) => match &s.world {
+                    Some(w) => format!(
+                        "[{} vehicle{}] {}",
+                        w.vehicles.len(),
+                        if w.vehicles.len() == 1 { "" } else { "s" },
+                        s.description
+                    ),
+                    None => s.description,
+                },
                 Some(Err(e)) => format!("(unreadable: {e})"),
                 None => String::new(),
             };
@@ -279,8 +257,11 @@ fn run() -> Result<()> {
     }
     let hi = HiArgs::from_low(low)?;
     quadsim::cli::catch_interrupts()?;
-    for p in &hi.prepared {
-        run_one(p, &hi)?;
+    for job in &hi.prepared {
+        match job {
+            Job::One(p) => run_one(p, &hi)?,
+            Job::World(w) => world::run_world(w, &hi.out, hi.progress, hi.replay)?,
+        }
     }
     Ok(())
 }

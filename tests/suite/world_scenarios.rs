@@ -1,0 +1,277 @@
+//! Scenario files with `[[vehicle]]`, `[[obstacle]]` and `[downwash]` tables: each vehicle
+//! flies as its single-vehicle scenario would, the CSV has a `vehicle` column, contacts go to
+//! NAME.contacts.csv at the time the motion predicts, and bad tables are refused by name with
+//! nothing written.
+
+use crate::common::{assert_refused, column, read_csv, scenario_cmd, scratch, text};
+use quadsim::models::ModelKind;
+use quadsim::scenario::{Hooks, Overrides, Scenario, WorldSink};
+use quadsim::sim::{RunError, Sample};
+use std::path::Path;
+
+/// Runs scenario `body` (written to `scratch(dir)/NAME.toml`) into `scratch(dir)/out` and
+/// returns the output folder.
+fn run(dir: &str, name: &str, body: &str) -> std::path::PathBuf {
+    let dir = scratch(dir);
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let file = dir.join(format!("{name}.toml"));
+    std::fs::write(&file, body).expect("write");
+    let out = dir.join("out");
+    let o = scenario_cmd(&[
+        file.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{name}: {}", text(&o.stderr));
+    out
+}
+
+/// The rows of a CSV for `model` (and `vehicle`, when the CSV has the column), with the
+/// `model` and `vehicle` columns left out.
+fn rows_of(path: &Path, model: &str, vehicle: Option<&str>) -> Vec<Vec<String>> {
+    let (header, rows) = read_csv(path);
+    let skip = if vehicle.is_some() { 2 } else { 1 };
+    rows.iter()
+        .filter(|r| &r[0] == model && vehicle.is_none_or(|v| &r[column(&header, "vehicle")] == v))
+        .map(|r| r.iter().skip(skip).map(String::from).collect())
+        .collect()
+}
+
+#[test]
+fn each_vehicle_far_from_the_others_flies_its_single_vehicle_scenario_bit_for_bit() {
+    // Two vehicles 20 m apart, one under the PID with a roll pulse, one open loop with a
+    // pitch pulse: nothing couples them (the downwash reaches 10 m at most, and their
+    // colliders never meet), so on `full` (each its own equations) and on the small-angle
+    // models (each alone) every row of each is the row of its single-vehicle scenario, to the
+    // last digit the CSV prints (the shortest decimal that reads back exactly). This checks
+    // the vehicle tables' wiring: airframe, start, velocity, controller, pulses.
+    let shared = "airframe = \"cf2x\"\nduration_s = 2.0\nmodels = [\"full\", \"nonlinear\"]\n";
+    let world = format!(
+        "{shared}
+[downwash]
+model = \"gym-pybullet-drones\"
+
+[[vehicle]]
+name = \"a\"
+initial_position_m = [0.0, 0.0, 1.0]
+initial_velocity_earth_mps = [0.3, 0.0, 0.0]
+[vehicle.controller]
+kind = \"cascaded_pid\"
+[[vehicle.pulse]]
+channel = \"roll\"
+start_s = 0.5
+duration_s = 0.1
+amplitude = 0.01
+
+[[vehicle]]
+name = \"b\"
+initial_position_m = [20.0, 0.0, 1.0]
+initial_attitude_deg = {{ yaw = 30.0 }}
+[[vehicle.pulse]]
+channel = \"pitch\"
+start_s = 0.2
+duration_s = 0.1
+amplitude = 0.005
+"
+    );
+    let out = run("world_alone", "pair", &world);
+    let a = run(
+        "world_alone_a",
+        "a",
+        &format!(
+            "{shared}initial_position_m = [0.0, 0.0, 1.0]\ninitial_velocity_body_mps = [0.3, 0.0, 0.0]\n[controller]\nkind = \"cascaded_pid\"\n[[pulse]]\nchannel = \"roll\"\nstart_s = 0.5\nduration_s = 0.1\namplitude = 0.01\n"
+        ),
+    );
+    // Yawed 30°: the body velocity of a vehicle at rest is zero either way.
+    let b = run(
+        "world_alone_b",
+        "b",
+        &format!(
+            "{shared}initial_position_m = [20.0, 0.0, 1.0]\ninitial_attitude_deg = {{ yaw = 30.0 }}\n[[pulse]]\nchannel = \"pitch\"\nstart_s = 0.2\nduration_s = 0.1\namplitude = 0.005\n"
+        ),
+    );
+    let pair = out.join("pair.csv");
+    let (header, _) = read_csv(&pair);
+    assert_eq!(&header[..3], ["model", "vehicle", "t"]);
+    for model in ["full", "nonlinear"] {
+        for (vehicle, alone) in [("a", a.join("a.csv")), ("b", b.join("b.csv"))] {
+            let together = rows_of(&pair, model, Some(vehicle));
+            let single = rows_of(&alone, model, None);
+            assert_eq!(together.len(), 201, "{model} {vehicle}: 2 s every 10 ms");
+            assert_eq!(together, single, "{model} {vehicle}");
+        }
+    }
+    // The vehicle under the PID moved: the comparison is not of two resting vehicles.
+    let x = column(&header, "x");
+    let last = rows_of(&pair, "full", Some("a")).pop().expect("rows");
+    assert!(last[x - 2].parse::<f64>().expect("x") > 0.01, "{last:?}");
+}
+
+#[test]
+fn the_wall_strike_stops_at_the_wall_at_the_predicted_time_and_reports_it() {
+    // wall_strike: a cf2x at 10 m/s from x = 0 into a 1 cm wall whose face is at x = 0.995 m.
+    // Its leading edge (the rotor disc's rim, 6 cm ahead of the centre) reaches the face at
+    // (0.995 - 0.06) / 10 = 0.0935 s, in the middle of the 1 ms step from 0.093 s; the contact
+    // is recorded at the start of the step whose detection finds the two touching, so at
+    // 0.093 s or 0.094 s. Its impulse, summed while the two touch, takes the vehicle's
+    // momentum m v = 0.27 N s (restitution 0), within 10%: the vehicle's drag has taken
+    // 0.1% of its speed by then and the contact's softness returns a little.
+    let out = scratch("world_wall");
+    let o = scenario_cmd(&["wall_strike", "--out", out.to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let (header, contacts) = read_csv(&out.join("wall_strike.contacts.csv"));
+    assert_eq!(header, quadsim::report::CONTACTS_HEADER);
+    assert_eq!(contacts.len(), 1, "{contacts:?}");
+    let c = &contacts[0];
+    assert_eq!((&c[0], &c[2], &c[3]), ("rapier", "cf1", "wall"));
+    let t: f64 = c[1].parse().expect("t");
+    assert!((0.093..=0.094 + 1e-12).contains(&t), "contact at {t} s");
+    let impulse: f64 = c[4].parse().expect("impulse");
+    let momentum = 0.027 * 10.0;
+    assert!((impulse / momentum - 1.0).abs() < 0.1, "impulse {impulse}");
+    // rapier never passes the face; full (no contact) flies through, as its note says.
+    let csv = out.join("wall_strike.csv");
+    let max_x = |model: &str| {
+        rows_of(&csv, model, Some("cf1"))
+            .iter()
+            .map(|r| r[1].parse::<f64>().expect("x"))
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    assert!(
+        max_x("rapier") < 0.995,
+        "rapier reached {}",
+        max_x("rapier")
+    );
+    assert!(max_x("full") > 1.005, "full stopped at {}", max_x("full"));
+    let summary = std::fs::read_to_string(out.join("wall_strike.summary.md")).expect("summary");
+    assert!(
+        summary.contains("| rapier | - | - | - | 1 | t = 0.09"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("| full | - | - | - | not modelled |"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("full: contact with the obstacles"),
+        "{summary}"
+    );
+}
+
+#[test]
+fn head_on_vehicles_collide_when_their_rims_meet() {
+    // head_on: two cf2x closing at 4 m/s. Until they touch, rapier and full fly the same
+    // (they agree to 1e-9 m here), so full, which has no contact, says when the centres come
+    // within two rim distances (2 x 6 cm) of each other: rapier's contact must start within
+    // two steps of that (contact detection runs on the poses at each step's start).
+    let out = scratch("world_head_on");
+    let o = scenario_cmd(&["head_on", "--out", out.to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let (_, contacts) = read_csv(&out.join("head_on.contacts.csv"));
+    assert_eq!(contacts.len(), 1, "{contacts:?}");
+    assert_eq!((&contacts[0][2], &contacts[0][3]), ("west", "east"));
+    let t_contact: f64 = contacts[0][1].parse().expect("t");
+    let csv = out.join("head_on.csv");
+    let (west, east) = (
+        rows_of(&csv, "full", Some("west")),
+        rows_of(&csv, "full", Some("east")),
+    );
+    let meet = west
+        .iter()
+        .zip(&east)
+        .find(|(w, e)| {
+            let x = |r: &Vec<String>| r[1].parse::<f64>().expect("x");
+            x(e) - x(w) <= 0.12
+        })
+        .map(|(w, _)| w[0].parse::<f64>().expect("t"))
+        .expect("they meet");
+    assert!(
+        (t_contact - meet).abs() <= 0.002 + 1e-12,
+        "contact at {t_contact} s, rims meet at {meet} s"
+    );
+    let summary = std::fs::read_to_string(out.join("head_on.summary.md")).expect("summary");
+    assert!(
+        summary.contains(&format!("t = {} s: west with east", &contacts[0][1])),
+        "{summary}"
+    );
+}
+
+/// Samples counted per model and vehicle.
+#[derive(Default)]
+struct Count(Vec<(ModelKind, usize, Sample)>);
+
+impl WorldSink for Count {
+    fn sample(&mut self, model: ModelKind, vehicle: usize, s: &Sample) -> Result<(), RunError> {
+        self.0.push((model, vehicle, *s));
+        Ok(())
+    }
+}
+
+#[test]
+fn stacked_hover_dips_the_lower_vehicle_and_rapier_and_full_agree() {
+    // stacked_hover: the upper cf2x's wake pushes the lower one down with α = c1 (r/(4 Δz))² =
+    // 0.30 N at Δz = 0.5 m, more than its 0.26 N weight: its PID cannot hold it, it sinks
+    // (by more than 10 cm in 5 s) while the upper one holds (within 1 mm). rapier and full
+    // carry the same push in their force lists: they agree to 1 mm (measured 0.14 mm, the
+    // first-order gap of rapier's integrator at 1 ms); nonlinear flies each alone, so its
+    // lower vehicle holds.
+    let sc = Scenario::builtin("stacked_hover", &Overrides::default())
+        .expect("built in")
+        .expect("parses");
+    let w = sc.prepare_world().expect("prepares");
+    let mut count = Count::default();
+    let outcome = w.run(&mut count, Hooks::default()).expect("runs");
+    let lowest = |model: ModelKind, vehicle: usize| {
+        count
+            .0
+            .iter()
+            .filter(|(m, v, _)| *m == model && *v == vehicle)
+            .map(|(_, _, s)| s.state.position_earth_m.z)
+            .fold(f64::INFINITY, f64::min)
+    };
+    for model in [ModelKind::Rapier, ModelKind::Full] {
+        assert!(lowest(model, 0) < 0.9, "{model}: {}", lowest(model, 0));
+        assert!(lowest(model, 1) > 1.499, "{model}: {}", lowest(model, 1));
+    }
+    assert!(lowest(ModelKind::Nonlinear, 0) > 0.999);
+    let lower = &outcome.vehicles[0].comparison;
+    let rapier = lower
+        .rows()
+        .iter()
+        .find(|r| r.model == ModelKind::Rapier)
+        .expect("row");
+    assert!(rapier.max_diff[3] < 1e-3, "{:?}", rapier.max_diff);
+    assert!(outcome
+        .notes
+        .iter()
+        .any(|n| n.contains("nonlinear: each vehicle flies alone")));
+}
+
+#[test]
+fn bad_world_tables_are_refused_by_name_with_nothing_written() {
+    let v = |name: &str, x: f64| {
+        format!("[[vehicle]]\nname = \"{name}\"\nairframe = \"cf2x\"\ninitial_position_m = [{x}, 0.0, 1.0]\n")
+    };
+    let two = format!("{}{}", v("a", 0.0), v("b", 1.0));
+    let cases: Vec<(String, &str)> = vec![
+        (format!("{}{}", v("a", 0.0), v("a", 1.0)), "vehicle[2].name: 'a' is also the name of vehicle[1].name"),
+        (v("ground", 0.0), "'ground' is the ground's name"),
+        (v("a b", 0.0), "must be a non-empty word"),
+        (format!("{}wings = 4\n", v("a", 0.0)), "unknown field `wings`"),
+        (format!("initial_position_m = [0.0, 0.0, 2.0]\n{two}"), "initial_position_m: belongs in each [[vehicle]] table"),
+        (format!("[wind]\nvelocity_earth_mps = [1.0, 0.0, 0.0]\n{two}"), "wind: a world of [[vehicle]] tables flies in still air"),
+        ("[[obstacle]]\nname = \"w\"\nshape = \"sphere\"\nradius_m = 1.0\nposition_m = [0.0, 0.0, 0.0]\n".into(), "obstacle: belongs to a world of [[vehicle]] tables"),
+        (format!("{two}[[obstacle]]\nname = \"w\"\nshape = \"box\"\nradius_m = 1.0\nposition_m = [5.0, 0.0, 0.0]\n"), "obstacle 'w' radius_m: does not belong to shape = \"box\""),
+        (format!("{two}[[obstacle]]\nname = \"w\"\nshape = \"cylinder\"\nradius_m = 1.0\nposition_m = [5.0, 0.0, 0.0]\n"), "obstacle 'w' height_m: is needed"),
+        (format!("{two}[[obstacle]]\nname = \"w\"\nshape = \"sphere\"\nradius_m = -1.0\nposition_m = [5.0, 0.0, 0.0]\n"), "obstacle 'w': radius_m must be a positive number"),
+        (format!("{}{}", v("a", 0.0), v("b", 0.05)), "vehicle 'b' starts inside vehicle 'a'"),
+        (format!("{two}[[obstacle]]\nname = \"w\"\nshape = \"sphere\"\nradius_m = 0.5\nposition_m = [1.0, 0.0, 1.0]\n"), "vehicle 'b' starts inside obstacle 'w'"),
+        (format!("{two}[[vehicle]]\nname = \"c\"\nairframe = \"quadrotor\"\ninitial_position_m = [9.0, 0.0, 1.0]\n[downwash]\nmodel = \"gym-pybullet-drones\"\n"), "vehicle 'c': the downwash needs"),
+        (format!("{two}[downwash]\nmodel = \"rotorpy\"\n"), "unknown variant `rotorpy`"),
+        (format!("{two}[[vehicle]]\nname = \"c\"\nairframe = \"cf2x\"\ninitial_position_m = [9.0, 0.0, 1.0]\n[vehicle.controller]\nkind = \"cascaded_pid\"\nperiod_s = 0.0015\n"), "vehicle 'c' controller.period_s"),
+        (format!("{two}[[vehicle]]\nname = \"c\"\nairframe = \"cf2x\"\ninitial_position_m = [9.0, 0.0, 1.0]\ninitial_velocity_earth_mps = [nan, 0.0, 0.0]\n"), "vehicle 'c' initial_velocity_earth_mps: must be finite"),
+        (format!("{two}[[vehicle]]\nname = \"c\"\nairframe = \"no_such.urdf\"\ninitial_position_m = [9.0, 0.0, 1.0]\n"), "vehicle 'c': "),
+    ];
+    let cases: Vec<(&str, &str)> = cases.iter().map(|(t, n)| (t.as_str(), *n)).collect();
+    assert_refused("world_refused", &cases);
+}
