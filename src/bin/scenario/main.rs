@@ -107,7 +107,10 @@ CSV columns: model,t,x,y,z,phi,theta,psi,u,v,w,p,q,r,delta1..delta4 in SI units 
 m/s, rad/s; earth z up; u v w and p q r in body axes; throttles 0..1); scenarios with a
 [ground] add in_contact,normal_force (0/1, N; empty for the models without a ground);
 [wind] adds wind_x,wind_y,wind_z (earth frame, m/s); airframes whose rotors have a
-max_speed_radps add omega1..omega4 (rotor speeds, rad/s).
+max_speed_radps add omega1..omega4 (rotor speeds, rad/s). Worlds of several vehicles
+([[vehicle]] tables) add vehicle after model, leave out the ground-contact columns, and
+write NAME.contacts.csv: model,t,vehicle,other,impulse,x,y,z (every contact start; s, N s,
+m) instead.
 Numbers are the shortest decimals that read back exactly.
 
 Exit status: 0 on success, 1 on an error (nothing of that scenario is written), 130 on
