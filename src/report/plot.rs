@@ -446,11 +446,20 @@ crate::text::message_error!(
 
 /// The figure as SVG text.
 pub fn svg(fig: &Figure<'_>) -> Result<String, FigureError> {
+    Ok(svg_of(FIGURE_SIZE, |root| draw(root, fig))?)
+}
+
+/// An SVG of `size` pixels drawn by `draw`, with the embedded font registered for measuring
+/// and the SVG's font named as [`SVG_FONTS`].
+pub(crate) fn svg_of(
+    size: (u32, u32),
+    draw: impl FnOnce(DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), String>,
+) -> Result<String, String> {
     register_font()?;
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, FIGURE_SIZE).into_drawing_area();
-        draw(root, fig)?;
+        let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
+        draw(root)?;
     }
     Ok(out.replace(
         &format!("font-family=\"{FONT}\""),

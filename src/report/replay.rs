@@ -20,8 +20,8 @@ const THREE_LICENSE: &str = include_str!("../../replay/dist/three-LICENSE");
 /// At most this many frames per second of simulated time.
 pub const REPLAY_FPS: f64 = 60.0;
 
-/// Each model's colour, as in the figures.
-fn colour(model: ModelKind) -> &'static str {
+/// Each model's colour (CSS), as in the figures.
+pub fn replay_colour(model: ModelKind) -> &'static str {
     match model {
         ModelKind::Rapier => "#e66101",
         ModelKind::Full => "#202020",
@@ -83,7 +83,7 @@ impl ReplayFrames {
                 .map(|m| {
                     (
                         m.name().to_string(),
-                        colour(*m).to_string(),
+                        replay_colour(*m).to_string(),
                         Track::default(),
                     )
                 })

@@ -2,7 +2,7 @@
 //! elevation, and the minimum separation between any two against time; a colour per vehicle,
 //! a line style per model.
 
-use super::plot::{padded_range, register_font, svg_to_png, wrap, FONT, SVG_FONTS};
+use super::plot::{padded_range, svg_of, svg_to_png, wrap, FONT};
 use crate::models::ModelKind;
 use crate::sim::Sample;
 use crate::text::escape_controls;
@@ -91,6 +91,38 @@ where
         Some((on, off)) => chart.draw_series(DashedLineSeries::new(points, on, off, style))?,
     };
     Ok(())
+}
+
+/// A panel of `area`: its caption, axes from `x` and `y`, and their descriptions.
+fn panel<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    descs: (&str, &str),
+) -> Result<
+    ChartContext<
+        'a,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    DrawingAreaErrorKind<DB::ErrorType>,
+> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (FONT, 20))
+        .margin(14)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x, y)?;
+    chart
+        .configure_mesh()
+        .x_desc(descs.0)
+        .y_desc(descs.1)
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 16))
+        .light_line_style(RGBColor(238, 238, 238))
+        .draw()?;
+    Ok(chart)
 }
 
 fn draw<DB: DrawingBackend>(
@@ -186,22 +218,14 @@ where
     } else {
         (0.0, 0.0)
     };
-    let mut chart = ChartBuilder::on(&left)
-        .caption("From above", (FONT, 20))
-        .margin(14)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(cx - half..cx + half, cy - half..cy + half)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc("x (m)")
-        .y_desc("y (m)")
-        .label_style((FONT, 14))
-        .axis_desc_style((FONT, 16))
-        .light_line_style(RGBColor(238, 238, 238))
-        .draw()
-        .map_err(e)?;
+    let mut chart = panel(
+        &left,
+        "From above",
+        cx - half..cx + half,
+        cy - half..cy + half,
+        ("x (m)", "y (m)"),
+    )
+    .map_err(e)?;
     for (m, (_, tracks)) in fig.tracks.iter().enumerate() {
         for (i, t) in tracks.iter().enumerate() {
             let pts = t
@@ -218,22 +242,8 @@ where
     };
     let (z0, z1) = range(&|s| s.state.position_earth_m.z);
     let (z0, z1) = padded_range(z0, z1, 0.08);
-    let mut chart = ChartBuilder::on(&top)
-        .caption("Elevation z", (FONT, 20))
-        .margin(14)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, z0..z1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc("t (s)")
-        .y_desc("z (m)")
-        .label_style((FONT, 14))
-        .axis_desc_style((FONT, 16))
-        .light_line_style(RGBColor(238, 238, 238))
-        .draw()
-        .map_err(e)?;
+    let mut chart =
+        panel(&top, "Elevation z", 0.0..t_end, z0..z1, ("t (s)", "z (m)")).map_err(e)?;
     for (m, (_, tracks)) in fig.tracks.iter().enumerate() {
         for (i, t) in tracks.iter().enumerate() {
             let pts = t
@@ -255,22 +265,14 @@ where
             (lo.min(*d), hi.max(*d))
         });
     let (s0, s1) = padded_range(s0.min(0.0), s1, 0.08);
-    let mut chart = ChartBuilder::on(&bottom)
-        .caption("Minimum separation between two vehicles", (FONT, 20))
-        .margin(14)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, s0..s1)
-        .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc("t (s)")
-        .y_desc("distance (m)")
-        .label_style((FONT, 14))
-        .axis_desc_style((FONT, 16))
-        .light_line_style(RGBColor(238, 238, 238))
-        .draw()
-        .map_err(e)?;
+    let mut chart = panel(
+        &bottom,
+        "Minimum separation between two vehicles",
+        0.0..t_end,
+        s0..s1,
+        ("t (s)", "distance (m)"),
+    )
+    .map_err(e)?;
     for (m, sep) in seps.into_iter().enumerate() {
         line(&mut chart, sep, BLACK, m).map_err(e)?;
     }
@@ -280,16 +282,7 @@ where
 
 /// The world figure as SVG text.
 pub fn world_svg(fig: &WorldFigure<'_>) -> Result<String, super::FigureError> {
-    register_font()?;
-    let mut out = String::new();
-    {
-        let root = SVGBackend::with_string(&mut out, WORLD_FIGURE_SIZE).into_drawing_area();
-        draw(root, fig)?;
-    }
-    Ok(out.replace(
-        &format!("font-family=\"{FONT}\""),
-        &format!("font-family=\"{SVG_FONTS}\""),
-    ))
+    Ok(svg_of(WORLD_FIGURE_SIZE, |root| draw(root, fig))?)
 }
 
 /// The world figure as PNG bytes.

@@ -329,6 +329,19 @@ pub struct Hooks<'a> {
     pub progress: Option<&'a mut dyn FnMut(f64)>,
 }
 
+impl Hooks<'_> {
+    /// Tells the progress hook that the run has reached `t_s` of `duration_s`.
+    pub(super) fn reached(&mut self, t_s: f64, duration_s: f64) {
+        if let Some(p) = self.progress.as_mut() {
+            p(if duration_s > 0.0 {
+                (t_s / duration_s).min(1.0)
+            } else {
+                1.0
+            });
+        }
+    }
+}
+
 /// One model's part of a scenario run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelRun {
@@ -565,13 +578,7 @@ impl Prepared {
             if !any {
                 break;
             }
-            if let Some(p) = hooks.progress.as_mut() {
-                p(if duration > 0.0 {
-                    (t_now / duration).min(1.0)
-                } else {
-                    1.0
-                });
-            }
+            hooks.reached(t_now, duration);
         }
         let mut warnings = self.warnings.clone();
         let mut runs = Vec::new();

@@ -418,13 +418,7 @@ impl PreparedWorld {
             if !any {
                 break;
             }
-            if let Some(p) = hooks.progress.as_mut() {
-                p(if duration > 0.0 {
-                    (t_now / duration).min(1.0)
-                } else {
-                    1.0
-                });
-            }
+            hooks.reached(t_now, duration);
         }
         let mut warnings = self.warnings.clone();
         let mut models = Vec::new();

@@ -3,28 +3,13 @@
 //! NAME.contacts.csv at the time the motion predicts, and bad tables are refused by name with
 //! nothing written.
 
-use crate::common::{assert_refused, column, read_csv, scenario_cmd, scratch, text};
+use crate::common::{
+    assert_refused, column, read_csv, run_scenario_into as run, scenario_cmd, scratch, text,
+};
 use quadsim::models::ModelKind;
 use quadsim::scenario::{Hooks, Overrides, Scenario, WorldSink};
 use quadsim::sim::{RunError, Sample};
 use std::path::Path;
-
-/// Runs scenario `body` (written to `scratch(dir)/NAME.toml`) into `scratch(dir)/out` and
-/// returns the output folder.
-fn run(dir: &str, name: &str, body: &str) -> std::path::PathBuf {
-    let dir = scratch(dir);
-    std::fs::create_dir_all(&dir).expect("mkdir");
-    let file = dir.join(format!("{name}.toml"));
-    std::fs::write(&file, body).expect("write");
-    let out = dir.join("out");
-    let o = scenario_cmd(&[
-        file.to_str().expect("utf-8"),
-        "--out",
-        out.to_str().expect("utf-8"),
-    ]);
-    assert!(o.status.success(), "{name}: {}", text(&o.stderr));
-    out
-}
 
 /// The rows of a CSV for `model` (and `vehicle`, when the CSV has the column), with the
 /// `model` and `vehicle` columns left out.

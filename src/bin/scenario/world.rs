@@ -36,17 +36,6 @@ impl WorldSink for Outputs<'_> {
     }
 }
 
-/// Each model's colour in the replay, as in the single-vehicle figures; a vehicle's is its
-/// model's.
-fn colour(model: ModelKind) -> &'static str {
-    match model {
-        ModelKind::Rapier => "#e66101",
-        ModelKind::Full => "#202020",
-        ModelKind::Nonlinear => "#1f78b4",
-        ModelKind::Linear => "#d7191c",
-    }
-}
-
 pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: bool) -> Result<()> {
     let sc = &w.scenario;
     let names: Vec<String> = w.vehicles.iter().map(|(n, _)| n.clone()).collect();
@@ -75,7 +64,7 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
                 .flat_map(|m| {
                     names
                         .iter()
-                        .map(move |n| (format!("{m} {n}"), colour(*m).to_string()))
+                        .map(move |n| (format!("{m} {n}"), report::replay_colour(*m).to_string()))
                 })
                 .collect();
             ReplayFrames::for_vehicles(&tracks, sc.run.sample_s)

@@ -183,12 +183,8 @@ pub fn column(header: &[String], name: &str) -> usize {
 }
 
 /// Writes scenario `body` to `scratch(dir)/NAME.toml`, runs it into `scratch(dir)/out`, checks
-/// that it succeeded, and returns the CSV's header and rows.
-pub fn run_scenario_text(
-    dir: &str,
-    name: &str,
-    body: &str,
-) -> (Vec<String>, Vec<csv::StringRecord>) {
+/// that it succeeded, and returns the output folder.
+pub fn run_scenario_into(dir: &str, name: &str, body: &str) -> PathBuf {
     let dir = scratch(dir);
     std::fs::create_dir_all(&dir).expect("mkdir");
     let file = dir.join(format!("{name}.toml"));
@@ -200,7 +196,16 @@ pub fn run_scenario_text(
         out.to_str().expect("utf-8"),
     ]);
     assert!(o.status.success(), "{name}: {}", text(&o.stderr));
-    read_csv(&out.join(format!("{name}.csv")))
+    out
+}
+
+/// As [`run_scenario_into`], returning the CSV's header and rows.
+pub fn run_scenario_text(
+    dir: &str,
+    name: &str,
+    body: &str,
+) -> (Vec<String>, Vec<csv::StringRecord>) {
+    read_csv(&run_scenario_into(dir, name, body).join(format!("{name}.csv")))
 }
 
 /// For each `(toml, needle)`: a scenario of 0.1 s with `toml` appended is refused, the error
