@@ -6,6 +6,7 @@ use super::plot::{padded_range, svg_of, svg_to_png, wrap, FONT};
 use crate::models::ModelKind;
 use crate::sim::Sample;
 use crate::text::escape_controls;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -93,6 +94,9 @@ where
     Ok(())
 }
 
+/// A chart of f64 against f64.
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
 /// A panel of `area`: its caption, axes from `x` and `y`, and their descriptions.
 fn panel<'a, DB: DrawingBackend>(
     area: &'a DrawingArea<DB, Shift>,
@@ -100,14 +104,7 @@ fn panel<'a, DB: DrawingBackend>(
     x: std::ops::Range<f64>,
     y: std::ops::Range<f64>,
     descs: (&str, &str),
-) -> Result<
-    ChartContext<
-        'a,
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
-    DrawingAreaErrorKind<DB::ErrorType>,
-> {
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
     let mut chart = ChartBuilder::on(area)
         .caption(caption, (FONT, 20))
         .margin(14)
