@@ -1,6 +1,8 @@
 // quadsim's 3D replay: reads the run embedded in the page (a JSON <script id="quadsim-data">)
 // and draws every model's vehicle, in the earth frame (z up, metres), with three.js.
-// `window.quadsimReplay` gives tests and embedding pages ready, duration, seek(t) and pose(model).
+// `window.quadsimReplay` gives tests and embedding pages ready, duration, seek(t) and
+// pose(model) (pose(model, vehicle) in a world of several vehicles, whose page also draws the
+// obstacles and a marker at every contact from its start).
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -35,6 +37,10 @@ const t0 = Math.min(...models.map((m) => m.times[0]));
 const tEnd = Math.max(...models.map((m) => m.times[m.n - 1]));
 const duration = tEnd - t0;
 const hasWind = models.some((m) => m.wind);
+// A world of several vehicles (format 2): each track is a model's vehicle, with its airframe.
+const world = data.format >= 2;
+const airframeOf = (m) => (data.airframes && data.airframes[m.airframe]) || data.airframe;
+const allAirframes = data.airframes || [data.airframe];
 
 // --- scene ---------------------------------------------------------------------------------
 const canvasHost = document.getElementById('view');
@@ -49,7 +55,7 @@ sun.position.set(3, -4, 8);
 scene.add(sun);
 
 // The vehicle's size sets the camera distance and marker sizes.
-const armM = Math.max(0.05, ...data.airframe.rotors.map((r) => Math.hypot(r.position[0], r.position[1])));
+const armM = Math.max(0.05, ...allAirframes.flatMap((a) => a.rotors.map((r) => Math.hypot(r.position[0], r.position[1]))));
 const camera = new THREE.PerspectiveCamera(45, 1, 0.01, 5000);
 const controls = new OrbitControls(camera, renderer.domElement);
 controls.enableDamping = false;
@@ -68,27 +74,34 @@ if (data.ground) {
 }
 scene.add(new THREE.AxesHelper(armM * 1.5)); // earth axes at the origin: x red, y green, z blue
 
+/** A mesh of a shape (box, sphere, cylinder or capsule along z) at its pose; null if unknown. */
+function shapeMesh(s, mat) {
+  let geom;
+  if (s.kind === 'box') geom = new THREE.BoxGeometry(s.size[0], s.size[1], s.size[2]);
+  else if (s.kind === 'sphere') geom = new THREE.SphereGeometry(s.radius, 20, 14);
+  else if (s.kind === 'cylinder') geom = new THREE.CylinderGeometry(s.radius, s.radius, s.length, 20).rotateX(Math.PI / 2);
+  else if (s.kind === 'capsule') geom = new THREE.CapsuleGeometry(s.radius, s.length, 6, 16).rotateX(Math.PI / 2);
+  else return null;
+  const mesh = new THREE.Mesh(geom, mat);
+  mesh.position.fromArray(s.position);
+  mesh.quaternion.set(s.quaternion[1], s.quaternion[2], s.quaternion[3], s.quaternion[0]);
+  return mesh;
+}
+
 /** One vehicle: the collision shapes, the rotor discs with a spinning blade, a trail. */
 function makeVehicle(m, primary) {
+  const af = airframeOf(m);
   const group = new THREE.Group();
   const mat = new THREE.MeshStandardMaterial({
     color: m.color, roughness: 0.6, metalness: 0.1,
     transparent: !primary, opacity: primary ? 1 : 0.55,
   });
-  for (const s of data.airframe.shapes) {
-    let geom;
-    if (s.kind === 'box') geom = new THREE.BoxGeometry(s.size[0], s.size[1], s.size[2]);
-    else if (s.kind === 'sphere') geom = new THREE.SphereGeometry(s.radius, 20, 14);
-    else if (s.kind === 'cylinder') geom = new THREE.CylinderGeometry(s.radius, s.radius, s.length, 20).rotateX(Math.PI / 2);
-    else if (s.kind === 'capsule') geom = new THREE.CapsuleGeometry(s.radius, s.length, 6, 16).rotateX(Math.PI / 2);
-    else continue;
-    const mesh = new THREE.Mesh(geom, mat);
-    mesh.position.fromArray(s.position);
-    mesh.quaternion.set(s.quaternion[1], s.quaternion[2], s.quaternion[3], s.quaternion[0]);
-    group.add(mesh);
+  for (const s of af.shapes) {
+    const mesh = shapeMesh(s, mat);
+    if (mesh) group.add(mesh);
   }
   const blades = [];
-  for (const r of data.airframe.rotors) {
+  for (const r of af.rotors) {
     const radius = r.radius > 0 ? r.radius : armM * 0.45;
     const disc = new THREE.Mesh(
       new THREE.CircleGeometry(radius, 32),
@@ -144,7 +157,22 @@ function makeVehicle(m, primary) {
   scene.add(contactDot);
   return { group, blades, trail, touchdown, contactDot };
 }
-const vehicles = models.map((m, i) => ({ m, frame: 0, ...makeVehicle(m, i === 0) }));
+const vehicles = models.map((m, i) => ({ m, frame: 0, ...makeVehicle(m, world ? m.primary : i === 0) }));
+
+// A world's obstacles (grey, translucent) and a red marker at every contact from its start.
+const obstacleMat = new THREE.MeshStandardMaterial({ color: 0x8a939c, roughness: 0.9, transparent: true, opacity: 0.6 });
+const obstacles = (data.obstacles || []).map((o) => shapeMesh(o, obstacleMat)).filter((x) => x);
+obstacles.forEach((o) => scene.add(o));
+const contacts = (data.contacts || []).map((c) => {
+  const dot = new THREE.Mesh(
+    new THREE.SphereGeometry(armM * 0.15, 14, 10),
+    new THREE.MeshBasicMaterial({ color: 0xe00000 }),
+  );
+  dot.position.fromArray(c.position);
+  dot.visible = false;
+  scene.add(dot);
+  return { c, dot };
+});
 let windArrow = null;
 if (hasWind) {
   windArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, 0x2060c0, armM * 0.6, armM * 0.3);
@@ -215,6 +243,7 @@ function place(t) {
     v.contactDot.visible = inContact;
     if (inContact) v.contactDot.position.set(v.group.position.x, v.group.position.y, 0.005);
   }
+  for (const k of contacts) k.dot.visible = now >= k.c.t_s;
   const sel = vehicles[selected];
   const i = sel.frame;
   const wind = sel.m.wind || (vehicles.find((v) => v.m.wind) || sel).m.wind;
@@ -270,7 +299,13 @@ models.forEach((m, i) => {
   item.onclick = () => select(i);
   legend.appendChild(item);
 });
-if (data.airframe.no_collision) {
+if (contacts.length) {
+  const note = document.createElement('div');
+  note.className = 'contacts';
+  note.textContent = `${contacts.length} contact${contacts.length === 1 ? '' : 's'} (red markers, from their start)`;
+  legend.appendChild(note);
+}
+if (allAirframes.some((a) => a.no_collision)) {
   const note = document.createElement('div');
   note.className = 'note';
   note.textContent = 'airframe has no collision shape: rotors only';
@@ -289,7 +324,7 @@ const speedSel = document.getElementById('speed');
 const followBox = document.getElementById('follow');
 let playing = false;
 let playSpeed = 1;
-let follow = true;
+let follow = !world; // a world is framed whole; one vehicle is followed
 let wallLast = null;
 playBtn.onclick = () => setPlaying(!playing);
 speedSel.onchange = () => { playSpeed = Number(speedSel.value); };
@@ -352,10 +387,22 @@ function frame(wall) {
   requestAnimationFrame(frame);
 }
 
-// The camera looks at the first model at t = 0 from behind and above, a few arm lengths away.
+// The camera looks at the first model at t = 0 from behind and above, a few arm lengths away;
+// a world's camera frames every vehicle's start and every obstacle.
 const start = vehicles[0].m.pose;
-controls.target.set(start[0], start[1], start[2]);
-camera.position.set(start[0] - armM * 5, start[1] - armM * 7, start[2] + armM * 3.5);
+if (world) {
+  const box = new THREE.Box3();
+  for (const v of vehicles) box.expandByPoint(new THREE.Vector3(v.m.pose[0], v.m.pose[1], v.m.pose[2]));
+  for (const o of obstacles) box.expandByObject(o);
+  const c = box.getCenter(new THREE.Vector3());
+  const r = Math.max(armM * 3, box.getSize(new THREE.Vector3()).length() / 2);
+  controls.target.copy(c);
+  camera.position.set(c.x - r * 1.2, c.y - r * 1.8, c.z + r * 1.0);
+  followBox.checked = false;
+} else {
+  controls.target.set(start[0], start[1], start[2]);
+  camera.position.set(start[0] - armM * 5, start[1] - armM * 7, start[2] + armM * 3.5);
+}
 resize();
 select(0);
 place(t0);
@@ -370,10 +417,15 @@ window.quadsimReplay = {
   frameTimes: (model) => Array.from((models.find((m) => m.name === model) || models[0]).times),
   /** Shows the replay at `t` (s), synchronously. */
   seek(t) { setPlaying(false); place(Number(t)); render(); return now; },
-  /** The drawn vehicle of `model`: earth-frame position (m) and q_earth_body [w, x, y, z]. */
-  pose(model) {
-    const v = vehicles.find((x) => x.m.name === model);
-    if (!v) throw new Error(`no model '${model}' in this replay; models: ${models.map((m) => m.name).join(', ')}`);
+  /** A world's vehicles, in its order (empty for one vehicle). */
+  vehicles: [...new Set(models.filter((m) => m.vehicle !== undefined).map((m) => m.vehicle))],
+  /** The drawn vehicle of `model` (in a world, its `vehicle`; the first if none is named):
+   * earth-frame position (m) and q_earth_body [w, x, y, z]. */
+  pose(model, vehicle) {
+    const v = vehicle === undefined
+      ? vehicles.find((x) => x.m.name === model) || vehicles.find((x) => x.m.model === model)
+      : vehicles.find((x) => x.m.model === model && x.m.vehicle === vehicle);
+    if (!v) throw new Error(`no model '${model}'${vehicle === undefined ? '' : ` vehicle '${vehicle}'`} in this replay; tracks: ${models.map((m) => m.name).join(', ')}`);
     const p = v.group.position;
     const q = v.group.quaternion;
     return { position: [p.x, p.y, p.z], quaternion: [q.w, q.x, q.y, q.z] };
@@ -382,4 +434,9 @@ window.quadsimReplay = {
   rotorCount: () => data.airframe.rotors.length,
   /** How many body meshes each vehicle has (its collision shapes). */
   shapeCount: () => data.airframe.shapes.length,
+  /** How many obstacles are drawn. */
+  obstacleCount: () => obstacles.length,
+  /** The contacts ({model, vehicle, other, t_s, position}), and how many markers show now. */
+  contacts: () => (data.contacts || []).slice(),
+  contactsShown: () => contacts.filter((k) => k.dot.visible).length,
 };

@@ -293,6 +293,94 @@ test('sweep --replay overlays the first runs, failed runs in red, with no errors
   await page.close();
 });
 
+/** A world's CSV rows by `model vehicle`: objects of numbers (model and vehicle as text). */
+function readWorldCsv(path) {
+  const [head, ...lines] = readFileSync(path, 'utf8').trim().split('\n');
+  const cols = head.split(',');
+  const byTrack = {};
+  for (const line of lines) {
+    const cells = line.split(',');
+    const row = {};
+    cols.forEach((c, i) => { row[c] = c === 'model' || c === 'vehicle' ? cells[i] : Number(cells[i]); });
+    (byTrack[`${row.model} ${row.vehicle}`] ||= []).push(row);
+  }
+  return byTrack;
+}
+
+/** At a dozen frames, every track's pose(model, vehicle) is the CSV's sample of that time:
+ * the frames are samples, stored as float64, so to rounding of the quaternion's conversion.
+ * One seek per time for all tracks (a seek renders the scene). */
+async function checkWorldPoses(page, csv) {
+  const tracks = Object.keys(csv);
+  const times = await page.evaluate((n) => window.quadsimReplay.frameTimes(n), tracks[0]);
+  const every = Math.max(1, Math.floor(times.length / 12));
+  let checked = 0;
+  for (const t of times.filter((_, k) => k % every === 0 || k === times.length - 1)) {
+    const poses = await page.evaluate(([tt, names]) => {
+      window.quadsimReplay.seek(tt);
+      return names.map((n) => window.quadsimReplay.pose(...n.split(' ')));
+    }, [t, tracks]);
+    tracks.forEach((track, k) => {
+      const r = csv[track].find((row) => row.t === t);
+      assert.ok(r, `${track}: frame at ${t} s is not a CSV sample`);
+      const pose = poses[k];
+      const dp = Math.max(...pose.position.map((x, j) => Math.abs(x - [r.x, r.y, r.z][j])));
+      assert.ok(dp < 1e-12, `${track} at ${t} s: position off by ${dp} m`);
+      assert.ok(angleBetween(pose.quaternion, quatOf(r)) < 1e-7, `${track} at ${t} s: attitude`);
+      checked++;
+    });
+  }
+  return checked;
+}
+
+test('wall_strike: the world replays with its wall, the contact marker from its start, and the CSV poses', async () => {
+  const r = replay('wall_strike');
+  const { page, errors, requests } = await open(r.html);
+  const api = (f, ...a) => page.evaluate(([name, args]) => window.quadsimReplay[name](...args), [f, a]);
+  assert.deepEqual(await page.evaluate(() => window.quadsimReplay.models), ['rapier cf1', 'full cf1']);
+  assert.deepEqual(await page.evaluate(() => window.quadsimReplay.vehicles), ['cf1']);
+  assert.equal(await api('obstacleCount'), 1);
+  const contacts = await api('contacts');
+  const [row] = readFileSync(join(r.out, 'wall_strike.contacts.csv'), 'utf8').trim().split('\n').slice(1).map((l) => l.split(','));
+  assert.equal(contacts.length, 1);
+  assert.deepEqual([contacts[0].model, contacts[0].vehicle, contacts[0].other], [row[0], row[2], row[3]]);
+  assert.equal(contacts[0].t_s, Number(row[1]));
+  // The marker shows from the contact's start on, not before.
+  await api('seek', contacts[0].t_s - 0.01);
+  assert.equal(await api('contactsShown'), 0);
+  await api('seek', contacts[0].t_s);
+  assert.equal(await api('contactsShown'), 1);
+  const checked = await checkWorldPoses(page, readWorldCsv(r.csv));
+  assert.ok(checked >= 2 * 12, `${checked} frames checked`);
+  // Without a vehicle, a model's pose is its first vehicle's (the single-vehicle call).
+  await api('seek', 0.05);
+  assert.deepEqual(await api('pose', 'rapier'), await api('pose', 'rapier', 'cf1'));
+  const px = await pixels(page);
+  assert.ok(px.variance > 20, `a blank picture: variance ${px.variance}`);
+  assert.deepEqual(errors, [], 'console errors');
+  assert.deepEqual(requests, [], 'requests besides the page');
+  await page.close();
+});
+
+test('swarm_swap: every vehicle of every model replays where the CSV has it', async () => {
+  const r = replay('swarm_swap');
+  const { page, errors, requests } = await open(r.html);
+  const models = await page.evaluate(() => window.quadsimReplay.models);
+  assert.equal(models.length, 16);
+  assert.deepEqual(await page.evaluate(() => window.quadsimReplay.vehicles), ['cf1', 'cf2', 'cf3', 'cf4', 'cf5', 'cf6', 'cf7', 'cf8']);
+  const checked = await checkWorldPoses(page, readWorldCsv(r.csv));
+  assert.ok(checked >= 16 * 12, `${checked} frames checked`);
+  await page.evaluate(() => window.quadsimReplay.seek(5));
+  const px = await pixels(page);
+  assert.ok(px.variance > 20, `a blank picture: variance ${px.variance}`);
+  const shots = join(root, 'target', 'replay-screenshots');
+  mkdirSync(shots, { recursive: true });
+  await page.screenshot({ path: join(shots, 'swarm_swap.png') });
+  assert.deepEqual(errors, [], 'console errors');
+  assert.deepEqual(requests, [], 'requests besides the page');
+  await page.close();
+});
+
 // Keep a copy of the README's picture where the docs expect it when asked to.
 after(() => {
   if (process.env.QUADSIM_UPDATE_DOCS) {

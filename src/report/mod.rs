@@ -30,7 +30,7 @@ pub(crate) use plot::{padded_range, register_font, svg_to_png, FONT, SVG_FONTS};
 #[cfg(feature = "cli")]
 pub use plot::{png, svg, Figure, FigureError, ReferencePoint, FIGURE_SIZE};
 #[cfg(feature = "cli")]
-pub use replay::{replay_colour, ReplayFrames, ReplayInfo, REPLAY_FPS};
+pub use replay::{replay_colour, ReplayFrames, ReplayInfo, WorldReplay, REPLAY_FPS};
 pub use summary::{
     contact_table, metrics_table, rotor_table, settling_time_s, summary_markdown, summary_table,
     Comparison, ModelSummary, RunInfo, Settling,

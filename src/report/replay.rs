@@ -9,6 +9,7 @@
 use crate::airframe::{Airframe, Shape};
 use crate::models::ModelKind;
 use crate::sim::{RunError, Sample, SampleSink};
+use crate::world::{ContactEvent, Obstacle};
 use base64::Engine;
 use serde_json::{json, Value};
 
@@ -65,6 +66,28 @@ pub struct ReplayFrames {
     stride: u64,
     /// Per vehicle: its name, colour and frames.
     tracks: Vec<(String, String, Track)>,
+    /// A world's tracks: each one's model and vehicle index, model by model (empty
+    /// otherwise).
+    world: Vec<(ModelKind, usize)>,
+}
+
+/// Ten distinct colours (matplotlib's tab10), cycled over a world's vehicles.
+const VEHICLE_COLOURS: [&str; 10] = [
+    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+    "#bcbd22", "#17becf",
+];
+
+/// What a world's page shows besides its frames.
+#[derive(Debug, Clone, Copy)]
+pub struct WorldReplay<'a> {
+    /// The vehicles' names, in the world's order.
+    pub vehicles: &'a [String],
+    /// Each vehicle's airframe, in the world's order.
+    pub airframes: &'a [&'a Airframe],
+    /// The obstacles.
+    pub obstacles: &'a [Obstacle],
+    /// Every contact start, with its model.
+    pub contacts: &'a [(ModelKind, &'a ContactEvent)],
 }
 
 impl ReplayFrames {
@@ -78,6 +101,7 @@ impl ReplayFrames {
         };
         Self {
             stride,
+            world: Vec::new(),
             tracks: models
                 .iter()
                 .map(|m| {
@@ -99,6 +123,29 @@ impl ReplayFrames {
             .map(|(n, c)| (n.clone(), c.clone(), Track::default()))
             .collect();
         r
+    }
+
+    /// Frames for a world's `vehicles` on each of `models`: a track per model and vehicle,
+    /// model by model, coloured by vehicle (the first model's drawn solid, the others
+    /// translucent). Samples go in with [`ReplayFrames::push_world`].
+    pub fn for_world(models: &[ModelKind], vehicles: &[String], sample_s: f64) -> Self {
+        let mut r = Self::new(&[], sample_s);
+        for m in models {
+            for (i, v) in vehicles.iter().enumerate() {
+                let colour = VEHICLE_COLOURS[i % VEHICLE_COLOURS.len()];
+                r.tracks
+                    .push((format!("{m} {v}"), colour.to_string(), Track::default()));
+                r.world.push((*m, i));
+            }
+        }
+        r
+    }
+
+    /// Adds vehicle `vehicle`'s sample on `model` (a [`ReplayFrames::for_world`] replay).
+    pub fn push_world(&mut self, model: ModelKind, vehicle: usize, s: &Sample) {
+        if let Some(k) = self.world.iter().position(|w| *w == (model, vehicle)) {
+            self.push(k, s);
+        }
     }
 
     /// Adds a sample of vehicle `index` (in [`ReplayFrames::for_vehicles`]' order).
@@ -161,6 +208,9 @@ pub struct ReplayInfo<'a> {
     pub ground: bool,
     /// The run has wind.
     pub wind: bool,
+    /// A world's vehicles, obstacles and contacts (`None`: one vehicle per track, drawn
+    /// with `airframe`).
+    pub world: Option<WorldReplay<'a>>,
 }
 
 fn b64<T: Copy, const N: usize>(values: &[T], to_bytes: impl Fn(T) -> [u8; N]) -> String {
@@ -179,6 +229,32 @@ fn html_escape(text: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// A shape as the page draws it: its kind and dimensions, m.
+fn shape_json(shape: &Shape) -> Value {
+    match shape {
+        Shape::Box { size_m } => json!({"kind": "box", "size": [size_m.x, size_m.y, size_m.z]}),
+        Shape::Sphere { radius_m } => json!({"kind": "sphere", "radius": radius_m}),
+        Shape::Cylinder { radius_m, length_m } => {
+            json!({"kind": "cylinder", "radius": radius_m, "length": length_m})
+        }
+        Shape::Capsule { radius_m, length_m } => {
+            json!({"kind": "capsule", "radius": radius_m, "length": length_m})
+        }
+    }
+}
+
+/// An obstacle as the page draws it: its shape, name and pose in the earth frame.
+fn obstacle_json(o: &Obstacle) -> Value {
+    let c = o.primitive();
+    let p = c.pose_base.translation.vector;
+    let q = c.pose_base.rotation;
+    let mut v = shape_json(&c.shape);
+    v["name"] = json!(o.name);
+    v["position"] = json!([p.x, p.y, p.z]);
+    v["quaternion"] = json!([q.w, q.i, q.j, q.k]);
+    v
+}
+
 /// The airframe as the page draws it: shapes and rotors relative to the centre of mass, body
 /// axes.
 fn airframe_json(af: &Airframe) -> Value {
@@ -188,18 +264,7 @@ fn airframe_json(af: &Airframe) -> Value {
         .map(|c| {
             let p = c.pose_base.translation.vector - af.com_base_m;
             let q = c.pose_base.rotation;
-            let mut v = match c.shape {
-                Shape::Box { size_m } => {
-                    json!({"kind": "box", "size": [size_m.x, size_m.y, size_m.z]})
-                }
-                Shape::Sphere { radius_m } => json!({"kind": "sphere", "radius": radius_m}),
-                Shape::Cylinder { radius_m, length_m } => {
-                    json!({"kind": "cylinder", "radius": radius_m, "length": length_m})
-                }
-                Shape::Capsule { radius_m, length_m } => {
-                    json!({"kind": "capsule", "radius": radius_m, "length": length_m})
-                }
-            };
+            let mut v = shape_json(&c.shape);
             v["position"] = json!([p.x, p.y, p.z]);
             v["quaternion"] = json!([q.w, q.i, q.j, q.k]);
             v
@@ -228,15 +293,25 @@ fn airframe_json(af: &Airframe) -> Value {
 impl ReplayFrames {
     /// The page: the frames of every model, the airframe, and the viewer.
     pub fn into_html(self, info: &ReplayInfo<'_>) -> String {
+        // A world's airframes, each once, and each vehicle's among them.
+        let mut airframes: Vec<&Airframe> = Vec::new();
+        let mut airframe_of: Vec<usize> = Vec::new();
+        for a in info.world.iter().flat_map(|w| w.airframes.iter()) {
+            let k = airframes.iter().position(|b| *b == *a).unwrap_or_else(|| {
+                airframes.push(a);
+                airframes.len() - 1
+            });
+            airframe_of.push(k);
+        }
         let mut models = Vec::new();
-        for (name, colour, mut t) in self.tracks {
+        for (k, (name, colour, mut t)) in self.tracks.into_iter().enumerate() {
             if let Some(last) = t.pending.take() {
                 t.push(&last);
             }
             if t.times.is_empty() {
                 continue;
             }
-            models.push(json!({
+            let mut track = json!({
                 "name": name,
                 "color": colour,
                 "times_b64": b64(&t.times, f64::to_le_bytes),
@@ -245,9 +320,16 @@ impl ReplayFrames {
                 "contact_b64": t.has_contact.then(|| b64(&t.contact, |v: u8| [v])),
                 "wind_b64": info.wind.then(|| b64(&t.wind, f32::to_le_bytes)),
                 "touchdown": t.touchdown.map(|(t_s, p)| json!({"t_s": t_s, "position": p})),
-            }));
+            });
+            if let (Some(w), Some((model, vehicle))) = (&info.world, self.world.get(k)) {
+                track["model"] = json!(model.name());
+                track["vehicle"] = json!(w.vehicles.get(*vehicle));
+                track["airframe"] = json!(airframe_of.get(*vehicle).copied().unwrap_or(0));
+                track["primary"] = json!(Some(model) == self.world.first().map(|(m, _)| m));
+            }
+            models.push(track);
         }
-        let data = json!({
+        let mut data = json!({
             "format": 1,
             "scenario": info.name,
             "description": info.description,
@@ -255,6 +337,25 @@ impl ReplayFrames {
             "airframe": airframe_json(info.airframe),
             "models": models,
         });
+        if let Some(w) = &info.world {
+            data["format"] = json!(2);
+            data["airframes"] = airframes.iter().map(|a| airframe_json(a)).collect();
+            data["obstacles"] = w.obstacles.iter().map(obstacle_json).collect();
+            data["contacts"] = w
+                .contacts
+                .iter()
+                .map(|(m, c)| {
+                    let p = c.position_earth_m;
+                    json!({
+                        "model": m.name(),
+                        "t_s": c.t_s,
+                        "vehicle": c.vehicle,
+                        "other": c.other,
+                        "position": [p.x, p.y, p.z],
+                    })
+                })
+                .collect();
+        }
         // Inside <script>: no "</script>" can appear once every '<' is escaped (JSON strings
         // allow \u003c; nothing else in the JSON has a '<').
         let data = data.to_string().replace('<', "\\u003c");
@@ -310,6 +411,7 @@ const CSS: &str = "html,body{margin:0;height:100%;overflow:hidden;font:13px/1.35
 #legend .model.on{border-color:#333;font-weight:600}\
 #legend .swatch{width:14px;height:4px;display:inline-block}\
 #legend .note{color:#a00;margin-top:4px}\
+#legend .contacts{color:#c00;margin-top:4px}\
 #bar{position:absolute;left:0;right:0;bottom:0;height:44px;display:flex;align-items:center;gap:10px;padding:0 10px;background:#f7f9fb;border-top:1px solid #ccd}\
 #slider{flex:1}\
 #bar .keys{color:#667;font-size:11px}";
@@ -360,11 +462,57 @@ mod tests {
             airframe: &af,
             ground: false,
             wind: false,
+            world: None,
         });
         // Exactly the page's own two scripts open and close; the description is escaped.
         assert_eq!(html.matches("<script").count(), 2);
         assert_eq!(html.matches("</script>").count(), 2);
         assert!(html.contains("&lt;/script&gt;&lt;script&gt;alert(1)"));
+        Ok(())
+    }
+
+    #[test]
+    fn a_world_page_names_its_tracks_and_carries_each_airframe_once(
+    ) -> Result<(), Box<dyn std::error::Error>> {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
+        let a = Airframe::from_urdf(dir.join("quadrotor.urdf"))?;
+        let b = Airframe::from_urdf(dir.join("crazyflie.urdf"))?;
+        let names: Vec<String> = ["p", "q", "r"].map(String::from).to_vec();
+        let mut r = ReplayFrames::for_world(&[ModelKind::Rapier, ModelKind::Full], &names, 0.01);
+        for m in [ModelKind::Rapier, ModelKind::Full] {
+            for v in 0..3 {
+                r.push_world(m, v, &sample(0.0));
+            }
+        }
+        let html = r.into_html(&ReplayInfo {
+            name: "w",
+            description: "",
+            airframe: &a,
+            ground: false,
+            wind: false,
+            world: Some(WorldReplay {
+                vehicles: &names,
+                airframes: &[&a, &a, &b],
+                obstacles: &[],
+                contacts: &[],
+            }),
+        });
+        let start = html.find("application/json\">").ok_or("no data")? + 18;
+        let end = start + html[start..].find("</script>").ok_or("no end")?;
+        let data: Value = serde_json::from_str(&html[start..end])?;
+        // Two distinct airframes for three vehicles; the tracks model by model, by vehicle.
+        assert_eq!(data["airframes"].as_array().map(Vec::len), Some(2));
+        let tracks = data["models"].as_array().ok_or("no tracks")?;
+        let of = |k: &str| tracks.iter().map(|t| t[k].clone()).collect::<Vec<_>>();
+        assert_eq!(
+            of("name"),
+            ["rapier p", "rapier q", "rapier r", "full p", "full q", "full r"].map(|s| json!(s))
+        );
+        assert_eq!(of("airframe"), [0, 0, 1, 0, 0, 1].map(|k| json!(k)));
+        assert_eq!(
+            of("primary"),
+            [true, true, true, false, false, false].map(|k| json!(k))
+        );
         Ok(())
     }
 }

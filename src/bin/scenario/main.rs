@@ -376,6 +376,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
             airframe: &outcome.airframe,
             ground: sc.ground.is_some(),
             wind: sc.wind.is_some(),
+            world: None,
         });
         set.stage_bytes(&format!("{}.html", sc.name), html.as_bytes())?;
     }

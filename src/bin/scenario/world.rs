@@ -6,8 +6,8 @@ use crate::progress::Progress;
 use anyhow::Result;
 use quadsim::models::ModelKind;
 use quadsim::report::{
-    self, CsvColumns, CsvParts, OutputSet, ReplayFrames, ReplayInfo, WorldFigure, WorldRow,
-    WorldRunInfo, WorldVehicleInfo,
+    self, CsvColumns, CsvParts, OutputSet, ReplayFrames, ReplayInfo, WorldFigure, WorldReplay,
+    WorldRow, WorldRunInfo, WorldVehicleInfo,
 };
 use quadsim::scenario::{Hooks, PreparedWorld, WorldSink};
 use quadsim::sim::{Decimated, RunError, Sample, SampleSink};
@@ -29,7 +29,7 @@ impl WorldSink for Outputs<'_> {
         if let Some(m) = self.models.iter().position(|k| *k == model) {
             self.figure[m][vehicle].sample(model, s)?;
             if let Some(r) = self.replay.as_mut() {
-                r.push(m * self.names.len() + vehicle, s);
+                r.push_world(model, vehicle, s);
             }
         }
         Ok(())
@@ -58,17 +58,7 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
             .iter()
             .map(|_| names.iter().map(|_| Decimated::new()).collect())
             .collect(),
-        replay: replay.then(|| {
-            let tracks: Vec<(String, String)> = models
-                .iter()
-                .flat_map(|m| {
-                    names
-                        .iter()
-                        .map(move |n| (format!("{m} {n}"), report::replay_colour(*m).to_string()))
-                })
-                .collect();
-            ReplayFrames::for_vehicles(&tracks, sc.run.sample_s)
-        }),
+        replay: replay.then(|| ReplayFrames::for_world(&models, &names, sc.run.sample_s)),
         models: models.clone(),
     };
     let mut bar = Progress::new(progress, &sc.name);
@@ -157,12 +147,25 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
         report::world_summary_markdown(&info).as_bytes(),
     )?;
     if let (Some(frames), Some((_, first))) = (sink.replay.take(), w.vehicles.first()) {
+        let airframes: Vec<&quadsim::airframe::Airframe> =
+            w.vehicles.iter().map(|(_, p)| &p.airframe).collect();
+        let contacts: Vec<(ModelKind, &quadsim::world::ContactEvent)> = outcome
+            .models
+            .iter()
+            .flat_map(|r| r.contacts.iter().flatten().map(move |c| (r.model, c)))
+            .collect();
         let html = frames.into_html(&ReplayInfo {
             name: &sc.name,
             description: &sc.description,
             airframe: &first.airframe,
             ground: sc.ground.is_some(),
             wind: false,
+            world: Some(WorldReplay {
+                vehicles: &names,
+                airframes: &airframes,
+                obstacles: &w.obstacles,
+                contacts: &contacts,
+            }),
         });
         set.stage_bytes(&file("html"), html.as_bytes())?;
     }
