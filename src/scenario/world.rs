@@ -137,21 +137,61 @@ impl Scenario {
     /// world: vehicles overlapping each other or an obstacle at the start, and downwash
     /// coefficients, are refused.
     pub fn prepare_world(&self) -> Result<PreparedWorld, ScenarioError> {
-        let Some(plan) = &self.world else {
-            return Err(self.invalid(
-                "vehicle",
-                "has no [[vehicle]] tables: prepare it with Scenario::prepare",
-            ));
-        };
+        let plan = self.world_plan()?;
         let mut vehicles = Vec::new();
-        let mut each = Vec::new();
         for (name, sc) in &plan.vehicles {
             let p = sc
                 .prepare()
                 .map_err(|e| super::vehicles::in_vehicle(name, e))?;
-            each.push((name.clone(), p.warnings.clone()));
             vehicles.push((name.clone(), p));
         }
+        self.assemble(vehicles)
+    }
+
+    /// As [`Scenario::prepare_world`], on `airframes` (one per vehicle, in the world's
+    /// order: already loaded, perhaps changed) instead of the vehicles' own, without the LQR
+    /// loops' analysis: a sweep's runs call it per run.
+    pub fn prepare_world_with(
+        &self,
+        airframes: Vec<crate::airframe::Airframe>,
+    ) -> Result<PreparedWorld, ScenarioError> {
+        let plan = self.world_plan()?;
+        if airframes.len() != plan.vehicles.len() {
+            return Err(self.invalid(
+                "vehicle",
+                format!(
+                    "{} airframes for {} vehicles",
+                    airframes.len(),
+                    plan.vehicles.len()
+                ),
+            ));
+        }
+        let mut vehicles = Vec::new();
+        for ((name, sc), airframe) in plan.vehicles.iter().zip(airframes) {
+            let p = sc
+                .prepare_with(airframe)
+                .map_err(|e| super::vehicles::in_vehicle(name, e))?;
+            vehicles.push((name.clone(), p));
+        }
+        self.assemble(vehicles)
+    }
+
+    fn world_plan(&self) -> Result<&super::file::WorldPlan, ScenarioError> {
+        self.world.as_ref().ok_or_else(|| {
+            self.invalid(
+                "vehicle",
+                "has no [[vehicle]] tables: prepare it with Scenario::prepare",
+            )
+        })
+    }
+
+    /// The world of these prepared vehicles, checked as a whole.
+    fn assemble(&self, vehicles: Vec<(String, Prepared)>) -> Result<PreparedWorld, ScenarioError> {
+        let plan = self.world_plan()?;
+        let each: Vec<(String, Vec<String>)> = vehicles
+            .iter()
+            .map(|(n, p)| (n.clone(), p.warnings.clone()))
+            .collect();
         let prepared = PreparedWorld {
             scenario: self.clone(),
             vehicles,

@@ -4,7 +4,7 @@ use super::file::Sweep;
 use crate::airframe::Airframe;
 use crate::control::ReferenceSchedule;
 use crate::models::ModelKind;
-use crate::scenario::{Hooks, Overrides, Scenario, ScenarioError};
+use crate::scenario::{Hooks, Overrides, Scenario, ScenarioError, WorldSink};
 use crate::sim::{RunError, Sample, SampleSink};
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -42,10 +42,17 @@ pub struct RunMetrics {
     pub peak_throttle: f64,
     /// Closed loop: time with a throttle saturated, s.
     pub saturated_s: f64,
+    /// A world: the smallest centre-to-centre distance between two vehicles, m.
+    pub min_separation_m: f64,
+    /// A world: collisions (contact starts with an obstacle or another vehicle; NaN where
+    /// the model has no contact).
+    pub collisions: f64,
+    /// A world: when the first collision started, s (NaN: none).
+    pub first_collision_s: f64,
 }
 
 /// The names of [`RunMetrics`]' fields, in its order (the run table's metric columns).
-pub const METRIC_NAMES: [&str; 10] = [
+pub const METRIC_NAMES: [&str; 13] = [
     "max_tilt_deg",
     "max_position_error_m",
     "rms_position_error_m",
@@ -56,6 +63,9 @@ pub const METRIC_NAMES: [&str; 10] = [
     "steady_state_error_m",
     "peak_throttle",
     "saturated_s",
+    "min_separation_m",
+    "collisions",
+    "first_collision_s",
 ];
 
 impl RunMetrics {
@@ -71,11 +81,14 @@ impl RunMetrics {
             steady_state_error_m: f64::NAN,
             peak_throttle: f64::NAN,
             saturated_s: f64::NAN,
+            min_separation_m: f64::NAN,
+            collisions: f64::NAN,
+            first_collision_s: f64::NAN,
         }
     }
 
     /// The values in [`METRIC_NAMES`]' order.
-    pub fn values(&self) -> [f64; 10] {
+    pub fn values(&self) -> [f64; METRIC_NAMES.len()] {
         [
             self.max_tilt_deg,
             self.max_position_error_m,
@@ -87,11 +100,14 @@ impl RunMetrics {
             self.steady_state_error_m,
             self.peak_throttle,
             self.saturated_s,
+            self.min_separation_m,
+            self.collisions,
+            self.first_collision_s,
         ]
     }
 
     /// From values in [`METRIC_NAMES`]' order.
-    pub fn from_values(v: [f64; 10]) -> Self {
+    pub fn from_values(v: [f64; METRIC_NAMES.len()]) -> Self {
         Self {
             max_tilt_deg: v[0],
             max_position_error_m: v[1],
@@ -103,6 +119,9 @@ impl RunMetrics {
             steady_state_error_m: v[7],
             peak_throttle: v[8],
             saturated_s: v[9],
+            min_separation_m: v[10],
+            collisions: v[11],
+            first_collision_s: v[12],
         }
     }
 }
@@ -213,11 +232,46 @@ pub fn base_scenario(sweep: &Sweep) -> Result<Scenario, ScenarioError> {
         models: sweep.models.clone(),
         ..Overrides::default()
     };
-    if let Some(s) = Scenario::builtin(&sweep.scenario, &overrides) {
-        return s;
+    let base = match Scenario::builtin(&sweep.scenario, &overrides) {
+        Some(s) => s?,
+        None => {
+            let dir = sweep.source.parent().unwrap_or(Path::new("."));
+            Scenario::load_with(dir.join(&sweep.scenario), &overrides)?
+        }
+    };
+    // What only a world has: vehicles to address, and collisions.
+    let vehicles: Vec<&str> = base
+        .world
+        .iter()
+        .flat_map(|w| w.vehicles.iter().map(|(n, _)| n.as_str()))
+        .collect();
+    let invalid = |key: String, problem: String| ScenarioError::Invalid {
+        path: sweep.source.clone(),
+        key,
+        problem,
+    };
+    for (k, target) in sweep.targets.iter().enumerate() {
+        if let Some(t) = target.as_deref().filter(|t| !vehicles.contains(t)) {
+            return Err(invalid(
+                format!("vary[{}].parameter", k + 1),
+                if vehicles.is_empty() {
+                    format!("names vehicle '{t}', but scenario {} is one vehicle: leave out vehicle.{t}.", sweep.scenario)
+                } else {
+                    format!(
+                        "names vehicle '{t}'; the world's vehicles: {}",
+                        vehicles.join(", ")
+                    )
+                },
+            ));
+        }
     }
-    let dir = sweep.source.parent().unwrap_or(Path::new("."));
-    Scenario::load_with(dir.join(&sweep.scenario), &overrides)
+    if sweep.fail_on_collision && base.world.is_none() {
+        return Err(invalid(
+            "fail_on_collision".into(),
+            format!("needs a world of [[vehicle]] tables; scenario {} is one vehicle, which collides with nothing", sweep.scenario),
+        ));
+    }
+    Ok(base)
 }
 
 /// The base scenario's airframe, read and parsed once per sweep (issue 22: a URDF parse costs
@@ -284,6 +338,10 @@ fn run_inner(
         Ok(p) => p,
         Err(why) => return failed_rows(vec![f64::NAN; sweep.vary.len()], why.to_string()),
     };
+    if base.world.is_some() {
+        return run_world(sweep, base, i, params, series_out)
+            .unwrap_or_else(|(params, why)| failed_rows(params, why));
+    }
     let mut scenario = base.clone();
     let mut airframe = match base_airframe {
         Ok(a) => a.clone(),
@@ -358,6 +416,7 @@ fn run_inner(
                 steady_state_error_m: opt(m.and_then(|m| m.steady_state_error_m)),
                 peak_throttle: m.map_or(f64::NAN, |m| m.peak_throttle),
                 saturated_s: m.map_or(f64::NAN, |m| m.saturated_s),
+                ..RunMetrics::nan()
             };
             let reason = if let Some(stop) = &r.summary.stopped {
                 format!("{kind}: {stop}")
@@ -380,6 +439,228 @@ fn run_inner(
             }
         })
         .collect()
+}
+
+/// Position errors and tilt of each model over a world's vehicles, from every sample.
+struct WorldTracker<'a> {
+    /// Each vehicle's reference (`None`: open loop) and start.
+    vehicles: Vec<(Option<&'a ReferenceSchedule>, Vector3<f64>)>,
+    /// Per model: largest tilt, largest error, sum of squared errors, samples, and each
+    /// vehicle's last error.
+    per_model: Vec<(ModelKind, f64, f64, f64, u64, Vec<f64>)>,
+    /// The first model's first vehicle's decimated series, for the percentile bands.
+    series_model: Option<ModelKind>,
+    stride: u64,
+    count: u64,
+    series: RunSeries,
+}
+
+impl WorldSink for WorldTracker<'_> {
+    fn sample(&mut self, model: ModelKind, vehicle: usize, s: &Sample) -> Result<(), RunError> {
+        if self.series_model == Some(model) && vehicle == 0 {
+            if self.count.is_multiple_of(self.stride) {
+                let a = s.state.attitude;
+                let p = s.state.position_earth_m;
+                self.series.times_s.push(s.t_s);
+                self.series.values.push([
+                    a.roll_rad.to_degrees() as f32,
+                    a.pitch_rad.to_degrees() as f32,
+                    a.yaw_rad.to_degrees() as f32,
+                    p.z as f32,
+                    p.x as f32,
+                    p.y as f32,
+                ]);
+            }
+            self.count += 1;
+        }
+        let Some((reference, start)) = self.vehicles.get(vehicle) else {
+            return Ok(());
+        };
+        let target = reference.map_or(*start, |r| r.at(s.t_s).position_earth_m);
+        let e = (s.state.position_earth_m - target).norm();
+        let a = &s.state.attitude;
+        let tilt = a.roll_rad.abs().max(a.pitch_rad.abs()).to_degrees();
+        let n = self.vehicles.len();
+        let k = match self.per_model.iter().position(|m| m.0 == model) {
+            Some(k) => k,
+            None => {
+                self.per_model
+                    .push((model, 0.0, 0.0, 0.0, 0, vec![f64::NAN; n]));
+                self.per_model.len() - 1
+            }
+        };
+        let m = &mut self.per_model[k];
+        m.1 = m.1.max(tilt);
+        m.2 = m.2.max(e);
+        m.3 += e * e;
+        m.4 += 1;
+        m.5[vehicle] = e;
+        Ok(())
+    }
+}
+
+/// The largest finite value, NaN when there is none.
+fn worst(values: impl Iterator<Item = f64>) -> f64 {
+    values
+        .filter(|v| v.is_finite())
+        .fold(f64::NAN, |a, b| if a.is_nan() { b } else { a.max(b) })
+}
+
+/// Run `i` of a sweep of a world: the parameters set on their vehicle (or on every vehicle),
+/// each vehicle's airframe loaded for the run, every model's row with each metric its worst
+/// vehicle's, and the world's separation and collisions; `Err` with the parameters and why
+/// when the run cannot start.
+fn run_world(
+    sweep: &Sweep,
+    base: &Scenario,
+    i: u64,
+    params: Vec<f64>,
+    series_out: &mut RunSeries,
+) -> Result<Vec<RunRecord>, (Vec<f64>, String)> {
+    let mut scenario = base.clone();
+    let Some(plan) = scenario.world.as_mut() else {
+        return Err((params, "not a world".into()));
+    };
+    let mut airframes = Vec::new();
+    for (name, v) in &plan.vehicles {
+        match v.airframe.load() {
+            Ok(a) => airframes.push(a),
+            Err(e) => return Err((params, format!("vehicle '{name}': {e}"))),
+        }
+    }
+    for (((name, p, _), value), target) in sweep.vary.iter().zip(&params).zip(&sweep.targets) {
+        let mut found = false;
+        for ((vehicle, sc), airframe) in plan.vehicles.iter_mut().zip(airframes.iter_mut()) {
+            if target.as_ref().is_some_and(|t| t != vehicle) {
+                continue;
+            }
+            found = true;
+            if p.is_airframe() {
+                p.apply_to_airframe(airframe, *value);
+            } else if let Err(why) = p.apply_to_scenario(sc, *value) {
+                return Err((params.clone(), format!("{name}: {why}")));
+            }
+        }
+        if !found {
+            return Err((
+                params.clone(),
+                format!("{name}: the world has no such vehicle"),
+            ));
+        }
+    }
+    let prepared = scenario
+        .prepare_world_with(airframes)
+        .map_err(|e| (params.clone(), e.to_string()))?;
+    let mut tracker = WorldTracker {
+        vehicles: prepared
+            .vehicles
+            .iter()
+            .map(|(_, p)| {
+                (
+                    p.scenario.controller.as_ref().map(|c| &c.reference),
+                    p.scenario.initial.position_earth_m,
+                )
+            })
+            .collect(),
+        per_model: Vec::new(),
+        series_model: scenario.models.first().copied(),
+        stride: {
+            let samples = (scenario.run.duration_s / scenario.run.sample_s)
+                .round()
+                .max(1.0);
+            ((samples + 1.0) / BAND_POINTS as f64)
+                .ceil()
+                .clamp(1.0, 1e12) as u64
+        },
+        count: 0,
+        series: RunSeries {
+            run: i,
+            ..RunSeries::default()
+        },
+    };
+    let outcome = prepared.run(&mut tracker, Hooks::default());
+    *series_out = std::mem::take(&mut tracker.series);
+    let outcome = outcome.map_err(|e| (params.clone(), e.to_string()))?;
+    let closed_loop = prepared
+        .vehicles
+        .iter()
+        .any(|(_, p)| p.scenario.controller.is_some());
+    let names: Vec<&str> = prepared.vehicles.iter().map(|(n, _)| n.as_str()).collect();
+    Ok(outcome
+        .models
+        .iter()
+        .map(|r| {
+            let kind = r.model;
+            let (tilt, max_e, rms, last) = tracker
+                .per_model
+                .iter()
+                .find(|m| m.0 == kind)
+                .map_or((f64::NAN, f64::NAN, f64::NAN, Vec::new()), |m| {
+                    (m.1, m.2, (m.3 / m.4.max(1) as f64).sqrt(), m.5.clone())
+                });
+            let of = |f: &dyn Fn(&crate::report::Metrics) -> Option<f64>| {
+                worst(outcome.vehicles.iter().filter_map(|v| {
+                    v.metrics
+                        .iter()
+                        .find(|(m, _)| *m == kind)
+                        .and_then(|(_, m)| f(m))
+                }))
+            };
+            let collisions = r.collisions();
+            let metrics = RunMetrics {
+                max_tilt_deg: tilt,
+                max_position_error_m: max_e,
+                rms_position_error_m: rms,
+                settling_time_s: of(&|m| m.settling_time_s),
+                touchdown_speed_mps: f64::NAN,
+                rise_time_s: of(&|m| m.rise_time_s),
+                overshoot_pct: of(&|m| m.overshoot.map(|o| 100.0 * o)),
+                steady_state_error_m: of(&|m| m.steady_state_error_m),
+                peak_throttle: of(&|m| Some(m.peak_throttle)),
+                saturated_s: of(&|m| Some(m.saturated_s)),
+                min_separation_m: r.min_separation.as_ref().map_or(f64::NAN, |s| s.distance_m),
+                collisions: collisions.as_ref().map_or(f64::NAN, |c| c.len() as f64),
+                first_collision_s: collisions
+                    .as_ref()
+                    .and_then(|c| c.first())
+                    .map_or(f64::NAN, |c| c.t_s),
+            };
+            let lost = last
+                .iter()
+                .enumerate()
+                .filter(|(_, e)| e.is_finite())
+                .max_by(|a, b| a.1.total_cmp(b.1));
+            let first = collisions.as_ref().and_then(|c| c.first().copied());
+            // A collision comes first: what follows it (a tumble) is its consequence.
+            let reason = if let Some(stop) = &r.stopped {
+                format!("{kind}: {stop}")
+            } else if let (true, Some(c)) = (sweep.fail_on_collision, first) {
+                format!(
+                    "{kind}: collided: {} with {} at t = {} s",
+                    c.vehicle, c.other, c.t_s
+                )
+            } else if tilt > FLIP_DEG {
+                format!("{kind}: tipped to {tilt:.1} deg (beyond {FLIP_DEG})")
+            } else if let (true, Some((v, e))) = (closed_loop, lost.filter(|(_, e)| **e > LOST_M)) {
+                format!(
+                    "{kind}: ended {e:.3} m from its reference (beyond {LOST_M} m): vehicle '{}'",
+                    names.get(v).copied().unwrap_or("?")
+                )
+            } else if !tilt.is_finite() {
+                format!("{kind}: no sample")
+            } else {
+                String::new()
+            };
+            RunRecord {
+                run: i,
+                model: kind,
+                params: params.clone(),
+                failed: !reason.is_empty(),
+                reason,
+                metrics,
+            }
+        })
+        .collect())
 }
 
 /// What kind of failure `reason` (a [`RunRecord::reason`]) is, its run's own numbers left

@@ -29,6 +29,10 @@ pub struct SweepFile {
     /// The parameters varied.
     #[serde(default)]
     pub vary: Vec<VarySpec>,
+    /// A run fails when a vehicle of a world collides (with an obstacle or another vehicle)
+    /// on a model that has contact (default false).
+    #[serde(default)]
+    pub fail_on_collision: bool,
 }
 
 /// One `[[vary]]`.
@@ -79,6 +83,11 @@ pub struct Sweep {
     pub models: Option<Vec<ModelKind>>,
     /// The parameters, in file order: name, what it is, and its values.
     pub vary: Vec<(String, Parameter, Values)>,
+    /// The vehicle of a world each parameter is set on (`vehicle.NAME.PARAMETER`), in the
+    /// order of `vary`; `None`: every vehicle (or the one vehicle).
+    pub targets: Vec<Option<String>>,
+    /// Whether a collision fails a run.
+    pub fail_on_collision: bool,
     /// SHA-256 of the file's text, hex, recorded by shards so that a merge refuses shards of
     /// different files.
     pub fingerprint: String,
@@ -143,15 +152,34 @@ impl Sweep {
             problem,
         };
         let mut vary = Vec::new();
+        let mut targets = Vec::new();
         let mut grid_runs: u64 = 1;
         let mut has_grid = false;
         for (i, v) in file.vary.iter().enumerate() {
             let key = format!("vary[{}]", i + 1);
-            let parameter = Parameter::parse(&v.parameter).ok_or_else(|| {
+            // `vehicle.NAME.PARAMETER`: one vehicle's of a world.
+            let (target, name) = match v.parameter.strip_prefix("vehicle.") {
+                Some(rest) => match rest.split_once('.') {
+                    Some((vehicle, name)) if !vehicle.is_empty() => {
+                        (Some(vehicle.to_string()), name)
+                    }
+                    _ => {
+                        return Err(invalid(
+                            &format!("{key}.parameter"),
+                            format!(
+                                "'{}' must be vehicle.NAME.PARAMETER, e.g. vehicle.cf1.airframe.mass_scale",
+                                v.parameter
+                            ),
+                        ))
+                    }
+                },
+                None => (None, v.parameter.as_str()),
+            };
+            let parameter = Parameter::parse(name).ok_or_else(|| {
                 invalid(
                     &format!("{key}.parameter"),
                     format!(
-                        "unknown parameter '{}'; known: {}",
+                        "unknown parameter '{}'; known: {} (in a world of vehicles, each also as vehicle.NAME.PARAMETER)",
                         v.parameter,
                         Parameter::known_names().join(", ")
                     ),
@@ -203,6 +231,7 @@ impl Sweep {
                 }
             };
             vary.push((v.parameter.clone(), parameter, values));
+            targets.push(target);
         }
         let runs = match (file.runs, has_grid) {
             (Some(_), true) => {
@@ -234,6 +263,8 @@ impl Sweep {
             seed: file.seed,
             models: file.models,
             vary,
+            targets,
+            fail_on_collision: file.fail_on_collision,
             fingerprint: fingerprint(text.as_bytes()),
         })
     }

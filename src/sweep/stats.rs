@@ -79,7 +79,7 @@ pub(crate) struct ModelTally {
     /// Each row's failure flag.
     pub failed: Vec<bool>,
     /// Each metric's values, in [`METRIC_NAMES`]' order.
-    pub metrics: [Vec<f64>; 10],
+    pub metrics: [Vec<f64>; METRIC_NAMES.len()],
     /// Each varied parameter's values, in the sweep's order.
     pub params: Vec<Vec<f64>>,
     /// Failures by kind ([`failure_kind`]), in order of first appearance.

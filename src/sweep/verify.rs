@@ -157,7 +157,9 @@ pub fn verify_lqr(
         runs,
         seed,
         models: Some(vec![ModelKind::Full]),
+        targets: vec![None; vary.len()],
         vary,
+        fail_on_collision: false,
         fingerprint: fingerprint(identity.as_bytes()),
     };
     let indices: Vec<u64> = (0..runs).collect();

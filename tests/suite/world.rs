@@ -353,9 +353,9 @@ fn a_thin_wall_stops_a_fast_vehicle_with_ccd_and_not_without() {
             "{speed} m/s: contact at {} s, predicted {predicted} s",
             first.t_s
         );
-        // The wall takes the vehicle's momentum in the step it strikes (restitution 0): its
-        // impulse is m v, to 2% (measured -0.47% at 10 m/s and 0.000% at 20: what the step's
-        // other forces and the contact's softness add or take).
+        // The wall takes the vehicle's momentum (restitution 0): the contact's impulse, summed
+        // while the two touch, is m v, to 2% (measured -0.32% at 10 m/s and 0.000% at 20:
+        // what the steps' other forces and the contact's softness add or take).
         let momentum = cf2x_pyb().mass_kg * speed;
         assert!(
             (first.impulse_ns / momentum - 1.0).abs() < 0.02,

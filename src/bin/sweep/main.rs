@@ -141,8 +141,19 @@ fn run() -> Result<()> {
         .with_context(|| format!("{}: cannot read", file.display()))?;
     let sweep = Sweep::from_str(&text, &file)?;
     let base = base_scenario(&sweep)?;
-    // The scenario and its airframe are checked once before any run.
-    base.prepare()?;
+    // The scenario and its airframe (a world's vehicles and theirs) are checked once
+    // before any run.
+    if base.world.is_some() {
+        base.prepare_world()?;
+        if low.trajectories || low.replay {
+            bail!(
+                "{}: --trajectories and --replay are not available for a world of vehicles yet: run its scenario with `scenario --replay` for one run's replay",
+                file.display()
+            );
+        }
+    } else {
+        base.prepare()?;
+    }
     let dest = Destination {
         dir: low.out.clone(),
         name: sweep.name.clone(),
