@@ -260,3 +260,40 @@ fn bad_world_tables_are_refused_by_name_with_nothing_written() {
     let cases: Vec<(&str, &str)> = cases.iter().map(|(t, n)| (t.as_str(), *n)).collect();
     assert_refused("world_refused", &cases);
 }
+
+#[test]
+fn a_big_world_draws_its_first_vehicles_and_writes_every_one() {
+    // 70 cf2x on a 1 m grid, open loop for 20 ms: the CSV and the summary hold all 70; the
+    // figure the first 32 and the replay the first 64, each saying so, so that their memory
+    // stays bounded however many vehicles a world has.
+    let mut body = String::from(
+        "airframe = \"cf2x\"\nduration_s = 0.02\nsample_s = 0.01\nmodels = [\"full\"]\n",
+    );
+    for k in 0..70 {
+        body.push_str(&format!(
+            "[[vehicle]]\nname = \"v{k}\"\ninitial_position_m = [{}, {}, 1.0]\n",
+            k % 10,
+            k / 10
+        ));
+    }
+    let dir = scratch("world_big");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    std::fs::write(dir.join("big.toml"), &body).expect("write");
+    let out = dir.join("out");
+    let o = scenario_cmd(&[
+        dir.join("big.toml").to_str().expect("utf-8"),
+        "--replay",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("the replay draws the first 64 of 70 vehicles"));
+    let (_, rows) = read_csv(&out.join("big.csv"));
+    assert_eq!(rows.len(), 70 * 3, "70 vehicles, 3 samples each");
+    let svg = std::fs::read_to_string(out.join("big.svg")).expect("svg");
+    assert!(svg.contains("the first 32 of 70 vehicles"));
+    let html = std::fs::read_to_string(out.join("big.html")).expect("html");
+    assert!(html.contains("\"full v63\"") && !html.contains("\"full v64\""));
+    let summary = std::fs::read_to_string(out.join("big.summary.md")).expect("summary");
+    assert!(summary.contains("## Vehicle v69"));
+}

@@ -13,6 +13,14 @@ use quadsim::scenario::{Hooks, PreparedWorld, WorldSink};
 use quadsim::sim::{Decimated, RunError, Sample, SampleSink};
 use std::path::Path;
 
+/// The figure draws at most this many vehicles (the first), the replay at most
+/// [`REPLAY_VEHICLES`]: each keeps up to 4,096 samples (the figure) or 60 frames per second
+/// (the replay) of every vehicle it draws, so memory stays bounded in a world of thousands.
+/// The CSV, the contacts and the summary hold every vehicle.
+const FIGURE_VEHICLES: usize = 32;
+/// See [`FIGURE_VEHICLES`].
+const REPLAY_VEHICLES: usize = 64;
+
 /// Where a world's samples go: the CSV, a decimated copy per model and vehicle for the
 /// figure, and the replay's frames.
 struct Outputs<'a> {
@@ -27,7 +35,9 @@ impl WorldSink for Outputs<'_> {
     fn sample(&mut self, model: ModelKind, vehicle: usize, s: &Sample) -> Result<(), RunError> {
         self.csv.sample_of(model, &self.names[vehicle], s)?;
         if let Some(m) = self.models.iter().position(|k| *k == model) {
-            self.figure[m][vehicle].sample(model, s)?;
+            if let Some(d) = self.figure[m].get_mut(vehicle) {
+                d.sample(model, s)?;
+            }
             if let Some(r) = self.replay.as_mut() {
                 r.push_world(model, vehicle, s);
             }
@@ -56,9 +66,21 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
         csv: CsvParts::new(set.dir(), &models, columns)?,
         figure: models
             .iter()
-            .map(|_| names.iter().map(|_| Decimated::new()).collect())
+            .map(|_| {
+                names
+                    .iter()
+                    .take(FIGURE_VEHICLES)
+                    .map(|_| Decimated::new())
+                    .collect()
+            })
             .collect(),
-        replay: replay.then(|| ReplayFrames::for_world(&models, &names, sc.run.sample_s)),
+        replay: replay.then(|| {
+            ReplayFrames::for_world(
+                &models,
+                &names[..names.len().min(REPLAY_VEHICLES)],
+                sc.run.sample_s,
+            )
+        }),
         models: models.clone(),
     };
     let mut bar = Progress::new(progress, &sc.name);
@@ -79,15 +101,21 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
         .filter(|(m, _)| ran.contains(m))
         .map(|(m, d)| (*m, d.iter().map(Decimated::samples).collect()))
         .collect();
-    let title = if sc.description.is_empty() {
+    let mut title = if sc.description.is_empty() {
         sc.name.clone()
     } else {
         format!("{}: {}", sc.name, sc.description)
     };
+    if names.len() > FIGURE_VEHICLES {
+        title.push_str(&format!(
+            " (the first {FIGURE_VEHICLES} of {} vehicles)",
+            names.len()
+        ));
+    }
     let figure = WorldFigure {
         title: &title,
         duration_s: sc.run.duration_s,
-        vehicles: &names,
+        vehicles: &names[..names.len().min(FIGURE_VEHICLES)],
         tracks: &tracks,
     };
     let file = |ext: &str| format!("{}.{ext}", sc.name);
@@ -147,8 +175,20 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
         report::world_summary_markdown(&info).as_bytes(),
     )?;
     if let (Some(frames), Some((_, first))) = (sink.replay.take(), w.vehicles.first()) {
-        let airframes: Vec<&quadsim::airframe::Airframe> =
-            w.vehicles.iter().map(|(_, p)| &p.airframe).collect();
+        let shown = names.len().min(REPLAY_VEHICLES);
+        if shown < names.len() {
+            eprintln!(
+                "note: {}: the replay draws the first {shown} of {} vehicles",
+                sc.name,
+                names.len()
+            );
+        }
+        let airframes: Vec<&quadsim::airframe::Airframe> = w
+            .vehicles
+            .iter()
+            .take(shown)
+            .map(|(_, p)| &p.airframe)
+            .collect();
         let contacts: Vec<(ModelKind, &quadsim::world::ContactEvent)> = outcome
             .models
             .iter()
@@ -161,7 +201,7 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
             ground: sc.ground.is_some(),
             wind: false,
             world: Some(WorldReplay {
-                vehicles: &names,
+                vehicles: &names[..shown],
                 airframes: &airframes,
                 obstacles: &w.obstacles,
                 contacts: &contacts,
