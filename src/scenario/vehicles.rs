@@ -64,10 +64,26 @@ pub struct VehicleTable {
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum ShapeKind {
+    /// `size_m`: full side lengths.
     Box,
+    /// `radius_m`.
     Sphere,
+    /// `radius_m`, `height_m` along its z.
     Cylinder,
+    /// `radius_m`, `height_m` (its cylindrical part) along its z.
     Capsule,
+}
+
+impl ShapeKind {
+    /// Its name in the file.
+    fn name(self) -> &'static str {
+        match self {
+            ShapeKind::Box => "box",
+            ShapeKind::Sphere => "sphere",
+            ShapeKind::Cylinder => "cylinder",
+            ShapeKind::Capsule => "capsule",
+        }
+    }
 }
 
 /// An `[[obstacle]]` table.
@@ -104,6 +120,7 @@ pub struct DownwashSpec {
 /// The downwash models there are.
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
 pub enum DownwashModel {
+    /// gym-pybullet-drones' `BaseAviary._downwash`.
     #[serde(rename = "gym-pybullet-drones")]
     GymPybulletDrones,
 }
@@ -194,7 +211,7 @@ impl ObstacleTable {
         let key = |k: &str| format!("obstacle '{}' {k}", self.name);
         let invalid = |k: &str, problem: String| ScenarioError::invalid(path, key(k), problem);
         let need = |k: &str, v: Option<f64>| {
-            v.ok_or_else(|| invalid(k, format!("is needed by shape = \"{:?}\"", self.shape)))
+            v.ok_or_else(|| invalid(k, format!("is needed by shape = \"{}\"", self.shape.name())))
         };
         let unused = |k: &str, given: bool| {
             if given {
@@ -202,7 +219,7 @@ impl ObstacleTable {
                     k,
                     format!(
                         "does not belong to shape = \"{}\" (box: size_m; sphere: radius_m; cylinder, capsule: radius_m, height_m)",
-                        format!("{:?}", self.shape).to_lowercase()
+                        self.shape.name()
                     ),
                 ))
             } else {

@@ -297,3 +297,67 @@ fn a_big_world_draws_its_first_vehicles_and_writes_every_one() {
     let summary = std::fs::read_to_string(out.join("big.summary.md")).expect("summary");
     assert!(summary.contains("## Vehicle v69"));
 }
+
+#[test]
+fn every_airframe_and_controller_flies_in_a_world_as_it_flies_alone() {
+    // The matrix: every built-in airframe, open loop and under each controller (the cascaded
+    // PID; the LQR, designed per vehicle on its own airframe), with motor lag where the
+    // rotors have a top speed, and with noisy, delayed sensors. Two vehicles 20 m apart each
+    // under a pulse: on `full` and `nonlinear` every row of each equals its single-vehicle
+    // scenario's (vehicle i's sensor noise is seeded seed + i, so b's lone run has seed 8).
+    let sensors = |seed: u64| {
+        format!("[sensors]\nseed = {seed}\nlatency_s = 0.004\n[sensors.imu]\ngyro_noise_density_radps_per_sqrt_hz = 1.6e-4\naccel_noise_density_mps2_per_sqrt_hz = 2.0e-3\n[sensors.pose]\nposition_noise_std_m = 0.001\nattitude_noise_std_rad = 0.002\n")
+    };
+    let mut combos = 0;
+    for b in quadsim::airframe::BUILTIN_AIRFRAMES {
+        let af = quadsim::airframe::Airframe::builtin(b.name).expect("built in");
+        let motors = if af.steady_speeds_radps(&[0.0; 4]).is_some() {
+            "[motors]\ntime_constant_s = 0.02\n"
+        } else {
+            ""
+        };
+        for controller in [
+            "",
+            "[controller]\nkind = \"cascaded_pid\"\n",
+            "[controller]\nkind = \"lqr\"\n",
+        ] {
+            let top = format!(
+                "airframe = \"{}\"\nduration_s = 0.6\nmodels = [\"full\", \"nonlinear\"]\n",
+                b.name
+            );
+            let tables = format!("{motors}{controller}");
+            let pulse = "[[vehicle.pulse]]\nchannel = \"roll\"\nstart_s = 0.1\nduration_s = 0.1\namplitude = 0.005\n";
+            let world = format!(
+                "{top}{tables}{}[[vehicle]]\nname = \"a\"\ninitial_position_m = [0.0, 0.0, 5.0]\n{pulse}[[vehicle]]\nname = \"b\"\ninitial_position_m = [20.0, 0.0, 5.0]\n{}",
+                sensors(7),
+                pulse.replace("roll", "pitch")
+            );
+            let lone = |x: f64, channel: &str, seed: u64| {
+                format!(
+                    "{top}initial_position_m = [{x}, 0.0, 5.0]\n{tables}{}{}",
+                    sensors(seed),
+                    pulse
+                        .replace("vehicle.pulse", "pulse")
+                        .replace("roll", channel)
+                )
+            };
+            let tag = format!("{}_{combos}", b.name);
+            let pair = run(&format!("matrix_{tag}"), "pair", &world).join("pair.csv");
+            let a = run(&format!("matrix_{tag}_a"), "a", &lone(0.0, "roll", 7)).join("a.csv");
+            let bb = run(&format!("matrix_{tag}_b"), "b", &lone(20.0, "pitch", 8)).join("b.csv");
+            for model in ["full", "nonlinear"] {
+                for (vehicle, alone) in [("a", &a), ("b", &bb)] {
+                    let together = rows_of(&pair, model, Some(vehicle));
+                    assert_eq!(together.len(), 61, "{tag} {model} {vehicle}");
+                    assert_eq!(
+                        together,
+                        rows_of(alone, model, None),
+                        "{tag} {model} {vehicle}"
+                    );
+                }
+            }
+            combos += 1;
+        }
+    }
+    assert_eq!(combos, 3 * quadsim::airframe::BUILTIN_AIRFRAMES.len());
+}
