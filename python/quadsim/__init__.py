@@ -45,15 +45,29 @@ __all__ = [
 
 class ScenarioResult(dict):
     """A run: ``{model name: {column: numpy array}}``, the CSV's columns (``t``, ``x``, ...,
-    ``delta4`` and the optional ones), with ``to_pandas()`` and ``to_polars()``."""
+    ``delta4`` and the optional ones), with ``to_pandas()`` and ``to_polars()``. A world of
+    vehicles (a scenario with ``[[vehicle]]`` tables) is ``{model: {vehicle: {column:
+    array}}}``, and its tables have a ``vehicle`` column after ``model``, as its CSV."""
+
+    def _tracks(self):
+        """``(model, vehicle or None, columns)`` per track."""
+        for model, cols in self.items():
+            if cols and all(isinstance(v, dict) for v in cols.values()):
+                for vehicle, vc in cols.items():
+                    yield model, vehicle, vc
+            else:
+                yield model, None, cols
 
     def to_pandas(self):
-        """One tidy pandas DataFrame, as the CSV: a ``model`` column, then the others."""
+        """One tidy pandas DataFrame, as the CSV: a ``model`` column (and a world's
+        ``vehicle``), then the others."""
         import pandas as pd  # optional dependency
 
         frames = []
-        for model, cols in self.items():
+        for model, vehicle, cols in self._tracks():
             df = pd.DataFrame(cols)
+            if vehicle is not None:
+                df.insert(0, "vehicle", vehicle)
             df.insert(0, "model", model)
             frames.append(df)
         return pd.concat(frames, ignore_index=True)
@@ -62,8 +76,14 @@ class ScenarioResult(dict):
         """One tidy polars DataFrame, as the CSV."""
         import polars as pl  # optional dependency
 
-        frames = [pl.DataFrame(cols).with_columns(pl.lit(model).alias("model")) for model, cols in self.items()]
-        return pl.concat(frames).select(["model", *[c for c in frames[0].columns if c != "model"]])
+        frames = []
+        for model, vehicle, cols in self._tracks():
+            df = pl.DataFrame(cols)
+            lead = [pl.lit(model).alias("model")]
+            if vehicle is not None:
+                lead.append(pl.lit(vehicle).alias("vehicle"))
+            frames.append(df.select([*lead, *df.columns]))
+        return pl.concat(frames)
 
 
 def run_scenario(
@@ -75,7 +95,8 @@ def run_scenario(
 
     ``overrides``: ``dt_s``, ``duration_s``, ``sample_s`` (seconds) and ``airframe`` (a URDF
     path), as the command line's ``--dt``, ``--duration``, ``--sample`` and ``--airframe``.
-    Returns ``{model: {column: array}}`` with the CSV's column names.
+    Returns ``{model: {column: array}}`` with the CSV's column names; for a world of
+    vehicles, ``{model: {vehicle: {column: array}}}``.
     """
     known = {"dt_s", "duration_s", "sample_s", "airframe"}
     unknown = set(overrides) - known

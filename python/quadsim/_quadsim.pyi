@@ -126,4 +126,6 @@ def run_scenario(
     name_or_path: str, models: Optional[List[str]] = None, dt_s: Optional[float] = None,
     duration_s: Optional[float] = None, sample_s: Optional[float] = None,
     airframe: Optional[Union[str, PathLike]] = None,
-) -> Dict[str, Dict[str, F64]]: ...
+) -> Dict[str, Dict[str, Any]]:
+    """{model: {column: array}}; a world of vehicles: {model: {vehicle: {column: array}}}."""
+    ...

@@ -56,6 +56,31 @@ def test_run_scenario_equals_the_command_line_csv_to_the_last_digit(tmp_path):
             assert np.array_equal(py[model][col], values), (model, col)
 
 
+def test_a_world_scenario_runs_from_python_as_its_csv_per_vehicle(tmp_path):
+    # head_on, two vehicles: {model: {vehicle: {column: array}}}, every number the CSV's to
+    # the last digit (the CSV's shortest round-trip decimals read back exact).
+    py = quadsim.run_scenario("head_on")
+    subprocess.run([str(SCENARIO), "head_on", "--quiet", "--out", str(tmp_path)], check=True, capture_output=True)
+    cli: dict = {}
+    with open(tmp_path / "head_on.csv", newline="") as f:
+        for row in csv.DictReader(f):
+            cols = cli.setdefault(row["model"], {}).setdefault(row["vehicle"], {})
+            for k, v in row.items():
+                if k not in ("model", "vehicle"):
+                    cols.setdefault(k, []).append(float(v) if v != "" else float("nan"))
+    assert set(py) == set(cli) == {"rapier", "full"}
+    for model in cli:
+        assert set(py[model]) == {"west", "east"}
+        for vehicle, cols in cli[model].items():
+            assert list(py[model][vehicle]) == list(cols)
+            for col, values in cols.items():
+                assert np.array_equal(py[model][vehicle][col], np.array(values)), (model, vehicle, col)
+    # The physics: on rapier the two stop each other; full, without contact, lets them pass.
+    assert py["rapier"]["west"]["x"].max() < 0.0 < py["full"]["west"]["x"].max()
+    # The tidy tables (to_pandas, to_polars) are built from one track per model and vehicle.
+    assert [(m, v) for m, v, _ in py._tracks()] == [(m, v) for m in py for v in ("west", "east")]
+
+
 def test_linearize_equals_the_rust_a_and_b(tmp_path, reference):
     # `scenario design lqr` writes the Rust A and B as CSV (shortest round-trip decimals).
     subprocess.run([str(SCENARIO), "design", "lqr", "--out", str(tmp_path)], check=True, capture_output=True)
