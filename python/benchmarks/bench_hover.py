@@ -125,10 +125,14 @@ def main() -> None:
         actions = np.zeros((n, 1, 4), np.float32)
         reps = 20 if model == "full" else 5
         venv.step(actions)
+        start = venv._batch.states[:, :3].copy()
         t = time.perf_counter()
         for _ in range(reps):
             venv.step(actions)
         dt = (time.perf_counter() - t) / reps
+        # Hover RPM holds every vehicle where it started (on rapier: in shared worlds).
+        drift = np.abs(venv._batch.states[:, :3] - start).max()
+        assert drift < 0.01, f"vector env {model}: the vehicles moved {drift} m at hover RPM"
         print(
             f"  vector env, N = {n}, {model}: {n / dt:12.0f} environment steps/s, "
             f"{8 * n / dt:12.0f} vehicle physics steps/s"

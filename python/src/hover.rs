@@ -13,7 +13,7 @@ use numpy::{
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quadsim::models::ModelKind;
-use quadsim::tasks::{HoverConfig, HoverError, HoverStep, HoverTask, Physics};
+use quadsim::tasks::{HoverBatchTask, HoverConfig, HoverError, HoverStep, HoverTask, Physics};
 use rayon::prelude::*;
 
 /// The largest vector environment.
@@ -252,6 +252,8 @@ impl HoverCore {
 /// reward is 0 and its flags false).
 #[pyclass(module = "quadsim")]
 pub struct HoverBatch {
+    /// On `rapier`: the environments' vehicles in shared worlds (`tasks` is then empty).
+    shared: Option<HoverBatchTask>,
     tasks: Vec<HoverTask>,
     needs_reset: Vec<bool>,
     obs_size: usize,
@@ -269,12 +271,23 @@ impl HoverBatch {
                 "n must be 1 to {MAX_ENVS}, got {n}"
             )));
         }
+        let pool = pool_of(threads)?;
+        if config.inner.model == ModelKind::Rapier {
+            return Ok(Self {
+                shared: Some(HoverBatchTask::new(&config.inner, n).map_err(hover_err)?),
+                tasks: Vec::new(),
+                needs_reset: Vec::new(),
+                obs_size: config.inner.obs_size(),
+                act_size: config.inner.act.size(),
+                pool,
+            });
+        }
         let tasks = (0..n)
             .map(|_| HoverTask::new(&config.inner))
             .collect::<Result<Vec<_>, _>>()
             .map_err(hover_err)?;
-        let pool = pool_of(threads)?;
         Ok(Self {
+            shared: None,
             needs_reset: vec![false; n],
             obs_size: config.inner.obs_size(),
             act_size: config.inner.act.size(),
@@ -290,6 +303,11 @@ impl HoverBatch {
         py: Python<'py>,
         seed: Option<u64>,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        if let Some(b) = self.shared.as_mut() {
+            let flat = b.reset(seed).map_err(hover_err)?;
+            let n = b.len();
+            return PyArray1::from_vec(py, flat).reshape([n, self.obs_size]);
+        }
         let mut flat = Vec::new();
         for (i, c) in self.tasks.iter_mut().enumerate() {
             flat.extend(c.reset(seed.map(|s| s.wrapping_add(i as u64))));
@@ -313,7 +331,10 @@ impl HoverBatch {
         Bound<'py, PyArray1<bool>>,
         Bound<'py, PyArray1<bool>>,
     )> {
-        let n = self.tasks.len();
+        let n = self
+            .shared
+            .as_ref()
+            .map_or(self.tasks.len(), HoverBatchTask::len);
         if actions.shape() != [n, self.act_size] {
             return Err(StepError::new_err(format!(
                 "actions must have shape ({n}, {}), got {:?}",
@@ -322,6 +343,16 @@ impl HoverBatch {
             )));
         }
         let flat = actions.as_slice()?;
+        if let Some(b) = self.shared.as_mut() {
+            b.check_actions(flat)
+                .map_err(|(i, e)| StepError::new_err(format!("env {i}: {e}")))?;
+            let pool = &self.pool;
+            let results = py.detach(|| match pool {
+                Some(p) => p.install(|| b.step(flat)),
+                None => b.step(flat),
+            });
+            return self.outputs(py, n, results);
+        }
         for (i, a) in flat.chunks_exact(self.act_size).enumerate() {
             self.tasks[0]
                 .check_action(a)
@@ -358,6 +389,51 @@ impl HoverBatch {
                 None => work(),
             }
         });
+        self.outputs(py, n, results)
+    }
+
+    /// Every environment's model state, (n, 12).
+    #[getter]
+    fn states<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let mut flat = Vec::new();
+        if let Some(b) = &self.shared {
+            for i in 0..b.len() {
+                flat.extend_from_slice(b.state(i).unwrap_or_default().to_vector().as_slice());
+            }
+            return PyArray1::from_vec(py, flat).reshape([b.len(), 12]);
+        }
+        for c in &self.tasks {
+            flat.extend_from_slice(c.state().to_vector().as_slice());
+        }
+        PyArray1::from_vec(py, flat).reshape([self.tasks.len(), 12])
+    }
+
+    #[getter]
+    fn obs_size(&self) -> usize {
+        self.obs_size
+    }
+
+    #[getter]
+    fn act_size(&self) -> usize {
+        self.act_size
+    }
+}
+
+impl HoverBatch {
+    /// The step's arrays from every environment's result: `(obs (n, obs_size), rewards (n,),
+    /// terminated (n,), truncated (n,))`, or the first environment's error.
+    #[allow(clippy::type_complexity)]
+    fn outputs<'py>(
+        &self,
+        py: Python<'py>,
+        n: usize,
+        results: Vec<Result<HoverStep, HoverError>>,
+    ) -> PyResult<(
+        Bound<'py, PyArray2<f32>>,
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<bool>>,
+        Bound<'py, PyArray1<bool>>,
+    )> {
         let mut obs = Vec::new();
         let mut rewards = Vec::new();
         let mut term = Vec::new();
@@ -375,25 +451,5 @@ impl HoverBatch {
             PyArray1::from_vec(py, term),
             PyArray1::from_vec(py, trunc),
         ))
-    }
-
-    /// Every environment's model state, (n, 12).
-    #[getter]
-    fn states<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let mut flat = Vec::new();
-        for c in &self.tasks {
-            flat.extend_from_slice(c.state().to_vector().as_slice());
-        }
-        PyArray1::from_vec(py, flat).reshape([self.tasks.len(), 12])
-    }
-
-    #[getter]
-    fn obs_size(&self) -> usize {
-        self.obs_size
-    }
-
-    #[getter]
-    fn act_size(&self) -> usize {
-        self.act_size
     }
 }

@@ -176,14 +176,17 @@ def test_seeded_resets_reproduce_and_other_seeds_differ():
     assert np.all(np.abs(a[0, :3] - [0, 0, 0.1125]) <= 0.05 + 1e-6)
 
 
-def test_a_vector_env_equals_single_envs_with_autoreset():
+@pytest.mark.parametrize("model", ["full", "rapier"])
+def test_a_vector_env_equals_single_envs_with_autoreset(model):
     # N copies in Rust against N HoverEnvs seeded seed + i, reset by hand the step after an
-    # episode ends (next-step auto-reset): identical observations, rewards and flags.
+    # episode ends (next-step auto-reset): identical observations, rewards and flags. On
+    # rapier the copies' vehicles share one world (touching the ground, not each other), and
+    # each copy still flies bit for bit as a lone HoverEnv in its own world.
     n, steps = 5, 120
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (steps, n, 1, 4)).astype(np.float32)
-    venv = HoverVectorEnv(n, model="full", initial_xyz_noise_m=0.02)
-    singles = [HoverEnv(model="full", initial_xyz_noise_m=0.02) for _ in range(n)]
+    venv = HoverVectorEnv(n, model=model, initial_xyz_noise_m=0.02)
+    singles = [HoverEnv(model=model, initial_xyz_noise_m=0.02) for _ in range(n)]
     vobs, _ = venv.reset(seed=10)
     sobs = [e.reset(seed=10 + i)[0] for i, e in enumerate(singles)]
     assert np.array_equal(vobs, np.stack(sobs))

@@ -252,6 +252,11 @@ impl RapierBody {
         self.reported
     }
 
+    /// Its rigid body.
+    pub(crate) fn handle(&self) -> RigidBodyHandle {
+        self.body
+    }
+
     /// Its colliders (none if its airframe has no collision shapes).
     pub(crate) fn colliders(&self) -> &[ColliderHandle] {
         &self.colliders

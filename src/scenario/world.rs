@@ -259,6 +259,7 @@ impl PreparedWorld {
             forces: sc.forces,
             downwash: self.downwash,
             ccd: true,
+            vehicles_collide: true,
         }
     }
 

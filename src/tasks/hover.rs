@@ -342,15 +342,17 @@ pub struct HoverStep {
     pub truncated: bool,
 }
 
-/// One hover environment.
-pub struct HoverTask {
-    model: Box<dyn Model>,
+/// One hover environment's episode: everything but the vehicle it flies (the action
+/// buffer, the clock, the start's noise, the reward and ends), shared by a lone
+/// [`HoverTask`] and the environments of a batch that share worlds.
+#[derive(Debug, Clone)]
+pub(crate) struct Episode {
     geometry: CollisionGeometry,
     has_ground: bool,
     act: HoverAction,
     trim: Throttles,
-    dt_s: f64,
-    physics_per_step: u64,
+    pub(crate) dt_s: f64,
+    pub(crate) physics_per_step: u64,
     buffer: VecDeque<[f64; 4]>,
     buffer_len: usize,
     step_counter: u64,
@@ -361,31 +363,13 @@ pub struct HoverTask {
     done: bool,
 }
 
-impl HoverTask {
-    /// The task `config` describes, ready to [`reset`](Self::reset) (its noise seeded with 0).
-    pub fn new(config: &HoverConfig) -> Result<Self, HoverError> {
-        let start = config.start()?;
-        let (airframe, forces) = config.flown()?;
-        let has_ground = config.has_ground();
-        let options = RapierOptions {
-            ground: has_ground.then(GroundOptions::default),
-            ..RapierOptions::default()
-        };
-        let model = build(
-            config.model,
-            &airframe,
-            &start,
-            &ModelOptions {
-                rapier: options,
-                forces,
-                ..ModelOptions::default()
-            },
-        );
+impl Episode {
+    /// The episode `config` describes, flying `airframe` from `start` (its noise seeded with 0).
+    pub(crate) fn new(config: &HoverConfig, airframe: &Airframe, start: State) -> Self {
         let buffer_len = config.history_len();
-        Ok(Self {
-            model,
-            geometry: CollisionGeometry::new(&airframe),
-            has_ground,
+        Self {
+            geometry: CollisionGeometry::new(airframe),
+            has_ground: config.has_ground(),
             act: config.act,
             trim: airframe.hover_trim(),
             dt_s: 1.0 / f64::from(config.pyb_freq_hz),
@@ -398,38 +382,22 @@ impl HoverTask {
             noise_m: config.initial_xyz_noise_m,
             rng: ChaCha8Rng::seed_from_u64(0),
             done: false,
-        })
+        }
     }
 
     /// What an action means.
-    pub fn act(&self) -> HoverAction {
+    pub(crate) fn act_kind(&self) -> HoverAction {
         self.act
     }
 
-    /// Length of an observation.
-    pub fn obs_size(&self) -> usize {
-        obs_len(self.buffer_len, self.act)
+    /// The hover trim.
+    pub(crate) fn trim(&self) -> Throttles {
+        self.trim
     }
 
-    /// The model's state.
-    pub fn state(&self) -> State {
-        self.model.state()
-    }
-
-    /// Checks an action against the action space: its length and each number's bounds.
-    pub fn check_action(&self, a: &[f64]) -> Result<(), HoverError> {
-        check_action(self.act, a)
-    }
-
-    /// The observation: position, roll-pitch-yaw, earth-frame velocity and angular velocity,
-    /// then the past actions, oldest first.
-    pub fn observation(&self) -> Vec<f32> {
-        observation_of(&self.model.state(), &self.buffer, self.act)
-    }
-
-    /// Starts a new episode and returns its first observation; `seed` reseeds the start's
-    /// noise (a ChaCha8 stream), else the stream goes on.
-    pub fn reset(&mut self, seed: Option<u64>) -> Vec<f32> {
+    /// Starts a new episode: the start to put the vehicle at (`seed` reseeds its noise, a
+    /// ChaCha8 stream; else the stream goes on).
+    pub(crate) fn begin(&mut self, seed: Option<u64>) -> State {
         if let Some(seed) = seed {
             self.rng = ChaCha8Rng::seed_from_u64(seed);
         }
@@ -439,25 +407,30 @@ impl HoverTask {
                 *c += self.rng.random_range(-self.noise_m..=self.noise_m);
             }
         }
-        self.model.reset(&start);
         self.buffer = std::iter::repeat_n([0.0; 4], self.buffer_len).collect();
         self.step_counter = 0;
         self.done = false;
-        self.observation()
+        start
     }
 
-    /// One environment step with action `a` (checked: [`check_action`](Self::check_action)).
-    pub fn step(&mut self, a: &[f64]) -> Result<HoverStep, HoverError> {
-        self.check_action(a)?;
+    /// The throttles of action `a` (checked) and the time the step starts, s.
+    pub(crate) fn act(&mut self, a: &[f64]) -> Result<(Throttles, f64), HoverError> {
+        check_action(self.act, a)?;
         if self.done {
             return Err(HoverError::Ended);
         }
         let throttles = throttles_of(self.act, &self.trim, a);
         remember(&mut self.buffer, self.buffer_len, a);
-        let t0 = self.step_counter as f64 * self.dt_s;
-        self.model
-            .step_n(t0, &throttles, self.dt_s, self.physics_per_step);
-        let s = self.model.state();
+        Ok((throttles, self.step_counter as f64 * self.dt_s))
+    }
+
+    /// The observation of the vehicle at `s`.
+    pub(crate) fn observation(&self, s: &State) -> Vec<f32> {
+        observation_of(s, &self.buffer, self.act)
+    }
+
+    /// The step's end with the vehicle at `s`: reward, termination, truncation.
+    pub(crate) fn end_step(&mut self, s: &State) -> Result<HoverStep, HoverError> {
         if !s.is_finite() {
             self.done = true;
             return Err(HoverError::NotFinite);
@@ -467,7 +440,7 @@ impl HoverTask {
         let reward = (2.0 - dist.powi(4)).max(0.0);
         let terminated = dist < 1e-4;
         let a_ = s.attitude;
-        let below = !self.has_ground && self.geometry.reaches_ground(&s);
+        let below = !self.has_ground && self.geometry.reaches_ground(s);
         let truncated = p.x.abs() > 1.5
             || p.y.abs() > 1.5
             || p.z > 2.0
@@ -478,10 +451,85 @@ impl HoverTask {
         self.step_counter += self.physics_per_step;
         self.done = terminated || truncated;
         Ok(HoverStep {
-            observation: self.observation(),
+            observation: self.observation(s),
             reward,
             terminated,
             truncated,
         })
+    }
+}
+
+/// One hover environment.
+pub struct HoverTask {
+    model: Box<dyn Model>,
+    episode: Episode,
+}
+
+impl HoverTask {
+    /// The task `config` describes, ready to [`reset`](Self::reset) (its noise seeded with 0).
+    pub fn new(config: &HoverConfig) -> Result<Self, HoverError> {
+        let start = config.start()?;
+        let (airframe, forces) = config.flown()?;
+        let options = RapierOptions {
+            ground: config.has_ground().then(GroundOptions::default),
+            ..RapierOptions::default()
+        };
+        let model = build(
+            config.model,
+            &airframe,
+            &start,
+            &ModelOptions {
+                rapier: options,
+                forces,
+                ..ModelOptions::default()
+            },
+        );
+        Ok(Self {
+            model,
+            episode: Episode::new(config, &airframe, start),
+        })
+    }
+
+    /// What an action means.
+    pub fn act(&self) -> HoverAction {
+        self.episode.act
+    }
+
+    /// Length of an observation.
+    pub fn obs_size(&self) -> usize {
+        obs_len(self.episode.buffer_len, self.episode.act)
+    }
+
+    /// The model's state.
+    pub fn state(&self) -> State {
+        self.model.state()
+    }
+
+    /// Checks an action against the action space: its length and each number's bounds.
+    pub fn check_action(&self, a: &[f64]) -> Result<(), HoverError> {
+        check_action(self.episode.act, a)
+    }
+
+    /// The observation: position, roll-pitch-yaw, earth-frame velocity and angular velocity,
+    /// then the past actions, oldest first.
+    pub fn observation(&self) -> Vec<f32> {
+        self.episode.observation(&self.model.state())
+    }
+
+    /// Starts a new episode and returns its first observation; `seed` reseeds the start's
+    /// noise (a ChaCha8 stream), else the stream goes on.
+    pub fn reset(&mut self, seed: Option<u64>) -> Vec<f32> {
+        let start = self.episode.begin(seed);
+        self.model.reset(&start);
+        self.observation()
+    }
+
+    /// One environment step with action `a` (checked: [`check_action`](Self::check_action)).
+    pub fn step(&mut self, a: &[f64]) -> Result<HoverStep, HoverError> {
+        let (throttles, t0) = self.episode.act(a)?;
+        let e = &self.episode;
+        self.model
+            .step_n(t0, &throttles, e.dt_s, e.physics_per_step);
+        self.episode.end_step(&self.model.state())
     }
 }

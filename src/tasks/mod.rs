@@ -3,6 +3,7 @@
 //! them as Gymnasium environments.
 
 mod hover;
+mod hover_batch;
 mod multi_hover;
 mod physics;
 
@@ -10,5 +11,6 @@ pub use hover::{
     HoverAction, HoverConfig, HoverError, HoverStep, HoverTask, HOVER_AVIARY_AIRFRAME,
     MAX_PHYSICS_HZ,
 };
+pub use hover_batch::{HoverBatchTask, ENVS_PER_WORLD, MAX_BATCH_ENVS};
 pub use multi_hover::{MultiHoverConfig, MultiHoverStep, MultiHoverTask};
 pub use physics::{Physics, GYM_GRAVITY_MPS2};

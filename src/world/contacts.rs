@@ -45,6 +45,13 @@ impl ContactTracker {
         self.owner.insert(c, part);
     }
 
+    /// Forgets `part`: its colliders, and the pairs it touches (a vehicle put back at its
+    /// start touches anew).
+    pub(crate) fn forget(&mut self, part: Part) {
+        self.owner.retain(|_, p| *p != part);
+        self.touching.retain(|((a, b), _)| *a != part && *b != part);
+    }
+
     /// Adds the contacts that started in the step from `t_s` to `events`, in the order of
     /// their parts, each named by `name`, and the step's impulse to those that go on: the
     /// pairs whose deepest point is within `touch_m` (rapier's allowed linear error) of

@@ -26,7 +26,9 @@ use crate::models::{
 };
 use contacts::{ContactTracker, Part};
 use nalgebra::Vector3;
-use rapier3d::prelude::{ColliderBuilder, PhysicsWorld};
+use rapier3d::prelude::{
+    ColliderBuilder, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
+};
 
 /// The most vehicles one world holds.
 pub const MAX_VEHICLES: usize = 10_000;
@@ -56,6 +58,10 @@ pub struct WorldOptions {
     /// more than its own thickness (or an obstacle's) in one step does not pass through it
     /// (`rapier` only; default on).
     pub ccd: bool,
+    /// Whether the vehicles collide with each other (default true). Off, rapier's collision
+    /// groups let each touch the ground and the obstacles only, and vehicles may start inside
+    /// each other: a batch of independent environments sharing one world.
+    pub vehicles_collide: bool,
 }
 
 impl Default for WorldOptions {
@@ -65,6 +71,7 @@ impl Default for WorldOptions {
             forces: ForceOptions::default(),
             downwash: false,
             ccd: true,
+            vehicles_collide: true,
         }
     }
 }
@@ -95,6 +102,9 @@ pub enum WorldError {
     /// The downwash asked for a vehicle whose airframe has no coefficients.
     #[error("vehicle '{vehicle}': the downwash needs gym-pybullet-drones' dw_coeff_1..3 and prop_radius in its airframe's <properties>, which {airframe} has not")]
     NoDownwash { vehicle: String, airframe: String },
+    /// A vehicle index past the last.
+    #[error("no vehicle {index}: the world has {vehicles}")]
+    NoVehicle { index: usize, vehicles: usize },
     /// Throttles for another number of vehicles.
     #[error("{given} throttle sets for {vehicles} vehicles")]
     Throttles { given: usize, vehicles: usize },
@@ -114,6 +124,9 @@ enum Engine {
 /// N vehicles stepped together, among static obstacles.
 pub struct World {
     names: Vec<String>,
+    /// How it was built, and each vehicle's airframe: what a vehicle's reset rebuilds.
+    options: WorldOptions,
+    airframes: Vec<Airframe>,
     obstacles: Vec<String>,
     /// Each vehicle's downwash coefficients, when the downwash is on.
     downwash: Option<Vec<Downwash>>,
@@ -213,7 +226,11 @@ fn bounding_radius_m(shape: &Shape) -> f64 {
 
 /// Refuses vehicles that start overlapping one another or an obstacle. The vehicles are swept
 /// along x by their reach, so only near pairs are tested exactly.
-fn check_overlaps(vehicles: &[VehicleSpec], obstacles: &[Obstacle]) -> Result<(), WorldError> {
+fn check_overlaps(
+    vehicles: &[VehicleSpec],
+    obstacles: &[Obstacle],
+    vehicles_collide: bool,
+) -> Result<(), WorldError> {
     let geometry: Vec<CollisionGeometry> = vehicles
         .iter()
         .map(|v| CollisionGeometry::new(&v.airframe))
@@ -222,6 +239,9 @@ fn check_overlaps(vehicles: &[VehicleSpec], obstacles: &[Obstacle]) -> Result<()
     let lo = |i: usize| vehicles[i].initial.position_earth_m.x - geometry[i].reach_m();
     order.sort_by(|a, b| lo(*a).total_cmp(&lo(*b)).then(a.cmp(b)));
     for (k, &i) in order.iter().enumerate() {
+        if !vehicles_collide {
+            break;
+        }
         let (pi, ri) = (vehicles[i].initial.position_earth_m, geometry[i].reach_m());
         for &j in &order[k + 1..] {
             if lo(j) > pi.x + ri {
@@ -256,7 +276,65 @@ fn check_overlaps(vehicles: &[VehicleSpec], obstacles: &[Obstacle]) -> Result<()
     Ok(())
 }
 
+/// Puts `body`'s colliders in a group of their own that collides with everything else, when
+/// the vehicles are not to collide with each other.
+fn keep_apart(world: &mut PhysicsWorld, body: &RapierBody, vehicles_collide: bool) {
+    if vehicles_collide {
+        return;
+    }
+    let groups = InteractionGroups::new(
+        Group::GROUP_1,
+        Group::ALL.difference(Group::GROUP_1),
+        InteractionTestMode::And,
+    );
+    for c in body.colliders() {
+        if let Some(collider) = world.colliders.get_mut(*c) {
+            collider.set_collision_groups(groups);
+        }
+    }
+}
+
 impl World {
+    /// Puts vehicle `i` back at `state` as it was built: on `rapier` its body is removed and
+    /// inserted anew (nothing of its past, its contacts' warm starts included, carries over),
+    /// its motors at hover; on `full` its model is reset. The other vehicles are untouched.
+    pub fn reset_vehicle(&mut self, i: usize, state: &State) -> Result<(), WorldError> {
+        let n = self.len();
+        let Some(airframe) = self.airframes.get(i) else {
+            return Err(WorldError::NoVehicle {
+                index: i,
+                vehicles: n,
+            });
+        };
+        let options = self.options;
+        match &mut self.engine {
+            Engine::Rapier {
+                world,
+                bodies,
+                contacts,
+            } => {
+                world.remove_body(bodies[i].handle());
+                contacts.forget(Part::Vehicle(i));
+                let mut b = RapierBody::insert(
+                    world,
+                    airframe,
+                    state,
+                    &options.rapier,
+                    Forces::new(airframe, options.forces),
+                    options.ccd,
+                );
+                keep_apart(world, &b, options.vehicles_collide);
+                for c in b.colliders() {
+                    contacts.add(*c, Part::Vehicle(i));
+                }
+                b.complete(world);
+                bodies[i] = b;
+            }
+            Engine::Full { models } => models[i].reset(state),
+        }
+        Ok(())
+    }
+
     /// A world of `vehicles` among `obstacles` on `kind` (`rapier` or `full`; on `full`
     /// the obstacles and the vehicles' contact with them and each other are not modelled).
     pub fn new(
@@ -295,7 +373,7 @@ impl World {
                 });
             }
         }
-        check_overlaps(vehicles, obstacles)?;
+        check_overlaps(vehicles, obstacles, options.vehicles_collide)?;
         let downwash = if options.downwash {
             Some(
                 vehicles
@@ -333,6 +411,7 @@ impl World {
                         Forces::new(&v.airframe, options.forces),
                         options.ccd,
                     );
+                    keep_apart(&mut world, &b, options.vehicles_collide);
                     for c in b.colliders() {
                         tracker.add(*c, Part::Vehicle(i));
                     }
@@ -382,6 +461,8 @@ impl World {
         };
         Ok(Self {
             names: vehicles.iter().map(|v| v.name.clone()).collect(),
+            options: *options,
+            airframes: vehicles.iter().map(|v| v.airframe.clone()).collect(),
             obstacles: obstacles.iter().map(|o| o.name.clone()).collect(),
             downwash,
             engine,

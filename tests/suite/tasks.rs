@@ -308,3 +308,78 @@ fn the_multi_hover_tasks_downwash_mode_pushes_a_lower_drone_down() {
         plain[1]
     );
 }
+
+#[test]
+fn each_environment_of_a_shared_world_batch_flies_as_a_lone_hover_task_does() {
+    // 300 environments in five rapier worlds (4 x 64 and 44), the vehicles touching the ground
+    // but not each other, every one under its own action sequence and start noise, with
+    // next-step auto-reset, against 300 lone HoverTasks (a world each) given the same: every
+    // observation, reward and end the same. The bodies share a world but no contact and no
+    // island, so rapier solves each as it would alone.
+    use quadsim::tasks::HoverBatchTask;
+    let mut cfg = config(ModelKind::Rapier);
+    cfg.initial_xyz_noise_m = 0.05;
+    let n = 300;
+    let mut batch = HoverBatchTask::new(&cfg, n).expect("a batch");
+    let mut lone: Vec<HoverTask> = (0..n)
+        .map(|_| HoverTask::new(&cfg).expect("a task"))
+        .collect();
+    let first = batch.reset(Some(11)).expect("reset");
+    let k = batch.obs_size();
+    let mut worst = 0.0f64;
+    let mut resets = 0;
+    for (i, t) in lone.iter_mut().enumerate() {
+        let o = t.reset(Some(11 + i as u64));
+        assert_eq!(&first[i * k..(i + 1) * k], &o[..], "env {i} at reset");
+    }
+    let mut need = vec![false; n];
+    for step in 0..300 {
+        // Each environment its own thrust pattern, some hard enough to tip it (and end its
+        // episode) within the run.
+        let actions: Vec<f64> = (0..n)
+            .flat_map(|i| {
+                let phase = 0.07 * step as f64 + i as f64;
+                let amp = 0.05 + 0.3 * (i % 7) as f64 / 6.0;
+                [
+                    amp * phase.sin(),
+                    -amp * phase.sin(),
+                    amp * phase.cos(),
+                    -amp * phase.cos(),
+                ]
+            })
+            .collect();
+        batch.check_actions(&actions).expect("valid actions");
+        let got = batch.step(&actions);
+        for (i, t) in lone.iter_mut().enumerate() {
+            let want = if need[i] {
+                need[i] = false;
+                resets += 1;
+                quadsim::tasks::HoverStep {
+                    observation: t.reset(None),
+                    reward: 0.0,
+                    terminated: false,
+                    truncated: false,
+                }
+            } else {
+                let s = t.step(&actions[i * 4..i * 4 + 4]).expect("a lone step");
+                need[i] = s.terminated || s.truncated;
+                s
+            };
+            let g = got[i].as_ref().expect("a batch step");
+            assert_eq!(
+                (g.terminated, g.truncated),
+                (want.terminated, want.truncated),
+                "env {i} step {step}"
+            );
+            for (a, b) in g.observation.iter().zip(&want.observation) {
+                worst = worst.max((a - b).abs() as f64);
+            }
+            worst = worst.max((g.reward - want.reward).abs());
+        }
+    }
+    assert!(
+        resets > 10,
+        "only {resets} resets: the auto-reset is not exercised"
+    );
+    assert_eq!(worst, 0.0, "largest difference from the lone runs: {worst}");
+}
