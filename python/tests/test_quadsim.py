@@ -186,14 +186,17 @@ def test_a_vector_env_equals_single_envs_with_autoreset(model):
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (steps, n, 1, 4)).astype(np.float32)
     venv = HoverVectorEnv(n, model=model, initial_xyz_noise_m=0.02)
+    one_thread = HoverVectorEnv(n, model=model, initial_xyz_noise_m=0.02, threads=1)
     singles = [HoverEnv(model=model, initial_xyz_noise_m=0.02) for _ in range(n)]
     vobs, _ = venv.reset(seed=10)
+    one_thread.reset(seed=10)
     sobs = [e.reset(seed=10 + i)[0] for i, e in enumerate(singles)]
     assert np.array_equal(vobs, np.stack(sobs))
     done = [False] * n
     ends = 0
     for k in range(steps):
         vobs, vr, vte, vtr, _ = venv.step(actions[k])
+        assert np.array_equal(one_thread.step(actions[k])[0], vobs), k
         for i, e in enumerate(singles):
             if done[i]:
                 o, r, te, tr = e.reset()[0], 0.0, False, False
