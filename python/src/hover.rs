@@ -344,13 +344,13 @@ impl HoverBatch {
         }
         let flat = actions.as_slice()?;
         if let Some(b) = self.shared.as_mut() {
-            b.check_actions(flat)
-                .map_err(|(i, e)| StepError::new_err(format!("env {i}: {e}")))?;
             let pool = &self.pool;
-            let results = py.detach(|| match pool {
-                Some(p) => p.install(|| b.step(flat)),
-                None => b.step(flat),
-            });
+            let results = py
+                .detach(|| match pool {
+                    Some(p) => p.install(|| b.step(flat)),
+                    None => b.step(flat),
+                })
+                .map_err(|(i, e)| StepError::new_err(format!("env {i}: {e}")))?;
             return self.outputs(py, n, results);
         }
         for (i, a) in flat.chunks_exact(self.act_size).enumerate() {

@@ -157,11 +157,17 @@ impl HoverBatchTask {
         Ok(())
     }
 
-    /// One step of every environment (actions checked: [`check_actions`](Self::check_actions)):
-    /// each one's step, or for one whose episode ended on the last step, its reset. The worlds
-    /// step in parallel (on the caller's rayon pool); an environment being reset holds trim
-    /// through the step and is then put back at its start.
-    pub fn step(&mut self, actions: &[f64]) -> Vec<Result<HoverStep, HoverError>> {
+    /// One step of every environment from `actions`, checked first
+    /// ([`check_actions`](Self::check_actions): nothing steps when one is bad): each one's
+    /// step, or for one whose episode ended on the last step, its reset. The worlds step in
+    /// parallel (on the caller's rayon pool); an environment being reset holds trim through
+    /// the step and is then put back at its start.
+    #[allow(clippy::type_complexity)]
+    pub fn step(
+        &mut self,
+        actions: &[f64],
+    ) -> Result<Vec<Result<HoverStep, HoverError>>, (usize, HoverError)> {
+        self.check_actions(actions)?;
         let k = self.act_size;
         let mut throttles: Vec<Throttles> = Vec::new();
         let mut acted: Vec<Result<(), HoverError>> = Vec::new();
@@ -188,7 +194,7 @@ impl HoverBatchTask {
             }
         }
         let Some(e0) = self.episodes.first() else {
-            return Vec::new();
+            return Ok(Vec::new());
         };
         let (dt, n) = (e0.dt_s, e0.physics_per_step);
         let t0 = self.world_steps as f64 * dt;
@@ -240,6 +246,6 @@ impl HoverBatchTask {
             }
             out.push(r);
         }
-        out
+        Ok(out)
     }
 }

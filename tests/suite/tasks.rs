@@ -348,8 +348,7 @@ fn each_environment_of_a_shared_world_batch_flies_as_a_lone_hover_task_does() {
                 ]
             })
             .collect();
-        batch.check_actions(&actions).expect("valid actions");
-        let got = batch.step(&actions);
+        let got = batch.step(&actions).expect("valid actions");
         for (i, t) in lone.iter_mut().enumerate() {
             let want = if need[i] {
                 need[i] = false;
