@@ -16,6 +16,14 @@ use quadsim::models::ModelKind;
 use quadsim::tasks::{HoverBatchTask, HoverConfig, HoverError, HoverStep, HoverTask, Physics};
 use rayon::prelude::*;
 
+/// A vector step's arrays: observations (n, obs_size), rewards, terminated, truncated (n,).
+type StepArrays<'py> = (
+    Bound<'py, PyArray2<f32>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<bool>>,
+    Bound<'py, PyArray1<bool>>,
+);
+
 /// The largest vector environment.
 const MAX_ENVS: usize = 1 << 20;
 
@@ -320,17 +328,11 @@ impl HoverBatch {
     /// One step of every environment from `actions` ((n, act_size)): `(obs (n, obs_size),
     /// rewards (n,), terminated (n,), truncated (n,))`. Every action is checked before any
     /// environment steps.
-    #[allow(clippy::type_complexity)]
     fn step<'py>(
         &mut self,
         py: Python<'py>,
         actions: PyReadonlyArray2<'_, f64>,
-    ) -> PyResult<(
-        Bound<'py, PyArray2<f32>>,
-        Bound<'py, PyArray1<f64>>,
-        Bound<'py, PyArray1<bool>>,
-        Bound<'py, PyArray1<bool>>,
-    )> {
+    ) -> PyResult<StepArrays<'py>> {
         let n = self
             .shared
             .as_ref()
@@ -422,18 +424,12 @@ impl HoverBatch {
 impl HoverBatch {
     /// The step's arrays from every environment's result: `(obs (n, obs_size), rewards (n,),
     /// terminated (n,), truncated (n,))`, or the first environment's error.
-    #[allow(clippy::type_complexity)]
     fn outputs<'py>(
         &self,
         py: Python<'py>,
         n: usize,
         results: Vec<Result<HoverStep, HoverError>>,
-    ) -> PyResult<(
-        Bound<'py, PyArray2<f32>>,
-        Bound<'py, PyArray1<f64>>,
-        Bound<'py, PyArray1<bool>>,
-        Bound<'py, PyArray1<bool>>,
-    )> {
+    ) -> PyResult<StepArrays<'py>> {
         let mut obs = Vec::new();
         let mut rewards = Vec::new();
         let mut term = Vec::new();
