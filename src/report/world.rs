@@ -27,7 +27,7 @@ impl WorldRow<'_> {
     /// Contacts with anything but the ground.
     fn collisions(&self) -> Option<Vec<&ContactEvent>> {
         self.contacts
-            .map(|c| c.iter().filter(|e| e.other != "ground").collect())
+            .map(|c| c.iter().filter(|e| e.is_collision()).collect())
     }
 }
 

@@ -73,7 +73,7 @@ impl WorldModelRun {
     pub fn collisions(&self) -> Option<Vec<&ContactEvent>> {
         self.contacts
             .as_ref()
-            .map(|c| c.iter().filter(|e| e.other != "ground").collect())
+            .map(|c| c.iter().filter(|e| e.is_collision()).collect())
     }
 }
 

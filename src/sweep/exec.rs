@@ -151,14 +151,61 @@ struct Tracker<'a> {
     per_model: Vec<(ModelKind, f64, f64, f64, u64, f64)>,
     keep: Option<Vec<(ModelKind, Sample)>>,
     /// The first model's decimated series, for the percentile bands.
-    series_model: Option<ModelKind>,
+    bands: Bands,
+}
+
+/// At most this many points of each run's series go into the percentile bands.
+pub const BAND_POINTS: u64 = 200;
+
+/// One run's band series as its samples come: every `stride`-th sample of one model (and, in
+/// a world, of its first vehicle).
+struct Bands {
+    model: Option<ModelKind>,
     stride: u64,
     count: u64,
     series: RunSeries,
 }
 
-/// At most this many points of each run's series go into the percentile bands.
-pub const BAND_POINTS: u64 = 200;
+impl Bands {
+    /// For run `i` of `scenario`: its first model, at most [`BAND_POINTS`] points.
+    fn new(scenario: &Scenario, i: u64) -> Self {
+        let samples = (scenario.run.duration_s / scenario.run.sample_s)
+            .round()
+            .max(1.0);
+        Self {
+            model: scenario.models.first().copied(),
+            stride: ((samples + 1.0) / BAND_POINTS as f64)
+                .ceil()
+                .clamp(1.0, 1e12) as u64,
+            count: 0,
+            series: RunSeries {
+                run: i,
+                ..RunSeries::default()
+            },
+        }
+    }
+
+    /// Takes `s`, a sample of `model`.
+    fn take(&mut self, model: ModelKind, s: &Sample) {
+        if self.model != Some(model) {
+            return;
+        }
+        if self.count.is_multiple_of(self.stride) {
+            let a = s.state.attitude;
+            let p = s.state.position_earth_m;
+            self.series.times_s.push(s.t_s);
+            self.series.values.push([
+                a.roll_rad.to_degrees() as f32,
+                a.pitch_rad.to_degrees() as f32,
+                a.yaw_rad.to_degrees() as f32,
+                p.z as f32,
+                p.x as f32,
+                p.y as f32,
+            ]);
+        }
+        self.count += 1;
+    }
+}
 
 /// One run's series for the percentile-band figure: the scenario's first model, every
 /// `stride`-th sample: roll, pitch, yaw (deg), z, x, y (m).
@@ -186,22 +233,7 @@ impl SampleSink for Tracker<'_> {
         if let Some(k) = self.keep.as_mut() {
             k.push((model, *s));
         }
-        if self.series_model == Some(model) {
-            if self.count.is_multiple_of(self.stride) {
-                let a = s.state.attitude;
-                let p = s.state.position_earth_m;
-                self.series.times_s.push(s.t_s);
-                self.series.values.push([
-                    a.roll_rad.to_degrees() as f32,
-                    a.pitch_rad.to_degrees() as f32,
-                    a.yaw_rad.to_degrees() as f32,
-                    p.z as f32,
-                    p.x as f32,
-                    p.y as f32,
-                ]);
-            }
-            self.count += 1;
-        }
+        self.bands.take(model, s);
         let target = self
             .reference
             .map_or(self.start, |r| r.at(s.t_s).position_earth_m);
@@ -363,26 +395,13 @@ fn run_inner(
         start: scenario.initial.position_earth_m,
         per_model: Vec::new(),
         keep: keep.as_ref().map(|_| Vec::new()),
-        series_model: scenario.models.first().copied(),
-        stride: {
-            let samples = (scenario.run.duration_s / scenario.run.sample_s)
-                .round()
-                .max(1.0);
-            ((samples + 1.0) / BAND_POINTS as f64)
-                .ceil()
-                .clamp(1.0, 1e12) as u64
-        },
-        count: 0,
-        series: RunSeries {
-            run: i,
-            ..RunSeries::default()
-        },
+        bands: Bands::new(&scenario, i),
     };
     let outcome = prepared.run(&mut tracker, Hooks::default());
     if let (Some(out), Some(kept)) = (keep, tracker.keep.take()) {
         *out = kept;
     }
-    *series_out = std::mem::take(&mut tracker.series);
+    *series_out = std::mem::take(&mut tracker.bands.series);
     let outcome = match outcome {
         Ok(o) => o,
         Err(e) => return failed_rows(params, e.to_string()),
@@ -449,29 +468,13 @@ struct WorldTracker<'a> {
     /// vehicle's last error.
     per_model: Vec<(ModelKind, f64, f64, f64, u64, Vec<f64>)>,
     /// The first model's first vehicle's decimated series, for the percentile bands.
-    series_model: Option<ModelKind>,
-    stride: u64,
-    count: u64,
-    series: RunSeries,
+    bands: Bands,
 }
 
 impl WorldSink for WorldTracker<'_> {
     fn sample(&mut self, model: ModelKind, vehicle: usize, s: &Sample) -> Result<(), RunError> {
-        if self.series_model == Some(model) && vehicle == 0 {
-            if self.count.is_multiple_of(self.stride) {
-                let a = s.state.attitude;
-                let p = s.state.position_earth_m;
-                self.series.times_s.push(s.t_s);
-                self.series.values.push([
-                    a.roll_rad.to_degrees() as f32,
-                    a.pitch_rad.to_degrees() as f32,
-                    a.yaw_rad.to_degrees() as f32,
-                    p.z as f32,
-                    p.x as f32,
-                    p.y as f32,
-                ]);
-            }
-            self.count += 1;
+        if vehicle == 0 {
+            self.bands.take(model, s);
         }
         let Some((reference, start)) = self.vehicles.get(vehicle) else {
             return Ok(());
@@ -563,23 +566,10 @@ fn run_world(
             })
             .collect(),
         per_model: Vec::new(),
-        series_model: scenario.models.first().copied(),
-        stride: {
-            let samples = (scenario.run.duration_s / scenario.run.sample_s)
-                .round()
-                .max(1.0);
-            ((samples + 1.0) / BAND_POINTS as f64)
-                .ceil()
-                .clamp(1.0, 1e12) as u64
-        },
-        count: 0,
-        series: RunSeries {
-            run: i,
-            ..RunSeries::default()
-        },
+        bands: Bands::new(&scenario, i),
     };
     let outcome = prepared.run(&mut tracker, Hooks::default());
-    *series_out = std::mem::take(&mut tracker.series);
+    *series_out = std::mem::take(&mut tracker.bands.series);
     let outcome = outcome.map_err(|e| (params.clone(), e.to_string()))?;
     let closed_loop = prepared
         .vehicles

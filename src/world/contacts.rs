@@ -23,6 +23,13 @@ pub struct ContactEvent {
     pub position_earth_m: Vector3<f64>,
 }
 
+impl ContactEvent {
+    /// A collision: with an obstacle or another vehicle (touching the ground is landing).
+    pub fn is_collision(&self) -> bool {
+        self.other != "ground"
+    }
+}
+
 /// What a collider of a world belongs to, in the order a contact names them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub(crate) enum Part {

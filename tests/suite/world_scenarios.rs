@@ -99,8 +99,9 @@ fn the_wall_strike_stops_at_the_wall_at_the_predicted_time_and_reports_it() {
     // (0.995 - 0.06) / 10 = 0.0935 s, in the middle of the 1 ms step from 0.093 s; the contact
     // is recorded at the start of the step whose detection finds the two touching, so at
     // 0.093 s or 0.094 s. Its impulse, summed while the two touch, takes the vehicle's
-    // momentum m v = 0.27 N s (restitution 0), within 10%: the vehicle's drag has taken
-    // 0.1% of its speed by then and the contact's softness returns a little.
+    // momentum m v = 0.27 N s (restitution 0), within 10% (measured +4.0%: the summed
+    // magnitude also holds the friction of the steps it stays against the wall, and drag has
+    // taken 0.1% of its speed by the strike).
     let out = scratch("world_wall");
     let o = scenario_cmd(&["wall_strike", "--out", out.to_str().expect("utf-8")]);
     assert!(o.status.success(), "{}", text(&o.stderr));
