@@ -5,7 +5,8 @@ HoverAviary's defaults (240 Hz physics, 30 Hz control: 8 physics steps per envir
 zero action (hover RPM). Each episode ends by truncation at 8 s, 242 steps in both, and is
 followed by a reset, as in training. The figures are the median over rounds of each one's time
 per step, with the resets and without them, and the ratios of the medians. Then the vector
-environment (N = 1024, every core), and the per-call overhead of ``Model.step``.
+environment (N = 1024, every core; at hover and with random actions), and the per-call
+overhead of ``Model.step``.
 
 Not a test: run it by hand, on a quiet machine, from the repository root:
 
@@ -135,6 +136,22 @@ def main() -> None:
         assert drift < 0.01, f"vector env {model}: the vehicles moved {drift} m at hover RPM"
         print(
             f"  vector env, N = {n}, {model}: {n / dt:12.0f} environment steps/s, "
+            f"{8 * n / dt:12.0f} vehicle physics steps/s"
+        )
+        # Random actions (±0.3 of the action range, seeded, eight batches in turn): every
+        # vehicle tilts and wanders, as early in training.
+        venv.reset(seed=0)
+        rng = np.random.default_rng(0)
+        batches = [rng.uniform(-0.3, 0.3, (n, 1, 4)).astype(np.float32) for _ in range(8)]
+        start = venv._batch.states[:, :3].copy()
+        t = time.perf_counter()
+        for a in batches:
+            venv.step(a)
+        dt = (time.perf_counter() - t) / len(batches)
+        moved = np.abs(venv._batch.states[:, :3] - start).max(axis=1).min()
+        assert moved > 1e-4, f"vector env {model}: a vehicle stayed within {moved} m under random actions"
+        print(
+            f"  vector env, N = {n}, {model}, random actions: {n / dt:12.0f} environment steps/s, "
             f"{8 * n / dt:12.0f} vehicle physics steps/s"
         )
 

@@ -98,13 +98,10 @@ impl WorldSink for Columns {
 /// A world scenario: `{model: {vehicle: {column: array}}}`.
 fn run_world<'py>(py: Python<'py>, scenario: &Scenario) -> PyResult<Bound<'py, PyDict>> {
     let world = scenario.prepare_world().map_err(scenario_err)?;
+    // The vehicle is a key of the dict, not a column.
     let columns = CsvColumns {
-        rotor_speeds: world
-            .vehicles
-            .iter()
-            .any(|(_, p)| p.airframe.steady_speeds_radps(&[0.0; 4]).is_some()),
-        measured: scenario.sensors.is_some(),
-        ..CsvColumns::default()
+        vehicle: false,
+        ..world.csv_columns()
     };
     let header = columns.header();
     let n = world.vehicles.len();

@@ -56,29 +56,63 @@ def test_run_scenario_equals_the_command_line_csv_to_the_last_digit(tmp_path):
             assert np.array_equal(py[model][col], values), (model, col)
 
 
-def test_a_world_scenario_runs_from_python_as_its_csv_per_vehicle(tmp_path):
-    # head_on, two vehicles: {model: {vehicle: {column: array}}}, every number the CSV's to
-    # the last digit (the CSV's shortest round-trip decimals read back exact).
-    py = quadsim.run_scenario("head_on")
-    subprocess.run([str(SCENARIO), "head_on", "--quiet", "--out", str(tmp_path)], check=True, capture_output=True)
+def world_csv(out, name_or_path: str, stem: str) -> dict:
+    """The command line's CSV of a world scenario as {model: {vehicle: {column: list}}}."""
+    subprocess.run([str(SCENARIO), name_or_path, "--quiet", "--out", str(out)], check=True, capture_output=True)
     cli: dict = {}
-    with open(tmp_path / "head_on.csv", newline="") as f:
+    with open(out / f"{stem}.csv", newline="") as f:
         for row in csv.DictReader(f):
             cols = cli.setdefault(row["model"], {}).setdefault(row["vehicle"], {})
             for k, v in row.items():
                 if k not in ("model", "vehicle"):
                     cols.setdefault(k, []).append(float(v) if v != "" else float("nan"))
-    assert set(py) == set(cli) == {"rapier", "full"}
+    return cli
+
+
+def assert_same_world(py, cli, vehicles) -> None:
     for model in cli:
-        assert set(py[model]) == {"west", "east"}
+        assert set(py[model]) == set(vehicles)
         for vehicle, cols in cli[model].items():
             assert list(py[model][vehicle]) == list(cols)
             for col, values in cols.items():
                 assert np.array_equal(py[model][vehicle][col], np.array(values)), (model, vehicle, col)
+
+
+def test_a_world_scenario_runs_from_python_as_its_csv_per_vehicle(tmp_path):
+    # head_on, two vehicles: {model: {vehicle: {column: array}}}, every number the CSV's to
+    # the last digit (the CSV's shortest round-trip decimals read back exact).
+    py = quadsim.run_scenario("head_on")
+    cli = world_csv(tmp_path, "head_on", "head_on")
+    assert set(py) == set(cli) == {"rapier", "full"}
+    assert_same_world(py, cli, ("west", "east"))
     # The physics: on rapier the two stop each other; full, without contact, lets them pass.
     assert py["rapier"]["west"]["x"].max() < 0.0 < py["full"]["west"]["x"].max()
     # The tidy tables (to_pandas, to_polars) are built from one track per model and vehicle.
     assert [(m, v) for m, v, _ in py._tracks()] == [(m, v) for m in py for v in ("west", "east")]
+
+
+def test_a_world_in_wind_has_the_winds_columns_from_python_as_in_its_csv(tmp_path):
+    # Two Crazyflies 20 m apart in a steady 2 m/s wind with a gust: the wind's columns are
+    # there for every model (0 on the small-angle one, which flies in still air), equal to
+    # the CSV's, and the steady part reads 2 m/s on rapier and full at t = 0.
+    path = tmp_path / "windy.toml"
+    path.write_text(
+        'airframe = "crazyflie"\nduration_s = 0.5\nmodels = ["rapier", "full", "nonlinear"]\n'
+        '[wind]\nvelocity_earth_mps = [2.0, 0.0, 0.0]\n'
+        '[[wind.gust]]\nstart_s = 0.1\nduration_s = 0.2\npeak_earth_mps = [0.0, 1.0, 0.0]\n'
+        '[[vehicle]]\nname = "a"\ninitial_position_m = [0.0, 0.0, 2.0]\n'
+        '[[vehicle]]\nname = "b"\ninitial_position_m = [20.0, 0.0, 2.0]\n'
+    )
+    py = quadsim.run_scenario(str(path))
+    cli = world_csv(tmp_path / "out", str(path), "windy")
+    assert set(py) == set(cli) == {"rapier", "full", "nonlinear"}
+    assert_same_world(py, cli, ("a", "b"))
+    for model in ("rapier", "full"):
+        for vehicle in ("a", "b"):
+            cols = py[model][vehicle]
+            assert cols["wind_x"][0] == 2.0 and cols["wind_y"].max() > 0.99, (model, vehicle)
+            # Rotor drag blows it downwind.
+            assert cols["x"][-1] > 0.0 if vehicle == "a" else cols["x"][-1] > 20.0
 
 
 def test_linearize_equals_the_rust_a_and_b(tmp_path, reference):

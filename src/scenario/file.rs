@@ -290,11 +290,16 @@ impl Scenario {
                 "belongs in each [[vehicle]] table when the file has them (the file's airframe and [controller] are the vehicles' defaults)",
             ));
         }
-        if file.wind.is_some() {
+        if file
+            .wind
+            .as_ref()
+            .and_then(|w| w.turbulence)
+            .is_some_and(|t| t.altitude_m.is_none())
+        {
             return Err(ScenarioError::invalid(
                 path,
-                "wind",
-                "a world of [[vehicle]] tables flies in still air: wind is not modelled there yet",
+                "wind.turbulence.altitude_m",
+                "is needed in a world of [[vehicle]] tables: one turbulence field blows on every vehicle, and its intensities and scales need one height",
             ));
         }
         vehicles::check_names(path, &file.vehicles, &file.obstacles)?;

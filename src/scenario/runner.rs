@@ -508,9 +508,7 @@ impl Prepared {
                 continue;
             }
             if sc.wind.is_some() && kind.small_angle() {
-                notes.push(format!(
-                    "{kind}: flies in still air: the paper's {kind} model has no wind"
-                ));
+                notes.push(still_air(*kind));
             }
             kinds.push(*kind);
         }
@@ -614,6 +612,11 @@ impl Prepared {
             wall_time: started.elapsed(),
         })
     }
+}
+
+/// The summary's note on a small-angle model (`kind`) in a scenario with wind.
+pub(super) fn still_air(kind: ModelKind) -> String {
+    format!("{kind}: flies in still air: the paper's {kind} model has no wind")
 }
 
 /// The CSV columns of `scenario` run on `airframe`.

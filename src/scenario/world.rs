@@ -249,6 +249,21 @@ impl PreparedWorld {
             .collect()
     }
 
+    /// The columns of this world's CSV: a `vehicle` column, the wind's when it has one, the
+    /// rotor speeds when any vehicle's airframe has them, and the sensors' readings.
+    pub fn csv_columns(&self) -> crate::report::CsvColumns {
+        crate::report::CsvColumns {
+            vehicle: true,
+            contact: false,
+            wind: self.scenario.wind.is_some(),
+            rotor_speeds: self
+                .vehicles
+                .iter()
+                .any(|(_, p)| p.airframe.steady_speeds_radps(&[0.0; 4]).is_some()),
+            measured: self.scenario.sensors.is_some(),
+        }
+    }
+
     fn world_options(&self) -> WorldOptions {
         let sc = &self.scenario;
         WorldOptions {
@@ -260,6 +275,7 @@ impl PreparedWorld {
             downwash: self.downwash,
             ccd: true,
             vehicles_collide: true,
+            wind: sc.wind.clone(),
         }
     }
 
@@ -324,6 +340,9 @@ impl PreparedWorld {
                     "{other}: each vehicle flies alone: the {other} model leaves out the downwash, the obstacles and the vehicles' contact"
                 )),
             }
+            if sc.wind.is_some() && kind.small_angle() {
+                notes.push(super::runner::still_air(*kind));
+            }
             kinds.push(*kind);
         }
         // Every controller first, so the pilots can borrow them.
@@ -353,7 +372,7 @@ impl PreparedWorld {
                     let options = crate::models::ModelOptions {
                         rapier: RapierOptions::default(),
                         forces: sc.forces,
-                        wind: None,
+                        wind: sc.wind.as_ref(),
                     };
                     let model =
                         crate::models::build(*kind, &p.airframe, &p.scenario.initial, &options);

@@ -521,9 +521,25 @@ fn run_world(
     series_out: &mut RunSeries,
 ) -> Result<Vec<RunRecord>, (Vec<f64>, String)> {
     let mut scenario = base.clone();
+    // The world's own parameters first: the wind blows on every vehicle, and vehicle i's
+    // sensor noise has the world's seed + i, as in the file.
+    for ((name, p, _), value) in sweep.vary.iter().zip(&params) {
+        if p.is_world_wide() {
+            if let Err(why) = p.apply_to_scenario(&mut scenario, *value) {
+                return Err((params.clone(), format!("{name}: {why}")));
+            }
+        }
+    }
+    let (wind, sensors) = (scenario.wind.clone(), scenario.sensors);
     let Some(plan) = scenario.world.as_mut() else {
         return Err((params, "not a world".into()));
     };
+    for (i, (_, sc)) in plan.vehicles.iter_mut().enumerate() {
+        sc.wind = wind.clone();
+        if let (Some(mine), Some(world)) = (sc.sensors.as_mut(), sensors) {
+            mine.seed = world.seed.wrapping_add(i as u64);
+        }
+    }
     let mut airframes = Vec::new();
     for (name, v) in &plan.vehicles {
         match v.airframe.load() {
@@ -532,6 +548,9 @@ fn run_world(
         }
     }
     for (((name, p, _), value), target) in sweep.vary.iter().zip(&params).zip(&sweep.targets) {
+        if p.is_world_wide() {
+            continue;
+        }
         let mut found = false;
         for ((vehicle, sc), airframe) in plan.vehicles.iter_mut().zip(airframes.iter_mut()) {
             if target.as_ref().is_some_and(|t| t != vehicle) {

@@ -185,6 +185,15 @@ impl Sweep {
                     ),
                 )
             })?;
+            if target.is_some() && parameter.is_world_wide() {
+                return Err(invalid(
+                    &format!("{key}.parameter"),
+                    format!(
+                        "'{}': the wind and the sensors' seed are the world's, not one vehicle's: vary {name}",
+                        v.parameter
+                    ),
+                ));
+            }
             if vary
                 .iter()
                 .any(|(n, _, _): &(String, Parameter, Values)| *n == v.parameter)

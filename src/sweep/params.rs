@@ -227,6 +227,19 @@ impl Parameter {
         )
     }
 
+    /// Whether this parameter is a world's as a whole, not one vehicle's: the wind, which
+    /// blows on every vehicle, and the sensors' seed (vehicle i's noise has seed + i).
+    pub fn is_world_wide(&self) -> bool {
+        matches!(
+            self,
+            Self::SensorSeed
+                | Self::TurbulenceSeed
+                | Self::WindSteady(_)
+                | Self::WindScale
+                | Self::WindRotate
+        )
+    }
+
     /// Sets this parameter to `value` on `scenario`; an error names what the scenario lacks.
     pub fn apply_to_scenario(
         &self,

@@ -54,6 +54,8 @@ impl HoverBatchTask {
             // As a lone HoverEnv's body: one compound collider, no continuous detection.
             ccd: false,
             vehicles_collide: false,
+            // A HoverEnv flies in still air.
+            wind: None,
         };
         let mut worlds = Vec::new();
         let mut first = 0;

@@ -24,6 +24,7 @@ use crate::models::{
     build, collision_shape, insert_ground, new_world, pose_to_rapier, CollisionGeometry, Model,
     ModelKind, ModelOptions, RapierBody, RapierOptions,
 };
+use crate::wind::WindField;
 use contacts::{ContactTracker, Part};
 use nalgebra::Vector3;
 use rapier3d::prelude::{
@@ -45,7 +46,7 @@ pub struct VehicleSpec {
 }
 
 /// How a world is built.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct WorldOptions {
     /// The rapier world: substeps, gyroscopic term, ground plane (`rapier` only; default
     /// [`RapierOptions::default`], open air).
@@ -62,6 +63,10 @@ pub struct WorldOptions {
     /// groups let each touch the ground and the obstacles only, and vehicles may start inside
     /// each other: a batch of independent environments sharing one world.
     pub vehicles_collide: bool,
+    /// The wind every vehicle flies through (default none, still air). It is uniform in
+    /// space: each vehicle sees the same wind at the same time, gusts and turbulence
+    /// included. A vehicle's wake does not change it (the downwash is a force of its own).
+    pub wind: Option<WindField>,
 }
 
 impl Default for WorldOptions {
@@ -72,6 +77,19 @@ impl Default for WorldOptions {
             downwash: false,
             ccd: true,
             vehicles_collide: true,
+            wind: None,
+        }
+    }
+}
+
+impl WorldOptions {
+    /// A vehicle's force list: its airframe's forces with the options' extras, in the
+    /// world's wind.
+    fn forces(&self, airframe: &Airframe) -> Forces {
+        let forces = Forces::new(airframe, self.forces);
+        match &self.wind {
+            Some(w) => forces.with_wind(w.clone()),
+            None => forces,
         }
     }
 }
@@ -306,7 +324,7 @@ impl World {
                 vehicles: n,
             });
         };
-        let options = self.options;
+        let options = &self.options;
         match &mut self.engine {
             Engine::Rapier {
                 world,
@@ -320,7 +338,7 @@ impl World {
                     airframe,
                     state,
                     &options.rapier,
-                    Forces::new(airframe, options.forces),
+                    options.forces(airframe),
                     options.ccd,
                 );
                 keep_apart(world, &b, options.vehicles_collide);
@@ -408,7 +426,7 @@ impl World {
                         &v.airframe,
                         &v.initial,
                         &options.rapier,
-                        Forces::new(&v.airframe, options.forces),
+                        options.forces(&v.airframe),
                         options.ccd,
                     );
                     keep_apart(&mut world, &b, options.vehicles_collide);
@@ -451,7 +469,7 @@ impl World {
                             &ModelOptions {
                                 rapier: options.rapier,
                                 forces: options.forces,
-                                wind: None,
+                                wind: options.wind.as_ref(),
                             },
                         )
                     })
@@ -461,13 +479,21 @@ impl World {
         };
         Ok(Self {
             names: vehicles.iter().map(|v| v.name.clone()).collect(),
-            options: *options,
+            options: options.clone(),
             airframes: vehicles.iter().map(|v| v.airframe.clone()).collect(),
             obstacles: obstacles.iter().map(|o| o.name.clone()).collect(),
             downwash,
             engine,
             contacts: Vec::new(),
         })
+    }
+
+    /// The wind at `t_s`, earth frame, m/s (the same for every vehicle; zero in still air).
+    pub fn wind_earth_mps(&self, t_s: f64) -> Vector3<f64> {
+        self.options
+            .wind
+            .as_ref()
+            .map_or_else(Vector3::zeros, |w| w.velocity_earth_mps(t_s))
     }
 
     /// Which model the world runs on.

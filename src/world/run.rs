@@ -58,9 +58,8 @@ impl Plant for Seat<'_> {
     fn contact(&self) -> Option<Contact> {
         None
     }
-    /// A world has no wind yet.
     fn wind_earth_mps(&self) -> Vector3<f64> {
-        Vector3::zeros()
+        self.world.wind_earth_mps(self.t_s())
     }
     fn rotor_speeds_radps(
         &self,

@@ -631,6 +631,59 @@ fn a_world_sweep_sets_one_vehicle_and_fails_the_runs_that_collide() {
 }
 
 #[test]
+fn a_world_sweep_varies_the_worlds_wind_and_sensor_seed_for_every_vehicle() {
+    // Two Crazyflies (rotor drag) 20 m apart hold their starts under the PID, with noisy
+    // sensors (seed 7: vehicle b's noise has seed 8). `wind.steady_x_mps` is the world's: at
+    // 0 m/s the worst vehicle's largest position error is that of the sensor noise alone
+    // (0.29 mm measured, under 2 mm noise), at 3 m/s the drag pushes both downwind against
+    // the PID's position gain (0.35 m measured); 2 mm and 0.1 m sit between. Varying
+    // `sensors.seed` to the file's own 7 must give the same bytes as not varying it: each
+    // vehicle keeps seed + i (were b given 7 too, its noise and its metrics would change).
+    let world = "airframe = \"crazyflie\"\nduration_s = 2.0\nmodels = [\"full\"]\n[controller]\nkind = \"cascaded_pid\"\n[sensors]\nseed = 7\n[sensors.pose]\nposition_noise_std_m = 0.002\n[wind]\nvelocity_earth_mps = [0.0, 0.0, 0.0]\n[[vehicle]]\nname = \"a\"\ninitial_position_m = [0.0, 0.0, 2.0]\n[[vehicle]]\nname = \"b\"\ninitial_position_m = [20.0, 0.0, 2.0]\n";
+    let dir = folder(
+        "sweep_world_wind",
+        &[
+            ("pair.toml", world),
+            ("windy.toml", "scenario = \"pair.toml\"\n[[vary]]\nparameter = \"wind.steady_x_mps\"\ngrid = [0.0, 3.0]\n"),
+            ("plain.toml", "scenario = \"pair.toml\"\n[[vary]]\nparameter = \"wind.steady_x_mps\"\ngrid = [0.0]\n"),
+            ("seeded.toml", "scenario = \"pair.toml\"\n[[vary]]\nparameter = \"wind.steady_x_mps\"\ngrid = [0.0]\n[[vary]]\nparameter = \"sensors.seed\"\ngrid = [7.0]\n"),
+        ],
+    );
+    let run = |file: &str| {
+        let out = dir.join(format!("out_{file}"));
+        let o = sweep_cmd(&[s(&dir.join(file)), "--quiet", "--out", s(&out)]);
+        assert!(o.status.success(), "{file}: {}", text(&o.stderr));
+        read_csv(&out.join(file.replace(".toml", ".runs.csv")))
+    };
+    let (header, rows) = run("windy.toml");
+    let error = |run: &str| -> f64 {
+        rows.iter()
+            .find(|r| &r[0] == run)
+            .map(|r| {
+                r[column(&header, "max_position_error_m")]
+                    .parse()
+                    .expect("a number")
+            })
+            .expect("row")
+    };
+    let (still, windy) = (error("0"), error("1"));
+    assert!(
+        still < 0.002 && windy > 0.1,
+        "{still} m still, {windy} m in wind"
+    );
+    // The seed's column aside, the same metrics with the seed varied to its own value.
+    let (h1, plain) = run("plain.toml");
+    let (h2, seeded) = run("seeded.toml");
+    let metrics = |h: &[String], r: &csv::StringRecord| -> Vec<String> {
+        quadsim::sweep::METRIC_NAMES
+            .iter()
+            .map(|m| r[column(h, m)].to_string())
+            .collect()
+    };
+    assert_eq!(metrics(&h1, &plain[0]), metrics(&h2, &seeded[0]));
+}
+
+#[test]
 fn world_sweeps_refuse_what_they_cannot_do() {
     let dir = folder(
         "sweep_world_refused",
@@ -640,6 +693,7 @@ fn world_sweeps_refuse_what_they_cannot_do() {
             ("lonely.toml", "scenario = \"hover\"\n[[vary]]\nparameter = \"vehicle.a.airframe.mass_scale\"\ngrid = [1.0]\n"),
             ("half.toml", "scenario = \"head_on\"\n[[vary]]\nparameter = \"vehicle.airframe\"\ngrid = [1.0]\n"),
             ("ok.toml", "scenario = \"head_on\"\nruns = 1\n"),
+            ("gusty.toml", "scenario = \"head_on\"\n[[vary]]\nparameter = \"vehicle.west.wind.steady_x_mps\"\ngrid = [1.0]\n"),
         ],
     );
     for (file, needle, extra) in [
@@ -659,6 +713,11 @@ fn world_sweeps_refuse_what_they_cannot_do() {
             None,
         ),
         ("half.toml", "must be vehicle.NAME.PARAMETER", None),
+        (
+            "gusty.toml",
+            "the wind and the sensors' seed are the world's, not one vehicle's: vary wind.steady_x_mps",
+            None,
+        ),
         (
             "ok.toml",
             "--trajectories and --replay are not available for a world",

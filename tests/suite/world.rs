@@ -9,6 +9,7 @@ use quadsim::forces::Downwash;
 use quadsim::frames::State;
 use quadsim::models::{build, Model, ModelKind, ModelOptions};
 use quadsim::tasks::Physics;
+use quadsim::wind::{Gust, WindField};
 use quadsim::world::{Obstacle, VehicleSpec, World, WorldError, WorldOptions, MAX_VEHICLES};
 
 fn spec(name: &str, airframe: &Airframe, position_m: [f64; 3]) -> VehicleSpec {
@@ -88,6 +89,79 @@ fn vehicles_far_apart_fly_as_they_would_alone() {
         let tilt = world.state(0).expect("a").attitude.roll_rad.abs()
             + world.state(0).expect("a").attitude.pitch_rad.abs();
         assert!(tilt > 1e-3, "{kind}: {tilt}");
+    }
+}
+
+#[test]
+fn the_wind_blows_on_every_vehicle_of_a_world_as_on_each_alone() {
+    // A steady 3 m/s wind along x with a 2 m/s gust along y, on the body-drag reference and
+    // the Crazyflie (rotor drag) 20 m apart, open loop at trim: each must fly as its lone
+    // model does in the same wind, bit for bit on `full` and to 1e-12 m on `rapier` (as
+    // above), and be blown downwind (a world that left the wind out would fail both).
+    let (a, b) = (
+        Airframe::builtin("quadrotor_drag").expect("built in"),
+        Airframe::builtin("crazyflie").expect("built in"),
+    );
+    let wind = WindField {
+        steady_earth_mps: Vector3::new(3.0, 0.0, 0.0),
+        gusts: vec![Gust {
+            start_s: 0.3,
+            duration_s: 0.5,
+            peak_earth_mps: Vector3::new(0.0, 2.0, 0.0),
+        }],
+        turbulence: None,
+    };
+    let specs = [
+        spec("a", &a, [0.0, 0.0, 10.0]),
+        spec("b", &b, [20.0, 0.0, 10.0]),
+    ];
+    let u = [a.hover_trim(), b.hover_trim()];
+    let options = WorldOptions {
+        wind: Some(wind.clone()),
+        ..WorldOptions::default()
+    };
+    let dt = 0.001;
+    for kind in [ModelKind::Full, ModelKind::Rapier] {
+        let mut world = World::new(kind, &specs, &[], &options).expect("a world");
+        let lone_options = ModelOptions {
+            wind: Some(&wind),
+            ..ModelOptions::default()
+        };
+        let mut alone: Vec<Box<dyn Model>> = specs
+            .iter()
+            .map(|s| build(kind, &s.airframe, &s.initial, &lone_options))
+            .collect();
+        let mut worst = 0.0f64;
+        for k in 0..1000u64 {
+            let t = k as f64 * dt;
+            world.step(t, &u, dt).expect("a step");
+            assert_eq!(world.wind_earth_mps(t), wind.velocity_earth_mps(t));
+            for (i, m) in alone.iter_mut().enumerate() {
+                m.step(t, &u[i], dt);
+                let (w, l) = (world.state(i).expect("vehicle"), m.state());
+                match kind {
+                    ModelKind::Full => assert!(w == l, "vehicle {i} at step {k}: {w:?} vs {l:?}"),
+                    _ => {
+                        let dp = (w.position_earth_m - l.position_earth_m).abs().max();
+                        let dv = (w.velocity_body_mps - l.velocity_body_mps).abs().max();
+                        worst = worst.max(dp).max(dv);
+                    }
+                }
+            }
+        }
+        assert!(worst <= 1e-12, "{kind}: {worst:e}");
+        for (i, s) in specs.iter().enumerate() {
+            let moved =
+                world.state(i).expect("vehicle").position_earth_m - s.initial.position_earth_m;
+            // In 1 s the drag of the 3 m/s wind moves them 0.18 and 0.34 m downwind and the
+            // gust 3 and 5 cm across (measured): 1 cm and 1 mm are far above rounding and
+            // far below either.
+            assert!(
+                moved.x > 1e-2 && moved.y > 1e-3,
+                "{kind} {}: {moved:?}",
+                s.name
+            );
+        }
     }
 }
 
@@ -220,7 +294,7 @@ fn impossible_worlds_are_refused_by_name() {
     ];
     let dw = WorldOptions {
         downwash: true,
-        ..d
+        ..d.clone()
     };
     let e = err(ModelKind::Rapier, &mixed, &dw);
     assert!(e.to_string().contains("vehicle 'ref'"), "{e}");

@@ -245,7 +245,7 @@ fn bad_world_tables_are_refused_by_name_with_nothing_written() {
         (v("a b", 0.0), "must be a non-empty word"),
         (format!("{}wings = 4\n", v("a", 0.0)), "unknown field `wings`"),
         (format!("initial_position_m = [0.0, 0.0, 2.0]\n{two}"), "initial_position_m: belongs in each [[vehicle]] table"),
-        (format!("[wind]\nvelocity_earth_mps = [1.0, 0.0, 0.0]\n{two}"), "wind: a world of [[vehicle]] tables flies in still air"),
+        (format!("[wind.turbulence]\nmodel = \"dryden\"\nwind_speed_at_6m_mps = 5.0\nseed = 1\n{two}"), "wind.turbulence.altitude_m: is needed in a world"),
         ("[[obstacle]]\nname = \"w\"\nshape = \"sphere\"\nradius_m = 1.0\nposition_m = [0.0, 0.0, 0.0]\n".into(), "obstacle: belongs to a world of [[vehicle]] tables"),
         (format!("{two}[[obstacle]]\nname = \"w\"\nshape = \"box\"\nradius_m = 1.0\nposition_m = [5.0, 0.0, 0.0]\n"), "obstacle 'w' radius_m: does not belong to shape = \"box\""),
         (format!("{two}[[obstacle]]\nname = \"w\"\nshape = \"cylinder\"\nradius_m = 1.0\nposition_m = [5.0, 0.0, 0.0]\n"), "obstacle 'w' height_m: is needed"),
@@ -299,13 +299,20 @@ fn a_big_world_draws_its_first_vehicles_and_writes_every_one() {
     assert!(summary.contains("## Vehicle v69"));
 }
 
+/// The matrix's wind: 2 m/s steady along x, a 1 m/s gust along y at 0.1 s, and light
+/// Dryden turbulence at 5 m (W₂₀ = 2.5 m/s: σ_u = 0.49 m/s, with a correlation time
+/// L_u / V of 15 s, so over the 0.6 s run wind_x stays near one draw; below 0.5 m/s it would
+/// be 3 σ_u low, and the seed is fixed).
+const WIND: &str = "[wind]\nvelocity_earth_mps = [2.0, 0.0, 0.0]\n[[wind.gust]]\nstart_s = 0.1\nduration_s = 0.3\npeak_earth_mps = [0.0, 1.0, 0.0]\n[wind.turbulence]\nmodel = \"dryden\"\nwind_speed_at_6m_mps = 2.5\nseed = 3\naltitude_m = 5.0\n";
+
 #[test]
 fn every_airframe_and_controller_flies_in_a_world_as_it_flies_alone() {
     // The matrix: every built-in airframe, open loop and under each controller (the cascaded
     // PID; the LQR, designed per vehicle on its own airframe), with motor lag where the
-    // rotors have a top speed, and with noisy, delayed sensors. Two vehicles 20 m apart each
-    // under a pulse: on `full` and `nonlinear` every row of each equals its single-vehicle
-    // scenario's (vehicle i's sensor noise is seeded seed + i, so b's lone run has seed 8).
+    // rotors have a top speed, with noisy, delayed sensors, and in a wind (steady, a gust and
+    // Dryden turbulence). Two vehicles 20 m apart each under a pulse: on `full` and
+    // `nonlinear` every row of each equals its single-vehicle scenario's (vehicle i's sensor
+    // noise is seeded seed + i, so b's lone run has seed 8), the wind's columns included.
     let sensors = |seed: u64| {
         format!("[sensors]\nseed = {seed}\nlatency_s = 0.004\n[sensors.imu]\ngyro_noise_density_radps_per_sqrt_hz = 1.6e-4\naccel_noise_density_mps2_per_sqrt_hz = 2.0e-3\n[sensors.pose]\nposition_noise_std_m = 0.001\nattitude_noise_std_rad = 0.002\n")
     };
@@ -326,7 +333,7 @@ fn every_airframe_and_controller_flies_in_a_world_as_it_flies_alone() {
                 "airframe = \"{}\"\nduration_s = 0.6\nmodels = [\"full\", \"nonlinear\"]\n",
                 b.name
             );
-            let tables = format!("{motors}{controller}");
+            let tables = format!("{motors}{controller}{WIND}");
             let pulse = "[[vehicle.pulse]]\nchannel = \"roll\"\nstart_s = 0.1\nduration_s = 0.1\namplitude = 0.005\n";
             let world = format!(
                 "{top}{tables}{}[[vehicle]]\nname = \"a\"\ninitial_position_m = [0.0, 0.0, 5.0]\n{pulse}[[vehicle]]\nname = \"b\"\ninitial_position_m = [20.0, 0.0, 5.0]\n{}",
@@ -346,6 +353,14 @@ fn every_airframe_and_controller_flies_in_a_world_as_it_flies_alone() {
             let pair = run(&format!("matrix_{tag}"), "pair", &world).join("pair.csv");
             let a = run(&format!("matrix_{tag}_a"), "a", &lone(0.0, "roll", 7)).join("a.csv");
             let bb = run(&format!("matrix_{tag}_b"), "b", &lone(20.0, "pitch", 8)).join("b.csv");
+            // The wind blows in the world: its columns are there and not still air.
+            let (header, rows) = read_csv(&pair);
+            let wind_x = column(&header, "wind_x");
+            assert!(
+                rows.iter()
+                    .all(|r| &r[0] != "full" || r[wind_x].parse::<f64>().expect("wind_x") > 0.5),
+                "{tag}: full's wind_x"
+            );
             for model in ["full", "nonlinear"] {
                 for (vehicle, alone) in [("a", &a), ("b", &bb)] {
                     let together = rows_of(&pair, model, Some(vehicle));

@@ -6,8 +6,8 @@ use crate::progress::Progress;
 use anyhow::Result;
 use quadsim::models::ModelKind;
 use quadsim::report::{
-    self, CsvColumns, CsvParts, OutputSet, ReplayFrames, ReplayInfo, WorldFigure, WorldReplay,
-    WorldRow, WorldRunInfo, WorldVehicleInfo,
+    self, CsvParts, OutputSet, ReplayFrames, ReplayInfo, WorldFigure, WorldReplay, WorldRow,
+    WorldRunInfo, WorldVehicleInfo,
 };
 use quadsim::scenario::{Hooks, PreparedWorld, WorldSink};
 use quadsim::sim::{Decimated, RunError, Sample, SampleSink};
@@ -50,16 +50,7 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
     let sc = &w.scenario;
     let names: Vec<String> = w.vehicles.iter().map(|(n, _)| n.clone()).collect();
     let mut set = OutputSet::new(out)?;
-    let columns = CsvColumns {
-        vehicle: true,
-        contact: false,
-        wind: false,
-        rotor_speeds: w
-            .vehicles
-            .iter()
-            .any(|(_, p)| p.airframe.steady_speeds_radps(&[0.0; 4]).is_some()),
-        measured: sc.sensors.is_some(),
-    };
+    let columns = w.csv_columns();
     let models = sc.models.clone();
     let mut sink = Outputs {
         names: &names,
@@ -199,7 +190,7 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
             description: &sc.description,
             airframe: &first.airframe,
             ground: sc.ground.is_some(),
-            wind: false,
+            wind: sc.wind.is_some(),
             world: Some(WorldReplay {
                 vehicles: &names[..shown],
                 airframes: &airframes,
