@@ -41,6 +41,7 @@ pub mod airframe;
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod control;
+pub mod flightlog;
 pub mod forces;
 pub mod frames;
 pub mod input;

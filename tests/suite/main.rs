@@ -9,6 +9,7 @@ mod bad_airframes;
 mod cross_model;
 mod effects;
 mod errata;
+mod flightlog;
 mod ground_control;
 mod gym_physics;
 mod hostile_input;

@@ -1,0 +1,66 @@
+//! Real flight logs: a tidy table of time, commands and measured state, and the importers that make one.
+
+mod cfusd;
+mod csv_map;
+mod table;
+
+pub use cfusd::{
+    decode as decode_cfusd, CfusdError, CfusdEvent, CfusdLog, CfusdOptions, CfusdVariable,
+    CRAZYFLIE_COLUMNS,
+};
+pub use csv_map::{ColumnMap, CsvMap, CsvMapError, TimeMap};
+pub use table::{
+    standard_names, Column, FlightLog, TableError, MAX_COLUMNS, MAX_FILE_BYTES, MAX_ROWS,
+    STANDARD_COLUMNS,
+};
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// Why a raw log cannot be imported: the file, and what is wrong where.
+#[derive(Debug, thiserror::Error)]
+pub enum ImportError {
+    /// The file cannot be read.
+    #[error("{path}: {why}")]
+    Read { path: PathBuf, why: String },
+    /// A uSD log that does not decode.
+    #[error("{path}: {error}")]
+    Cfusd { path: PathBuf, error: CfusdError },
+    /// A log that decodes but makes no table.
+    #[error("{path}: {error}")]
+    Table { path: PathBuf, error: TableError },
+}
+
+/// Reads and decodes a Crazyflie uSD log at `path` (at most [`MAX_FILE_BYTES`]).
+pub fn read_cfusd(path: &Path, options: &CfusdOptions) -> Result<CfusdLog, ImportError> {
+    let read_err = |why: String| ImportError::Read {
+        path: path.to_path_buf(),
+        why,
+    };
+    let file = table::open_bounded(path).map_err(|e| match e {
+        TableError::File { why, .. } => read_err(why),
+        other => read_err(other.to_string()),
+    })?;
+    let mut data = Vec::new();
+    file.take(MAX_FILE_BYTES)
+        .read_to_end(&mut data)
+        .map_err(|e| read_err(e.to_string()))?;
+    decode_cfusd(&data, options).map_err(|error| ImportError::Cfusd {
+        path: path.to_path_buf(),
+        error,
+    })
+}
+
+/// Imports a Crazyflie uSD log as a flight log (see [`CfusdLog::flight_log`]).
+pub fn import_cfusd(
+    path: &Path,
+    options: &CfusdOptions,
+    event: Option<&str>,
+) -> Result<FlightLog, ImportError> {
+    read_cfusd(path, options)?
+        .flight_log(event)
+        .map_err(|error| ImportError::Table {
+            path: path.to_path_buf(),
+            error,
+        })
+}
