@@ -19,7 +19,14 @@
      One value differs: RotorPy's I_zz = 2.89e-5 kg·m² exceeds I_xx + I_yy = 2.86e-5 by 1%, which no
      rigid body can have (the triangle inequality of principal moments; quadsim refuses it), so
      I_zz = 2.86e-5 here, the limit of a flat body.
-     Collision: a 65 x 65 x 20 mm box for the frame and battery (an assumption, for the ground). -->
+     Collision: a 65 x 65 x 20 mm box for the frame and battery (an assumption, for the ground).
+     Command map, for flight logs (quadsim's pwm_thrust_coeffs_n, pwm_full_scale): a rotor's thrust
+     from its logged PWM and the battery voltage, in Bitcraze's form for the Crazyflie 2.1 with its
+     legacy propellers (crazyflie-firmware, src/platform/interface/platform_defaults_cf2.h,
+     VMOTOR2THRUST0..3, CONFIG_CRAZYFLIE_LEGACY_PROPELLERS; the blog post "Keeping thrust
+     consistent as the battery drains", bitcraze.io, 2025-10): the motor sees
+     v = v_bat PWM / 65535 volts, and thrust = c0 + c1 v + c2 v² + c3 v³ N. The throttle the
+     models use is that thrust over f_tδ = 0.14375 N. -->
 <robot name="crazyflie">
   <link name="base_link">
     <inertial>
@@ -55,8 +62,12 @@
     <origin xyz="-0.030405591591 0.030405591591 0" rpy="0 0 0"/>
   </joint>
 
-  <quadsim_rotor link="rotor1" number="1" spin="cw"  thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"/>
-  <quadsim_rotor link="rotor2" number="2" spin="ccw" thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"/>
-  <quadsim_rotor link="rotor3" number="3" spin="cw"  thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"/>
-  <quadsim_rotor link="rotor4" number="4" spin="ccw" thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"/>
+  <quadsim_rotor link="rotor1" number="1" spin="cw"  thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"
+                 pwm_thrust_coeffs_n="-0.014830744918356092 0.04724465241828281 -0.01847364358025878 0.005960923942142" pwm_full_scale="65535"/>
+  <quadsim_rotor link="rotor2" number="2" spin="ccw" thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"
+                 pwm_thrust_coeffs_n="-0.014830744918356092 0.04724465241828281 -0.01847364358025878 0.005960923942142" pwm_full_scale="65535"/>
+  <quadsim_rotor link="rotor3" number="3" spin="cw"  thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"
+                 pwm_thrust_coeffs_n="-0.014830744918356092 0.04724465241828281 -0.01847364358025878 0.005960923942142" pwm_full_scale="65535"/>
+  <quadsim_rotor link="rotor4" number="4" spin="ccw" thrust_per_throttle_n="0.14375" yaw_torque_per_throttle_nm="4.875e-3" max_speed_radps="2500" inflow_coeff_kg_per_rad="7.553e-7" rotor_drag_coeff_kg_per_rad="1.02506e-6" motor_time_constant_s="0.072"
+                 pwm_thrust_coeffs_n="-0.014830744918356092 0.04724465241828281 -0.01847364358025878 0.005960923942142" pwm_full_scale="65535"/>
 </robot>

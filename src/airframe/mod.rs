@@ -62,6 +62,32 @@ pub struct Rotor {
     pub motor_time_constant_s: f64,
     /// Motor time constant while spinning down (`ω_cmd < ω`), s (default: the spin-up one).
     pub motor_time_constant_down_s: f64,
+    /// How a logged raw command and the battery voltage give this rotor's thrust (default
+    /// none: commands are throttles). Only flight logs use it.
+    pub command_map: Option<CommandMap>,
+}
+
+/// A raw motor command (a PWM duty count) and the battery voltage to thrust, in Bitcraze's
+/// published form for the Crazyflie (crazyflie-firmware, `platform_defaults_cf2.h`, the
+/// `VMOTOR2THRUST0..3` coefficients): the motor sees `v = v_bat · command / full_scale` volts,
+/// and its thrust is the cubic `c0 + c1 v + c2 v² + c3 v³`, N. URDF:
+/// `<quadsim_rotor pwm_thrust_coeffs_n="c0 c1 c2 c3" pwm_full_scale="65535">`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CommandMap {
+    /// `c0..c3`: N, N/V, N/V², N/V³.
+    pub thrust_coeffs_n: [f64; 4],
+    /// The command at full duty (default 65535).
+    pub full_scale: f64,
+}
+
+impl CommandMap {
+    /// The thrust for `command` at battery voltage `vbat_v`, N (at least 0: a rotor does not
+    /// pull down, and the cubic's small negative offset at zero duty means a stopped rotor).
+    pub fn thrust_n(&self, command: f64, vbat_v: f64) -> f64 {
+        let v = vbat_v * command / self.full_scale;
+        let [c0, c1, c2, c3] = self.thrust_coeffs_n;
+        (c0 + v * (c1 + v * (c2 + v * c3))).max(0.0)
+    }
 }
 
 impl Rotor {
@@ -77,6 +103,14 @@ impl Rotor {
         self.inflow_coeff_kg_per_rad.is_some()
             || self.rotor_drag_coeff_kg_per_rad != 0.0
             || self.flapping_coeff_kg_m_per_rad != 0.0
+    }
+
+    /// The throttle whose steady thrust `f_tδ δ` is the command map's thrust for `command`
+    /// at `vbat_v` (`None` without a map). Not clamped: a throttle above 1 asks for more than
+    /// the rotor's `f_tδ`.
+    pub fn throttle_of_command(&self, command: f64, vbat_v: f64) -> Option<f64> {
+        self.command_map
+            .map(|m| m.thrust_n(command, vbat_v) / self.thrust_per_throttle_n)
     }
 
     /// True when the rotor speed lags its command (a motor time constant > 0).
@@ -363,6 +397,20 @@ impl Airframe {
                     &f("motor_time_constant_down_s"),
                     "and motor_time_constant_s must both be > 0 or both 0: a motor lags both ways or neither".into(),
                 );
+            }
+            if let Some(m) = r.command_map {
+                if !(m.thrust_coeffs_n.iter().all(|c| c.is_finite())
+                    && m.full_scale.is_finite()
+                    && m.full_scale > 0.0)
+                {
+                    return bad(
+                        &f("pwm_thrust_coeffs_n"),
+                        format!(
+                            "the coefficients must be finite and pwm_full_scale finite and > 0, got {:?} and {}",
+                            m.thrust_coeffs_n, m.full_scale
+                        ),
+                    );
+                }
             }
             if r.has_speed_terms() && r.max_speed_radps.is_none() {
                 return bad(

@@ -282,12 +282,15 @@ pub fn decode(data: &[u8], options: &CfusdOptions) -> Result<CfusdLog, CfusdErro
 
 /// Where a standard column comes from in a Crazyflie log: its firmware variable, and the
 /// scale to quadsim's unit and frame. The Crazyflie's frames are quadsim's (world x forward,
-/// y left, z up; body likewise), except the legacy pitch, logged with its sign inverted.
+/// y left, z up; body likewise), except the legacy pitch, logged with its sign inverted. Its
+/// motors are numbered from the front right, clockwise seen from above (M1 front right, M2
+/// rear right, M3 rear left, M4 front left); quadsim's rotors from the rear right,
+/// counter-clockwise: quadsim's rotor 1 is M2, 2 is M1, 3 is M4 and 4 is M3.
 pub const CRAZYFLIE_COLUMNS: &[(&str, &str, f64)] = &[
-    ("pwm1", "pwm.m1_pwm", 1.0),
-    ("pwm2", "pwm.m2_pwm", 1.0),
-    ("pwm3", "pwm.m3_pwm", 1.0),
-    ("pwm4", "pwm.m4_pwm", 1.0),
+    ("pwm1", "pwm.m2_pwm", 1.0),
+    ("pwm2", "pwm.m1_pwm", 1.0),
+    ("pwm3", "pwm.m4_pwm", 1.0),
+    ("pwm4", "pwm.m3_pwm", 1.0),
     ("vbat_v", "pm.vbatMV", 1e-3),
     ("vbat_v", "pm.vbat", 1.0),
     ("x", "stateEstimate.x", 1.0),

@@ -1,7 +1,9 @@
-//! Real flight logs: a tidy table of time, commands and measured state, and the importers that make one.
+//! Real flight logs: a tidy table of time, commands and measured state, the importers that make one, and the models' multi-step prediction of it.
 
 mod cfusd;
 mod csv_map;
+mod predict;
+mod report;
 mod table;
 
 pub use cfusd::{
@@ -9,6 +11,11 @@ pub use cfusd::{
     CRAZYFLIE_COLUMNS,
 };
 pub use csv_map::{ColumnMap, CsvMap, CsvMapError, TimeMap};
+pub use predict::{
+    predict, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction, MAX_STARTS,
+    PREDICTED_STATES,
+};
+pub use report::PredictInfo;
 pub use table::{
     standard_names, Column, FlightLog, TableError, MAX_COLUMNS, MAX_FILE_BYTES, MAX_ROWS,
     STANDARD_COLUMNS,

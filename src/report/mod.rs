@@ -10,6 +10,8 @@ mod output;
 #[cfg(feature = "cli")]
 mod plot;
 #[cfg(feature = "cli")]
+mod predict_plot;
+#[cfg(feature = "cli")]
 mod replay;
 mod summary;
 mod world;
@@ -29,6 +31,8 @@ pub use output::{OutputSet, ReportError};
 pub(crate) use plot::{padded_range, register_font, svg_to_png, FONT, SVG_FONTS};
 #[cfg(feature = "cli")]
 pub use plot::{png, svg, Figure, FigureError, ReferencePoint, FIGURE_SIZE};
+#[cfg(feature = "cli")]
+pub use predict_plot::{predict_png, predict_svg, PredictFigure, PREDICT_FIGURE_SIZE};
 #[cfg(feature = "cli")]
 pub use replay::{replay_colour, ReplayFrames, ReplayInfo, WorldReplay, REPLAY_FPS};
 pub use summary::{

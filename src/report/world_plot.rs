@@ -2,7 +2,7 @@
 //! elevation, and the minimum separation between any two against time; a colour per vehicle,
 //! a line style per model.
 
-use super::plot::{padded_range, svg_of, svg_to_png, wrap, FONT};
+use super::plot::{padded_range, svg_of, svg_to_png, wrap, FONT, PALETTE};
 use crate::models::ModelKind;
 use crate::sim::Sample;
 use crate::text::escape_controls;
@@ -25,20 +25,6 @@ pub struct WorldFigure<'a> {
     /// Per model, each vehicle's samples (a decimated copy), in the world's order.
     pub tracks: &'a [(ModelKind, Vec<Vec<Sample>>)],
 }
-
-/// Ten distinct colours (matplotlib's tab10), cycled.
-const PALETTE: [RGBColor; 10] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-    RGBColor(188, 189, 34),
-    RGBColor(23, 190, 207),
-];
 
 /// The first model solid, the others dashed with shorter and shorter dashes.
 fn dash(model_index: usize) -> Option<(u32, u32)> {

@@ -161,6 +161,47 @@ fn missing_or_bad_rotors_are_refused() {
 }
 
 #[test]
+fn bad_command_maps_are_refused_and_a_good_one_reads() {
+    let rotor1 = "number=\"1\" spin";
+    for (attrs, needle) in [
+        (
+            "pwm_thrust_coeffs_n=\"0.1 0.2 0.3\"",
+            "pwm_thrust_coeffs_n: must be four numbers c0 c1 c2 c3, got 3",
+        ),
+        (
+            "pwm_thrust_coeffs_n=\"0.1 0.2 x 0.4\"",
+            "must be four numbers c0 c1 c2 c3 (N, N/V, N/V², N/V³), got '0.1 0.2 x 0.4'",
+        ),
+        (
+            "pwm_thrust_coeffs_n=\"0.1 0.2 NaN 0.4\"",
+            "the coefficients must be finite",
+        ),
+        (
+            "pwm_thrust_coeffs_n=\"0 1 0 0\" pwm_full_scale=\"0\"",
+            "pwm_full_scale finite and > 0",
+        ),
+        (
+            "pwm_full_scale=\"255\"",
+            "pwm_full_scale: needs pwm_thrust_coeffs_n",
+        ),
+    ] {
+        let (_, msg) = refuse(&reference_with(
+            rotor1,
+            &format!("number=\"1\" {attrs} spin"),
+        ));
+        assert!(msg.contains(needle), "{attrs}: {msg}");
+    }
+    // A map of 1 N/V: v = 4 V x 32768 / 65536 = 2 V gives 2 N, a quarter of f_tδ = 8 N.
+    let text = reference_with(
+        rotor1,
+        "number=\"1\" pwm_thrust_coeffs_n=\"0 1 0 0\" pwm_full_scale=\"65536\" spin",
+    );
+    let af = Airframe::from_urdf_str(&text, Path::new(FILE)).expect("reads");
+    assert_eq!(af.rotors[0].throttle_of_command(32768.0, 4.0), Some(0.25));
+    assert_eq!(af.rotors[1].throttle_of_command(32768.0, 4.0), None);
+}
+
+#[test]
 fn moving_joints_and_missing_files_are_refused() {
     let (_, msg) = refuse(&reference_with(
         "name=\"rotor1_joint\" type=\"fixed\"",

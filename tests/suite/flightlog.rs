@@ -2,21 +2,15 @@
 //! logs to exactly the values of Bitcraze's reference decoder, refuses damaged logs with the
 //! byte offset and never panics, and its table converts units and frames as documented.
 
-use crate::common::{files_in, read_csv, scratch, text};
+use crate::common::{crazypad, files_in, flightlog_cmd, read_csv, scratch, text};
 use quadsim::flightlog::{
     decode_cfusd, CfusdError, CfusdLog, CfusdOptions, Column, FlightLog, TableError,
 };
 use rand::{Rng, SeedableRng};
 use sha2::{Digest, Sha256};
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn data() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/crazypad")
-}
 
 fn bytes(rel: &str) -> Vec<u8> {
-    std::fs::read(data().join(rel)).expect("a vendored log")
+    std::fs::read(crazypad().join(rel)).expect("a vendored log")
 }
 
 fn decode(b: &[u8]) -> Result<CfusdLog, CfusdError> {
@@ -32,13 +26,6 @@ fn sha(values: &[f64]) -> String {
     h.finalize().iter().map(|b| format!("{b:02x}")).collect()
 }
 
-fn flightlog_cmd(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_flightlog"))
-        .args(args)
-        .output()
-        .expect("flightlog runs")
-}
-
 #[test]
 fn the_usd_importer_gives_exactly_the_reference_decoders_values() {
     // data/crazypad/reference.json holds, for every vendored log, what Bitcraze's
@@ -46,7 +33,7 @@ fn the_usd_importer_gives_exactly_the_reference_decoders_values() {
     // count, the first and last value and a SHA-256 of every value as float64. Equal hashes
     // are every value equal bit for bit: no tolerance, since both read the same bits.
     let reference: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(data().join("reference.json")).expect("reference.json"),
+        &std::fs::read_to_string(crazypad().join("reference.json")).expect("reference.json"),
     )
     .expect("JSON");
     let files = reference["files"].as_object().expect("files");
@@ -237,7 +224,10 @@ fn the_import_converts_units_and_frames_and_keeps_the_firmware_columns() {
     std::fs::create_dir_all(&dir).expect("mkdir");
     let out = dir.join("E8_log00.csv");
     let o = flightlog_cmd(&[
-        data().join("motor_data/E8_log00").to_str().expect("utf-8"),
+        crazypad()
+            .join("motor_data/E8_log00")
+            .to_str()
+            .expect("utf-8"),
         "--format",
         "cfusd",
         "--out",
@@ -247,7 +237,10 @@ fn the_import_converts_units_and_frames_and_keeps_the_firmware_columns() {
     assert!(!o.status.success());
     let o = flightlog_cmd(&[
         "import",
-        data().join("motor_data/E8_log00").to_str().expect("utf-8"),
+        crazypad()
+            .join("motor_data/E8_log00")
+            .to_str()
+            .expect("utf-8"),
         "--format",
         "cfusd",
         "--out",
@@ -263,8 +256,13 @@ fn the_import_converts_units_and_frames_and_keeps_the_firmware_columns() {
     assert!((dt - 0.00989).abs() < 2e-4, "{dt}");
     // Every firmware variable is kept under its name, and the standard columns are its
     // conversions: exactly the scale each names (degrees to radians, mV to V).
-    for i in 1..=4 {
-        assert_eq!(get(&format!("pwm{i}")), get(&format!("pwm.m{i}_pwm")));
+    // The Crazyflie's motors M1 (front right) .. M4 (front left, clockwise from above) are
+    // quadsim's rotors 2, 1, 4, 3 (from the rear right, counter-clockwise).
+    for (rotor, motor) in [(1, 2), (2, 1), (3, 4), (4, 3)] {
+        assert_eq!(
+            get(&format!("pwm{rotor}")),
+            get(&format!("pwm.m{motor}_pwm"))
+        );
     }
     for (standard, firmware, scale) in [
         ("vbat_v", "pm.vbatMV", 1e-3),
@@ -310,7 +308,7 @@ fn the_import_converts_units_and_frames_and_keeps_the_firmware_columns() {
     let c = dir.join("c.parquet");
     let o = flightlog_cmd(&[
         "import",
-        data()
+        crazypad()
             .join("controller_data/E8_log00")
             .to_str()
             .expect("utf-8"),
@@ -376,7 +374,10 @@ fn bad_imports_name_the_file_and_the_byte_and_write_nothing() {
     // An output that is neither .csv nor .parquet.
     let o = flightlog_cmd(&[
         "import",
-        data().join("motor_data/E8_log00").to_str().expect("utf-8"),
+        crazypad()
+            .join("motor_data/E8_log00")
+            .to_str()
+            .expect("utf-8"),
         "--format",
         "cfusd",
         "--out",
@@ -464,7 +465,6 @@ fn tables_round_trip_and_bad_tables_are_refused_by_line() {
         }],
     );
     assert!(matches!(e, Err(TableError::Invalid(why)) if why.contains("'t' appears twice")));
-    let _ = Path::new(".");
 }
 
 #[test]
@@ -603,4 +603,126 @@ fn a_csv_log_imports_through_its_map_in_units_and_frames() {
         dir.join("x.csv").to_str().expect("utf-8"),
     ]);
     assert!(!o.status.success() && text(&o.stderr).contains("--format csv needs --map MAP.toml"));
+}
+
+/// A motor log's table, imported in the library.
+fn motor_log(name: &str) -> FlightLog {
+    quadsim::flightlog::import_cfusd(
+        &crazypad().join("motor_data").join(name),
+        &CfusdOptions::default(),
+        None,
+    )
+    .expect("imports")
+}
+
+/// Each rotor's thrust (N) through the built-in Crazyflie's command map, row by row.
+fn thrusts(log: &FlightLog) -> [Vec<f64>; 4] {
+    let af = quadsim::airframe::Airframe::builtin("crazyflie").expect("built in");
+    let vbat = log.column("vbat_v").expect("vbat_v");
+    std::array::from_fn(|i| {
+        let pwm = log.column(&format!("pwm{}", i + 1)).expect("pwm");
+        let r = &af.rotors[i];
+        pwm.iter()
+            .zip(vbat)
+            .map(|(c, v)| r.throttle_of_command(*c, *v).expect("a map") * r.thrust_per_throttle_n)
+            .collect()
+    })
+}
+
+#[test]
+fn the_crazyflie_command_map_holds_the_real_vehicle_up() {
+    // Bitcraze's PWM-and-voltage thrust cubic (legacy propellers) on six real flights: over
+    // the time in the air (above 0.3 m) the mean of the four thrusts must carry the
+    // airframe's 0.03 kg (a Crazyflie 2.1 with its uSD deck), since the mean vertical
+    // acceleration over a flight that climbs, holds and descends is about 0 (the estimate's
+    // vz starts and ends near 0). Measured -2.8% to +4.3% of the weight over the six (0.294 N
+    // against 0.2943 N on E8_log00); 8% allows for the cubic's own fit to Bitcraze's thrust
+    // stand and the battery's sag under load, and a map read in the wrong unit, with a wrong
+    // voltage or full scale would be off by far more (a 10% error in the voltage moves the
+    // thrust by about 20%).
+    let weight = 0.03 * 9.81;
+    for name in [
+        "E8_log00", "E8_log01", "E8_log02", "E9_log00", "E9_log01", "E9_log02",
+    ] {
+        let log = motor_log(name);
+        let f = thrusts(&log);
+        let z = log.column("z").expect("z");
+        let air: Vec<usize> = (0..log.len()).filter(|k| z[*k] > 0.3).collect();
+        let mean = air
+            .iter()
+            .map(|k| f.iter().map(|r| r[*k]).sum::<f64>())
+            .sum::<f64>()
+            / air.len() as f64;
+        assert!(air.len() > 1000, "{name}: {} samples in the air", air.len());
+        assert!(
+            (mean / weight - 1.0).abs() < 0.08,
+            "{name}: {mean} N against {weight} N"
+        );
+    }
+}
+
+#[test]
+fn the_rotor_numbering_and_roll_sign_hold_on_the_real_vehicle() {
+    // In quadsim's numbering rotors 3 and 4 are on the left: more thrust there rolls the
+    // vehicle right side down, positive roll. On six real flights the roll acceleration
+    // (the logged roll differentiated twice, 50 ms smoothing) follows the left-right thrust
+    // difference a few samples later (the motors lag): correlation at 40 ms measured 0.51 to
+    // 0.75. A swapped side or sign gives the negative; 0.25 is far from both and from noise
+    // (about 0.03 over 2,000 samples).
+    for name in [
+        "E8_log00", "E8_log01", "E8_log02", "E9_log00", "E9_log01", "E9_log02",
+    ] {
+        let log = motor_log(name);
+        let f = thrusts(&log);
+        let (t, roll, z) = (
+            log.t_s(),
+            log.column("roll").expect("roll"),
+            log.column("z").expect("z"),
+        );
+        let n = log.len();
+        let diff = |x: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|k| {
+                    let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
+                    (x[b] - x[a]) / (t[b] - t[a])
+                })
+                .collect()
+        };
+        let smooth = |x: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|k| {
+                    let (a, b) = (k.saturating_sub(2), (k + 2).min(n - 1));
+                    x[a..=b].iter().sum::<f64>() / (b - a + 1) as f64
+                })
+                .collect()
+        };
+        // The correlation of an angular acceleration with a thrust pattern 40 ms before.
+        let corr = |angle: &[f64], pattern: [f64; 4]| -> f64 {
+            let accel = smooth(&diff(&diff(angle)));
+            let moment: Vec<f64> = smooth(
+                &(0..n)
+                    .map(|k| (0..4).map(|i| pattern[i] * f[i][k]).sum())
+                    .collect::<Vec<_>>(),
+            );
+            let lag = 4;
+            let (a, b): (Vec<f64>, Vec<f64>) = (0..n - lag)
+                .filter(|k| z[*k] > 0.3)
+                .map(|k| (accel[k + lag], moment[k]))
+                .unzip();
+            let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+            let (ma, mb) = (mean(&a), mean(&b));
+            let cov: f64 = a.iter().zip(&b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+            let var = |v: &[f64], m: f64| v.iter().map(|x| (x - m) * (x - m)).sum::<f64>();
+            cov / (var(&a, ma) * var(&b, mb)).sqrt()
+        };
+        let roll_corr = corr(roll, [-1.0, -1.0, 1.0, 1.0]);
+        assert!(roll_corr > 0.25, "{name}: roll correlation {roll_corr}");
+        // Yaw tells front from back: each rotor's reaction torque is its yaw sign s_i times
+        // a fixed fraction of its thrust, s = (+1, -1, +1, -1) in quadsim's numbering
+        // (crazyflie.urdf). Measured 0.16-0.29; the Crazyflie's own numbering read as
+        // quadsim's (rotors 1 and 2 swapped with their spins) gives the negative of it.
+        let yaw = log.column("yaw").expect("yaw");
+        let yaw_corr = corr(yaw, [1.0, -1.0, 1.0, -1.0]);
+        assert!(yaw_corr > 0.1, "{name}: yaw correlation {yaw_corr}");
+    }
 }

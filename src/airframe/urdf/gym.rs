@@ -83,6 +83,7 @@ impl Ctx<'_> {
                 rotor_drag_coeff_kg_per_rad: drag_xy,
                 flapping_coeff_kg_m_per_rad: 0.0,
                 motor_time_constant_s: 0.0,
+                command_map: None,
                 motor_time_constant_down_s: 0.0,
             });
         }

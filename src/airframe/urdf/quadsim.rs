@@ -49,6 +49,8 @@ impl Ctx<'_> {
                         | "flapping_coeff_kg_m_per_rad"
                         | "motor_time_constant_s"
                         | "motor_time_constant_down_s"
+                        | "pwm_thrust_coeffs_n"
+                        | "pwm_full_scale"
                 ) {
                     return Err(self.err(field(key), "is not a known attribute"));
                 }
@@ -123,7 +125,40 @@ impl Ctx<'_> {
                 ));
             }
             let motor_time_constant_s = tau_up.unwrap_or(0.0);
+            let full_scale = optional("pwm_full_scale")?;
+            let command_map = match el.attrs.get("pwm_thrust_coeffs_n") {
+                None if full_scale.is_some() => {
+                    return Err(self.err(
+                        field("pwm_full_scale"),
+                        "needs pwm_thrust_coeffs_n (the command map's thrust cubic)",
+                    ))
+                }
+                None => None,
+                Some(text) => {
+                    let c: Vec<f64> = text
+                        .split_whitespace()
+                        .map(str::parse)
+                        .collect::<Result<_, _>>()
+                        .map_err(|_| {
+                            self.err(
+                                field("pwm_thrust_coeffs_n"),
+                                format!("must be four numbers c0 c1 c2 c3 (N, N/V, N/V², N/V³), got '{text}'"),
+                            )
+                        })?;
+                    let [c0, c1, c2, c3] = c[..] else {
+                        return Err(self.err(
+                            field("pwm_thrust_coeffs_n"),
+                            format!("must be four numbers c0 c1 c2 c3, got {}", c.len()),
+                        ));
+                    };
+                    Some(crate::airframe::CommandMap {
+                        thrust_coeffs_n: [c0, c1, c2, c3],
+                        full_scale: full_scale.unwrap_or(65535.0),
+                    })
+                }
+            };
             slots[slot] = Some(Rotor {
+                command_map,
                 motor_time_constant_s,
                 motor_time_constant_down_s: tau_down.unwrap_or(motor_time_constant_s),
                 link,

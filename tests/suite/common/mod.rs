@@ -138,6 +138,19 @@ pub fn scenario_cmd(args: &[&str]) -> Output {
         .expect("the scenario binary runs")
 }
 
+/// The `flightlog` binary with these arguments.
+pub fn flightlog_cmd(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_flightlog"))
+        .args(args)
+        .output()
+        .expect("the flightlog binary runs")
+}
+
+/// The vendored CrazyPAD flights (`data/crazypad`).
+pub fn crazypad() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/crazypad")
+}
+
 pub fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
 }

@@ -1,0 +1,512 @@
+//! Multi-step prediction of a flight log: every model re-initialised from the measured state at
+//! regular start points, the logged commands replayed open loop over each horizon, and the
+//! error against the measured state at its end (the protocol of the IDSIA nano-drone
+//! identification benchmark).
+
+use super::table::FlightLog;
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
+use crate::frames::{EulerZyx, State};
+use crate::models::{build, ModelKind, ModelOptions};
+use nalgebra::Vector3;
+
+/// The states a prediction can compare, with the log's column, the unit of its RMSE in the
+/// report, and the factor from SI to that unit.
+pub const PREDICTED_STATES: &[(&str, &str, f64)] = &[
+    ("x", "m", 1.0),
+    ("y", "m", 1.0),
+    ("z", "m", 1.0),
+    ("vx", "m/s", 1.0),
+    ("vy", "m/s", 1.0),
+    ("vz", "m/s", 1.0),
+    ("roll", "deg", 180.0 / std::f64::consts::PI),
+    ("pitch", "deg", 180.0 / std::f64::consts::PI),
+    ("yaw", "deg", 180.0 / std::f64::consts::PI),
+    ("p", "deg/s", 180.0 / std::f64::consts::PI),
+    ("q", "deg/s", 180.0 / std::f64::consts::PI),
+    ("r", "deg/s", 180.0 / std::f64::consts::PI),
+];
+
+/// The most start points one log gives (a 2.7-hour log at 10 Hz).
+pub const MAX_STARTS: usize = 100_000;
+
+/// How to predict.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PredictOptions {
+    /// The models (default all four).
+    pub models: Vec<ModelKind>,
+    /// The horizons, s (default 0.1, 0.25 and 0.5).
+    pub horizons_s: Vec<f64>,
+    /// Time between start points, s (default 0.1).
+    pub every_s: f64,
+    /// The models' step, s (default 0.001).
+    pub dt_s: f64,
+    /// A start point needs the vehicle this far above its first logged height over the whole
+    /// of its longest horizon, m (default 0.1): the models fly in open air. Negative for a
+    /// log that starts in the air and may go below its start.
+    pub min_height_m: f64,
+}
+
+impl Default for PredictOptions {
+    fn default() -> Self {
+        Self {
+            models: ModelKind::ALL.to_vec(),
+            horizons_s: vec![0.1, 0.25, 0.5],
+            every_s: 0.1,
+            dt_s: 0.001,
+            min_height_m: 0.1,
+        }
+    }
+}
+
+/// One RMSE: a model's error in one state after one horizon, over every start point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PredictRow {
+    /// The model's name, or `hold` (the start state held: the baseline a model must beat).
+    pub model: String,
+    /// The horizon, s.
+    pub horizon_s: f64,
+    /// The state (a column of [`PREDICTED_STATES`]).
+    pub state: &'static str,
+    /// The root-mean-square error, SI units (m, m/s, rad, rad/s).
+    pub rmse: f64,
+}
+
+/// One predicted end state: the model, the horizon, the start time and the state there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PredictedPoint {
+    /// The model's name, or `hold`.
+    pub model: String,
+    /// The horizon, s.
+    pub horizon_s: f64,
+    /// The start point's time, s (the prediction is for `t0_s + horizon_s`).
+    pub t0_s: f64,
+    /// The predicted value of each compared state, in [`Prediction::compared`]'s order.
+    pub values: Vec<f64>,
+}
+
+/// What a prediction found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prediction {
+    /// The states compared: those the log has.
+    pub compared: Vec<&'static str>,
+    /// How the start state was filled where the log has no column for it.
+    pub filled: Vec<String>,
+    /// Where the throttles came from.
+    pub commands: String,
+    /// The start points used.
+    pub starts: usize,
+    /// The share of replayed throttles outside 0..1, clamped to it.
+    pub clamped_share: f64,
+    /// Every RMSE: per model (then `hold`), horizon and compared state.
+    pub rows: Vec<PredictRow>,
+    /// Every predicted end state at the longest horizon, for figures.
+    pub points: Vec<PredictedPoint>,
+}
+
+/// Why a log cannot be predicted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PredictError {
+    /// The options.
+    #[error("{0}")]
+    Options(String),
+    /// What the log lacks.
+    #[error("{0}")]
+    Log(String),
+}
+
+/// The throttles of every log row.
+fn throttles(
+    log: &FlightLog,
+    airframe: &Airframe,
+) -> Result<(Vec<Throttles>, String), PredictError> {
+    let cols = |prefix: &str| -> Option<[&[f64]; N_ROTORS]> {
+        let c: Vec<&[f64]> = (1..=N_ROTORS)
+            .filter_map(|i| log.column(&format!("{prefix}{i}")))
+            .collect();
+        c.try_into().ok()
+    };
+    let n = log.len();
+    if let Some(c) = cols("throttle") {
+        let u = (0..n).map(|k| std::array::from_fn(|i| c[i][k])).collect();
+        return Ok((u, "throttle1..4, as logged".into()));
+    }
+    if let Some(c) = cols("omega") {
+        let max: Option<Vec<f64>> = airframe.rotors.iter().map(|r| r.max_speed_radps).collect();
+        let Some(max) = max else {
+            return Err(PredictError::Log(format!(
+                "the log's commands are rotor speeds (omega1..4), and airframe '{}' has no max_speed_radps to turn them into throttles",
+                airframe.name
+            )));
+        };
+        let u = (0..n)
+            .map(|k| std::array::from_fn(|i| (c[i][k] / max[i]).powi(2)))
+            .collect();
+        return Ok((u, "omega1..4, as (omega / max_speed_radps)²".into()));
+    }
+    if let Some(c) = cols("pwm") {
+        let Some(vbat) = log.column("vbat_v") else {
+            return Err(PredictError::Log(
+                "the log's commands are raw (pwm1..4): the command map needs the battery voltage, vbat_v, which the log does not have".into(),
+            ));
+        };
+        if airframe.rotors.iter().any(|r| r.command_map.is_none()) {
+            return Err(PredictError::Log(format!(
+                "the log's commands are raw (pwm1..4), and airframe '{}' has no command map (<quadsim_rotor pwm_thrust_coeffs_n>) to turn them into throttles",
+                airframe.name
+            )));
+        }
+        let u = (0..n)
+            .map(|k| {
+                std::array::from_fn(|i| {
+                    airframe.rotors[i]
+                        .throttle_of_command(c[i][k], vbat[k])
+                        .unwrap_or(f64::NAN)
+                })
+            })
+            .collect();
+        return Ok((
+            u,
+            "pwm1..4 and vbat_v, through the airframe's command map".into(),
+        ));
+    }
+    Err(PredictError::Log(
+        "the log has no commands: throttle1..4, omega1..4 or pwm1..4".into(),
+    ))
+}
+
+/// The central difference of `x` at row `k` (one-sided at the ends), per s.
+fn rate(t: &[f64], x: &[f64], k: usize) -> f64 {
+    let (a, b) = (k.saturating_sub(1), (k + 1).min(t.len() - 1));
+    if b == a {
+        return 0.0;
+    }
+    (x[b] - x[a]) / (t[b] - t[a])
+}
+
+/// The log's value of `column` at time `t` (linear between rows; `None` outside the log).
+fn at(t_log: &[f64], x: &[f64], t: f64) -> Option<f64> {
+    let k = t_log.partition_point(|s| *s <= t);
+    if k == 0 || k > t_log.len() {
+        return None;
+    }
+    if k == t_log.len() {
+        return (t == t_log[k - 1]).then(|| x[k - 1]);
+    }
+    let (t0, t1) = (t_log[k - 1], t_log[k]);
+    Some(x[k - 1] + (x[k] - x[k - 1]) * (t - t0) / (t1 - t0))
+}
+
+/// The wrapped difference of two angles, rad.
+fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    if d > std::f64::consts::PI {
+        d - std::f64::consts::TAU
+    } else {
+        d
+    }
+}
+
+/// A state's value for the comparison.
+fn value(s: &State, name: &str) -> f64 {
+    let r = s.attitude.r_earth_body();
+    let v_earth = r * s.velocity_body_mps;
+    match name {
+        "x" => s.position_earth_m.x,
+        "y" => s.position_earth_m.y,
+        "z" => s.position_earth_m.z,
+        "vx" => v_earth.x,
+        "vy" => v_earth.y,
+        "vz" => v_earth.z,
+        "roll" => s.attitude.roll_rad,
+        "pitch" => s.attitude.pitch_rad,
+        "yaw" => s.attitude.yaw_rad,
+        "p" => s.rates_body_radps.x,
+        "q" => s.rates_body_radps.y,
+        _ => s.rates_body_radps.z,
+    }
+}
+
+/// Predicts `log` with `airframe`'s models (see the module).
+pub fn predict(
+    log: &FlightLog,
+    airframe: &Airframe,
+    options: &PredictOptions,
+) -> Result<Prediction, PredictError> {
+    let bad = |why: String| Err(PredictError::Options(why));
+    if options.models.is_empty() {
+        return bad("models: give at least one".into());
+    }
+    if options.horizons_s.is_empty() || options.horizons_s.len() > 100 {
+        return bad("horizons: give 1 to 100".into());
+    }
+    if !(options.dt_s.is_finite() && options.dt_s > 0.0 && options.dt_s <= 0.1) {
+        return bad(format!(
+            "dt: must be > 0 s and at most 0.1 s, got {}",
+            options.dt_s
+        ));
+    }
+    for h in &options.horizons_s {
+        let steps = h / options.dt_s;
+        if !(h.is_finite() && *h > 0.0 && *h <= 60.0 && (steps - steps.round()).abs() < 1e-9) {
+            return bad(format!(
+                "horizons: each must be > 0 s, at most 60 s and a whole number of steps of {} s, got {h}",
+                options.dt_s
+            ));
+        }
+    }
+    let span = match log.t_s() {
+        [] => 0.0,
+        t => t[t.len() - 1] - t[0],
+    };
+    if !(options.every_s.is_finite() && options.every_s > 0.0)
+        || span / options.every_s > MAX_STARTS as f64
+    {
+        return bad(format!(
+            "every: must be > 0 s and give at most {MAX_STARTS} start points over the log's {span:.1} s, got {}",
+            options.every_s
+        ));
+    }
+    if !options.min_height_m.is_finite() {
+        return bad(format!(
+            "min_height: must be a finite height, m, got {}",
+            options.min_height_m
+        ));
+    }
+    let t = log.t_s();
+    let need = |name: &str| {
+        log.column(name).ok_or_else(|| {
+            PredictError::Log(format!(
+                "the log has no '{name}': a start state needs the position x, y, z"
+            ))
+        })
+    };
+    let (x, y, z) = (need("x")?, need("y")?, need("z")?);
+    let (u, commands) = throttles(log, airframe)?;
+    let mut filled = Vec::new();
+    // The attitude: Euler angles, else the quaternion, each angle 0 where missing.
+    let quaternion: Option<[&[f64]; 4]> = ["qw", "qx", "qy", "qz"]
+        .iter()
+        .map(|c| log.column(c))
+        .collect::<Option<Vec<_>>>()
+        .and_then(|v| v.try_into().ok());
+    let angles: [Option<&[f64]>; 3] = [log.column("roll"), log.column("pitch"), log.column("yaw")];
+    let euler_at = |k: usize| -> EulerZyx {
+        if angles.iter().all(Option::is_none) {
+            if let Some(q) = quaternion {
+                let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+                    q[0][k], q[1][k], q[2][k], q[3][k],
+                ));
+                return EulerZyx::from_q_earth_body(&q);
+            }
+        }
+        let a = |i: usize| angles[i].map_or(0.0, |c| c[k]);
+        EulerZyx {
+            roll_rad: a(0),
+            pitch_rad: a(1),
+            yaw_rad: a(2),
+        }
+    };
+    if angles.iter().all(Option::is_none) && quaternion.is_some() {
+        filled.push("attitude: from the quaternion qw qx qy qz".to_string());
+    } else {
+        for (i, name) in ["roll", "pitch", "yaw"].iter().enumerate() {
+            if angles[i].is_none() {
+                filled.push(format!("{name}: not logged, taken as 0"));
+            }
+        }
+    }
+    let vel: Option<[&[f64]; 3]> = ["vx", "vy", "vz"]
+        .iter()
+        .map(|c| log.column(c))
+        .collect::<Option<Vec<_>>>()
+        .and_then(|v| v.try_into().ok());
+    if vel.is_none() {
+        filled.push("velocity: not logged, from the position's central differences".into());
+    }
+    let rates: Option<[&[f64]; 3]> = ["p", "q", "r"]
+        .iter()
+        .map(|c| log.column(c))
+        .collect::<Option<Vec<_>>>()
+        .and_then(|v| v.try_into().ok());
+    if rates.is_none() {
+        filled.push(
+            "rates p q r: not logged, from the logged angles' central differences through the Z-Y-X kinematics (an angle not logged changes at 0)".into(),
+        );
+    }
+    filled.push("rotor speeds (motor lag): at hover, as each model starts".into());
+    let start_state = |k: usize| -> State {
+        let attitude = euler_at(k);
+        let r = attitude.r_earth_body();
+        let v_earth = match vel {
+            Some(v) => Vector3::new(v[0][k], v[1][k], v[2][k]),
+            None => Vector3::new(rate(t, x, k), rate(t, y, k), rate(t, z, k)),
+        };
+        let rates_body = match rates {
+            Some(w) => Vector3::new(w[0][k], w[1][k], w[2][k]),
+            None => {
+                let d = |i: usize| angles[i].map_or(0.0, |c| rate(t, c, k));
+                let (phi_dot, theta_dot, psi_dot) = (d(0), d(1), d(2));
+                let (sf, cf) = attitude.roll_rad.sin_cos();
+                let (st, ct) = attitude.pitch_rad.sin_cos();
+                Vector3::new(
+                    phi_dot - psi_dot * st,
+                    theta_dot * cf + psi_dot * sf * ct,
+                    -theta_dot * sf + psi_dot * cf * ct,
+                )
+            }
+        };
+        State {
+            position_earth_m: Vector3::new(x[k], y[k], z[k]),
+            attitude,
+            velocity_body_mps: r.transpose() * v_earth,
+            rates_body_radps: rates_body,
+        }
+    };
+    let compared: Vec<&'static str> = PREDICTED_STATES
+        .iter()
+        .map(|(n, _, _)| *n)
+        .filter(|n| log.column(n).is_some())
+        .collect();
+    // The start points: a log row every `every_s`, in the air over the longest horizon,
+    // with every value it needs.
+    let longest = options.horizons_s.iter().cloned().fold(0.0, f64::max);
+    let ground = z.first().copied().unwrap_or(0.0);
+    let mut starts = Vec::new();
+    let mut next = t.first().copied().unwrap_or(0.0);
+    for k in 0..t.len() {
+        if t[k] < next {
+            continue;
+        }
+        let end = t[k] + longest;
+        if end > t[t.len() - 1] {
+            break;
+        }
+        let window = k..t.partition_point(|s| *s <= end);
+        let airborne = window.clone().all(|j| z[j] > ground + options.min_height_m);
+        let finite = window.clone().all(|j| u[j].iter().all(|v| v.is_finite()))
+            && [x[k], y[k], z[k]].iter().all(|v| v.is_finite());
+        if airborne && finite {
+            starts.push(k);
+            next = t[k] + options.every_s;
+        }
+    }
+    if starts.is_empty() {
+        return Err(PredictError::Log(format!(
+            "no start point: the log is never {} m above its first height for {longest} s with every command logged",
+            options.min_height_m
+        )));
+    }
+    let mut clamped = 0usize;
+    let mut replayed = 0usize;
+    let horizon_steps: Vec<u64> = options
+        .horizons_s
+        .iter()
+        .map(|h| (h / options.dt_s).round() as u64)
+        .collect();
+    let last_step = horizon_steps.iter().copied().max().unwrap_or(0);
+    let mut points = Vec::new();
+    let names: Vec<String> = options
+        .models
+        .iter()
+        .map(|m| m.to_string())
+        .chain(["hold".to_string()])
+        .collect();
+    // Squared errors summed: [model][horizon][state], and their counts.
+    let mut sums = vec![vec![vec![0.0f64; compared.len()]; horizon_steps.len()]; names.len()];
+    let mut counts = vec![vec![vec![0usize; compared.len()]; horizon_steps.len()]; names.len()];
+    for &k in &starts {
+        let t0 = t[k];
+        let start = start_state(k);
+        // The measured values at each horizon's end.
+        let measured: Vec<Vec<Option<f64>>> = horizon_steps
+            .iter()
+            .map(|n| {
+                let te = t0 + *n as f64 * options.dt_s;
+                compared
+                    .iter()
+                    .map(|c| log.column(c).and_then(|col| at(t, col, te)))
+                    .collect()
+            })
+            .collect();
+        let mut record = |m: usize, h: usize, s: &State| {
+            let values: Vec<f64> = compared.iter().map(|c| value(s, c)).collect();
+            for (j, c) in compared.iter().enumerate() {
+                if let Some(meas) = measured[h][j].filter(|v| v.is_finite()) {
+                    let e = if matches!(*c, "roll" | "pitch" | "yaw") {
+                        angle_diff(values[j], meas)
+                    } else {
+                        values[j] - meas
+                    };
+                    sums[m][h][j] += e * e;
+                    counts[m][h][j] += 1;
+                }
+            }
+            if options.horizons_s[h] == longest {
+                points.push(PredictedPoint {
+                    model: names[m].clone(),
+                    horizon_s: longest,
+                    t0_s: t0,
+                    values,
+                });
+            }
+        };
+        for (m, kind) in options.models.iter().enumerate() {
+            let mut model = build(*kind, airframe, &start, &ModelOptions::default());
+            let mut row = k;
+            for step in 0..last_step {
+                let ts = t0 + step as f64 * options.dt_s;
+                // The command of the last row at or before the step's start (a row a rounding
+                // error after it counts as at it).
+                while row + 1 < t.len() && t[row + 1] <= ts + 1e-6 * options.dt_s {
+                    row += 1;
+                }
+                let raw = u[row];
+                let held: Throttles = std::array::from_fn(|i| raw[i].clamp(0.0, 1.0));
+                if m == 0 {
+                    replayed += 1;
+                    clamped += usize::from(held != raw);
+                }
+                model.step(ts, &held, options.dt_s);
+                for (h, n) in horizon_steps.iter().enumerate() {
+                    if *n == step + 1 {
+                        record(m, h, &model.state());
+                    }
+                }
+            }
+        }
+        for h in 0..horizon_steps.len() {
+            record(names.len() - 1, h, &start);
+        }
+    }
+    let mut rows = Vec::new();
+    for (m, name) in names.iter().enumerate() {
+        for (h, horizon) in options.horizons_s.iter().enumerate() {
+            for (j, state) in compared.iter().enumerate() {
+                let n = counts[m][h][j];
+                rows.push(PredictRow {
+                    model: name.clone(),
+                    horizon_s: *horizon,
+                    state,
+                    rmse: if n == 0 {
+                        f64::NAN
+                    } else {
+                        (sums[m][h][j] / n as f64).sqrt()
+                    },
+                });
+            }
+        }
+    }
+    Ok(Prediction {
+        compared,
+        filled,
+        commands,
+        starts: starts.len(),
+        clamped_share: if replayed == 0 {
+            0.0
+        } else {
+            clamped as f64 / replayed as f64
+        },
+        rows,
+        points,
+    })
+}
