@@ -18,6 +18,7 @@ from ._quadsim import (  # noqa: F401  (re-exported)
     AirframeInvalid,
     BatchModel,
     CascadedPid,
+    FlightLog,
     Model,
     QuadsimError,
     ScenarioInvalid,
@@ -25,6 +26,7 @@ from ._quadsim import (  # noqa: F401  (re-exported)
     linearize,
 )
 from ._quadsim import design_lqr as _design_lqr
+from ._quadsim import predict_log as _predict_log
 from ._quadsim import run_scenario as _run_scenario
 
 __all__ = [
@@ -32,6 +34,7 @@ __all__ = [
     "AirframeInvalid",
     "BatchModel",
     "CascadedPid",
+    "FlightLog",
     "Model",
     "QuadsimError",
     "ScenarioInvalid",
@@ -39,6 +42,7 @@ __all__ = [
     "ScenarioResult",
     "design_lqr",
     "linearize",
+    "predict",
     "run_scenario",
 ]
 
@@ -106,6 +110,59 @@ def run_scenario(
         str(name_or_path), list(models) if models is not None else None, **overrides
     )
     return ScenarioResult(out)
+
+
+class PredictResult(dict):
+    """``flightlog predict``'s result for one log: ``rows`` (dicts of model, horizon_s,
+    state, rmse in SI units), ``starts``, ``compared``, ``filled``, ``commands`` and
+    ``clamped_share``."""
+
+    def rmse(self, model: str, horizon_s: float, state: str) -> float:
+        """One RMSE (SI units: m, m/s, rad, rad/s)."""
+        for r in self["rows"]:
+            if r["model"] == model and r["horizon_s"] == horizon_s and r["state"] == state:
+                return r["rmse"]
+        raise KeyError((model, horizon_s, state))
+
+    def to_pandas(self):
+        """The rows as a pandas DataFrame (needs pandas)."""
+        import pandas
+
+        return pandas.DataFrame(self["rows"])
+
+
+def predict(
+    log: "_typing.Union[FlightLog, str, _typing.Any]",
+    airframe: "_typing.Union[Airframe, str]",
+    models: "_typing.Optional[_typing.Sequence[str]]" = None,
+    horizons_s: "_typing.Optional[_typing.Sequence[float]]" = None,
+    every_s: float = 0.1,
+    dt_s: float = 0.001,
+    min_height_m: float = 0.1,
+) -> PredictResult:
+    """Replays a flight log through the models, as ``flightlog predict`` does: from start
+    points every ``every_s`` in the air, each model starts from the measured state and flies
+    the logged commands open loop; the RMSE per model, horizon and state, and ``hold`` (the
+    start state held) as the baseline. ``log`` is a FlightLog or a path (.csv, .parquet);
+    ``airframe`` an Airframe, a built-in name or a URDF path."""
+    import os
+
+    if not isinstance(log, FlightLog):
+        log = FlightLog.read(os.fspath(log))
+    if not isinstance(airframe, Airframe):
+        name = os.fspath(airframe)
+        airframe = Airframe.from_urdf(name) if os.path.isfile(name) else Airframe.builtin(name)
+    return PredictResult(
+        _predict_log(
+            log,
+            airframe,
+            models=None if models is None else list(models),
+            horizons_s=None if horizons_s is None else [float(h) for h in horizons_s],
+            every_s=float(every_s),
+            dt_s=float(dt_s),
+            min_height_m=float(min_height_m),
+        )
+    )
 
 
 def design_lqr(airframe, period_s: float = 0.004, **options: "_typing.Any") -> dict:

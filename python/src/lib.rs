@@ -7,6 +7,7 @@ mod airframe;
 mod control;
 mod design;
 mod errors;
+mod flightlog;
 mod hover;
 mod model;
 mod multi_hover;
@@ -26,6 +27,8 @@ fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<hover::HoverCore>()?;
     m.add_class::<hover::HoverBatch>()?;
     m.add_class::<multi_hover::MultiHoverCore>()?;
+    m.add_class::<flightlog::PyFlightLog>()?;
+    m.add_function(wrap_pyfunction!(flightlog::predict_log, m)?)?;
     m.add_function(wrap_pyfunction!(airframe::linearize, m)?)?;
     m.add_function(wrap_pyfunction!(design::design_lqr, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::run_scenario, m)?)?;

@@ -226,12 +226,55 @@ fn value(s: &State, name: &str) -> f64 {
     }
 }
 
-/// Predicts `log` with `airframe`'s models (see the module).
-pub fn predict(
+/// A log made ready to replay: its start points and start states, and the measured state
+/// at each horizon's end, for any airframe's models ([`Replay::fly`]).
+#[derive(Debug, Clone)]
+pub(crate) struct Replay {
+    /// The states compared: those the log has.
+    pub compared: Vec<&'static str>,
+    /// How the start state was filled.
+    pub filled: Vec<String>,
+    /// Where the throttles come from.
+    pub commands: String,
+    log: FlightLog,
+    /// Each start point's log row and state.
+    pub starts: Vec<(usize, State)>,
+    /// The measured value of each compared state at each horizon's end: [start][horizon][state].
+    pub measured: Vec<Vec<Vec<Option<f64>>>>,
+    /// The horizons, in steps of `dt_s`.
+    pub horizon_steps: Vec<u64>,
+    dt_s: f64,
+}
+
+/// The errors of a set of predicted states against the measured ones, in [`Replay::compared`]'s
+/// order, angles wrapped; `None` where the log has no value.
+pub(crate) fn errors(
+    compared: &[&str],
+    predicted: &State,
+    measured: &[Option<f64>],
+) -> Vec<Option<f64>> {
+    compared
+        .iter()
+        .zip(measured)
+        .map(|(c, m)| {
+            let v = value(predicted, c);
+            m.filter(|m| m.is_finite()).map(|m| {
+                if matches!(*c, "roll" | "pitch" | "yaw") {
+                    angle_diff(v, m)
+                } else {
+                    v - m
+                }
+            })
+        })
+        .collect()
+}
+
+/// Makes `log` ready to replay with `airframe` (see [`PredictOptions`] for the start points).
+pub(crate) fn replay(
     log: &FlightLog,
     airframe: &Airframe,
     options: &PredictOptions,
-) -> Result<Prediction, PredictError> {
+) -> Result<Replay, PredictError> {
     let bad = |why: String| Err(PredictError::Options(why));
     if options.models.is_empty() {
         return bad("models: give at least one".into());
@@ -396,92 +439,137 @@ pub fn predict(
             options.min_height_m
         )));
     }
-    let mut clamped = 0usize;
-    let mut replayed = 0usize;
     let horizon_steps: Vec<u64> = options
         .horizons_s
         .iter()
         .map(|h| (h / options.dt_s).round() as u64)
         .collect();
-    let last_step = horizon_steps.iter().copied().max().unwrap_or(0);
-    let mut points = Vec::new();
+    let starts: Vec<(usize, State)> = starts.into_iter().map(|k| (k, start_state(k))).collect();
+    let measured = starts
+        .iter()
+        .map(|(k, _)| {
+            horizon_steps
+                .iter()
+                .map(|n| {
+                    let te = t[*k] + *n as f64 * options.dt_s;
+                    compared
+                        .iter()
+                        .map(|c| log.column(c).and_then(|col| at(t, col, te)))
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    Ok(Replay {
+        compared,
+        filled,
+        commands,
+        log: log.clone(),
+        starts,
+        measured,
+        horizon_steps,
+        dt_s: options.dt_s,
+    })
+}
+
+impl Replay {
+    /// Each start point flown by `kind` on `airframe` with the logged commands (turned into
+    /// throttles for this airframe): the state at each horizon's end, [start][horizon]; and
+    /// the replayed throttle steps and how many were clamped to 0..1.
+    pub(crate) fn fly(
+        &self,
+        kind: ModelKind,
+        airframe: &Airframe,
+    ) -> Result<(Vec<Vec<State>>, usize, usize), PredictError> {
+        let (u, _) = throttles(&self.log, airframe)?;
+        let t = self.log.t_s();
+        let last_step = self.horizon_steps.iter().copied().max().unwrap_or(0);
+        let (mut clamped, mut replayed) = (0usize, 0usize);
+        let mut ends = Vec::new();
+        for (k, start) in &self.starts {
+            let t0 = t[*k];
+            let mut model = build(kind, airframe, start, &ModelOptions::default());
+            let mut row = *k;
+            let mut at_ends = vec![*start; self.horizon_steps.len()];
+            for step in 0..last_step {
+                let ts = t0 + step as f64 * self.dt_s;
+                // The command of the last row at or before the step's start (a row a rounding
+                // error after it counts as at it).
+                while row + 1 < t.len() && t[row + 1] <= ts + 1e-6 * self.dt_s {
+                    row += 1;
+                }
+                let raw = u[row];
+                let held: Throttles = std::array::from_fn(|i| raw[i].clamp(0.0, 1.0));
+                replayed += 1;
+                clamped += usize::from(held != raw);
+                model.step(ts, &held, self.dt_s);
+                for (h, n) in self.horizon_steps.iter().enumerate() {
+                    if *n == step + 1 {
+                        at_ends[h] = model.state();
+                    }
+                }
+            }
+            ends.push(at_ends);
+        }
+        Ok((ends, clamped, replayed))
+    }
+}
+
+/// Predicts `log` with `airframe`'s models (see the module).
+pub fn predict(
+    log: &FlightLog,
+    airframe: &Airframe,
+    options: &PredictOptions,
+) -> Result<Prediction, PredictError> {
+    let r = replay(log, airframe, options)?;
+    let t = log.t_s();
+    let longest = options.horizons_s.iter().cloned().fold(0.0, f64::max);
     let names: Vec<String> = options
         .models
         .iter()
         .map(|m| m.to_string())
         .chain(["hold".to_string()])
         .collect();
+    let (nh, ns) = (r.horizon_steps.len(), r.compared.len());
     // Squared errors summed: [model][horizon][state], and their counts.
-    let mut sums = vec![vec![vec![0.0f64; compared.len()]; horizon_steps.len()]; names.len()];
-    let mut counts = vec![vec![vec![0usize; compared.len()]; horizon_steps.len()]; names.len()];
-    for &k in &starts {
-        let t0 = t[k];
-        let start = start_state(k);
-        // The measured values at each horizon's end.
-        let measured: Vec<Vec<Option<f64>>> = horizon_steps
-            .iter()
-            .map(|n| {
-                let te = t0 + *n as f64 * options.dt_s;
-                compared
-                    .iter()
-                    .map(|c| log.column(c).and_then(|col| at(t, col, te)))
-                    .collect()
-            })
-            .collect();
-        let mut record = |m: usize, h: usize, s: &State| {
-            let values: Vec<f64> = compared.iter().map(|c| value(s, c)).collect();
-            for (j, c) in compared.iter().enumerate() {
-                if let Some(meas) = measured[h][j].filter(|v| v.is_finite()) {
-                    let e = if matches!(*c, "roll" | "pitch" | "yaw") {
-                        angle_diff(values[j], meas)
-                    } else {
-                        values[j] - meas
-                    };
-                    sums[m][h][j] += e * e;
-                    counts[m][h][j] += 1;
-                }
-            }
-            if options.horizons_s[h] == longest {
-                points.push(PredictedPoint {
-                    model: names[m].clone(),
-                    horizon_s: longest,
-                    t0_s: t0,
-                    values,
-                });
-            }
-        };
-        for (m, kind) in options.models.iter().enumerate() {
-            let mut model = build(*kind, airframe, &start, &ModelOptions::default());
-            let mut row = k;
-            for step in 0..last_step {
-                let ts = t0 + step as f64 * options.dt_s;
-                // The command of the last row at or before the step's start (a row a rounding
-                // error after it counts as at it).
-                while row + 1 < t.len() && t[row + 1] <= ts + 1e-6 * options.dt_s {
-                    row += 1;
-                }
-                let raw = u[row];
-                let held: Throttles = std::array::from_fn(|i| raw[i].clamp(0.0, 1.0));
+    let mut sums = vec![vec![vec![0.0f64; ns]; nh]; names.len()];
+    let mut counts = vec![vec![vec![0usize; ns]; nh]; names.len()];
+    let mut points = Vec::new();
+    let (mut clamped, mut replayed) = (0usize, 0usize);
+    for (m, name) in names.iter().enumerate() {
+        let ends: Vec<Vec<State>> = match options.models.get(m) {
+            Some(kind) => {
+                let (ends, c, n) = r.fly(*kind, airframe)?;
                 if m == 0 {
-                    replayed += 1;
-                    clamped += usize::from(held != raw);
+                    (clamped, replayed) = (c, n);
                 }
-                model.step(ts, &held, options.dt_s);
-                for (h, n) in horizon_steps.iter().enumerate() {
-                    if *n == step + 1 {
-                        record(m, h, &model.state());
+                ends
+            }
+            None => r.starts.iter().map(|(_, s)| vec![*s; nh]).collect(),
+        };
+        for (i, at_ends) in ends.iter().enumerate() {
+            for (h, s) in at_ends.iter().enumerate() {
+                for (j, e) in errors(&r.compared, s, &r.measured[i][h]).iter().enumerate() {
+                    if let Some(e) = e {
+                        sums[m][h][j] += e * e;
+                        counts[m][h][j] += 1;
                     }
                 }
+                if options.horizons_s[h] == longest {
+                    points.push(PredictedPoint {
+                        model: name.clone(),
+                        horizon_s: longest,
+                        t0_s: t[r.starts[i].0],
+                        values: r.compared.iter().map(|c| value(s, c)).collect(),
+                    });
+                }
             }
-        }
-        for h in 0..horizon_steps.len() {
-            record(names.len() - 1, h, &start);
         }
     }
     let mut rows = Vec::new();
     for (m, name) in names.iter().enumerate() {
         for (h, horizon) in options.horizons_s.iter().enumerate() {
-            for (j, state) in compared.iter().enumerate() {
+            for (j, state) in r.compared.iter().enumerate() {
                 let n = counts[m][h][j];
                 rows.push(PredictRow {
                     model: name.clone(),
@@ -497,10 +585,10 @@ pub fn predict(
         }
     }
     Ok(Prediction {
-        compared,
-        filled,
-        commands,
-        starts: starts.len(),
+        compared: r.compared,
+        filled: r.filled,
+        commands: r.commands,
+        starts: r.starts.len(),
         clamped_share: if replayed == 0 {
             0.0
         } else {

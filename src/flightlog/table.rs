@@ -1,5 +1,5 @@
 //! The flight-log table: `t` and named columns of numbers, read and written as CSV (or
-//! Parquet, with the `cli` feature), chosen by the file's extension.
+//! Parquet, with the `parquet` feature), chosen by the file's extension.
 
 use crate::text::format_number;
 use std::io::Write;
@@ -337,7 +337,7 @@ pub(crate) fn open_bounded(path: &Path) -> Result<std::fs::File, TableError> {
     Ok(file)
 }
 
-#[cfg(feature = "cli")]
+#[cfg(feature = "parquet")]
 mod parquet_io {
     use super::{open_bounded, Column, FlightLog, TableError, MAX_COLUMNS, MAX_ROWS};
     use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch};
@@ -479,15 +479,15 @@ mod parquet_io {
     }
 }
 
-#[cfg(not(feature = "cli"))]
+#[cfg(not(feature = "parquet"))]
 impl FlightLog {
     fn write_parquet(&self, _out: &mut std::fs::File) -> Result<(), String> {
-        Err("Parquet needs quadsim's `cli` feature; write a .csv".into())
+        Err("Parquet needs quadsim's `parquet` feature; write a .csv".into())
     }
     fn read_parquet(path: &Path) -> Result<Self, TableError> {
         Err(TableError::File {
             path: path.to_path_buf(),
-            why: "Parquet needs quadsim's `cli` feature; read a .csv".into(),
+            why: "Parquet needs quadsim's `parquet` feature; read a .csv".into(),
         })
     }
 }

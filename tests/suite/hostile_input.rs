@@ -124,12 +124,25 @@ fn the_binary_runs_without_its_build_tree() {
         vec!["mine.toml", "--out", "o"],
         vec!["--list"],
     ] {
-        let o = Command::new(&bin)
-            .args(&args)
-            .current_dir(&dir)
-            .env_clear()
-            .output()
-            .expect("runs");
+        // The copy was open for writing in this process: another test thread that forks
+        // while it is (to spawn its own command) holds it open in its child until that
+        // child's exec, and exec then fails with "text file busy" (ETXTBSY). That ends within
+        // milliseconds, so the run is retried for up to 2 s.
+        let mut tries = 0;
+        let o = loop {
+            match Command::new(&bin)
+                .args(&args)
+                .current_dir(&dir)
+                .env_clear()
+                .output()
+            {
+                Err(e) if e.kind() == std::io::ErrorKind::ExecutableFileBusy && tries < 100 => {
+                    tries += 1;
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                }
+                other => break other.expect("runs"),
+            }
+        };
         assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
     }
     let summary = std::fs::read_to_string(dir.join("o/mine.summary.md")).expect("summary");

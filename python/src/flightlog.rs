@@ -1,0 +1,170 @@
+//! `quadsim.FlightLog` (read, imported from a Crazyflie uSD log, written) and `quadsim.predict`.
+
+use crate::airframe::PyAirframe;
+use crate::errors::QuadsimError;
+use crate::model::kind_of;
+use numpy::PyArray1;
+use pyo3::exceptions::PyFileNotFoundError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use quadsim::flightlog::{
+    import_cfusd, predict, CfusdOptions, FlightLog, ImportError, PredictOptions, TableError,
+};
+use std::path::PathBuf;
+
+fn table_err(e: TableError) -> PyErr {
+    match &e {
+        TableError::File { path, .. } if !path.exists() => {
+            PyFileNotFoundError::new_err(e.to_string())
+        }
+        _ => QuadsimError::new_err(e.to_string()),
+    }
+}
+
+/// A flight log: `t` (s) and named columns of numbers (the standard ones in quadsim's units
+/// and frames; docs/flightlog.md).
+#[pyclass(name = "FlightLog", module = "quadsim", frozen)]
+pub struct PyFlightLog {
+    pub(crate) inner: FlightLog,
+}
+
+#[pymethods]
+impl PyFlightLog {
+    /// Reads a flight-log table, .csv or .parquet (as `flightlog import` writes them).
+    #[staticmethod]
+    fn read(path: PathBuf) -> PyResult<Self> {
+        FlightLog::read(&path)
+            .map(|inner| Self { inner })
+            .map_err(table_err)
+    }
+
+    /// Imports a Crazyflie uSD-card log: every variable under its firmware name and the
+    /// standard columns. `event` picks an event type when the log has several; `check_crc`
+    /// False decodes a damaged log as far as its records are whole.
+    #[staticmethod]
+    #[pyo3(signature = (path, event=None, check_crc=true))]
+    fn from_cfusd(path: PathBuf, event: Option<&str>, check_crc: bool) -> PyResult<Self> {
+        import_cfusd(&path, &CfusdOptions { check_crc }, event)
+            .map(|inner| Self { inner })
+            .map_err(|e| match &e {
+                ImportError::Read { path, .. } if !path.exists() => {
+                    PyFileNotFoundError::new_err(e.to_string())
+                }
+                _ => QuadsimError::new_err(e.to_string()),
+            })
+    }
+
+    /// Writes the table, .csv or .parquet by the extension, whole or not at all.
+    fn write(&self, path: PathBuf) -> PyResult<()> {
+        self.inner.write(&path).map_err(table_err)
+    }
+
+    /// The column names, `t` first.
+    #[getter]
+    fn names(&self) -> Vec<String> {
+        std::iter::once("t".to_string())
+            .chain(self.inner.columns().iter().map(|c| c.name.clone()))
+            .collect()
+    }
+
+    /// The standard columns the log has.
+    #[getter]
+    fn standard_columns(&self) -> Vec<String> {
+        self.inner.standard_columns()
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.len()
+    }
+
+    fn __contains__(&self, name: &str) -> bool {
+        self.inner.column(name).is_some()
+    }
+
+    /// A column as a numpy array (NaN where a value is missing); KeyError if there is none.
+    fn __getitem__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.inner
+            .column(name)
+            .map(|c| PyArray1::from_slice(py, c))
+            .ok_or_else(|| pyo3::exceptions::PyKeyError::new_err(name.to_string()))
+    }
+
+    /// Every column as numpy arrays, `t` first.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("t", PyArray1::from_slice(py, self.inner.t_s()))?;
+        for c in self.inner.columns() {
+            d.set_item(&c.name, PyArray1::from_slice(py, &c.values))?;
+        }
+        Ok(d)
+    }
+
+    /// The table as a pandas DataFrame (needs pandas).
+    fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        py.import("pandas")?
+            .call_method1("DataFrame", (self.to_dict(py)?,))
+    }
+
+    fn __repr__(&self) -> String {
+        let t = self.inner.t_s();
+        let span = if t.is_empty() {
+            0.0
+        } else {
+            t[t.len() - 1] - t[0]
+        };
+        format!(
+            "FlightLog({} rows over {:.2} s, {} columns; standard: {})",
+            self.inner.len(),
+            span,
+            self.inner.columns().len(),
+            self.inner.standard_columns().join(" ")
+        )
+    }
+}
+
+/// Replays `log` through `airframe`'s models (see `flightlog predict`): a list of rows
+/// `{model, horizon_s, state, rmse}` (SI units), and the summary's facts.
+#[pyfunction]
+#[pyo3(signature = (log, airframe, models=None, horizons_s=None, every_s=0.1, dt_s=0.001, min_height_m=0.1))]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn predict_log<'py>(
+    py: Python<'py>,
+    log: &PyFlightLog,
+    airframe: &PyAirframe,
+    models: Option<Vec<String>>,
+    horizons_s: Option<Vec<f64>>,
+    every_s: f64,
+    dt_s: f64,
+    min_height_m: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let defaults = PredictOptions::default();
+    let options = PredictOptions {
+        models: match models {
+            Some(m) => m.iter().map(|k| kind_of(k)).collect::<PyResult<Vec<_>>>()?,
+            None => defaults.models,
+        },
+        horizons_s: horizons_s.unwrap_or(defaults.horizons_s),
+        every_s,
+        dt_s,
+        min_height_m,
+    };
+    let p = predict(&log.inner, &airframe.inner, &options)
+        .map_err(|e| QuadsimError::new_err(e.to_string()))?;
+    let rows = PyList::empty(py);
+    for r in &p.rows {
+        let d = PyDict::new(py);
+        d.set_item("model", &r.model)?;
+        d.set_item("horizon_s", r.horizon_s)?;
+        d.set_item("state", r.state)?;
+        d.set_item("rmse", r.rmse)?;
+        rows.append(d)?;
+    }
+    let out = PyDict::new(py);
+    out.set_item("rows", rows)?;
+    out.set_item("starts", p.starts)?;
+    out.set_item("compared", p.compared.clone())?;
+    out.set_item("filled", p.filled.clone())?;
+    out.set_item("commands", &p.commands)?;
+    out.set_item("clamped_share", p.clamped_share)?;
+    Ok(out)
+}

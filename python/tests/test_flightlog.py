@@ -1,0 +1,77 @@
+"""Flight logs from Python (issue 19): quadsim.FlightLog reads what `flightlog import` writes,
+imports a Crazyflie uSD log to the same values, and quadsim.predict equals the command's CSV."""
+
+import csv
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import quadsim
+
+ROOT = Path(__file__).resolve().parents[2]
+FLIGHTLOG = ROOT / "target" / "release" / "flightlog"
+LOG = ROOT / "data" / "crazypad" / "motor_data" / "E8_log00"
+
+
+def test_a_usd_log_imports_as_the_command_writes_it(tmp_path):
+    # The command's CSV prints the shortest decimals that read back exact: the Python import
+    # and the CSV it reads must be equal bit for bit, every column.
+    out = tmp_path / "E8_log00.csv"
+    subprocess.run([str(FLIGHTLOG), "import", str(LOG), "--format", "cfusd", "--out", str(out)], check=True, capture_output=True)
+    from_csv = quadsim.FlightLog.read(out)
+    direct = quadsim.FlightLog.from_cfusd(LOG)
+    assert from_csv.names == direct.names and from_csv.names[0] == "t"
+    assert len(direct) == 2604 and "pwm1" in direct and "pitch" not in direct
+    for name in direct.names:
+        assert np.array_equal(from_csv[name], direct[name], equal_nan=True), name
+    assert direct.standard_columns[:5] == ["pwm1", "pwm2", "pwm3", "pwm4", "vbat_v"]
+    # Degrees to radians, as documented.
+    assert np.array_equal(direct["roll"], direct["stateEstimate.roll"] * (np.pi / 180.0))
+    # Parquet round trip, and the table as a dict of arrays.
+    direct.write(tmp_path / "log.parquet")
+    back = quadsim.FlightLog.read(tmp_path / "log.parquet").to_dict()
+    assert list(back) == direct.names
+    assert np.array_equal(back["z"], direct["z"])
+
+
+def test_bad_logs_raise_clear_errors_never_a_panic(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        quadsim.FlightLog.read(tmp_path / "missing.csv")
+    with pytest.raises(FileNotFoundError):
+        quadsim.FlightLog.from_cfusd(tmp_path / "missing")
+    cut = tmp_path / "cut"
+    cut.write_bytes(LOG.read_bytes()[:-50])
+    with pytest.raises(quadsim.QuadsimError, match="CRC-32"):
+        quadsim.FlightLog.from_cfusd(cut)
+    with pytest.raises(quadsim.QuadsimError, match="ends inside a 'fixedFrequency' record"):
+        quadsim.FlightLog.from_cfusd(cut, check_crc=False)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("t,x\n0,1\n0.1,one\n")
+    with pytest.raises(quadsim.QuadsimError, match="line 3, column 'x'"):
+        quadsim.FlightLog.read(bad)
+    with pytest.raises(KeyError):
+        quadsim.FlightLog.from_cfusd(LOG)["pitch"]
+    with pytest.raises(quadsim.QuadsimError, match="has no command map"):
+        quadsim.predict(quadsim.FlightLog.from_cfusd(LOG), "quadrotor")
+
+
+def test_predict_equals_the_commands_csv(tmp_path):
+    # The same log, airframe and options through quadsim.predict and `flightlog predict`:
+    # every RMSE equal to the CSV's last digit (shortest round-trip decimals).
+    out = tmp_path / "E8_log00.csv"
+    subprocess.run([str(FLIGHTLOG), "import", str(LOG), "--format", "cfusd", "--out", str(out)], check=True, capture_output=True)
+    subprocess.run([str(FLIGHTLOG), "predict", str(out), "--airframe", "crazyflie", "--models", "full,linear", "--horizons", "0.1,0.2", "--out", str(tmp_path / "p"), "--quiet"], check=True, capture_output=True)
+    py = quadsim.predict(out, "crazyflie", models=["full", "linear"], horizons_s=[0.1, 0.2])
+    with open(tmp_path / "p" / "E8_log00.predict.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == len(py["rows"]) == 3 * 2 * 8  # (full, linear, hold) x 2 horizons x 8 states
+    for r in rows:
+        got = py.rmse(r["model"], float(r["horizon_s"]), r["state"])
+        assert got == float(r["rmse"]), r
+        assert int(r["starts"]) == py["starts"]
+    assert py["compared"] == ["x", "y", "z", "vx", "vy", "vz", "roll", "yaw"]
+    assert any("pitch: not logged" in f for f in py["filled"])
+    # The physics the command's test asserts: the start velocity carries the position.
+    assert py.rmse("full", 0.1, "x") < 0.75 * py.rmse("hold", 0.1, "x")
