@@ -8,6 +8,7 @@ use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::frames::{EulerZyx, State};
 use crate::models::{build, ModelKind, ModelOptions};
 use nalgebra::Vector3;
+use rayon::prelude::*;
 
 /// The states a prediction can compare, with the log's column, the unit of its RMSE in the
 /// report, and the factor from SI to that unit.
@@ -484,33 +485,41 @@ impl Replay {
         let (u, _) = throttles(&self.log, airframe)?;
         let t = self.log.t_s();
         let last_step = self.horizon_steps.iter().copied().max().unwrap_or(0);
-        let (mut clamped, mut replayed) = (0usize, 0usize);
-        let mut ends = Vec::new();
-        for (k, start) in &self.starts {
-            let t0 = t[*k];
-            let mut model = build(kind, airframe, start, &ModelOptions::default());
-            let mut row = *k;
-            let mut at_ends = vec![*start; self.horizon_steps.len()];
-            for step in 0..last_step {
-                let ts = t0 + step as f64 * self.dt_s;
-                // The command of the last row at or before the step's start (a row a rounding
-                // error after it counts as at it).
-                while row + 1 < t.len() && t[row + 1] <= ts + 1e-6 * self.dt_s {
-                    row += 1;
-                }
-                let raw = u[row];
-                let held: Throttles = std::array::from_fn(|i| raw[i].clamp(0.0, 1.0));
-                replayed += 1;
-                clamped += usize::from(held != raw);
-                model.step(ts, &held, self.dt_s);
-                for (h, n) in self.horizon_steps.iter().enumerate() {
-                    if *n == step + 1 {
-                        at_ends[h] = model.state();
+        // The start points fly on every core, each alone, collected in order: the same
+        // numbers whatever the thread count.
+        let flown: Vec<(Vec<State>, usize, usize)> = self
+            .starts
+            .par_iter()
+            .map(|(k, start)| {
+                let t0 = t[*k];
+                let mut model = build(kind, airframe, start, &ModelOptions::default());
+                let mut row = *k;
+                let (mut clamped, mut replayed) = (0usize, 0usize);
+                let mut at_ends = vec![*start; self.horizon_steps.len()];
+                for step in 0..last_step {
+                    let ts = t0 + step as f64 * self.dt_s;
+                    // The command of the last row at or before the step's start (a row a
+                    // rounding error after it counts as at it).
+                    while row + 1 < t.len() && t[row + 1] <= ts + 1e-6 * self.dt_s {
+                        row += 1;
+                    }
+                    let raw = u[row];
+                    let held: Throttles = std::array::from_fn(|i| raw[i].clamp(0.0, 1.0));
+                    replayed += 1;
+                    clamped += usize::from(held != raw);
+                    model.step(ts, &held, self.dt_s);
+                    for (h, n) in self.horizon_steps.iter().enumerate() {
+                        if *n == step + 1 {
+                            at_ends[h] = model.state();
+                        }
                     }
                 }
-            }
-            ends.push(at_ends);
-        }
+                (at_ends, clamped, replayed)
+            })
+            .collect();
+        let clamped = flown.iter().map(|f| f.1).sum();
+        let replayed = flown.iter().map(|f| f.2).sum();
+        let ends = flown.into_iter().map(|f| f.0).collect();
         Ok((ends, clamped, replayed))
     }
 }

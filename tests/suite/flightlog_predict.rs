@@ -10,6 +10,7 @@ use quadsim::flightlog::{predict, Column, FlightLog, PredictError, PredictOption
 use quadsim::frames::State;
 use quadsim::models::{build, ModelKind, ModelOptions};
 use rand::{Rng, SeedableRng};
+use std::process::Command;
 
 /// 6 s of `airframe` on `full` (dt 1 ms), from hover at 2 m, its throttles drawn afresh
 /// every 10 ms around trim (±`spread`), logged every 10 ms: the throttles applied from each
@@ -386,6 +387,26 @@ fn real_flights_are_predicted_and_the_models_beat_holding_the_start_where_they_m
                 );
             }
         }
+    }
+    // The start points fly in parallel: one thread gives the same bytes.
+    let one = dir.join("predict_one_thread");
+    let mut args1: Vec<&str> = args.clone();
+    let one_str = one.to_str().expect("utf-8").to_string();
+    let at = args1.iter().position(|a| *a == "--out").expect("--out") + 1;
+    args1[at] = &one_str;
+    let o = Command::new(env!("CARGO_BIN_EXE_flightlog"))
+        .args(&args1)
+        .env("RAYON_NUM_THREADS", "1")
+        .output()
+        .expect("runs");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    for f in [
+        "E8_log00.predict.csv",
+        "E8_log00.predict.md",
+        "E9_log01.predict.csv",
+    ] {
+        let read = |d: &std::path::Path| std::fs::read(d.join(f)).expect("written");
+        assert_eq!(read(&out), read(&one), "{f}");
     }
     // A log the command cannot read, and an airframe without a command map, are refused
     // by name, with nothing written.
