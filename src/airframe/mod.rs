@@ -290,6 +290,14 @@ impl Airframe {
         urdf::parse(text, path.as_ref())
     }
 
+    /// The airframe as URDF text in quadsim's dialect, with `comment` at its head: reading it
+    /// back ([`Airframe::from_urdf_str`]) gives this airframe (poses to rounding). Gravity
+    /// is the standard one in every file, and gym-pybullet-drones' `<properties>` are not
+    /// written (only that project's physics modes use them).
+    pub fn to_urdf(&self, comment: &str) -> String {
+        urdf::write(self, comment)
+    }
+
     /// Where an error about this airframe should point.
     fn label(&self) -> PathBuf {
         self.source

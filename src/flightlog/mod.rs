@@ -1,7 +1,9 @@
-//! Real flight logs: a tidy table of time, commands and measured state, the importers that make one, and the models' multi-step prediction of it.
+//! Real flight logs: a tidy table of time, commands and measured state, the importers that make one, the models' multi-step prediction of it, and the airframe fitted to it.
 
 mod cfusd;
 mod csv_map;
+mod fit;
+mod fit_report;
 mod predict;
 mod report;
 mod table;
@@ -11,6 +13,10 @@ pub use cfusd::{
     CRAZYFLIE_COLUMNS,
 };
 pub use csv_map::{ColumnMap, CsvMap, CsvMapError, TimeMap};
+pub use fit::{
+    fit, held_out, Estimate, Fit, FitError, FitOptions, FitParameter, FitScore, HeldOutRow,
+};
+pub use fit_report::{held_out_csv, FitInfo};
 pub use predict::{
     predict, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction, MAX_STARTS,
     PREDICTED_STATES,

@@ -6,7 +6,7 @@
 use super::table::FlightLog;
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::frames::{EulerZyx, State};
-use crate::models::{build, ModelKind, ModelOptions};
+use crate::models::{build, ModelKind, ModelOptions, MotorLag};
 use nalgebra::Vector3;
 use rayon::prelude::*;
 
@@ -26,6 +26,16 @@ pub const PREDICTED_STATES: &[(&str, &str, f64)] = &[
     ("q", "deg/s", 180.0 / std::f64::consts::PI),
     ("r", "deg/s", 180.0 / std::f64::consts::PI),
 ];
+
+/// The SI unit of a state of [`PREDICTED_STATES`], as the CSV tables give it.
+pub fn si_unit(state: &str) -> &'static str {
+    match state {
+        "x" | "y" | "z" => "m",
+        "vx" | "vy" | "vz" => "m/s",
+        "roll" | "pitch" | "yaw" => "rad",
+        _ => "rad/s",
+    }
+}
 
 /// The most start points one log gives (a 2.7-hour log at 10 Hz).
 pub const MAX_STARTS: usize = 100_000;
@@ -377,7 +387,12 @@ pub(crate) fn replay(
             "rates p q r: not logged, from the logged angles' central differences through the Z-Y-X kinematics (an angle not logged changes at 0)".into(),
         );
     }
-    filled.push("rotor speeds (motor lag): at hover, as each model starts".into());
+    if airframe.has_motor_dynamics() {
+        filled.push(
+            "rotor speeds (motor lag): the logged commands through the airframe's motor lag, from the steady speed of the first row's"
+                .into(),
+        );
+    }
     let start_state = |k: usize| -> State {
         let attitude = euler_at(k);
         let r = attitude.r_earth_body();
@@ -484,6 +499,21 @@ impl Replay {
     ) -> Result<(Vec<Vec<State>>, usize, usize), PredictError> {
         let (u, _) = throttles(&self.log, airframe)?;
         let t = self.log.t_s();
+        let hold = |u: &Throttles| -> Throttles { std::array::from_fn(|i| u[i].clamp(0.0, 1.0)) };
+        // The rotor speeds at every row: the logged commands, held from row to row, through
+        // the motors' first-order lag (exact for a held command), from the steady speed of
+        // the first row's command.
+        let speeds: Option<Vec<[f64; N_ROTORS]>> = MotorLag::new(airframe).map(|lag| {
+            let mut w = lag.command_radps(&hold(&u[0]));
+            let mut out = Vec::new();
+            for k in 0..t.len() {
+                out.push(w);
+                if k + 1 < t.len() && u[k].iter().all(|v| v.is_finite()) {
+                    w = lag.step_exact(&w, &hold(&u[k]), t[k + 1] - t[k]);
+                }
+            }
+            out
+        });
         let last_step = self.horizon_steps.iter().copied().max().unwrap_or(0);
         // The start points fly on every core, each alone, collected in order: the same
         // numbers whatever the thread count.
@@ -492,7 +522,11 @@ impl Replay {
             .par_iter()
             .map(|(k, start)| {
                 let t0 = t[*k];
-                let mut model = build(kind, airframe, start, &ModelOptions::default());
+                let options = ModelOptions {
+                    rotor_speeds_radps: speeds.as_ref().map(|w| w[*k]),
+                    ..ModelOptions::default()
+                };
+                let mut model = build(kind, airframe, start, &options);
                 let mut row = *k;
                 let (mut clamped, mut replayed) = (0usize, 0usize);
                 let mut at_ends = vec![*start; self.horizon_steps.len()];
@@ -504,7 +538,7 @@ impl Replay {
                         row += 1;
                     }
                     let raw = u[row];
-                    let held: Throttles = std::array::from_fn(|i| raw[i].clamp(0.0, 1.0));
+                    let held = hold(&raw);
                     replayed += 1;
                     clamped += usize::from(held != raw);
                     model.step(ts, &held, self.dt_s);

@@ -1,6 +1,6 @@
 //! A prediction's report: the summary (Markdown) and the RMSE table (CSV).
 
-use super::predict::{Prediction, PREDICTED_STATES};
+use super::predict::{si_unit, Prediction, PREDICTED_STATES};
 use crate::text::format_number;
 use std::fmt::Write as _;
 
@@ -26,7 +26,7 @@ pub struct PredictInfo<'a> {
 }
 
 /// Four significant digits.
-fn sig(x: f64) -> String {
+pub(super) fn sig(x: f64) -> String {
     if !x.is_finite() {
         return "-".into();
     }
@@ -43,12 +43,7 @@ impl Prediction {
     pub fn csv(&self) -> String {
         let mut out = String::from("model,horizon_s,state,unit,rmse,starts\n");
         for r in &self.rows {
-            let unit = match r.state {
-                "x" | "y" | "z" => "m",
-                "vx" | "vy" | "vz" => "m/s",
-                "roll" | "pitch" | "yaw" => "rad",
-                _ => "rad/s",
-            };
+            let unit = si_unit(r.state);
             let _ = writeln!(
                 out,
                 "{},{},{},{unit},{},{}",

@@ -214,6 +214,10 @@ pub struct ModelOptions<'a> {
     /// Wind that `rapier` and `full` fly through (default none: still air; the paper's
     /// small-angle models have no wind).
     pub wind: Option<&'a WindField>,
+    /// The rotor speeds the model starts with, rad/s, for an airframe with motor lag
+    /// (default none: those of hover trim, the vehicle flying). A flight log's replay starts
+    /// them where the logged commands have driven them.
+    pub rotor_speeds_radps: Option<[f64; N_ROTORS]>,
 }
 
 /// Builds a model of `kind` for `airframe`, starting from `initial`, with `options`
@@ -232,7 +236,10 @@ pub fn build(
     // With motor lag the analytic models gain the rotor speeds as state (the linear model
     // its tangent at trim); without, they are exactly the paper's.
     let lag = MotorLag::new(airframe);
-    let start = hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]);
+    let start = options
+        .rotor_speeds_radps
+        .or_else(|| hover_speeds_radps(airframe))
+        .unwrap_or([0.0; N_ROTORS]);
     fn boxed<S: Analytic + 'static>(
         system: S,
         lag: Option<MotorLag>,
@@ -248,7 +255,13 @@ pub fn build(
         }
     }
     match kind {
-        ModelKind::Rapier => Box::new(RapierModel::with_forces(airframe, initial, rapier, forces)),
+        ModelKind::Rapier => {
+            let mut model = RapierModel::with_forces(airframe, initial, rapier, forces);
+            if let Some(speeds) = options.rotor_speeds_radps {
+                model.start_rotor_speeds(speeds);
+            }
+            Box::new(model)
+        }
         ModelKind::Full => boxed(
             FullModel::with_forces(airframe, forces),
             lag,

@@ -78,6 +78,8 @@ pub struct RapierModel {
     vehicle: RapierBody,
     ground: Option<ColliderHandle>,
     contact: Option<Contact>,
+    /// The rotor speeds it starts with (and restarts with on reset), when not hover's.
+    start_speeds_radps: Option<[f64; N_ROTORS]>,
 }
 
 /// One vehicle of a rapier world: its body and collider, its force list and motors, and its
@@ -388,10 +390,20 @@ impl RapierModel {
             vehicle,
             ground,
             contact: None,
+            start_speeds_radps: None,
         };
         model.vehicle.complete(&mut model.world);
         model.contact = model.read_contact(&model.vehicle.reported, 0.0);
         model
+    }
+
+    /// Starts the rotors at `speeds_radps` (an airframe with motor lag; hover's otherwise),
+    /// now and at every reset.
+    pub(crate) fn start_rotor_speeds(&mut self, speeds_radps: [f64; N_ROTORS]) {
+        self.start_speeds_radps = Some(speeds_radps);
+        if self.vehicle.motors.is_some() {
+            self.vehicle.speeds_radps = speeds_radps;
+        }
     }
 
     /// Mass the rapier body ended up with, kg.
@@ -467,12 +479,16 @@ impl Model for RapierModel {
     fn reset(&mut self, state: &State) {
         // A new world: nothing of the old one (contact pairs, warm-start impulses) carries
         // over, so a reset run repeats a fresh one bit for bit.
+        let start = self.start_speeds_radps;
         *self = Self::with_forces(
             &self.vehicle.airframe,
             state,
             self.options,
             self.vehicle.forces.clone(),
         );
+        if let Some(speeds) = start {
+            self.start_rotor_speeds(speeds);
+        }
     }
 
     fn set_interaction(&mut self, wrench: Option<BodyWrench>) {

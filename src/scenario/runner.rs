@@ -523,6 +523,7 @@ impl Prepared {
                 },
                 forces: sc.forces,
                 wind: sc.wind.as_ref(),
+                ..ModelOptions::default()
             };
             let model = build(*kind, &self.airframe, &sc.initial, &options);
             let stop: Option<crate::sim::StopCondition<'_>> =

@@ -373,6 +373,7 @@ impl PreparedWorld {
                         rapier: RapierOptions::default(),
                         forces: sc.forces,
                         wind: sc.wind.as_ref(),
+                        ..Default::default()
                     };
                     let model =
                         crate::models::build(*kind, &p.airframe, &p.scenario.initial, &options);

@@ -470,6 +470,7 @@ impl World {
                                 rapier: options.rapier,
                                 forces: options.forces,
                                 wind: options.wind.as_ref(),
+                                ..ModelOptions::default()
                             },
                         )
                     })

@@ -269,3 +269,48 @@ fn rapier_body_carries_the_airframe_mass_properties() {
         assert_eq!(model.collider_count(), expected, "{file} colliders");
     }
 }
+
+#[test]
+fn every_builtin_airframe_written_back_as_urdf_reads_as_itself() {
+    // `Airframe::to_urdf` (what `flightlog fit` writes as fitted.urdf) must lose nothing a
+    // model uses: numbers are written in shortest round-trip form, so mass, inertia, every
+    // rotor coefficient and the command map come back bit for bit. Positions pass through
+    // `com + p` and back, and poses through roll-pitch-yaw: 1e-15 m and 1e-12 rad are a few
+    // ulps of those sums and angles, far below anything physical.
+    for b in quadsim::airframe::BUILTIN_AIRFRAMES {
+        let a = Airframe::builtin(b.name).expect("built in");
+        let text = a.to_urdf("written back -- by a test");
+        let back = Airframe::from_urdf_str(&text, "back.urdf")
+            .unwrap_or_else(|e| panic!("{}: {e}\n{text}", b.name));
+        assert_eq!(back.name, a.name);
+        assert_eq!(back.mass_kg, a.mass_kg, "{}", b.name);
+        assert_eq!(back.inertia_body_kgm2, a.inertia_body_kgm2, "{}", b.name);
+        assert!(
+            (back.com_base_m - a.com_base_m).norm() < 1e-15,
+            "{}",
+            b.name
+        );
+        assert_eq!(
+            back.body_drag_coeff_n_per_mps2,
+            a.body_drag_coeff_n_per_mps2
+        );
+        for (r, s) in a.rotors.iter().zip(&back.rotors) {
+            assert!(
+                (r.position_body_m - s.position_body_m).norm() < 1e-15,
+                "{}",
+                b.name
+            );
+            let mut s = s.clone();
+            s.position_body_m = r.position_body_m;
+            s.link = r.link.clone();
+            assert_eq!(&s, r, "{}", b.name);
+        }
+        assert_eq!(back.collision.len(), a.collision.len(), "{}", b.name);
+        for (c, d) in a.collision.iter().zip(&back.collision) {
+            assert_eq!((&c.name, &c.shape), (&d.name, &d.shape), "{}", b.name);
+            let moved = c.pose_base.inverse() * d.pose_base;
+            assert!(moved.translation.vector.norm() < 1e-15, "{}", b.name);
+            assert!(moved.rotation.angle() < 1e-12, "{}", b.name);
+        }
+    }
+}

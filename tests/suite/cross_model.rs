@@ -450,6 +450,7 @@ fn a_force_of_the_shared_list_is_cross_validated_rapier_against_full() {
                 ..ForceOptions::default()
             },
             wind: None,
+            rotor_speeds_radps: None,
         };
         let mut sim = Simulator::new(build(kind, &af, &start, &options), 0.001).expect("dt");
         for _ in 0..1000 {

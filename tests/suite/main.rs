@@ -10,6 +10,7 @@ mod cross_model;
 mod effects;
 mod errata;
 mod flightlog;
+mod flightlog_fit;
 mod flightlog_predict;
 mod ground_control;
 mod gym_physics;

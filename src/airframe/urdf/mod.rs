@@ -14,7 +14,8 @@
 //!
 //! One file per job: `guards` (depth and numbers, before any tree is built), `extras` (the
 //! second pass), `tree` (link poses and the merged inertia), `quadsim` and `gym` (the two
-//! rotor dialects), `collision` (the collision primitives).
+//! rotor dialects), `collision` (the collision primitives), `write` (an airframe written back
+//! in quadsim's dialect).
 
 mod collision;
 mod extras;
@@ -22,6 +23,9 @@ mod guards;
 mod gym;
 mod quadsim;
 mod tree;
+mod write;
+
+pub(super) use write::write;
 
 use super::{Airframe, AirframeError, STANDARD_GRAVITY_MPS2};
 use extras::Extras;

@@ -5,7 +5,8 @@ use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::AirframeSource;
 use quadsim::flightlog::{
-    import_cfusd, predict, CfusdOptions, CsvMap, FlightLog, PredictInfo, PredictOptions,
+    fit, held_out, held_out_csv, import_cfusd, predict, CfusdOptions, CsvMap, FitError, FitInfo,
+    FitOptions, FitParameter, FlightLog, PredictInfo, PredictOptions,
 };
 use quadsim::models::ModelKind;
 use quadsim::report::{predict_png, predict_svg, OutputSet, PredictFigure};
@@ -14,8 +15,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Real flight logs: import a vehicle's own log into quadsim's flight-log table (t, the
-/// commands, the measured state; docs/flightlog.md), CSV or Parquet, and predict it with every
-/// model.
+/// commands, the measured state; docs/flightlog.md), CSV or Parquet, predict it with every
+/// model, and fit the airframe to it.
 #[derive(Debug, Parser)]
 #[command(name = "flightlog", version, after_help = AFTER_HELP)]
 struct LowArgs {
@@ -35,6 +36,71 @@ enum Command {
     /// Writes DIR/NAME.predict.md, DIR/NAME.predict.csv and a figure (DIR/NAME.predict.svg,
     /// .png) per log.
     Predict(PredictArgs),
+    /// Fit the airframe to logs: the chosen parameters by nonlinear least squares
+    /// (Levenberg-Marquardt) on the multi-step prediction error, each within physical
+    /// bounds, with standard errors and correlations. Writes DIR/fitted.urdf (any command's
+    /// --airframe), DIR/fit.md, DIR/fit.csv and, with --test, DIR/test.csv: the held-out
+    /// logs predicted with the nominal and the fitted airframe.
+    Fit(FitArgs),
+}
+
+#[derive(Debug, clap::Args)]
+struct FitArgs {
+    /// Flight logs to fit (.csv or .parquet).
+    #[arg(value_name = "LOG", required = true)]
+    logs: Vec<PathBuf>,
+    /// The nominal airframe: a built-in name or a URDF path; the fit starts from it.
+    #[arg(long, value_name = "AIRFRAME")]
+    airframe: PathBuf,
+    /// What to estimate, comma-separated: thrust (one factor on every rotor's thrust and
+    /// command map), rotor_thrust (a factor per rotor, in place of thrust), torque (the reaction torque), inertia (the moments about x, y, z),
+    /// motor_lag (the motor time constant), rotor_drag (k_d), body_drag (c_x, c_y, c_z).
+    #[arg(long, value_delimiter = ',', default_value = "thrust,torque,inertia")]
+    fit: Vec<String>,
+    /// Held-out logs: predicted with the nominal and the fitted airframe, not fitted.
+    #[arg(long, value_name = "LOG", num_args = 1..)]
+    test: Vec<PathBuf>,
+    /// The model whose prediction error is fitted.
+    #[arg(long, default_value = "full")]
+    model: String,
+    /// The horizons whose errors are fitted, s, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "0.02,0.04,0.06,0.08,0.1")]
+    horizons: Vec<f64>,
+    /// Time between start points, s (longer than the longest horizon keeps start points
+    /// independent, as the standard errors assume).
+    #[arg(long, value_name = "S", default_value_t = 0.2)]
+    every: f64,
+    /// The model's step, s.
+    #[arg(long, value_name = "S", default_value_t = 0.001)]
+    dt: f64,
+    /// A start point needs the vehicle this far above its first logged height, m (negative
+    /// for a log that starts in the air and may go below its start).
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.1,
+        allow_negative_numbers = true
+    )]
+    min_height: f64,
+    /// The models the held-out logs are predicted with, comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "rapier,full,nonlinear,linear"
+    )]
+    test_models: Vec<String>,
+    /// The held-out logs' horizons, s, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "0.1,0.25,0.5")]
+    test_horizons: Vec<f64>,
+    /// The most evaluations of the residuals per round of the fit.
+    #[arg(long, value_name = "N", default_value_t = 400)]
+    max_evaluations: usize,
+    /// Output folder, created if missing; its files are replaced together, or not at all.
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    out: PathBuf,
+    /// No progress display.
+    #[arg(long, short)]
+    quiet: bool,
 }
 
 #[derive(Debug, clap::Args)]
@@ -63,8 +129,14 @@ struct PredictArgs {
     #[arg(long, value_name = "S", default_value_t = 0.001)]
     dt: f64,
     /// A start point needs the vehicle this far above its first logged height for the
-    /// longest horizon, m (the models fly in open air).
-    #[arg(long, value_name = "M", default_value_t = 0.1)]
+    /// longest horizon, m (the models fly in open air; negative for a log that starts in the
+    /// air and may go below its start).
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.1,
+        allow_negative_numbers = true
+    )]
     min_height: f64,
     /// Output folder, created if missing; each log's files replace their previous ones
     /// together, or not at all.
@@ -110,6 +182,8 @@ enum Format {
 }
 
 const AFTER_HELP: &str = "Examples:
+  fit the Crazyflie's thrust, inertia and motor lag to two flights, check on a third:
+    flightlog fit E8_log00.csv E8_log01.csv --airframe crazyflie --fit thrust,inertia,motor_lag --test E8_log02.csv --out fit
   predict two real flights with the built-in Crazyflie, every model:
     flightlog predict E8_log00.csv E8_log01.csv --airframe crazyflie --out predict
   a CrazyPAD flight of a Crazyflie 2.1 (vendored in data/crazypad):
@@ -122,6 +196,7 @@ The table and every importer's conversions: docs/flightlog.md.";
 fn run(args: LowArgs) -> Result<()> {
     match args.command {
         Command::Predict(a) => run_predict(a),
+        Command::Fit(a) => run_fit(a),
         Command::Import(a) => {
             let (log, skipped): (FlightLog, Vec<String>) = match a.format {
                 Format::Cfusd => {
@@ -270,6 +345,134 @@ fn run_predict(a: PredictArgs) -> Result<()> {
         bar.inc(1);
     }
     bar.finish_and_clear();
+    Ok(())
+}
+
+fn run_fit(a: FitArgs) -> Result<()> {
+    let source = AirframeSource::named(&a.airframe);
+    let nominal = source.load()?;
+    let parameters = a
+        .fit
+        .iter()
+        .map(|p| p.parse::<FitParameter>().map_err(anyhow::Error::msg))
+        .collect::<Result<Vec<_>>>()
+        .context("--fit")?;
+    let model: ModelKind = a.model.parse().context("--model")?;
+    let options = FitOptions {
+        parameters,
+        model,
+        horizons_s: a.horizons.clone(),
+        every_s: a.every,
+        dt_s: a.dt,
+        min_height_m: a.min_height,
+        max_evaluations: a.max_evaluations,
+    };
+    let test_models = a
+        .test_models
+        .iter()
+        .map(|m| m.parse::<ModelKind>())
+        .collect::<Result<Vec<_>, _>>()
+        .context("--test-models")?;
+    let test_options = PredictOptions {
+        models: test_models,
+        horizons_s: a.test_horizons.clone(),
+        every_s: 0.1,
+        dt_s: a.dt,
+        min_height_m: a.min_height,
+    };
+    let read = |paths: &[PathBuf]| -> Result<Vec<FlightLog>> {
+        paths.iter().map(|p| Ok(FlightLog::read(p)?)).collect()
+    };
+    let (logs, tests) = (read(&a.logs)?, read(&a.test)?);
+    let label = |paths: &[PathBuf]| -> Vec<String> {
+        paths.iter().map(|p| p.display().to_string()).collect()
+    };
+    let bar = if a.quiet || !std::io::stderr().is_terminal() {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new_spinner().with_style(
+            ProgressStyle::with_template("{spinner} fitting: {pos} evaluations, {elapsed}")
+                .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+        )
+    };
+    let progress = |n: usize| bar.set_position(n as u64);
+    let f = fit(&logs, &nominal, &options, &progress).map_err(|e| match e {
+        FitError::Log { index, error } => {
+            anyhow::anyhow!("{}: {error}", a.logs[index].display())
+        }
+        other => anyhow::anyhow!(other),
+    })?;
+    bar.finish_and_clear();
+    let test_rows = if tests.is_empty() {
+        Vec::new()
+    } else {
+        held_out(
+            &tests,
+            &[("nominal", &nominal), ("fitted", &f.airframe)],
+            &test_options,
+        )
+        .map_err(|e| match e {
+            FitError::Log { index, error } => {
+                anyhow::anyhow!("{}: {error}", a.test[index].display())
+            }
+            other => anyhow::anyhow!(other),
+        })?
+    };
+    let (logs_l, tests_l) = (label(&a.logs), label(&a.test));
+    let airframe_label = format!("{} ({source})", nominal.name);
+    let info = FitInfo {
+        logs: &logs_l,
+        test_logs: &tests_l,
+        airframe: &airframe_label,
+        model: model.name(),
+        horizons_s: &a.horizons,
+        every_s: a.every,
+        dt_s: a.dt,
+    };
+    let estimates: Vec<String> = f
+        .estimates
+        .iter()
+        .map(|e| format!("{} = {} ± {} {}", e.name, e.value, e.std_error, e.unit))
+        .collect();
+    let comment = format!(
+        "{} fitted by quadsim's flightlog fit ({}) to {}. Estimates (± one standard error): {}. The report: fit.md beside this file.",
+        airframe_label,
+        env!("CARGO_PKG_VERSION"),
+        logs_l.join(", "),
+        estimates.join("; ")
+    );
+    let mut set = OutputSet::new(&a.out)?;
+    set.stage_bytes("fitted.urdf", f.airframe.to_urdf(&comment).as_bytes())?;
+    set.stage_bytes("fit.md", f.markdown(&info, &test_rows).as_bytes())?;
+    set.stage_bytes("fit.csv", f.csv().as_bytes())?;
+    if !test_rows.is_empty() {
+        set.stage_bytes("test.csv", held_out_csv(&test_rows).as_bytes())?;
+    }
+    let written = set.commit()?;
+    for e in &f.estimates {
+        let unit = if e.unit == "1" { "" } else { e.unit };
+        println!(
+            "{}: {} ± {} {unit} (nominal {}){}",
+            e.name,
+            e.value,
+            e.std_error,
+            e.nominal,
+            if e.at_bound { ", at a bound" } else { "" }
+        );
+    }
+    for n in &f.notes {
+        println!("note: {n}");
+    }
+    println!(
+        "{} start points, {} evaluations; wrote {}",
+        f.starts,
+        f.evaluations,
+        written
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     Ok(())
 }
 
