@@ -27,6 +27,7 @@ from ._quadsim import (  # noqa: F401  (re-exported)
 )
 from ._quadsim import design_lqr as _design_lqr
 from ._quadsim import predict_log as _predict_log
+from ._quadsim import fit_logs as _fit_logs
 from ._quadsim import run_scenario as _run_scenario
 
 __all__ = [
@@ -41,6 +42,7 @@ __all__ = [
     "StepError",
     "ScenarioResult",
     "design_lqr",
+    "fit",
     "linearize",
     "predict",
     "run_scenario",
@@ -161,6 +163,84 @@ def predict(
             every_s=float(every_s),
             dt_s=float(dt_s),
             min_height_m=float(min_height_m),
+        )
+    )
+
+
+class FitResult(dict):
+    """``flightlog fit``'s result: ``estimates`` (dicts of name, unit, nominal, value,
+    std_error, lower, upper, at_bound), ``correlations``, ``airframe`` (the fitted
+    ``Airframe``), ``urdf`` (its text, as fitted.urdf), ``starts``, ``residuals``,
+    ``evaluations``, ``termination`` and ``notes``."""
+
+    def estimate(self, name: str) -> dict:
+        """One estimate by name (``thrust_scale``, ``inertia_xx_scale``,
+        ``motor_time_constant_s``, ...)."""
+        for e in self["estimates"]:
+            if e["name"] == name:
+                return e
+        raise KeyError(name)
+
+    @property
+    def airframe(self) -> "Airframe":
+        """The fitted airframe."""
+        return self["airframe"]
+
+    def write_urdf(self, path: str) -> None:
+        """Writes the fitted airframe as URDF (any command's ``--airframe``)."""
+        import os
+
+        with open(os.fspath(path), "w", encoding="utf-8") as f:
+            f.write(self["urdf"])
+
+    def to_pandas(self):
+        """The estimates as a pandas DataFrame (needs pandas)."""
+        import pandas
+
+        return pandas.DataFrame(self["estimates"])
+
+
+def _airframe_of(airframe: "_typing.Union[Airframe, str]") -> "Airframe":
+    import os
+
+    if isinstance(airframe, Airframe):
+        return airframe
+    name = os.fspath(airframe)
+    return Airframe.from_urdf(name) if os.path.isfile(name) else Airframe.builtin(name)
+
+
+def fit(
+    logs: "_typing.Sequence[_typing.Union[FlightLog, str, _typing.Any]]",
+    airframe: "_typing.Union[Airframe, str]",
+    parameters: "_typing.Sequence[str]" = ("thrust", "torque", "inertia"),
+    model: str = "full",
+    horizons_s: "_typing.Optional[_typing.Sequence[float]]" = None,
+    every_s: float = 0.2,
+    dt_s: float = 0.001,
+    min_height_m: float = 0.1,
+    max_evaluations: int = 400,
+) -> FitResult:
+    """Fits ``airframe`` to ``logs`` as ``flightlog fit`` does: the chosen ``parameters``
+    (``thrust``, ``rotor_thrust``, ``torque``, ``inertia``, ``motor_lag``, ``rotor_drag``,
+    ``body_drag``) by Levenberg-Marquardt on the multi-step prediction error of ``model``
+    over ``horizons_s`` (default 0.02 to 0.1 s every 0.02), with standard errors clustered by
+    start point. ``logs``: FlightLogs or paths (.csv, .parquet)."""
+    import os
+
+    if isinstance(logs, (FlightLog, str, os.PathLike)):
+        logs = [logs]
+    logs = [l if isinstance(l, FlightLog) else FlightLog.read(os.fspath(l)) for l in logs]
+    return FitResult(
+        _fit_logs(
+            logs,
+            _airframe_of(airframe),
+            parameters=[str(p) for p in parameters],
+            model=str(model),
+            horizons_s=None if horizons_s is None else [float(h) for h in horizons_s],
+            every_s=float(every_s),
+            dt_s=float(dt_s),
+            min_height_m=float(min_height_m),
+            max_evaluations=int(max_evaluations),
         )
     )
 

@@ -21,6 +21,7 @@ class Airframe:
     def builtin(name: str) -> Airframe: ...
     @staticmethod
     def builtin_names() -> List[str]: ...
+    def to_urdf(self, comment: str = "") -> str: ...
     @property
     def name(self) -> str: ...
     @property
@@ -42,6 +43,12 @@ def design_lqr(
     q: Optional[Dict[str, float]] = None,
     r: Optional[float] = None,
     rotor_speeds: Optional[str] = None,
+) -> Dict[str, Any]: ...
+
+def fit_logs(
+    logs: List[FlightLog], airframe: Airframe, parameters: Optional[List[str]] = None,
+    model: str = "full", horizons_s: Optional[List[float]] = None, every_s: float = 0.2,
+    dt_s: float = 0.001, min_height_m: float = 0.1, max_evaluations: int = 400,
 ) -> Dict[str, Any]: ...
 
 class Model:

@@ -34,6 +34,13 @@ impl PyAirframe {
             .map_err(airframe_err)
     }
 
+    /// The airframe as URDF text in quadsim's dialect (what `flightlog fit` writes as
+    /// fitted.urdf), `comment` at its head: `Airframe.from_urdf` reads it back.
+    #[pyo3(signature = (comment=""))]
+    fn to_urdf(&self, comment: &str) -> String {
+        self.inner.to_urdf(comment)
+    }
+
     /// The names of the built-in airframes, sorted.
     #[staticmethod]
     fn builtin_names() -> Vec<&'static str> {

@@ -8,7 +8,8 @@ use pyo3::exceptions::PyFileNotFoundError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use quadsim::flightlog::{
-    import_cfusd, predict, CfusdOptions, FlightLog, ImportError, PredictOptions, TableError,
+    fit, import_cfusd, predict, CfusdOptions, FitOptions, FitParameter, FlightLog, ImportError,
+    PredictOptions, TableError,
 };
 use std::path::PathBuf;
 
@@ -166,5 +167,80 @@ pub(crate) fn predict_log<'py>(
     out.set_item("filled", p.filled.clone())?;
     out.set_item("commands", &p.commands)?;
     out.set_item("clamped_share", p.clamped_share)?;
+    Ok(out)
+}
+
+/// Fits `airframe` to `logs` (see `flightlog fit`): the estimates (dicts of name, unit,
+/// nominal, value, std_error, lower, upper, at_bound), their correlations, the fitted
+/// airframe and its URDF text, and the fit's facts.
+#[pyfunction]
+#[pyo3(signature = (logs, airframe, parameters=None, model="full", horizons_s=None, every_s=0.2, dt_s=0.001, min_height_m=0.1, max_evaluations=400))]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn fit_logs<'py>(
+    py: Python<'py>,
+    logs: Vec<PyRef<'py, PyFlightLog>>,
+    airframe: &PyAirframe,
+    parameters: Option<Vec<String>>,
+    model: &str,
+    horizons_s: Option<Vec<f64>>,
+    every_s: f64,
+    dt_s: f64,
+    min_height_m: f64,
+    max_evaluations: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let defaults = FitOptions::default();
+    let options = FitOptions {
+        parameters: match parameters {
+            Some(p) => p
+                .iter()
+                .map(|k| k.parse::<FitParameter>().map_err(QuadsimError::new_err))
+                .collect::<PyResult<Vec<_>>>()?,
+            None => defaults.parameters,
+        },
+        model: kind_of(model)?,
+        horizons_s: horizons_s.unwrap_or(defaults.horizons_s),
+        every_s,
+        dt_s,
+        min_height_m,
+        max_evaluations,
+    };
+    let logs: Vec<FlightLog> = logs.iter().map(|l| l.inner.clone()).collect();
+    let f = fit(&logs, &airframe.inner, &options, &|_| {})
+        .map_err(|e| QuadsimError::new_err(e.to_string()))?;
+    let estimates = PyList::empty(py);
+    for e in &f.estimates {
+        let d = PyDict::new(py);
+        d.set_item("name", &e.name)?;
+        d.set_item("unit", e.unit)?;
+        d.set_item("nominal", e.nominal)?;
+        d.set_item("value", e.value)?;
+        d.set_item("std_error", e.std_error)?;
+        d.set_item("lower", e.bounds.0)?;
+        d.set_item("upper", e.bounds.1)?;
+        d.set_item("at_bound", e.at_bound)?;
+        estimates.append(d)?;
+    }
+    let out = PyDict::new(py);
+    out.set_item("estimates", estimates)?;
+    out.set_item("correlations", f.correlations.clone())?;
+    out.set_item(
+        "urdf",
+        f.airframe
+            .to_urdf(&format!("{} fitted by quadsim.fit", airframe.inner.name)),
+    )?;
+    out.set_item(
+        "airframe",
+        Py::new(
+            py,
+            PyAirframe {
+                inner: f.airframe.clone(),
+            },
+        )?,
+    )?;
+    out.set_item("starts", f.starts)?;
+    out.set_item("residuals", f.residuals)?;
+    out.set_item("evaluations", f.evaluations)?;
+    out.set_item("termination", &f.termination)?;
+    out.set_item("notes", f.notes.clone())?;
     Ok(out)
 }

@@ -29,6 +29,7 @@ fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<multi_hover::MultiHoverCore>()?;
     m.add_class::<flightlog::PyFlightLog>()?;
     m.add_function(wrap_pyfunction!(flightlog::predict_log, m)?)?;
+    m.add_function(wrap_pyfunction!(flightlog::fit_logs, m)?)?;
     m.add_function(wrap_pyfunction!(airframe::linearize, m)?)?;
     m.add_function(wrap_pyfunction!(design::design_lqr, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::run_scenario, m)?)?;

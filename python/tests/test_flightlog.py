@@ -75,3 +75,35 @@ def test_predict_equals_the_commands_csv(tmp_path):
     assert any("pitch: not logged" in f for f in py["filled"])
     # The physics the command's test asserts: the start velocity carries the position.
     assert py.rmse("full", 0.1, "x") < 0.75 * py.rmse("hold", 0.1, "x")
+
+
+def test_fit_equals_the_commands_estimates(tmp_path):
+    # quadsim.fit and `flightlog fit` are one fit: the same estimates and standard errors to
+    # the last digit (the CSV's shortest decimals read back exact), and the fitted airframe's
+    # URDF reads back with the fitted thrust.
+    log = tmp_path / "E8_log00.csv"
+    subprocess.run([str(FLIGHTLOG), "import", str(LOG), "--format", "cfusd", "--out", str(log)], check=True, capture_output=True)
+    out = tmp_path / "fit"
+    subprocess.run(
+        [str(FLIGHTLOG), "fit", str(log), "--airframe", "crazyflie", "--fit", "thrust,motor_lag", "--out", str(out), "--quiet"],
+        check=True,
+        capture_output=True,
+    )
+    with open(out / "fit.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    result = quadsim.fit(log, "crazyflie", parameters=["thrust", "motor_lag"])
+    assert [e["name"] for e in result["estimates"]] == [r["parameter"] for r in rows]
+    for e, r in zip(result["estimates"], rows):
+        assert e["value"] == float(r["fitted"]), e
+        assert e["std_error"] == float(r["std_error"]), e
+    urdf = tmp_path / "fitted.urdf"
+    result.write_urdf(urdf)
+    back = quadsim.Airframe.from_urdf(urdf)
+    assert back.to_urdf() == result.airframe.to_urdf()
+    thrust = result.estimate("thrust_scale")["value"]
+    nominal = quadsim.Airframe.builtin("crazyflie")
+    assert back.mass_kg == nominal.mass_kg and 0.5 < thrust < 2.0
+    with pytest.raises(quadsim.QuadsimError, match="unknown fit parameter 'mass'"):
+        quadsim.fit(log, "crazyflie", parameters=["mass"])
+    with pytest.raises(quadsim.QuadsimError, match="max_speed_radps"):
+        quadsim.fit(log, "quadrotor", parameters=["motor_lag"])

@@ -309,6 +309,37 @@ fn the_command_writes_an_airframe_that_designs_and_flies_an_lqr() {
     let mut files = crate::common::files_in(&out);
     files.sort();
     assert_eq!(files, ["fit.csv", "fit.md", "fitted.urdf", "test.csv"]);
+    // The start points fly on every core, collected in order: one thread gives the same
+    // bytes (the folder's name is in nothing the command writes).
+    let one = dir.join("fit_one_thread");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_flightlog"))
+        .args([
+            "fit",
+            &paths[0],
+            &paths[1],
+            "--airframe",
+            "crazyflie",
+            "--fit",
+            "thrust,inertia,motor_lag,rotor_drag",
+            "--min-height",
+            "-10",
+            "--test",
+            &paths[2],
+            "--out",
+            one.to_str().expect("utf-8"),
+            "--quiet",
+        ])
+        .env("RAYON_NUM_THREADS", "1")
+        .output()
+        .expect("runs");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    for f in ["fit.csv", "fit.md", "fitted.urdf", "test.csv"] {
+        let (a, b) = (
+            std::fs::read(out.join(f)).expect("read"),
+            std::fs::read(one.join(f)).expect("read"),
+        );
+        assert!(a == b, "{f} differs with one thread");
+    }
     let est = estimates(&out.join("fit.csv"));
     let get = |name: &str| est.iter().find(|e| e.0 == name).cloned().expect(name);
     let (_, thrust, thrust_se) = get("thrust_scale");
