@@ -254,6 +254,13 @@ fn unknowns(airframe: &Airframe, parameters: &[FitParameter]) -> Result<Vec<Unkn
             })
         };
     let weight_n = airframe.mass_kg * airframe.gravity_mps2;
+    let drags = [FitParameter::RotorDrag, FitParameter::BodyDrag];
+    if !(weight_n > 0.0) && parameters.iter().any(|p| drags.contains(p)) {
+        return Err(FitError::Options(format!(
+            "fit rotor_drag, body_drag: their bounds scale with the weight, and airframe '{}' weighs {weight_n} N",
+            airframe.name
+        )));
+    }
     for p in FitParameter::ALL {
         if !parameters.contains(&p) {
             continue;
@@ -657,6 +664,13 @@ pub fn fit(
     // Round one weighs by the starting airframe's scatter, round two by round one's.
     let start_errors = problem.errors(&z0);
     problem.reweight(&start_errors);
+    let n = z0.len();
+    let m = problem.residuals(&start_errors).0.len();
+    if m < 2 * n {
+        return Err(FitError::Options(format!(
+            "the logs give {m} state errors for {n} unknowns: the fit needs at least twice as many (more logs, start points or horizons)"
+        )));
+    }
     let mut z = z0;
     let mut termination = String::new();
     for _round in 0..2 {

@@ -389,7 +389,7 @@ pub(crate) fn replay(
     }
     if airframe.has_motor_dynamics() {
         filled.push(
-            "rotor speeds (motor lag): the logged commands through the airframe's motor lag, from the steady speed of the first row's"
+            "rotor speeds (motor lag): the logged commands through the airframe's motor lag, from the steady speed of the first logged command"
                 .into(),
         );
     }
@@ -502,9 +502,14 @@ impl Replay {
         let hold = |u: &Throttles| -> Throttles { std::array::from_fn(|i| u[i].clamp(0.0, 1.0)) };
         // The rotor speeds at every row: the logged commands, held from row to row, through
         // the motors' first-order lag (exact for a held command), from the steady speed of
-        // the first row's command.
+        // the first row's with every command logged (a row without is held through).
         let speeds: Option<Vec<[f64; N_ROTORS]>> = MotorLag::new(airframe).map(|lag| {
-            let mut w = lag.command_radps(&hold(&u[0]));
+            let first = u
+                .iter()
+                .find(|u| u.iter().all(|v| v.is_finite()))
+                .copied()
+                .unwrap_or([0.0; N_ROTORS]);
+            let mut w = lag.command_radps(&hold(&first));
             let mut out = Vec::new();
             for k in 0..t.len() {
                 out.push(w);

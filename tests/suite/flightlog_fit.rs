@@ -406,7 +406,18 @@ fn bad_fits_are_refused_by_name_and_write_nothing() {
     let log = log.to_str().expect("utf-8");
     let out = dir.join("out");
     let out_s = out.to_str().expect("utf-8");
-    let cases: [(&[&str], &str); 7] = [
+    let cases: [(&[&str], &str); 8] = [
+        (
+            &[
+                "--every",
+                "100",
+                "--horizons",
+                "0.02",
+                "--fit",
+                "rotor_thrust,torque,inertia,motor_lag,rotor_drag,body_drag",
+            ],
+            "twice as many",
+        ),
         (&["--fit", "thrust,rotor_thrust"], "give one"),
         (&["--fit", "thrust,mass"], "unknown fit parameter 'mass'"),
         (

@@ -13,7 +13,7 @@ use rand::{Rng, SeedableRng};
 use std::process::Command;
 
 /// 6 s of `airframe` on `full` (dt 1 ms), from hover at 2 m, its throttles drawn afresh
-/// every 10 ms around trim (±`spread`), logged every 10 ms: the throttles applied from each
+/// every 10 ms around trim (±`spread`; the first row at trim), logged every 10 ms: the throttles applied from each
 /// row to the next, and the whole state (earth velocity, Euler angles, body rates).
 fn synthetic_log(airframe: &Airframe, spread: f64, seed: u64) -> FlightLog {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
@@ -43,8 +43,10 @@ fn synthetic_log(airframe: &Airframe, spread: f64, seed: u64) -> FlightLog {
     for row in 0..600u64 {
         let s = model.state();
         // A pair of opposite rotors' common change stirs roll and pitch as well as yaw.
-        let u: Throttles =
-            std::array::from_fn(|i| trim[i] * (1.0 + spread * rng.random_range(-1.0..1.0)));
+        // The first row at trim, where the model's rotors start (at hover).
+        let u: Throttles = std::array::from_fn(|i| {
+            trim[i] * (1.0 + spread * rng.random_range(-1.0..1.0) * f64::from(row > 0))
+        });
         let v = s.attitude.r_earth_body() * s.velocity_body_mps;
         let values = [
             u[0],
@@ -442,4 +444,55 @@ fn real_flights_are_predicted_and_the_models_beat_holding_the_start_where_they_m
         "{}",
         text(&o.stderr)
     );
+}
+
+#[test]
+fn with_motor_lag_the_rotors_start_where_the_commands_drove_them() {
+    // On a log that `full` wrote with the Crazyflie (motor lag 72 ms) from its hover speeds,
+    // the replay's start speeds, run from the first logged command through the same lag,
+    // are the model's own (the log's first row is at trim, where the model's rotors started):
+    // `full` predicts its own log to 1e-9 m, as without lag. The test fails when the
+    // replay starts the rotors at hover at every start point. A first row without
+    // commands (a CSV log's blank) is held through, not spread as NaN into every speed.
+    let af = Airframe::builtin("crazyflie").expect("built in");
+    let log = synthetic_log(&af, 0.02, 11);
+    let options = PredictOptions {
+        models: vec![ModelKind::Full],
+        horizons_s: vec![0.1, 0.25],
+        every_s: 0.25,
+        min_height_m: -10.0,
+        ..PredictOptions::default()
+    };
+    let p = predict(&log, &af, &options).expect("predicts");
+    assert!(
+        p.filled.iter().any(|f| f.contains("motor lag")),
+        "{:?}",
+        p.filled
+    );
+    for state in ["x", "z", "roll", "yaw"] {
+        let e = rmse(&p, "full", 0.25, state);
+        assert!(e < 1e-9, "full {state}: {e}");
+    }
+    let columns: Vec<Column> = log
+        .columns()
+        .iter()
+        .map(|c| {
+            let mut c = c.clone();
+            if c.name == "throttle1" {
+                c.values[0] = f64::NAN;
+            }
+            c
+        })
+        .collect();
+    let blank = FlightLog::new(log.t_s().to_vec(), columns).expect("a log");
+    let p = predict(&blank, &af, &options).expect("predicts");
+    for state in ["x", "z", "roll", "yaw"] {
+        let e = rmse(&p, "full", 0.25, state);
+        // The speeds then start from row 1's command, 1% off the model's: a few mm or mrad
+        // over 0.25 s at the first start point alone.
+        assert!(
+            e.is_finite() && e < 0.01,
+            "full {state} with a blank first row: {e}"
+        );
+    }
 }
