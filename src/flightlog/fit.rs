@@ -255,7 +255,8 @@ fn unknowns(airframe: &Airframe, parameters: &[FitParameter]) -> Result<Vec<Unkn
         };
     let weight_n = airframe.mass_kg * airframe.gravity_mps2;
     let drags = [FitParameter::RotorDrag, FitParameter::BodyDrag];
-    if !(weight_n > 0.0) && parameters.iter().any(|p| drags.contains(p)) {
+    let weighs = weight_n > 0.0;
+    if !weighs && parameters.iter().any(|p| drags.contains(p)) {
         return Err(FitError::Options(format!(
             "fit rotor_drag, body_drag: their bounds scale with the weight, and airframe '{}' weighs {weight_n} N",
             airframe.name
