@@ -73,6 +73,8 @@ mod docs {
     mod conventions {}
     #[doc = include_str!("../docs/effects.md")]
     mod effects {}
+    #[doc = include_str!("../docs/flightlog.md")]
+    mod flightlog {}
     #[doc = include_str!("../docs/gym-pybullet-drones.md")]
     mod gym_pybullet_drones {}
     #[doc = include_str!("../docs/model-notes.md")]

@@ -8,8 +8,8 @@ use pyo3::exceptions::PyFileNotFoundError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use quadsim::flightlog::{
-    fit, import_cfusd, predict, CfusdOptions, FitOptions, FitParameter, FlightLog, ImportError,
-    PredictOptions, TableError,
+    fit, import_cfusd, import_ulog, predict, CfusdOptions, FitOptions, FitParameter, FlightLog,
+    ImportError, PredictOptions, TableError, UlogOptions,
 };
 use std::path::PathBuf;
 
@@ -46,6 +46,21 @@ impl PyFlightLog {
     #[pyo3(signature = (path, event=None, check_crc=true))]
     fn from_cfusd(path: PathBuf, event: Option<&str>, check_crc: bool) -> PyResult<Self> {
         import_cfusd(&path, &CfusdOptions { check_crc }, event)
+            .map(|inner| Self { inner })
+            .map_err(|e| match &e {
+                ImportError::Read { path, .. } if !path.exists() => {
+                    PyFileNotFoundError::new_err(e.to_string())
+                }
+                _ => QuadsimError::new_err(e.to_string()),
+            })
+    }
+
+    /// Imports a PX4 ULog (.ulg): the standard columns, from PX4's frames (NED, FRD) to
+    /// quadsim's. `keep_partial` True keeps the valid part of a cut or damaged log.
+    #[staticmethod]
+    #[pyo3(signature = (path, keep_partial=false))]
+    fn from_ulog(path: PathBuf, keep_partial: bool) -> PyResult<Self> {
+        import_ulog(&path, &UlogOptions { keep_partial })
             .map(|inner| Self { inner })
             .map_err(|e| match &e {
                 ImportError::Read { path, .. } if !path.exists() => {

@@ -107,3 +107,23 @@ def test_fit_equals_the_commands_estimates(tmp_path):
         quadsim.fit(log, "crazyflie", parameters=["mass"])
     with pytest.raises(quadsim.QuadsimError, match="max_speed_radps"):
         quadsim.fit(log, "quadrotor", parameters=["motor_lag"])
+
+
+def test_a_ulog_imports_as_the_command_writes_it(tmp_path):
+    ulg = ROOT / "data" / "px4" / "esc_status_log.ulg"
+    out = tmp_path / "px4.csv"
+    subprocess.run([str(FLIGHTLOG), "import", str(ulg), "--format", "ulog", "--out", str(out)], check=True, capture_output=True)
+    from_csv = quadsim.FlightLog.read(out)
+    direct = quadsim.FlightLog.from_ulog(ulg)
+    assert from_csv.names == direct.names
+    for name in direct.names:
+        assert np.array_equal(from_csv[name], direct[name], equal_nan=True), name
+    # Up is +z: the flight climbs to 16 m.
+    assert np.nanmax(direct["z"]) > 15.0
+    with pytest.raises(FileNotFoundError):
+        quadsim.FlightLog.from_ulog(tmp_path / "missing.ulg")
+    cut = tmp_path / "cut.ulg"
+    cut.write_bytes(ulg.read_bytes()[: len(ulg.read_bytes()) // 2])
+    with pytest.raises(quadsim.QuadsimError, match="keep-partial"):
+        quadsim.FlightLog.from_ulog(cut)
+    assert len(quadsim.FlightLog.from_ulog(cut, keep_partial=True)) > 0

@@ -1,4 +1,4 @@
-//! Real flight logs: a tidy table of time, commands and measured state, the importers that make one, the models' multi-step prediction of it, and the airframe fitted to it.
+//! Real flight logs: a tidy table of time, commands and measured state, the importers that make one (Crazyflie uSD, PX4 ULog, any CSV), the models' multi-step prediction of it, and the airframe fitted to it.
 
 mod cfusd;
 mod csv_map;
@@ -7,6 +7,7 @@ mod fit_report;
 mod predict;
 mod report;
 mod table;
+mod ulog;
 
 pub use cfusd::{
     decode as decode_cfusd, CfusdError, CfusdEvent, CfusdLog, CfusdOptions, CfusdVariable,
@@ -26,6 +27,7 @@ pub use table::{
     standard_names, Column, FlightLog, TableError, MAX_COLUMNS, MAX_FILE_BYTES, MAX_ROWS,
     STANDARD_COLUMNS,
 };
+pub use ulog::{UlogError, UlogOptions, PX4_MOTOR};
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -39,6 +41,9 @@ pub enum ImportError {
     /// A uSD log that does not decode.
     #[error("{path}: {error}")]
     Cfusd { path: PathBuf, error: CfusdError },
+    /// A PX4 ULog that does not read or makes no table.
+    #[error("{path}: {error}")]
+    Ulog { path: PathBuf, error: UlogError },
     /// A log that decodes but makes no table.
     #[error("{path}: {error}")]
     Table { path: PathBuf, error: TableError },
@@ -76,4 +81,18 @@ pub fn import_cfusd(
             path: path.to_path_buf(),
             error,
         })
+}
+
+/// Imports a PX4 ULog as a flight log (see `ulog`'s conversions in docs/flightlog.md).
+pub fn import_ulog(path: &Path, options: &UlogOptions) -> Result<FlightLog, ImportError> {
+    ulog::import(path, options).map_err(|error| match error {
+        UlogError::Parse(why) if !path.exists() => ImportError::Read {
+            path: path.to_path_buf(),
+            why,
+        },
+        error => ImportError::Ulog {
+            path: path.to_path_buf(),
+            error,
+        },
+    })
 }

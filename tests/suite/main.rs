@@ -12,6 +12,7 @@ mod errata;
 mod flightlog;
 mod flightlog_fit;
 mod flightlog_predict;
+mod flightlog_ulog;
 mod ground_control;
 mod gym_physics;
 mod hostile_input;

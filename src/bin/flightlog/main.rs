@@ -5,8 +5,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::AirframeSource;
 use quadsim::flightlog::{
-    fit, held_out, held_out_csv, import_cfusd, predict, CfusdOptions, CsvMap, FitError, FitInfo,
-    FitOptions, FitParameter, FlightLog, PredictInfo, PredictOptions,
+    fit, held_out, held_out_csv, import_cfusd, import_ulog, predict, CfusdOptions, CsvMap,
+    FitError, FitInfo, FitOptions, FitParameter, FlightLog, PredictInfo, PredictOptions,
+    UlogOptions,
 };
 use quadsim::models::ModelKind;
 use quadsim::report::{predict_png, predict_svg, OutputSet, PredictFigure};
@@ -26,9 +27,10 @@ struct LowArgs {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Convert a raw log to a flight-log table: every logged variable under its own name,
-    /// plus the standard columns (pwm1..4, vbat_v, x y z, roll pitch yaw, vx vy vz, p q r,
-    /// ax ay az) where the log has their source, in quadsim's units and frames.
+    /// Convert a raw log to a flight-log table: the standard columns (throttle1..4 or
+    /// pwm1..4, vbat_v, x y z, qw qx qy qz, roll pitch yaw, vx vy vz, p q r, ax ay az) where
+    /// the log has their source, in quadsim's units and frames; a uSD log also keeps every
+    /// logged variable under its firmware name.
     Import(ImportArgs),
     /// Replay logs through the models: from start points at regular times (in the air), each
     /// model starts from the measured state and flies the logged commands open loop; its error
@@ -153,7 +155,7 @@ struct ImportArgs {
     #[arg(value_name = "FILE")]
     file: PathBuf,
     /// Its format: `cfusd`, the Crazyflie uSD-card deck's binary log (versions 1 and 2);
-    /// `csv`, any CSV with a column map (--map).
+    /// `ulog`, PX4's ULog (.ulg); `csv`, any CSV with a column map (--map).
     #[arg(long, value_enum)]
     format: Format,
     /// The column map of a CSV log (TOML: its time column and unit, and which columns are
@@ -168,6 +170,10 @@ struct ImportArgs {
     /// records are whole; without it such a log is refused.
     #[arg(long)]
     ignore_crc: bool,
+    /// Keep the valid part of a ULog that ends inside a record or holds a malformed one;
+    /// without it such a log is refused.
+    #[arg(long)]
+    keep_partial: bool,
     /// The table to write, LOG.csv or LOG.parquet (replaced whole, or not at all).
     #[arg(long, value_name = "LOG")]
     out: PathBuf,
@@ -177,6 +183,8 @@ struct ImportArgs {
 enum Format {
     /// The Crazyflie uSD-card deck's binary log.
     Cfusd,
+    /// PX4's ULog.
+    Ulog,
     /// A CSV log, with a column map.
     Csv,
 }
@@ -186,6 +194,8 @@ const AFTER_HELP: &str = "Examples:
     flightlog fit E8_log00.csv E8_log01.csv --airframe crazyflie --fit thrust,inertia,motor_lag --test E8_log02.csv --out fit
   predict two real flights with the built-in Crazyflie, every model:
     flightlog predict E8_log00.csv E8_log01.csv --airframe crazyflie --out predict
+  a PX4 flight log (one is vendored in data/px4):
+    flightlog import data/px4/esc_status_log.ulg --format ulog --out px4.csv
   a CrazyPAD flight of a Crazyflie 2.1 (vendored in data/crazypad):
     flightlog import data/crazypad/motor_data/E8_log00 --format cfusd --out E8_log00.csv
   any CSV, with a map naming its time column and its standard columns:
@@ -199,7 +209,19 @@ fn run(args: LowArgs) -> Result<()> {
         Command::Fit(a) => run_fit(a),
         Command::Import(a) => {
             let (log, skipped): (FlightLog, Vec<String>) = match a.format {
+                Format::Ulog => {
+                    if a.map.is_some() || a.event.is_some() || a.ignore_crc {
+                        bail!("--map, --event and --ignore-crc are not for --format ulog, which names its own topics");
+                    }
+                    let options = UlogOptions {
+                        keep_partial: a.keep_partial,
+                    };
+                    (import_ulog(&a.file, &options)?, Vec::new())
+                }
                 Format::Cfusd => {
+                    if a.keep_partial {
+                        bail!("--keep-partial is for --format ulog (a uSD log's is --ignore-crc)");
+                    }
                     if a.map.is_some() {
                         bail!("--map is for --format csv; a uSD log names its own variables");
                     }
@@ -212,8 +234,8 @@ fn run(args: LowArgs) -> Result<()> {
                     )
                 }
                 Format::Csv => {
-                    if a.event.is_some() || a.ignore_crc {
-                        bail!("--event and --ignore-crc are for --format cfusd");
+                    if a.event.is_some() || a.ignore_crc || a.keep_partial {
+                        bail!("--event and --ignore-crc are for --format cfusd, --keep-partial for ulog");
                     }
                     let Some(map) = &a.map else {
                         bail!("--format csv needs --map MAP.toml: which column is the time, and which are standard columns (docs/flightlog.md)");
