@@ -387,3 +387,66 @@ after(() => {
     copyFileSync(join(root, 'target', 'replay-screenshots', 'attitude_impulse.png'), join(root, 'docs', 'figures', 'replay_attitude_impulse.png'));
   }
 });
+
+test('flightlog predict --replay: the measured flight, and each model restarted from it at every start point', async () => {
+  const flightlogBin = process.env.FLIGHTLOG_BIN || join(root, 'target', 'release', 'flightlog');
+  const dir = mkdtempSync(join(work, 'flightlog-'));
+  const log = join(dir, 'E8_log00.csv');
+  let p = spawnSync(flightlogBin, ['import', join(root, 'data', 'crazypad', 'motor_data', 'E8_log00'), '--format', 'cfusd', '--out', log], { encoding: 'utf8' });
+  assert.equal(p.status, 0, p.stderr);
+  p = spawnSync(flightlogBin, ['predict', log, '--airframe', 'crazyflie', '--models', 'full,rapier', '--replay', '--quiet', '--out', dir], { encoding: 'utf8' });
+  assert.equal(p.status, 0, p.stderr);
+  // The log's rows: position, and the attitude from roll and yaw (its pitch is not logged:
+  // 0, as the prediction fills it).
+  const [head, ...lines] = readFileSync(log, 'utf8').trim().split('\n');
+  const cols = head.split(',');
+  const at = (c) => cols.indexOf(c);
+  const rows = lines.map((l) => {
+    const c = l.split(',').map(Number);
+    return { t: c[at('t')], x: c[at('x')], y: c[at('y')], z: c[at('z')], phi: c[at('roll')], theta: 0, psi: c[at('yaw')] };
+  });
+  const rowAt = new Map(rows.map((r) => [r.t, r]));
+  const html = join(dir, 'E8_log00.predict.html');
+  assert.ok(statSync(html).size < 3e6, `page of ${statSync(html).size} bytes`);
+  const { page, errors, requests } = await open(html);
+  const models = await page.evaluate(() => window.quadsimReplay.models);
+  assert.deepEqual(models, ['measured', 'full', 'rapier']);
+  const poseAt = (m, t) => page.evaluate(([mm, tt]) => { window.quadsimReplay.seek(tt); return window.quadsimReplay.pose(mm); }, [m, t]);
+  // The measured track is the log: at its frames, the rows' poses (float64 frames: to 1e-9).
+  const measured = await page.evaluate(() => window.quadsimReplay.frameTimes('measured'));
+  for (const t of measured.filter((_, k) => k % 200 === 0)) {
+    const r = rowAt.get(t);
+    assert.ok(r, `measured frame at ${t} s is not a log row`);
+    const pose = await poseAt('measured', t);
+    const dp = Math.max(...pose.position.map((v, i) => Math.abs(v - [r.x, r.y, r.z][i])));
+    assert.ok(dp < 1e-9 && angleBetween(pose.quaternion, quatOf(r)) < 1e-7, `measured at ${t} s: ${dp} m`);
+  }
+  for (const model of ['full', 'rapier']) {
+    // A model's frames at log-row times are its restarts (the frames between fall every
+    // 1/60 s from a start, off the log's rows): there it is the measured state, exactly.
+    const times = await page.evaluate((m) => window.quadsimReplay.frameTimes(m), model);
+    const restarts = times.filter((t) => rowAt.has(t));
+    assert.ok(restarts.length > 100, `${model}: ${restarts.length} restarts`);
+    let drift = 0;
+    for (const t of restarts.filter((_, k) => k % 10 === 0)) {
+      const r = rowAt.get(t);
+      const pose = await poseAt(model, t);
+      const dp = Math.max(...pose.position.map((v, i) => Math.abs(v - [r.x, r.y, r.z][i])));
+      assert.ok(dp < 1e-9 && angleBetween(pose.quaternion, quatOf(r)) < 1e-7, `${model} restart at ${t} s: ${dp} m`);
+      // Its last frame before the restart is its own prediction, off the log by its error.
+      const k = times.indexOf(t);
+      if (k > 0 && !rowAt.has(times[k - 1])) {
+        const before = await poseAt(model, times[k - 1]);
+        const mp = await poseAt('measured', times[k - 1]);
+        drift = Math.max(drift, Math.hypot(...before.position.map((v, i) => v - mp.position[i])));
+      }
+    }
+    // Flown, not copied: 0.1 s open loop drifts by millimetres (docs/flightlog.md's table).
+    assert.ok(drift > 1e-4, `${model}: drift ${drift} m`);
+  }
+  const px = await pixels(page);
+  assert.ok(px.variance > 20, `a blank picture: variance ${px.variance}`);
+  assert.deepEqual(errors, [], 'console errors');
+  assert.deepEqual(requests, [], 'requests besides the page');
+  await page.close();
+});

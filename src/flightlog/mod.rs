@@ -19,8 +19,8 @@ pub use fit::{
 };
 pub use fit_report::{held_out_csv, FitInfo};
 pub use predict::{
-    predict, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction, MAX_STARTS,
-    PREDICTED_STATES,
+    predict, predict_tracks, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction,
+    Track, MAX_STARTS, PREDICTED_STATES,
 };
 pub use report::PredictInfo;
 pub use table::{

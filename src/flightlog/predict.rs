@@ -6,7 +6,7 @@
 use super::table::FlightLog;
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::frames::{EulerZyx, State};
-use crate::models::{build, ModelKind, ModelOptions, MotorLag};
+use crate::models::{build, Model, ModelKind, ModelOptions, MotorLag};
 use nalgebra::Vector3;
 use rayon::prelude::*;
 
@@ -255,6 +255,8 @@ pub(crate) struct Replay {
     /// The horizons, in steps of `dt_s`.
     pub horizon_steps: Vec<u64>,
     dt_s: f64,
+    /// The measured state at every row (filled as the start states are), when asked for.
+    pub rows: Vec<State>,
 }
 
 /// The errors of a set of predicted states against the measured ones, in [`Replay::compared`]'s
@@ -285,6 +287,16 @@ pub(crate) fn replay(
     log: &FlightLog,
     airframe: &Airframe,
     options: &PredictOptions,
+) -> Result<Replay, PredictError> {
+    replay_with(log, airframe, options, false)
+}
+
+/// As [`replay`], with the measured state of every row when `all_rows`.
+fn replay_with(
+    log: &FlightLog,
+    airframe: &Airframe,
+    options: &PredictOptions,
+    all_rows: bool,
 ) -> Result<Replay, PredictError> {
     let bad = |why: String| Err(PredictError::Options(why));
     if options.models.is_empty() {
@@ -476,7 +488,13 @@ pub(crate) fn replay(
                 .collect()
         })
         .collect();
+    let rows = if all_rows {
+        (0..t.len()).map(start_state).collect()
+    } else {
+        Vec::new()
+    };
     Ok(Replay {
+        rows,
         compared,
         filled,
         commands,
@@ -488,18 +506,22 @@ pub(crate) fn replay(
     })
 }
 
+/// A log's commands made ready for one airframe: its throttles at every row, and the rotor
+/// speeds the logged commands drive through its motor lag.
+struct Drive {
+    u: Vec<Throttles>,
+    speeds: Option<Vec<[f64; N_ROTORS]>>,
+}
+
+/// A throttle set clamped to 0..1.
+fn clamped(u: &Throttles) -> Throttles {
+    std::array::from_fn(|i| u[i].clamp(0.0, 1.0))
+}
+
 impl Replay {
-    /// Each start point flown by `kind` on `airframe` with the logged commands (turned into
-    /// throttles for this airframe): the state at each horizon's end, [start][horizon]; and
-    /// the replayed throttle steps and how many were clamped to 0..1.
-    pub(crate) fn fly(
-        &self,
-        kind: ModelKind,
-        airframe: &Airframe,
-    ) -> Result<(Vec<Vec<State>>, usize, usize), PredictError> {
+    fn drive(&self, airframe: &Airframe) -> Result<Drive, PredictError> {
         let (u, _) = throttles(&self.log, airframe)?;
         let t = self.log.t_s();
-        let hold = |u: &Throttles| -> Throttles { std::array::from_fn(|i| u[i].clamp(0.0, 1.0)) };
         // The rotor speeds at every row: the logged commands, held from row to row, through
         // the motors' first-order lag (exact for a held command), from the steady speed of
         // the first row's with every command logged (a row without is held through).
@@ -509,16 +531,68 @@ impl Replay {
                 .find(|u| u.iter().all(|v| v.is_finite()))
                 .copied()
                 .unwrap_or([0.0; N_ROTORS]);
-            let mut w = lag.command_radps(&hold(&first));
+            let mut w = lag.command_radps(&clamped(&first));
             let mut out = Vec::new();
             for k in 0..t.len() {
                 out.push(w);
                 if k + 1 < t.len() && u[k].iter().all(|v| v.is_finite()) {
-                    w = lag.step_exact(&w, &hold(&u[k]), t[k + 1] - t[k]);
+                    w = lag.step_exact(&w, &clamped(&u[k]), t[k + 1] - t[k]);
                 }
             }
             out
         });
+        Ok(Drive { u, speeds })
+    }
+
+    /// The start point at row `k`, state `start`, flown by `kind` for `steps` steps with the
+    /// logged commands; `each(step, model, held)` sees the model after each step. Returns the
+    /// throttle steps replayed and how many were clamped to 0..1.
+    #[allow(clippy::too_many_arguments)]
+    fn fly_one(
+        &self,
+        kind: ModelKind,
+        airframe: &Airframe,
+        drive: &Drive,
+        k: usize,
+        start: &State,
+        steps: u64,
+        each: &mut dyn FnMut(u64, &dyn Model, &Throttles),
+    ) -> (usize, usize) {
+        let t = self.log.t_s();
+        let t0 = t[k];
+        let options = ModelOptions {
+            rotor_speeds_radps: drive.speeds.as_ref().map(|w| w[k]),
+            ..ModelOptions::default()
+        };
+        let mut model = build(kind, airframe, start, &options);
+        let mut row = k;
+        let (mut clamps, mut replayed) = (0usize, 0usize);
+        for step in 0..steps {
+            let ts = t0 + step as f64 * self.dt_s;
+            // The command of the last row at or before the step's start (a row a rounding
+            // error after it counts as at it).
+            while row + 1 < t.len() && t[row + 1] <= ts + 1e-6 * self.dt_s {
+                row += 1;
+            }
+            let raw = drive.u[row];
+            let held = clamped(&raw);
+            replayed += 1;
+            clamps += usize::from(held != raw);
+            model.step(ts, &held, self.dt_s);
+            each(step, model.as_ref(), &held);
+        }
+        (clamps, replayed)
+    }
+
+    /// Each start point flown by `kind` on `airframe` with the logged commands (turned into
+    /// throttles for this airframe): the state at each horizon's end, [start][horizon]; and
+    /// the replayed throttle steps and how many were clamped to 0..1.
+    pub(crate) fn fly(
+        &self,
+        kind: ModelKind,
+        airframe: &Airframe,
+    ) -> Result<(Vec<Vec<State>>, usize, usize), PredictError> {
+        let drive = self.drive(airframe)?;
         let last_step = self.horizon_steps.iter().copied().max().unwrap_or(0);
         // The start points fly on every core, each alone, collected in order: the same
         // numbers whatever the thread count.
@@ -526,41 +600,91 @@ impl Replay {
             .starts
             .par_iter()
             .map(|(k, start)| {
-                let t0 = t[*k];
-                let options = ModelOptions {
-                    rotor_speeds_radps: speeds.as_ref().map(|w| w[*k]),
-                    ..ModelOptions::default()
-                };
-                let mut model = build(kind, airframe, start, &options);
-                let mut row = *k;
-                let (mut clamped, mut replayed) = (0usize, 0usize);
                 let mut at_ends = vec![*start; self.horizon_steps.len()];
-                for step in 0..last_step {
-                    let ts = t0 + step as f64 * self.dt_s;
-                    // The command of the last row at or before the step's start (a row a
-                    // rounding error after it counts as at it).
-                    while row + 1 < t.len() && t[row + 1] <= ts + 1e-6 * self.dt_s {
-                        row += 1;
-                    }
-                    let raw = u[row];
-                    let held = hold(&raw);
-                    replayed += 1;
-                    clamped += usize::from(held != raw);
-                    model.step(ts, &held, self.dt_s);
-                    for (h, n) in self.horizon_steps.iter().enumerate() {
-                        if *n == step + 1 {
-                            at_ends[h] = model.state();
+                let (clamps, replayed) = self.fly_one(
+                    kind,
+                    airframe,
+                    &drive,
+                    *k,
+                    start,
+                    last_step,
+                    &mut |step, m, _| {
+                        for (h, n) in self.horizon_steps.iter().enumerate() {
+                            if *n == step + 1 {
+                                at_ends[h] = m.state();
+                            }
                         }
-                    }
-                }
-                (at_ends, clamped, replayed)
+                    },
+                );
+                (at_ends, clamps, replayed)
             })
             .collect();
-        let clamped = flown.iter().map(|f| f.1).sum();
+        let clamps = flown.iter().map(|f| f.1).sum();
         let replayed = flown.iter().map(|f| f.2).sum();
         let ends = flown.into_iter().map(|f| f.0).collect();
-        Ok((ends, clamped, replayed))
+        Ok((ends, clamps, replayed))
     }
+}
+
+/// One track of a replay page: its name, and its states with their times and the throttles
+/// applied from each.
+pub type Track = (String, Vec<(f64, State, Throttles)>);
+
+/// The tracks a replay page overlays: the log's measured states at its rows (`measured`),
+/// and for each model its prediction restarted from the measured state at every start point
+/// and flown with the logged commands until the next start point (or the longest horizon),
+/// a state every `frame_s` (a whole number of steps).
+pub fn predict_tracks(
+    log: &FlightLog,
+    airframe: &Airframe,
+    options: &PredictOptions,
+    frame_s: f64,
+) -> Result<Vec<Track>, PredictError> {
+    let r = replay_with(log, airframe, options, true)?;
+    let per_frame = (frame_s / options.dt_s).round().max(1.0) as u64;
+    let t = log.t_s();
+    let drive = r.drive(airframe)?;
+    // The measured rows, one at least `frame_s` after the last kept (and the last row).
+    let mut measured: Vec<(f64, State, Throttles)> = Vec::new();
+    for (k, s) in r.rows.iter().enumerate() {
+        let due = measured
+            .last()
+            .is_none_or(|(t_last, _, _)| t[k] >= t_last + frame_s);
+        if due || k + 1 == t.len() {
+            measured.push((t[k], *s, clamped(&drive.u[k])));
+        }
+    }
+    let mut out: Vec<Track> = vec![("measured".into(), measured)];
+    let longest = options.horizons_s.iter().cloned().fold(0.0, f64::max);
+    for kind in &options.models {
+        let mut states = Vec::new();
+        for (i, (k, start)) in r.starts.iter().enumerate() {
+            let t0 = t[*k];
+            // To the next start point, or the longest horizon when that comes first; the
+            // segment's last frame is kept only when no restart follows at its time.
+            let next = r.starts.get(i + 1).map(|(k1, _)| t[*k1]);
+            let end = next.map_or(t0 + longest, |n| n.min(t0 + longest));
+            let keep_end = next.is_none_or(|n| end < n - 0.5 * options.dt_s);
+            let steps = ((end - t0) / options.dt_s).round() as u64;
+            states.push((t0, *start, clamped(&drive.u[*k])));
+            r.fly_one(
+                *kind,
+                airframe,
+                &drive,
+                *k,
+                start,
+                steps,
+                &mut |step, m, held| {
+                    let last = step + 1 == steps;
+                    if ((step + 1) % per_frame == 0 && !last) || (last && keep_end) {
+                        states.push((t0 + (step + 1) as f64 * options.dt_s, m.state(), *held));
+                    }
+                },
+            );
+        }
+        out.push((kind.name().to_string(), states));
+    }
+    Ok(out)
 }
 
 /// Predicts `log` with `airframe`'s models (see the module).

@@ -34,7 +34,10 @@ pub use plot::{png, svg, Figure, FigureError, ReferencePoint, FIGURE_SIZE};
 #[cfg(feature = "cli")]
 pub use predict_plot::{predict_png, predict_svg, PredictFigure, PREDICT_FIGURE_SIZE};
 #[cfg(feature = "cli")]
-pub use replay::{replay_colour, ReplayFrames, ReplayInfo, WorldReplay, REPLAY_FPS};
+pub use replay::{
+    predict_replay_html, replay_colour, ReplayFrames, ReplayInfo, WorldReplay, MEASURED_COLOUR,
+    REPLAY_FPS,
+};
 pub use summary::{
     contact_table, metrics_table, rotor_table, settling_time_s, summary_markdown, summary_table,
     Comparison, ModelSummary, RunInfo, Settling,

@@ -195,6 +195,56 @@ impl Track {
     }
 }
 
+/// The colour of a flight log's measured track (green, apart from every model's).
+pub const MEASURED_COLOUR: &str = "#1a9850";
+
+/// A flight log's replay page (`flightlog predict --replay`): its measured track and each
+/// model's prediction restarted at every start point ([`crate::flightlog::predict_tracks`]),
+/// each frame of every track kept.
+pub fn predict_replay_html(
+    name: &str,
+    description: &str,
+    airframe: &Airframe,
+    tracks: &[crate::flightlog::Track],
+) -> String {
+    let vehicles: Vec<(String, String)> = tracks
+        .iter()
+        .map(|(n, _)| {
+            let colour = match n.parse::<ModelKind>() {
+                Ok(m) => replay_colour(m),
+                Err(_) => MEASURED_COLOUR,
+            };
+            (n.clone(), colour.to_string())
+        })
+        .collect();
+    // Stride 1: the tracks come at their frame rate already.
+    let mut frames = ReplayFrames::for_vehicles(&vehicles, 1.0 / REPLAY_FPS);
+    for (i, (_, states)) in tracks.iter().enumerate() {
+        for (t_s, state, throttles) in states {
+            frames.push(
+                i,
+                &Sample {
+                    t_s: *t_s,
+                    state: *state,
+                    throttles: *throttles,
+                    contact: None,
+                    wind_earth_mps: nalgebra::Vector3::zeros(),
+                    measured: None,
+                    rotor_speeds_radps: None,
+                },
+            );
+        }
+    }
+    frames.into_html(&ReplayInfo {
+        name,
+        description,
+        airframe,
+        ground: false,
+        wind: false,
+        world: None,
+    })
+}
+
 /// What the page shows besides the frames.
 #[derive(Debug, Clone, Copy)]
 pub struct ReplayInfo<'a> {

@@ -4,11 +4,12 @@
 //! standard errors, the thrust to better than 1%, and its predictions of a held-out flight
 //! are as good as the true airframe's.
 
+use crate::common::rmse;
 use nalgebra::Vector3;
 use quadsim::airframe::{Airframe, Throttles};
 use quadsim::control::{CascadedPid, Controller, Measurement, PidGains, Reference};
 use quadsim::flightlog::{
-    fit, predict, Column, FitOptions, FitParameter, FlightLog, PredictOptions, Prediction,
+    fit, predict, Column, FitOptions, FitParameter, FlightLog, PredictOptions,
 };
 use quadsim::frames::State;
 use quadsim::models::{build, ModelKind, ModelOptions};
@@ -127,14 +128,6 @@ fn flight(airframe: &Airframe, seconds: f64, seed: u64) -> FlightLog {
         })
         .collect();
     FlightLog::new(t_s, columns).expect("a log")
-}
-
-fn rmse(p: &Prediction, model: &str, horizon: f64, state: &str) -> f64 {
-    p.rows
-        .iter()
-        .find(|r| r.model == model && r.horizon_s == horizon && r.state == state)
-        .map(|r| r.rmse)
-        .unwrap_or_else(|| panic!("{model} {horizon} {state}"))
 }
 
 #[test]
@@ -278,7 +271,7 @@ fn the_command_writes_an_airframe_that_designs_and_flies_an_lqr() {
     // errors of the truth, as the library's fit finds them, and written exactly), and the
     // motor-aware LQR designed on it flies the fitted vehicle on rapier, with its fitted
     // motor lag, in a 2 m/s wind, without the summary's instability warning.
-    use crate::common::{flightlog_cmd, scenario_cmd, scratch, text};
+    use crate::common::{scenario_cmd, scratch, text};
     let dir = scratch("flightlog_fit_cli");
     std::fs::create_dir_all(&dir).expect("mkdir");
     let truth = truth();
@@ -288,32 +281,10 @@ fn the_command_writes_an_airframe_that_designs_and_flies_an_lqr() {
         flight(&truth, 20.0, seed).write(&p).expect("writes");
         paths.push(p.to_str().expect("utf-8").to_string());
     }
-    let out = dir.join("fit");
-    let o = flightlog_cmd(&[
-        "fit",
-        &paths[0],
-        &paths[1],
-        "--airframe",
-        "crazyflie",
-        "--fit",
-        "thrust,inertia,motor_lag,rotor_drag",
-        "--min-height",
-        "-10",
-        "--test",
-        &paths[2],
-        "--out",
-        out.to_str().expect("utf-8"),
-        "--quiet",
-    ]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    let mut files = crate::common::files_in(&out);
-    files.sort();
-    assert_eq!(files, ["fit.csv", "fit.md", "fitted.urdf", "test.csv"]);
-    // The start points fly on every core, collected in order: one thread gives the same
-    // bytes (the folder's name is in nothing the command writes).
-    let one = dir.join("fit_one_thread");
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_flightlog"))
-        .args([
+    // The fit into `out`, on one thread or on every core.
+    let fit_into = |out: &std::path::Path, one_thread: bool| {
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_flightlog"));
+        c.args([
             "fit",
             &paths[0],
             &paths[1],
@@ -326,12 +297,24 @@ fn the_command_writes_an_airframe_that_designs_and_flies_an_lqr() {
             "--test",
             &paths[2],
             "--out",
-            one.to_str().expect("utf-8"),
+            out.to_str().expect("utf-8"),
             "--quiet",
-        ])
-        .env("RAYON_NUM_THREADS", "1")
-        .output()
-        .expect("runs");
+        ]);
+        if one_thread {
+            c.env("RAYON_NUM_THREADS", "1");
+        }
+        c.output().expect("the flightlog binary runs")
+    };
+    let out = dir.join("fit");
+    let o = fit_into(&out, false);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let mut files = crate::common::files_in(&out);
+    files.sort();
+    assert_eq!(files, ["fit.csv", "fit.md", "fitted.urdf", "test.csv"]);
+    // The start points fly on every core, collected in order: one thread gives the same
+    // bytes (the folder's name is in nothing the command writes).
+    let one = dir.join("fit_one_thread");
+    let o = fit_into(&one, true);
     assert!(o.status.success(), "{}", text(&o.stderr));
     for f in ["fit.csv", "fit.md", "fitted.urdf", "test.csv"] {
         let (a, b) = (

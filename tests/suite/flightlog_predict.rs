@@ -3,10 +3,10 @@
 //! lacks are filled and said; bad logs and options are refused by name; on real Crazyflie
 //! flights the models beat holding the start state where physics says they must.
 
-use crate::common::{crazypad, files_in, flightlog_cmd, scratch, text};
+use crate::common::{crazypad, files_in, flightlog_cmd, rmse, scratch, text};
 use nalgebra::Vector3;
 use quadsim::airframe::{Airframe, Throttles};
-use quadsim::flightlog::{predict, Column, FlightLog, PredictError, PredictOptions, Prediction};
+use quadsim::flightlog::{predict, Column, FlightLog, PredictError, PredictOptions};
 use quadsim::frames::State;
 use quadsim::models::{build, ModelKind, ModelOptions};
 use rand::{Rng, SeedableRng};
@@ -83,14 +83,6 @@ fn synthetic_log(airframe: &Airframe, spread: f64, seed: u64) -> FlightLog {
         })
         .collect();
     FlightLog::new(t_s, columns).expect("a log")
-}
-
-fn rmse(p: &Prediction, model: &str, horizon: f64, state: &str) -> f64 {
-    p.rows
-        .iter()
-        .find(|r| r.model == model && r.horizon_s == horizon && r.state == state)
-        .map(|r| r.rmse)
-        .unwrap_or_else(|| panic!("{model} {horizon} {state}"))
 }
 
 fn reference() -> Airframe {

@@ -5,12 +5,14 @@ use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::AirframeSource;
 use quadsim::flightlog::{
-    fit, held_out, held_out_csv, import_cfusd, import_ulog, predict, CfusdOptions, CsvMap,
-    FitError, FitInfo, FitOptions, FitParameter, FlightLog, PredictInfo, PredictOptions,
+    fit, held_out, held_out_csv, import_cfusd, import_ulog, predict, predict_tracks, CfusdOptions,
+    CsvMap, FitError, FitInfo, FitOptions, FitParameter, FlightLog, PredictInfo, PredictOptions,
     UlogOptions,
 };
 use quadsim::models::ModelKind;
-use quadsim::report::{predict_png, predict_svg, OutputSet, PredictFigure};
+use quadsim::report::{
+    predict_png, predict_replay_html, predict_svg, OutputSet, PredictFigure, REPLAY_FPS,
+};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -144,6 +146,11 @@ struct PredictArgs {
     /// together, or not at all.
     #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
+    /// Also write DIR/NAME.predict.html: the 3D replay page, the log's measured flight and
+    /// each model's prediction restarted from the measured state at every start point and
+    /// flown until the next (one self-contained page that works offline).
+    #[arg(long)]
+    replay: bool,
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
@@ -352,6 +359,18 @@ fn run_predict(a: PredictArgs) -> Result<()> {
             predict_svg(&figure)?.as_bytes(),
         )?;
         set.stage_bytes(&format!("{name}.predict.png"), &predict_png(&figure)?)?;
+        if a.replay {
+            let tracks = predict_tracks(&log, &airframe, &options, 1.0 / REPLAY_FPS)
+                .with_context(|| format!("{}: the replay's tracks", path.display()))?;
+            let description = format!(
+                "measured (green) and each model restarted from it every {} s, flying the logged commands",
+                a.every
+            );
+            set.stage_bytes(
+                &format!("{name}.predict.html"),
+                predict_replay_html(name, &description, &airframe, &tracks).as_bytes(),
+            )?;
+        }
         let written = set.commit()?;
         bar.suspend(|| {
             println!(

@@ -240,3 +240,12 @@ pub fn assert_refused(dir: &str, cases: &[(&str, &str)]) {
         assert!(files_in(&out_dir).is_empty(), "nothing written for {toml}");
     }
 }
+
+/// One RMSE of a prediction: `model`'s error in `state` after `horizon` s.
+pub fn rmse(p: &quadsim::flightlog::Prediction, model: &str, horizon: f64, state: &str) -> f64 {
+    p.rows
+        .iter()
+        .find(|r| r.model == model && r.horizon_s == horizon && r.state == state)
+        .map(|r| r.rmse)
+        .unwrap_or_else(|| panic!("{model} {horizon} {state}"))
+}
