@@ -411,7 +411,7 @@ fn apply(nominal: &Airframe, unknowns: &[Unknown], values: &[f64]) -> Airframe {
 
 /// The logs prepared for replay, and the layout of the residual vector.
 struct Problem<'a> {
-    replays: Vec<Replay>,
+    replays: Vec<Replay<'a>>,
     nominal: &'a Airframe,
     unknowns: Vec<Unknown>,
     model: ModelKind,

@@ -240,14 +240,14 @@ fn value(s: &State, name: &str) -> f64 {
 /// A log made ready to replay: its start points and start states, and the measured state
 /// at each horizon's end, for any airframe's models ([`Replay::fly`]).
 #[derive(Debug, Clone)]
-pub(crate) struct Replay {
+pub(crate) struct Replay<'a> {
     /// The states compared: those the log has.
     pub compared: Vec<&'static str>,
     /// How the start state was filled.
     pub filled: Vec<String>,
     /// Where the throttles come from.
     pub commands: String,
-    log: FlightLog,
+    log: &'a FlightLog,
     /// Each start point's log row and state.
     pub starts: Vec<(usize, State)>,
     /// The measured value of each compared state at each horizon's end: [start][horizon][state].
@@ -283,21 +283,21 @@ pub(crate) fn errors(
 }
 
 /// Makes `log` ready to replay with `airframe` (see [`PredictOptions`] for the start points).
-pub(crate) fn replay(
-    log: &FlightLog,
+pub(crate) fn replay<'a>(
+    log: &'a FlightLog,
     airframe: &Airframe,
     options: &PredictOptions,
-) -> Result<Replay, PredictError> {
+) -> Result<Replay<'a>, PredictError> {
     replay_with(log, airframe, options, false)
 }
 
 /// As [`replay`], with the measured state of every row when `all_rows`.
-fn replay_with(
-    log: &FlightLog,
+fn replay_with<'a>(
+    log: &'a FlightLog,
     airframe: &Airframe,
     options: &PredictOptions,
     all_rows: bool,
-) -> Result<Replay, PredictError> {
+) -> Result<Replay<'a>, PredictError> {
     let bad = |why: String| Err(PredictError::Options(why));
     if options.models.is_empty() {
         return bad("models: give at least one".into());
@@ -498,7 +498,7 @@ fn replay_with(
         compared,
         filled,
         commands,
-        log: log.clone(),
+        log,
         starts,
         measured,
         horizon_steps,
@@ -518,9 +518,9 @@ fn clamped(u: &Throttles) -> Throttles {
     std::array::from_fn(|i| u[i].clamp(0.0, 1.0))
 }
 
-impl Replay {
+impl Replay<'_> {
     fn drive(&self, airframe: &Airframe) -> Result<Drive, PredictError> {
-        let (u, _) = throttles(&self.log, airframe)?;
+        let (u, _) = throttles(self.log, airframe)?;
         let t = self.log.t_s();
         // The rotor speeds at every row: the logged commands, held from row to row, through
         // the motors' first-order lag (exact for a held command), from the steady speed of
