@@ -763,6 +763,9 @@ pub fn fit(
             ));
         }
     }
+    if nominal.gym.is_some() {
+        notes.push("the nominal airframe is in gym-pybullet-drones' dialect: fitted.urdf is in quadsim's, without its <properties>, which only that project's own physics modes use".into());
+    }
     if cov.is_none() {
         notes.push("the Jacobian is singular: some estimate is not determined by these logs (the standard errors are not given)".into());
     }

@@ -446,3 +446,44 @@ fn bad_fits_are_refused_by_name_and_write_nothing() {
         text(&o.stderr)
     );
 }
+
+#[test]
+fn thrust_and_inertia_are_recovered_on_every_built_in_airframe() {
+    // The fit on the matrix, not only the Crazyflie: each built-in airframe's truth has its
+    // thrust 10% low and its inertia 20% high, flown under its own cascaded PID with the
+    // same shaking and noise; from the nominal airframe the fit finds both, the thrust to
+    // 1%. Nine airframes give 36 estimates: with normal errors the largest |z| of 36 passes
+    // 3 one time in ten, and 3.5 one time in 60, the family's bound used here (measured:
+    // largest 3.03, cf2p's inertia_yy; the rest within 2.5).
+    for b in quadsim::airframe::BUILTIN_AIRFRAMES {
+        let nominal = Airframe::builtin(b.name).expect("built in");
+        let mut truth = nominal.clone();
+        truth.inertia_body_kgm2 *= 1.2;
+        for r in &mut truth.rotors {
+            r.thrust_per_throttle_n *= 0.9;
+        }
+        let train = [flight(&truth, 20.0, 21)];
+        let options = FitOptions {
+            parameters: vec![FitParameter::Thrust, FitParameter::Inertia],
+            min_height_m: -10.0,
+            ..FitOptions::default()
+        };
+        let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
+        for (e, value) in f.estimates.iter().zip([0.9, 1.2, 1.2, 1.2]) {
+            assert!(
+                (e.value - value).abs() < 3.5 * e.std_error,
+                "{} {}: {} ± {}, truth {value}",
+                b.name,
+                e.name,
+                e.value,
+                e.std_error
+            );
+        }
+        assert!(
+            f.estimates[0].std_error < 0.01 * 0.9,
+            "{}: {:?}",
+            b.name,
+            f.estimates[0]
+        );
+    }
+}
