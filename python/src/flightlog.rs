@@ -164,7 +164,9 @@ pub(crate) fn predict_log<'py>(
         dt_s,
         min_height_m,
     };
-    let p = predict(&log.inner, &airframe.inner, &options)
+    // The replay runs without the GIL: other Python threads go on meanwhile.
+    let p = py
+        .detach(|| predict(&log.inner, &airframe.inner, &options))
         .map_err(|e| QuadsimError::new_err(e.to_string()))?;
     let rows = PyList::empty(py);
     for r in &p.rows {
@@ -220,7 +222,9 @@ pub(crate) fn fit_logs<'py>(
         max_evaluations,
     };
     let logs: Vec<FlightLog> = logs.iter().map(|l| l.inner.clone()).collect();
-    let f = fit(&logs, &airframe.inner, &options, &|_| {})
+    // The fit (seconds to minutes) runs without the GIL.
+    let f = py
+        .detach(|| fit(&logs, &airframe.inner, &options, &|_| {}))
         .map_err(|e| QuadsimError::new_err(e.to_string()))?;
     let estimates = PyList::empty(py);
     for e in &f.estimates {

@@ -127,3 +127,34 @@ def test_a_ulog_imports_as_the_command_writes_it(tmp_path):
     with pytest.raises(quadsim.QuadsimError, match="keep-partial"):
         quadsim.FlightLog.from_ulog(cut)
     assert len(quadsim.FlightLog.from_ulog(cut, keep_partial=True)) > 0
+
+
+def test_fit_lets_other_python_threads_run(tmp_path):
+    # The fit runs without the GIL: while it works in a thread, the main thread keeps
+    # running. Its longest pause between two loop turns is then the interpreter's switch
+    # interval (5 ms) and scheduling, far under the fit's own duration; a fit that held the
+    # GIL would pause the main thread for all of it.
+    import threading
+    import time
+
+    log = quadsim.FlightLog.from_cfusd(LOG)
+    done = threading.Event()
+    result = {}
+
+    def work():
+        start = time.perf_counter()
+        result["fit"] = quadsim.fit(log, "crazyflie", parameters=["thrust", "inertia", "motor_lag"])
+        result["seconds"] = time.perf_counter() - start
+        done.set()
+
+    worker = threading.Thread(target=work)
+    worker.start()
+    last = time.perf_counter()
+    longest = 0.0
+    while not done.is_set():
+        now = time.perf_counter()
+        longest = max(longest, now - last)
+        last = now
+    worker.join()
+    assert result["seconds"] > 0.2, result["seconds"]
+    assert longest < 0.5 * result["seconds"], (longest, result["seconds"])
