@@ -674,8 +674,9 @@ pub fn fit(
     }
     let mut z = z0;
     let mut termination = String::new();
+    // The errors at the latest z (the residuals' layout, and so m, is the same at every z).
+    let mut latest = start_errors;
     for _round in 0..2 {
-        let m = problem.residuals(&problem.errors(&z)).0.len();
         let lm = Lm {
             problem: &problem,
             z: LmVector::from_vec(z.clone()),
@@ -687,13 +688,13 @@ pub fn fit(
         let (done, report) = solver.minimize(lm);
         z = done.z.iter().copied().collect();
         termination = format!("{:?}", report.termination);
-        let e = problem.errors(&z);
-        problem.reweight(&e);
+        latest = problem.errors(&z);
+        problem.reweight(&latest);
     }
     // The covariance of z: the sandwich (JᵀJ)⁻¹ (Σ_c g_c g_cᵀ) (JᵀJ)⁻¹ over start points c,
     // g_c = J_cᵀ r_c, with the small-sample factor G/(G-1): the errors along one start's
     // horizons share its start state's error, those of different starts do not.
-    let fitted_errors = problem.errors(&z);
+    let fitted_errors = latest;
     let (r, cluster) = problem.residuals(&fitted_errors);
     let m = r.len();
     let n = z.len();
@@ -825,7 +826,12 @@ pub fn fit(
                 .count()
         })
         .sum();
-    let fitted_score = problem.score(&problem.errors_with(&fitted));
+    // The fitted airframe's errors: the last round's, unless a moment was held at its limit.
+    let fitted_score = if fitted == problem.airframe(&z) {
+        problem.score(&fitted_errors)
+    } else {
+        problem.score(&problem.errors_with(&fitted))
+    };
     Ok(Fit {
         airframe: fitted,
         estimates,

@@ -194,20 +194,19 @@ pub fn import(path: &Path, options: &UlogOptions) -> Result<FlightLog, UlogError
         }
     }
     // Earth: north, east, down → x, -y, -z.
-    for (name, sign) in [("x", 1.0), ("y", -1.0), ("z", -1.0)] {
+    for (name, sign) in [
+        ("x", 1.0),
+        ("y", -1.0),
+        ("z", -1.0),
+        ("vx", 1.0),
+        ("vy", -1.0),
+        ("vz", -1.0),
+    ] {
         if let Some(v) = position.at(name, &t) {
             push(name, v.into_iter().map(|v| sign * v).collect());
         }
     }
-    let mut velocity: Vec<(&str, Vec<f64>)> = Vec::new();
-    for (name, sign) in [("vx", 1.0), ("vy", -1.0), ("vz", -1.0)] {
-        if let Some(v) = position.at(name, &t) {
-            velocity.push((name, v.into_iter().map(|v| sign * v).collect()));
-        }
-    }
-    for (name, v) in velocity {
-        push(name, v);
-    }
+
     if let Some(a) = topic(&parsed, "vehicle_attitude", 0) {
         // q (w, x, y, z): body FRD → earth NED. Both frames turned by π about their x axes:
         // the same rotation with its axis's y and z negated.

@@ -389,6 +389,17 @@ fn run_predict(a: PredictArgs) -> Result<()> {
     Ok(())
 }
 
+/// A fit's error, a log's naming its file.
+fn fit_error(paths: &[PathBuf], e: FitError) -> anyhow::Error {
+    match e {
+        FitError::Log { index, error } => match paths.get(index) {
+            Some(p) => anyhow::anyhow!("{}: {error}", p.display()),
+            None => anyhow::anyhow!("log {index}: {error}"),
+        },
+        other => anyhow::anyhow!(other),
+    }
+}
+
 fn run_fit(a: FitArgs) -> Result<()> {
     let source = AirframeSource::named(&a.airframe);
     let nominal = source.load()?;
@@ -437,12 +448,7 @@ fn run_fit(a: FitArgs) -> Result<()> {
         )
     };
     let progress = |n: usize| bar.set_position(n as u64);
-    let f = fit(&logs, &nominal, &options, &progress).map_err(|e| match e {
-        FitError::Log { index, error } => {
-            anyhow::anyhow!("{}: {error}", a.logs[index].display())
-        }
-        other => anyhow::anyhow!(other),
-    })?;
+    let f = fit(&logs, &nominal, &options, &progress).map_err(|e| fit_error(&a.logs, e))?;
     bar.finish_and_clear();
     let test_rows = if tests.is_empty() {
         Vec::new()
@@ -452,12 +458,7 @@ fn run_fit(a: FitArgs) -> Result<()> {
             &[("nominal", &nominal), ("fitted", &f.airframe)],
             &test_options,
         )
-        .map_err(|e| match e {
-            FitError::Log { index, error } => {
-                anyhow::anyhow!("{}: {error}", a.test[index].display())
-            }
-            other => anyhow::anyhow!(other),
-        })?
+        .map_err(|e| fit_error(&a.test, e))?
     };
     let (logs_l, tests_l) = (label(&a.logs), label(&a.test));
     let airframe_label = format!("{} ({source})", nominal.name);
