@@ -119,6 +119,68 @@ impl Topic {
     }
 }
 
+/// The records that px4-ulog 0.6.1 reads without checking their length (file_reader.rs: an
+/// `A` record's id and a `P` record's key are indexed as they stand), each with its type
+/// letter and what it needs.
+fn unchecked_record_fault(kind: u8, data: &[u8]) -> Option<&'static str> {
+    match kind {
+        b'A' if data.len() < 3 => Some("a subscription (A) record shorter than its 3-byte header"),
+        b'P' if data
+            .first()
+            .is_none_or(|k| 1 + usize::from(*k) > data.len()) =>
+        {
+            Some("a parameter (P) record whose key runs past its end")
+        }
+        _ => None,
+    }
+}
+
+/// Walks the records of a ULog's sections (the primary one, and any appended ones that its
+/// flag-bits record points at) and refuses, by byte offset, a record that the parser would
+/// index past its end (px4-ulog 0.6.1 panics there; found by the seeded damage test). A
+/// file that is not a ULog, or is cut inside a record, is left to the parser to refuse.
+fn guard_records(bytes: &[u8]) -> Result<(), UlogError> {
+    const HEADER: usize = 16;
+    let record = |at: usize| -> Option<(u8, &[u8])> {
+        let size = usize::from(u16::from_le_bytes([*bytes.get(at)?, *bytes.get(at + 1)?]));
+        Some((*bytes.get(at + 2)?, bytes.get(at + 3..at + 3 + size)?))
+    };
+    // The flag bits come first, if at all: three u64 offsets of appended data at 16..40.
+    let mut sections: Vec<usize> = vec![HEADER];
+    if let Some((b'B', data)) = record(HEADER) {
+        for k in 0..3 {
+            if let Some(o) = data.get(16 + 8 * k..24 + 8 * k) {
+                let mut le = [0u8; 8];
+                le.copy_from_slice(o);
+                let offset = u64::from_le_bytes(le);
+                if offset != 0 {
+                    sections.push(usize::try_from(offset).unwrap_or(usize::MAX));
+                }
+            }
+        }
+    }
+    sections.sort_unstable();
+    sections.dedup();
+    for (k, &start) in sections.iter().enumerate() {
+        let end = sections
+            .get(k + 1)
+            .copied()
+            .unwrap_or(bytes.len())
+            .min(bytes.len());
+        let mut at = start;
+        while at < end {
+            let Some((kind, data)) = record(at) else {
+                break;
+            };
+            if let Some(fault) = unchecked_record_fault(kind, data) {
+                return Err(UlogError::Parse(format!("{fault}, at byte {at}")));
+            }
+            at += 3 + data.len();
+        }
+    }
+    Ok(())
+}
+
 /// Reads a ULog at `path` as a flight log (see the module; docs/flightlog.md has the
 /// columns and their sources).
 pub fn import(path: &Path, options: &UlogOptions) -> Result<FlightLog, UlogError> {
@@ -128,15 +190,14 @@ pub fn import(path: &Path, options: &UlogOptions) -> Result<FlightLog, UlogError
     if size > MAX_FILE_BYTES {
         return Err(UlogError::TooLarge);
     }
+    let bytes = std::fs::read(path).map_err(|e| UlogError::Parse(e.to_string()))?;
+    guard_records(&bytes)?;
     let name = path.to_string_lossy().into_owned();
-    // The parser means not to panic, but px4-ulog 0.6.1 does on some damaged files (a
-    // record's offset past its end, file_reader.rs:419; found by the seeded damage test).
-    // Such a panic is caught and refused as that file's error, its message kept off the
-    // user's terminal for the moment the parser runs.
-    let hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
+    // The parser does not panic on any record that `guard_records` lets through (the
+    // seeded damage test); should some other input still make it panic, that panic is
+    // caught here and refused as this file's error. No panic hook is swapped: that is the
+    // whole process's, and other threads' panics must reach it.
     let parsed = std::panic::catch_unwind(|| px4_ulog::full_parser::read_file(&name));
-    std::panic::set_hook(hook);
     let parsed = parsed
         .map_err(|_| UlogError::Parse("the parser failed on this input (a damaged record)".into()))?
         .map_err(|e| UlogError::Parse(e.to_string()))?;

@@ -138,6 +138,10 @@ pub(crate) fn insert_ground(
     })
 }
 
+/// How far ahead a vehicle's soft CCD looks, m: a relative motion of up to this much a step
+/// is caught (300 m/s at a 4 ms step, 1,000 m/s at 1 ms).
+const SOFT_CCD_PREDICTION_M: f64 = 1.2;
+
 impl RapierBody {
     /// One dynamic body for `airframe` in `world`, centre of mass at `initial`'s position,
     /// under `forces` (plus gravity and contact). `world`'s gravity is scaled to the
@@ -177,7 +181,13 @@ impl RapierBody {
             .gyroscopic_forces_enabled(options.gyroscopic)
             .can_sleep(false);
         if ccd {
-            builder = builder.ccd_enabled(true);
+            // Full CCD sweeps a body against every body that is not itself swept, so two
+            // vehicles would not be swept against each other; rapier's soft CCD (speculative
+            // contacts as far ahead as the pair's relative motion over the step, up to this
+            // distance a body) stops them instead.
+            builder = builder
+                .ccd_enabled(true)
+                .soft_ccd_prediction(SOFT_CCD_PREDICTION_M);
         }
         let world_g = -world.gravity.z;
         if world_g != airframe.gravity_mps2 && world_g != 0.0 {

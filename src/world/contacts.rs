@@ -74,7 +74,13 @@ impl ContactTracker {
         let mut now: Vec<(Part, Part, f64, Vector3<f64>)> = Vec::new();
         for pair in world.narrow_phase.contact_pairs() {
             let deepest = pair.find_deepest_contact();
-            if !deepest.is_some_and(|(_, c)| c.dist <= touch_m) {
+            let impulse = pair.total_impulse_magnitude();
+            // Touching, or pushed by the solver: a pair that rapier recycles (its relative
+            // pose nearly unchanged since the narrow phase last ran) keeps the distance of
+            // that update, which can be a speculative contact's a little apart while the
+            // solver stops the two; its impulse says that it acted.
+            let touching = deepest.is_some_and(|(_, c)| c.dist <= touch_m);
+            if !(touching || impulse > 0.0) {
                 continue;
             }
             let (Some(a), Some(b)) = (
@@ -91,7 +97,6 @@ impl ContactTracker {
                         .map(|col| vec_from_rapier(col.position().transform_point(c.local_p1)))
                 })
                 .unwrap_or_else(Vector3::zeros);
-            let impulse = pair.total_impulse_magnitude();
             let (a, b) = if a <= b { (a, b) } else { (b, a) };
             now.push((a, b, impulse, point));
         }

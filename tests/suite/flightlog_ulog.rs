@@ -194,3 +194,110 @@ fn damaged_ulogs_are_refused_by_what_is_wrong_and_never_panic() {
         }
     }
 }
+
+/// The fixture with its first parameter (P) record's key length set past the record's end:
+/// px4-ulog 0.6.1 indexes that key without a check and panics.
+fn with_overlong_parameter_key() -> (Vec<u8>, usize) {
+    let mut b = std::fs::read(fixture()).expect("fixture");
+    let mut at = 16; // the ULog header
+    loop {
+        let size = usize::from(u16::from_le_bytes([b[at], b[at + 1]]));
+        if b[at + 2] == b'P' {
+            b[at + 3] = 255;
+            return (b, at);
+        }
+        at += 3 + size;
+    }
+}
+
+#[test]
+fn a_record_the_parser_would_read_past_is_refused_by_its_offset() {
+    // Before issue 30 this file reached the parser, which panicked; the panic was caught by
+    // swapping the process's panic hook. Now the record is refused before the parser runs,
+    // by what is wrong and where, with --keep-partial too (the record is damage in the
+    // file's definitions, before any data).
+    let (bytes, at) = with_overlong_parameter_key();
+    let dir = scratch("flightlog_ulog_bad_key");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let p = dir.join("bad_key.ulg");
+    std::fs::write(&p, &bytes).expect("write");
+    for options in [UlogOptions::default(), UlogOptions { keep_partial: true }] {
+        let e = import_ulog(&p, &options).expect_err("refused").to_string();
+        assert!(
+            e.contains("parameter (P) record") && e.contains(&format!("at byte {at}")),
+            "{e}"
+        );
+    }
+}
+
+#[test]
+fn a_ulog_import_leaves_the_process_panic_hook_alone() {
+    // A panic hook is the whole process's: the test sets its own in a child process of this
+    // test binary, where no other test runs. There, two threads import the fixture and the
+    // file the parser used to panic on, over and over, while a third panics (and catches
+    // it) again and again: every one of its panics must reach the hook. Swapping the hook
+    // around the parser, as the importer did before issue 30, loses those that fall in the
+    // window, and two imports at once can leave the silent hook in place for good.
+    const CHILD: &str = "QUADSIM_PANIC_HOOK_CHILD";
+    if std::env::var_os(CHILD).is_none() {
+        let out = std::process::Command::new(std::env::current_exe().expect("test binary"))
+            .args([
+                "--exact",
+                "flightlog_ulog::a_ulog_import_leaves_the_process_panic_hook_alone",
+                "--test-threads=1",
+                "--nocapture",
+            ])
+            .env(CHILD, "1")
+            .output()
+            .expect("the child runs");
+        assert!(
+            out.status.success() && text(&out.stdout).contains("1 passed"),
+            "{}\n{}",
+            text(&out.stdout),
+            text(&out.stderr)
+        );
+        return;
+    }
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    static SEEN: AtomicUsize = AtomicUsize::new(0);
+    std::panic::set_hook(Box::new(|_| {
+        SEEN.fetch_add(1, Ordering::SeqCst);
+    }));
+    let dir = scratch("flightlog_ulog_hook");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let bad = dir.join("bad_key.ulg");
+    std::fs::write(&bad, with_overlong_parameter_key().0).expect("write");
+    let done = AtomicBool::new(false);
+    let thrown = std::thread::scope(|s| {
+        let importers: Vec<_> = (0..2)
+            .map(|_| {
+                s.spawn(|| {
+                    for _ in 0..10 {
+                        assert!(import_ulog(&fixture(), &UlogOptions::default()).is_ok());
+                        assert!(import_ulog(&bad, &UlogOptions::default()).is_err());
+                    }
+                })
+            })
+            .collect();
+        let panicker = s.spawn(|| {
+            let mut n = 0usize;
+            while !done.load(Ordering::SeqCst) {
+                let _ = std::panic::catch_unwind(|| panic!("deliberate"));
+                n += 1;
+            }
+            n
+        });
+        for i in importers {
+            i.join().expect("imports");
+        }
+        done.store(true, Ordering::SeqCst);
+        panicker.join().expect("counts")
+    });
+    let _ = std::panic::take_hook();
+    assert!(thrown > 0);
+    assert_eq!(
+        SEEN.load(Ordering::SeqCst),
+        thrown,
+        "panics lost by the hook"
+    );
+}

@@ -408,9 +408,9 @@ fn a_thin_wall_stops_a_fast_vehicle_with_ccd_and_not_without() {
     // next it can be wholly in front of the wall and then wholly behind it. With CCD the wall
     // must stop it: its centre never reaches the wall's face (x = 0.995 m). Its leading edge
     // (6 cm ahead of its centre) reaches the face at t = (0.995 - 0.06) / v, in the middle of
-    // a step; CCD stops it there, and the next step's contact detection finds it touching, so
-    // the contact is recorded at the end of the step it struck in: at most one step after the
-    // predicted time. Without CCD the same vehicle must pass through.
+    // a step; the contact is recorded at the start of the step it strikes in (its speculative
+    // contact, within the step's motion of the wall, pushes in that step): at most one step
+    // before the predicted time. Without CCD the same vehicle must pass through.
     let dt = 0.02;
     let edge_m = 0.06;
     for speed in [10.0, 20.0] {
@@ -423,7 +423,7 @@ fn a_thin_wall_stops_a_fast_vehicle_with_ccd_and_not_without() {
         );
         let predicted = (0.995 - edge_m) / speed;
         assert!(
-            first.t_s >= predicted && first.t_s <= predicted + dt + 1e-12,
+            first.t_s <= predicted && first.t_s > predicted - dt,
             "{speed} m/s: contact at {} s, predicted {predicted} s",
             first.t_s
         );
@@ -643,4 +643,142 @@ fn pilots_fly_each_vehicle_of_a_world_as_its_lone_run_does() {
             last(1)
         );
     }
+}
+
+/// Each vehicle's first change of velocity (the start of its step, s), its lowest and highest
+/// x (m), and the contacts logged.
+type Strikes = (
+    Vec<Option<f64>>,
+    Vec<(f64, f64)>,
+    Vec<quadsim::world::ContactEvent>,
+);
+
+/// Flies `vehicles` (with `obstacles`) open loop at trim for `steps` of `dt_s` on rapier:
+/// for each vehicle, the start of the first step over which its earth velocity changed by
+/// more than `dv_mps`; its lowest and highest x; and the contacts logged.
+fn fly_into(
+    vehicles: &[VehicleSpec],
+    obstacles: &[Obstacle],
+    dt_s: f64,
+    steps: u64,
+    dv_mps: f64,
+) -> Strikes {
+    let mut world = World::new(
+        ModelKind::Rapier,
+        vehicles,
+        obstacles,
+        &WorldOptions::default(),
+    )
+    .expect("a world");
+    let trims: Vec<Throttles> = vehicles.iter().map(|v| v.airframe.hover_trim()).collect();
+    let velocities = |w: &World| -> Vec<Vector3<f64>> {
+        w.states()
+            .iter()
+            .map(|s| s.attitude.r_earth_body() * s.velocity_body_mps)
+            .collect()
+    };
+    let mut changed: Vec<Option<f64>> = vec![None; vehicles.len()];
+    let mut x_range = vec![(f64::INFINITY, f64::NEG_INFINITY); vehicles.len()];
+    let mut before = velocities(&world);
+    for k in 0..steps {
+        let t = k as f64 * dt_s;
+        world.step(t, &trims, dt_s).expect("a step");
+        let now = velocities(&world);
+        for (i, s) in world.states().iter().enumerate() {
+            if changed[i].is_none() && (now[i] - before[i]).norm() > dv_mps {
+                changed[i] = Some(t);
+            }
+            let x = s.position_earth_m.x;
+            x_range[i] = (x_range[i].0.min(x), x_range[i].1.max(x));
+        }
+        before = now;
+    }
+    (changed, x_range, world.contacts().to_vec())
+}
+
+#[test]
+fn every_collision_that_changes_a_vehicles_motion_is_logged_at_its_step() {
+    // Two cf2x closing head on at 1 to 30 m/s from 0.5 to 3 m apart, and one flying into a
+    // 1 cm wall at 5 to 30 m/s, at 1 and 4 ms steps (issue 30: before, 28 of these 56 struck
+    // with no contact logged). At trim in gym-pybullet-drones' physics the thrust is the
+    // weight, so only a contact changes a vehicle's velocity (measured otherwise: under 1e-14
+    // m/s a step); 1 mm/s a step is an impulse of 2.7e-5 N s on the 27 g cf2x, far below any
+    // strike's. Every vehicle must be stopped (neither passes the other nor the wall's face),
+    // and a contact naming it must be logged at the start of the step its velocity changed
+    // in (the solver pushes in the step whose contact detection found the pair), or of the
+    // step before, when the two came within touching distance (rapier's allowed error) a step
+    // before they pressed (measured: 1 of the 56, closing at 2 m/s from 1 m at 1 ms).
+    let af = cf2x_pyb();
+    let dv_mps = 1e-3;
+    let (mut cases, mut failures) = (0, Vec::new());
+    let mut check = |case: String,
+                     dt: f64,
+                     names: &[&str],
+                     changed: &[Option<f64>],
+                     passed: bool,
+                     contacts: &[quadsim::world::ContactEvent]| {
+        cases += 1;
+        if passed {
+            failures.push(format!("{case}: passed through"));
+        }
+        for (name, t) in names.iter().zip(changed) {
+            let Some(t) = t else {
+                failures.push(format!("{case}: {name} never struck"));
+                continue;
+            };
+            match contacts
+                .iter()
+                .find(|c| c.vehicle == *name || c.other == *name)
+            {
+                None => failures.push(format!("{case}: {name} struck at {t} s, no contact")),
+                Some(c) if !(t - dt - 1e-9..=t + 1e-9).contains(&c.t_s) => failures.push(format!(
+                    "{case}: {name} struck at {t} s, contact logged at {} s",
+                    c.t_s
+                )),
+                Some(_) => {}
+            }
+        }
+    };
+    for dt in [0.001, 0.004] {
+        for closing in [1.0, 2.0, 4.0, 8.0, 15.0, 30.0] {
+            for gap in [0.5, 1.0, 2.0, 3.0] {
+                let mut a = spec("a", &af, [-gap / 2.0, 0.0, 1.0]);
+                let mut b = spec("b", &af, [gap / 2.0, 0.0, 1.0]);
+                a.initial.velocity_body_mps = Vector3::new(closing / 2.0, 0.0, 0.0);
+                b.initial.velocity_body_mps = Vector3::new(-closing / 2.0, 0.0, 0.0);
+                // The 12 cm rotor discs' rims meet when the centres are 12 cm apart.
+                let meet_s = (gap - 0.12) / closing;
+                let steps = ((meet_s + 0.05) / dt).ceil() as u64;
+                let (changed, x, contacts) = fly_into(&[a, b], &[], dt, steps, dv_mps);
+                check(
+                    format!("dt {dt} s, closing at {closing} m/s from {gap} m"),
+                    dt,
+                    &["a", "b"],
+                    &changed,
+                    x[0].1 >= x[1].0,
+                    &contacts,
+                );
+            }
+        }
+        for speed in [5.0, 10.0, 20.0, 30.0] {
+            let mut v = spec("cf", &af, [0.0, 0.0, 1.0]);
+            v.initial.velocity_body_mps = Vector3::new(speed, 0.0, 0.0);
+            // Its leading edge, 6 cm ahead of its centre, reaches the face at x = 0.995 m.
+            let steps = ((0.935 / speed + 0.05) / dt).ceil() as u64;
+            let (changed, x, contacts) = fly_into(&[v], &[wall()], dt, steps, dv_mps);
+            check(
+                format!("dt {dt} s, {speed} m/s into the wall"),
+                dt,
+                &["cf"],
+                &changed,
+                x[0].1 >= 0.995,
+                &contacts,
+            );
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} failures in {cases} strikes: {failures:#?}",
+        failures.len()
+    );
 }
