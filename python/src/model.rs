@@ -46,9 +46,7 @@ pub(crate) fn check_throttles(d: &[f64]) -> PyResult<Throttles> {
             d.len()
         )));
     }
-    if d.iter()
-        .any(|v| !(v.is_finite() && (0.0..=1.0).contains(v)))
-    {
+    if !quadsim::airframe::throttles_in_range(d) {
         return Err(StepError::new_err(format!(
             "each throttle must be a finite number in [0, 1], got {d:?}"
         )));

@@ -18,6 +18,16 @@ pub const N_ROTORS: usize = 4;
 /// Absolute rotor throttles `δ_1..δ_4` (0 = off, 1 = full), in quadsim's rotor numbering.
 pub type Throttles = [f64; N_ROTORS];
 
+/// The one rule for throttles, which every entry point holds (the library's `Simulator` and
+/// `World`, the controllers' outputs, the scenario file's base throttles and pulses, the
+/// tasks and Python): each a finite number in [0, 1]. A throttle above 1 would ask a rotor
+/// for more than its full thrust; it is refused, not clamped.
+pub fn throttles_in_range(throttles: &[f64]) -> bool {
+    throttles
+        .iter()
+        .all(|d| d.is_finite() && (0.0..=1.0).contains(d))
+}
+
 /// Standard gravity used by every model, m/s² (model notes: g = 9.81).
 pub const STANDARD_GRAVITY_MPS2: f64 = 9.81;
 

@@ -485,9 +485,7 @@ impl Scenario {
             }
         }
         if let Some(b) = &self.base_throttles {
-            if b.iter()
-                .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
-            {
+            if !crate::airframe::throttles_in_range(b) {
                 return Err(self.invalid(
                     "base_throttles",
                     format!("each must be a finite number in [0, 1], got {b:?}"),

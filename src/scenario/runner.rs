@@ -102,11 +102,7 @@ impl Scenario {
         }
         let trim = airframe.hover_trim();
         let uses_trim = self.base_throttles.is_none() && self.controller.is_none();
-        if uses_trim
-            && trim
-                .iter()
-                .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
-        {
+        if uses_trim && !crate::airframe::throttles_in_range(&trim) {
             return Err(ScenarioError::Airframe(
                 crate::airframe::AirframeError::Field {
                     path: label.clone(),
@@ -158,9 +154,7 @@ impl Scenario {
             // be ones a rotor can give.
             for (i, p) in self.pulses.iter().enumerate() {
                 let u = schedule.throttles_at((p.start_s / dt).round() as u64);
-                if u.iter()
-                    .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
-                {
+                if !crate::airframe::throttles_in_range(&u) {
                     return Err(self.invalid(
                         format!("pulse[{}]", i + 1),
                         format!(

@@ -169,10 +169,7 @@ impl<'a> Pilot<'a> {
                     };
                     self.touched = false;
                     let out = controller.update(t_s, &measured, &reference.at(t_s));
-                    if out
-                        .iter()
-                        .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
-                    {
+                    if !crate::airframe::throttles_in_range(&out) {
                         return Err(RunError::BadControllerOutput {
                             model: plant.kind(),
                             t_s,

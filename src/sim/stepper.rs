@@ -79,11 +79,11 @@ impl<M: Model + ?Sized> Simulator<M> {
         self.restart_stats();
     }
 
-    /// Advances one step with `throttles` held (each finite; values outside [0, 1] are the
-    /// caller's to mean).
+    /// Advances one step with `throttles` held, each a finite number in [0, 1]
+    /// ([`crate::airframe::throttles_in_range`]); others are refused, the model not stepped.
     pub fn step(&mut self, throttles: &Throttles) -> Result<(), RunError> {
         let t_s = self.t_s();
-        if throttles.iter().any(|d| !d.is_finite()) {
+        if !crate::airframe::throttles_in_range(throttles) {
             return Err(RunError::BadThrottles {
                 model: self.model.kind(),
                 t_s,

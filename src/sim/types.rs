@@ -67,7 +67,7 @@ pub enum RunError {
         throttles: Throttles,
     },
     #[error(
-        "throttles {throttles:?} at t = {t_s} s on the {model} model: each must be a finite number"
+        "throttles {throttles:?} at t = {t_s} s on the {model} model: each must be a finite number in [0, 1]"
     )]
     BadThrottles {
         model: ModelKind,

@@ -299,10 +299,7 @@ impl HoverConfig {
         let (af, _) = self.flown()?;
         let af = &af;
         let trim = af.hover_trim();
-        if trim
-            .iter()
-            .any(|d| !(d.is_finite() && (0.0..=1.0).contains(d)))
-        {
+        if !crate::airframe::throttles_in_range(&trim) {
             return bad(
                 "airframe",
                 format!("airframe {} cannot hover (trim {trim:?})", af.name),

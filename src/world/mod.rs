@@ -126,6 +126,14 @@ pub enum WorldError {
     /// Throttles for another number of vehicles.
     #[error("{given} throttle sets for {vehicles} vehicles")]
     Throttles { given: usize, vehicles: usize },
+    /// A vehicle's throttles outside [0, 1] ([`crate::airframe::throttles_in_range`]).
+    #[error(
+        "vehicle '{vehicle}': throttles {throttles:?}: each must be a finite number in [0, 1]"
+    )]
+    BadThrottles {
+        vehicle: String,
+        throttles: Throttles,
+    },
 }
 
 enum Engine {
@@ -603,13 +611,8 @@ impl World {
         dt_s: f64,
         n: u64,
     ) -> Result<(), WorldError> {
+        self.check_throttles(throttles)?;
         if let (Engine::Full { models }, None) = (&mut self.engine, &self.downwash) {
-            if throttles.len() != models.len() {
-                return Err(WorldError::Throttles {
-                    given: throttles.len(),
-                    vehicles: models.len(),
-                });
-            }
             for (m, u) in models.iter_mut().zip(throttles) {
                 m.set_interaction(None);
                 m.step_n(t_s, u, dt_s, n);
@@ -622,15 +625,30 @@ impl World {
         Ok(())
     }
 
-    /// Advances every vehicle from `t_s` by `dt_s`, vehicle `i` with `throttles[i]` held, and
-    /// the other vehicles' push taken at the states now and held over the step.
-    pub fn step(&mut self, t_s: f64, throttles: &[Throttles], dt_s: f64) -> Result<(), WorldError> {
+    /// Refuses throttles for another number of vehicles, or any outside [0, 1].
+    fn check_throttles(&self, throttles: &[Throttles]) -> Result<(), WorldError> {
         if throttles.len() != self.len() {
             return Err(WorldError::Throttles {
                 given: throttles.len(),
                 vehicles: self.len(),
             });
         }
+        match throttles
+            .iter()
+            .position(|u| !crate::airframe::throttles_in_range(u))
+        {
+            Some(i) => Err(WorldError::BadThrottles {
+                vehicle: self.names[i].clone(),
+                throttles: throttles[i],
+            }),
+            None => Ok(()),
+        }
+    }
+
+    /// Advances every vehicle from `t_s` by `dt_s`, vehicle `i` with `throttles[i]` held, and
+    /// the other vehicles' push taken at the states now and held over the step.
+    pub fn step(&mut self, t_s: f64, throttles: &[Throttles], dt_s: f64) -> Result<(), WorldError> {
+        self.check_throttles(throttles)?;
         let pushes = self.pushes();
         let push = |i: usize| pushes.as_ref().and_then(|p| p[i]);
         match &mut self.engine {

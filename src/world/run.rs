@@ -150,7 +150,11 @@ impl Clock {
         }
         loop {
             let t_s = crate::sim::time_of(self.k, dt);
-            if let Some(i) = self.u.iter().position(|d| d.iter().any(|x| !x.is_finite())) {
+            if let Some(i) = self
+                .u
+                .iter()
+                .position(|d| !crate::airframe::throttles_in_range(d))
+            {
                 return Err(Self::run_error(
                     world,
                     i,

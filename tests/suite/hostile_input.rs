@@ -432,3 +432,62 @@ fn a_symlink_planted_at_an_output_name_is_replaced_not_written_through() {
         "hover.csv is a regular file now"
     );
 }
+
+#[test]
+fn a_throttle_outside_zero_to_one_is_refused_by_the_library_as_by_the_file() {
+    // Issue 30: the scenario file and Python refused a throttle of 2.0, but the library's
+    // Simulator::step took it and gave double thrust. One rule now (throttles_in_range):
+    // each finite and in [0, 1], refused (not clamped) by the stepper and the world alike,
+    // with the model left unstepped and the offending values named.
+    use nalgebra::Vector3;
+    use quadsim::airframe::{throttles_in_range, Airframe};
+    use quadsim::frames::State;
+    use quadsim::models::{build, ModelKind, ModelOptions};
+    use quadsim::sim::Simulator;
+    use quadsim::world::{VehicleSpec, World, WorldOptions};
+    let af = Airframe::builtin("cf2x").expect("cf2x");
+    let trim = af.hover_trim();
+    let start = State::at_rest(Vector3::new(0.0, 0.0, 1.0));
+    let bad = [
+        [2.0, trim[1], trim[2], trim[3]],
+        [trim[0], -0.1, trim[2], trim[3]],
+        [trim[0], trim[1], f64::NAN, trim[3]],
+        [trim[0], trim[1], trim[2], f64::INFINITY],
+        [1.0 + 1e-12, 0.0, 0.0, 0.0],
+    ];
+    for u in bad {
+        assert!(!throttles_in_range(&u), "{u:?}");
+        for kind in ModelKind::ALL {
+            let model = build(kind, &af, &start, &ModelOptions::default());
+            let mut sim = Simulator::new(model, 0.001).expect("a simulator");
+            let e = sim.step(&u).expect_err("refused").to_string();
+            assert!(e.contains("in [0, 1]"), "{kind}: {e}");
+            assert_eq!(sim.steps(), 0, "{kind}: stepped");
+            assert_eq!(sim.state(), start, "{kind}: moved");
+        }
+        for kind in [ModelKind::Rapier, ModelKind::Full] {
+            let vehicles = ["a", "b"].map(|name| VehicleSpec {
+                name: name.into(),
+                airframe: af.clone(),
+                initial: State::at_rest(Vector3::new(
+                    if name == "a" { 0.0 } else { 5.0 },
+                    0.0,
+                    1.0,
+                )),
+            });
+            let mut w =
+                World::new(kind, &vehicles, &[], &WorldOptions::default()).expect("a world");
+            for e in [
+                w.step(0.0, &[trim, u], 0.001).expect_err("refused"),
+                w.step_n(0.0, &[trim, u], 0.001, 10).expect_err("refused"),
+            ] {
+                assert!(e.to_string().contains("vehicle 'b'"), "{kind}: {e}");
+            }
+            assert_eq!(w.state(0), Some(vehicles[0].initial), "{kind}: moved");
+        }
+    }
+    // The bounds themselves are throttles.
+    for u in [[0.0; 4], [1.0; 4], trim] {
+        assert!(throttles_in_range(&u));
+    }
+}
