@@ -46,6 +46,7 @@ pub(crate) fn scenario_err(e: ScenarioError) -> PyErr {
         ScenarioError::Io { ref error, .. } if error.kind() == std::io::ErrorKind::NotFound => {
             PyFileNotFoundError::new_err(e.to_string())
         }
+        ScenarioError::Unknown { .. } => PyFileNotFoundError::new_err(e.to_string()),
         ScenarioError::Airframe(a) => airframe_err(a),
         e => ScenarioInvalid::new_err(e.to_string()),
     }

@@ -3,14 +3,13 @@
 use crate::errors::scenario_err;
 use crate::model::kind_of;
 use numpy::PyArray1;
-use pyo3::exceptions::PyFileNotFoundError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quadsim::models::ModelKind;
 use quadsim::report::CsvColumns;
 use quadsim::scenario::{Hooks, Overrides, Scenario, WorldSink};
 use quadsim::sim::{RunError, Sample};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Runs a scenario (a built-in name or a path) and returns, per model, its CSV columns as
 /// numpy arrays (`t`, `x`, ..., `delta4`, and the optional columns); for a world of
@@ -37,20 +36,8 @@ pub(crate) fn run_scenario<'py>(
         sample_s,
         ..Overrides::default()
     };
-    let scenario = match Scenario::builtin(name_or_path, &overrides) {
-        Some(s) => s,
-        None => {
-            let path = PathBuf::from(name_or_path);
-            if !path.exists() {
-                return Err(PyFileNotFoundError::new_err(format!(
-                    "no built-in scenario or file named '{name_or_path}'; built-in: {}",
-                    Scenario::builtin_names().join(", ")
-                )));
-            }
-            Scenario::load_with(&path, &overrides)
-        }
-    }
-    .map_err(scenario_err)?;
+    let scenario =
+        Scenario::resolve(name_or_path, Path::new(""), &overrides).map_err(scenario_err)?;
     if scenario.world.is_some() {
         return run_world(py, &scenario);
     }

@@ -297,6 +297,21 @@ def test_a_subclass_that_overrides_step_keeps_its_own():
     assert doubled.step(a)[1] == 2 * plain.step(a)[1] > 0
 
 
+def test_a_scenario_word_means_what_it_means_to_the_commands(tmp_path, monkeypatch):
+    # Issue 30: one rule (Scenario::resolve) for Python and the commands. In a folder whose
+    # files "hover" and "mine" are not scenarios, "hover" is the built-in (so it runs), and
+    # "./hover" and "mine" are the files (so they are refused by name).
+    for name in ("hover", "mine"):
+        (tmp_path / name).write_text("this is not a scenario [\n")
+    monkeypatch.chdir(tmp_path)
+    out = quadsim.run_scenario("hover", duration_s=0.1, models=["linear"])
+    assert len(out["linear"]["t"]) == 11
+    for word in ("./hover", "mine"):
+        with pytest.raises(quadsim.ScenarioInvalid, match=word.lstrip("./")) as e:
+            quadsim.run_scenario(word)
+        not_a_panic(e)
+
+
 def test_bad_arrays_and_values_raise_clear_errors(reference):
     m = quadsim.Model("full", reference)
     cases = [

@@ -4,7 +4,7 @@
 
 use super::error::ScenarioError;
 use super::file::{Overrides, Scenario};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The built-in scenarios, `(name, file text)`, sorted by name: every file of `scenarios/`
 /// (a test checks that none is missing).
@@ -139,6 +139,36 @@ impl Scenario {
             s.name = name.to_string();
             s
         }))
+    }
+
+    /// The one rule for naming a scenario, which the `scenario` and `sweep` commands,
+    /// `scenario design --scenario` and Python's `run_scenario` all follow:
+    /// 1. a word that ends in `.toml` or holds a path separator is a file, relative to `dir`
+    ///    (empty for the current folder, as the commands and Python give it; the sweep
+    ///    file's folder for a sweep's base scenario);
+    /// 2. otherwise a built-in's name is that built-in, even where a file of that name lies
+    ///    in `dir` (write `./hover` for the file);
+    /// 3. otherwise a file of that name in `dir`, if there is one;
+    /// 4. otherwise it is refused, with the built-ins' names
+    ///    ([`ScenarioError::Unknown`]).
+    pub fn resolve(word: &str, dir: &Path, overrides: &Overrides) -> Result<Self, ScenarioError> {
+        let as_path = Path::new(word);
+        let path_like = as_path.extension().is_some_and(|e| e == "toml")
+            || word.contains(std::path::MAIN_SEPARATOR)
+            || word.contains('/');
+        if !path_like {
+            if let Some(s) = Self::builtin(word, overrides) {
+                return s;
+            }
+        }
+        let path = dir.join(as_path);
+        if path_like || path.is_file() {
+            return Self::load_with(&path, overrides);
+        }
+        Err(ScenarioError::Unknown {
+            word: word.to_string(),
+            builtins: Self::builtin_names().join(", "),
+        })
     }
 
     /// The names of the built-in scenarios, sorted.

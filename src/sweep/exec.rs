@@ -264,13 +264,8 @@ pub fn base_scenario(sweep: &Sweep) -> Result<Scenario, ScenarioError> {
         models: sweep.models.clone(),
         ..Overrides::default()
     };
-    let base = match Scenario::builtin(&sweep.scenario, &overrides) {
-        Some(s) => s?,
-        None => {
-            let dir = sweep.source.parent().unwrap_or(Path::new("."));
-            Scenario::load_with(dir.join(&sweep.scenario), &overrides)?
-        }
-    };
+    let dir = sweep.source.parent().unwrap_or(Path::new(""));
+    let base = Scenario::resolve(&sweep.scenario, dir, &overrides)?;
     // What only a world has: vehicles to address, and collisions.
     let vehicles: Vec<&str> = base
         .world

@@ -538,3 +538,87 @@ fn a_builtin_airframe_is_flown_by_name_from_any_folder() {
         "nothing written"
     );
 }
+
+#[test]
+fn a_scenario_word_means_the_same_to_every_command() {
+    // Issue 30: `scenario` tried a file first and `design`, a sweep's base and Python the
+    // built-in first, so a file named like a built-in meant different things to each. One
+    // rule now (Scenario::resolve): a word with `.toml` or a path separator is a file; else a
+    // built-in's name is the built-in; else a file of that name; else refused. Here, in a
+    // folder whose files `lqr_hover_step` and `mine` are not scenarios, every command must
+    // take `lqr_hover_step` for the built-in (and so succeed), and `./lqr_hover_step` and
+    // `mine` for the files (and so fail, naming them).
+    let dir = scratch("scenario_word");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    for name in ["lqr_hover_step", "mine"] {
+        std::fs::write(dir.join(name), "this is not a scenario [\n").expect("write");
+    }
+    std::fs::write(
+        dir.join("sweep.toml"),
+        "scenario = \"lqr_hover_step\"\nruns = 2\nseed = 1\nmodels = [\"linear\"]\n\n\
+         [[vary]]\nparameter = \"airframe.mass_scale\"\n\
+         distribution = { uniform = { min = 0.99, max = 1.01 } }\n",
+    )
+    .expect("write");
+    let run = |bin: &str, args: &[&str]| {
+        std::process::Command::new(bin)
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .expect("runs")
+    };
+    let scenario = env!("CARGO_BIN_EXE_scenario");
+    let quick = [
+        "--duration",
+        "0.2",
+        "--models",
+        "linear",
+        "--quiet",
+        "--out",
+        "out",
+    ];
+    let with = |word: &'static str| -> Vec<&str> {
+        let mut v = vec![word];
+        v.extend(quick);
+        v
+    };
+    for (bin, args) in [
+        (scenario, with("lqr_hover_step")),
+        (
+            scenario,
+            vec![
+                "design",
+                "lqr",
+                "--scenario",
+                "lqr_hover_step",
+                "--out",
+                "design",
+            ],
+        ),
+        (
+            env!("CARGO_BIN_EXE_sweep"),
+            vec!["sweep.toml", "--quiet", "--out", "sweep_out"],
+        ),
+    ] {
+        let o = run(bin, &args);
+        assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
+    }
+    for (word, needle) in [
+        ("./lqr_hover_step", "lqr_hover_step"),
+        ("mine", "mine"),
+        (
+            "no_such_thing",
+            "no built-in scenario or file named 'no_such_thing'",
+        ),
+    ] {
+        for args in [
+            with(word),
+            vec!["design", "lqr", "--scenario", word, "--out", "design"],
+        ] {
+            let o = run(scenario, &args);
+            let err = text(&o.stderr);
+            assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+            assert!(err.contains(needle), "{args:?}: {err}");
+        }
+    }
+}

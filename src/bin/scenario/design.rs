@@ -12,7 +12,7 @@ use quadsim::control::{
 use quadsim::report::{format_number, OutputSet};
 use quadsim::scenario::{ControllerChoice, Overrides, Scenario, STATE_NAMES};
 use quadsim::sweep::{verify_lqr, Execution};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// What can be designed.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -111,10 +111,11 @@ kind = "lqr"
 /// airframe and period.
 fn verify_base(args: &DesignArgs, source: &AirframeSource, period_s: f64) -> Result<Scenario> {
     if let Some(word) = &args.scenario {
-        return Ok(match Scenario::builtin(word, &Overrides::default()) {
-            Some(s) => s?,
-            None => Scenario::load(word)?,
-        });
+        return Ok(Scenario::resolve(
+            word,
+            Path::new(""),
+            &Overrides::default(),
+        )?);
     }
     let mut sc = Scenario::parse(
         &format!("{VERIFY_SCENARIO}period_s = {period_s:?}\n"),
@@ -128,10 +129,7 @@ fn verify_base(args: &DesignArgs, source: &AirframeSource, period_s: f64) -> Res
 /// The options, airframe and period the arguments name.
 fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrOptions, f64)> {
     if let Some(word) = &args.scenario {
-        let sc = match Scenario::builtin(word, &Overrides::default()) {
-            Some(s) => s?,
-            None => Scenario::load(word)?,
-        };
+        let sc = Scenario::resolve(word, Path::new(""), &Overrides::default())?;
         let Some(plan) = &sc.controller else {
             bail!("{word}: has no [controller]; give one with kind = \"lqr\"");
         };

@@ -10,7 +10,7 @@ mod world;
 
 use progress::Progress;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use quadsim::airframe::BUILTIN_AIRFRAMES;
 use quadsim::models::ModelKind;
@@ -180,30 +180,20 @@ impl HiArgs {
     }
 }
 
-/// A command-line word as scenarios: `all`, a built-in's name, or a file.
+/// A command-line word as scenarios: `all`, or one scenario by the library's rule
+/// ([`Scenario::resolve`]: a path, a built-in's name, or a file).
 fn resolve(word: &str, overrides: &Overrides) -> Result<Vec<Scenario>> {
-    let path = Path::new(word);
-    if path.extension().is_some_and(|e| e == "toml") || path.is_file() {
-        return Ok(vec![Scenario::load_with(path, overrides)?]);
+    if word == "all" {
+        return Scenario::builtin_names()
+            .into_iter()
+            .map(|n| {
+                Scenario::builtin(n, overrides)
+                    .context("built-in scenario list")?
+                    .map_err(Into::into)
+            })
+            .collect();
     }
-    let names = Scenario::builtin_names();
-    let pick: Vec<&str> = if word == "all" {
-        names.clone()
-    } else if names.contains(&word) {
-        vec![word]
-    } else {
-        bail!(
-            "unknown scenario '{word}'; built-in scenarios: {} (or give a path to a .toml file, or `all`)",
-            names.join(", ")
-        )
-    };
-    pick.into_iter()
-        .map(|n| {
-            Scenario::builtin(n, overrides)
-                .context("built-in scenario list")?
-                .map_err(Into::into)
-        })
-        .collect()
+    Ok(vec![Scenario::resolve(word, Path::new(""), overrides)?])
 }
 
 /// The CSV parts and a decimated copy of each model for the figure.
