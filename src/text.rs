@@ -1,5 +1,29 @@
 //! Text shared by messages and outputs: numbers as short decimals, control characters made
-//! visible.
+//! visible, and the one bounded reader of the text files a user gives.
+
+/// The largest text file quadsim reads (a scenario, sweep, URDF, column map or shard
+/// record), bytes: such files are a few kB; a larger one is refused before it is read whole.
+pub const MAX_TEXT_FILE_BYTES: u64 = 16 << 20;
+
+/// Reads the text file at `path` whole, refusing one larger than [`MAX_TEXT_FILE_BYTES`]
+/// (an [`std::io::ErrorKind::InvalidData`] error that says so) without reading past it.
+pub fn read_text_file(path: &std::path::Path) -> std::io::Result<String> {
+    use std::io::Read;
+    let mut text = String::new();
+    std::fs::File::open(path)?
+        .take(MAX_TEXT_FILE_BYTES + 1)
+        .read_to_string(&mut text)?;
+    if text.len() as u64 > MAX_TEXT_FILE_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "larger than {} MiB, which no scenario, sweep, URDF or column map needs",
+                MAX_TEXT_FILE_BYTES >> 20
+            ),
+        ));
+    }
+    Ok(text)
+}
 
 /// A number as the shortest decimal that reads back to the same `f64`: `10`, `0.367875`,
 /// `-0.5`; exponent notation only outside [1e-5, 1e16) (`1e-7`, `2.5e20`), and `0` for -0.

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import typing as _typing
 
+import numpy as _np
+
 from ._quadsim import (  # noqa: F401  (re-exported)
     Airframe,
     AirframeInvalid,
@@ -256,12 +258,17 @@ def design_lqr(airframe, period_s: float = 0.004, **options: "_typing.Any") -> d
     ``q`` (``{state name: Q entry}``), ``r`` (the diagonal of R), ``rotor_speeds``
     (``"observer"``, the default, or ``"telemetry"``: where the controller gets the speeds).
 
-    Returns a dict of numpy arrays and floats: ``K``, ``A``, ``B``, ``A_d``, ``B_d``, ``Q``,
-    ``R``, ``P``, ``state_order``, ``input_order``, ``period_s``, ``delta0``,
-    ``dare_residual``, ``eigenvalues`` (the design model's closed loop), ``loop_eigenvalues``
-    (the loop that will fly), ``spectral_radius``, ``stable``, ``margins`` (per rotor: gain
-    margins up and down as factors and dB, phase margin in degrees, crossover in rad/s,
-    delay margin in s, disk margin) and ``warnings``.
+    Returns the design in the shape of the command's ``lqr_design.json`` (one type,
+    ``DesignReport``, serialises both): ``airframe``, ``period_s``, ``design_model_states``,
+    ``computation_delay``, ``rotor_speeds``, ``state_order``, ``input_order``, ``controller``,
+    ``delta0``, ``omega0_radps``, the matrices ``Q R A B A_d B_d P K`` (numpy arrays),
+    ``dare_residual``, ``eigenvalues_discrete`` and ``eigenvalues_continuous_per_s`` (complex
+    numpy arrays, the design model's closed loop), ``loop`` (the loop that will fly:
+    ``plant_states``, ``controller_states``, its eigenvalues likewise, ``spectral_radius``,
+    ``stable``, ``margins``: one dict per rotor with ``rotor``, the gain margins up and down
+    as factors and dB, ``phase_margin_deg``, ``crossover_radps``, ``delay_margin_s``,
+    ``disk_margin_alpha``, ``disk_gain_range``, ``disk_phase_deg``, or None when the loop is
+    unstable) and ``warnings``. An infinite margin is None, as it is null in the JSON.
     """
     from .gym import _airframe
 
@@ -271,7 +278,14 @@ def design_lqr(airframe, period_s: float = 0.004, **options: "_typing.Any") -> d
         raise TypeError(f"unknown option(s) {sorted(unknown)}; known: {sorted(known)}")
     if "integral" in options:
         options["integral"] = list(options["integral"])
-    return _design_lqr(_airframe(airframe), float(period_s), **options)
+    d = _design_lqr(_airframe(airframe), float(period_s), **options)
+    for key in ("Q", "R", "A", "B", "A_d", "B_d", "P", "K", "delta0"):
+        d[key] = _np.asarray(d[key], dtype=float)
+    for part in (d, d["loop"]):
+        for key in ("eigenvalues_discrete", "eigenvalues_continuous_per_s"):
+            pairs = _np.asarray(part[key], dtype=float).reshape(-1, 2)
+            part[key] = pairs[:, 0] + 1j * pairs[:, 1]
+    return d
 
 
 from . import gym  # noqa: E402  (registers the environments)

@@ -84,6 +84,7 @@ impl WorldSink for Columns {
 
 /// A world scenario: `{model: {vehicle: {column: array}}}`.
 fn run_world<'py>(py: Python<'py>, scenario: &Scenario) -> PyResult<Bound<'py, PyDict>> {
+    scenario.check_samples_held().map_err(scenario_err)?;
     let world = scenario.prepare_world().map_err(scenario_err)?;
     // The vehicle is a key of the dict, not a column.
     let columns = CsvColumns {

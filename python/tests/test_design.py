@@ -22,9 +22,10 @@ def test_the_16_state_gain_is_scipys_dare_solution():
     err = np.abs(k - d["K"]).max() / np.abs(k).max()
     assert err < 1e-9, err
     assert d["dare_residual"] < 1e-12
-    assert d["stable"] and d["spectral_radius"] < 1.0
+    assert d["loop"]["stable"] and d["loop"]["spectral_radius"] < 1.0
     assert not d["warnings"]
-    for m in d["margins"]:
+    assert [m["rotor"] for m in d["loop"]["margins"]] == [1, 2, 3, 4]
+    for m in d["loop"]["margins"]:
         assert m["gain_margin_up_db"] > 6.0 and m["gain_margin_down_db"] < -6.0
         assert m["phase_margin_deg"] > 30.0
         # The delay margin is the phase margin spent at the crossover frequency.
@@ -38,14 +39,14 @@ def test_the_12_state_design_on_the_crazyflie_is_flagged_unstable():
     # outside the unit circle, no margins, and a warning that names the lag.
     d = quadsim.design_lqr(quadsim.Airframe.builtin("crazyflie"), model=12)
     assert d["K"].shape == (4, 12)
-    assert not d["stable"] and d["spectral_radius"] > 1.0
-    assert np.abs(d["loop_eigenvalues"]).max() == pytest.approx(d["spectral_radius"])
-    assert d["margins"] is None
+    assert not d["loop"]["stable"] and d["loop"]["spectral_radius"] > 1.0
+    assert np.abs(d["loop"]["eigenvalues_discrete"]).max() == pytest.approx(d["loop"]["spectral_radius"])
+    assert d["loop"]["margins"] is None
     assert any("motor lag" in w for w in d["warnings"])
 
 
 def test_bad_options_are_refused():
-    with pytest.raises(quadsim.QuadsimError, match="model must be 12"):
+    with pytest.raises(quadsim.QuadsimError, match="model: must be 12"):
         quadsim.design_lqr("crazyflie", model=14)
     with pytest.raises(quadsim.QuadsimError, match="unknown axis"):
         quadsim.design_lqr("crazyflie", integral=["w"])
@@ -53,10 +54,48 @@ def test_bad_options_are_refused():
         quadsim.design_lqr("quadrotor", model=16)
     with pytest.raises(quadsim.QuadsimError, match="period"):
         quadsim.design_lqr("crazyflie", period_s=float("nan"))
-    with pytest.raises(quadsim.QuadsimError, match="rotor_speeds must be"):
+    with pytest.raises(quadsim.QuadsimError, match="rotor_speeds: must be"):
         quadsim.design_lqr("crazyflie", rotor_speeds="esc")
     with pytest.raises(TypeError, match="unknown option"):
         quadsim.design_lqr("crazyflie", weights=1)
+    # Issue 30: the file's parser for every entry point, so Python refuses what the file
+    # refuses (a zero integral weight passed before), naming the key.
+    with pytest.raises(quadsim.QuadsimError, match=r"integral_weights.x: must be a finite number > 0"):
+        quadsim.design_lqr("crazyflie", integral=["x"], integral_weights={"x": 0.0})
+    with pytest.raises(quadsim.QuadsimError, match="listed twice"):
+        quadsim.design_lqr("crazyflie", integral=["x", "x"])
+    with pytest.raises(quadsim.QuadsimError, match="unknown state 'phi'"):
+        quadsim.design_lqr("crazyflie", q={"phi": 1.0})
+    with pytest.raises(quadsim.QuadsimError, match=r"q.x: must be a finite number >= 0"):
+        quadsim.design_lqr("crazyflie", q={"x": -1.0})
+
+
+def test_the_design_has_the_commands_json_shape(tmp_path):
+    # Issue 30: one type (DesignReport) serialises the command's lqr_design.json and
+    # Python's dict: the same keys at every level, and the same numbers (K to the last
+    # digit, the margins' delay in seconds in both, an infinite margin None/null in both).
+    import json
+    import subprocess
+
+    from pathlib import Path
+
+    scenario = Path(__file__).resolve().parents[2] / "target" / "release" / "scenario"
+    out = tmp_path / "design"
+    subprocess.run(
+        [str(scenario), "design", "lqr", "--airframe", "crazyflie", "--integral", "x,y,z,yaw", "--out", str(out)],
+        check=True,
+        capture_output=True,
+    )
+    cli = json.loads((out / "lqr_design.json").read_text())
+    py = quadsim.design_lqr("crazyflie", integral=["x", "y", "z", "yaw"])
+    assert set(cli) - {"verify"} == set(py)
+    assert set(cli["loop"]) == set(py["loop"])
+    assert set(cli["loop"]["margins"][0]) == set(py["loop"]["margins"][0])
+    np.testing.assert_array_equal(np.array(cli["K"]), py["K"])
+    for c, p in zip(cli["loop"]["margins"], py["loop"]["margins"]):
+        assert c == json.loads(json.dumps(p))  # fixed-size arrays come as tuples
+        assert 0.0 < c["delay_margin_s"] < 1.0
+
 
 
 def test_telemetry_closes_the_loop_without_the_observer():
@@ -65,10 +104,10 @@ def test_telemetry_closes_the_loop_without_the_observer():
     obs = quadsim.design_lqr("crazyflie")
     tel = quadsim.design_lqr("crazyflie", rotor_speeds="telemetry")
     np.testing.assert_array_equal(obs["K"], tel["K"])
-    design = np.sort_complex(tel["eigenvalues"])
-    loop = np.sort_complex(tel["loop_eigenvalues"])
+    design = np.sort_complex(tel["eigenvalues_discrete"])
+    loop = np.sort_complex(tel["loop"]["eigenvalues_discrete"])
     assert loop.shape == design.shape
     assert np.abs(loop - design).max() < 1e-9
     observer_pole = np.exp(-0.004 / 0.072)
-    assert np.sum(np.abs(obs["loop_eigenvalues"] - observer_pole) < 1e-9) == 4
-    assert np.sum(np.abs(tel["loop_eigenvalues"] - observer_pole) < 1e-9) == 0
+    assert np.sum(np.abs(obs["loop"]["eigenvalues_discrete"] - observer_pole) < 1e-9) == 4
+    assert np.sum(np.abs(tel["loop"]["eigenvalues_discrete"] - observer_pole) < 1e-9) == 0

@@ -334,6 +334,7 @@ def test_bad_arrays_and_values_raise_clear_errors(reference):
         (lambda: quadsim.run_scenario("hover", models=["warp"]), ValueError, "unknown model"),
         (lambda: quadsim.run_scenario("hover", dt_s=0.003), quadsim.ScenarioInvalid, "sample_s"),
         (lambda: quadsim.run_scenario("hover", speed=3), TypeError, "unknown override"),
+        (lambda: quadsim.run_scenario("hover", duration_s=2000.0, sample_s=0.001), quadsim.ScenarioInvalid, "samples in memory"),
         (lambda: HoverEnv(model="full", act="warp"), ValueError, "unknown act"),
         (lambda: HoverEnv(model="full", pyb_freq=100, ctrl_freq=30), ValueError, "multiple"),
     ]

@@ -123,7 +123,7 @@ impl CsvMap {
             path: path.to_path_buf(),
             why,
         };
-        let text = std::fs::read_to_string(path).map_err(|e| err(e.to_string()))?;
+        let text = crate::text::read_text_file(path).map_err(|e| err(e.to_string()))?;
         let map: Self =
             toml::from_str(&text).map_err(|e| err(e.to_string().trim_end().to_string()))?;
         let standard = standard_names();

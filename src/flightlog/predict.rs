@@ -462,9 +462,11 @@ fn replay_with<'a>(
         }
     }
     if starts.is_empty() {
-        return Err(PredictError::Log(format!(
-            "no start point: the log is never {} m above its first height for {longest} s with every command logged",
-            options.min_height_m
+        return Err(PredictError::Log(no_start_point(
+            z,
+            ground,
+            options.min_height_m,
+            longest,
         )));
     }
     let horizon_steps: Vec<u64> = options
@@ -769,4 +771,39 @@ pub fn predict(
         rows,
         points,
     })
+}
+
+/// Why a log has no start point, and what to change: the heights it reaches above its first
+/// (the ground, for a log that starts there), against `min_height_m`.
+fn no_start_point(z: &[f64], ground_m: f64, min_height_m: f64, longest_s: f64) -> String {
+    let above: Vec<f64> = z
+        .iter()
+        .filter(|v| v.is_finite())
+        .map(|v| v - ground_m)
+        .collect();
+    let rise = above.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let low = above.iter().cloned().fold(f64::INFINITY, f64::min);
+    let num = crate::text::format_number;
+    let why = format!(
+        "no start point: the log is never {} m above its first height for {} s (the longest horizon) with every command logged",
+        num(min_height_m),
+        num(longest_s)
+    );
+    if !rise.is_finite() {
+        return why + "; it has no finite height";
+    }
+    let span = format!(
+        "it reaches {low:.2} m to {rise:.2} m relative to its first height ({ground_m:.2} m)"
+    );
+    // A log that goes below where it starts started in the air: the threshold must lie
+    // below the lowest height it reaches, relative to the first, so negative.
+    if low < -0.05 {
+        let suggest = (((low - 0.05) * 10.0).floor() / 10.0).min(min_height_m);
+        format!("{why}; {span}, so it starts in the air: give a negative min_height_m below {low:.2} m (--min-height {} on the command line)", num(suggest))
+    } else if rise <= min_height_m {
+        let suggest = (rise / 2.0 * 100.0).floor() / 100.0;
+        format!("{why}; {span}: give a min_height_m below {rise:.2} m (--min-height {} on the command line)", num(suggest))
+    } else {
+        format!("{why}; {span}, so the commands are missing (not finite) wherever it is that high: check the log's command columns")
+    }
 }

@@ -206,6 +206,34 @@ pub struct StateValues {
 }
 
 impl StateValues {
+    /// Sets the value of the state named `name` (one of [`STATE_NAMES`]), or says that no
+    /// state has that name: for the command line's and Python's `name=value` pairs, which
+    /// then go through [`LqrSpec::options`] like the file's.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let slot = match name {
+            "x" => &mut self.x,
+            "y" => &mut self.y,
+            "z" => &mut self.z,
+            "roll" => &mut self.roll,
+            "pitch" => &mut self.pitch,
+            "yaw" => &mut self.yaw,
+            "u" => &mut self.u,
+            "v" => &mut self.v,
+            "w" => &mut self.w,
+            "p" => &mut self.p,
+            "q" => &mut self.q,
+            "r" => &mut self.r,
+            _ => {
+                return Err(format!(
+                    "unknown state '{name}'; states: {}",
+                    STATE_NAMES.join(", ")
+                ))
+            }
+        };
+        *slot = Some(value);
+        Ok(())
+    }
+
     fn fill(&self, defaults: [f64; 12]) -> [f64; 12] {
         let given = [
             self.x, self.y, self.z, self.roll, self.pitch, self.yaw, self.u, self.v, self.w,
@@ -272,9 +300,32 @@ pub struct LqrSpec {
     pub rotor_speeds: Option<String>,
 }
 
+impl IntegralValues {
+    /// Sets the weight of the integrator on `axis` (one of `x y z yaw`), or says that there
+    /// is none.
+    pub fn set(&mut self, axis: &str, value: f64) -> Result<(), String> {
+        let slot = match axis {
+            "x" => &mut self.x,
+            "y" => &mut self.y,
+            "z" => &mut self.z,
+            "yaw" => &mut self.yaw,
+            _ => {
+                return Err(format!(
+                    "unknown axis '{axis}'; axes: {}",
+                    INTEGRAL_AXES.join(", ")
+                ))
+            }
+        };
+        *slot = Some(value);
+        Ok(())
+    }
+}
+
 impl LqrSpec {
-    /// The design options, or the key at fault and why.
-    pub(crate) fn options(&self) -> Result<LqrOptions, (String, String)> {
+    /// The design options, or the key at fault (`controller.lqr.KEY`) and why: the one
+    /// parser of Q, R, the integrators and their weights, for the scenario file, the
+    /// command line (`scenario design lqr`) and Python (`design_lqr`) alike.
+    pub fn options(&self) -> Result<LqrOptions, (String, String)> {
         let weights = self.weights()?;
         let model = match self.model {
             None => DesignModel::Auto,

@@ -31,7 +31,7 @@ pub enum ScenarioError {
     #[error("{path}: {error}")]
     Run { path: PathBuf, error: RunError },
     /// A word that names neither a built-in scenario nor a file ([`super::Scenario::resolve`]).
-    #[error("no built-in scenario or file named '{word}'; built-in scenarios: {builtins} (or give a path to a .toml file)")]
+    #[error("unknown scenario '{word}': no built-in scenario or file of that name; built-in scenarios: {builtins} (or give a path to a .toml file)")]
     Unknown { word: String, builtins: String },
     #[error("two scenarios of this invocation are named '{name}' ({first} and {second}): their outputs would overwrite each other; rename one file")]
     DuplicateName {

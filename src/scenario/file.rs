@@ -232,7 +232,7 @@ impl Scenario {
     /// Reads a scenario file, applies `overrides`, and checks the result.
     pub fn load_with(path: impl AsRef<Path>, overrides: &Overrides) -> Result<Self, ScenarioError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Io {
+        let text = crate::text::read_text_file(path).map_err(|error| ScenarioError::Io {
             path: path.to_path_buf(),
             error,
         })?;

@@ -21,11 +21,13 @@ mod wind;
 mod world;
 
 pub use builtin::BUILTIN_SCENARIOS;
-pub use controller::{ControllerChoice, ControllerPlan, STATE_NAMES};
+pub use controller::{
+    ControllerChoice, ControllerPlan, IntegralValues, LqrSpec, StateValues, STATE_NAMES,
+};
 pub use error::ScenarioError;
 pub use file::{Overrides, Scenario, WorldPlan};
 pub use motors::MotorsSpec;
-pub use runner::{Hooks, ModelRun, Outcome, Prepared};
+pub use runner::{Hooks, ModelRun, Outcome, Prepared, MAX_SAMPLES_HELD};
 pub use world::{
     PreparedWorld, Separation, VehicleOutcome, WorldModelRun, WorldOutcome, WorldSink,
 };

@@ -257,6 +257,7 @@ impl Scenario {
     /// Checks, then runs every model and keeps every sample (memory grows with the run;
     /// the `scenario` command streams instead, with [`Prepared::run`]).
     pub fn simulate(&self) -> Result<Outcome, ScenarioError> {
+        self.check_samples_held()?;
         let prepared = self.prepare()?;
         let mut keep = Keep::default();
         let mut outcome = prepared.run(&mut keep, Hooks::default())?;
@@ -271,6 +272,39 @@ impl Scenario {
             })
             .collect();
         Ok(outcome)
+    }
+}
+
+/// The most samples a run may hold in memory, over its models and vehicles: about 1.2 GB
+/// of [`Sample`]s (the commands stream theirs to disk and hold none).
+pub const MAX_SAMPLES_HELD: u64 = 4_000_000;
+
+impl Scenario {
+    /// The samples a run of this scenario holds when its outputs are kept in memory (by
+    /// [`Scenario::simulate`] and Python's `run_scenario`): one per sample time, model and
+    /// vehicle.
+    pub fn samples_held(&self) -> f64 {
+        let per_model = (self.run.duration_s / self.run.sample_s).floor() + 1.0;
+        let vehicles = self.world.as_ref().map_or(1, |w| w.vehicles.len());
+        per_model * self.models.len() as f64 * vehicles as f64
+    }
+
+    /// Refuses, before it runs, a run whose samples would not fit [`MAX_SAMPLES_HELD`].
+    pub fn check_samples_held(&self) -> Result<(), ScenarioError> {
+        let held = self.samples_held();
+        if held.is_nan() || held > MAX_SAMPLES_HELD as f64 {
+            return Err(ScenarioError::invalid(
+                &self.source,
+                "duration_s",
+                format!(
+                    "{} s sampled every {} s on {} model(s) would hold {held:.3e} samples in memory, more than the limit of {MAX_SAMPLES_HELD}: raise sample_s, shorten the run, or run it with the scenario command, which streams its samples to disk",
+                    crate::text::format_number(self.run.duration_s),
+                    crate::text::format_number(self.run.sample_s),
+                    self.models.len()
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 

@@ -133,7 +133,7 @@ impl Sweep {
     /// Reads and checks the sweep file at `path`.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, SweepError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|error| SweepError::Io {
+        let text = crate::text::read_text_file(path).map_err(|error| SweepError::Io {
             path: path.to_path_buf(),
             error,
         })?;
@@ -287,6 +287,17 @@ impl Sweep {
         self.vary
             .iter()
             .map(|(name, _, v)| match v {
+                // A library user may build a sweep by hand: what `load` never gives is refused
+                // here, not divided by.
+                Values::Grid { values, stride } if values.is_empty() || *stride == 0 => {
+                    Err(ParameterError::from(format!(
+                        "{name}: a grid axis needs at least one value and a stride >= 1, got {} values and stride {stride}",
+                        values.len()
+                    )))
+                }
+                Values::Drawn(Distribution::Choice(values)) if values.is_empty() => Err(
+                    ParameterError::from(format!("{name}: a choice needs at least one value")),
+                ),
                 Values::Grid { values, stride } => {
                     let n = values.len() as u64;
                     Ok(values[((i / stride) % n) as usize])

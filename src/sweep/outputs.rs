@@ -280,7 +280,7 @@ pub fn merge(dirs: &[PathBuf], set: &mut OutputSet) -> Result<Merged, OutputErro
     }
     // The sweep file, which every shard carries beside its table.
     let toml = first_path.with_extension("toml");
-    let text = std::fs::read_to_string(&toml).map_err(|error| OutputError::Io {
+    let text = crate::text::read_text_file(&toml).map_err(|error| OutputError::Io {
         path: toml.clone(),
         what: "cannot read the shard's sweep file",
         error,

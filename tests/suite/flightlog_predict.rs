@@ -247,8 +247,39 @@ fn bad_logs_and_options_are_refused_by_name() {
         min_height_m: 5.0,
         ..PredictOptions::default()
     };
-    assert!(err(&log, &af, &high)
-        .contains("no start point: the log is never 5 m above its first height"));
+    let e = err(&log, &af, &high);
+    assert!(
+        e.contains("no start point: the log is never 5 m above its first height"),
+        "{e}"
+    );
+    // Issue 30: the message says what to change, with the flag. This log starts at 2 m and
+    // comes down 0.44 m below that: it starts in the air, so the fix is a negative threshold.
+    assert!(
+        e.contains("starts in the air") && e.contains("--min-height -0.5"),
+        "{e}"
+    );
+    // Lowered by a further 1 m over its length, it has no point 0.1 m above its start for the
+    // default horizons either, and the threshold the message gives is below its lowest point.
+    let descending: Vec<Column> = log
+        .columns()
+        .iter()
+        .map(|c| {
+            let mut c = c.clone();
+            if c.name == "z" {
+                let n = c.values.len() as f64;
+                for (k, v) in c.values.iter_mut().enumerate() {
+                    *v -= 1.0 * k as f64 / n;
+                }
+            }
+            c
+        })
+        .collect();
+    let descending = FlightLog::new(log.t_s().to_vec(), descending).expect("a log");
+    let e = err(&descending, &af, &o);
+    assert!(
+        e.contains("starts in the air") && e.contains("--min-height -1.5"),
+        "{e}"
+    );
     for (options, needle) in [
         (
             PredictOptions {

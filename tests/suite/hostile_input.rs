@@ -491,3 +491,127 @@ fn a_throttle_outside_zero_to_one_is_refused_by_the_library_as_by_the_file() {
         assert!(throttles_in_range(&u));
     }
 }
+
+#[test]
+fn sizes_from_the_user_are_bounded_before_anything_is_held() {
+    // Issue 30, bounded memory. (1) A run kept in memory (Scenario::simulate, Python's
+    // run_scenario) that would hold more than MAX_SAMPLES_HELD samples is refused before it
+    // runs: hover for 2,000 s sampled every 1 ms on four models is 8e6 samples (about 2.4 GB),
+    // under the step limit, and was held whole.
+    use quadsim::scenario::{Overrides, Scenario, MAX_SAMPLES_HELD};
+    let long = Overrides {
+        duration_s: Some(2000.0),
+        sample_s: Some(0.001),
+        ..Overrides::default()
+    };
+    let sc = Scenario::builtin("hover", &long)
+        .expect("built in")
+        .expect("valid");
+    assert!(sc.samples_held() > MAX_SAMPLES_HELD as f64);
+    let e = sc.simulate().map(|_| ()).expect_err("refused").to_string();
+    assert!(
+        e.contains("duration_s") && e.contains("samples in memory"),
+        "{e}"
+    );
+    // The same run at 0.1 s samples holds 80,004 and is not refused by the check.
+    let sparse = Overrides {
+        duration_s: Some(2000.0),
+        sample_s: Some(0.1),
+        ..Overrides::default()
+    };
+    let sc = Scenario::builtin("hover", &sparse)
+        .expect("built in")
+        .expect("valid");
+    assert!(sc.check_samples_held().is_ok());
+
+    // (2) The text files a user gives are read with a bound (16 MiB): a valid scenario, sweep,
+    // URDF and column map each padded past it with a comment are refused by name, where
+    // before they were read whole and accepted.
+    let dir = scratch("text_bounds");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let pad = |comment: &str| format!("{comment}{}\n", "x".repeat(17 << 20));
+    let scenario = dir.join("big.toml");
+    std::fs::write(
+        &scenario,
+        format!(
+            "{}{}",
+            std::fs::read_to_string(
+                std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/hover.toml"),
+            )
+            .expect("hover"),
+            pad("# ")
+        ),
+    )
+    .expect("write");
+    let e = Scenario::load(&scenario)
+        .map(|_| ())
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("big.toml") && e.contains("larger than 16 MiB"),
+        "{e}"
+    );
+    let sweep = dir.join("big_sweep.toml");
+    std::fs::write(
+        &sweep,
+        format!(
+            "scenario = \"hover\"\nruns = 2\nseed = 1\n\n[[vary]]\nparameter = \"airframe.mass_scale\"\ndistribution = {{ uniform = {{ min = 0.9, max = 1.1 }} }}\n{}",
+            pad("# ")
+        ),
+    )
+    .expect("write");
+    let e = quadsim::sweep::Sweep::load(&sweep)
+        .map(|_| ())
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("big_sweep.toml") && e.contains("larger than 16 MiB"),
+        "{e}"
+    );
+    let urdf = dir.join("big.urdf");
+    std::fs::write(
+        &urdf,
+        reference_urdf(|t| format!("{t}<!-- {} -->\n", pad(""))),
+    )
+    .expect("write");
+    let e = quadsim::airframe::Airframe::from_urdf(&urdf)
+        .map(|_| ())
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("big.urdf") && e.contains("larger than 16 MiB"),
+        "{e}"
+    );
+    let map = dir.join("big_map.toml");
+    std::fs::write(&map, pad("# ")).expect("write");
+    let e = quadsim::flightlog::CsvMap::read(&map)
+        .map(|_| ())
+        .expect_err("refused")
+        .to_string();
+    assert!(e.contains("larger than 16 MiB"), "{e}");
+
+    // (3) A sweep built by hand in the library with an empty grid axis, a zero stride or an
+    // empty choice is refused by draw (it divided by zero, or indexed an empty list).
+    use quadsim::sweep::{Distribution, Parameter, Sweep, Values};
+    let base = Sweep::load(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/hover_step_robustness.toml"),
+    )
+    .expect("a sweep");
+    for values in [
+        Values::Grid {
+            values: vec![],
+            stride: 1,
+        },
+        Values::Grid {
+            values: vec![1.0],
+            stride: 0,
+        },
+        Values::Drawn(Distribution::Choice(vec![])),
+    ] {
+        let mut s = base.clone();
+        s.vary = vec![("airframe.mass_scale".into(), Parameter::MassScale, values)];
+        s.targets = vec![None];
+        let e = s.draw(3).map(|_| ()).expect_err("refused").to_string();
+        assert!(e.contains("airframe.mass_scale"), "{e}");
+    }
+}

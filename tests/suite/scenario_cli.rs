@@ -606,10 +606,7 @@ fn a_scenario_word_means_the_same_to_every_command() {
     for (word, needle) in [
         ("./lqr_hover_step", "lqr_hover_step"),
         ("mine", "mine"),
-        (
-            "no_such_thing",
-            "no built-in scenario or file named 'no_such_thing'",
-        ),
+        ("no_such_thing", "unknown scenario 'no_such_thing'"),
     ] {
         for args in [
             with(word),

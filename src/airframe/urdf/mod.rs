@@ -34,7 +34,7 @@ use tree::Ctx;
 
 /// Reads and checks an airframe file.
 pub(super) fn load(path: &Path) -> Result<Airframe, AirframeError> {
-    let text = std::fs::read_to_string(path).map_err(|error| AirframeError::Io {
+    let text = crate::text::read_text_file(path).map_err(|error| AirframeError::Io {
         path: path.to_path_buf(),
         error,
     })?;

@@ -5,12 +5,9 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use nalgebra::{Complex, DMatrix};
 use quadsim::airframe::AirframeSource;
-use quadsim::control::{
-    analyse, eigenvalues, integral_axis, DesignModel, LoopAnalysis, LqrDesign, LqrOptions,
-    SpeedSource, INPUT_NAMES,
-};
+use quadsim::control::{analyse, eigenvalues, DesignReport, LqrDesign, LqrOptions, INPUT_NAMES};
 use quadsim::report::{format_number, OutputSet};
-use quadsim::scenario::{ControllerChoice, Overrides, Scenario, STATE_NAMES};
+use quadsim::scenario::{ControllerChoice, LqrSpec, Overrides, Scenario, StateValues};
 use quadsim::sweep::{verify_lqr, Execution};
 use std::path::{Path, PathBuf};
 
@@ -138,49 +135,41 @@ fn inputs(args: &DesignArgs) -> Result<(AirframeSource, LqrOptions, f64)> {
         };
         return Ok((sc.airframe.clone(), *options, plan.period_s));
     }
-    let mut options = LqrOptions::default();
-    for item in &args.q {
-        let (name, value) = item
-            .split_once('=')
-            .with_context(|| format!("--q: '{item}' is not NAME=VALUE"))?;
-        let i = STATE_NAMES
-            .iter()
-            .position(|n| *n == name.trim())
-            .with_context(|| {
-                format!(
-                    "--q: unknown state '{}'; states: {}",
-                    name.trim(),
-                    STATE_NAMES.join(", ")
-                )
-            })?;
-        let v: f64 = value
-            .trim()
-            .parse()
-            .with_context(|| format!("--q: {name} = '{value}' is not a number"))?;
-        if !(v.is_finite() && v >= 0.0) {
-            bail!("--q: {name} must be a finite number >= 0 (Q positive semidefinite), got {v}");
-        }
-        options.weights.q_diag[i] = v;
-    }
-    if let Some(r) = args.r {
-        if !(r.is_finite() && r > 0.0) {
-            bail!("--r must be a finite number > 0 (R positive definite), got {r}");
-        }
-        options.weights.r_diag = [r; 4];
-    }
-    options.model = match args.model.as_deref() {
-        Some("12") => DesignModel::Body12,
-        Some("16") => DesignModel::WithMotors16,
-        _ => DesignModel::Auto,
+    // The command line's options are a `[controller.lqr]` table, read by the same parser.
+    let mut spec = LqrSpec {
+        r: args.r,
+        model: args
+            .model
+            .as_deref()
+            .map(|m| if m == "12" { 12 } else { 16 }),
+        computation_delay: args.delay,
+        rotor_speeds: args.telemetry.then(|| "telemetry".to_string()),
+        ..LqrSpec::default()
     };
-    for axis in &args.integral {
-        let i = integral_axis(axis.trim()).map_err(|e| anyhow::anyhow!("--integral: {e}"))?;
-        options.integral[i] = Some(quadsim::control::DEFAULT_INTEGRAL_WEIGHT);
+    if !args.q.is_empty() {
+        let mut q = StateValues::default();
+        for item in &args.q {
+            let (name, value) = item
+                .split_once('=')
+                .with_context(|| format!("--q: '{item}' is not NAME=VALUE"))?;
+            let v: f64 = value
+                .trim()
+                .parse()
+                .with_context(|| format!("--q: {} = '{value}' is not a number", name.trim()))?;
+            q.set(name.trim(), v)
+                .map_err(|e| anyhow::anyhow!("--q: {e}"))?;
+        }
+        spec.q = Some(q);
     }
-    options.computation_delay = args.delay;
-    if args.telemetry {
-        options.rotor_speeds = SpeedSource::Telemetry;
+    if !args.integral.is_empty() {
+        spec.integral = Some(args.integral.iter().map(|a| a.trim().to_string()).collect());
     }
+    let options = spec.options().map_err(|(key, problem)| {
+        let flag = key
+            .trim_start_matches("controller.lqr.")
+            .replace("computation_delay", "delay");
+        anyhow::anyhow!("--{flag}: {problem}")
+    })?;
     let airframe = args
         .airframe
         .as_deref()
@@ -208,46 +197,6 @@ fn csv<S: AsRef<str>>(m: &DMatrix<f64>, columns: &[S]) -> String {
         s.push('\n');
     }
     s
-}
-
-/// `[re, im]` pairs.
-fn pairs(v: &[Complex<f64>]) -> Vec<[f64; 2]> {
-    v.iter().map(|z| [z.re, z.im]).collect()
-}
-
-/// A number for JSON: `null` for ±∞ and NaN.
-fn finite(v: f64) -> serde_json::Value {
-    if v.is_finite() {
-        serde_json::json!(v)
-    } else {
-        serde_json::Value::Null
-    }
-}
-
-/// The margins as JSON, one object per rotor.
-fn margins_json(analysis: &LoopAnalysis) -> serde_json::Value {
-    let Some(m) = &analysis.margins else {
-        return serde_json::Value::Null;
-    };
-    m.iter()
-        .enumerate()
-        .map(|(j, c)| {
-            let (lo, hi) = c.disk_gain_range();
-            serde_json::json!({
-                "rotor": j + 1,
-                "gain_margin_up": c.gain_up,
-                "gain_margin_up_db": finite(c.gain_up_db()),
-                "gain_margin_down": c.gain_down,
-                "gain_margin_down_db": finite(c.gain_down_db()),
-                "phase_margin_deg": c.phase_deg,
-                "crossover_radps": c.crossover_radps,
-                "delay_margin_ms": c.delay_s.map(|d| d * 1e3),
-                "disk_margin_alpha": c.disk_alpha,
-                "disk_gain_range": [finite(lo), finite(hi)],
-                "disk_phase_deg": c.disk_phase_deg(),
-            })
-        })
-        .collect()
 }
 
 /// A design's closed-loop eigenvalues, printed as `|z|` and `s = ln z / T`.
@@ -369,39 +318,9 @@ pub fn run(args: DesignArgs) -> Result<()> {
         }
         None => None,
     };
-    let json = serde_json::json!({
-        "airframe": source.to_string(),
-        "period_s": period_s,
-        "design_model_states": design.layout.plant(),
-        "computation_delay": design.layout.delay,
-        "rotor_speeds": if design.layout.speeds { Some(match design.options.rotor_speeds { SpeedSource::Observer => "observer", SpeedSource::Telemetry => "telemetry" }) } else { None },
-        "state_order": names,
-        "input_order": INPUT_NAMES,
-        "controller": "u = delta0 - K (z - z_ref), each rotor saturated to [0, 1], yaw error wrapped; z: the body states, the observer's rotor speeds (omega*), the integrated errors (int_*), the command in flight (delta*_prev)",
-        "delta0": design.trim,
-        "omega0_radps": design.trim_speeds_radps,
-        "Q": rows(&design.q),
-        "R": rows(&design.r),
-        "A": rows(&design.a),
-        "B": rows(&design.b),
-        "A_d": rows(&design.a_d),
-        "B_d": rows(&design.b_d),
-        "P": rows(&design.p),
-        "K": rows(&design.k),
-        "dare_residual": residual,
-        "eigenvalues_discrete": pairs(&discrete),
-        "eigenvalues_continuous_per_s": discrete.iter().map(|z| { let s = z.ln() / period_s; [s.re, s.im] }).collect::<Vec<_>>(),
-        "loop": {
-            "plant_states": analysis.plant_states,
-            "controller_states": analysis.controller_states,
-            "eigenvalues_discrete": pairs(&analysis.eigenvalues),
-            "eigenvalues_continuous_per_s": pairs(&analysis.continuous_eigenvalues(period_s)),
-            "spectral_radius": analysis.spectral_radius,
-            "stable": analysis.stable(),
-            "margins": margins_json(&analysis),
-        },
-        "warnings": analysis.warnings,
-        "verify": verdict.as_ref().map(|v| serde_json::json!({
+    let report = DesignReport::new(&source.to_string(), &design, &analysis);
+    let verify = verdict.as_ref().map(|v| {
+        serde_json::json!({
             "runs": v.runs(),
             "seed": args.seed,
             "model": "full",
@@ -410,8 +329,12 @@ pub fn run(args: DesignArgs) -> Result<()> {
             "wilson_95": [v.wilson_95.0, v.wilson_95.1],
             "most_correlated": v.most_correlated.as_ref().map(|(n, c)| serde_json::json!({"parameter": n, "spearman": c})),
             "varied": v.sweep.vary.iter().map(|(n, _, _)| n.clone()).collect::<Vec<_>>(),
-        })),
+        })
     });
+    let mut json = serde_json::to_value(&report).context("JSON")?;
+    if let Some(object) = json.as_object_mut() {
+        object.insert("verify".into(), verify.unwrap_or(serde_json::Value::Null));
+    }
     let plant_names: Vec<String> = names[..design.layout.plant()].to_vec();
     let mut set = OutputSet::new(&args.out)?;
     set.stage_bytes("lqr_A.csv", csv(&design.a, &plant_names).as_bytes())?;

@@ -4,6 +4,7 @@
 mod analysis;
 mod controller;
 mod design;
+mod report;
 mod riccati;
 
 pub use analysis::{analyse, LoopAnalysis, MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG};
@@ -12,4 +13,5 @@ pub use design::{
     integral_axis, DesignModel, LqrDesign, LqrError, LqrOptions, LqrWeights, SpeedSource,
     StateLayout, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
 };
+pub use report::{DesignReport, LoopReport, MarginReport};
 pub use riccati::{dare_residual, eigenvalues, lqr_gain, solve_dare, zero_order_hold};
