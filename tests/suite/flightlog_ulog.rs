@@ -3,40 +3,13 @@
 //! body rates those of the attitude, and the accelerometer reads gravity upward. Damaged logs
 //! are refused by what is wrong, and never panic.
 
-use crate::common::{flightlog_cmd, scratch, text};
+use crate::common::{central_rates as rates, fit_line, flightlog_cmd, scratch, text};
 use quadsim::flightlog::{import_ulog, FlightLog, UlogOptions};
 use rand::{Rng, SeedableRng};
 use std::path::PathBuf;
 
 fn fixture() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/px4/esc_status_log.ulg")
-}
-
-/// The least-squares slope of `y` on `x` and their correlation.
-fn fit_line(x: &[f64], y: &[f64]) -> (f64, f64) {
-    let n = x.len() as f64;
-    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
-    let (mut sxy, mut sxx, mut syy) = (0.0, 0.0, 0.0);
-    for (a, b) in x.iter().zip(y) {
-        sxy += (a - mx) * (b - my);
-        sxx += (a - mx) * (a - mx);
-        syy += (b - my) * (b - my);
-    }
-    (sxy / sxx, sxy / (sxx * syy).sqrt())
-}
-
-/// Central differences of `x` over `t`, with the values at the same rows, where both are
-/// finite: (rate, value).
-fn rates(t: &[f64], x: &[f64], v: &[f64]) -> (Vec<f64>, Vec<f64>) {
-    let (mut d, mut at) = (Vec::new(), Vec::new());
-    for k in 1..t.len() - 1 {
-        let r = (x[k + 1] - x[k - 1]) / (t[k + 1] - t[k - 1]);
-        if r.is_finite() && v[k].is_finite() {
-            d.push(r);
-            at.push(v[k]);
-        }
-    }
-    (d, at)
 }
 
 fn col<'a>(log: &'a FlightLog, name: &str) -> &'a [f64] {

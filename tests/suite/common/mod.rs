@@ -249,3 +249,30 @@ pub fn rmse(p: &quadsim::flightlog::Prediction, model: &str, horizon: f64, state
         .map(|r| r.rmse)
         .unwrap_or_else(|| panic!("{model} {horizon} {state}"))
 }
+
+/// The least-squares slope of `y` on `x` and their correlation.
+pub fn fit_line(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let (mut sxy, mut sxx, mut syy) = (0.0, 0.0, 0.0);
+    for (a, b) in x.iter().zip(y) {
+        sxy += (a - mx) * (b - my);
+        sxx += (a - mx) * (a - mx);
+        syy += (b - my) * (b - my);
+    }
+    (sxy / sxx, sxy / (sxx * syy).sqrt())
+}
+
+/// Central differences of `x` over `t`, with the values at the same rows, where both are
+/// finite: (rate, value).
+pub fn central_rates(t: &[f64], x: &[f64], v: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let (mut d, mut at) = (Vec::new(), Vec::new());
+    for k in 1..t.len() - 1 {
+        let r = (x[k + 1] - x[k - 1]) / (t[k + 1] - t[k - 1]);
+        if r.is_finite() && v[k].is_finite() {
+            d.push(r);
+            at.push(v[k]);
+        }
+    }
+    (d, at)
+}
