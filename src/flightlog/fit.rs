@@ -485,6 +485,11 @@ impl Problem<'_> {
             for i in 0..r.starts.len() {
                 for h in 0..self.horizons_s.len() {
                     for (j, state) in r.compared.iter().enumerate() {
+                        // The geodesic angle is reported, not fitted: the Euler angles'
+                        // errors already weigh the attitude.
+                        if *state == "attitude" {
+                            continue;
+                        }
                         let w = self.weight(state, h);
                         let v = per_log.get(i).and_then(|s| s[h][j]).map_or(0.0, |e| {
                             if e.is_finite() {

@@ -5,7 +5,7 @@
 
 use super::table::FlightLog;
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
-use crate::frames::{EulerZyx, State};
+use crate::frames::{EulerZyx, State, YawUnwrap};
 use crate::models::{build, Model, ModelKind, ModelOptions, MotorLag};
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -22,6 +22,9 @@ pub const PREDICTED_STATES: &[(&str, &str, f64)] = &[
     ("roll", "deg", 180.0 / std::f64::consts::PI),
     ("pitch", "deg", 180.0 / std::f64::consts::PI),
     ("yaw", "deg", 180.0 / std::f64::consts::PI),
+    // The geodesic angle between the predicted and the measured attitude: the one measure of
+    // attitude error that no choice of Euler angles distorts (its measured value is 0).
+    ("attitude", "deg", 180.0 / std::f64::consts::PI),
     ("p", "deg/s", 180.0 / std::f64::consts::PI),
     ("q", "deg/s", 180.0 / std::f64::consts::PI),
     ("r", "deg/s", 180.0 / std::f64::consts::PI),
@@ -32,7 +35,7 @@ pub fn si_unit(state: &str) -> &'static str {
     match state {
         "x" | "y" | "z" => "m",
         "vx" | "vy" | "vz" => "m/s",
-        "roll" | "pitch" | "yaw" => "rad",
+        "roll" | "pitch" | "yaw" | "attitude" => "rad",
         _ => "rad/s",
     }
 }
@@ -231,6 +234,8 @@ fn value(s: &State, name: &str) -> f64 {
         "roll" => s.attitude.roll_rad,
         "pitch" => s.attitude.pitch_rad,
         "yaw" => s.attitude.yaw_rad,
+        // An angle from the measured attitude, which a state alone does not give.
+        "attitude" => f64::NAN,
         "p" => s.rates_body_radps.x,
         "q" => s.rates_body_radps.y,
         _ => s.rates_body_radps.z,
@@ -266,10 +271,33 @@ pub(crate) fn errors(
     predicted: &State,
     measured: &[Option<f64>],
 ) -> Vec<Option<f64>> {
+    // The measured attitude, for the geodesic angle: from the compared Euler angles (which
+    // come from the quaternion where the log has one).
+    let angle = |name: &str| {
+        compared
+            .iter()
+            .position(|c| *c == name)
+            .and_then(|j| measured[j])
+            .filter(|v| v.is_finite())
+    };
+    let measured_q = match (angle("roll"), angle("pitch"), angle("yaw")) {
+        (Some(roll_rad), Some(pitch_rad), Some(yaw_rad)) => Some(
+            EulerZyx {
+                roll_rad,
+                pitch_rad,
+                yaw_rad,
+            }
+            .q_earth_body(),
+        ),
+        _ => None,
+    };
     compared
         .iter()
         .zip(measured)
         .map(|(c, m)| {
+            if *c == "attitude" {
+                return measured_q.map(|q| predicted.attitude.q_earth_body().angle_to(&q));
+            }
             let v = value(predicted, c);
             m.filter(|m| m.is_finite()).map(|m| {
                 if matches!(*c, "roll" | "pitch" | "yaw") {
@@ -356,15 +384,32 @@ fn replay_with<'a>(
         .collect::<Option<Vec<_>>>()
         .and_then(|v| v.try_into().ok());
     let angles: [Option<&[f64]>; 3] = [log.column("roll"), log.column("pitch"), log.column("yaw")];
-    let euler_at = |k: usize| -> EulerZyx {
-        if angles.iter().all(Option::is_none) {
-            if let Some(q) = quaternion {
-                let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
-                    q[0][k], q[1][k], q[2][k], q[3][k],
-                ));
-                return EulerZyx::from_q_earth_body(&q);
-            }
+    // The quaternion, where the log has one, is the attitude: its Z-Y-X angles, the yaw
+    // unwrapped so that it interpolates between rows, stand for the Euler columns in the
+    // start states and in the comparison (a log's Euler columns can come from another stream:
+    // NanoBench's disagree with its Vicon quaternion by about 6° RMS).
+    let from_q: Option<[Vec<f64>; 3]> = quaternion.map(|q| {
+        let mut out: [Vec<f64>; 3] = Default::default();
+        let mut yaw = YawUnwrap::new(0.0);
+        for (((w, x), y), z) in q[0].iter().zip(q[1]).zip(q[2]).zip(q[3]) {
+            let e = EulerZyx::from_q_earth_body(&nalgebra::UnitQuaternion::from_quaternion(
+                nalgebra::Quaternion::new(*w, *x, *y, *z),
+            ));
+            out[0].push(e.roll_rad);
+            out[1].push(e.pitch_rad);
+            out[2].push(if e.yaw_rad.is_finite() {
+                yaw.unwrap(e.yaw_rad)
+            } else {
+                f64::NAN
+            });
         }
+        out
+    });
+    let angles: [Option<&[f64]>; 3] = match &from_q {
+        Some(a) => [Some(&a[0]), Some(&a[1]), Some(&a[2])],
+        None => angles,
+    };
+    let euler_at = |k: usize| -> EulerZyx {
         let a = |i: usize| angles[i].map_or(0.0, |c| c[k]);
         EulerZyx {
             roll_rad: a(0),
@@ -372,7 +417,7 @@ fn replay_with<'a>(
             yaw_rad: a(2),
         }
     };
-    if angles.iter().all(Option::is_none) && quaternion.is_some() {
+    if from_q.is_some() {
         filled.push("attitude: from the quaternion qw qx qy qz".to_string());
     } else {
         for (i, name) in ["roll", "pitch", "yaw"].iter().enumerate() {
@@ -433,11 +478,28 @@ fn replay_with<'a>(
             rates_body_radps: rates_body,
         }
     };
+    // The attitude is compared where the log gives all of it: a quaternion, or the three
+    // Euler angles; its angles are then those the start states take.
+    let whole_attitude = angles.iter().all(Option::is_some);
     let compared: Vec<&'static str> = PREDICTED_STATES
         .iter()
         .map(|(n, _, _)| *n)
-        .filter(|n| log.column(n).is_some())
+        .filter(|n| match *n {
+            "roll" => angles[0].is_some(),
+            "pitch" => angles[1].is_some(),
+            "yaw" => angles[2].is_some(),
+            "attitude" => whole_attitude,
+            n => log.column(n).is_some(),
+        })
         .collect();
+    let measured_column = |c: &str| -> Option<&[f64]> {
+        match c {
+            "roll" => angles[0],
+            "pitch" => angles[1],
+            "yaw" => angles[2],
+            c => log.column(c),
+        }
+    };
     // The start points: a log row every `every_s`, in the air over the longest horizon,
     // with every value it needs.
     let longest = options.horizons_s.iter().cloned().fold(0.0, f64::max);
@@ -484,7 +546,11 @@ fn replay_with<'a>(
                     let te = t[*k] + *n as f64 * options.dt_s;
                     compared
                         .iter()
-                        .map(|c| log.column(c).and_then(|col| at(t, col, te)))
+                        .map(|c| match *c {
+                            // The angle from the measured attitude to itself.
+                            "attitude" => Some(0.0),
+                            c => measured_column(c).and_then(|col| at(t, col, te)),
+                        })
                         .collect()
                 })
                 .collect()
@@ -805,5 +871,55 @@ fn no_start_point(z: &[f64], ground_m: f64, min_height_m: f64, longest_s: f64) -
         format!("{why}; {span}: give a min_height_m below {rise:.2} m (--min-height {} on the command line)", num(suggest))
     } else {
         format!("{why}; {span}, so the commands are missing (not finite) wherever it is that high: check the log's command columns")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state(roll_rad: f64, pitch_rad: f64, yaw_rad: f64) -> State {
+        State {
+            attitude: EulerZyx {
+                roll_rad,
+                pitch_rad,
+                yaw_rad,
+            },
+            ..State::at_rest(Vector3::zeros())
+        }
+    }
+
+    #[test]
+    fn the_attitude_error_is_the_geodesic_angle_by_hand() {
+        // Z-Y-X angles compose as R = Rz(ψ) Ry(θ) Rx(φ): with θ = 0, (φ, ψ) = (0.1, 0.2)
+        // is (0, 0.2) turned a further 0.1 rad about its body x, so the angle between them
+        // is exactly 0.1; a yaw of π - 0.05 and one of -π + 0.05 are 0.1 apart across the
+        // wrap; and at a pitch of 1.5 rad, near the gimbal lock, a roll and a yaw of 0.5 rad
+        // nearly cancel: the Euler errors say 0.5 rad each, while the angle between the two
+        // attitudes (here from nalgebra's axis-angle of the relative rotation, not through
+        // `errors`) is under 0.1 rad.
+        let compared = ["roll", "pitch", "yaw", "attitude"];
+        let error = |predicted: State, measured: [f64; 3]| {
+            let m: Vec<Option<f64>> = vec![
+                Some(measured[0]),
+                Some(measured[1]),
+                Some(measured[2]),
+                Some(0.0),
+            ];
+            errors(&compared, &predicted, &m)[3].expect("compared")
+        };
+        assert!((error(state(0.0, 0.0, 0.2), [0.1, 0.0, 0.2]) - 0.1).abs() < 1e-15);
+        let pi = std::f64::consts::PI;
+        assert!((error(state(0.0, 0.0, pi - 0.05), [0.0, 0.0, -pi + 0.05]) - 0.1).abs() < 1e-12);
+        let (a, b) = (state(0.0, 1.5, 0.0), state(0.5, 1.5, 0.5));
+        let by_hand = (a.attitude.q_earth_body().inverse() * b.attitude.q_earth_body())
+            .axis_angle()
+            .map_or(0.0, |(_, angle)| angle);
+        let e = error(a, [0.5, 1.5, 0.5]);
+        assert!((e - by_hand).abs() < 1e-12, "{e} against {by_hand}");
+        assert!(e < 0.1, "{e}: the near-lock pair is close");
+        // Without the three angles there is no attitude to compare.
+        let partial = errors(&compared, &a, &[Some(0.1), None, Some(0.2), Some(0.0)]);
+        assert_eq!(partial[3], None);
     }
 }

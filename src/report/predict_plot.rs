@@ -37,7 +37,13 @@ fn draw<DB: DrawingBackend>(
         ))
         .map_err(e)?;
     let p = fig.prediction;
-    let n = p.compared.len().min(9);
+    // A panel per compared state that the log holds as a column (the geodesic attitude
+    // error has no measured series to draw).
+    let shown: Vec<usize> = (0..p.compared.len())
+        .filter(|j| p.compared[*j] != "attitude")
+        .take(9)
+        .collect();
+    let n = shown.len();
     let cols = if n <= 4 { 2 } else { 3 };
     let rows = n.div_ceil(cols).max(1);
     let panels = body.split_evenly((rows, cols));
@@ -57,7 +63,7 @@ fn draw<DB: DrawingBackend>(
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
             (a.min(q.t0_s), b.max(q.t0_s + fig.horizon_s))
         });
-    for (j, panel) in panels.iter().enumerate().take(n) {
+    for (&j, panel) in shown.iter().zip(panels.iter()) {
         let state = p.compared[j];
         let (unit, scale) = PREDICTED_STATES
             .iter()

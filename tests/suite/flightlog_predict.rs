@@ -109,12 +109,12 @@ fn full_predicts_its_own_log_to_rounding_and_rapier_to_first_order() {
     let p = predict(&log, &af, &options(0.001)).expect("predicts");
     assert_eq!(
         p.compared,
-        ["x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw", "p", "q", "r"]
+        ["x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw", "attitude", "p", "q", "r"]
     );
     // 6 s less the 0.25 s horizon, a start every 0.25 s (one row later when the sum of the
     // times rounds below the next row).
     assert!(p.starts >= 20, "{} start points", p.starts);
-    for state in ["x", "y", "z", "roll", "pitch", "yaw"] {
+    for state in ["x", "y", "z", "roll", "pitch", "yaw", "attitude"] {
         for h in [0.1, 0.25] {
             let e = rmse(&p, "full", h, state);
             assert!(e < 1e-9, "full {h} {state}: {e}");
@@ -391,7 +391,7 @@ fn real_flights_are_predicted_and_the_models_beat_holding_the_start_where_they_m
     );
     for name in ["E8_log00", "E9_log01"] {
         let md = std::fs::read_to_string(out.join(format!("{name}.predict.md"))).expect("md");
-        for needle in ["**Compared:** x, y, z, vx, vy, vz, roll, yaw (the states the log has); not logged, so not compared: pitch, p, q, r.", "pitch: not logged, taken as 0", "pwm1..4 and vbat_v, through the airframe's command map", "## RMSE after 0.5 s"] {
+        for needle in ["**Compared:** x, y, z, vx, vy, vz, roll, yaw (the states the log has); not logged, so not compared: pitch, attitude, p, q, r.", "pitch: not logged, taken as 0", "pwm1..4 and vbat_v, through the airframe's command map", "## RMSE after 0.5 s"] {
             assert!(md.contains(needle), "{name}: {needle}\n{md}");
         }
         let (header, rows) = crate::common::read_csv(&out.join(format!("{name}.predict.csv")));
