@@ -118,8 +118,10 @@ def run_scenario(
 
 class PredictResult(dict):
     """``flightlog predict``'s result for one log: ``rows`` (dicts of model, horizon_s,
-    state, rmse in SI units), ``starts``, ``compared``, ``filled``, ``commands`` and
-    ``clamped_share``."""
+    state, rmse in SI units), ``starts``, ``compared``, ``filled``, ``commands``,
+    ``clamped_share``, ``thrust_ratio`` (the logged commands' thrust against what the vehicle
+    felt, mass × az or its weight; None without commands) and ``thrust_warning`` (None, or
+    why the airframe does not describe the vehicle)."""
 
     def rmse(self, model: str, horizon_s: float, state: str) -> float:
         """One RMSE (SI units: m, m/s, rad, rad/s)."""

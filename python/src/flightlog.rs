@@ -184,6 +184,12 @@ pub(crate) fn predict_log<'py>(
     out.set_item("filled", p.filled.clone())?;
     out.set_item("commands", &p.commands)?;
     out.set_item("clamped_share", p.clamped_share)?;
+    // The commanded thrust against what the vehicle felt, and the warning when they differ.
+    out.set_item("thrust_ratio", p.thrust_check.as_ref().map(|c| c.ratio))?;
+    out.set_item(
+        "thrust_warning",
+        p.thrust_check.as_ref().and_then(|c| c.warning()),
+    )?;
     Ok(out)
 }
 

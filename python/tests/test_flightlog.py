@@ -75,6 +75,20 @@ def test_predict_equals_the_commands_csv(tmp_path):
     assert any("pitch: not logged" in f for f in py["filled"])
     # The physics the command's test asserts: the start velocity carries the position.
     assert py.rmse("full", 0.1, "x") < 0.75 * py.rmse("hold", 0.1, "x")
+    # The command map carries this vehicle's weight (1.004 at the start points, no warning).
+    assert abs(py["thrust_ratio"] - 1.0) < 0.1 and py["thrust_warning"] is None
+
+
+def test_predict_warns_when_the_command_map_does_not_describe_the_vehicle(tmp_path):
+    # A NanoBench flight with the built-in crazyflie: 1.58 x the thrust the accelerometer
+    # measured (the command's test gives the reading), and the warning says so.
+    log = quadsim.FlightLog.read(ROOT / "data" / "nanobench" / "B8_star_fast_rep1.parquet")
+    assert "motor_motor_m1" in log and "pwm1" not in log  # NanoBench's own columns, raw
+    imported = tmp_path / "star.csv"
+    subprocess.run([str(FLIGHTLOG), "import", str(ROOT / "data" / "nanobench" / "B8_star_fast_rep1.parquet"), "--format", "nanobench", "--out", str(imported)], check=True, capture_output=True)
+    py = quadsim.predict(imported, "crazyflie", models=["full"], horizons_s=[0.01], every_s=0.5)
+    assert 1.45 < py["thrust_ratio"] < 1.75
+    assert "command map" in py["thrust_warning"]
 
 
 def test_fit_equals_the_commands_estimates(tmp_path):

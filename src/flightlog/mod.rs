@@ -22,7 +22,7 @@ pub use fit_report::{held_out_csv, FitInfo};
 pub use nanobench::{from_table as nanobench_from_table, NANOBENCH_COLUMNS};
 pub use predict::{
     predict, predict_tracks, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction,
-    Track, MAX_STARTS, PREDICTED_STATES,
+    ThrustCheck, Track, MAX_STARTS, PREDICTED_STATES, THRUST_CHECK_TOLERANCE,
 };
 pub use report::PredictInfo;
 pub use table::{

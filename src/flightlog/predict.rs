@@ -111,10 +111,71 @@ pub struct Prediction {
     pub starts: usize,
     /// The share of replayed throttles outside 0..1, clamped to it.
     pub clamped_share: f64,
+    /// The thrust the commands give at the start points, against what the vehicle felt.
+    pub thrust_check: Option<ThrustCheck>,
     /// Every RMSE: per model (then `hold`), horizon and compared state.
     pub rows: Vec<PredictRow>,
     /// Every predicted end state at the longest horizon, for figures.
     pub points: Vec<PredictedPoint>,
+}
+
+/// The thrust the logged commands give through the airframe (each rotor's thrust per
+/// throttle times its throttle, clamped to 0..1, summed), averaged over the start points,
+/// against the thrust the vehicle felt there: the airframe's mass times the accelerometer's
+/// body-z specific force where the log has `az`, else its weight. A ratio far from 1 says
+/// that the command map, the mass or the battery voltage does not describe this vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThrustCheck {
+    /// Commanded over felt.
+    pub ratio: f64,
+    /// What the commanded thrust is set against: `"mass × az"` or `"the weight"`.
+    pub against: &'static str,
+}
+
+/// How far the thrust ratio may stray from 1 before the report warns: the command maps
+/// built in carry the weight of the vehicles they were fitted on to 5% (CrazyPAD: -2.8% to
+/// +4.3%), and a log's mean specific force can differ from g by a few percent in manoeuvres.
+pub const THRUST_CHECK_TOLERANCE: f64 = 0.15;
+
+impl ThrustCheck {
+    /// The warning, when the ratio is beyond [`THRUST_CHECK_TOLERANCE`].
+    pub fn warning(&self) -> Option<String> {
+        ((self.ratio - 1.0).abs() > THRUST_CHECK_TOLERANCE).then(|| {
+            format!(
+                "the logged commands give {:.2} × the thrust the vehicle felt ({}) at the start points: the airframe's command map, mass or the battery voltage does not describe this vehicle, so its vertical motion cannot be predicted (`flightlog fit --fit thrust` estimates the factor)",
+                self.ratio, self.against
+            )
+        })
+    }
+}
+
+/// The thrust check of `log`'s commands through `airframe` at its start rows.
+fn thrust_check(log: &FlightLog, airframe: &Airframe, rows: &[usize]) -> Option<ThrustCheck> {
+    let (u, _) = throttles(log, airframe).ok()?;
+    let az = log.column("az");
+    let (mut commanded, mut felt, mut n) = (0.0, 0.0, 0usize);
+    for &k in rows {
+        let thrust: f64 = airframe
+            .rotors
+            .iter()
+            .zip(&u[k])
+            .map(|(r, d)| r.thrust_per_throttle_n * d.clamp(0.0, 1.0))
+            .sum();
+        let specific = az.map_or(airframe.gravity_mps2, |a| a[k]);
+        if thrust.is_finite() && specific.is_finite() {
+            commanded += thrust;
+            felt += airframe.mass_kg * specific;
+            n += 1;
+        }
+    }
+    (n > 0 && felt > 0.0).then(|| ThrustCheck {
+        ratio: commanded / felt,
+        against: if az.is_some() {
+            "mass × az"
+        } else {
+            "the weight"
+        },
+    })
 }
 
 /// Why a log cannot be predicted.
@@ -824,7 +885,9 @@ pub fn predict(
             }
         }
     }
+    let start_rows: Vec<usize> = r.starts.iter().map(|(k, _)| *k).collect();
     Ok(Prediction {
+        thrust_check: thrust_check(log, airframe, &start_rows),
         compared: r.compared,
         filled: r.filled,
         commands: r.commands,

@@ -85,6 +85,16 @@ impl Prediction {
             self.commands,
             100.0 * self.clamped_share
         );
+        if let Some(c) = &self.thrust_check {
+            let _ = writeln!(
+                s,
+                "- **Thrust:** the logged commands give {:.3} × the thrust the vehicle felt ({}), averaged over the start points.",
+                c.ratio, c.against,
+            );
+            if let Some(w) = c.warning() {
+                let _ = writeln!(s, "- **Warning:** {w}.");
+            }
+        }
         let missing: Vec<&str> = PREDICTED_STATES
             .iter()
             .map(|(n, _, _)| *n)

@@ -218,3 +218,58 @@ fn the_flights_own_physics_checks_the_frames() {
         assert!((az / 9.81 - 1.0).abs() < 0.05, "{name}: mean az {az}");
     }
 }
+
+#[test]
+fn predict_says_when_the_command_map_does_not_describe_the_vehicle() {
+    // Issue 31: on NanoBench the built-in crazyflie's command map (Bitcraze's, for a 27-30 g
+    // Crazyflie 2.1 with legacy propellers) gives 1.58 × the thrust the accelerometer
+    // measured (mass × az) on the fast star: in the air the motors run at 88% PWM from a
+    // 3.4 V battery, where the vehicle the map was fitted on hovers at about 70%. That is
+    // the vertical error the issue measured after 10 ms (vz 0.057 m/s: 5.7 m/s² of excess
+    // thrust), and predict must say so instead of leaving it to be found. Measured ratios
+    // on the four flights: 1.55-1.60; a warning past ±15%. On the CrazyPAD flights, the
+    // vehicle the map describes, the ratio at the start points is 1.00 and 0.93 (against the
+    // weight: those logs have no accelerometer), within 10%, and there is no warning.
+    use crate::common::crazypad;
+    use quadsim::airframe::Airframe;
+    use quadsim::flightlog::{import_cfusd, predict, CfusdOptions, PredictOptions};
+    use quadsim::models::ModelKind;
+    let af = Airframe::builtin("crazyflie").expect("built in");
+    let options = PredictOptions {
+        models: vec![ModelKind::Full],
+        horizons_s: vec![0.01],
+        every_s: 0.5,
+        ..PredictOptions::default()
+    };
+    for name in [
+        "B2_circle_fast_rep1",
+        "B3_figure8_medium_rep1",
+        "B8_star_fast_rep1",
+        "B8_star_slow_rep1",
+    ] {
+        let log = import_nanobench(&data().join(format!("{name}.parquet"))).expect("imports");
+        let p = predict(&log, &af, &options).expect("predicts");
+        let c = p.thrust_check.expect("a thrust check");
+        assert_eq!(c.against, "mass × az");
+        assert!((1.45..1.75).contains(&c.ratio), "{name}: {}", c.ratio);
+        assert!(
+            c.warning().is_some_and(|w| w.contains("command map")),
+            "{name}"
+        );
+    }
+    for name in ["E8_log00", "E9_log01"] {
+        let log = import_cfusd(
+            &crazypad().join("motor_data").join(name),
+            &CfusdOptions::default(),
+            None,
+        )
+        .expect("imports");
+        let p = predict(&log, &af, &options).expect("predicts");
+        let c = p.thrust_check.expect("a thrust check");
+        assert!(
+            (c.ratio - 1.0).abs() < 0.1 && c.warning().is_none(),
+            "{name}: {}",
+            c.ratio
+        );
+    }
+}

@@ -337,6 +337,9 @@ fn run_predict(a: PredictArgs) -> Result<()> {
         let log = FlightLog::read(path)?;
         let prediction = predict(&log, &airframe, &options)
             .with_context(|| format!("{}: predicting", path.display()))?;
+        if let Some(w) = prediction.thrust_check.as_ref().and_then(|c| c.warning()) {
+            bar.suspend(|| eprintln!("warning: {name}: {w}"));
+        }
         let span = match log.t_s() {
             [] => 0.0,
             t => t[t.len() - 1] - t[0],
