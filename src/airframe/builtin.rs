@@ -34,6 +34,7 @@ pub const BUILTIN_AIRFRAMES: &[BuiltinAirframe] = &[
     builtin!("cf2p", "models/gym-pybullet-drones/cf2p.urdf"),
     builtin!("cf2x", "models/gym-pybullet-drones/cf2x.urdf"),
     builtin!("crazyflie", "models/crazyflie.urdf"),
+    builtin!("crazyflie_brushless", "models/crazyflie_brushless.urdf"),
     builtin!("gym_x", "models/gym_x.urdf"),
     builtin!("offset_body", "models/offset_body.urdf"),
     QUADROTOR,

@@ -654,6 +654,13 @@ pub fn fit(
             replay(log, nominal, &predict_options).map_err(|error| FitError::Log { index, error })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    if options.parameters.contains(&FitParameter::MotorLag)
+        && replays.iter().any(|r| r.measured_speeds)
+    {
+        return Err(FitError::Options(
+            "fit motor_lag: these logs' commands are measured rotor speeds (omega1..4), which the motor lag has already shaped; leave motor_lag out".into(),
+        ));
+    }
     let evaluations = AtomicUsize::new(0);
     let mut problem = Problem {
         replays,

@@ -1,9 +1,10 @@
-//! Real flight logs: a tidy table of time, commands and measured state, the importers that make one (Crazyflie uSD, PX4 ULog, NanoBench, any CSV), the models' multi-step prediction of it, and the airframe fitted to it.
+//! Real flight logs: a tidy table of time, commands and measured state, the importers that make one (Crazyflie uSD, PX4 ULog, NanoBench, the IDSIA benchmark, any CSV), the models' multi-step prediction of it, and the airframe fitted to it.
 
 mod cfusd;
 mod csv_map;
 mod fit;
 mod fit_report;
+mod idsia;
 mod nanobench;
 mod predict;
 mod report;
@@ -19,6 +20,7 @@ pub use fit::{
     fit, held_out, Estimate, Fit, FitError, FitOptions, FitParameter, FitScore, HeldOutRow,
 };
 pub use fit_report::{held_out_csv, FitInfo};
+pub use idsia::{from_table as idsia_from_table, ERPM_MISSING, IDSIA_COLUMNS, RADPS_PER_ERPM};
 pub use nanobench::{from_table as nanobench_from_table, NANOBENCH_COLUMNS};
 pub use predict::{
     predict, predict_tracks, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction,
@@ -103,6 +105,21 @@ pub fn import_ulog(path: &Path, options: &UlogOptions) -> Result<FlightLog, Impo
 /// (see [`nanobench_from_table`]).
 pub fn import_nanobench(path: &Path) -> Result<FlightLog, ImportError> {
     nanobench::import(path).map_err(|error| match error {
+        TableError::File { why, .. } => ImportError::Read {
+            path: path.to_path_buf(),
+            why,
+        },
+        error => ImportError::Table {
+            path: path.to_path_buf(),
+            error,
+        },
+    })
+}
+
+/// Imports an IDSIA benchmark raw flight (its `.parquet`) as a flight log (see
+/// [`idsia_from_table`]).
+pub fn import_idsia(path: &Path) -> Result<FlightLog, ImportError> {
+    idsia::import(path).map_err(|error| match error {
         TableError::File { why, .. } => ImportError::Read {
             path: path.to_path_buf(),
             why,

@@ -109,8 +109,11 @@ pub struct Prediction {
     pub commands: String,
     /// The start points used.
     pub starts: usize,
-    /// The share of replayed throttles outside 0..1, clamped to it.
+    /// The share of replayed throttles outside 0..1: clamped to it, or for measured rotor
+    /// speeds ([`Prediction::measured_speeds`]) the share above the top speed, driven as is.
     pub clamped_share: f64,
+    /// The commands are measured rotor speeds, driven as they are (no lag, no clamp).
+    pub measured_speeds: bool,
     /// The thrust the commands give at the start points, against what the vehicle felt.
     pub thrust_check: Option<ThrustCheck>,
     /// Every RMSE: per model (then `hold`), horizon and compared state.
@@ -216,7 +219,10 @@ fn throttles(
         let u = (0..n)
             .map(|k| std::array::from_fn(|i| (c[i][k] / max[i]).powi(2)))
             .collect();
-        return Ok((u, "omega1..4, as (omega / max_speed_radps)²".into()));
+        return Ok((
+            u,
+            "omega1..4, measured, as (omega / max_speed_radps)²: driven as they are, without the motor lag and unclamped".into(),
+        ));
     }
     if let Some(c) = cols("pwm") {
         let Some(vbat) = log.column("vbat_v") else {
@@ -313,6 +319,9 @@ pub(crate) struct Replay<'a> {
     pub filled: Vec<String>,
     /// Where the throttles come from.
     pub commands: String,
+    /// The commands are measured rotor speeds (`omega1..4`): they drive the models as they
+    /// are, with no motor lag and no clamp at the top speed.
+    pub measured_speeds: bool,
     log: &'a FlightLog,
     /// Each start point's log row and state.
     pub starts: Vec<(usize, State)>,
@@ -626,6 +635,7 @@ fn replay_with<'a>(
         rows,
         compared,
         filled,
+        measured_speeds: commands.starts_with("omega"),
         commands,
         log,
         starts,
@@ -704,9 +714,13 @@ impl Replay<'_> {
                 row += 1;
             }
             let raw = drive.u[row];
-            let held = clamped(&raw);
+            let held = if self.measured_speeds {
+                raw
+            } else {
+                clamped(&raw)
+            };
             replayed += 1;
-            clamps += usize::from(held != raw);
+            clamps += usize::from(clamped(&raw) != raw);
             model.step(ts, &held, self.dt_s);
             each(step, model.as_ref(), &held);
         }
@@ -721,6 +735,19 @@ impl Replay<'_> {
         kind: ModelKind,
         airframe: &Airframe,
     ) -> Result<(Vec<Vec<State>>, usize, usize), PredictError> {
+        // Measured rotor speeds are the rotors' speeds: the motor lag has already acted.
+        let unlagged;
+        let airframe = if self.measured_speeds && airframe.has_motor_dynamics() {
+            let mut a = airframe.clone();
+            for r in &mut a.rotors {
+                r.motor_time_constant_s = 0.0;
+                r.motor_time_constant_down_s = 0.0;
+            }
+            unlagged = a;
+            &unlagged
+        } else {
+            airframe
+        };
         let drive = self.drive(airframe)?;
         let last_step = self.horizon_steps.iter().copied().max().unwrap_or(0);
         // The start points fly on every core, each alone, collected in order: the same
@@ -888,6 +915,7 @@ pub fn predict(
     let start_rows: Vec<usize> = r.starts.iter().map(|(k, _)| *k).collect();
     Ok(Prediction {
         thrust_check: thrust_check(log, airframe, &start_rows),
+        measured_speeds: r.measured_speeds,
         compared: r.compared,
         filled: r.filled,
         commands: r.commands,

@@ -81,9 +81,14 @@ impl Prediction {
         );
         let _ = writeln!(
             s,
-            "- **Commands:** {}; {:.2}% of the replayed throttles were outside 0..1 and clamped.",
+            "- **Commands:** {}; {:.2}% of the replayed {}.",
             self.commands,
-            100.0 * self.clamped_share
+            100.0 * self.clamped_share,
+            if self.measured_speeds {
+                "rotor speeds were above max_speed_radps (driven as they are)"
+            } else {
+                "throttles were outside 0..1 and clamped"
+            }
         );
         if let Some(c) = &self.thrust_check {
             let _ = writeln!(

@@ -464,6 +464,12 @@ mod parquet_io {
                     .iter()
                     .map(|v| v.map(f64::from))
                     .collect()),
+                // A flag (IDSIA's `is_flying`, ...) as 0 or 1.
+                DataType::Boolean => f(array
+                    .as_boolean()
+                    .iter()
+                    .map(|v| v.map(|b| f64::from(u8::from(b))))
+                    .collect()),
                 DataType::UInt16 => f(array
                     .as_primitive::<UInt16Type>()
                     .iter()

@@ -11,6 +11,7 @@ mod effects;
 mod errata;
 mod flightlog;
 mod flightlog_fit;
+mod flightlog_idsia;
 mod flightlog_nanobench;
 mod flightlog_predict;
 mod flightlog_ulog;

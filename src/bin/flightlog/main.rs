@@ -5,9 +5,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::AirframeSource;
 use quadsim::flightlog::{
-    fit, held_out, held_out_csv, import_cfusd, import_nanobench, import_ulog, predict,
-    predict_tracks, CfusdOptions, CsvMap, FitError, FitInfo, FitOptions, FitParameter, FlightLog,
-    PredictInfo, PredictOptions, UlogOptions,
+    fit, held_out, held_out_csv, import_cfusd, import_idsia, import_nanobench, import_ulog,
+    predict, predict_tracks, CfusdOptions, CsvMap, FitError, FitInfo, FitOptions, FitParameter,
+    FlightLog, PredictInfo, PredictOptions, UlogOptions,
 };
 use quadsim::models::ModelKind;
 use quadsim::report::{
@@ -163,7 +163,8 @@ struct ImportArgs {
     file: PathBuf,
     /// Its format: `cfusd`, the Crazyflie uSD-card deck's binary log (versions 1 and 2);
     /// `ulog`, PX4's ULog (.ulg); `nanobench`, a NanoBench flight's CSV (or a Parquet with
-    /// its columns, as in data/nanobench); `csv`, any CSV with a column map (--map).
+    /// its columns, as in data/nanobench); `idsia`, a raw flight of the IDSIA nano-drone
+    /// benchmark (its .parquet); `csv`, any CSV with a column map (--map).
     #[arg(long, value_enum)]
     format: Format,
     /// The column map of a CSV log (TOML: its time column and unit, and which columns are
@@ -195,6 +196,9 @@ enum Format {
     Ulog,
     /// A NanoBench flight (a Crazyflie 2.1 with Vicon, 100 Hz).
     Nanobench,
+    /// A raw flight of the IDSIA nano-drone benchmark (a Crazyflie 2.1 Brushless, rotor
+    /// speeds from DSHOT telemetry, 100 Hz).
+    Idsia,
     /// A CSV log, with a column map.
     Csv,
 }
@@ -210,6 +214,8 @@ const AFTER_HELP: &str = "Examples:
     flightlog import data/crazypad/motor_data/E8_log00 --format cfusd --out E8_log00.csv
   a NanoBench flight of a Crazyflie 2.1 (a subset is vendored in data/nanobench):
     flightlog import data/nanobench/B8_star_fast_rep1.parquet --format nanobench --out star.csv
+  a raw flight of the IDSIA nano-drone benchmark (not vendored: docs/flightlog.md says how to get them):
+    flightlog import melon_20251017_run1.parquet --format idsia --out melon1.csv
   any CSV, with a map naming its time column and its standard columns:
     flightlog import flight.csv --format csv --map flight.map.toml --out flight.parquet
 
@@ -250,6 +256,12 @@ fn run(args: LowArgs) -> Result<()> {
                         bail!("--map, --event, --ignore-crc and --keep-partial are not for --format nanobench, whose columns are NanoBench's");
                     }
                     (import_nanobench(&a.file)?, Vec::new())
+                }
+                Format::Idsia => {
+                    if a.map.is_some() || a.event.is_some() || a.ignore_crc || a.keep_partial {
+                        bail!("--map, --event, --ignore-crc and --keep-partial are not for --format idsia, whose columns are the benchmark's");
+                    }
+                    (import_idsia(&a.file)?, Vec::new())
                 }
                 Format::Csv => {
                     if a.event.is_some() || a.ignore_crc || a.keep_partial {

@@ -1,0 +1,220 @@
+//! The IDSIA nano-drone benchmark (issue 31): its raw flights are not vendored (the
+//! repository has no licence), so the importer is tested on a flight in its raw schema that
+//! `full` flies here with `crazyflie_brushless`: the columns map by the documented rule (the
+//! motors M1..M4 to quadsim's rotors 2, 1, 4, 3, eRPM to rad/s, 65535 to missing, flags to 0
+//! or 1), and the logged rotor speeds drive the models as they are, without the motor lag.
+
+use crate::common::scratch;
+use arrow_array::{ArrayRef, BooleanArray, Float64Array, RecordBatch};
+use nalgebra::Vector3;
+use quadsim::airframe::Airframe;
+use quadsim::flightlog::{
+    fit, import_idsia, predict, FitOptions, FitParameter, PredictOptions, ERPM_MISSING,
+    IDSIA_COLUMNS, RADPS_PER_ERPM,
+};
+use quadsim::frames::State;
+use quadsim::models::{build, ModelKind, ModelOptions};
+use rand::{Rng, SeedableRng};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// quadsim's rotor of each IDSIA motor M1..M4.
+const ROTOR_OF_MOTOR: [usize; 4] = [1, 0, 3, 2];
+
+/// 3 s of `crazyflie_brushless` flown by `full` from 1 m, its rotor speeds stirred around
+/// hover and held for each 10 ms row, written at `path` as an IDSIA raw Parquet (with the
+/// benchmark's column names, a Boolean flag column and its own `ax ay az`), and the speeds
+/// flown, rad/s, [row][rotor].
+fn idsia_flight(path: &Path, seed: u64) -> Vec<[f64; 4]> {
+    let af = Airframe::builtin("crazyflie_brushless").expect("built in");
+    let max = af.rotors[0].max_speed_radps.expect("a top speed");
+    let hover = max * af.hover_trim()[0].sqrt();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let start = State::at_rest(Vector3::new(0.0, 0.0, 1.0));
+    let mut model = build(ModelKind::Full, &af, &start, &ModelOptions::default());
+    let names = [
+        "t", "x", "y", "z", "qx", "qy", "qz", "qw", "yaw", "pitch", "roll", "vx", "vy", "vz", "wx",
+        "wy", "wz", "m1_erpm", "m2_erpm", "m3_erpm", "m4_erpm", "ax", "ay", "az", "Vbat",
+    ];
+    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    let mut speeds = Vec::new();
+    for row in 0..300u64 {
+        let s = model.state();
+        let w: [f64; 4] = std::array::from_fn(|_| {
+            hover * (1.0 + 0.003 * rng.random_range(-1.0..1.0) * f64::from(row > 0))
+        });
+        let q = s.attitude.q_earth_body();
+        let v = s.attitude.r_earth_body() * s.velocity_body_mps;
+        let erpm = |m: usize| w[ROTOR_OF_MOTOR[m]] / RADPS_PER_ERPM;
+        let values = [
+            row as f64 * 0.01,
+            s.position_earth_m.x,
+            s.position_earth_m.y,
+            s.position_earth_m.z,
+            q.i,
+            q.j,
+            q.k,
+            q.w,
+            s.attitude.yaw_rad,
+            s.attitude.pitch_rad,
+            s.attitude.roll_rad,
+            v.x,
+            v.y,
+            v.z,
+            s.rates_body_radps.x,
+            s.rates_body_radps.y,
+            s.rates_body_radps.z,
+            erpm(0),
+            erpm(1),
+            erpm(2),
+            erpm(3),
+            0.1,
+            0.2,
+            9.8,
+            3.7,
+        ];
+        for (c, x) in cols.iter_mut().zip(values) {
+            c.push(x);
+        }
+        speeds.push(w);
+        let u: [f64; 4] = std::array::from_fn(|i| (w[i] / max).powi(2));
+        for k in 0..10u64 {
+            model.step((row * 10 + k) as f64 * 0.001, &u, 0.001);
+        }
+    }
+    let mut fields: Vec<(String, ArrayRef)> = names
+        .iter()
+        .zip(cols)
+        .map(|(n, c)| (n.to_string(), Arc::new(Float64Array::from(c)) as ArrayRef))
+        .collect();
+    fields.push((
+        "is_flying".into(),
+        Arc::new(BooleanArray::from(vec![true; 300])) as ArrayRef,
+    ));
+    let batch = RecordBatch::try_from_iter(fields).expect("a batch");
+    let file = std::fs::File::create(path).expect("create");
+    let mut w = parquet::arrow::ArrowWriter::try_new(file, batch.schema(), None).expect("writer");
+    w.write(&batch).expect("write");
+    w.close().expect("close");
+    speeds
+}
+
+fn dir() -> PathBuf {
+    let d = scratch("flightlog_idsia");
+    std::fs::create_dir_all(&d).expect("mkdir");
+    d
+}
+
+#[test]
+fn a_raw_flight_imports_by_the_benchmarks_rule() {
+    let dir = dir();
+    let path = dir.join("flight.parquet");
+    let speeds = idsia_flight(&path, 3);
+    let log = import_idsia(&path).expect("imports");
+    // Each rotor's speed is its motor's eRPM × 2π/360: back to the speeds flown, to
+    // rounding (a division and a multiplication).
+    for (k, w) in speeds.iter().enumerate() {
+        for (i, flown) in w.iter().enumerate() {
+            let got = log.column(&format!("omega{}", i + 1)).expect("omega")[k];
+            assert!(
+                (got - flown).abs() <= 1e-12 * flown,
+                "row {k} rotor {}: {got} against {flown}",
+                i + 1
+            );
+        }
+    }
+    for (standard, source, _) in IDSIA_COLUMNS {
+        assert!(log.column(standard).is_some(), "{standard} from {source}");
+    }
+    assert_eq!(log.column("p"), log.column("wx"));
+    assert_eq!(log.column("is_flying").expect("the flag")[0], 1.0);
+    assert_eq!(log.column("idsia_az").expect("renamed")[0], 9.8);
+    assert!(
+        log.column("az").is_none(),
+        "the benchmark's az is not the standard one"
+    );
+    // A speed the telemetry did not receive (65535 eRPM) is missing, not 1143 rad/s.
+    let raw = quadsim::flightlog::FlightLog::read(&path).expect("reads");
+    let mut columns = raw.columns().to_vec();
+    let m1 = columns
+        .iter_mut()
+        .find(|c| c.name == "m1_erpm")
+        .expect("m1");
+    m1.values[10] = ERPM_MISSING;
+    let damaged = quadsim::flightlog::idsia_from_table(
+        &quadsim::flightlog::FlightLog::new(raw.t_s().to_vec(), columns).expect("a table"),
+    )
+    .expect("maps");
+    assert!(damaged.column("omega2").expect("M1 is rotor 2")[10].is_nan());
+    assert!(damaged.column("omega1").expect("rotor 1")[10].is_finite());
+    // Not the benchmark's: refused by what it lacks.
+    let other = dir.join("other.csv");
+    std::fs::write(&other, "t,a\n0,1\n0.01,2\n").expect("write");
+    let e = import_idsia(&other).expect_err("refused").to_string();
+    assert!(
+        e.contains("other.csv") && e.contains("not an IDSIA raw flight") && e.contains("m1_erpm"),
+        "{e}"
+    );
+}
+
+#[test]
+fn measured_rotor_speeds_drive_the_model_as_they_are() {
+    // `full` flew this flight with the logged speeds held per row: replayed from the log, it
+    // must fly it again to rounding (its start state's round trip through the log's columns,
+    // ~1e-16, grown over 0.25 s: far under 1e-9). The same holds on an airframe given a
+    // 50 ms motor lag, since measured speeds have been through the lag already; applying it
+    // again, as the replay did before issue 31, leaves the rotors behind the log's speeds
+    // (checked: x is then 2.8e-5 m off after 0.1 s, against under 1e-9).
+    let dir = dir();
+    let path = dir.join("flight.parquet");
+    idsia_flight(&path, 5);
+    let log = import_idsia(&path).expect("imports");
+    let af = Airframe::builtin("crazyflie_brushless").expect("built in");
+    let mut lagged = af.clone();
+    for r in &mut lagged.rotors {
+        r.motor_time_constant_s = 0.05;
+    }
+    let options = PredictOptions {
+        models: vec![ModelKind::Full],
+        horizons_s: vec![0.1, 0.25],
+        every_s: 0.25,
+        // It starts in the air and sinks and drifts as its stirred rotors turn it.
+        min_height_m: -1e3,
+        ..PredictOptions::default()
+    };
+    for airframe in [&af, &lagged] {
+        let p = predict(&log, airframe, &options).expect("predicts");
+        assert!(p.measured_speeds && p.commands.contains("without the motor lag"));
+        assert!(p.starts >= 10, "{} starts", p.starts);
+        for row in p.rows.iter().filter(|r| r.model == "full") {
+            assert!(
+                row.rmse < 1e-9,
+                "{} {} {}: {}",
+                airframe.name,
+                row.horizon_s,
+                row.state,
+                row.rmse
+            );
+        }
+        let c = p.thrust_check.expect("a thrust check");
+        assert!((c.ratio - 1.0).abs() < 0.02, "thrust ratio {}", c.ratio);
+    }
+    // The motor lag cannot be fitted to measured speeds: refused by name.
+    let e = fit(
+        &[log],
+        &lagged,
+        &FitOptions {
+            parameters: vec![FitParameter::MotorLag],
+            min_height_m: -1e3,
+            ..FitOptions::default()
+        },
+        &|_| {},
+    )
+    .map(|_| ())
+    .expect_err("refused")
+    .to_string();
+    assert!(
+        e.contains("measured rotor speeds") && e.contains("motor_lag"),
+        "{e}"
+    );
+}
