@@ -7,6 +7,7 @@ mod fit_report;
 mod idsia;
 mod nanobench;
 mod predict;
+mod protocol;
 mod report;
 mod table;
 mod ulog;
@@ -26,6 +27,7 @@ pub use predict::{
     predict, predict_tracks, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction,
     ThrustCheck, Track, MAX_STARTS, PREDICTED_STATES, THRUST_CHECK_TOLERANCE,
 };
+pub use protocol::{idsia_scores, IdsiaRow, IdsiaScores, IDSIA_HORIZON_STEPS};
 pub use report::PredictInfo;
 pub use table::{
     standard_names, Column, FlightLog, TableError, MAX_COLUMNS, MAX_FILE_BYTES, MAX_ROWS,

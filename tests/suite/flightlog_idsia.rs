@@ -99,15 +99,16 @@ fn idsia_flight(path: &Path, seed: u64) -> Vec<[f64; 4]> {
     speeds
 }
 
-fn dir() -> PathBuf {
-    let d = scratch("flightlog_idsia");
+/// A fresh folder of this test's own (the tests run in parallel).
+fn dir(test: &str) -> PathBuf {
+    let d = scratch(&format!("flightlog_idsia_{test}"));
     std::fs::create_dir_all(&d).expect("mkdir");
     d
 }
 
 #[test]
 fn a_raw_flight_imports_by_the_benchmarks_rule() {
-    let dir = dir();
+    let dir = dir("import");
     let path = dir.join("flight.parquet");
     let speeds = idsia_flight(&path, 3);
     let log = import_idsia(&path).expect("imports");
@@ -165,7 +166,7 @@ fn measured_rotor_speeds_drive_the_model_as_they_are() {
     // 50 ms motor lag, since measured speeds have been through the lag already; applying it
     // again, as the replay did before issue 31, leaves the rotors behind the log's speeds
     // (checked: x is then 2.8e-5 m off after 0.1 s, against under 1e-9).
-    let dir = dir();
+    let dir = dir("speeds");
     let path = dir.join("flight.parquet");
     idsia_flight(&path, 5);
     let log = import_idsia(&path).expect("imports");
@@ -217,4 +218,172 @@ fn measured_rotor_speeds_drive_the_model_as_they_are() {
         e.contains("measured rotor speeds") && e.contains("motor_lag"),
         "{e}"
     );
+}
+
+#[test]
+fn the_benchmarks_metric_equals_a_hand_computation() {
+    // The reference airframe (no drag) at hover trim, flying at a constant 0.5 m/s (0.3 along
+    // x, 0.4 along y) for 3 s, logged every 10 ms. Holding the start state, the position
+    // error after h log steps is exactly 0.5 m/s × h × 0.01 s at every start point, and the
+    // velocity, attitude and rate errors are 0: the MAE of the norm at h = 1, 10 and 50 is
+    // 0.005, 0.05 and 0.25 m, and SimErr, the sum over h = 1..50, is 0.005 × 1275 = 6.375 m.
+    // `full`, which wrote the log, predicts it to rounding. Every sample is a start point:
+    // the 300 rows less the 50 of the longest horizon.
+    use quadsim::flightlog::{idsia_scores, Column, FlightLog};
+    let af = crate::common::reference();
+    let mut start = State::at_rest(Vector3::new(0.0, 0.0, 2.0));
+    start.velocity_body_mps = Vector3::new(0.3, 0.4, 0.0);
+    let mut model = build(ModelKind::Full, &af, &start, &ModelOptions::default());
+    let trim = af.hover_trim();
+    let names = [
+        "throttle1",
+        "throttle2",
+        "throttle3",
+        "throttle4",
+        "x",
+        "y",
+        "z",
+        "qw",
+        "qx",
+        "qy",
+        "qz",
+        "vx",
+        "vy",
+        "vz",
+        "p",
+        "q",
+        "r",
+    ];
+    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    let mut t_s = Vec::new();
+    for row in 0..300u64 {
+        let s = model.state();
+        let q = s.attitude.q_earth_body();
+        let v = s.attitude.r_earth_body() * s.velocity_body_mps;
+        let values = [
+            trim[0],
+            trim[1],
+            trim[2],
+            trim[3],
+            s.position_earth_m.x,
+            s.position_earth_m.y,
+            s.position_earth_m.z,
+            q.w,
+            q.i,
+            q.j,
+            q.k,
+            v.x,
+            v.y,
+            v.z,
+            s.rates_body_radps.x,
+            s.rates_body_radps.y,
+            s.rates_body_radps.z,
+        ];
+        for (c, x) in cols.iter_mut().zip(values) {
+            c.push(x);
+        }
+        t_s.push(row as f64 * 0.01);
+        for k in 0..10u64 {
+            model.step((row * 10 + k) as f64 * 0.001, &trim, 0.001);
+        }
+    }
+    let columns = names
+        .iter()
+        .zip(cols)
+        .map(|(n, values)| Column {
+            name: n.to_string(),
+            values,
+        })
+        .collect();
+    let log = FlightLog::new(t_s, columns).expect("a log");
+    let s = idsia_scores(&[log], &af, &[ModelKind::Full], 0.001, -10.0).expect("scores");
+    assert_eq!(s.starts, 250);
+    let row = |model: &str, h: usize| {
+        s.rows
+            .iter()
+            .find(|r| r.model == model && r.h_steps == h)
+            .expect("a row")
+    };
+    for (h, position) in [(1, 0.005), (10, 0.05), (50, 0.25), (0, 6.375)] {
+        let r = row("hold", h);
+        assert!((r.position_m - position).abs() < 1e-9, "hold h={h}: {r:?}");
+        assert!(
+            r.velocity_mps < 1e-12 && r.attitude_rad < 1e-12 && r.rates_radps < 1e-12,
+            "{r:?}"
+        );
+        let f = row("full", h);
+        for v in [f.position_m, f.velocity_mps, f.attitude_rad, f.rates_radps] {
+            assert!(v < 1e-9, "full h={h}: {f:?}");
+        }
+    }
+    assert!(s
+        .csv()
+        .starts_with("model,h_steps,position_m,velocity_mps,attitude_rad,rates_radps\nfull,1,"));
+}
+
+#[test]
+fn the_command_writes_the_benchmarks_table_per_log_and_pooled() {
+    use crate::common::{flightlog_cmd, read_csv, text};
+    let dir = dir("cli");
+    let mut logs = Vec::new();
+    for seed in [7, 8] {
+        let raw = dir.join(format!("run{seed}.parquet"));
+        idsia_flight(&raw, seed);
+        let out = dir.join(format!("run{seed}.csv"));
+        let o = flightlog_cmd(&[
+            "import",
+            raw.to_str().expect("utf-8"),
+            "--format",
+            "idsia",
+            "--out",
+            out.to_str().expect("utf-8"),
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        logs.push(out);
+    }
+    let out = dir.join("scores");
+    let mut args = vec!["predict"];
+    args.extend(logs.iter().map(|p| p.to_str().expect("utf-8")));
+    args.extend([
+        "--protocol",
+        "idsia",
+        "--airframe",
+        "crazyflie_brushless",
+        "--models",
+        "full",
+        "--min-height",
+        "-1000",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    let o = flightlog_cmd(&args);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    for name in ["run7", "run8", "pooled"] {
+        let (header, rows) = read_csv(&out.join(format!("{name}.idsia.csv")));
+        assert_eq!(
+            header,
+            [
+                "model",
+                "h_steps",
+                "position_m",
+                "velocity_mps",
+                "attitude_rad",
+                "rates_radps"
+            ]
+        );
+        // full and hold, at 1, 10, 50 steps and SimErr (0); full flies its own flights to
+        // rounding, so its every figure is under 1e-9 and hold's position error is not.
+        assert_eq!(rows.len(), 8, "{name}");
+        for r in &rows {
+            let v: Vec<f64> = r
+                .iter()
+                .skip(2)
+                .map(|x| x.parse().expect("a number"))
+                .collect();
+            match &r[0] {
+                "full" => assert!(v.iter().all(|x| *x < 1e-9), "{name}: {r:?}"),
+                _ => assert!(v[0] > 1e-4, "{name}: {r:?}"),
+            }
+        }
+    }
 }

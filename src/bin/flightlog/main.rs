@@ -5,9 +5,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::AirframeSource;
 use quadsim::flightlog::{
-    fit, held_out, held_out_csv, import_cfusd, import_idsia, import_nanobench, import_ulog,
-    predict, predict_tracks, CfusdOptions, CsvMap, FitError, FitInfo, FitOptions, FitParameter,
-    FlightLog, PredictInfo, PredictOptions, UlogOptions,
+    fit, held_out, held_out_csv, idsia_scores, import_cfusd, import_idsia, import_nanobench,
+    import_ulog, predict, predict_tracks, CfusdOptions, CsvMap, FitError, FitInfo, FitOptions,
+    FitParameter, FlightLog, PredictInfo, PredictOptions, UlogOptions,
 };
 use quadsim::models::ModelKind;
 use quadsim::report::{
@@ -151,9 +151,26 @@ struct PredictArgs {
     /// flown until the next (one self-contained page that works offline).
     #[arg(long)]
     replay: bool,
+    /// The protocol: `rmse` (start points every --every, RMSE per state at --horizons;
+    /// DIR/NAME.predict.*) or `idsia`, the IDSIA nano-drone benchmark's (every sample a
+    /// start point, horizons of 1, 10 and 50 log steps, the mean absolute error of the
+    /// position, velocity and rate error norms and of the geodesic attitude angle, and
+    /// SimErr, their sum over steps 1 to 50; DIR/NAME.idsia.csv per log and, for several
+    /// logs, DIR/pooled.idsia.csv with the runs pooled; --horizons, --every and --replay
+    /// do not apply).
+    #[arg(long, value_enum, default_value = "rmse")]
+    protocol: Protocol,
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Protocol {
+    /// RMSE per state and horizon, from start points every --every seconds.
+    Rmse,
+    /// The IDSIA nano-drone benchmark's metric.
+    Idsia,
 }
 
 #[derive(Debug, clap::Args)]
@@ -303,6 +320,69 @@ fn run(args: LowArgs) -> Result<()> {
     }
 }
 
+/// `flightlog predict --protocol idsia`: each log's scores, and the runs pooled.
+fn run_idsia(
+    a: &PredictArgs,
+    airframe: &quadsim::airframe::Airframe,
+    models: &[ModelKind],
+) -> Result<()> {
+    if a.replay {
+        bail!("--replay is for --protocol rmse");
+    }
+    let names = a.logs.iter().map(|p| stem(p)).collect::<Result<Vec<_>>>()?;
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) || (n == "pooled" && a.logs.len() > 1) {
+            bail!("two outputs would be named '{n}.idsia.csv': rename the log");
+        }
+    }
+    let logs = a
+        .logs
+        .iter()
+        .map(|p| FlightLog::read(p).with_context(|| format!("{}", p.display())))
+        .collect::<Result<Vec<_>>>()?;
+    let mut set = OutputSet::new(&a.out)?;
+    let mut scored = Vec::new();
+    for ((log, name), path) in logs.iter().zip(&names).zip(&a.logs) {
+        let s = idsia_scores(
+            std::slice::from_ref(log),
+            airframe,
+            models,
+            a.dt,
+            a.min_height,
+        )
+        .with_context(|| format!("{}: the IDSIA protocol", path.display()))?;
+        set.stage_bytes(&format!("{name}.idsia.csv"), s.csv().as_bytes())?;
+        scored.push((name.clone(), s));
+    }
+    if logs.len() > 1 {
+        let s = idsia_scores(&logs, airframe, models, a.dt, a.min_height)
+            .context("the IDSIA protocol, runs pooled")?;
+        set.stage_bytes("pooled.idsia.csv", s.csv().as_bytes())?;
+        scored.push(("pooled".into(), s));
+    }
+    for (name, s) in &scored {
+        println!(
+            "{name}: {} start points, the log's step {:.4} s; mean absolute error of the norm (m, m/s, rad, rad/s), h in log steps, h = 0: SimErr",
+            s.starts,
+            s.step_s
+        );
+        println!(
+            "  {:<10} {:>4} {:>11} {:>11} {:>11} {:>11}",
+            "model", "h", "position", "velocity", "attitude", "rates"
+        );
+        for r in &s.rows {
+            println!(
+                "  {:<10} {:>4} {:>11.4} {:>11.4} {:>11.4} {:>11.4}",
+                r.model, r.h_steps, r.position_m, r.velocity_mps, r.attitude_rad, r.rates_radps
+            );
+        }
+    }
+    for p in set.commit()? {
+        println!("  wrote {}", p.display());
+    }
+    Ok(())
+}
+
 /// The log's name for its outputs: its file stem.
 fn stem(path: &Path) -> Result<String> {
     path.file_stem()
@@ -321,6 +401,9 @@ fn run_predict(a: PredictArgs) -> Result<()> {
         .map(|m| m.parse::<ModelKind>())
         .collect::<Result<Vec<_>, _>>()
         .context("--models")?;
+    if a.protocol == Protocol::Idsia {
+        return run_idsia(&a, &airframe, &models);
+    }
     let options = PredictOptions {
         models,
         horizons_s: a.horizons.clone(),
