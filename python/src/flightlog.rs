@@ -8,8 +8,8 @@ use pyo3::exceptions::PyFileNotFoundError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use quadsim::flightlog::{
-    fit, import_cfusd, import_ulog, predict, CfusdOptions, FitOptions, FitParameter, FlightLog,
-    ImportError, PredictOptions, TableError, UlogOptions,
+    fit, import_cfusd, import_idsia, import_nanobench, import_ulog, predict, CfusdOptions,
+    FitOptions, FitParameter, FlightLog, ImportError, PredictOptions, TableError, UlogOptions,
 };
 use std::path::PathBuf;
 
@@ -68,6 +68,24 @@ impl PyFlightLog {
                 }
                 _ => QuadsimError::new_err(e.to_string()),
             })
+    }
+
+    /// Imports a NanoBench flight (its .csv, or a .parquet with its columns, as in
+    /// data/nanobench): the standard columns in quadsim's units and rotor order.
+    #[staticmethod]
+    fn from_nanobench(path: PathBuf) -> PyResult<Self> {
+        import_nanobench(&path)
+            .map(|inner| Self { inner })
+            .map_err(import_err)
+    }
+
+    /// Imports a raw flight of the IDSIA nano-drone benchmark (.parquet): the rotor speeds
+    /// from eRPM, in quadsim's rotor order, and the motion capture's state.
+    #[staticmethod]
+    fn from_idsia(path: PathBuf) -> PyResult<Self> {
+        import_idsia(&path)
+            .map(|inner| Self { inner })
+            .map_err(import_err)
     }
 
     /// Writes the table, .csv or .parquet by the extension, whole or not at all.
@@ -268,4 +286,14 @@ pub(crate) fn fit_logs<'py>(
     out.set_item("termination", &f.termination)?;
     out.set_item("notes", f.notes.clone())?;
     Ok(out)
+}
+
+/// An importer's error: FileNotFoundError for a file that is not there, else QuadsimError.
+fn import_err(e: ImportError) -> PyErr {
+    match &e {
+        ImportError::Read { path, .. } if !path.exists() => {
+            PyFileNotFoundError::new_err(e.to_string())
+        }
+        _ => QuadsimError::new_err(e.to_string()),
+    }
 }

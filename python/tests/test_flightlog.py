@@ -79,6 +79,23 @@ def test_predict_equals_the_commands_csv(tmp_path):
     assert abs(py["thrust_ratio"] - 1.0) < 0.1 and py["thrust_warning"] is None
 
 
+def test_nanobench_imports_as_the_command_writes_it(tmp_path):
+    # FlightLog.from_nanobench and `flightlog import --format nanobench` are one importer:
+    # every column equal, bit for bit (the CSV's shortest decimals read back exact).
+    src = ROOT / "data" / "nanobench" / "B3_figure8_fast_rep1.parquet"
+    out = tmp_path / "f8.csv"
+    subprocess.run([str(FLIGHTLOG), "import", str(src), "--format", "nanobench", "--out", str(out)], check=True, capture_output=True)
+    direct, from_csv = quadsim.FlightLog.from_nanobench(src), quadsim.FlightLog.read(out)
+    assert direct.names == from_csv.names and direct["t"][0] == 0.0
+    for name in direct.names:
+        assert np.array_equal(direct[name], from_csv[name], equal_nan=True), name
+    assert np.array_equal(direct["pwm2"], direct["motor_motor_m1"])  # M1 is rotor 2
+    with pytest.raises(FileNotFoundError):
+        quadsim.FlightLog.from_idsia(tmp_path / "nowhere.parquet")
+    with pytest.raises(quadsim.QuadsimError, match="not an IDSIA raw flight"):
+        quadsim.FlightLog.from_idsia(src)
+
+
 def test_predict_warns_when_the_command_map_does_not_describe_the_vehicle(tmp_path):
     # A NanoBench flight with the built-in crazyflie: 1.58 x the thrust the accelerometer
     # measured (the command's test gives the reading), and the warning says so.
