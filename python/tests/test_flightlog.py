@@ -189,3 +189,28 @@ def test_fit_lets_other_python_threads_run(tmp_path):
     worker.join()
     assert result["seconds"] > 0.2, result["seconds"]
     assert longest < 0.5 * result["seconds"], (longest, result["seconds"])
+
+
+def test_the_benchmarks_filter_is_scipys(tmp_path):
+    # `flightlog import --filter` (the IDSIA benchmark's preprocessing, through sci-rs) against
+    # scipy itself, the peer the benchmark ran: butter(4, cutoff, fs, output="sos") and
+    # sosfiltfilt on the same columns, equal to 1e-9 of each column's range (both are the
+    # same algorithm in float64; they differ by rounding only). The commands are delayed 3 rows.
+    from scipy.signal import butter, sosfiltfilt
+
+    src = ROOT / "data" / "nanobench" / "B8_star_slow_rep1.parquet"
+    raw, filt = tmp_path / "raw.csv", tmp_path / "filtered.csv"
+    for out, extra in [(raw, []), (filt, ["--filter"])]:
+        subprocess.run([str(FLIGHTLOG), "import", str(src), "--format", "nanobench", "--out", str(out), *extra], check=True, capture_output=True)
+    a, b = quadsim.FlightLog.read(raw), quadsim.FlightLog.read(filt)
+    fs = 1.0 / np.median(np.diff(a["t"]))
+    for name, cutoff in [("x", 10.0), ("z", 10.0), ("vx", 18.0), ("p", 18.0), ("r", 18.0)]:
+        want = sosfiltfilt(butter(4, cutoff, fs=fs, output="sos"), a[name])
+        scale = np.ptp(a[name])
+        assert np.abs(b[name] - want).max() < 1e-9 * scale, name
+    want = sosfiltfilt(butter(4, 20.0, fs=fs, output="sos"), a["pwm1"])
+    assert np.all(np.isnan(b["pwm1"][:3]))
+    assert np.abs(b["pwm1"][3:] - want[:-3]).max() < 1e-9 * np.ptp(a["pwm1"])
+    # The quaternion stays unit.
+    norm = np.sqrt(b["qw"] ** 2 + b["qx"] ** 2 + b["qy"] ** 2 + b["qz"] ** 2)
+    assert np.abs(norm - 1.0).max() < 1e-12

@@ -2,6 +2,7 @@
 
 mod cfusd;
 mod csv_map;
+mod filter;
 mod fit;
 mod fit_report;
 mod idsia;
@@ -17,6 +18,7 @@ pub use cfusd::{
     CRAZYFLIE_COLUMNS,
 };
 pub use csv_map::{ColumnMap, CsvMap, CsvMapError, TimeMap};
+pub use filter::{zero_phase_lowpass, BenchmarkFilter};
 pub use fit::{
     fit, held_out, Estimate, Fit, FitError, FitOptions, FitParameter, FitScore, HeldOutRow,
 };

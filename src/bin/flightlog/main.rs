@@ -6,8 +6,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::AirframeSource;
 use quadsim::flightlog::{
     fit, held_out, held_out_csv, idsia_scores, import_cfusd, import_idsia, import_nanobench,
-    import_ulog, predict, predict_tracks, CfusdOptions, CsvMap, FitError, FitInfo, FitOptions,
-    FitParameter, FlightLog, PredictInfo, PredictOptions, UlogOptions,
+    import_ulog, predict, predict_tracks, BenchmarkFilter, CfusdOptions, CsvMap, FitError, FitInfo,
+    FitOptions, FitParameter, FlightLog, PredictInfo, PredictOptions, UlogOptions,
 };
 use quadsim::models::ModelKind;
 use quadsim::report::{
@@ -160,6 +160,11 @@ struct PredictArgs {
     /// do not apply).
     #[arg(long, value_enum, default_value = "rmse")]
     protocol: Protocol,
+    /// Predict the logs as the IDSIA benchmark preprocesses them (off by default, for the
+    /// raw logs): zero-phase 4th-order Butterworth low-passes (position 10 Hz, attitude
+    /// 12 Hz, velocity and rates 18 Hz, the commands 20 Hz) and the commands delayed 3 rows.
+    #[arg(long)]
+    filter: bool,
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
@@ -200,6 +205,11 @@ struct ImportArgs {
     /// without it such a log is refused.
     #[arg(long)]
     keep_partial: bool,
+    /// Write the log through the IDSIA benchmark's preprocessing: zero-phase 4th-order
+    /// Butterworth low-passes (position 10 Hz, attitude 12 Hz, velocity and rates 18 Hz,
+    /// the commands 20 Hz) and the commands delayed 3 rows.
+    #[arg(long)]
+    filter: bool,
     /// The table to write, LOG.csv or LOG.parquet (replaced whole, or not at all).
     #[arg(long, value_name = "LOG")]
     out: PathBuf,
@@ -290,6 +300,13 @@ fn run(args: LowArgs) -> Result<()> {
                     CsvMap::read(map)?.import(&a.file)?
                 }
             };
+            let log = if a.filter {
+                BenchmarkFilter::default()
+                    .apply(&log)
+                    .with_context(|| format!("{}: --filter", a.file.display()))?
+            } else {
+                log
+            };
             log.write(&a.out)
                 .with_context(|| format!("writing {}", a.out.display()))?;
             let standard = log.standard_columns();
@@ -338,7 +355,7 @@ fn run_idsia(
     let logs = a
         .logs
         .iter()
-        .map(|p| FlightLog::read(p).with_context(|| format!("{}", p.display())))
+        .map(|p| read_log(p, a.filter))
         .collect::<Result<Vec<_>>>()?;
     let mut set = OutputSet::new(&a.out)?;
     let mut scored = Vec::new();
@@ -381,6 +398,17 @@ fn run_idsia(
         println!("  wrote {}", p.display());
     }
     Ok(())
+}
+
+/// The log at `path`, through the IDSIA benchmark's preprocessing when `filter`.
+fn read_log(path: &Path, filter: bool) -> Result<FlightLog> {
+    let log = FlightLog::read(path)?;
+    if !filter {
+        return Ok(log);
+    }
+    BenchmarkFilter::default()
+        .apply(&log)
+        .with_context(|| format!("{}: --filter", path.display()))
 }
 
 /// The log's name for its outputs: its file stem.
@@ -429,9 +457,15 @@ fn run_predict(a: PredictArgs) -> Result<()> {
     let longest = options.horizons_s.iter().cloned().fold(0.0, f64::max);
     for (path, name) in a.logs.iter().zip(&names) {
         bar.set_message(name.clone());
-        let log = FlightLog::read(path)?;
-        let prediction = predict(&log, &airframe, &options)
+        let log = read_log(path, a.filter)?;
+        let mut prediction = predict(&log, &airframe, &options)
             .with_context(|| format!("{}: predicting", path.display()))?;
+        if a.filter {
+            prediction.filled.insert(
+                0,
+                "the whole log: the IDSIA benchmark's preprocessing (--filter: zero-phase 4th-order Butterworth low-passes, position 10 Hz, attitude 12 Hz, velocity and rates 18 Hz, commands 20 Hz; the commands delayed 3 rows)".into(),
+            );
+        }
         if let Some(w) = prediction.thrust_check.as_ref().and_then(|c| c.warning()) {
             bar.suspend(|| eprintln!("warning: {name}: {w}"));
         }
