@@ -285,6 +285,9 @@ pub(crate) fn fit_logs<'py>(
     out.set_item("evaluations", f.evaluations)?;
     out.set_item("termination", &f.termination)?;
     out.set_item("notes", f.notes.clone())?;
+    // Why the fitted airframe is not offered as trustworthy (empty when it is).
+    out.set_item("distrust", f.distrust.clone())?;
+    out.set_item("trustworthy", f.trustworthy())?;
     Ok(out)
 }
 

@@ -123,6 +123,8 @@ def test_fit_equals_the_commands_estimates(tmp_path):
     with open(out / "fit.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     result = quadsim.fit(log, "crazyflie", parameters=["thrust", "motor_lag"])
+    # The trust verdict is the command's: a list of reasons, empty exactly when trustworthy.
+    assert result["trustworthy"] == (len(result["distrust"]) == 0)
     assert [e["name"] for e in result["estimates"]] == [r["parameter"] for r in rows]
     for e, r in zip(result["estimates"], rows):
         assert e["value"] == float(r["fitted"]), e

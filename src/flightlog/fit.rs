@@ -182,6 +182,20 @@ pub struct Fit {
     pub termination: String,
     /// What the reader should know (the inertia held at a physical limit, ...).
     pub notes: Vec<String>,
+    /// Why the fitted airframe is not offered as trustworthy: an estimate held at a bound
+    /// (the model lacks something the logs need, and that parameter stands in for it), two
+    /// estimates the logs do not tell apart, or a singular Jacobian. Empty when it is.
+    pub distrust: Vec<String>,
+}
+
+/// Two estimates correlated beyond this are not identified apart.
+pub const MAX_IDENTIFIED_CORRELATION: f64 = 0.95;
+
+impl Fit {
+    /// True when nothing in [`Fit::distrust`] speaks against the fitted airframe.
+    pub fn trustworthy(&self) -> bool {
+        self.distrust.is_empty()
+    }
 }
 
 /// Why a fit cannot be made.
@@ -807,15 +821,29 @@ pub fn fit(
             }
         })
         .collect();
+    let mut distrust = Vec::new();
     for e in &estimates {
         if e.at_bound {
+            let which = if e.value > (e.bounds.0 * e.bounds.1).sqrt() {
+                "upper"
+            } else {
+                "lower"
+            };
             notes.push(format!(
-                "{}: at its bound ({:e} to {:e}); its standard error does not describe it",
+                "{}: held at its {which} bound ({:e} to {:e}), not an estimate: its standard error does not describe it",
                 e.name, e.bounds.0, e.bounds.1
+            ));
+            distrust.push(format!(
+                "{} ended at its {which} bound: the model lacks something these logs need, and {} stands in for it",
+                e.name, e.name
             ));
         }
     }
-    let correlations = (0..n)
+    if cov.is_none() {
+        distrust
+            .push("the Jacobian is singular: some estimate is not determined by these logs".into());
+    }
+    let correlations: Vec<Vec<f64>> = (0..n)
         .map(|a| {
             (0..n)
                 .map(|b| match &cov {
@@ -825,6 +853,17 @@ pub fn fit(
                 .collect()
         })
         .collect();
+    for a in 0..n {
+        for b in a + 1..n {
+            let r = correlations[a][b];
+            if r.abs() > MAX_IDENTIFIED_CORRELATION {
+                distrust.push(format!(
+                    "{} and {} are correlated at {r:.2}: these logs do not tell them apart",
+                    estimates[a].name, estimates[b].name
+                ));
+            }
+        }
+    }
     let starts = problem.replays.iter().map(|r| r.starts.len()).sum();
     let residuals = problem
         .replays
@@ -855,6 +894,7 @@ pub fn fit(
         evaluations: evaluations.load(Ordering::Relaxed),
         termination,
         notes,
+        distrust,
     })
 }
 

@@ -108,11 +108,22 @@ impl Fit {
             s,
             "- **Standard errors:** from the Jacobian, clustered by start point (the errors along one start's horizons share its start state's error), so correlated errors do not pass for information.",
         );
-        let _ = writeln!(
-            s,
-            "- **Fitted airframe:** `fitted.urdf` (`{}`), which every command reads as `--airframe`.",
-            self.airframe.name
-        );
+        if self.trustworthy() {
+            let _ = writeln!(
+                s,
+                "- **Fitted airframe:** `fitted.urdf` (`{}`), which every command reads as `--airframe`.",
+                self.airframe.name
+            );
+        } else {
+            let _ = writeln!(
+                s,
+                "- **Fitted airframe:** `fitted.urdf` (`{}`) is written for inspection and is **not offered as a trustworthy airframe**:",
+                self.airframe.name
+            );
+            for d in &self.distrust {
+                let _ = writeln!(s, "  - {d};");
+            }
+        }
         let _ = writeln!(s, "\n## Estimates\n");
         let _ = writeln!(
             s,
@@ -132,8 +143,16 @@ impl Fit {
                 if e.at_bound { " (at a bound)" } else { "" },
                 e.unit,
                 sig_e(e.nominal),
-                sig_e(e.value),
-                sig_e(e.std_error),
+                if e.at_bound {
+                    format!("held at {}, not an estimate", sig_e(e.value))
+                } else {
+                    sig_e(e.value)
+                },
+                if e.at_bound {
+                    "-".to_string()
+                } else {
+                    sig_e(e.std_error)
+                },
                 sig_e(e.bounds.0),
                 sig_e(e.bounds.1)
             );

@@ -21,6 +21,7 @@ pub use csv_map::{ColumnMap, CsvMap, CsvMapError, TimeMap};
 pub use filter::{zero_phase_lowpass, BenchmarkFilter};
 pub use fit::{
     fit, held_out, Estimate, Fit, FitError, FitOptions, FitParameter, FitScore, HeldOutRow,
+    MAX_IDENTIFIED_CORRELATION,
 };
 pub use fit_report::{held_out_csv, FitInfo};
 pub use idsia::{from_table as idsia_from_table, ERPM_MISSING, IDSIA_COLUMNS, RADPS_PER_ERPM};

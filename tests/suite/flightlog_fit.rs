@@ -168,6 +168,9 @@ fn the_fit_recovers_a_known_airframe_from_noisy_logs() {
     }
     let thrust = &f.estimates[0];
     assert!(thrust.std_error / thrust.value < 0.01, "{thrust:?}");
+    // Nothing at a bound and every pair told apart (inertia and motor lag, the closest pair,
+    // measured at -0.94): the fitted airframe is offered as trustworthy.
+    assert!(f.trustworthy(), "{:?}", f.distrust);
     let held_out = flight(&truth, 20.0, 3);
     let po = PredictOptions {
         models: vec![ModelKind::Full],
@@ -234,6 +237,47 @@ fn each_rotors_thrust_is_recovered_apart() {
             e.std_error
         );
     }
+}
+
+#[test]
+fn an_estimate_at_its_bound_is_a_finding_not_a_result() {
+    // Issue 31: a vehicle 8 times as heavy in inertia as the nominal Crazyflie, where the fit
+    // allows 4 times: the inertia must end at its upper bound, and the fit must say that the
+    // model is missing something rather than present the number: no standard error in the
+    // report, "held at ..., not an estimate", and the fitted airframe not offered as
+    // trustworthy (in the report, in Fit::distrust and so on stderr and in Python).
+    let nominal = Airframe::builtin("crazyflie").expect("built in");
+    let mut truth = nominal.clone();
+    truth.inertia_body_kgm2 *= 8.0;
+    let train = [flight(&truth, 10.0, 9)];
+    let options = FitOptions {
+        parameters: vec![FitParameter::Inertia],
+        min_height_m: -10.0,
+        ..FitOptions::default()
+    };
+    let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
+    assert!(f.estimates.iter().all(|e| e.at_bound), "{:?}", f.estimates);
+    assert!(!f.trustworthy());
+    assert!(
+        f.distrust.iter().any(|d| d.contains("inertia_xx")
+            && d.contains("upper bound")
+            && d.contains("lacks something")),
+        "{:?}",
+        f.distrust
+    );
+    let logs = ["train".to_string()];
+    let info = quadsim::flightlog::FitInfo {
+        logs: &logs,
+        test_logs: &[],
+        airframe: "crazyflie",
+        model: "full",
+        horizons_s: &[0.02, 0.04, 0.06, 0.08, 0.1],
+        every_s: 0.2,
+        dt_s: 0.001,
+    };
+    let md = f.markdown(&info, &[]);
+    assert!(md.contains("not offered as a trustworthy airframe"), "{md}");
+    assert!(md.contains("not an estimate"), "{md}");
 }
 
 /// The command's estimates: (parameter, fitted, standard error).

@@ -592,6 +592,9 @@ fn run_fit(a: FitArgs) -> Result<()> {
     };
     let progress = |n: usize| bar.set_position(n as u64);
     let f = fit(&logs, &nominal, &options, &progress).map_err(|e| fit_error(&a.logs, e))?;
+    for d in &f.distrust {
+        eprintln!("warning: the fitted airframe is not trustworthy: {d}");
+    }
     bar.finish_and_clear();
     let test_rows = if tests.is_empty() {
         Vec::new()
@@ -620,11 +623,19 @@ fn run_fit(a: FitArgs) -> Result<()> {
         .map(|e| format!("{} = {} ± {} {}", e.name, e.value, e.std_error, e.unit))
         .collect();
     let comment = format!(
-        "{} fitted by quadsim's flightlog fit ({}) to {}. Estimates (± one standard error): {}. The report: fit.md beside this file.",
+        "{} fitted by quadsim's flightlog fit ({}) to {}. Estimates (± one standard error): {}. The report: fit.md beside this file.{}",
         airframe_label,
         env!("CARGO_PKG_VERSION"),
         logs_l.join(", "),
-        estimates.join("; ")
+        estimates.join("; "),
+        if f.trustworthy() {
+            String::new()
+        } else {
+            format!(
+                " NOT A TRUSTWORTHY AIRFRAME: {}.",
+                f.distrust.join("; ")
+            )
+        }
     );
     let mut set = OutputSet::new(&a.out)?;
     set.stage_bytes("fitted.urdf", f.airframe.to_urdf(&comment).as_bytes())?;
