@@ -97,16 +97,16 @@ impl BenchmarkFilter {
                 _ => None,
             }
         };
-        let has_q = ["qw", "qx", "qy", "qz"]
-            .iter()
-            .all(|c| log.column(c).is_some());
         let mut columns: Vec<Column> = log.columns().to_vec();
+        // The quaternion's columns, when the log has all four.
+        let q_idx: Option<[usize; 4]> = ["qw", "qx", "qy", "qz"]
+            .iter()
+            .map(|n| columns.iter().position(|c| c.name == *n))
+            .collect::<Option<Vec<usize>>>()
+            .and_then(|v| v.try_into().ok());
+        let has_q = q_idx.is_some();
         // The quaternion in one hemisphere (q and -q are one attitude) before it is filtered.
-        if has_q {
-            let idx: Vec<usize> = ["qw", "qx", "qy", "qz"]
-                .iter()
-                .filter_map(|n| columns.iter().position(|c| c.name == *n))
-                .collect();
+        if let Some(idx) = q_idx {
             let mut last: Option<[f64; 4]> = None;
             for k in 0..t.len() {
                 let q: [f64; 4] = std::array::from_fn(|i| columns[idx[i]].values[k]);
@@ -137,18 +137,7 @@ impl BenchmarkFilter {
             }
             c.values = filtered_stretches(&c.values, self.order, hz, fs);
         }
-        if has_q {
-            let get = |cols: &[Column], n: &str| {
-                cols.iter()
-                    .position(|c| c.name == n)
-                    .expect("checked above")
-            };
-            let (w, x, y, z) = (
-                get(&columns, "qw"),
-                get(&columns, "qx"),
-                get(&columns, "qy"),
-                get(&columns, "qz"),
-            );
+        if let Some([w, x, y, z]) = q_idx {
             let mut euler: [Vec<f64>; 3] = Default::default();
             for k in 0..t.len() {
                 let q = UnitQuaternion::from_quaternion(Quaternion::new(
