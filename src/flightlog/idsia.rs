@@ -3,7 +3,7 @@
 //! `data/real/raw/parquets/`, on the `model_export` branch): motion capture, the body rates,
 //! and the rotor speeds from DSHOT telemetry.
 
-use super::table::{Column, FlightLog, TableError};
+use super::table::{mapped, read_mapped, FlightLog, TableError};
 
 /// One eRPM in rad/s: the benchmark's conversion (`identification/dataset.py`: six
 /// electrical revolutions per mechanical one), ω = eRPM · 2π / (6 · 60).
@@ -49,59 +49,25 @@ const RENAMED: &[(&str, &str)] = &[("ax", "idsia_ax"), ("ay", "idsia_ay"), ("az"
 /// becomes a missing value), then every other column under its own name (or
 /// `idsia_ax..az`).
 pub fn from_table(raw: &FlightLog) -> Result<FlightLog, TableError> {
-    let missing: Vec<&str> = IDSIA_COLUMNS
-        .iter()
-        .filter(|(_, source, _)| raw.column(source).is_none())
-        .map(|(_, source, _)| *source)
-        .collect();
-    if !missing.is_empty() {
-        return Err(TableError::Invalid(format!(
-            "not an IDSIA raw flight: no column {} (the benchmark's raw Parquets have x, qw, wx, m1_erpm, Vbat, ...)",
-            missing.join(", ")
-        )));
-    }
-    let mut columns: Vec<Column> = IDSIA_COLUMNS
-        .iter()
-        .map(|(standard, source, scale)| Column {
-            name: standard.to_string(),
-            values: raw
-                .column(source)
-                .unwrap_or_default()
-                .iter()
-                .map(|v| {
-                    if source.ends_with("_erpm") && *v == ERPM_MISSING {
-                        f64::NAN
-                    } else {
-                        v * scale
-                    }
-                })
-                .collect(),
-        })
-        .collect();
-    for c in raw.columns() {
-        let name = RENAMED
-            .iter()
-            .find(|(from, _)| *from == c.name)
-            .map_or(c.name.as_str(), |(_, to)| to);
-        if !columns.iter().any(|s| s.name == name) {
-            columns.push(Column {
-                name: name.to_string(),
-                values: c.values.clone(),
-            });
-        }
-    }
-    FlightLog::new(raw.t_s().to_vec(), columns)
+    mapped(
+        raw,
+        raw.t_s().to_vec(),
+        IDSIA_COLUMNS,
+        RENAMED,
+        |source, v| {
+            if source.ends_with("_erpm") && v == ERPM_MISSING {
+                f64::NAN
+            } else {
+                v
+            }
+        },
+        "an IDSIA raw flight",
+        "the benchmark's raw Parquets have x, qw, wx, m1_erpm, Vbat, ...",
+    )
 }
 
 /// Reads an IDSIA raw flight (`.parquet`, or a `.csv` with its columns) as a flight log
 /// ([`from_table`]).
 pub fn import(path: &std::path::Path) -> Result<FlightLog, TableError> {
-    let raw = FlightLog::read(path)?;
-    from_table(&raw).map_err(|e| match e {
-        TableError::Invalid(why) => TableError::File {
-            path: path.to_path_buf(),
-            why,
-        },
-        e => e,
-    })
+    read_mapped(path, from_table)
 }

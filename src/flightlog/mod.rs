@@ -109,22 +109,18 @@ pub fn import_ulog(path: &Path, options: &UlogOptions) -> Result<FlightLog, Impo
 /// Imports a NanoBench flight (its `.csv`, or a `.parquet` with its columns) as a flight log
 /// (see [`nanobench_from_table`]).
 pub fn import_nanobench(path: &Path) -> Result<FlightLog, ImportError> {
-    nanobench::import(path).map_err(|error| match error {
-        TableError::File { why, .. } => ImportError::Read {
-            path: path.to_path_buf(),
-            why,
-        },
-        error => ImportError::Table {
-            path: path.to_path_buf(),
-            error,
-        },
-    })
+    nanobench::import(path).map_err(|e| table_import_error(path, e))
 }
 
 /// Imports an IDSIA benchmark raw flight (its `.parquet`) as a flight log (see
 /// [`idsia_from_table`]).
 pub fn import_idsia(path: &Path) -> Result<FlightLog, ImportError> {
-    idsia::import(path).map_err(|error| match error {
+    idsia::import(path).map_err(|e| table_import_error(path, e))
+}
+
+/// A table importer's error for the file at `path`: a file's problem is a read error.
+fn table_import_error(path: &Path, error: TableError) -> ImportError {
+    match error {
         TableError::File { why, .. } => ImportError::Read {
             path: path.to_path_buf(),
             why,
@@ -133,5 +129,5 @@ pub fn import_idsia(path: &Path) -> Result<FlightLog, ImportError> {
             path: path.to_path_buf(),
             error,
         },
-    })
+    }
 }

@@ -3,7 +3,7 @@
 //! Euler angles and velocity, the IMU, the motors' PWM, the battery, the firmware's estimate
 //! and controller.
 
-use super::table::{Column, FlightLog, TableError};
+use super::table::{mapped, read_mapped, FlightLog, TableError};
 use std::path::Path;
 
 /// Degrees to radians.
@@ -51,50 +51,22 @@ pub const NANOBENCH_COLUMNS: &[(&str, &str, f64)] = &[
 /// its own name (NanoBench's Euler angles in degrees give way to the standard ones in
 /// radians).
 pub fn from_table(raw: &FlightLog) -> Result<FlightLog, TableError> {
-    let missing: Vec<&str> = NANOBENCH_COLUMNS
-        .iter()
-        .filter(|(_, source, _)| raw.column(source).is_none())
-        .map(|(_, source, _)| *source)
-        .collect();
-    if !missing.is_empty() {
-        return Err(TableError::Invalid(format!(
-            "not a NanoBench log: no column {} (NanoBench's CSVs have px, qw, motor_motor_m1, pwr_pm_vbat, ...)",
-            missing.join(", ")
-        )));
-    }
     let t0 = raw.t_s().first().copied().unwrap_or(0.0);
-    let t_s: Vec<f64> = raw.t_s().iter().map(|t| t - t0).collect();
-    let mut columns: Vec<Column> = NANOBENCH_COLUMNS
-        .iter()
-        .map(|(standard, source, scale)| Column {
-            name: standard.to_string(),
-            values: raw
-                .column(source)
-                .unwrap_or_default()
-                .iter()
-                .map(|v| v * scale)
-                .collect(),
-        })
-        .collect();
-    for c in raw.columns() {
-        if !columns.iter().any(|s| s.name == c.name) {
-            columns.push(c.clone());
-        }
-    }
-    FlightLog::new(t_s, columns)
+    mapped(
+        raw,
+        raw.t_s().iter().map(|t| t - t0).collect(),
+        NANOBENCH_COLUMNS,
+        &[],
+        |_, v| v,
+        "a NanoBench log",
+        "NanoBench's CSVs have px, qw, motor_motor_m1, pwr_pm_vbat, ...",
+    )
 }
 
 /// Reads a NanoBench file (`.csv` as NanoBench publishes them, or `.parquet` with the same
 /// columns) as a flight log ([`from_table`]).
 pub fn import(path: &Path) -> Result<FlightLog, TableError> {
-    let raw = FlightLog::read(path)?;
-    from_table(&raw).map_err(|e| match e {
-        TableError::Invalid(why) => TableError::File {
-            path: path.to_path_buf(),
-            why,
-        },
-        e => e,
-    })
+    read_mapped(path, from_table)
 }
 
 #[cfg(test)]

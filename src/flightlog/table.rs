@@ -46,6 +46,74 @@ pub fn standard_names() -> Vec<String> {
     v
 }
 
+/// The rule of every importer of a known schema (NanoBench, the IDSIA benchmark): the log of
+/// `raw` at times `t_s`, with the standard columns of `map` (standard name, source column,
+/// scale; each value through `value(source, v)`, which may mark a code as missing), then
+/// every other column of `raw` under its own name or `rename`'s. A source `map` names that
+/// `raw` lacks is refused as not a `schema` log, with `hint`.
+pub(crate) fn mapped(
+    raw: &FlightLog,
+    t_s: Vec<f64>,
+    map: &[(&str, &str, f64)],
+    rename: &[(&str, &str)],
+    value: impl Fn(&str, f64) -> f64,
+    schema: &str,
+    hint: &str,
+) -> Result<FlightLog, TableError> {
+    let missing: Vec<&str> = map
+        .iter()
+        .filter(|(_, source, _)| raw.column(source).is_none())
+        .map(|(_, source, _)| *source)
+        .collect();
+    if !missing.is_empty() {
+        return Err(TableError::Invalid(format!(
+            "not {schema}: no column {} ({hint})",
+            missing.join(", ")
+        )));
+    }
+    let mut columns: Vec<Column> = map
+        .iter()
+        .map(|(standard, source, scale)| Column {
+            name: standard.to_string(),
+            values: raw
+                .column(source)
+                .unwrap_or_default()
+                .iter()
+                .map(|v| value(source, *v) * scale)
+                .collect(),
+        })
+        .collect();
+    for c in raw.columns() {
+        let name = rename
+            .iter()
+            .find(|(from, _)| *from == c.name)
+            .map_or(c.name.as_str(), |(_, to)| to);
+        if !columns.iter().any(|s| s.name == name) {
+            columns.push(Column {
+                name: name.to_string(),
+                values: c.values.clone(),
+            });
+        }
+    }
+    FlightLog::new(t_s, columns)
+}
+
+/// Reads the table at `path` and maps it with `from_table`, a schema's rule, its errors
+/// naming the file.
+pub(crate) fn read_mapped(
+    path: &Path,
+    from_table: impl Fn(&FlightLog) -> Result<FlightLog, TableError>,
+) -> Result<FlightLog, TableError> {
+    let raw = FlightLog::read(path)?;
+    from_table(&raw).map_err(|e| match e {
+        TableError::Invalid(why) => TableError::File {
+            path: path.to_path_buf(),
+            why,
+        },
+        e => e,
+    })
+}
+
 /// One column: its name and a value per row (NaN where the row has none).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Column {

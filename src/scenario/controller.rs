@@ -3,10 +3,11 @@
 
 use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
+use super::state_values::{IntegralValues, StateMaxima, StateValues, STATE_NAMES};
 use crate::control::{
     integral_axis, DesignModel, LqrDesign, LqrOptions, LqrWeights, PidGains, Reference,
-    ReferencePath, ReferenceSchedule, Setpoint, SpeedSource, BODY_STATE_NAMES,
-    DEFAULT_INTEGRAL_WEIGHT, INTEGRAL_AXES,
+    ReferencePath, ReferenceSchedule, Setpoint, SpeedSource, DEFAULT_INTEGRAL_WEIGHT,
+    INTEGRAL_AXES,
 };
 use crate::sim::whole_steps;
 use nalgebra::Vector3;
@@ -187,84 +188,6 @@ fn default_controller_period() -> f64 {
     PidGains::default().period_s
 }
 
-/// Weights of the 12 states by name (unset: the default weight).
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct StateValues {
-    pub x: Option<f64>,
-    pub y: Option<f64>,
-    pub z: Option<f64>,
-    pub roll: Option<f64>,
-    pub pitch: Option<f64>,
-    pub yaw: Option<f64>,
-    pub u: Option<f64>,
-    pub v: Option<f64>,
-    pub w: Option<f64>,
-    pub p: Option<f64>,
-    pub q: Option<f64>,
-    pub r: Option<f64>,
-}
-
-impl StateValues {
-    /// Sets the value of the state named `name` (one of [`STATE_NAMES`]), or says that no
-    /// state has that name: for the command line's and Python's `name=value` pairs, which
-    /// then go through [`LqrSpec::options`] like the file's.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
-        let slot = match name {
-            "x" => &mut self.x,
-            "y" => &mut self.y,
-            "z" => &mut self.z,
-            "roll" => &mut self.roll,
-            "pitch" => &mut self.pitch,
-            "yaw" => &mut self.yaw,
-            "u" => &mut self.u,
-            "v" => &mut self.v,
-            "w" => &mut self.w,
-            "p" => &mut self.p,
-            "q" => &mut self.q,
-            "r" => &mut self.r,
-            _ => {
-                return Err(format!(
-                    "unknown state '{name}'; states: {}",
-                    STATE_NAMES.join(", ")
-                ))
-            }
-        };
-        *slot = Some(value);
-        Ok(())
-    }
-
-    fn fill(&self, defaults: [f64; 12]) -> [f64; 12] {
-        let given = [
-            self.x, self.y, self.z, self.roll, self.pitch, self.yaw, self.u, self.v, self.w,
-            self.p, self.q, self.r,
-        ];
-        let mut out = defaults;
-        for (o, g) in out.iter_mut().zip(given) {
-            if let Some(v) = g {
-                *o = v;
-            }
-        }
-        out
-    }
-}
-
-/// Names of the 12 states, in the order of [`crate::frames::idx`].
-pub const STATE_NAMES: [&str; 12] = BODY_STATE_NAMES;
-
-/// Weights of the integrated errors by axis (unset: [`DEFAULT_INTEGRAL_WEIGHT`]).
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct IntegralValues {
-    pub x: Option<f64>,
-    pub y: Option<f64>,
-    pub z: Option<f64>,
-    pub yaw: Option<f64>,
-}
-
-/// Maximum deviations by state for Bryson's rule, in the state's units (m, rad, m/s, rad/s).
-pub type StateMaxima = StateValues;
-
 /// The `[controller.lqr]` table: the diagonal of Q by state name and of R by rotor, or
 /// Bryson-style maximum deviations (`Q_ii = 1/max_i²`); unset entries take
 /// [`LqrWeights::default`]'s. Also the model designed on, integral action and the
@@ -298,27 +221,6 @@ pub struct LqrSpec {
     /// model run on the controller's commands) or `"telemetry"` (ESC telemetry, with the
     /// `[sensors.esc]` noise).
     pub rotor_speeds: Option<String>,
-}
-
-impl IntegralValues {
-    /// Sets the weight of the integrator on `axis` (one of `x y z yaw`), or says that there
-    /// is none.
-    pub fn set(&mut self, axis: &str, value: f64) -> Result<(), String> {
-        let slot = match axis {
-            "x" => &mut self.x,
-            "y" => &mut self.y,
-            "z" => &mut self.z,
-            "yaw" => &mut self.yaw,
-            _ => {
-                return Err(format!(
-                    "unknown axis '{axis}'; axes: {}",
-                    INTEGRAL_AXES.join(", ")
-                ))
-            }
-        };
-        *slot = Some(value);
-        Ok(())
-    }
 }
 
 impl LqrSpec {

@@ -16,18 +16,18 @@ mod motors;
 mod pulses;
 mod runner;
 mod sensors;
+mod state_values;
 mod vehicles;
 mod wind;
 mod world;
 
 pub use builtin::BUILTIN_SCENARIOS;
-pub use controller::{
-    ControllerChoice, ControllerPlan, IntegralValues, LqrSpec, StateValues, STATE_NAMES,
-};
+pub use controller::{ControllerChoice, ControllerPlan, LqrSpec};
 pub use error::ScenarioError;
 pub use file::{Overrides, Scenario, WorldPlan};
 pub use motors::MotorsSpec;
 pub use runner::{Hooks, ModelRun, Outcome, Prepared, MAX_SAMPLES_HELD};
+pub use state_values::{IntegralValues, StateValues, STATE_NAMES};
 pub use world::{
     PreparedWorld, Separation, VehicleOutcome, WorldModelRun, WorldOutcome, WorldSink,
 };
