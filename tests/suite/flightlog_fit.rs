@@ -8,9 +8,7 @@ use crate::common::rmse;
 use nalgebra::Vector3;
 use quadsim::airframe::{Airframe, Throttles};
 use quadsim::control::{CascadedPid, Controller, Measurement, PidGains, Reference};
-use quadsim::flightlog::{
-    fit, predict, Column, FitOptions, FitParameter, FlightLog, PredictOptions,
-};
+use quadsim::flightlog::{fit, predict, FitOptions, FitParameter, FlightLog, PredictOptions};
 use quadsim::frames::State;
 use quadsim::models::{build, ModelKind, ModelOptions};
 use rand::{Rng, SeedableRng};
@@ -119,15 +117,7 @@ fn flight(airframe: &Airframe, seconds: f64, seed: u64) -> FlightLog {
             model.step(t + k as f64 * 0.001, &u, 0.001);
         }
     }
-    let columns = names
-        .iter()
-        .zip(cols)
-        .map(|(n, values)| Column {
-            name: n.to_string(),
-            values,
-        })
-        .collect();
-    FlightLog::new(t_s, columns).expect("a log")
+    crate::common::log_of(t_s, &names, cols)
 }
 
 #[test]

@@ -229,7 +229,7 @@ fn the_benchmarks_metric_equals_a_hand_computation() {
     // 0.005, 0.05 and 0.25 m, and SimErr, the sum over h = 1..50, is 0.005 × 1275 = 6.375 m.
     // `full`, which wrote the log, predicts it to rounding. Every sample is a start point:
     // the 300 rows less the 50 of the longest horizon.
-    use quadsim::flightlog::{idsia_scores, Column, FlightLog};
+    use quadsim::flightlog::idsia_scores;
     let af = crate::common::reference();
     let mut start = State::at_rest(Vector3::new(0.0, 0.0, 2.0));
     start.velocity_body_mps = Vector3::new(0.3, 0.4, 0.0);
@@ -287,15 +287,7 @@ fn the_benchmarks_metric_equals_a_hand_computation() {
             model.step((row * 10 + k) as f64 * 0.001, &trim, 0.001);
         }
     }
-    let columns = names
-        .iter()
-        .zip(cols)
-        .map(|(n, values)| Column {
-            name: n.to_string(),
-            values,
-        })
-        .collect();
-    let log = FlightLog::new(t_s, columns).expect("a log");
+    let log = crate::common::log_of(t_s, &names, cols);
     let s = idsia_scores(&[log], &af, &[ModelKind::Full], 0.001, -10.0).expect("scores");
     assert_eq!(s.starts, 250);
     let row = |model: &str, h: usize| {

@@ -74,15 +74,7 @@ fn synthetic_log(airframe: &Airframe, spread: f64, seed: u64) -> FlightLog {
             model.step((row * 10 + k) as f64 * 0.001, &u, 0.001);
         }
     }
-    let columns = names
-        .iter()
-        .zip(cols)
-        .map(|(n, values)| Column {
-            name: n.to_string(),
-            values,
-        })
-        .collect();
-    FlightLog::new(t_s, columns).expect("a log")
+    crate::common::log_of(t_s, &names, cols)
 }
 
 fn reference() -> Airframe {

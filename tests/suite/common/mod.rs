@@ -276,3 +276,16 @@ pub fn central_rates(t: &[f64], x: &[f64], v: &[f64]) -> (Vec<f64>, Vec<f64>) {
     }
     (d, at)
 }
+
+/// A flight log of times `t_s` and one column per name, the values in `names`' order.
+pub fn log_of(t_s: Vec<f64>, names: &[&str], cols: Vec<Vec<f64>>) -> quadsim::flightlog::FlightLog {
+    let columns = names
+        .iter()
+        .zip(cols)
+        .map(|(n, values)| quadsim::flightlog::Column {
+            name: n.to_string(),
+            values,
+        })
+        .collect();
+    quadsim::flightlog::FlightLog::new(t_s, columns).expect("a log")
+}
