@@ -145,12 +145,14 @@ def predict(
     every_s: float = 0.1,
     dt_s: float = 0.001,
     min_height_m: float = 0.1,
+    command_delay_s: float = 0.0,
 ) -> PredictResult:
     """Replays a flight log through the models, as ``flightlog predict`` does: from start
     points every ``every_s`` in the air, each model starts from the measured state and flies
     the logged commands open loop; the RMSE per model, horizon and state, and ``hold`` (the
     start state held) as the baseline. ``log`` is a FlightLog or a path (.csv, .parquet);
-    ``airframe`` an Airframe, a built-in name or a URDF path."""
+    ``airframe`` an Airframe, a built-in name or a URDF path; ``command_delay_s`` the time
+    from a logged command to its effect (a fit's ``command_delay_s``)."""
     import os
 
     if not isinstance(log, FlightLog):
@@ -167,6 +169,7 @@ def predict(
             every_s=float(every_s),
             dt_s=float(dt_s),
             min_height_m=float(min_height_m),
+            command_delay_s=float(command_delay_s),
         )
     )
 
@@ -175,7 +178,10 @@ class FitResult(dict):
     """``flightlog fit``'s result: ``estimates`` (dicts of name, unit, nominal, value,
     std_error, lower, upper, at_bound), ``correlations``, ``airframe`` (the fitted
     ``Airframe``), ``urdf`` (its text, as fitted.urdf), ``starts``, ``residuals``,
-    ``evaluations``, ``termination`` and ``notes``."""
+    ``evaluations``, ``termination``, ``notes``, ``distrust`` and ``trustworthy``,
+    ``command_delay_s`` (the fitted delay, 0 when not fitted; pass it to ``predict``), and
+    ``explained`` (dicts of airframe, axis, horizon_s, correlation, effective_gain, starts:
+    what the logged commands explain of the rotation)."""
 
     def estimate(self, name: str) -> dict:
         """One estimate by name (``thrust_scale``, ``inertia_xx_scale``,
@@ -216,7 +222,7 @@ def _airframe_of(airframe: "_typing.Union[Airframe, str]") -> "Airframe":
 def fit(
     logs: "_typing.Sequence[_typing.Union[FlightLog, str, _typing.Any]]",
     airframe: "_typing.Union[Airframe, str]",
-    parameters: "_typing.Sequence[str]" = ("thrust", "torque", "inertia"),
+    parameters: "_typing.Sequence[str]" = ("thrust", "torque", "flapping", "effectiveness"),
     model: str = "full",
     horizons_s: "_typing.Optional[_typing.Sequence[float]]" = None,
     every_s: float = 0.2,

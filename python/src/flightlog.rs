@@ -159,7 +159,7 @@ impl PyFlightLog {
 /// Replays `log` through `airframe`'s models (see `flightlog predict`): a list of rows
 /// `{model, horizon_s, state, rmse}` (SI units), and the summary's facts.
 #[pyfunction]
-#[pyo3(signature = (log, airframe, models=None, horizons_s=None, every_s=0.1, dt_s=0.001, min_height_m=0.1))]
+#[pyo3(signature = (log, airframe, models=None, horizons_s=None, every_s=0.1, dt_s=0.001, min_height_m=0.1, command_delay_s=0.0))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn predict_log<'py>(
     py: Python<'py>,
@@ -170,6 +170,7 @@ pub(crate) fn predict_log<'py>(
     every_s: f64,
     dt_s: f64,
     min_height_m: f64,
+    command_delay_s: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let defaults = PredictOptions::default();
     let options = PredictOptions {
@@ -181,6 +182,7 @@ pub(crate) fn predict_log<'py>(
         every_s,
         dt_s,
         min_height_m,
+        command_delay_s,
     };
     // The replay runs without the GIL: other Python threads go on meanwhile.
     let p = py
@@ -285,6 +287,21 @@ pub(crate) fn fit_logs<'py>(
     out.set_item("evaluations", f.evaluations)?;
     out.set_item("termination", &f.termination)?;
     out.set_item("notes", f.notes.clone())?;
+    // The fitted command delay, s (0 when not fitted), for predict(command_delay_s=...).
+    out.set_item("command_delay_s", f.command_delay_s)?;
+    // What the logged commands explain of the rotation, per airframe and body axis.
+    let explained = PyList::empty(py);
+    for e in &f.explained {
+        let d = PyDict::new(py);
+        d.set_item("airframe", e.airframe)?;
+        d.set_item("axis", e.axis)?;
+        d.set_item("horizon_s", e.horizon_s)?;
+        d.set_item("correlation", e.correlation)?;
+        d.set_item("effective_gain", e.effective_gain)?;
+        d.set_item("starts", e.starts)?;
+        explained.append(d)?;
+    }
+    out.set_item("explained", explained)?;
     // Why the fitted airframe is not offered as trustworthy (empty when it is).
     out.set_item("distrust", f.distrust.clone())?;
     out.set_item("trustworthy", f.trustworthy())?;

@@ -216,3 +216,25 @@ def test_the_benchmarks_filter_is_scipys(tmp_path):
     # The quaternion stays unit.
     norm = np.sqrt(b["qw"] ** 2 + b["qx"] ** 2 + b["qy"] ** 2 + b["qz"] ** 2)
     assert np.abs(norm - 1.0).max() < 1e-12
+
+
+def test_fit_says_what_the_logged_commands_explain_and_predict_takes_the_delay(tmp_path):
+    # A NanoBench flight with the default parameters: the nominal Crazyflie's torques explain
+    # a few percent of the measured change in roll and pitch rate (the Rust test gives the
+    # figures), the fitted ones about all of it; with the delay fitted, predict takes it.
+    imported = tmp_path / "circle.csv"
+    subprocess.run([str(FLIGHTLOG), "import", str(ROOT / "data" / "nanobench" / "B2_circle_slow_rep1.parquet"), "--format", "nanobench", "--out", str(imported)], check=True, capture_output=True)
+    result = quadsim.fit(imported, "crazyflie")
+    gains = {(e["airframe"], e["axis"]): e["effective_gain"] for e in result["explained"]}
+    assert len(gains) == 6 and result["command_delay_s"] == 0.0
+    assert gains[("nominal", "p")] < 0.25 and gains[("nominal", "q")] < 0.25
+    # One 27 s flight, and a pair correlated at only 0.2-0.3: the gain of the fitted model
+    # scatters about 1 (measured 1.0 to 2.4 on the NanoBench flights); below 0.5 or above 3
+    # the fitted torques would be off by the factor the nominal ones are.
+    assert 0.5 < gains[("fitted", "p")] < 3.0 and 0.5 < gains[("fitted", "q")] < 3.0
+    assert any("not physical" in n for n in result["notes"])
+    held = quadsim.predict(imported, result.airframe, models=["full"], horizons_s=[0.1], every_s=0.5)
+    later = quadsim.predict(imported, result.airframe, models=["full"], horizons_s=[0.1], every_s=0.5, command_delay_s=0.05)
+    assert later.rmse("full", 0.1, "p") != held.rmse("full", 0.1, "p")
+    with pytest.raises(quadsim.QuadsimError, match="command delay"):
+        quadsim.predict(imported, result.airframe, command_delay_s=2.0)

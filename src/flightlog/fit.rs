@@ -9,6 +9,7 @@
 //! fitted once, the fit's own, and fitted again from there (so that each group weighs by its
 //! own scatter, the condition for the standard errors to hold).
 
+use super::explain::{correlation_and_gain, RateExplained};
 use super::predict::{errors, replay, PredictError, PredictOptions, Replay};
 use super::table::FlightLog;
 use crate::airframe::{Airframe, N_ROTORS};
@@ -42,11 +43,25 @@ pub enum FitParameter {
     RotorDrag,
     /// The quadratic body drag c_x, c_y, c_z, N/(m/s)².
     BodyDrag,
+    /// The blade-flapping moment k_flap, kg·m/rad, one for every rotor (the moment
+    /// `-k_flap ω (v_hub × e_z)` that the rotors' flapping, and their drag acting above the
+    /// centre of mass, give a vehicle moving through the air); either sign, from 0 when the
+    /// airframe has none; needs `max_speed_radps`.
+    Flapping,
+    /// Not physical: how much of the roll and pitch torque that the command map gives the
+    /// commands' differences between rotors the vehicle feels, two factors (about body x and
+    /// y), put in as the rotors' arms scaled (y for x, x for y). A value far from 1 says the
+    /// logged commands do not describe the torque the rotors gave, and by how much.
+    Effectiveness,
+    /// The time from a logged command to its effect, s (the firmware's and the motors'
+    /// latency, and the log's sampling of its commands); the prediction then reads the
+    /// commands that long before each step (`flightlog predict --command-delay`).
+    Delay,
 }
 
 impl FitParameter {
     /// Every parameter, in report order.
-    pub const ALL: [FitParameter; 7] = [
+    pub const ALL: [FitParameter; 10] = [
         FitParameter::Thrust,
         FitParameter::RotorThrust,
         FitParameter::Torque,
@@ -54,6 +69,9 @@ impl FitParameter {
         FitParameter::MotorLag,
         FitParameter::RotorDrag,
         FitParameter::BodyDrag,
+        FitParameter::Flapping,
+        FitParameter::Effectiveness,
+        FitParameter::Delay,
     ];
 
     /// The name on the command line.
@@ -66,6 +84,9 @@ impl FitParameter {
             FitParameter::MotorLag => "motor_lag",
             FitParameter::RotorDrag => "rotor_drag",
             FitParameter::BodyDrag => "body_drag",
+            FitParameter::Flapping => "flapping",
+            FitParameter::Effectiveness => "effectiveness",
+            FitParameter::Delay => "delay",
         }
     }
 }
@@ -84,7 +105,7 @@ impl FromStr for FitParameter {
             .find(|p| p.name() == s.trim())
             .ok_or_else(|| {
                 format!(
-                    "unknown fit parameter '{s}'; known: thrust, rotor_thrust, torque, inertia, motor_lag, rotor_drag, body_drag"
+                    "unknown fit parameter '{s}'; known: thrust, rotor_thrust, torque, inertia, motor_lag, rotor_drag, body_drag, flapping, effectiveness, delay"
                 )
             })
     }
@@ -93,7 +114,9 @@ impl FromStr for FitParameter {
 /// How to fit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitOptions {
-    /// What to estimate (default thrust, torque, inertia).
+    /// What to estimate (default thrust, torque, flapping, effectiveness: the set that did
+    /// best on held-out NanoBench flights, with every estimate identified; inertia then
+    /// stays the published one, as effectiveness and inertia are one gain to these logs).
     pub parameters: Vec<FitParameter>,
     /// The model the prediction error is taken with (default `full`).
     pub model: ModelKind,
@@ -118,7 +141,8 @@ impl Default for FitOptions {
             parameters: vec![
                 FitParameter::Thrust,
                 FitParameter::Torque,
-                FitParameter::Inertia,
+                FitParameter::Flapping,
+                FitParameter::Effectiveness,
             ],
             model: ModelKind::Full,
             horizons_s: vec![0.02, 0.04, 0.06, 0.08, 0.1],
@@ -164,6 +188,9 @@ pub struct FitScore {
 pub struct Fit {
     /// The fitted airframe (the nominal one with the estimates put in).
     pub airframe: Airframe,
+    /// The fitted command delay, s (0 when not fitted): not the airframe's, so predict with
+    /// it as [`PredictOptions::command_delay_s`].
+    pub command_delay_s: f64,
     /// Every estimate, in [`FitParameter::ALL`]'s order.
     pub estimates: Vec<Estimate>,
     /// The correlations between estimates (clustered), [i][j].
@@ -176,6 +203,9 @@ pub struct Fit {
     pub nominal: FitScore,
     /// See `nominal`.
     pub fitted: FitScore,
+    /// What the logged commands explain of the rotation, with the nominal and the fitted
+    /// airframe, per body axis, over the longest horizon.
+    pub explained: Vec<RateExplained>,
     /// How many times every start point was flown.
     pub evaluations: usize,
     /// Why the last round stopped.
@@ -220,20 +250,35 @@ struct Unknown {
     start: f64,
     lo: f64,
     hi: f64,
+    /// Uniform between the bounds (a parameter of either sign), not log-uniform.
+    signed: bool,
 }
 
 impl Unknown {
     fn value(&self, z: f64) -> f64 {
         let u = 0.5 * (1.0 + z.tanh());
-        self.lo * (self.hi / self.lo).powf(u)
+        if self.signed {
+            self.lo + (self.hi - self.lo) * u
+        } else {
+            self.lo * (self.hi / self.lo).powf(u)
+        }
     }
     fn dvalue_dz(&self, z: f64) -> f64 {
         let t = z.tanh();
-        self.value(z) * (self.hi / self.lo).ln() * 0.5 * (1.0 - t * t)
+        let du_dz = 0.5 * (1.0 - t * t);
+        if self.signed {
+            (self.hi - self.lo) * du_dz
+        } else {
+            self.value(z) * (self.hi / self.lo).ln() * du_dz
+        }
     }
     fn z_of(&self, v: f64) -> f64 {
-        let u = ((v / self.lo).ln() / (self.hi / self.lo).ln()).clamp(1e-6, 1.0 - 1e-6);
-        (2.0 * u - 1.0).atanh()
+        let u = if self.signed {
+            (v - self.lo) / (self.hi - self.lo)
+        } else {
+            (v / self.lo).ln() / (self.hi / self.lo).ln()
+        };
+        (2.0 * u.clamp(1e-6, 1.0 - 1e-6) - 1.0).atanh()
     }
     fn share(&self, z: f64) -> f64 {
         0.5 * (1.0 + z.tanh())
@@ -265,14 +310,19 @@ fn unknowns(airframe: &Airframe, parameters: &[FitParameter]) -> Result<Vec<Unkn
                 start: start.clamp(lo, hi),
                 lo,
                 hi,
+                signed: lo < 0.0,
             })
         };
     let weight_n = airframe.mass_kg * airframe.gravity_mps2;
-    let drags = [FitParameter::RotorDrag, FitParameter::BodyDrag];
+    let drags = [
+        FitParameter::RotorDrag,
+        FitParameter::BodyDrag,
+        FitParameter::Flapping,
+    ];
     let weighs = weight_n > 0.0;
     if !weighs && parameters.iter().any(|p| drags.contains(p)) {
         return Err(FitError::Options(format!(
-            "fit rotor_drag, body_drag: their bounds scale with the weight, and airframe '{}' weighs {weight_n} N",
+            "fit rotor_drag, body_drag, flapping: their bounds scale with the weight, and airframe '{}' weighs {weight_n} N",
             airframe.name
         )));
     }
@@ -296,7 +346,7 @@ fn unknowns(airframe: &Airframe, parameters: &[FitParameter]) -> Result<Vec<Unkn
                     );
                 }
             }
-            FitParameter::Torque => push(p, 0, "torque_scale".into(), "1", 1.0, 1.0, 0.05, 20.0),
+            FitParameter::Torque => push(p, 0, "torque_scale".into(), "1", 1.0, 1.0, 0.002, 20.0),
             FitParameter::Inertia => {
                 for (i, axis) in ["xx", "yy", "zz"].iter().enumerate() {
                     push(
@@ -345,6 +395,42 @@ fn unknowns(airframe: &Airframe, parameters: &[FitParameter]) -> Result<Vec<Unkn
                     hi,
                 );
             }
+            FitParameter::Flapping => {
+                // The moment of the four rotors at hover speed and 1 m/s, up to the weight
+                // acting at the longest arm, either way.
+                let w_hover = needs_speed(p)?;
+                let arm_m = airframe
+                    .rotors
+                    .iter()
+                    .map(|r| r.position_body_m.xy().norm())
+                    .fold(0.0, f64::max);
+                let k_max = weight_n * arm_m / (N_ROTORS as f64 * w_hover);
+                push(
+                    p,
+                    0,
+                    "flapping_coeff_kg_m_per_rad".into(),
+                    "kg·m/rad",
+                    r0.flapping_coeff_kg_m_per_rad,
+                    r0.flapping_coeff_kg_m_per_rad,
+                    -k_max,
+                    k_max,
+                );
+            }
+            FitParameter::Effectiveness => {
+                for (i, axis) in ["x", "y"].iter().enumerate() {
+                    push(
+                        p,
+                        i,
+                        format!("effectiveness_{axis}"),
+                        "1",
+                        1.0,
+                        1.0,
+                        0.02,
+                        2.0,
+                    );
+                }
+            }
+            FitParameter::Delay => push(p, 0, "command_delay_s".into(), "s", 0.0, 0.02, 1e-4, 0.2),
             FitParameter::BodyDrag => {
                 // Drag at 1 m/s from 0.001% to 100% of the weight.
                 let c = airframe
@@ -409,6 +495,20 @@ fn apply(nominal: &Airframe, unknowns: &[Unknown], values: &[f64]) -> Airframe {
                     r.rotor_drag_coeff_kg_per_rad = *v;
                 }
             }
+            FitParameter::Flapping => {
+                for r in a.rotors.iter_mut() {
+                    r.flapping_coeff_kg_m_per_rad = *v;
+                }
+            }
+            FitParameter::Effectiveness => {
+                for (r, r0) in a.rotors.iter_mut().zip(&nominal.rotors) {
+                    // x torque from y arms, y torque from x arms.
+                    let c = 1 - u.component;
+                    r.position_body_m[c] = r0.position_body_m[c] * v;
+                }
+            }
+            // Not the airframe's: the replay's (Problem::delay_s).
+            FitParameter::Delay => {}
             FitParameter::BodyDrag => {
                 drag[u.component] = *v;
                 has_drag = true;
@@ -454,18 +554,27 @@ impl Problem<'_> {
         apply(self.nominal, &self.unknowns, &values)
     }
 
-    fn errors(&self, z: &[f64]) -> Errors {
-        self.errors_with(&self.airframe(z))
+    /// The command delay at `z`, s (0 when it is not fitted).
+    fn delay_s(&self, z: &[f64]) -> f64 {
+        self.unknowns
+            .iter()
+            .zip(z)
+            .find(|(u, _)| u.parameter == FitParameter::Delay)
+            .map_or(0.0, |(u, z)| u.value(*z))
     }
 
-    fn errors_with(&self, airframe: &Airframe) -> Errors {
+    fn errors(&self, z: &[f64]) -> Errors {
+        self.errors_with(&self.airframe(z), self.delay_s(z))
+    }
+
+    fn errors_with(&self, airframe: &Airframe, delay_s: f64) -> Errors {
         let n = self.evaluations.fetch_add(1, Ordering::Relaxed) + 1;
         (self.progress)(n);
         self.replays
             .iter()
             .map(|r| {
                 // The throttles were checked when the replay was made, for this same log.
-                let ends = match r.fly(self.model, airframe) {
+                let ends = match r.fly_delayed(self.model, airframe, delay_s) {
                     Ok((ends, _, _)) => ends,
                     Err(_) => return Vec::new(),
                 };
@@ -551,6 +660,55 @@ impl Problem<'_> {
                 .map(|(s, h, sum, n)| (s, self.horizons_s[h], (sum / n as f64).sqrt()))
                 .collect(),
         }
+    }
+
+    /// What the commands explain of the rotation about each body axis with the errors `e`:
+    /// the predicted against the measured change in rate over the longest horizon, pooled
+    /// over every log's start points.
+    fn explained(&self, airframe: &'static str, e: &Errors) -> Vec<RateExplained> {
+        let Some((h, horizon_s)) = self
+            .horizons_s
+            .iter()
+            .copied()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+        else {
+            return Vec::new();
+        };
+        ["p", "q", "r"]
+            .iter()
+            .enumerate()
+            .filter_map(|(axis, name)| {
+                let mut pairs = Vec::new();
+                for (r, per_log) in self.replays.iter().zip(e) {
+                    let Some(j) = r.compared.iter().position(|c| c == name) else {
+                        continue;
+                    };
+                    for ((_, start), (m, err)) in
+                        r.starts.iter().zip(r.measured.iter().zip(per_log))
+                    {
+                        let w0 = start.rates_body_radps[axis];
+                        if let (Some(m), Some(err)) = (m[h][j], err[h][j]) {
+                            if m.is_finite() && err.is_finite() {
+                                pairs.push((err + m - w0, m - w0));
+                            }
+                        }
+                    }
+                }
+                if pairs.is_empty() {
+                    return None;
+                }
+                let (correlation, effective_gain) = correlation_and_gain(&pairs);
+                Some(RateExplained {
+                    airframe,
+                    axis: name,
+                    horizon_s,
+                    correlation,
+                    effective_gain,
+                    starts: pairs.len(),
+                })
+            })
+            .collect()
     }
 
     /// Weights from the RMSE of `e`: each state and horizon counts by its own scatter.
@@ -660,6 +818,7 @@ pub fn fit(
         every_s: options.every_s,
         dt_s: options.dt_s,
         min_height_m: options.min_height_m,
+        command_delay_s: 0.0,
     };
     let replays = logs
         .iter()
@@ -687,7 +846,8 @@ pub fn fit(
         progress,
     };
     let z0: Vec<f64> = problem.unknowns.iter().map(|u| u.z_of(u.start)).collect();
-    let nominal_score = problem.score(&problem.errors_with(nominal));
+    let nominal_errors = problem.errors_with(nominal, 0.0);
+    let nominal_score = problem.score(&nominal_errors);
     // Round one weighs by the starting airframe's scatter, round two by round one's.
     let start_errors = problem.errors(&z0);
     problem.reweight(&start_errors);
@@ -776,6 +936,19 @@ pub fn fit(
         .map(|(u, z)| u.value(*z))
         .collect();
     let mut notes = Vec::new();
+    for (u, v) in problem.unknowns.iter().zip(&values) {
+        match u.parameter {
+            FitParameter::Effectiveness => notes.push(format!(
+                "{} = {v:.4}: not physical; the vehicle felt this share of the torque about body {} that the command map gives the logged commands' differences between rotors (fitted.urdf's rotor arms carry it)",
+                u.name,
+                ["x", "y"][u.component]
+            )),
+            FitParameter::Delay => notes.push(format!(
+                "command_delay_s = {v:.4} s: not the airframe's; predict with it as `flightlog predict --command-delay {v:.4}`"
+            )),
+            _ => {}
+        }
+    }
     let mut fitted = apply(nominal, &problem.unknowns, &values);
     // A rigid body's principal moments obey the triangle inequality; a fit at a flat body's
     // limit may step past it by less than its error: held at the limit.
@@ -878,12 +1051,16 @@ pub fn fit(
         })
         .sum();
     // The fitted airframe's errors: the last round's, unless a moment was held at its limit.
-    let fitted_score = if fitted == problem.airframe(&z) {
-        problem.score(&fitted_errors)
+    let fitted_errors = if fitted == problem.airframe(&z) {
+        fitted_errors
     } else {
-        problem.score(&problem.errors_with(&fitted))
+        problem.errors_with(&fitted, problem.delay_s(&z))
     };
+    let fitted_score = problem.score(&fitted_errors);
+    let mut explained = problem.explained("nominal", &nominal_errors);
+    explained.extend(problem.explained("fitted", &fitted_errors));
     Ok(Fit {
+        command_delay_s: problem.delay_s(&z),
         airframe: fitted,
         estimates,
         correlations,
@@ -891,6 +1068,7 @@ pub fn fit(
         residuals,
         nominal: nominal_score,
         fitted: fitted_score,
+        explained,
         evaluations: evaluations.load(Ordering::Relaxed),
         termination,
         notes,
@@ -915,15 +1093,19 @@ pub struct HeldOutRow {
     pub starts: usize,
 }
 
-/// Predicts every log of `logs` with each airframe of `airframes` (label, airframe) and pools
+/// Predicts every log of `logs` with each airframe of `airframes` (label, airframe, command delay in s) and pools
 /// each RMSE over the logs, weighted by their start points: the held-out comparison of a fit.
 pub fn held_out(
     logs: &[FlightLog],
-    airframes: &[(&str, &Airframe)],
+    airframes: &[(&str, &Airframe, f64)],
     options: &PredictOptions,
 ) -> Result<Vec<HeldOutRow>, FitError> {
     let mut out: Vec<HeldOutRow> = Vec::new();
-    for (label, airframe) in airframes {
+    for (label, airframe, command_delay_s) in airframes {
+        let options = &PredictOptions {
+            command_delay_s: *command_delay_s,
+            ..options.clone()
+        };
         // (model, horizon, state) → (Σ n·rmse², Σ n), in first-seen order.
         let mut sums: Vec<(String, f64, &'static str, f64, usize)> = Vec::new();
         for (index, log) in logs.iter().enumerate() {

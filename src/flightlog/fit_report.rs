@@ -182,6 +182,26 @@ impl Fit {
                 let _ = writeln!(s, "| {} | {} |", names[a], cells.join(" | "));
             }
         }
+        if let Some(first) = self.explained.first() {
+            let _ = writeln!(
+                s,
+                "\n## What the logged commands explain of the rotation\n\nOver the training logs' start points, the change in each body rate in {} s that `{}` predicts from the logged commands (the torque they imply, integrated), against the change measured: their correlation, and the gain of the measured on the predicted change (least squares). A gain of 1 means the model's torques are the vehicle's; well below 1, the commands imply more rotation than the vehicle made.\n",
+                format_number(first.horizon_s),
+                info.model
+            );
+            let _ = writeln!(
+                s,
+                "| airframe | axis | correlation | effective gain | start points |"
+            );
+            let _ = writeln!(s, "|---|---|---|---|---|");
+            for e in &self.explained {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {:.2} | {:.3} | {} |",
+                    e.airframe, e.axis, e.correlation, e.effective_gain, e.starts
+                );
+            }
+        }
         let _ = writeln!(s, "\n## Training error, nominal → fitted (RMSE)\n");
         let horizons: Vec<f64> = info.horizons_s.to_vec();
         let _ = writeln!(

@@ -2,6 +2,8 @@
 
 mod cfusd;
 mod csv_map;
+mod delay;
+mod explain;
 mod filter;
 mod fit;
 mod fit_report;
@@ -18,6 +20,7 @@ pub use cfusd::{
     CRAZYFLIE_COLUMNS,
 };
 pub use csv_map::{ColumnMap, CsvMap, CsvMapError, TimeMap};
+pub use explain::RateExplained;
 pub use filter::{zero_phase_lowpass, BenchmarkFilter};
 pub use fit::{
     fit, held_out, Estimate, Fit, FitError, FitOptions, FitParameter, FitScore, HeldOutRow,

@@ -3,6 +3,7 @@
 //! error against the measured state at its end (the protocol of the IDSIA nano-drone
 //! identification benchmark).
 
+use super::delay;
 use super::table::FlightLog;
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::frames::{EulerZyx, State, YawUnwrap};
@@ -58,6 +59,9 @@ pub struct PredictOptions {
     /// of its longest horizon, m (default 0.1): the models fly in open air. Negative for a
     /// log that starts in the air and may go below its start.
     pub min_height_m: f64,
+    /// The time from a logged command to its effect, s (default 0): each model step uses the
+    /// commands logged this long before it, averaged over the step; at most 1 s.
+    pub command_delay_s: f64,
 }
 
 impl Default for PredictOptions {
@@ -68,6 +72,7 @@ impl Default for PredictOptions {
             every_s: 0.1,
             dt_s: 0.001,
             min_height_m: 0.1,
+            command_delay_s: 0.0,
         }
     }
 }
@@ -330,6 +335,8 @@ pub(crate) struct Replay<'a> {
     /// The horizons, in steps of `dt_s`.
     pub horizon_steps: Vec<u64>,
     dt_s: f64,
+    /// As [`PredictOptions::command_delay_s`].
+    pub command_delay_s: f64,
     /// The measured state at every row (filled as the start states are), when asked for.
     pub rows: Vec<State>,
 }
@@ -428,6 +435,12 @@ fn replay_with<'a>(
         return bad(format!(
             "every: must be > 0 s and give at most {MAX_STARTS} start points over the log's {span:.1} s, got {}",
             options.every_s
+        ));
+    }
+    if !(options.command_delay_s.is_finite() && (0.0..=1.0).contains(&options.command_delay_s)) {
+        return bad(format!(
+            "command delay: must be 0 to 1 s, got {}",
+            options.command_delay_s
         ));
     }
     if !options.min_height_m.is_finite() {
@@ -642,6 +655,7 @@ fn replay_with<'a>(
         measured,
         horizon_steps,
         dt_s: options.dt_s,
+        command_delay_s: options.command_delay_s,
     })
 }
 
@@ -650,6 +664,7 @@ fn replay_with<'a>(
 struct Drive {
     u: Vec<Throttles>,
     speeds: Option<Vec<[f64; N_ROTORS]>>,
+    lag: Option<MotorLag>,
 }
 
 /// A throttle set clamped to 0..1.
@@ -664,7 +679,8 @@ impl Replay<'_> {
         // The rotor speeds at every row: the logged commands, held from row to row, through
         // the motors' first-order lag (exact for a held command), from the steady speed of
         // the first row's with every command logged (a row without is held through).
-        let speeds: Option<Vec<[f64; N_ROTORS]>> = MotorLag::new(airframe).map(|lag| {
+        let lag = MotorLag::new(airframe);
+        let speeds: Option<Vec<[f64; N_ROTORS]>> = lag.as_ref().map(|lag| {
             let first = u
                 .iter()
                 .find(|u| u.iter().all(|v| v.is_finite()))
@@ -680,7 +696,7 @@ impl Replay<'_> {
             }
             out
         });
-        Ok(Drive { u, speeds })
+        Ok(Drive { u, speeds, lag })
     }
 
     /// The start point at row `k`, state `start`, flown by `kind` for `steps` steps with the
@@ -694,13 +710,27 @@ impl Replay<'_> {
         drive: &Drive,
         k: usize,
         start: &State,
-        steps: u64,
+        (steps, delay): (u64, f64),
         each: &mut dyn FnMut(u64, &dyn Model, &Throttles),
     ) -> (usize, usize) {
         let t = self.log.t_s();
         let t0 = t[k];
+        // With a delay, the motors start as they were at t0 - delay: the speeds at the row
+        // before it, carried on with that row's command.
+        let start_speeds = drive.speeds.as_ref().map(|w| {
+            if delay == 0.0 {
+                return w[k];
+            }
+            let j = delay::row_at(t, t0 - delay);
+            match &drive.lag {
+                Some(lag) if t0 - delay > t[j] && drive.u[j].iter().all(|v| v.is_finite()) => {
+                    lag.step_exact(&w[j], &clamped(&drive.u[j]), t0 - delay - t[j])
+                }
+                _ => w[j],
+            }
+        });
         let options = ModelOptions {
-            rotor_speeds_radps: drive.speeds.as_ref().map(|w| w[k]),
+            rotor_speeds_radps: start_speeds,
             ..ModelOptions::default()
         };
         let mut model = build(kind, airframe, start, &options);
@@ -713,7 +743,11 @@ impl Replay<'_> {
             while row + 1 < t.len() && t[row + 1] <= ts + 1e-6 * self.dt_s {
                 row += 1;
             }
-            let raw = drive.u[row];
+            let raw = if delay == 0.0 {
+                drive.u[row]
+            } else {
+                delay::held_mean(t, &drive.u, ts - delay, ts - delay + self.dt_s)
+            };
             let held = if self.measured_speeds {
                 raw
             } else {
@@ -734,6 +768,16 @@ impl Replay<'_> {
         &self,
         kind: ModelKind,
         airframe: &Airframe,
+    ) -> Result<(Vec<Vec<State>>, usize, usize), PredictError> {
+        self.fly_delayed(kind, airframe, self.command_delay_s)
+    }
+
+    /// As [`Replay::fly`], with the commands taking effect `delay_s` after they were logged.
+    pub(crate) fn fly_delayed(
+        &self,
+        kind: ModelKind,
+        airframe: &Airframe,
+        delay_s: f64,
     ) -> Result<(Vec<Vec<State>>, usize, usize), PredictError> {
         // Measured rotor speeds are the rotors' speeds: the motor lag has already acted.
         let unlagged;
@@ -763,7 +807,7 @@ impl Replay<'_> {
                     &drive,
                     *k,
                     start,
-                    last_step,
+                    (last_step, delay_s),
                     &mut |step, m, _| {
                         for (h, n) in self.horizon_steps.iter().enumerate() {
                             if *n == step + 1 {
@@ -829,7 +873,7 @@ pub fn predict_tracks(
                 &drive,
                 *k,
                 start,
-                steps,
+                (steps, r.command_delay_s),
                 &mut |step, m, held| {
                     let last = step + 1 == steps;
                     if ((step + 1) % per_frame == 0 && !last) || (last && keep_end) {

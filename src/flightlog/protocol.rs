@@ -79,6 +79,7 @@ pub fn idsia_scores(
     models: &[ModelKind],
     dt_s: f64,
     min_height_m: f64,
+    command_delay_s: f64,
 ) -> Result<IdsiaScores, PredictError> {
     let Some(first) = logs.first() else {
         return Err(PredictError::Options("give at least one log".into()));
@@ -107,6 +108,7 @@ pub fn idsia_scores(
         every_s: 0.5 * step_s,
         dt_s,
         min_height_m,
+        command_delay_s,
     };
     let names: Vec<String> = models
         .iter()

@@ -51,6 +51,16 @@ fn truth() -> Airframe {
 /// motion-capture log would be, the throttles applied from each row to the next and the
 /// state with [`NOISE`].
 fn flight(airframe: &Airframe, seconds: f64, seed: u64) -> FlightLog {
+    let (t_s, names, cols) = flight_columns(airframe, seconds, seed);
+    crate::common::log_of(t_s, &names, cols)
+}
+
+/// [`flight`]'s times, column names (`throttle1..4`, then [`NOISE`]'s) and columns.
+pub(crate) fn flight_columns(
+    airframe: &Airframe,
+    seconds: f64,
+    seed: u64,
+) -> (Vec<f64>, Vec<&'static str>, Vec<Vec<f64>>) {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let start = State::at_rest(Vector3::new(0.0, 0.0, 1.5));
     let mut model = build(ModelKind::Full, airframe, &start, &ModelOptions::default());
@@ -62,7 +72,7 @@ fn flight(airframe: &Airframe, seconds: f64, seed: u64) -> FlightLog {
         },
     );
     let mut reference = Reference::hold(start.position_earth_m, 0.0);
-    let mut names: Vec<&str> = vec!["throttle1", "throttle2", "throttle3", "throttle4"];
+    let mut names: Vec<&'static str> = vec!["throttle1", "throttle2", "throttle3", "throttle4"];
     names.extend(NOISE.iter().map(|n| n.0));
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     let mut t_s = Vec::new();
@@ -117,7 +127,7 @@ fn flight(airframe: &Airframe, seconds: f64, seed: u64) -> FlightLog {
             model.step(t + k as f64 * 0.001, &u, 0.001);
         }
     }
-    crate::common::log_of(t_s, &names, cols)
+    (t_s, names, cols)
 }
 
 #[test]

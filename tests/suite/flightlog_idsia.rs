@@ -288,7 +288,7 @@ fn the_benchmarks_metric_equals_a_hand_computation() {
         }
     }
     let log = crate::common::log_of(t_s, &names, cols);
-    let s = idsia_scores(&[log], &af, &[ModelKind::Full], 0.001, -10.0).expect("scores");
+    let s = idsia_scores(&[log], &af, &[ModelKind::Full], 0.001, -10.0, 0.0).expect("scores");
     assert_eq!(s.starts, 250);
     let row = |model: &str, h: usize| {
         s.rows

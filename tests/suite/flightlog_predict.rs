@@ -97,6 +97,7 @@ fn full_predicts_its_own_log_to_rounding_and_rapier_to_first_order() {
         every_s: 0.25,
         dt_s: dt,
         min_height_m: -10.0,
+        ..PredictOptions::default()
     };
     let p = predict(&log, &af, &options(0.001)).expect("predicts");
     assert_eq!(

@@ -58,8 +58,16 @@ struct FitArgs {
     airframe: PathBuf,
     /// What to estimate, comma-separated: thrust (one factor on every rotor's thrust and
     /// command map), rotor_thrust (a factor per rotor, in place of thrust), torque (the reaction torque), inertia (the moments about x, y, z),
-    /// motor_lag (the motor time constant), rotor_drag (k_d), body_drag (c_x, c_y, c_z).
-    #[arg(long, value_delimiter = ',', default_value = "thrust,torque,inertia")]
+    /// motor_lag (the motor time constant), rotor_drag (k_d), body_drag (c_x, c_y, c_z),
+    /// flapping (k_flap, the moment of a rotor moving through the air, either sign),
+    /// effectiveness (not physical: the share of the logged commands' roll and pitch torque
+    /// the vehicle feels, about x and y), delay (the time from a logged command to its effect;
+    /// predict with it as --command-delay).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "thrust,torque,flapping,effectiveness"
+    )]
     fit: Vec<String>,
     /// Held-out logs: predicted with the nominal and the fitted airframe, not fitted.
     #[arg(long, value_name = "LOG", num_args = 1..)]
@@ -142,6 +150,11 @@ struct PredictArgs {
         allow_negative_numbers = true
     )]
     min_height: f64,
+    /// The time from a logged command to its effect, s: each model step uses the commands
+    /// logged this long before it (averaged over the step), as `flightlog fit --fit delay`
+    /// estimates it (its fit.md gives the value); 0 to 1 s.
+    #[arg(long, value_name = "S", default_value_t = 0.0)]
+    command_delay: f64,
     /// Output folder, created if missing; each log's files replace their previous ones
     /// together, or not at all.
     #[arg(long, value_name = "DIR", default_value = "out")]
@@ -366,13 +379,14 @@ fn run_idsia(
             models,
             a.dt,
             a.min_height,
+            a.command_delay,
         )
         .with_context(|| format!("{}: the IDSIA protocol", path.display()))?;
         set.stage_bytes(&format!("{name}.idsia.csv"), s.csv().as_bytes())?;
         scored.push((name.clone(), s));
     }
     if logs.len() > 1 {
-        let s = idsia_scores(&logs, airframe, models, a.dt, a.min_height)
+        let s = idsia_scores(&logs, airframe, models, a.dt, a.min_height, a.command_delay)
             .context("the IDSIA protocol, runs pooled")?;
         set.stage_bytes("pooled.idsia.csv", s.csv().as_bytes())?;
         scored.push(("pooled".into(), s));
@@ -438,6 +452,7 @@ fn run_predict(a: PredictArgs) -> Result<()> {
         every_s: a.every,
         dt_s: a.dt,
         min_height_m: a.min_height,
+        command_delay_s: a.command_delay,
     };
     // Every log's name once: two logs of one name would write the same files.
     let names = a.logs.iter().map(|p| stem(p)).collect::<Result<Vec<_>>>()?;
@@ -574,6 +589,7 @@ fn run_fit(a: FitArgs) -> Result<()> {
         every_s: 0.1,
         dt_s: a.dt,
         min_height_m: a.min_height,
+        command_delay_s: 0.0,
     };
     let read = |paths: &[PathBuf]| -> Result<Vec<FlightLog>> {
         paths.iter().map(|p| Ok(FlightLog::read(p)?)).collect()
@@ -601,7 +617,10 @@ fn run_fit(a: FitArgs) -> Result<()> {
     } else {
         held_out(
             &tests,
-            &[("nominal", &nominal), ("fitted", &f.airframe)],
+            &[
+                ("nominal", &nominal, 0.0),
+                ("fitted", &f.airframe, f.command_delay_s),
+            ],
             &test_options,
         )
         .map_err(|e| fit_error(&a.test, e))?

@@ -1,0 +1,85 @@
+//! Issue 31 on real flights: the fit, with its default parameters, on two of the vendored
+//! NanoBench flights (a slow circle and a medium figure-8), tested on a fast star it never
+//! saw. The nominal Crazyflie's logged commands imply several times the rotation the vehicle
+//! made; the fitted airframe says by how much (a named, not physical effectiveness), and its
+//! held-out predictions beat holding the state.
+
+use crate::common::rmse;
+use quadsim::airframe::Airframe;
+use quadsim::flightlog::{fit, import_nanobench, predict, FitOptions, FlightLog, PredictOptions};
+use quadsim::models::ModelKind;
+use std::path::PathBuf;
+
+fn flight(name: &str) -> FlightLog {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("data/nanobench")
+        .join(format!("{name}.parquet"));
+    import_nanobench(&path).expect("imports")
+}
+
+#[test]
+fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
+    let nominal = Airframe::builtin("crazyflie").expect("built in");
+    let train = [
+        flight("B2_circle_slow_rep1"),
+        flight("B3_figure8_medium_rep1"),
+    ];
+    let f = fit(&train, &nominal, &FitOptions::default(), &|_| {}).expect("fits");
+    // Nothing at a bound and every pair told apart.
+    assert!(f.trustworthy(), "{:?}", f.distrust);
+    // What the nominal airframe's torques explain: the measured change in roll and pitch
+    // rate over 0.1 s is under a quarter of the predicted one (measured 0.03-0.05 on these
+    // flights). A model whose torques were the vehicle's would give about 1.
+    for e in f
+        .explained
+        .iter()
+        .filter(|e| e.airframe == "nominal" && e.axis != "r")
+    {
+        assert!(e.effective_gain < 0.25, "{e:?}");
+    }
+    // The fitted airframe's predicted changes are the measured ones' size: a gain of 0.5 to
+    // 2 (measured 1.0-1.7 on six flights).
+    for e in f
+        .explained
+        .iter()
+        .filter(|e| e.airframe == "fitted" && e.axis != "r")
+    {
+        assert!((0.5..2.0).contains(&e.effective_gain), "{e:?}");
+    }
+    let held_out = flight("B8_star_fast_rep1");
+    let po = |delay: f64| PredictOptions {
+        models: vec![ModelKind::Full],
+        horizons_s: vec![0.01, 0.1],
+        every_s: 0.1,
+        command_delay_s: delay,
+        ..PredictOptions::default()
+    };
+    let by_fit = predict(&held_out, &f.airframe, &po(f.command_delay_s)).expect("predicts");
+    let by_nominal = predict(&held_out, &nominal, &po(0.0)).expect("predicts");
+    // At 0.1 s the start velocity carries the position and the fitted thrust and torques
+    // the velocity: under half of hold's error in every position and velocity component
+    // (measured 2-25%). The nominal airframe's vertical velocity is worse than hold (its
+    // command map gives 1.6 times the thrust), which the fit must mend.
+    for state in ["x", "y", "z", "vx", "vy", "vz"] {
+        let (fitted, hold) = (
+            rmse(&by_fit, "full", 0.1, state),
+            rmse(&by_fit, "hold", 0.1, state),
+        );
+        assert!(
+            fitted < 0.5 * hold,
+            "{state} at 0.1 s: fitted {fitted}, hold {hold}"
+        );
+    }
+    let nominal_vz = rmse(&by_nominal, "full", 0.1, "vz");
+    assert!(
+        nominal_vz > 5.0 * rmse(&by_nominal, "hold", 0.1, "vz"),
+        "{nominal_vz}"
+    );
+    // At 10 ms the vertical velocity error comes down to hold's or below (the issue's
+    // must-show; measured 0.0030 against hold's 0.0043 m/s).
+    let (fitted, hold) = (
+        rmse(&by_fit, "full", 0.01, "vz"),
+        rmse(&by_fit, "hold", 0.01, "vz"),
+    );
+    assert!(fitted <= hold, "vz at 10 ms: fitted {fitted}, hold {hold}");
+}
