@@ -222,7 +222,7 @@ def _airframe_of(airframe: "_typing.Union[Airframe, str]") -> "Airframe":
 def fit(
     logs: "_typing.Sequence[_typing.Union[FlightLog, str, _typing.Any]]",
     airframe: "_typing.Union[Airframe, str]",
-    parameters: "_typing.Sequence[str]" = ("thrust", "torque", "flapping", "effectiveness"),
+    parameters: "_typing.Sequence[str]" = ("thrust", "torque", "flapping", "centre_of_mass", "effectiveness"),
     model: str = "full",
     horizons_s: "_typing.Optional[_typing.Sequence[float]]" = None,
     every_s: float = 0.2,

@@ -53,6 +53,10 @@ pub enum FitParameter {
     /// y), put in as the rotors' arms scaled (y for x, x for y). A value far from 1 says the
     /// logged commands do not describe the torque the rotors gave, and by how much.
     Effectiveness,
+    /// The centre of mass's offset from the airframe's, in body x and y, m (the rotors' arms
+    /// moved by minus it, before `effectiveness` scales them): the static torque the thrust
+    /// then has, which the firmware's integrators hold against; either sign.
+    CentreOfMass,
     /// The time from a logged command to its effect, s (the firmware's and the motors'
     /// latency, and the log's sampling of its commands); the prediction then reads the
     /// commands that long before each step (`flightlog predict --command-delay`).
@@ -61,7 +65,7 @@ pub enum FitParameter {
 
 impl FitParameter {
     /// Every parameter, in report order.
-    pub const ALL: [FitParameter; 10] = [
+    pub const ALL: [FitParameter; 11] = [
         FitParameter::Thrust,
         FitParameter::RotorThrust,
         FitParameter::Torque,
@@ -70,6 +74,7 @@ impl FitParameter {
         FitParameter::RotorDrag,
         FitParameter::BodyDrag,
         FitParameter::Flapping,
+        FitParameter::CentreOfMass,
         FitParameter::Effectiveness,
         FitParameter::Delay,
     ];
@@ -86,6 +91,7 @@ impl FitParameter {
             FitParameter::BodyDrag => "body_drag",
             FitParameter::Flapping => "flapping",
             FitParameter::Effectiveness => "effectiveness",
+            FitParameter::CentreOfMass => "centre_of_mass",
             FitParameter::Delay => "delay",
         }
     }
@@ -105,7 +111,7 @@ impl FromStr for FitParameter {
             .find(|p| p.name() == s.trim())
             .ok_or_else(|| {
                 format!(
-                    "unknown fit parameter '{s}'; known: thrust, rotor_thrust, torque, inertia, motor_lag, rotor_drag, body_drag, flapping, effectiveness, delay"
+                    "unknown fit parameter '{s}'; known: thrust, rotor_thrust, torque, inertia, motor_lag, rotor_drag, body_drag, flapping, effectiveness, centre_of_mass, delay"
                 )
             })
     }
@@ -114,9 +120,10 @@ impl FromStr for FitParameter {
 /// How to fit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitOptions {
-    /// What to estimate (default thrust, torque, flapping, effectiveness: the set that did
-    /// best on held-out NanoBench flights, with every estimate identified; inertia then
-    /// stays the published one, as effectiveness and inertia are one gain to these logs).
+    /// What to estimate (default thrust, torque, flapping, centre_of_mass, effectiveness:
+    /// the set that did best on held-out NanoBench flights, with every estimate identified;
+    /// inertia then stays the published one, as effectiveness and inertia are one gain to
+    /// such logs).
     pub parameters: Vec<FitParameter>,
     /// The model the prediction error is taken with (default `full`).
     pub model: ModelKind,
@@ -142,6 +149,7 @@ impl Default for FitOptions {
                 FitParameter::Thrust,
                 FitParameter::Torque,
                 FitParameter::Flapping,
+                FitParameter::CentreOfMass,
                 FitParameter::Effectiveness,
             ],
             model: ModelKind::Full,
@@ -430,6 +438,26 @@ fn unknowns(airframe: &Airframe, parameters: &[FitParameter]) -> Result<Vec<Unkn
                     );
                 }
             }
+            FitParameter::CentreOfMass => {
+                // Up to a tenth of the longest arm, either way.
+                let arm_m = airframe
+                    .rotors
+                    .iter()
+                    .map(|r| r.position_body_m.xy().norm())
+                    .fold(0.0, f64::max);
+                for (i, axis) in ["x", "y"].iter().enumerate() {
+                    push(
+                        p,
+                        i,
+                        format!("centre_of_mass_{axis}_m"),
+                        "m",
+                        0.0,
+                        0.0,
+                        -0.1 * arm_m,
+                        0.1 * arm_m,
+                    );
+                }
+            }
             FitParameter::Delay => push(p, 0, "command_delay_s".into(), "s", 0.0, 0.02, 1e-4, 0.2),
             FitParameter::BodyDrag => {
                 // Drag at 1 m/s from 0.001% to 100% of the weight.
@@ -501,10 +529,17 @@ fn apply(nominal: &Airframe, unknowns: &[Unknown], values: &[f64]) -> Airframe {
                 }
             }
             FitParameter::Effectiveness => {
-                for (r, r0) in a.rotors.iter_mut().zip(&nominal.rotors) {
-                    // x torque from y arms, y torque from x arms.
-                    let c = 1 - u.component;
-                    r.position_body_m[c] = r0.position_body_m[c] * v;
+                // x torque from y arms, y torque from x arms; after centre_of_mass's shift
+                // (which comes before it in ALL's order), so that the shift's static torque
+                // is scaled with the arms' and the two are told apart.
+                let c = 1 - u.component;
+                for r in a.rotors.iter_mut() {
+                    r.position_body_m[c] *= v;
+                }
+            }
+            FitParameter::CentreOfMass => {
+                for r in a.rotors.iter_mut() {
+                    r.position_body_m[u.component] -= v;
                 }
             }
             // Not the airframe's: the replay's (Problem::delay_s).

@@ -1,6 +1,7 @@
 //! Issue 31: the terms that let a fit explain a real vehicle's rotation, each recovered from
 //! synthetic truth within three standard errors: a delay between the logged commands and
-//! their effect, the blade-flapping moment and the (not physical) torque effectiveness. The logs are those of `flightlog_fit`: quadsim's Crazyflie
+//! their effect, the blade-flapping moment, the centre of mass's offset and the (not
+//! physical) torque effectiveness. The logs are those of `flightlog_fit`: quadsim's Crazyflie
 //! flown under its PID to random waypoints with shaken throttles, measured with
 //! motion-capture noise.
 
@@ -28,14 +29,15 @@ fn within_three_sigma(f: &quadsim::flightlog::Fit, expected: &[(&str, f64)]) {
 fn a_command_delay_flapping_and_the_torque_effectiveness_are_recovered() {
     // The truth: commands that act 30 ms after they are logged (the log's throttle row k is
     // what the vehicle got 3 rows later), a flapping moment of -5e-8 kg·m/rad (NanoBench's
-    // Crazyflie fits -6e-8 with its torques taken as logged), and the rotors' arms at 0.7
-    // and 0.8 of nominal, which the fit must read as effectiveness_x = 0.7 and _y = 0.8.
+    // Crazyflie fits -6e-8 with its torques taken as logged), the centre of mass 2 mm ahead
+    // and 1 mm to the right, and then the rotors' arms at 0.7 and 0.8, which the fit must
+    // read as effectiveness_x = 0.7 and _y = 0.8 (rotors at e (r - d), the fit's form).
     let nominal = Airframe::builtin("crazyflie").expect("built in");
     let mut truth = nominal.clone();
     for r in &mut truth.rotors {
         r.flapping_coeff_kg_m_per_rad = -5e-8;
-        r.position_body_m.y *= 0.7;
-        r.position_body_m.x *= 0.8;
+        r.position_body_m.x = 0.8 * (r.position_body_m.x - 0.002);
+        r.position_body_m.y = 0.7 * (r.position_body_m.y + 0.001);
     }
     let delayed = |seed| {
         let (mut t_s, names, mut cols) = flight_columns(&truth, 20.0, seed);
@@ -53,6 +55,7 @@ fn a_command_delay_flapping_and_the_torque_effectiveness_are_recovered() {
     let options = FitOptions {
         parameters: vec![
             FitParameter::Flapping,
+            FitParameter::CentreOfMass,
             FitParameter::Effectiveness,
             FitParameter::Delay,
         ],
@@ -64,12 +67,15 @@ fn a_command_delay_flapping_and_the_torque_effectiveness_are_recovered() {
         &f,
         &[
             ("flapping_coeff_kg_m_per_rad", -5e-8),
+            ("centre_of_mass_x_m", 0.002),
+            ("centre_of_mass_y_m", -0.001),
             ("effectiveness_x", 0.7),
             ("effectiveness_y", 0.8),
             ("command_delay_s", 0.03),
         ],
     );
-    assert_eq!(f.command_delay_s, f.estimates[3].value);
+    let delay = f.estimates.last().expect("the delay");
+    assert_eq!(f.command_delay_s, delay.value);
     // A delay known to a millisecond is one a 100 Hz log resolves (its rows are 10 ms).
-    assert!(f.estimates[3].std_error < 0.001, "{:?}", f.estimates[3]);
+    assert!(delay.std_error < 0.001, "{delay:?}");
 }

@@ -2,7 +2,7 @@
 //! NanoBench flights (a slow circle and a medium figure-8), tested on a fast star it never
 //! saw. The nominal Crazyflie's logged commands imply several times the rotation the vehicle
 //! made; the fitted airframe says by how much (a named, not physical effectiveness), and its
-//! held-out predictions beat holding the state.
+//! held-out predictions beat holding the state, the rotation included.
 
 use crate::common::rmse;
 use quadsim::airframe::Airframe;
@@ -28,8 +28,8 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
     // Nothing at a bound and every pair told apart.
     assert!(f.trustworthy(), "{:?}", f.distrust);
     // What the nominal airframe's torques explain: the measured change in roll and pitch
-    // rate over 0.1 s is under a quarter of the predicted one (measured 0.03-0.05 on these
-    // flights). A model whose torques were the vehicle's would give about 1.
+    // rate over 0.1 s is under a quarter of the predicted one (measured 0.031 and 0.033). A
+    // model whose torques were the vehicle's would give about 1.
     for e in f
         .explained
         .iter()
@@ -37,14 +37,18 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
     {
         assert!(e.effective_gain < 0.25, "{e:?}");
     }
-    // The fitted airframe's predicted changes are the measured ones' size: a gain of 0.5 to
-    // 2 (measured 1.0-1.7 on six flights).
+    // The fitted airframe's predicted changes are the measured ones' size and follow them:
+    // a gain of 0.4 to 2 (measured 0.60 and 0.93) and a correlation above 0.35 (measured
+    // 0.43 and 0.53; the nominal's 0.27 and 0.24).
     for e in f
         .explained
         .iter()
         .filter(|e| e.airframe == "fitted" && e.axis != "r")
     {
-        assert!((0.5..2.0).contains(&e.effective_gain), "{e:?}");
+        assert!(
+            (0.4..2.0).contains(&e.effective_gain) && e.correlation > 0.35,
+            "{e:?}"
+        );
     }
     let held_out = flight("B8_star_fast_rep1");
     let po = |delay: f64| PredictOptions {
@@ -58,7 +62,7 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
     let by_nominal = predict(&held_out, &nominal, &po(0.0)).expect("predicts");
     // At 0.1 s the start velocity carries the position and the fitted thrust and torques
     // the velocity: under half of hold's error in every position and velocity component
-    // (measured 2-25%). The nominal airframe's vertical velocity is worse than hold (its
+    // (measured 2% in x to 46% in vz). The nominal airframe's vertical velocity is worse than hold (its
     // command map gives 1.6 times the thrust), which the fit must mend.
     for state in ["x", "y", "z", "vx", "vy", "vz"] {
         let (fitted, hold) = (
@@ -70,13 +74,27 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
             "{state} at 0.1 s: fitted {fitted}, hold {hold}"
         );
     }
+    // And the rotation, which no model of the benchmark papers predicts better than holding
+    // it: every angle and rate at 0.1 s below hold's. Measured on this flight: roll, pitch
+    // and the attitude 37-45% below, p and q 12-13%, yaw 18%, and r only 1.3% (the yaw rate
+    // is small and the commands explain little of it: the r gain above is measured 0.004).
+    for state in ["roll", "pitch", "yaw", "attitude", "p", "q", "r"] {
+        let (fitted, hold) = (
+            rmse(&by_fit, "full", 0.1, state),
+            rmse(&by_fit, "hold", 0.1, state),
+        );
+        assert!(
+            fitted < hold,
+            "{state} at 0.1 s: fitted {fitted}, hold {hold}"
+        );
+    }
     let nominal_vz = rmse(&by_nominal, "full", 0.1, "vz");
     assert!(
         nominal_vz > 5.0 * rmse(&by_nominal, "hold", 0.1, "vz"),
         "{nominal_vz}"
     );
     // At 10 ms the vertical velocity error comes down to hold's or below (the issue's
-    // must-show; measured 0.0030 against hold's 0.0043 m/s).
+    // must-show; measured 0.0023 against hold's 0.0042 m/s).
     let (fitted, hold) = (
         rmse(&by_fit, "full", 0.01, "vz"),
         rmse(&by_fit, "hold", 0.01, "vz"),

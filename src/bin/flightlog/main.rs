@@ -61,12 +61,13 @@ struct FitArgs {
     /// motor_lag (the motor time constant), rotor_drag (k_d), body_drag (c_x, c_y, c_z),
     /// flapping (k_flap, the moment of a rotor moving through the air, either sign),
     /// effectiveness (not physical: the share of the logged commands' roll and pitch torque
-    /// the vehicle feels, about x and y), delay (the time from a logged command to its effect;
+    /// the vehicle feels, about x and y), centre_of_mass (its offset in body x and y, whose
+    /// static torque the firmware holds against), delay (the time from a logged command to its effect;
     /// predict with it as --command-delay).
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "thrust,torque,flapping,effectiveness"
+        default_value = "thrust,torque,flapping,centre_of_mass,effectiveness"
     )]
     fit: Vec<String>,
     /// Held-out logs: predicted with the nominal and the fitted airframe, not fitted.
