@@ -33,7 +33,10 @@ pub use predict::{
     predict, predict_tracks, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction,
     ThrustCheck, Track, MAX_STARTS, PREDICTED_STATES, THRUST_CHECK_TOLERANCE,
 };
-pub use protocol::{idsia_scores, IdsiaRow, IdsiaScores, IDSIA_HORIZON_STEPS};
+pub use protocol::{
+    idsia_markdown, idsia_scores, IdsiaRow, IdsiaScores, IDSIA_HORIZON_STEPS, IDSIA_PUBLISHED,
+    IDSIA_PUBLISHED_BEST_SIMERR,
+};
 pub use report::PredictInfo;
 pub use table::{
     standard_names, Column, FlightLog, TableError, MAX_COLUMNS, MAX_FILE_BYTES, MAX_ROWS,

@@ -7,7 +7,6 @@ use super::table::{mapped, read_mapped, FlightLog, TableError};
 use std::path::Path;
 
 /// Degrees to radians.
-const DEG: f64 = std::f64::consts::PI / 180.0;
 /// NanoBench's unit of specific force, m/s² per g (the Crazyflie firmware's
 /// `GRAVITY_MAGNITUDE`, as the uSD importer takes it).
 const G: f64 = 9.81;
@@ -31,9 +30,9 @@ pub const NANOBENCH_COLUMNS: &[(&str, &str, f64)] = &[
     ("qx", "qx", 1.0),
     ("qy", "qy", 1.0),
     ("qz", "qz", 1.0),
-    ("roll", "roll", DEG),
-    ("pitch", "pitch", DEG),
-    ("yaw", "yaw", DEG),
+    ("roll", "roll", 1.0),
+    ("pitch", "pitch", 1.0),
+    ("yaw", "yaw", 1.0),
     ("vx", "vx", 1.0),
     ("vy", "vy", 1.0),
     ("vz", "vz", 1.0),

@@ -62,6 +62,132 @@ impl IdsiaScores {
     }
 }
 
+/// The benchmark paper's published rows (its repository's `results/model_comparison.ipynb`,
+/// Melon runs 1-3 pooled, processed files): per model, per group (position m, velocity m/s,
+/// attitude rad, rates rad/s), the errors at 1, 10 and 50 steps.
+pub const IDSIA_PUBLISHED: [(&str, [[f64; 3]; 4]); 5] = [
+    (
+        "naive (hold)",
+        [
+            [0.0143, 0.1430, 0.6797],
+            [0.0329, 0.3182, 1.4749],
+            [0.0071, 0.0692, 0.3041],
+            [0.0796, 0.3596, 0.8837],
+        ],
+    ),
+    (
+        "physics",
+        [
+            [0.0013, 0.0126, 0.1269],
+            [0.0080, 0.0570, 0.5781],
+            [0.0011, 0.0205, 0.2544],
+            [0.0796, 0.3596, 0.8837],
+        ],
+    ),
+    (
+        "MLP",
+        [
+            [0.0032, 0.0305, 0.1712],
+            [0.0116, 0.0890, 0.5720],
+            [0.0022, 0.0331, 0.2268],
+            [0.1138, 0.5949, 0.9005],
+        ],
+    ),
+    (
+        "physics + residual",
+        [
+            [0.0016, 0.0166, 0.1119],
+            [0.0092, 0.0613, 0.5556],
+            [0.0027, 0.0376, 0.2306],
+            [0.0912, 0.4880, 0.5979],
+        ],
+    ),
+    (
+        "LSTM",
+        [
+            [0.0079, 0.0390, 0.2572],
+            [0.0247, 0.1175, 0.7407],
+            [0.0066, 0.0372, 0.2325],
+            [0.1021, 0.4292, 1.2407],
+        ],
+    ),
+];
+
+/// The best published `SimErr` per group (position, velocity, attitude, rates), the paper's.
+pub const IDSIA_PUBLISHED_BEST_SIMERR: [f64; 4] = [2.3223, 10.4033, 5.1013, 28.9873];
+
+/// A side-by-side Markdown report: per group, a row per scored (label, model) and `hold`
+/// at 1, 10 and 50 steps and `SimErr`, then the paper's published rows.
+pub fn idsia_markdown(scored: &[(&str, &IdsiaScores)]) -> String {
+    let mut s = String::new();
+    let groups = [
+        ("Position", "m"),
+        ("Velocity", "m/s"),
+        ("Attitude (geodesic angle)", "rad"),
+        ("Body rates", "rad/s"),
+    ];
+    for (g, (title, unit)) in groups.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "\n## {title} ({unit}), mean absolute error of the norm\n\n| source | h = 1 | h = 10 | h = 50 | SimErr |\n|---|---|---|---|---|"
+        );
+        let mut hold_shown = false;
+        for (label, scores) in scored {
+            let mut models: Vec<&str> = Vec::new();
+            for r in &scores.rows {
+                if !models.contains(&r.model.as_str()) {
+                    models.push(&r.model);
+                }
+            }
+            for m in models {
+                // hold is the same whatever the airframe: once.
+                if m == "hold" {
+                    if hold_shown {
+                        continue;
+                    }
+                    hold_shown = true;
+                }
+                let at = |h: usize| {
+                    scores
+                        .rows
+                        .iter()
+                        .find(|r| r.model == m && r.h_steps == h)
+                        .map_or(f64::NAN, |r| {
+                            [r.position_m, r.velocity_mps, r.attitude_rad, r.rates_radps][g]
+                        })
+                };
+                let name = if m == "hold" {
+                    "hold".to_string()
+                } else {
+                    format!("{m}, {label}")
+                };
+                let _ = writeln!(
+                    s,
+                    "| {name} ({} start points) | {:.4} | {:.4} | {:.4} | {:.4} |",
+                    scores.starts,
+                    at(1),
+                    at(10),
+                    at(50),
+                    at(0)
+                );
+            }
+        }
+        for (name, v) in IDSIA_PUBLISHED {
+            let _ = writeln!(
+                s,
+                "| published: {name} | {:.4} | {:.4} | {:.4} | - |",
+                v[g][0], v[g][1], v[g][2]
+            );
+        }
+        let _ = writeln!(
+            s,
+            "| published: the best | - | - | - | {:.4} |",
+            IDSIA_PUBLISHED_BEST_SIMERR[g]
+        );
+    }
+    s
+}
+
 /// The groups' states, in the order the errors' norms take them.
 const GROUPS: [&[&str]; 4] = [
     &["x", "y", "z"],

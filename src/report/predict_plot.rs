@@ -7,9 +7,10 @@ use crate::text::escape_controls;
 use plotters::prelude::*;
 
 /// The prediction figure's size, pixels.
-pub const PREDICT_FIGURE_SIZE: (u32, u32) = (1400, 1000);
+pub const PREDICT_FIGURE_SIZE: (u32, u32) = (1400, 1300);
 
-/// What a prediction figure shows.
+/// What a prediction figure shows: a panel per compared state (up to 12, the body rates
+/// included), the measured series against each model's predictions.
 #[derive(Debug, Clone, Copy)]
 pub struct PredictFigure<'a> {
     /// Title: the log's name and what was predicted.
@@ -41,7 +42,7 @@ fn draw<DB: DrawingBackend>(
     // error has no measured series to draw).
     let shown: Vec<usize> = (0..p.compared.len())
         .filter(|j| p.compared[*j] != "attitude")
-        .take(9)
+        .take(12)
         .collect();
     let n = shown.len();
     let cols = if n <= 4 { 2 } else { 3 };

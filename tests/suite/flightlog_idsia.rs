@@ -378,4 +378,54 @@ fn the_command_writes_the_benchmarks_table_per_log_and_pooled() {
             }
         }
     }
+    // The side-by-side report: hold's and full's position rows as the pooled CSV has them
+    // (to the report's 4 decimals), beside the paper's published rows as the issue quotes
+    // them (physics + residual's position at 1, 10 and 50 steps; the best SimErr in rates).
+    let md = std::fs::read_to_string(out.join("pooled.idsia.md")).expect("pooled.idsia.md");
+    let (_, rows) = read_csv(&out.join("pooled.idsia.csv"));
+    let hold: Vec<f64> = rows
+        .iter()
+        .filter(|r| &r[0] == "hold")
+        .map(|r| r[2].parse().expect("a number"))
+        .collect();
+    let position = md.split("## Velocity").next().expect("a position section");
+    let hold_row = format!(
+        "| {:.4} | {:.4} | {:.4} | {:.4} |",
+        hold[0], hold[1], hold[2], hold[3]
+    );
+    assert!(position.contains(&hold_row), "{hold_row}\n{md}");
+    assert!(position.contains("| full, crazyflie_brushless ("), "{md}");
+    assert!(position.contains("| published: physics + residual | 0.0016 | 0.0166 | 0.1119 | - |"));
+    assert!(md.contains("| published: the best | - | - | - | 28.9873 |"));
+    assert!(md.contains(", raw."), "{md}");
+    // The fit's held-out logs by the same protocol: nominal and fitted side by side.
+    let fitted = dir.join("fit");
+    let o = flightlog_cmd(&[
+        "fit",
+        logs[0].to_str().expect("utf-8"),
+        "--airframe",
+        "crazyflie_brushless",
+        "--fit",
+        "thrust",
+        "--min-height",
+        "-1000",
+        "--test",
+        logs[1].to_str().expect("utf-8"),
+        "--test-models",
+        "full",
+        "--test-protocol",
+        "idsia",
+        "--out",
+        fitted.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let (header, rows) = read_csv(&fitted.join("test.idsia.csv"));
+    assert_eq!(header[..2], ["airframe", "model"]);
+    // nominal and fitted, each full and hold at 1, 10, 50 steps and SimErr.
+    assert_eq!(rows.len(), 16);
+    let one = std::fs::read_to_string(fitted.join("test.idsia.md")).expect("test.idsia.md");
+    assert!(
+        one.contains("| full, nominal (") && one.contains("| full, fitted ("),
+        "{one}"
+    );
 }

@@ -72,8 +72,8 @@ fn the_vendored_flights_hold_the_source_csvs_values_bit_for_bit() {
 
 #[test]
 fn the_importer_maps_nanobench_by_its_rule_from_csv_and_parquet() {
-    // Each standard column is its NanoBench source times its scale, exactly (degrees and g
-    // to radians and m/s², the Crazyflie's motors M1..M4 to quadsim's rotors 2, 1, 4, 3);
+    // Each standard column is its NanoBench source times its scale, exactly (g to m/s², the
+    // Euler angles as they are, in radians, the Crazyflie's motors M1..M4 to quadsim's rotors 2, 1, 4, 3);
     // the time starts at 0; NanoBench's own columns stay under their names. A CSV written
     // with NanoBench's header imports to the same table as the Parquet.
     let path = data().join("B8_star_fast_rep1.parquet");
@@ -165,7 +165,8 @@ fn the_flights_own_physics_checks_the_frames() {
     // and pitch 0.63-0.84 and 0.76-0.90, yaw 0.27-0.35 and 0.51-0.57, the yaw rates being
     // small against the noise of the Vicon's attitude differences at 100 Hz, which also
     // attenuates the slopes); a gyro axis of the wrong sign or frame gives a negative slope;
-    // the accelerometer's mean along body z within 5% of g upward (measured 9.81-9.89 m/s²:
+    // the Euler columns the quaternion's angles; the accelerometer's mean along body z
+    // within 5% of g upward (measured 9.81-9.89 m/s²:
     // hovering and cruising, the thrust carries the weight).
     for name in [
         "B2_circle_fast_rep1",
@@ -213,6 +214,18 @@ fn the_flights_own_physics_checks_the_frames() {
                 slope > 0.2 && r > 0.4,
                 "{name} rate {i}: slope {slope}, r {r}"
             );
+        }
+        // The Euler columns are the quaternion's Z-Y-X angles, in radians, to the file's
+        // 9 decimals (a degree read as a radian, or the reverse, is off by a factor 57).
+        for (k, q) in q.iter().enumerate() {
+            let (roll, pitch, yaw) = q.euler_angles();
+            for (name_e, want) in [("roll", roll), ("pitch", pitch), ("yaw", yaw)] {
+                let got = col(&log, name_e)[k];
+                assert!(
+                    (got - want).abs() < 1e-6,
+                    "{name} {name_e} row {k}: {got} against {want}"
+                );
+            }
         }
         let az: f64 = air.iter().map(|&k| col(&log, "az")[k]).sum::<f64>() / air.len() as f64;
         assert!((az / 9.81 - 1.0).abs() < 0.05, "{name}: mean az {az}");

@@ -101,3 +101,55 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
     );
     assert!(fitted <= hold, "vz at 10 ms: fitted {fitted}, hold {hold}");
 }
+
+#[test]
+fn the_prediction_figure_draws_the_measured_and_predicted_body_rates() {
+    // The report: the figures show measured against predicted rates. A NanoBench
+    // flight compares twelve states (the geodesic angle is not drawn): every one gets its
+    // panel, p, q and r included, each with the measured series and the model's.
+    let dir = crate::common::scratch("nanobench_figure");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let csv = dir.join("star.csv");
+    let src =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/nanobench/B8_star_fast_rep1.parquet");
+    let path = |p: &PathBuf| p.to_str().expect("utf-8").to_string();
+    let o = crate::common::flightlog_cmd(&[
+        "import",
+        &path(&src),
+        "--format",
+        "nanobench",
+        "--out",
+        &path(&csv),
+    ]);
+    assert!(o.status.success(), "{}", crate::common::text(&o.stderr));
+    let out = dir.join("p");
+    let o = crate::common::flightlog_cmd(&[
+        "predict",
+        &path(&csv),
+        "--airframe",
+        "crazyflie",
+        "--models",
+        "full",
+        "--horizons",
+        "0.1",
+        "--every",
+        "1",
+        "--out",
+        &path(&out),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", crate::common::text(&o.stderr));
+    let svg = std::fs::read_to_string(out.join("star.predict.svg")).expect("svg");
+    for caption in [
+        "x (m)",
+        "vz (m/s)",
+        "roll (deg)",
+        "yaw (deg)",
+        "p (deg/s)",
+        "q (deg/s)",
+        "r (deg/s)",
+    ] {
+        assert!(svg.contains(caption), "no panel {caption}");
+    }
+    assert!(svg.contains("measured") && svg.contains("full at +0.1 s"));
+}

@@ -3,11 +3,12 @@
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
-use quadsim::airframe::AirframeSource;
+use quadsim::airframe::{Airframe, AirframeSource};
 use quadsim::flightlog::{
-    fit, held_out, held_out_csv, idsia_scores, import_cfusd, import_idsia, import_nanobench,
-    import_ulog, predict, predict_tracks, BenchmarkFilter, CfusdOptions, CsvMap, FitError, FitInfo,
-    FitOptions, FitParameter, FlightLog, PredictInfo, PredictOptions, UlogOptions,
+    fit, held_out, held_out_csv, idsia_markdown, idsia_scores, import_cfusd, import_idsia,
+    import_nanobench, import_ulog, predict, predict_tracks, BenchmarkFilter, CfusdOptions, CsvMap,
+    FitError, FitInfo, FitOptions, FitParameter, FlightLog, IdsiaScores, PredictInfo,
+    PredictOptions, UlogOptions,
 };
 use quadsim::models::ModelKind;
 use quadsim::report::{
@@ -105,6 +106,12 @@ struct FitArgs {
     /// The held-out logs' horizons, s, comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "0.1,0.25,0.5")]
     test_horizons: Vec<f64>,
+    /// How the held-out logs are scored: `rmse` (test.csv, and fit.md's tables, at
+    /// --test-horizons) or also `idsia`, the IDSIA benchmark's protocol with the nominal and
+    /// the fitted airframe (its fitted delay) and hold, pooled over the test logs, beside the
+    /// paper's published rows: test.idsia.csv and test.idsia.md.
+    #[arg(long, value_enum, default_value = "rmse")]
+    test_protocol: Protocol,
     /// The most evaluations of the residuals per round of the fit.
     #[arg(long, value_name = "N", default_value_t = 400)]
     max_evaluations: usize,
@@ -392,6 +399,19 @@ fn run_idsia(
         set.stage_bytes("pooled.idsia.csv", s.csv().as_bytes())?;
         scored.push(("pooled".into(), s));
     }
+    if let Some((name, s)) = scored.last() {
+        let md = format!(
+            "# {} by the IDSIA benchmark's protocol\n\nLogs: {}{}. Airframe {}, command delay {} s. Every sample a start point; each model flies the logged commands open loop for 50 of the log's steps ({} s each); per horizon the mean absolute error of the norm of the position, velocity and body-rate errors and of the geodesic attitude angle; SimErr sums steps 1 to 50. The published rows are the benchmark paper's (Melon runs 1-3 pooled, from its processed, filtered files).\n{}",
+            if name == "pooled" { "The logs, pooled," } else { name.as_str() },
+            a.logs.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "),
+            if a.filter { ", filtered as the benchmark's preprocessing (--filter)" } else { ", raw" },
+            airframe.name,
+            a.command_delay,
+            s.step_s,
+            idsia_markdown(&[(airframe.name.as_str(), s)])
+        );
+        set.stage_bytes(&format!("{name}.idsia.md"), md.as_bytes())?;
+    }
     for (name, s) in &scored {
         println!(
             "{name}: {} start points, the log's step {:.4} s; mean absolute error of the norm (m, m/s, rad, rad/s), h in log steps, h = 0: SimErr",
@@ -663,6 +683,43 @@ fn run_fit(a: FitArgs) -> Result<()> {
     set.stage_bytes("fit.csv", f.csv().as_bytes())?;
     if !test_rows.is_empty() {
         set.stage_bytes("test.csv", held_out_csv(&test_rows).as_bytes())?;
+    }
+    if a.test_protocol == Protocol::Idsia && !tests.is_empty() {
+        let score = |af: &Airframe, delay: f64| {
+            idsia_scores(&tests, af, &test_options.models, a.dt, a.min_height, delay)
+                .context("--test-protocol idsia")
+        };
+        let (s_nominal, s_fitted) = (
+            score(&nominal, 0.0)?,
+            score(&f.airframe, f.command_delay_s)?,
+        );
+        let body = |label: &str, s: &IdsiaScores| -> String {
+            s.csv()
+                .lines()
+                .skip(1)
+                .map(|l| format!("{label},{l}\n"))
+                .collect()
+        };
+        let header = s_nominal
+            .csv()
+            .lines()
+            .next()
+            .unwrap_or_default()
+            .to_string();
+        let csv = format!(
+            "airframe,{header}\n{}{}",
+            body("nominal", &s_nominal),
+            body("fitted", &s_fitted)
+        );
+        set.stage_bytes("test.idsia.csv", csv.as_bytes())?;
+        let md = format!(
+            "# Held-out logs by the IDSIA benchmark's protocol\n\nLogs: {}. Every sample a start point; each model flies the logged commands open loop for 50 of the log's steps ({} s each); per horizon the mean absolute error of the norm of the position, velocity and body-rate errors and of the geodesic attitude angle; SimErr sums steps 1 to 50. The nominal airframe is {airframe_label}; the fitted one is fit.md's (its command delay {} s). The published rows are the benchmark paper's (Melon runs 1-3 pooled, from its processed, filtered files).\n{}",
+            tests_l.join(", "),
+            s_nominal.step_s,
+            f.command_delay_s,
+            idsia_markdown(&[("nominal", &s_nominal), ("fitted", &s_fitted)])
+        );
+        set.stage_bytes("test.idsia.md", md.as_bytes())?;
     }
     let written = set.commit()?;
     for e in &f.estimates {
