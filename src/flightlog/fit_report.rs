@@ -1,6 +1,7 @@
 //! A fit's report: the summary (Markdown), the estimates and the held-out errors (CSV).
 
-use super::fit::{Fit, HeldOutRow};
+use super::fit::Fit;
+use super::fit_held_out::HeldOutRow;
 use super::predict::{si_unit, PREDICTED_STATES};
 use super::report::sig;
 use crate::text::format_number;
@@ -222,7 +223,7 @@ impl Fit {
         }
         for st in states {
             let (unit, f) = report_unit(st);
-            let cell = |score: &super::fit::FitScore, h: f64| {
+            let cell = |score: &super::fit_problem::FitScore, h: f64| {
                 score
                     .rmse
                     .iter()

@@ -6,6 +6,9 @@ mod delay;
 mod explain;
 mod filter;
 mod fit;
+mod fit_held_out;
+mod fit_parameters;
+mod fit_problem;
 mod fit_report;
 mod idsia;
 mod nanobench;
@@ -22,10 +25,10 @@ pub use cfusd::{
 pub use csv_map::{ColumnMap, CsvMap, CsvMapError, TimeMap};
 pub use explain::RateExplained;
 pub use filter::{zero_phase_lowpass, BenchmarkFilter};
-pub use fit::{
-    fit, held_out, Estimate, Fit, FitError, FitOptions, FitParameter, FitScore, HeldOutRow,
-    MAX_IDENTIFIED_CORRELATION,
-};
+pub use fit::{fit, Estimate, Fit, FitOptions, MAX_IDENTIFIED_CORRELATION};
+pub use fit_held_out::{held_out, HeldOutRow};
+pub use fit_parameters::{FitError, FitParameter};
+pub use fit_problem::FitScore;
 pub use fit_report::{held_out_csv, FitInfo};
 pub use idsia::{from_table as idsia_from_table, ERPM_MISSING, IDSIA_COLUMNS, RADPS_PER_ERPM};
 pub use nanobench::{from_table as nanobench_from_table, NANOBENCH_COLUMNS};
