@@ -29,6 +29,10 @@ pub enum FitParameter {
     RotorDrag,
     /// The quadratic body drag c_x, c_y, c_z, N/(m/s)².
     BodyDrag,
+    /// The induced-inflow coefficient k_z, kg/rad, one for every rotor: a rotor's thrust
+    /// falls by `k_z ω` per m/s of air through it (its hub's velocity along body z, the body's
+    /// rotation included, so that it also damps roll and pitch); needs `max_speed_radps`.
+    Inflow,
     /// The blade-flapping moment k_flap, kg·m/rad, one for every rotor (the moment
     /// `-k_flap ω (v_hub × e_z)` that the rotors' flapping, and their drag acting above the
     /// centre of mass, give a vehicle moving through the air); either sign, from 0 when the
@@ -51,7 +55,7 @@ pub enum FitParameter {
 
 impl FitParameter {
     /// Every parameter, in report order.
-    pub const ALL: [FitParameter; 11] = [
+    pub const ALL: [FitParameter; 12] = [
         FitParameter::Thrust,
         FitParameter::RotorThrust,
         FitParameter::Torque,
@@ -59,6 +63,7 @@ impl FitParameter {
         FitParameter::MotorLag,
         FitParameter::RotorDrag,
         FitParameter::BodyDrag,
+        FitParameter::Inflow,
         FitParameter::Flapping,
         FitParameter::CentreOfMass,
         FitParameter::Effectiveness,
@@ -75,6 +80,7 @@ impl FitParameter {
             FitParameter::MotorLag => "motor_lag",
             FitParameter::RotorDrag => "rotor_drag",
             FitParameter::BodyDrag => "body_drag",
+            FitParameter::Inflow => "inflow",
             FitParameter::Flapping => "flapping",
             FitParameter::Effectiveness => "effectiveness",
             FitParameter::CentreOfMass => "centre_of_mass",
@@ -97,7 +103,7 @@ impl FromStr for FitParameter {
             .find(|p| p.name() == s.trim())
             .ok_or_else(|| {
                 format!(
-                    "unknown fit parameter '{s}'; known: thrust, rotor_thrust, torque, inertia, motor_lag, rotor_drag, body_drag, flapping, effectiveness, centre_of_mass, delay"
+                    "unknown fit parameter '{s}'; known: thrust, rotor_thrust, torque, inertia, motor_lag, rotor_drag, body_drag, inflow, flapping, effectiveness, centre_of_mass, delay"
                 )
             })
     }
@@ -195,12 +201,13 @@ pub(super) fn unknowns(
     let drags = [
         FitParameter::RotorDrag,
         FitParameter::BodyDrag,
+        FitParameter::Inflow,
         FitParameter::Flapping,
     ];
     let weighs = weight_n > 0.0;
     if !weighs && parameters.iter().any(|p| drags.contains(p)) {
         return Err(FitError::Options(format!(
-            "fit rotor_drag, body_drag, flapping: their bounds scale with the weight, and airframe '{}' weighs {weight_n} N",
+            "fit rotor_drag, body_drag, inflow, flapping: their bounds scale with the weight, and airframe '{}' weighs {weight_n} N",
             airframe.name
         )));
     }
@@ -271,6 +278,24 @@ pub(super) fn unknowns(
                     start,
                     lo,
                     hi,
+                );
+            }
+            FitParameter::Inflow => {
+                // The thrust change per rotor at hover speed and 1 m/s of inflow, from 0.01%
+                // to 100% of a rotor's share of the weight.
+                let w_hover = needs_speed(p)?;
+                let per = weight_n / N_ROTORS as f64 / w_hover;
+                let k = r0.inflow_coeff_kg_per_rad.unwrap_or(0.0);
+                let start = if k > 0.0 { k } else { 0.02 * per };
+                push(
+                    p,
+                    0,
+                    "inflow_coeff_kg_per_rad".into(),
+                    "kg/rad",
+                    k,
+                    start,
+                    1e-4 * per,
+                    per,
                 );
             }
             FitParameter::Flapping => {
@@ -391,6 +416,12 @@ pub(super) fn apply(nominal: &Airframe, unknowns: &[Unknown], values: &[f64]) ->
             FitParameter::RotorDrag => {
                 for r in a.rotors.iter_mut() {
                     r.rotor_drag_coeff_kg_per_rad = *v;
+                }
+            }
+            FitParameter::Inflow => {
+                for r in a.rotors.iter_mut() {
+                    r.inflow_coeff_kg_per_rad = Some(*v);
+                    r.inflow_coeff_n_per_mps = 0.0;
                 }
             }
             FitParameter::Flapping => {

@@ -79,3 +79,25 @@ fn a_command_delay_flapping_and_the_torque_effectiveness_are_recovered() {
     // A delay known to a millisecond is one a 100 Hz log resolves (its rows are 10 ms).
     assert!(delay.std_error < 0.001, "{delay:?}");
 }
+
+#[test]
+fn the_induced_inflow_is_recovered() {
+    // The truth: an inflow coefficient k_z of 2e-6 kg/rad (nominal 7.553e-7), which damps
+    // the climb and, through the hubs' motion when the body turns, the roll and pitch.
+    let nominal = Airframe::builtin("crazyflie").expect("built in");
+    let mut truth = nominal.clone();
+    for r in &mut truth.rotors {
+        r.inflow_coeff_kg_per_rad = Some(2e-6);
+    }
+    let train = [1, 2].map(|seed| {
+        let (t_s, names, cols) = flight_columns(&truth, 20.0, 30 + seed);
+        crate::common::log_of(t_s, &names, cols)
+    });
+    let options = FitOptions {
+        parameters: vec![FitParameter::Inflow],
+        min_height_m: -10.0,
+        ..FitOptions::default()
+    };
+    let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
+    within_three_sigma(&f, &[("inflow_coeff_kg_per_rad", 2e-6)]);
+}

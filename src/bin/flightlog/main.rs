@@ -60,7 +60,7 @@ struct FitArgs {
     /// What to estimate, comma-separated: thrust (one factor on every rotor's thrust and
     /// command map), rotor_thrust (a factor per rotor, in place of thrust), torque (the reaction torque), inertia (the moments about x, y, z),
     /// motor_lag (the motor time constant), rotor_drag (k_d), body_drag (c_x, c_y, c_z),
-    /// flapping (k_flap, the moment of a rotor moving through the air, either sign),
+    /// inflow (k_z, the thrust lost per m/s of air through a rotor), flapping (k_flap, the moment of a rotor moving through the air, either sign),
     /// effectiveness (not physical: the share of the logged commands' roll and pitch torque
     /// the vehicle feels, about x and y), centre_of_mass (its offset in body x and y, whose
     /// static torque the firmware holds against), delay (the time from a logged command to its effect;
