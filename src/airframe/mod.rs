@@ -63,8 +63,10 @@ pub struct Rotor {
     /// Rotor drag k_d, the H-force `-k_d ω (v_x,hub, v_y,hub)` in the rotor plane, kg/rad
     /// (default 0; needs `max_speed_radps`).
     pub rotor_drag_coeff_kg_per_rad: f64,
-    /// Blade flapping k_flap, the moment `-k_flap ω (v_hub × e_z)`, kg·m/rad (default 0; needs
-    /// `max_speed_radps`).
+    /// Blade flapping k_flap, the moment `-k_flap ω (v_hub × e_z)`, kg·m/rad, of either sign
+    /// (default 0; needs `max_speed_radps`). Negative is a nose-up moment when moving forward,
+    /// the rotor disc tilting away from the relative wind, as a fit to NanoBench's Crazyflie
+    /// finds.
     pub flapping_coeff_kg_m_per_rad: f64,
     /// Motor time constant τ of the first-order lag `ω̇ = (ω_cmd - ω)/τ` while spinning up, s
     /// (default 0: the rotor is at its commanded speed `ω_max √δ` at once; needs
@@ -389,11 +391,17 @@ impl Airframe {
                     r.inflow_coeff_kg_per_rad.unwrap_or(0.0),
                 ),
                 ("rotor_drag_coeff_kg_per_rad", r.rotor_drag_coeff_kg_per_rad),
-                ("flapping_coeff_kg_m_per_rad", r.flapping_coeff_kg_m_per_rad),
             ] {
                 if !(v.is_finite() && v >= 0.0) {
                     return bad(&f(name), format!("must be finite and >= 0, got {v}"));
                 }
+            }
+            // Flapping is a moment of either sign (see its field).
+            if !r.flapping_coeff_kg_m_per_rad.is_finite() {
+                return bad(
+                    &f("flapping_coeff_kg_m_per_rad"),
+                    format!("must be finite, got {}", r.flapping_coeff_kg_m_per_rad),
+                );
             }
             for (name, v) in [
                 ("motor_time_constant_s", r.motor_time_constant_s),

@@ -316,7 +316,7 @@ fn speed_terms_without_a_rotor_speed_and_both_inflow_forms_are_refused() {
             "max_speed_radps",
         ),
         (
-            "radius_m=\"0.1\" max_speed_radps=\"800\" flapping_coeff_kg_m_per_rad=\"-1\"/>",
+            "radius_m=\"0.1\" max_speed_radps=\"800\" flapping_coeff_kg_m_per_rad=\"inf\"/>",
             "flapping_coeff_kg_m_per_rad",
         ),
     ] {

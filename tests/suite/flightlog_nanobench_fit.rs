@@ -27,6 +27,16 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
     let f = fit(&train, &nominal, &FitOptions::default(), &|_| {}).expect("fits");
     // Nothing at a bound and every pair told apart.
     assert!(f.trustworthy(), "{:?}", f.distrust);
+    // fitted.urdf is what every command reads: it reads back as the fitted airframe, its
+    // flapping moment negative (nose up when moving forward) and its arms scaled.
+    let flap = f.airframe.rotors[0].flapping_coeff_kg_m_per_rad;
+    assert!(flap < 0.0, "{flap}");
+    let back = Airframe::from_urdf_str(
+        &f.airframe.to_urdf("fitted"),
+        std::path::Path::new("fitted.urdf"),
+    )
+    .expect("fitted.urdf reads back");
+    assert_eq!(back.rotors[0].flapping_coeff_kg_m_per_rad, flap);
     // What the nominal airframe's torques explain: the measured change in roll and pitch
     // rate over 0.1 s is under a quarter of the predicted one (measured 0.031 and 0.033). A
     // model whose torques were the vehicle's would give about 1.
