@@ -222,7 +222,7 @@ def _airframe_of(airframe: "_typing.Union[Airframe, str]") -> "Airframe":
 def fit(
     logs: "_typing.Sequence[_typing.Union[FlightLog, str, _typing.Any]]",
     airframe: "_typing.Union[Airframe, str]",
-    parameters: "_typing.Sequence[str]" = ("thrust", "torque", "flapping", "centre_of_mass", "effectiveness"),
+    parameters: "_typing.Optional[_typing.Sequence[str]]" = None,
     model: str = "full",
     horizons_s: "_typing.Optional[_typing.Sequence[float]]" = None,
     every_s: float = 0.2,
@@ -232,7 +232,9 @@ def fit(
 ) -> FitResult:
     """Fits ``airframe`` to ``logs`` as ``flightlog fit`` does: the chosen ``parameters``
     (``thrust``, ``rotor_thrust``, ``torque``, ``inertia``, ``motor_lag``, ``rotor_drag``,
-    ``body_drag``) by Levenberg-Marquardt on the multi-step prediction error of ``model``
+    ``body_drag``, ``inflow``, ``flapping``, ``centre_of_mass``, ``effectiveness``,
+    ``delay``; by default thrust, torque, flapping, centre_of_mass and effectiveness, without
+    flapping for an airframe without rotor speeds) by Levenberg-Marquardt on the multi-step prediction error of ``model``
     over ``horizons_s`` (default 0.02 to 0.1 s every 0.02), with standard errors clustered by
     start point. ``logs``: FlightLogs or paths (.csv, .parquet)."""
     import os
@@ -244,7 +246,7 @@ def fit(
         _fit_logs(
             logs,
             _airframe_of(airframe),
-            parameters=[str(p) for p in parameters],
+            parameters=None if parameters is None else [str(p) for p in parameters],
             model=str(model),
             horizons_s=None if horizons_s is None else [float(h) for h in horizons_s],
             every_s=float(every_s),

@@ -238,7 +238,7 @@ pub(crate) fn fit_logs<'py>(
                 .iter()
                 .map(|k| k.parse::<FitParameter>().map_err(QuadsimError::new_err))
                 .collect::<PyResult<Vec<_>>>()?,
-            None => defaults.parameters,
+            None => FitParameter::defaults_for(&airframe.inner),
         },
         model: kind_of(model)?,
         horizons_s: horizons_s.unwrap_or(defaults.horizons_s),

@@ -70,6 +70,25 @@ impl FitParameter {
         FitParameter::Delay,
     ];
 
+    /// The default set for `airframe`: thrust, torque, flapping, centre_of_mass and
+    /// effectiveness ([`FitOptions::default`](super::FitOptions)'s), without flapping when
+    /// the airframe gives no rotor speeds (flapping scales with them).
+    pub fn defaults_for(airframe: &Airframe) -> Vec<FitParameter> {
+        let speeds = airframe
+            .steady_speeds_radps(&airframe.hover_trim())
+            .is_some_and(|w| w.iter().all(|w| *w > 0.0));
+        [
+            FitParameter::Thrust,
+            FitParameter::Torque,
+            FitParameter::Flapping,
+            FitParameter::CentreOfMass,
+            FitParameter::Effectiveness,
+        ]
+        .into_iter()
+        .filter(|p| speeds || *p != FitParameter::Flapping)
+        .collect()
+    }
+
     /// The name on the command line.
     pub fn name(&self) -> &'static str {
         match self {

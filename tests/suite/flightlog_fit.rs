@@ -529,5 +529,36 @@ fn thrust_and_inertia_are_recovered_on_every_built_in_airframe() {
             b.name,
             f.estimates[0]
         );
+        // The default parameters work on every built-in airframe (flapping left out where
+        // it has no rotor speeds) and, on a flight of the airframe itself, find it: every
+        // estimate within 4.5 standard errors of the nominal value. Measured: the largest
+        // |z| is 4.36 on this flight (tumbling_body's effectiveness_x) and 3.06 on the
+        // flight of seed 23, both the effectiveness, whose standard error is optimistic by
+        // about a third; the nine airframes fly one path, so their estimates are not
+        // independent draws. An invented 5% effectiveness would be 5 to 8 standard errors
+        // (they are 0.6-1%).
+        let parameters = FitParameter::defaults_for(&nominal);
+        let f = fit(
+            &[flight(&nominal, 20.0, 22)],
+            &nominal,
+            &FitOptions {
+                parameters,
+                min_height_m: -10.0,
+                ..FitOptions::default()
+            },
+            &|_| {},
+        )
+        .unwrap_or_else(|e| panic!("{}: {e}", b.name));
+        for e in &f.estimates {
+            assert!(
+                (e.value - e.nominal).abs() < 4.5 * e.std_error,
+                "{} {}: {} ± {}, nominal {}",
+                b.name,
+                e.name,
+                e.value,
+                e.std_error,
+                e.nominal
+            );
+        }
     }
 }

@@ -64,13 +64,10 @@ struct FitArgs {
     /// effectiveness (not physical: the share of the logged commands' roll and pitch torque
     /// the vehicle feels, about x and y), centre_of_mass (its offset in body x and y, whose
     /// static torque the firmware holds against), delay (the time from a logged command to its effect;
-    /// predict with it as --command-delay).
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "thrust,torque,flapping,centre_of_mass,effectiveness"
-    )]
-    fit: Vec<String>,
+    /// predict with it as --command-delay). Default: thrust, torque, flapping, centre_of_mass,
+    /// effectiveness (flapping left out for an airframe without rotor speeds).
+    #[arg(long, value_delimiter = ',')]
+    fit: Option<Vec<String>>,
     /// Held-out logs: predicted with the nominal and the fitted airframe, not fitted.
     #[arg(long, value_name = "LOG", num_args = 1..)]
     test: Vec<PathBuf>,
@@ -582,12 +579,14 @@ fn fit_error(paths: &[PathBuf], e: FitError) -> anyhow::Error {
 fn run_fit(a: FitArgs) -> Result<()> {
     let source = AirframeSource::named(&a.airframe);
     let nominal = source.load()?;
-    let parameters = a
-        .fit
-        .iter()
-        .map(|p| p.parse::<FitParameter>().map_err(anyhow::Error::msg))
-        .collect::<Result<Vec<_>>>()
-        .context("--fit")?;
+    let parameters = match &a.fit {
+        Some(names) => names
+            .iter()
+            .map(|p| p.parse::<FitParameter>().map_err(anyhow::Error::msg))
+            .collect::<Result<Vec<_>>>()
+            .context("--fit")?,
+        None => FitParameter::defaults_for(&nominal),
+    };
     let model: ModelKind = a.model.parse().context("--model")?;
     let options = FitOptions {
         parameters,
