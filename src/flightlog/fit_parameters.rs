@@ -74,9 +74,7 @@ impl FitParameter {
     /// effectiveness ([`FitOptions::default`](super::FitOptions)'s), without flapping when
     /// the airframe gives no rotor speeds (flapping scales with them).
     pub fn defaults_for(airframe: &Airframe) -> Vec<FitParameter> {
-        let speeds = airframe
-            .steady_speeds_radps(&airframe.hover_trim())
-            .is_some_and(|w| w.iter().all(|w| *w > 0.0));
+        let speeds = hover_speed_radps(airframe).is_some();
         [
             FitParameter::Thrust,
             FitParameter::Torque,
@@ -192,15 +190,14 @@ pub(super) fn unknowns(
 ) -> Result<Vec<Unknown>, FitError> {
     let r0 = &airframe.rotors[0];
     let needs_speed = |p: FitParameter| -> Result<f64, FitError> {
-        let speeds = airframe.steady_speeds_radps(&airframe.hover_trim());
-        match speeds {
-            Some(w) if w.iter().all(|w| *w > 0.0) => Ok(w.iter().sum::<f64>() / N_ROTORS as f64),
-            _ => Err(FitError::Options(format!(
+        hover_speed_radps(airframe).ok_or_else(|| {
+            FitError::Options(format!(
                 "fit {p}: airframe '{}' gives no rotor speeds (every rotor needs max_speed_radps)",
                 airframe.name
-            ))),
-        }
+            ))
+        })
     };
+    let arm_m = longest_arm_m(airframe);
     let mut out = Vec::new();
     let mut push =
         |parameter, component, name: String, unit, nominal: f64, start: f64, lo: f64, hi: f64| {
@@ -321,11 +318,6 @@ pub(super) fn unknowns(
                 // The moment of the four rotors at hover speed and 1 m/s, up to the weight
                 // acting at the longest arm, either way.
                 let w_hover = needs_speed(p)?;
-                let arm_m = airframe
-                    .rotors
-                    .iter()
-                    .map(|r| r.position_body_m.xy().norm())
-                    .fold(0.0, f64::max);
                 let k_max = weight_n * arm_m / (N_ROTORS as f64 * w_hover);
                 push(
                     p,
@@ -354,11 +346,6 @@ pub(super) fn unknowns(
             }
             FitParameter::CentreOfMass => {
                 // Up to a tenth of the longest arm, either way.
-                let arm_m = airframe
-                    .rotors
-                    .iter()
-                    .map(|r| r.position_body_m.xy().norm())
-                    .fold(0.0, f64::max);
                 for (i, axis) in ["x", "y"].iter().enumerate() {
                     push(
                         p,
@@ -395,6 +382,24 @@ pub(super) fn unknowns(
         }
     }
     Ok(out)
+}
+
+/// The rotors' mean speed at hover trim, rad/s; `None` when the airframe gives no rotor
+/// speeds (a rotor without `max_speed_radps`) or one is stopped.
+fn hover_speed_radps(airframe: &Airframe) -> Option<f64> {
+    airframe
+        .steady_speeds_radps(&airframe.hover_trim())
+        .filter(|w| w.iter().all(|w| *w > 0.0))
+        .map(|w| w.iter().sum::<f64>() / N_ROTORS as f64)
+}
+
+/// The longest rotor arm in the body's x-y plane, m.
+fn longest_arm_m(airframe: &Airframe) -> f64 {
+    airframe
+        .rotors
+        .iter()
+        .map(|r| r.position_body_m.xy().norm())
+        .fold(0.0, f64::max)
 }
 
 /// `nominal` with the unknowns set to `values`.

@@ -37,8 +37,8 @@ pub use predict::{
     ThrustCheck, Track, MAX_STARTS, PREDICTED_STATES, THRUST_CHECK_TOLERANCE,
 };
 pub use protocol::{
-    idsia_markdown, idsia_scores, IdsiaRow, IdsiaScores, IDSIA_HORIZON_STEPS, IDSIA_PUBLISHED,
-    IDSIA_PUBLISHED_BEST_SIMERR,
+    idsia_markdown, idsia_protocol_text, idsia_scores, IdsiaRow, IdsiaScores, IDSIA_HORIZON_STEPS,
+    IDSIA_PUBLISHED, IDSIA_PUBLISHED_BEST_SIMERR, IDSIA_PUBLISHED_SOURCE,
 };
 pub use report::PredictInfo;
 pub use table::{

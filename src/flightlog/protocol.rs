@@ -116,6 +116,17 @@ pub const IDSIA_PUBLISHED: [(&str, [[f64; 3]; 4]); 5] = [
 /// The best published `SimErr` per group (position, velocity, attitude, rates), the paper's.
 pub const IDSIA_PUBLISHED_BEST_SIMERR: [f64; 4] = [2.3223, 10.4033, 5.1013, 28.9873];
 
+/// The protocol in one sentence for a report, with the log's step: what every figure of
+/// [`idsia_markdown`] is.
+pub fn idsia_protocol_text(step_s: f64) -> String {
+    format!(
+        "Every sample a start point; each model flies the logged commands open loop for 50 of the log's steps ({step_s:.4} s each); per horizon the mean absolute error of the norm of the position, velocity and body-rate errors and of the geodesic attitude angle; SimErr sums steps 1 to 50."
+    )
+}
+
+/// Where [`IDSIA_PUBLISHED`] comes from, for a report.
+pub const IDSIA_PUBLISHED_SOURCE: &str = "The published rows are the benchmark paper's (Melon runs 1-3 pooled, from its processed, filtered files).";
+
 /// A side-by-side Markdown report: per group, a row per scored (label, model) and `hold`
 /// at 1, 10 and 50 steps and `SimErr`, then the paper's published rows.
 pub fn idsia_markdown(scored: &[(&str, &IdsiaScores)]) -> String {

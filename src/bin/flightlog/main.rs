@@ -5,10 +5,10 @@ use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::{Airframe, AirframeSource};
 use quadsim::flightlog::{
-    fit, held_out, held_out_csv, idsia_markdown, idsia_scores, import_cfusd, import_idsia,
-    import_nanobench, import_ulog, predict, predict_tracks, BenchmarkFilter, CfusdOptions, CsvMap,
-    FitError, FitInfo, FitOptions, FitParameter, FlightLog, IdsiaScores, PredictInfo,
-    PredictOptions, UlogOptions,
+    fit, held_out, held_out_csv, idsia_markdown, idsia_protocol_text, idsia_scores, import_cfusd,
+    import_idsia, import_nanobench, import_ulog, predict, predict_tracks, BenchmarkFilter,
+    CfusdOptions, CsvMap, FitError, FitInfo, FitOptions, FitParameter, FlightLog, IdsiaScores,
+    PredictInfo, PredictOptions, UlogOptions, IDSIA_PUBLISHED_SOURCE,
 };
 use quadsim::models::ModelKind;
 use quadsim::report::{
@@ -398,13 +398,13 @@ fn run_idsia(
     }
     if let Some((name, s)) = scored.last() {
         let md = format!(
-            "# {} by the IDSIA benchmark's protocol\n\nLogs: {}{}. Airframe {}, command delay {} s. Every sample a start point; each model flies the logged commands open loop for 50 of the log's steps ({:.4} s each); per horizon the mean absolute error of the norm of the position, velocity and body-rate errors and of the geodesic attitude angle; SimErr sums steps 1 to 50. The published rows are the benchmark paper's (Melon runs 1-3 pooled, from its processed, filtered files).\n{}",
+            "# {} by the IDSIA benchmark's protocol\n\nLogs: {}{}. Airframe {}, command delay {} s. {} {IDSIA_PUBLISHED_SOURCE}\n{}",
             if name == "pooled" { "The logs, pooled," } else { name.as_str() },
             a.logs.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "),
             if a.filter { ", filtered as the benchmark's preprocessing (--filter)" } else { ", raw" },
             airframe.name,
             a.command_delay,
-            s.step_s,
+            idsia_protocol_text(s.step_s),
             idsia_markdown(&[(airframe.name.as_str(), s)])
         );
         set.stage_bytes(&format!("{name}.idsia.md"), md.as_bytes())?;
@@ -712,9 +712,9 @@ fn run_fit(a: FitArgs) -> Result<()> {
         );
         set.stage_bytes("test.idsia.csv", csv.as_bytes())?;
         let md = format!(
-            "# Held-out logs by the IDSIA benchmark's protocol\n\nLogs: {}. Every sample a start point; each model flies the logged commands open loop for 50 of the log's steps ({:.4} s each); per horizon the mean absolute error of the norm of the position, velocity and body-rate errors and of the geodesic attitude angle; SimErr sums steps 1 to 50. The nominal airframe is {airframe_label}; the fitted one is fit.md's (its command delay {:.4} s). The published rows are the benchmark paper's (Melon runs 1-3 pooled, from its processed, filtered files).\n{}",
+            "# Held-out logs by the IDSIA benchmark's protocol\n\nLogs: {}. {} The nominal airframe is {airframe_label}; the fitted one is fit.md's (its command delay {:.4} s). {IDSIA_PUBLISHED_SOURCE}\n{}",
             tests_l.join(", "),
-            s_nominal.step_s,
+            idsia_protocol_text(s_nominal.step_s),
             f.command_delay_s,
             idsia_markdown(&[("nominal", &s_nominal), ("fitted", &s_fitted)])
         );
