@@ -135,7 +135,18 @@ def test_fit_equals_the_commands_estimates(tmp_path):
     assert back.to_urdf() == result.airframe.to_urdf()
     thrust = result.estimate("thrust_scale")["value"]
     nominal = quadsim.Airframe.builtin("crazyflie")
-    assert back.mass_kg == nominal.mass_kg and 0.5 < thrust < 2.0
+    # The fitted airframe carries the fitted factor on every rotor (the URDF's shortest
+    # decimals: equal to 1e-12), and nothing else of the body changes.
+    assert back.mass_kg == nominal.mass_kg
+    for r, r0 in zip(back.rotors, nominal.rotors):
+        assert r["thrust_per_throttle_n"] == pytest.approx(thrust * r0["thrust_per_throttle_n"], rel=1e-12)
+    # An independent reading of the same factor: the static ratio of commanded to felt
+    # thrust at predict's start points (the accelerometer's mean, not a fit over horizons):
+    # measured 0.9912 against the fit's 0.9837 +- 0.0025. The two average different
+    # things (the fit weighs the dynamic states over its horizons), so 1.5% is allowed;
+    # a fit that ignored the vertical motion (thrust at its 0.5 or 2 bound) fails it.
+    ratio = quadsim.predict(log, "crazyflie", models=["full"], horizons_s=[0.01], every_s=0.5)["thrust_ratio"]
+    assert thrust == pytest.approx(1.0 / ratio, abs=0.015)
     with pytest.raises(quadsim.QuadsimError, match="unknown fit parameter 'mass'"):
         quadsim.fit(log, "crazyflie", parameters=["mass"])
     with pytest.raises(quadsim.QuadsimError, match="max_speed_radps"):

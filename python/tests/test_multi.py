@@ -79,7 +79,6 @@ def test_bad_settings_and_actions_are_errors():
 
 def test_the_pettingzoo_environment_passes_its_api_test():
     # .ci/run installs pettingzoo beside pytest: the test runs, never skips.
-    import pettingzoo
     from pettingzoo.test import parallel_api_test
 
     from quadsim.pettingzoo import parallel_env
@@ -90,4 +89,19 @@ def test_the_pettingzoo_environment_passes_its_api_test():
         obs, _ = env.reset(seed=0)
         assert sorted(obs) == ["drone_0", "drone_1", "drone_2"]
         assert obs["drone_1"].shape == (72,)
-        assert pettingzoo.__version__
+        # Each agent's action moves that agent only. drone_1 at +1 (1.05 x the hover RPM:
+        # (1.05² - 1) g of climb) for 48 control steps (1.6 s at 30 Hz); the others at 0
+        # (the hover RPM, exact in "pyb" physics) stay where they are, to the bit. The climb
+        # against PyBullet's damping (dv/dt = a - 0.04 v - 0.04 v|v|, integrated here in
+        # 16,000 steps) is 1.2384 m: `full` (RK4) meets it to 4e-7, rapier (symplectic Euler
+        # at 240 Hz, an O(dt) error) to 8e-4, so 2e-3 holds both and fails on a 1.04 x climb.
+        start = {a: o[:3].copy() for a, o in obs.items()}
+        for _ in range(48):
+            obs, *_ = env.step({a: np.full(4, 1.0 if a == "drone_1" else 0.0) for a in env.agents})
+        climb, z, v, dt = (1.05**2 - 1) * 9.8, 0.0, 0.0, 1.6 / 16000
+        for _ in range(16000):
+            acc = climb - 0.04 * v - 0.04 * v * abs(v)
+            z, v = z + v * dt + 0.5 * acc * dt * dt, v + acc * dt
+        moved = {a: obs[a][:3] - start[a] for a in obs}
+        assert np.all(moved["drone_0"] == 0) and np.all(moved["drone_2"] == 0), moved
+        assert np.all(moved["drone_1"][:2] == 0) and moved["drone_1"][2] == pytest.approx(z, rel=2e-3), moved

@@ -59,8 +59,11 @@ def test_multi_hover_env_follows_multi_hover_aviary(physics, seed, start):
 
 def test_the_recorded_downwash_is_what_quadsim_computes():
     # Stacked 1 m apart, the lower drone ends the recording lower in pyb_dw than in pyb (the
-    # peer's own figures), and quadsim's lower drone sinks by the same amount within 5%.
-    # Measured: 0.6416 m in gym-pybullet-drones, 0.6400 m in quadsim.
+    # peer's own figures), and quadsim's lower drone sinks by the same amount within 1%.
+    # Measured: 0.6416 m in gym-pybullet-drones, 0.6400 m in quadsim (0.25%). The downwash
+    # is the peer's formula, so what is left is the integrators' difference on the sink
+    # alone: first order at dt = 1/240 s on a sink that builds over about half a second,
+    # dt/τ under 1%. A downwash 1% weaker sinks 0.634 m and fails.
     dw, plain = CASES[("pyb_dw", 2, "stacked")], CASES[("pyb", 2, "stacked")]
     n = min(len(dw), len(plain))
     sink = float(plain[n - 1]["z0"]) - float(dw[n - 1]["z0"])
@@ -68,4 +71,4 @@ def test_the_recorded_downwash_is_what_quadsim_computes():
     ours_dw, _ = _fly("pyb_dw", "stacked", dw[:n])
     ours_plain, _ = _fly("pyb", "stacked", plain[:n])
     ours = ours_plain[-1, 0, 2] - ours_dw[-1, 0, 2]
-    assert ours == pytest.approx(sink, rel=0.05), (ours, sink)
+    assert ours == pytest.approx(sink, rel=0.01), (ours, sink)

@@ -63,28 +63,46 @@ def test_the_modes_and_their_gravity():
         HoverEnv(physics="pyb_dyn")
 
 
+def _deviation(ours, rows):
+    """The largest deviation from the recording, as a fraction of each observation's largest
+    excursion from the start (the measure of test_hover_env_follows_hover_aviary)."""
+    theirs = np.array([[float(r[k]) for k in KIN] for r in rows])
+    excursion = np.abs(theirs - theirs[0] * (np.arange(12) == 2)).max(axis=0)
+    return float((np.abs(np.array(ours) - theirs).max(axis=0) / excursion).max())
+
+
 def test_the_vector_env_and_gymnasium_make_take_the_mode():
-    # The same Rust task under HoverVectorEnv and gymnasium.make: each copy equals a single
-    # HoverEnv of that mode bit for bit through the recorded actions (no tolerance: the same
-    # code, the same operations).
+    # The mode must reach the physics through gymnasium.make and HoverVectorEnv, not only
+    # HoverEnv: each path follows gym-pybullet-drones' recorded pyb_drag flight within 3% of
+    # the largest excursion (measured 1.4%), while the same actions without the drag ("pyb",
+    # what a mode lost on the way would fly) leave it by 5.6%. The paths also agree bit for
+    # bit, as one Rust task must.
     import gymnasium
 
     from quadsim.gym import HoverVectorEnv
 
-    rows = CASES[("pyb_drag", 2)][:10]
+    rows = CASES[("pyb_drag", 2)]
     actions = [np.array([[float(r[f"a{i}"]) for i in range(4)]], dtype=np.float32) for r in rows]
     single = HoverEnv(physics="pyb_drag")
     made = gymnasium.make("quadsim/Hover-v0", physics="pyb_drag")
     vector = HoverVectorEnv(2, physics="pyb_drag")
+    without_drag = HoverEnv(physics="pyb")
     assert vector.physics == "pyb_drag" and made.unwrapped.physics == "pyb_drag"
-    single.reset(seed=0)
-    made.reset(seed=0)
-    vector.reset(seed=0)
+    for env in (single, made, vector, without_drag):
+        env.reset(seed=0)
+    flown = {"single": [], "made": [], "vector": [], "without_drag": []}
     for a in actions:
         o1, r1, *_ = single.step(a)
         o2, r2, *_ = made.step(a)
         ov, rv, *_ = vector.step(np.stack([a, a]))
+        flown["without_drag"].append(without_drag.step(a)[0][0, :12])
         np.testing.assert_array_equal(o1, o2)
         np.testing.assert_array_equal(o1, ov[0])
-        np.testing.assert_array_equal(o1, ov[1])
+        np.testing.assert_array_equal(ov[0], ov[1])
         assert r1 == r2 == rv[0] == rv[1]
+        flown["single"].append(o1[0, :12])
+        flown["made"].append(o2[0, :12])
+        flown["vector"].append(ov[0][0, :12])
+    for path in ("single", "made", "vector"):
+        assert _deviation(flown[path], rows) < 0.03, path
+    assert _deviation(flown["without_drag"], rows) > 0.03

@@ -442,9 +442,23 @@ def test_the_docs_python_snippets_run(where, code, tmp_path):
     assert r.returncode == 0, f"{where}:\n{r.stderr}"
 
 
-def test_the_docs_have_python_snippets():
-    # The README's six-line example and docs/python.md's tour, at least.
-    assert len(_python_snippets()) >= 2
+def test_the_readme_example_does_what_it_says(tmp_path):
+    # The README's example, run as pasted and then checked: one hover-trim step of `full`
+    # leaves the vehicle at rest (the trim balances gravity: measured 8e-21 m/s, so 1e-12
+    # allows the trim's rounding and fails on a 1e-9 thrust error), and the Gymnasium
+    # environment is HoverAviary's task: its reward is 2 - |target - p|^4 with the target
+    # 1 m up, from its start at z = 0.1125 m (1.3796, float32 observations: 1e-6).
+    readme = [c for w, c in _python_snippets() if w.startswith("README.md:")]
+    assert len(readme) == 1, "the README has one Python example"
+    check = """
+v = np.linalg.norm(m.velocity_body_mps)
+assert v < 1e-12, v
+assert abs(obs[0][2] - 0.1125) < 1e-6, obs[0][:3]
+assert abs(reward - (2 - (1 - obs[0][2]) ** 4)) < 1e-6, reward
+assert not terminated and not truncated
+"""
+    r = subprocess.run([sys.executable, "-c", readme[0] + check], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
 
 
 def test_dir_shows_quadsims_own_names_only():

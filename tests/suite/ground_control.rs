@@ -296,11 +296,13 @@ fn ground_idle_stays_put() {
         .map(|s| (s.state.position_earth_m.z - start.z).abs())
         .fold(0.0, f64::max);
     println!("ground_idle: speed after 0.5 s below {speed:.2e} m/s, horizontal drift {drift:.2e} m, vertical motion {sink:.2e} m");
-    // Rest: below 1 mm/s (issue 4) after settling. Friction holds it, so horizontal drift is
-    // solver creep only: 1 µm over 5 s (measured 1e-9 m). Vertically it first settles into
-    // rapier's soft contact by the penetration seen at rest (0.02 mm): 0.1 mm.
+    // Rest: below 1 mm/s (issue 4) after settling. Nothing pushes it sideways (the feet touch
+    // symmetrically, the rotors idle), so horizontal drift is solver creep only: measured
+    // 9e-10 m over 5 s, and 1e-8 m allows ten times that (friction 0 and a sideways push
+    // of 1e-9 of the weight give 6.9e-7 m, which the former 1e-6 m let pass). Vertically it first settles
+    // into rapier's soft contact by the penetration seen at rest (0.02 mm): 0.1 mm.
     assert!(speed < 1e-3, "moves at {speed} m/s");
-    assert!(drift < 1e-6, "drifted {drift} m");
+    assert!(drift < 1e-8, "drifted {drift} m");
     assert!(sink < 1e-4, "moved vertically {sink} m");
     assert_eq!(o.trajectories.len(), 1, "only rapier applies on the ground");
 }

@@ -65,7 +65,9 @@ fn every_model_holds_hover_on_the_gym_dialect_airframe() {
 fn step_n_is_n_steps_bit_for_bit_on_every_model() {
     // Model::step_n may skip reporting the state between its steps, never the dynamics: after
     // 8 steps of 1/240 s (HoverAviary's physics per control step) from a tumbling start, the
-    // state equals 8 calls of step exactly, on all four models, with motor lag too.
+    // state equals 8 calls of step exactly, on the three analytic models (their own step_n,
+    // which reports the state once), with motor lag too. rapier has no step_n of its own (the
+    // trait's default loop of step), so comparing it would compare the code with itself.
     let mut start = crate::common::paper_start();
     start.rates_body_radps = nalgebra::Vector3::new(0.3, -0.2, 0.5);
     start.attitude.roll_rad = 0.1;
@@ -78,7 +80,10 @@ fn step_n_is_n_steps_bit_for_bit_on_every_model() {
         r.motor_time_constant_down_s = 0.03;
     }
     for af in [crate::common::reference(), lagged] {
-        for kind in quadsim::models::ModelKind::ALL {
+        for kind in quadsim::models::ModelKind::ALL
+            .into_iter()
+            .filter(|k| *k != ModelKind::Rapier)
+        {
             let mut a = quadsim::models::build(kind, &af, &start, &Default::default());
             let mut b = quadsim::models::build(kind, &af, &start, &Default::default());
             for round in 0..5 {

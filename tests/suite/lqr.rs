@@ -232,7 +232,7 @@ fn rapier_and_full_hold_a_1_m_step_as_the_linear_model_predicts() {
 fn pid_and_lqr_on_rapier_reject_the_paper_impulse_holding_position() {
     // The paper's combined roll + pitch + yaw impulse (0.02 each, 0.1 s at 5 s) as a
     // disturbance: with position hold, the vehicle returns to where it was; the drift at 20 s
-    // must stay below 1 cm (without position hold the PID drifted 3 cm).
+    // is what the slowest closed-loop mode leaves (below).
     let af = reference();
     let impulse: Vec<Pulse> = [Channel::Roll, Channel::Pitch, Channel::Yaw]
         .into_iter()
@@ -268,6 +268,21 @@ fn pid_and_lqr_on_rapier_reject_the_paper_impulse_holding_position() {
         None,
     )
     .expect("runs");
+    // The drift 15 s after the impulse is what the slowest closed-loop mode leaves of the
+    // peak. LQR: its discrete closed loop's spectral radius ρ (per 4 ms period) gives at most
+    // peak · ρ^(15 s / period), 5e-10 m here, times 10 for the modes' coupling (measured
+    // 3e-13 m, the rounding floor; a steady sideways push of 1e-4 g leaves 1.3e-4 m, as the
+    // default design has no x and y integral). PID: measured 4.4e-6 m, what its slowest mode
+    // (τ ≈ 2 s: 6.4e-4 m at 10 s, 5.4e-5 at 15 s) leaves; it has no position integral, so a
+    // steady push a holds it a / (kp kv) off (kp = 1, kv = 2 /s), and 2e-5 m is the offset
+    // of a push of 4e-5 m/s², 4 µg (1e-4 g, put in rapier's force path, gives 4.9e-4 m).
+    let rho = design()
+        .closed_loop()
+        .complex_eigenvalues()
+        .iter()
+        .map(|c| c.norm())
+        .fold(0.0, f64::max);
+    let mut failures = Vec::new();
     for (name, t) in [("lqr", &lqr), ("pid", &pid_run)] {
         let last = t.samples.last().expect("samples").state;
         let drift = (last.position_earth_m - here).norm();
@@ -277,8 +292,15 @@ fn pid_and_lqr_on_rapier_reject_the_paper_impulse_holding_position() {
             .map(|s| (s.state.position_earth_m - here).norm())
             .fold(0.0, f64::max);
         println!("{name}: peak excursion {peak:.4} m, drift at 20 s {drift:.2e} m");
-        assert!(drift < 0.01, "{name}: drift {drift} m");
+        let bound = match name {
+            "lqr" => 10.0 * peak * rho.powf(15.0 / PERIOD_S),
+            _ => 2e-5,
+        };
+        if drift >= bound {
+            failures.push(format!("{name}: drift {drift:.3e} m, bound {bound:.3e} m"));
+        }
     }
+    assert!(failures.is_empty(), "{failures:?}");
 }
 
 #[test]

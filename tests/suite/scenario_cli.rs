@@ -25,6 +25,7 @@ fn every_builtin_scenario_parses_and_runs() {
             "built-in '{required}' missing from {names:?}"
         );
     }
+    let mut compared = 0;
     for name in &known {
         let mut sc = Scenario::builtin(name, &Overrides::default())
             .expect("built in")
@@ -87,7 +88,44 @@ fn every_builtin_scenario_parses_and_runs() {
             );
             assert!(last.state.is_finite(), "{name} {}", t.model);
         }
+        // The models check each other: where rapier and full both fly in the air, they end
+        // where the other does. rapier's symplectic Euler against full's RK4 at the same dt
+        // is a first-order difference, O(dt · rate) of the motion: measured at most 1.0e-3 of
+        // the largest excursion (lqr_impulse_rejection 2.4e-6 m of 2.4 mm, roll_impulse
+        // 9.9e-4, pid_figure8 3.7e-4, a hover 2e-13 m), so 2e-3 of it, plus 1e-9 m of
+        // rounding. The one scenario whose loop is unstable on purpose (its outcome warns so)
+        // diverges and is not compared.
+        let flight = |kind| {
+            out.trajectories
+                .iter()
+                .find(|t| t.model == kind && t.stopped.is_none())
+        };
+        let unstable = out.warnings.iter().any(|w| w.contains("unstable"));
+        if let (Some(r), Some(f), false) =
+            (flight(ModelKind::Rapier), flight(ModelKind::Full), unstable)
+        {
+            let start = sc.initial.position_earth_m;
+            let flown = f
+                .samples
+                .iter()
+                .map(|s| (s.state.position_earth_m - start).norm())
+                .fold(0.0, f64::max);
+            let last = |t: &quadsim::sim::Trajectory| t.samples.last().expect("samples").state;
+            let apart = (last(r).position_earth_m - last(f).position_earth_m).norm();
+            println!(
+                "{name}: {apart:.2e} m apart, {:.2e} of {flown:.3} m",
+                apart / flown
+            );
+            assert!(
+                apart < 2e-3 * flown + 1e-9,
+                "{name}: rapier ends {apart:.2e} m from full after {flown:.3} m"
+            );
+            compared += 1;
+        }
     }
+    // Every airborne built-in that flies both (22 today): all but the grounds, the worlds and
+    // the counter-example.
+    assert!(compared >= 22, "compared {compared}");
 }
 
 #[test]

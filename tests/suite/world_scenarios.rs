@@ -115,7 +115,10 @@ fn the_wall_strike_stops_at_the_wall_at_the_predicted_time_and_reports_it() {
     let impulse: f64 = c[4].parse().expect("impulse");
     let momentum = 0.027 * 10.0;
     assert!((impulse / momentum - 1.0).abs() < 0.1, "impulse {impulse}");
-    // rapier never passes the face; full (no contact) flies through, as its note says.
+    // rapier's rim never passes the face: the centre stays behind 0.995 - 0.06 = 0.935 m, up
+    // to the penetration rapier's solver allows (allowed_linear_error, 5 mm by default; measured
+    // 0.9347 m, 0.3 mm short of touching, as the contact's prediction distance stops it). full
+    // (no contact) flies through, as its note says.
     let csv = out.join("wall_strike.csv");
     let max_x = |model: &str| {
         rows_of(&csv, model, Some("cf1"))
@@ -124,7 +127,7 @@ fn the_wall_strike_stops_at_the_wall_at_the_predicted_time_and_reports_it() {
             .fold(f64::NEG_INFINITY, f64::max)
     };
     assert!(
-        max_x("rapier") < 0.995,
+        max_x("rapier") < 0.935 + 0.005,
         "rapier reached {}",
         max_x("rapier")
     );
