@@ -37,7 +37,7 @@ fn bench_sweep(c: &mut Criterion) {
         });
         if let Some(rows) = last {
             assert!(
-                rows.iter().all(|r| !r.failed),
+                rows.iter().all(|r| !r.failed()),
                 "a benchmarked run failed: {rows:?}"
             );
             assert_eq!(rows.len(), 8);

@@ -131,14 +131,22 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
 ];
 
 impl Scenario {
-    /// A built-in scenario by name (see [`Scenario::builtin_names`]), with `overrides`.
-    pub fn builtin(name: &str, overrides: &Overrides) -> Option<Result<Self, ScenarioError>> {
-        let text = builtin_text(name)?;
+    /// A built-in scenario by name (see [`Scenario::builtin_names`]), with `overrides`; a
+    /// name that is not a built-in's is [`ScenarioError::Unknown`].
+    pub fn builtin(name: &str, overrides: &Overrides) -> Result<Self, ScenarioError> {
+        let text = builtin_text(name).ok_or_else(|| Self::unknown(name))?;
         let path = PathBuf::from(format!("scenarios/{name}.toml (built in)"));
-        Some(Self::parse_with(text, &path, overrides, true).map(|mut s| {
+        Self::parse_with(text, &path, overrides, true).map(|mut s| {
             s.name = name.to_string();
             s
-        }))
+        })
+    }
+
+    fn unknown(word: &str) -> ScenarioError {
+        ScenarioError::Unknown {
+            word: word.to_string(),
+            builtins: Self::builtin_names().join(", "),
+        }
     }
 
     /// The one rule for naming a scenario, which the `scenario` and `sweep` commands,
@@ -156,19 +164,14 @@ impl Scenario {
         let path_like = as_path.extension().is_some_and(|e| e == "toml")
             || word.contains(std::path::MAIN_SEPARATOR)
             || word.contains('/');
-        if !path_like {
-            if let Some(s) = Self::builtin(word, overrides) {
-                return s;
-            }
+        if !path_like && builtin_text(word).is_some() {
+            return Self::builtin(word, overrides);
         }
         let path = dir.join(as_path);
         if path_like || path.is_file() {
             return Self::load_with(&path, overrides);
         }
-        Err(ScenarioError::Unknown {
-            word: word.to_string(),
-            builtins: Self::builtin_names().join(", "),
-        })
+        Err(Self::unknown(word))
     }
 
     /// The names of the built-in scenarios, sorted.

@@ -285,12 +285,12 @@ impl Collector {
         }
         let failed = rows
             .iter()
-            .any(|r| Some(r.model) == self.first_model && r.failed);
+            .any(|r| Some(r.model) == self.first_model && r.failed());
         self.counts.runs += 1;
         let whole = self.csv.is_some();
         for r in rows {
             self.counts.rows += 1;
-            self.counts.failed += usize::from(r.failed);
+            self.counts.failed += usize::from(r.failed());
             if whole {
                 self.tally.push(&r);
             }

@@ -1,5 +1,6 @@
 //! Running a sweep's runs, on all cores (rayon), each a function of its index alone.
 
+use super::failure::{Failure, FLIP_DEG, LOST_M};
 use super::file::Sweep;
 use crate::airframe::Airframe;
 use crate::control::ReferenceSchedule;
@@ -10,12 +11,6 @@ use nalgebra::Vector3;
 use rayon::prelude::*;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-
-/// A run is failed when it errs, diverges, stops early (reaching a ground its model lacks),
-/// tips past this, deg (upside down), ...
-pub const FLIP_DEG: f64 = 90.0;
-/// ... or, under a controller, ends farther than this from its reference, m (lost it).
-pub const LOST_M: f64 = 1.0;
 
 /// The outcome metrics of one model in one run (NaN where they do not apply).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,12 +130,22 @@ pub struct RunRecord {
     pub model: ModelKind,
     /// The drawn parameter values, in the sweep file's order (NaN if the draw failed).
     pub params: Vec<f64>,
-    /// Failed (see [`FLIP_DEG`]).
-    pub failed: bool,
-    /// Why it failed, empty otherwise.
-    pub reason: String,
+    /// Why it failed (`None`: it did not).
+    pub failure: Option<Failure>,
     /// Its metrics.
     pub metrics: RunMetrics,
+}
+
+impl RunRecord {
+    /// Whether it failed.
+    pub fn failed(&self) -> bool {
+        self.failure.is_some()
+    }
+
+    /// Why it failed, as the run table's `reason` column holds it (empty: it did not).
+    pub fn reason(&self) -> &str {
+        self.failure.as_ref().map_or("", Failure::reason)
+    }
 }
 
 /// Position errors and tilt of each model, from every sample (and the samples, if asked).
@@ -349,14 +354,14 @@ fn run_inner(
     series_out: &mut RunSeries,
 ) -> Vec<RunRecord> {
     let failed_rows = |params: Vec<f64>, reason: String| -> Vec<RunRecord> {
+        let failure = Failure::setup(reason);
         base.models
             .iter()
             .map(|m| RunRecord {
                 run: i,
                 model: *m,
                 params: params.clone(),
-                failed: true,
-                reason: reason.clone(),
+                failure: Some(failure.clone()),
                 metrics: RunMetrics::nan(),
             })
             .collect()
@@ -432,23 +437,22 @@ fn run_inner(
                 saturated_s: m.map_or(f64::NAN, |m| m.saturated_s),
                 ..RunMetrics::nan()
             };
-            let reason = if let Some(stop) = &r.summary.stopped {
-                format!("{kind}: {stop}")
+            let failure = if let Some(stop) = &r.summary.stopped {
+                Some(Failure::stopped(kind, stop))
             } else if tilt > FLIP_DEG {
-                format!("{kind}: tipped to {tilt:.1} deg (beyond {FLIP_DEG})")
+                Some(Failure::tipped(kind, tilt))
             } else if scenario.controller.is_some() && last_e > LOST_M {
-                format!("{kind}: ended {last_e:.3} m from its reference (beyond {LOST_M} m)")
+                Some(Failure::lost(kind, last_e, None))
             } else if !tilt.is_finite() {
-                format!("{kind}: no sample")
+                Some(Failure::no_sample(kind))
             } else {
-                String::new()
+                None
             };
             RunRecord {
                 run: i,
                 model: kind,
                 params: params.clone(),
-                failed: !reason.is_empty(),
-                reason,
+                failure,
                 metrics,
             }
         })
@@ -636,81 +640,32 @@ fn run_world(
                 .max_by(|a, b| a.1.total_cmp(b.1));
             let first = collisions.as_ref().and_then(|c| c.first().copied());
             // A collision comes first: what follows it (a tumble) is its consequence.
-            let reason = if let Some(stop) = &r.stopped {
-                format!("{kind}: {stop}")
+            let failure = if let Some(stop) = &r.stopped {
+                Some(Failure::stopped(kind, stop))
             } else if let (true, Some(c)) = (sweep.fail_on_collision, first) {
-                format!(
-                    "{kind}: collided: {} with {} at t = {} s",
-                    c.vehicle, c.other, c.t_s
-                )
+                Some(Failure::collided(kind, &c.vehicle, &c.other, c.t_s))
             } else if tilt > FLIP_DEG {
-                format!("{kind}: tipped to {tilt:.1} deg (beyond {FLIP_DEG})")
+                Some(Failure::tipped(kind, tilt))
             } else if let (true, Some((v, e))) = (closed_loop, lost.filter(|(_, e)| **e > LOST_M)) {
-                format!(
-                    "{kind}: ended {e:.3} m from its reference (beyond {LOST_M} m): vehicle '{}'",
-                    names.get(v).copied().unwrap_or("?")
-                )
+                Some(Failure::lost(
+                    kind,
+                    *e,
+                    Some(names.get(v).copied().unwrap_or("?")),
+                ))
             } else if !tilt.is_finite() {
-                format!("{kind}: no sample")
+                Some(Failure::no_sample(kind))
             } else {
-                String::new()
+                None
             };
             RunRecord {
                 run: i,
                 model: kind,
                 params: params.clone(),
-                failed: !reason.is_empty(),
-                reason,
+                failure,
                 metrics,
             }
         })
         .collect())
-}
-
-/// What kind of failure `reason` (a [`RunRecord::reason`]) is, its run's own numbers left
-/// out, so that failures can be counted by kind: `ended 1.066 m from its reference (beyond
-/// 1 m)` is `ended beyond 1 m from its reference`. The model's name in front is dropped (the
-/// summary counts per model); reasons of other forms keep their words, each number shown
-/// as `N`.
-pub fn failure_kind(reason: &str) -> String {
-    let rest = match reason.split_once(": ") {
-        Some((model, rest)) if model.parse::<ModelKind>().is_ok() => rest,
-        _ => reason,
-    };
-    if rest.starts_with("tipped to ") {
-        return format!("tipped beyond {FLIP_DEG} deg");
-    }
-    if rest.starts_with("ended ") && rest.contains(" from its reference") {
-        return format!("ended beyond {LOST_M} m from its reference");
-    }
-    // Every number (a sign, digits, a point, an exponent) not inside a word becomes N.
-    let c: Vec<char> = rest.chars().collect();
-    let digit = |i: usize| c.get(i).is_some_and(|x| x.is_ascii_digit());
-    let mut out = String::new();
-    let mut i = 0;
-    while i < c.len() {
-        let in_word = i > 0 && (c[i - 1].is_alphanumeric() || c[i - 1] == '_');
-        let signed = matches!(c[i], '-' | '+' | '.') && digit(i + 1);
-        if !in_word && (digit(i) || signed) {
-            i += 1;
-            while digit(i) || (c.get(i) == Some(&'.') && digit(i + 1)) {
-                i += 1;
-            }
-            if matches!(c.get(i), Some('e' | 'E'))
-                && (digit(i + 1) || (matches!(c.get(i + 1), Some('-' | '+')) && digit(i + 2)))
-            {
-                i += 2;
-                while digit(i) {
-                    i += 1;
-                }
-            }
-            out.push('N');
-        } else {
-            out.push(c[i]);
-            i += 1;
-        }
-    }
-    out
 }
 
 /// Progress of a sweep in flight, for a progress bar.
@@ -772,7 +727,7 @@ pub fn run_chunked(
                 .map(|&i| {
                     let out = run_one_keeping(sweep, base, &airframe, i, keep);
                     progress.done.fetch_add(1, Ordering::Relaxed);
-                    if out.0.iter().any(|r| r.failed) {
+                    if out.0.iter().any(|r| r.failure.is_some()) {
                         progress.failed.fetch_add(1, Ordering::Relaxed);
                     }
                     out

@@ -4,6 +4,7 @@
 #[cfg(feature = "cli")]
 mod collect;
 mod exec;
+mod failure;
 mod file;
 #[cfg(feature = "cli")]
 mod outputs;
@@ -18,9 +19,10 @@ mod verify;
 #[cfg(feature = "cli")]
 pub use collect::{Collector, Counts, OutputError, RunSource, REPLAY_RUNS};
 pub use exec::{
-    base_scenario, failure_kind, run_all, run_chunked, Execution, Progress, RunMetrics, RunRecord,
-    RunSamples, RunSeries, CHUNK_RUNS, FLIP_DEG, LOST_M, METRIC_NAMES,
+    base_scenario, run_all, run_chunked, Execution, Progress, RunMetrics, RunRecord, RunSamples,
+    RunSeries, CHUNK_RUNS, METRIC_NAMES,
 };
+pub use failure::{Failure, FailureKind, FLIP_DEG, LOST_M};
 pub use file::{Distribution, Sweep, SweepError, Values, MAX_RUNS};
 #[cfg(feature = "cli")]
 pub use outputs::{identity, merge, replay_page, Destination, Merged, Shard};

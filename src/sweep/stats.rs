@@ -1,7 +1,8 @@
 //! Statistics over a sweep's runs: metric percentiles, the failure rate with its Wilson
 //! interval, and the parameters' rank correlation with failure; the summary in Markdown.
 
-use super::exec::{failure_kind, RunRecord, METRIC_NAMES};
+use super::exec::{RunRecord, METRIC_NAMES};
+use super::failure::FailureKind;
 use super::file::Sweep;
 use crate::models::ModelKind;
 use crate::text::escape_controls;
@@ -82,8 +83,8 @@ pub(crate) struct ModelTally {
     pub metrics: [Vec<f64>; METRIC_NAMES.len()],
     /// Each varied parameter's values, in the sweep's order.
     pub params: Vec<Vec<f64>>,
-    /// Failures by kind ([`failure_kind`]), in order of first appearance.
-    pub kinds: Vec<(String, usize)>,
+    /// Failures by kind, in order of first appearance.
+    pub kinds: Vec<(FailureKind, usize)>,
 }
 
 impl ModelTally {
@@ -121,15 +122,15 @@ impl Tally {
             }
         };
         let m = &mut self.models[at];
-        m.failed.push(r.failed);
+        m.failed.push(r.failed());
         for (c, v) in m.metrics.iter_mut().zip(r.metrics.values()) {
             c.push(v);
         }
         for (j, c) in m.params.iter_mut().enumerate() {
             c.push(r.params.get(j).copied().unwrap_or(f64::NAN));
         }
-        if r.failed {
-            let kind = failure_kind(&r.reason);
+        if let Some(f) = &r.failure {
+            let kind = f.kind();
             match m.kinds.iter_mut().find(|(k, _)| *k == kind) {
                 Some((_, n)) => *n += 1,
                 None => m.kinds.push((kind, 1)),
@@ -227,9 +228,13 @@ pub(crate) fn summary_markdown(sweep: &Sweep, tally: &Tally) -> String {
                 out += &format!("| {} | {} |\n", escape_controls(&name), num(rho));
             }
         }
-        // Failures by kind, most frequent first (ties by name): each run's own numbers are
-        // left out, so 283 runs that ended at 283 distances count as one kind.
-        let mut kinds = mine.kinds.clone();
+        // Failures by kind, most frequent first (ties by name): 283 runs that ended at 283
+        // distances count as one kind.
+        let mut kinds: Vec<(String, usize)> = mine
+            .kinds
+            .iter()
+            .map(|(k, n)| (k.to_string(), *n))
+            .collect();
         kinds.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
         if !kinds.is_empty() {
             out += "\nFailures by kind:\n\n| kind | runs |\n|---|---|\n";

@@ -2,6 +2,7 @@
 //! shard's identity in its key-value metadata, which `sweep merge` reads back exactly.
 
 use super::exec::{RunMetrics, RunRecord, RunSamples, RunSeries, METRIC_NAMES};
+use super::failure::Failure;
 
 crate::text::message_error!(
     /// Why a run table or series could not be written or read back (Parquet's, Arrow's or
@@ -82,8 +83,8 @@ impl<W: std::io::Write> CsvTable<W> {
             self.seed.clone(),
         ];
         rec.extend(r.params.iter().map(|x| cell(*x)));
-        rec.push(if r.failed { "1" } else { "0" }.into());
-        rec.push(r.reason.clone());
+        rec.push(if r.failed() { "1" } else { "0" }.into());
+        rec.push(r.reason().to_string());
         rec.extend(r.metrics.values().iter().map(|x| cell(*x)));
         Ok(self.writer.write_record(&rec).map_err(|e| e.to_string())?)
     }
@@ -186,10 +187,10 @@ impl<W: std::io::Write + Send> ParquetTable<W> {
             )));
         }
         columns.push(Arc::new(BooleanArray::from(
-            rows.iter().map(|r| r.failed).collect::<Vec<_>>(),
+            rows.iter().map(|r| r.failed()).collect::<Vec<_>>(),
         )));
         columns.push(Arc::new(StringArray::from_iter_values(
-            rows.iter().map(|r| r.reason.as_str()),
+            rows.iter().map(|r| r.reason()),
         )));
         for j in 0..METRIC_NAMES.len() {
             columns.push(Arc::new(Float64Array::from_iter_values(
@@ -319,8 +320,7 @@ impl TableReader {
                 run: runs[r],
                 model,
                 params: params.iter().map(|c| c[r]).collect(),
-                failed: failed[r],
-                reason: reasons[r].clone(),
+                failure: failed[r].then(|| Failure::from_reason(reasons[r].clone())),
                 metrics: RunMetrics::from_values(std::array::from_fn(|j| metrics[j][r])),
             });
         }

@@ -166,7 +166,7 @@ pub fn verify_lqr(
     let rows = run_all(&sweep, &sc, &indices, exec)
         .map_err(VerifyError::Run)?
         .ok_or_else(|| VerifyError::Run("interrupted".into()))?;
-    let failed = rows.iter().filter(|r| r.failed).count() as u64;
+    let failed = rows.iter().filter(|r| r.failed()).count() as u64;
     // One model (full), so its tally's rows are all the rows.
     let tally = Tally::from_rows(&rows);
     let most_correlated = tally

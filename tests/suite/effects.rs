@@ -138,9 +138,7 @@ fn still_air_and_no_drag_leave_the_paper_models_bit_for_bit() {
     // A [wind] of zero and an airframe without drag go through the wind and drag code paths;
     // they must change nothing: every model's trajectory is bit-identical to a run without
     // them (the air-relative velocity is the velocity itself, not v - Rᵀ0).
-    let base = Scenario::builtin("attitude_impulse", &Overrides::default())
-        .expect("built in")
-        .expect("parses");
+    let base = Scenario::builtin("attitude_impulse", &Overrides::default()).expect("parses");
     let mut still = base.clone();
     still.wind = Some(WindField::default());
     let (a, b) = (
@@ -337,9 +335,7 @@ fn the_crazyflie_drifts_downwind_as_its_published_rotor_drag_predicts() {
     // T = m / (4 k_d ω) = 4.09 s. From rest in a steady wind w, the ground speed is
     // w (1 - e^{-t/T}) and the drift x(t) = w (t - T (1 - e^{-t/T})): 4.228 m after 5 s.
     // full holds it to RK4's error (1e-9 m).
-    let sc = Scenario::builtin("crazyflie_wind", &Overrides::default())
-        .expect("built in")
-        .expect("parses");
+    let sc = Scenario::builtin("crazyflie_wind", &Overrides::default()).expect("parses");
     let af = sc.airframe.load().expect("the built-in crazyflie");
     let d0 = af.hover_trim()[0];
     assert!((d0 - 0.03 * 9.81 / (4.0 * 0.14375)).abs() < 1e-12);

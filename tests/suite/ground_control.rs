@@ -14,9 +14,7 @@ use quadsim::scenario::{Outcome, Overrides, Scenario};
 use quadsim::sim::{run_with, Drive, RunError, Trajectory};
 
 fn outcome(name: &str) -> Outcome {
-    let sc = Scenario::builtin(name, &Overrides::default())
-        .expect("a built-in")
-        .expect("built-in parses");
+    let sc = Scenario::builtin(name, &Overrides::default()).expect("built-in parses");
     sc.simulate().unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 

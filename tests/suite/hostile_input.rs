@@ -504,9 +504,7 @@ fn sizes_from_the_user_are_bounded_before_anything_is_held() {
         sample_s: Some(0.001),
         ..Overrides::default()
     };
-    let sc = Scenario::builtin("hover", &long)
-        .expect("built in")
-        .expect("valid");
+    let sc = Scenario::builtin("hover", &long).expect("valid");
     assert!(sc.samples_held() > MAX_SAMPLES_HELD as f64);
     let e = sc.simulate().map(|_| ()).expect_err("refused").to_string();
     assert!(
@@ -519,9 +517,7 @@ fn sizes_from_the_user_are_bounded_before_anything_is_held() {
         sample_s: Some(0.1),
         ..Overrides::default()
     };
-    let sc = Scenario::builtin("hover", &sparse)
-        .expect("built in")
-        .expect("valid");
+    let sc = Scenario::builtin("hover", &sparse).expect("valid");
     assert!(sc.check_samples_held().is_ok());
 
     // (2) The text files a user gives are read with a bound (16 MiB): a valid scenario, sweep,

@@ -442,12 +442,10 @@ fn every_model_tracks_the_figure_8_within_the_derived_bound() {
     println!("PID prediction: |E_x| {ex:.4} m, |E_y| {ey:.4} m, RMS {predicted:.4} m");
     assert!((predicted - 0.141).abs() < 1e-3);
     let pid = Scenario::builtin("pid_figure8", &Overrides::default())
-        .expect("built in")
         .expect("parses")
         .simulate()
         .expect("runs");
     let lqr = Scenario::builtin("lqr_figure8", &Overrides::default())
-        .expect("built in")
         .expect("parses")
         .simulate()
         .expect("runs");

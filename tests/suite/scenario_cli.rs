@@ -25,10 +25,15 @@ fn every_builtin_scenario_parses_and_runs() {
             "built-in '{required}' missing from {names:?}"
         );
     }
+    // A name that is no built-in's is an error that lists them, not a panic or a None.
+    let unknown = Scenario::builtin("no_such", &Overrides::default()).map(|_| ());
+    assert!(
+        matches!(&unknown, Err(quadsim::scenario::ScenarioError::Unknown { builtins, .. }) if builtins.contains("pitch_impulse")),
+        "{unknown:?}"
+    );
     let mut compared = 0;
     for name in &known {
         let mut sc = Scenario::builtin(name, &Overrides::default())
-            .expect("built in")
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(!sc.description.is_empty(), "{name} has a description");
         // Shortened: past the 5 s pulse and 0.4 s more.
@@ -143,9 +148,7 @@ fn paper_scenarios_match_the_model_notes() {
         ),
     ];
     for (name, pulses) in expect {
-        let sc = Scenario::builtin(name, &Overrides::default())
-            .expect("built-in")
-            .expect("parses");
+        let sc = Scenario::builtin(name, &Overrides::default()).expect("parses");
         assert_eq!((sc.run.duration_s, sc.run.dt_s), (20.0, 0.001), "{name}");
         assert_eq!(sc.initial, crate::common::paper_start(), "{name}");
         assert_eq!(sc.models, ModelKind::ALL.to_vec(), "{name}");

@@ -165,27 +165,28 @@ fn the_failure_rate_matches_the_mass_beyond_which_hover_is_impossible() {
 }
 
 #[test]
-fn failure_reasons_are_counted_by_kind_without_their_numbers() {
-    use quadsim::sweep::failure_kind;
+fn failures_are_counted_by_their_kind() {
+    // A kind is the failure's type, not its words: runs that ended at different distances,
+    // or tipped to different angles, are one kind each.
+    use quadsim::models::ModelKind;
+    use quadsim::sweep::{Failure, FailureKind};
+    let a = Failure::lost(ModelKind::Full, 1.066, None);
+    let b = Failure::lost(ModelKind::Rapier, 2.5, Some("cf2"));
+    assert_eq!((a.kind(), b.kind()), (FailureKind::Lost, FailureKind::Lost));
     assert_eq!(
-        failure_kind("full: ended 1.066 m from its reference (beyond 1 m)"),
+        a.reason(),
+        "full: ended 1.066 m from its reference (beyond 1 m)"
+    );
+    assert_eq!(
+        FailureKind::Lost.to_string(),
         "ended beyond 1 m from its reference"
     );
     assert_eq!(
-        failure_kind("rapier: tipped to 123.4 deg (beyond 90)"),
+        Failure::tipped(ModelKind::Linear, 123.44)
+            .kind()
+            .to_string(),
         "tipped beyond 90 deg"
     );
-    // Other reasons keep their words; numbers (signed, with exponents) become N, names with
-    // digits in them (rotor1, cf2x) stay.
-    assert_eq!(
-        failure_kind("linear: diverged at t = 3.25 s: rotor1 speed -1.5e+3 rad/s"),
-        "diverged at t = N s: rotor1 speed N rad/s"
-    );
-    assert_eq!(
-        failure_kind("airframe.mass_scale: must be > 0, got -2"),
-        "airframe.mass_scale: must be > N, got N"
-    );
-    assert_eq!(failure_kind("full: no sample"), "no sample");
 }
 
 #[test]
@@ -537,9 +538,7 @@ fn the_wind_scale_and_turn_commute_and_need_a_wind() {
     // rounding (1e-15).
     use quadsim::scenario::{Overrides, Scenario};
     use quadsim::sweep::Parameter;
-    let base = Scenario::builtin("crazyflie_wind", &Overrides::default())
-        .expect("built in")
-        .expect("loads");
+    let base = Scenario::builtin("crazyflie_wind", &Overrides::default()).expect("loads");
     let scale = Parameter::parse("wind.steady_scale").expect("a parameter");
     let turn = Parameter::parse("wind.steady_rotate_deg").expect("a parameter");
     let (mut a, mut b) = (base.clone(), base.clone());
@@ -559,9 +558,7 @@ fn the_wind_scale_and_turn_commute_and_need_a_wind() {
         "{wa} {wb}"
     );
     // Without a [wind] there is nothing to scale: the run fails with that reason.
-    let mut still = Scenario::builtin("hover", &Overrides::default())
-        .expect("built in")
-        .expect("loads");
+    let mut still = Scenario::builtin("hover", &Overrides::default()).expect("loads");
     let err = scale
         .apply_to_scenario(&mut still, 2.0)
         .expect_err("no wind");
@@ -624,10 +621,7 @@ fn a_world_sweep_sets_one_vehicle_and_fails_the_runs_that_collide() {
     let one = run("1", "one");
     assert_eq!(outputs(&out), outputs(&one));
     let summary = std::fs::read_to_string(out.join("miss.summary.md")).expect("summary");
-    assert!(
-        summary.contains("| collided: west with east at t = N s | 1 |"),
-        "{summary}"
-    );
+    assert!(summary.contains("| collided | 1 |"), "{summary}");
 }
 
 #[test]

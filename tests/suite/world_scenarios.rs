@@ -204,9 +204,7 @@ fn stacked_hover_dips_the_lower_vehicle_and_rapier_and_full_agree() {
     // carry the same push in their force lists: they agree to 1 mm (measured 0.14 mm, the
     // first-order gap of rapier's integrator at 1 ms); nonlinear flies each alone, so its
     // lower vehicle holds.
-    let sc = Scenario::builtin("stacked_hover", &Overrides::default())
-        .expect("built in")
-        .expect("parses");
+    let sc = Scenario::builtin("stacked_hover", &Overrides::default()).expect("parses");
     let w = sc.prepare_world().expect("prepares");
     let mut count = Count::default();
     let outcome = w.run(&mut count, Hooks::default()).expect("runs");

@@ -10,7 +10,7 @@ mod world;
 
 use progress::Progress;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Parser, Subcommand};
 use quadsim::airframe::BUILTIN_AIRFRAMES;
 use quadsim::models::ModelKind;
@@ -186,11 +186,7 @@ fn resolve(word: &str, overrides: &Overrides) -> Result<Vec<Scenario>> {
     if word == "all" {
         return Scenario::builtin_names()
             .into_iter()
-            .map(|n| {
-                Scenario::builtin(n, overrides)
-                    .context("built-in scenario list")?
-                    .map_err(Into::into)
-            })
+            .map(|n| Scenario::builtin(n, overrides).map_err(Into::into))
             .collect();
     }
     Ok(vec![Scenario::resolve(word, Path::new(""), overrides)?])
@@ -226,7 +222,7 @@ fn run() -> Result<()> {
         let width = names.iter().map(|n| n.len()).max().unwrap_or(0);
         for name in names {
             let description = match Scenario::builtin(name, &Overrides::default()) {
-                Some(Ok(s)) => match &s.world {
+                Ok(s) => match &s.world {
                     Some(w) => format!(
                         "[{} vehicle{}] {}",
                         w.vehicles.len(),
@@ -235,8 +231,7 @@ fn run() -> Result<()> {
                     ),
                     None => s.description,
                 },
-                Some(Err(e)) => format!("(unreadable: {e})"),
-                None => String::new(),
+                Err(e) => format!("(unreadable: {e})"),
             };
             println!("{name:width$}  {description}");
         }
