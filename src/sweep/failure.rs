@@ -108,6 +108,7 @@ impl Failure {
     /// The failure a run table's `reason` column holds, its kind recognised by the words the
     /// constructors write: a model's name in front for a run that ran, none for one that could
     /// not be set up.
+    #[cfg_attr(not(feature = "cli"), allow(dead_code))]
     pub(crate) fn from_reason(reason: String) -> Self {
         let rest = match reason.split_once(": ") {
             Some((model, rest)) if model.parse::<ModelKind>().is_ok() => rest,
