@@ -191,16 +191,19 @@ pub(crate) fn predict_log<'py>(
     let rows = PyList::empty(py);
     for r in &p.rows {
         let d = PyDict::new(py);
-        d.set_item("model", &r.model)?;
+        d.set_item("model", r.model.to_string())?;
         d.set_item("horizon_s", r.horizon_s)?;
-        d.set_item("state", r.state)?;
+        d.set_item("state", r.state.name())?;
         d.set_item("rmse", r.rmse)?;
         rows.append(d)?;
     }
     let out = PyDict::new(py);
     out.set_item("rows", rows)?;
     out.set_item("starts", p.starts)?;
-    out.set_item("compared", p.compared.clone())?;
+    out.set_item(
+        "compared",
+        p.compared.iter().map(|c| c.name()).collect::<Vec<_>>(),
+    )?;
     out.set_item("filled", p.filled.clone())?;
     out.set_item("commands", &p.commands)?;
     out.set_item("clamped_share", p.clamped_share)?;
@@ -294,7 +297,7 @@ pub(crate) fn fit_logs<'py>(
     for e in &f.explained {
         let d = PyDict::new(py);
         d.set_item("airframe", e.airframe)?;
-        d.set_item("axis", e.axis)?;
+        d.set_item("axis", e.axis.name())?;
         d.set_item("horizon_s", e.horizon_s)?;
         d.set_item("correlation", e.correlation)?;
         d.set_item("effective_gain", e.effective_gain)?;

@@ -7,8 +7,8 @@
 pub struct RateExplained {
     /// Which airframe (`nominal` or `fitted`).
     pub airframe: &'static str,
-    /// The body rate: `p`, `q` or `r`.
-    pub axis: &'static str,
+    /// The body rate: p, q or r.
+    pub axis: super::predicted::PredictedState,
     /// The horizon the changes are taken over, s.
     pub horizon_s: f64,
     /// The correlation between the predicted and the measured change in rate (1 when the

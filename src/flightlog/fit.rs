@@ -12,7 +12,7 @@
 use super::explain::RateExplained;
 use super::fit_parameters::{apply, unknowns, FitError, FitParameter};
 use super::fit_problem::{FitScore, Lm, Problem};
-use super::predict::{replay, PredictOptions};
+use super::replay::{replay, PredictOptions};
 use super::table::FlightLog;
 use crate::airframe::Airframe;
 use crate::models::ModelKind;

@@ -2,7 +2,8 @@
 //! the logs.
 
 use super::fit_parameters::FitError;
-use super::predict::PredictOptions;
+use super::predicted::{PredictedState, Predictor};
+use super::replay::PredictOptions;
 use super::table::FlightLog;
 use crate::airframe::Airframe;
 
@@ -11,12 +12,12 @@ use crate::airframe::Airframe;
 pub struct HeldOutRow {
     /// Which airframe (`nominal`, `fitted`, or the name given).
     pub airframe: String,
-    /// The model, or `hold`.
-    pub model: String,
+    /// Who predicted: a model, or `hold`.
+    pub model: Predictor,
     /// The horizon, s.
     pub horizon_s: f64,
     /// The state.
-    pub state: &'static str,
+    pub state: PredictedState,
     /// The RMSE over every held-out log's start points, SI units.
     pub rmse: f64,
     /// The start points pooled.
@@ -37,7 +38,7 @@ pub fn held_out(
             ..options.clone()
         };
         // (model, horizon, state) → (Σ n·rmse², Σ n), in first-seen order.
-        let mut sums: Vec<(String, f64, &'static str, f64, usize)> = Vec::new();
+        let mut sums: Vec<(Predictor, f64, PredictedState, f64, usize)> = Vec::new();
         for (index, log) in logs.iter().enumerate() {
             let p = super::predict::predict(log, airframe, options)
                 .map_err(|error| FitError::Log { index, error })?;
@@ -45,7 +46,7 @@ pub fn held_out(
                 if !r.rmse.is_finite() {
                     continue;
                 }
-                let key = |s: &&mut (String, f64, &'static str, f64, usize)| {
+                let key = |s: &&mut (Predictor, f64, PredictedState, f64, usize)| {
                     s.0 == r.model && s.1 == r.horizon_s && s.2 == r.state
                 };
                 match sums.iter_mut().find(key) {
@@ -54,7 +55,7 @@ pub fn held_out(
                         s.4 += p.starts;
                     }
                     None => sums.push((
-                        r.model.clone(),
+                        r.model,
                         r.horizon_s,
                         r.state,
                         p.starts as f64 * r.rmse * r.rmse,

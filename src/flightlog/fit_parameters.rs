@@ -1,7 +1,7 @@
 //! What a fit can estimate: the parameters, their unknowns with bounds (each a smooth map of
 //! an unbounded z), and the nominal airframe with them put in.
 
-use super::predict::PredictError;
+use super::replay::PredictError;
 use crate::airframe::{Airframe, N_ROTORS};
 use nalgebra::{Matrix3, Vector3};
 use std::fmt;

@@ -3,7 +3,8 @@
 
 use super::explain::{correlation_and_gain, RateExplained};
 use super::fit_parameters::{apply, FitParameter, Unknown};
-use super::predict::{errors, Replay};
+use super::predicted::PredictedState;
+use super::replay::{errors, Replay};
 use crate::airframe::Airframe;
 use crate::models::ModelKind;
 use nalgebra::DMatrix;
@@ -15,7 +16,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitScore {
     /// The RMSE per compared state and horizon, SI units: (state, horizon_s, rmse).
-    pub rmse: Vec<(&'static str, f64, f64)>,
+    pub rmse: Vec<(PredictedState, f64, f64)>,
 }
 
 /// The logs prepared for replay, and the layout of the residual vector.
@@ -24,7 +25,7 @@ pub(super) struct Problem<'a> {
     pub(super) nominal: &'a Airframe,
     pub(super) unknowns: Vec<Unknown>,
     pub(super) model: ModelKind,
-    /// Each horizon and state's weight, [horizon][the state's place in PREDICTED_STATES].
+    /// Each horizon and state's weight, [horizon][the state's place in PredictedState::ALL].
     pub(super) weights: Vec<Vec<f64>>,
     pub(super) horizons_s: Vec<f64>,
     pub(super) evaluations: &'a AtomicUsize,
@@ -87,10 +88,10 @@ impl Problem<'_> {
             .collect()
     }
 
-    pub(super) fn weight(&self, state: &str, h: usize) -> f64 {
+    pub(super) fn weight(&self, state: PredictedState, h: usize) -> f64 {
         self.weights
             .get(h)
-            .and_then(|w| w.get(order(state)))
+            .and_then(|w| w.get(state.index()))
             .copied()
             .unwrap_or(0.0)
     }
@@ -105,10 +106,10 @@ impl Problem<'_> {
                     for (j, state) in r.compared.iter().enumerate() {
                         // The geodesic angle is reported, not fitted: the Euler angles'
                         // errors already weigh the attitude.
-                        if *state == "attitude" {
+                        if *state == PredictedState::Attitude {
                             continue;
                         }
-                        let w = self.weight(state, h);
+                        let w = self.weight(*state, h);
                         let v = per_log.get(i).and_then(|s| s[h][j]).map_or(0.0, |e| {
                             if e.is_finite() {
                                 e * w
@@ -130,7 +131,7 @@ impl Problem<'_> {
 
     /// The RMSE per compared state and horizon.
     pub(super) fn score(&self, e: &Errors) -> FitScore {
-        let mut sums: Vec<(&'static str, usize, f64, usize)> = Vec::new();
+        let mut sums: Vec<(PredictedState, usize, f64, usize)> = Vec::new();
         for (r, per_log) in self.replays.iter().zip(e) {
             for at_start in per_log {
                 for (h, at_h) in at_start.iter().enumerate() {
@@ -141,14 +142,14 @@ impl Problem<'_> {
                                     s.2 += v * v;
                                     s.3 += 1;
                                 }
-                                None => sums.push((state, h, v * v, 1)),
+                                None => sums.push((*state, h, v * v, 1)),
                             }
                         }
                     }
                 }
             }
         }
-        sums.sort_by_key(|s| (order(s.0), s.1));
+        sums.sort_by_key(|s| (s.0, s.1));
         FitScore {
             rmse: sums
                 .into_iter()
@@ -170,13 +171,13 @@ impl Problem<'_> {
         else {
             return Vec::new();
         };
-        ["p", "q", "r"]
-            .iter()
+        [PredictedState::P, PredictedState::Q, PredictedState::R]
+            .into_iter()
             .enumerate()
             .filter_map(|(axis, name)| {
                 let mut pairs = Vec::new();
                 for (r, per_log) in self.replays.iter().zip(e) {
-                    let Some(j) = r.compared.iter().position(|c| c == name) else {
+                    let Some(j) = r.compared.iter().position(|c| *c == name) else {
                         continue;
                     };
                     for ((_, start), (m, err)) in
@@ -209,11 +210,11 @@ impl Problem<'_> {
     /// Weights from the RMSE of `e`: each state and horizon counts by its own scatter.
     pub(super) fn reweight(&mut self, e: &Errors) {
         let score = self.score(e);
-        let states = super::predict::PREDICTED_STATES.len();
+        let states = PredictedState::ALL.len();
         self.weights = vec![vec![0.0; states]; self.horizons_s.len()];
         for (s, h_s, rmse) in score.rmse {
             if let Some(h) = self.horizons_s.iter().position(|h| *h == h_s) {
-                self.weights[h][order(s)] = if rmse > 0.0 { 1.0 / rmse } else { 0.0 };
+                self.weights[h][s.index()] = if rmse > 0.0 { 1.0 / rmse } else { 0.0 };
             }
         }
     }
@@ -235,14 +236,6 @@ impl Problem<'_> {
         }
         j
     }
-}
-
-/// The report order of a state.
-fn order(state: &str) -> usize {
-    super::predict::PREDICTED_STATES
-        .iter()
-        .position(|(n, _, _)| *n == state)
-        .unwrap_or(usize::MAX)
 }
 
 /// The problem as the Levenberg-Marquardt crate sees it.

@@ -2,7 +2,7 @@
 
 use super::fit::Fit;
 use super::fit_held_out::HeldOutRow;
-use super::predict::{si_unit, PREDICTED_STATES};
+use super::predicted::{PredictedState, Predictor};
 use super::report::sig;
 use crate::text::format_number;
 use std::fmt::Write as _;
@@ -34,14 +34,6 @@ fn sig_e(x: f64) -> String {
     } else {
         sig(x)
     }
-}
-
-/// A state's report unit and factor from SI.
-fn report_unit(state: &str) -> (&'static str, f64) {
-    PREDICTED_STATES
-        .iter()
-        .find(|(n, _, _)| *n == state)
-        .map_or(("", 1.0), |(_, u, f)| (*u, *f))
 }
 
 impl Fit {
@@ -215,14 +207,14 @@ impl Fit {
                 .join(" | ")
         );
         let _ = writeln!(s, "|---|{}", "---|".repeat(horizons.len()));
-        let mut states: Vec<&str> = Vec::new();
+        let mut states: Vec<PredictedState> = Vec::new();
         for (st, _, _) in &self.nominal.rmse {
             if !states.contains(st) {
-                states.push(st);
+                states.push(*st);
             }
         }
         for st in states {
-            let (unit, f) = report_unit(st);
+            let (unit, f) = st.report_unit();
             let cell = |score: &super::fit_problem::FitScore, h: f64| {
                 score
                     .rmse
@@ -252,8 +244,8 @@ impl Fit {
                     .join(", ")
             );
             let mut horizons: Vec<f64> = Vec::new();
-            let mut states: Vec<&str> = Vec::new();
-            let mut rows: Vec<(String, String)> = Vec::new();
+            let mut states: Vec<PredictedState> = Vec::new();
+            let mut rows: Vec<(Predictor, String)> = Vec::new();
             for r in held_out {
                 if !horizons.contains(&r.horizon_s) {
                     horizons.push(r.horizon_s);
@@ -261,20 +253,21 @@ impl Fit {
                 if !states.contains(&r.state) {
                     states.push(r.state);
                 }
-                let key = (r.model.clone(), r.airframe.clone());
+                let key = (r.model, r.airframe.clone());
                 // One `hold` row: it does not depend on the airframe.
-                let hold_seen = r.model == "hold" && rows.iter().any(|k| k.0 == "hold");
+                let hold_seen =
+                    r.model == Predictor::Hold && rows.iter().any(|k| k.0 == Predictor::Hold);
                 if !hold_seen && !rows.contains(&key) {
                     rows.push(key);
                 }
             }
-            states.sort_by_key(|st| PREDICTED_STATES.iter().position(|(n, _, _)| n == st));
-            rows.sort_by_key(|(m, _)| m == "hold");
+            states.sort();
+            rows.sort_by_key(|(m, _)| *m == Predictor::Hold);
             for h in horizons {
                 let _ = writeln!(s, "\n### After {} s\n", format_number(h));
                 let header: Vec<String> = states
                     .iter()
-                    .map(|st| format!("{st} ({})", report_unit(st).0))
+                    .map(|st| format!("{st} ({})", st.report_unit().0))
                     .collect();
                 let _ = writeln!(s, "| model | airframe | {} |", header.join(" | "));
                 let _ = writeln!(s, "|---|---|{}", "---|".repeat(header.len()));
@@ -290,10 +283,14 @@ impl Fit {
                                         && r.horizon_s == h
                                         && r.state == *st
                                 })
-                                .map_or("-".into(), |r| sig(r.rmse * report_unit(st).1))
+                                .map_or("-".into(), |r| sig(r.rmse * st.report_unit().1))
                         })
                         .collect();
-                    let label = if m == "hold" { "-" } else { a.as_str() };
+                    let label = if *m == Predictor::Hold {
+                        "-"
+                    } else {
+                        a.as_str()
+                    };
                     let _ = writeln!(s, "| {m} | {label} | {} |", cells.join(" | "));
                 }
             }
@@ -313,7 +310,7 @@ pub fn held_out_csv(rows: &[HeldOutRow]) -> String {
             r.model,
             format_number(r.horizon_s),
             r.state,
-            si_unit(r.state),
+            r.state.si_unit(),
             format_number(r.rmse),
             r.starts
         );

@@ -13,7 +13,10 @@ mod fit_report;
 mod idsia;
 mod nanobench;
 mod predict;
+mod predicted;
 mod protocol;
+mod replay;
+mod replay_fly;
 mod report;
 mod table;
 mod ulog;
@@ -33,13 +36,15 @@ pub use fit_report::{held_out_csv, FitInfo};
 pub use idsia::{from_table as idsia_from_table, ERPM_MISSING, IDSIA_COLUMNS, RADPS_PER_ERPM};
 pub use nanobench::{from_table as nanobench_from_table, NANOBENCH_COLUMNS};
 pub use predict::{
-    predict, predict_tracks, PredictError, PredictOptions, PredictRow, PredictedPoint, Prediction,
-    ThrustCheck, Track, MAX_STARTS, PREDICTED_STATES, THRUST_CHECK_TOLERANCE,
+    predict, predict_tracks, PredictRow, PredictedPoint, Prediction, ThrustCheck, Track,
+    THRUST_CHECK_TOLERANCE,
 };
+pub use predicted::{PredictedState, Predictor, UnknownState};
 pub use protocol::{
     idsia_markdown, idsia_protocol_text, idsia_scores, IdsiaRow, IdsiaScores, IDSIA_HORIZON_STEPS,
     IDSIA_PUBLISHED, IDSIA_PUBLISHED_BEST_SIMERR, IDSIA_PUBLISHED_SOURCE,
 };
+pub use replay::{PredictError, PredictOptions, MAX_STARTS};
 pub use report::PredictInfo;
 pub use table::{
     standard_names, Column, FlightLog, TableError, MAX_COLUMNS, MAX_FILE_BYTES, MAX_ROWS,

@@ -4,7 +4,8 @@
 //! and body-rate errors and of the geodesic attitude angle; `SimErr` is the sum of those
 //! means over steps 1 to 50. Runs pool their start points.
 
-use super::predict::{errors, replay, PredictError, PredictOptions};
+use super::predicted::{PredictedState, Predictor};
+use super::replay::{errors, replay, PredictError, PredictOptions};
 use super::table::FlightLog;
 use crate::airframe::Airframe;
 use crate::frames::State;
@@ -21,8 +22,8 @@ const LONGEST: usize = 50;
 /// for `SimErr`) and the four group errors, SI units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IdsiaRow {
-    /// The model's name, or `hold`.
-    pub model: String,
+    /// Who predicted: a model, or `hold`.
+    pub model: Predictor,
     /// The horizon in steps of the log's rate; 0 for `SimErr`, the sum over steps 1 to 50.
     pub h_steps: usize,
     /// Mean absolute position error norm, m.
@@ -144,15 +145,15 @@ pub fn idsia_markdown(scored: &[(&str, &IdsiaScores)]) -> String {
         );
         let mut hold_shown = false;
         for (label, scores) in scored {
-            let mut models: Vec<&str> = Vec::new();
+            let mut models: Vec<Predictor> = Vec::new();
             for r in &scores.rows {
-                if !models.contains(&r.model.as_str()) {
-                    models.push(&r.model);
+                if !models.contains(&r.model) {
+                    models.push(r.model);
                 }
             }
             for m in models {
                 // hold is the same whatever the airframe: once.
-                if m == "hold" {
+                if m == Predictor::Hold {
                     if hold_shown {
                         continue;
                     }
@@ -167,8 +168,8 @@ pub fn idsia_markdown(scored: &[(&str, &IdsiaScores)]) -> String {
                             [r.position_m, r.velocity_mps, r.attitude_rad, r.rates_radps][g]
                         })
                 };
-                let name = if m == "hold" {
-                    "hold".to_string()
+                let name = if m == Predictor::Hold {
+                    m.to_string()
                 } else {
                     format!("{m}, {label}")
                 };
@@ -200,12 +201,10 @@ pub fn idsia_markdown(scored: &[(&str, &IdsiaScores)]) -> String {
 }
 
 /// The groups' states, in the order the errors' norms take them.
-const GROUPS: [&[&str]; 4] = [
-    &["x", "y", "z"],
-    &["vx", "vy", "vz"],
-    &["attitude"],
-    &["p", "q", "r"],
-];
+const GROUPS: [&[PredictedState]; 4] = {
+    use PredictedState::*;
+    [&[X, Y, Z], &[Vx, Vy, Vz], &[Attitude], &[P, Q, R]]
+};
 
 /// Scores `models` (and `hold`) on `logs` with `airframe` by the benchmark's protocol, the
 /// models stepped every `dt_s`; a start point needs the vehicle `min_height_m` above its
@@ -247,10 +246,10 @@ pub fn idsia_scores(
         min_height_m,
         command_delay_s,
     };
-    let names: Vec<String> = models
+    let names: Vec<Predictor> = models
         .iter()
-        .map(|m| m.to_string())
-        .chain(["hold".to_string()])
+        .map(|m| Predictor::Model(*m))
+        .chain([Predictor::Hold])
         .collect();
     // Sums of each group's error at each step: [model][step][group], and the count.
     let mut sums = vec![vec![[0.0f64; 4]; LONGEST]; names.len()];
@@ -262,7 +261,7 @@ pub fn idsia_scores(
             .iter()
             .flat_map(|g| g.iter())
             .filter(|s| !r.compared.contains(s))
-            .copied()
+            .map(|s| s.name())
             .collect();
         if !missing.is_empty() {
             return Err(PredictError::Log(format!(
@@ -279,9 +278,9 @@ pub fn idsia_scores(
             })
             .collect();
         starts += r.starts.len();
-        for (m, _) in names.iter().enumerate() {
-            let ends: Vec<Vec<State>> = match models.get(m) {
-                Some(kind) => r.fly(*kind, airframe)?.0,
+        for (m, name) in names.iter().enumerate() {
+            let ends: Vec<Vec<State>> = match name.model() {
+                Some(kind) => r.fly(kind, airframe)?.0,
                 None => r.starts.iter().map(|(_, s)| vec![*s; LONGEST]).collect(),
             };
             for (i, at_ends) in ends.iter().enumerate() {
@@ -311,8 +310,8 @@ pub fn idsia_scores(
             }
         })
     };
-    let row = |model: &str, h_steps: usize, v: [f64; 4]| IdsiaRow {
-        model: model.to_string(),
+    let row = |model: Predictor, h_steps: usize, v: [f64; 4]| IdsiaRow {
+        model,
         h_steps,
         position_m: v[0],
         velocity_mps: v[1],
@@ -322,11 +321,11 @@ pub fn idsia_scores(
     let mut rows = Vec::new();
     for (m, name) in names.iter().enumerate() {
         for h in IDSIA_HORIZON_STEPS {
-            rows.push(row(name, h, mean(m, h - 1)));
+            rows.push(row(*name, h, mean(m, h - 1)));
         }
         let sim: [f64; 4] =
             std::array::from_fn(|g| (0..LONGEST).map(|h| mean(m, h)[g]).sum::<f64>());
-        rows.push(row(name, 0, sim));
+        rows.push(row(*name, 0, sim));
     }
     Ok(IdsiaScores {
         step_s,

@@ -1,6 +1,7 @@
 //! A prediction's report: the summary (Markdown) and the RMSE table (CSV).
 
-use super::predict::{si_unit, Prediction, PREDICTED_STATES};
+use super::predict::Prediction;
+use super::predicted::{PredictedState, Predictor};
 use crate::text::format_number;
 use std::fmt::Write as _;
 
@@ -43,7 +44,7 @@ impl Prediction {
     pub fn csv(&self) -> String {
         let mut out = String::from("model,horizon_s,state,unit,rmse,starts\n");
         for r in &self.rows {
-            let unit = si_unit(r.state);
+            let unit = r.state.si_unit();
             let _ = writeln!(
                 out,
                 "{},{},{},{unit},{},{}",
@@ -100,15 +101,19 @@ impl Prediction {
                 let _ = writeln!(s, "- **Warning:** {w}.");
             }
         }
-        let missing: Vec<&str> = PREDICTED_STATES
-            .iter()
-            .map(|(n, _, _)| *n)
+        let missing: Vec<&str> = PredictedState::ALL
+            .into_iter()
             .filter(|n| !self.compared.contains(n))
+            .map(PredictedState::name)
             .collect();
         let _ = writeln!(
             s,
             "- **Compared:** {} (the states the log has){}.",
-            self.compared.join(", "),
+            self.compared
+                .iter()
+                .map(|c| c.name())
+                .collect::<Vec<_>>()
+                .join(", "),
             if missing.is_empty() {
                 String::new()
             } else {
@@ -120,13 +125,13 @@ impl Prediction {
             let _ = writeln!(s, "  - {f}");
         }
         let mut horizons: Vec<f64> = Vec::new();
-        let mut models: Vec<&str> = Vec::new();
+        let mut models: Vec<Predictor> = Vec::new();
         for r in &self.rows {
             if !horizons.contains(&r.horizon_s) {
                 horizons.push(r.horizon_s);
             }
-            if !models.contains(&r.model.as_str()) {
-                models.push(&r.model);
+            if !models.contains(&r.model) {
+                models.push(r.model);
             }
         }
         for h in horizons {
@@ -134,13 +139,7 @@ impl Prediction {
             let header: Vec<String> = self
                 .compared
                 .iter()
-                .map(|c| {
-                    let unit = PREDICTED_STATES
-                        .iter()
-                        .find(|(n, _, _)| n == c)
-                        .map_or("", |(_, u, _)| *u);
-                    format!("{c} ({unit})")
-                })
+                .map(|c| format!("{c} ({})", c.report_unit().0))
                 .collect();
             let _ = writeln!(s, "| model | {} |", header.join(" | "));
             let _ = writeln!(s, "|---|{}", "---|".repeat(header.len()));
@@ -149,10 +148,7 @@ impl Prediction {
                     .compared
                     .iter()
                     .map(|c| {
-                        let scale = PREDICTED_STATES
-                            .iter()
-                            .find(|(n, _, _)| n == c)
-                            .map_or(1.0, |(_, _, f)| *f);
+                        let scale = c.report_unit().1;
                         self.rows
                             .iter()
                             .find(|r| r.model == *m && r.horizon_s == h && r.state == *c)

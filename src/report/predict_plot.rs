@@ -2,7 +2,7 @@
 //! against time, and each model's prediction at one horizon as a marker at the horizon's end.
 
 use super::plot::{padded_range, svg_of, svg_to_png, FONT, PALETTE};
-use crate::flightlog::{FlightLog, Prediction, PREDICTED_STATES};
+use crate::flightlog::{FlightLog, PredictedState, Prediction, Predictor};
 use crate::text::escape_controls;
 use plotters::prelude::*;
 
@@ -41,18 +41,18 @@ fn draw<DB: DrawingBackend>(
     // A panel per compared state that the log holds as a column (the geodesic attitude
     // error has no measured series to draw).
     let shown: Vec<usize> = (0..p.compared.len())
-        .filter(|j| p.compared[*j] != "attitude")
+        .filter(|j| p.compared[*j] != PredictedState::Attitude)
         .take(12)
         .collect();
     let n = shown.len();
     let cols = if n <= 4 { 2 } else { 3 };
     let rows = n.div_ceil(cols).max(1);
     let panels = body.split_evenly((rows, cols));
-    let models: Vec<&str> = {
-        let mut m: Vec<&str> = Vec::new();
+    let models: Vec<Predictor> = {
+        let mut m: Vec<Predictor> = Vec::new();
         for pt in &p.points {
-            if !m.contains(&pt.model.as_str()) {
-                m.push(&pt.model);
+            if !m.contains(&pt.model) {
+                m.push(pt.model);
             }
         }
         m
@@ -66,14 +66,10 @@ fn draw<DB: DrawingBackend>(
         });
     for (&j, panel) in shown.iter().zip(panels.iter()) {
         let state = p.compared[j];
-        let (unit, scale) = PREDICTED_STATES
-            .iter()
-            .find(|(s, _, _)| *s == state)
-            .map(|(_, u, f)| (*u, *f))
-            .unwrap_or(("", 1.0));
+        let (unit, scale) = state.report_unit();
         let measured: Vec<(f64, f64)> = fig
             .log
-            .column(state)
+            .column(state.name())
             .map(|c| {
                 t.iter()
                     .zip(c)

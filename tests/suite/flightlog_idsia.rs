@@ -187,7 +187,7 @@ fn measured_rotor_speeds_drive_the_model_as_they_are() {
         let p = predict(&log, airframe, &options).expect("predicts");
         assert!(p.measured_speeds && p.commands.contains("without the motor lag"));
         assert!(p.starts >= 10, "{} starts", p.starts);
-        for row in p.rows.iter().filter(|r| r.model == "full") {
+        for row in p.rows.iter().filter(|r| r.model.to_string() == "full") {
             assert!(
                 row.rmse < 1e-9,
                 "{} {} {}: {}",
@@ -293,7 +293,7 @@ fn the_benchmarks_metric_equals_a_hand_computation() {
     let row = |model: &str, h: usize| {
         s.rows
             .iter()
-            .find(|r| r.model == model && r.h_steps == h)
+            .find(|r| r.model.to_string() == model && r.h_steps == h)
             .expect("a row")
     };
     for (h, position) in [(1, 0.005), (10, 0.05), (50, 0.25), (0, 6.375)] {

@@ -43,7 +43,7 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
     for e in f
         .explained
         .iter()
-        .filter(|e| e.airframe == "nominal" && e.axis != "r")
+        .filter(|e| e.airframe == "nominal" && e.axis.name() != "r")
     {
         assert!(e.effective_gain < 0.25, "{e:?}");
     }
@@ -53,7 +53,7 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
     for e in f
         .explained
         .iter()
-        .filter(|e| e.airframe == "fitted" && e.axis != "r")
+        .filter(|e| e.airframe == "fitted" && e.axis.name() != "r")
     {
         assert!(
             (0.4..2.0).contains(&e.effective_gain) && e.correlation > 0.35,

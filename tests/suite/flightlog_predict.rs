@@ -101,7 +101,7 @@ fn full_predicts_its_own_log_to_rounding_and_rapier_to_first_order() {
     };
     let p = predict(&log, &af, &options(0.001)).expect("predicts");
     assert_eq!(
-        p.compared,
+        p.compared.iter().map(|c| c.name()).collect::<Vec<_>>(),
         ["x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw", "attitude", "p", "q", "r"]
     );
     // 6 s less the 0.25 s horizon, a start every 0.25 s (one row later when the sum of the
@@ -169,7 +169,10 @@ fn states_the_log_lacks_are_filled_from_what_it_has_and_said() {
         ..PredictOptions::default()
     };
     let p = predict(&log, &af, &options).expect("predicts");
-    assert_eq!(p.compared, ["x", "y", "z", "roll", "yaw"]);
+    assert_eq!(
+        p.compared.iter().map(|c| c.name()).collect::<Vec<_>>(),
+        ["x", "y", "z", "roll", "yaw"]
+    );
     let filled = p.filled.join("\n");
     for needle in [
         "pitch: not logged, taken as 0",

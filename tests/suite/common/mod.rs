@@ -245,7 +245,7 @@ pub fn assert_refused(dir: &str, cases: &[(&str, &str)]) {
 pub fn rmse(p: &quadsim::flightlog::Prediction, model: &str, horizon: f64, state: &str) -> f64 {
     p.rows
         .iter()
-        .find(|r| r.model == model && r.horizon_s == horizon && r.state == state)
+        .find(|r| r.model.to_string() == model && r.horizon_s == horizon && r.state.name() == state)
         .map(|r| r.rmse)
         .unwrap_or_else(|| panic!("{model} {horizon} {state}"))
 }
