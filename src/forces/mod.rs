@@ -9,13 +9,11 @@
 //! [`Forces::new`] behind an option whose default leaves it out.
 
 mod body_drag;
-mod downwash;
 mod ground_effect;
 mod gym;
 mod rotor;
 
 pub use body_drag::BodyDrag;
-pub use downwash::{Downwash, DOWNWASH_MIN_DZ_M, DOWNWASH_RANGE_M};
 pub use ground_effect::{ground_effect_factor, GroundEffect};
 pub use gym::{GymDrag, GymGroundEffect, PybulletDamping, PYBULLET_DAMPING};
 pub use rotor::{hub_inflow_mps, rotor_wrench, RotorLoad, RotorThrust};

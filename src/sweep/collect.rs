@@ -3,11 +3,12 @@
 //! figures need kept in memory ([`Tally`], the band grid, the first failed runs), so that a
 //! sweep's memory grows by about 100 bytes a run whatever its runs' length (issue 22).
 
-use super::exec::{RunRecord, RunSeries};
+use super::bands::RunSeries;
 use super::file::{Sweep, SweepError};
 use super::plot::{
     band_quantiles, bands_png, bands_svg, histograms_png, histograms_svg, Bands, FAILED_LINES,
 };
+use super::record::RunRecord;
 use super::stats::{summary_markdown, Tally};
 use super::table::{
     CsvTable, ParquetTable, SeriesReader, SeriesWriter, TableError, TableIdentity, TableReader,

@@ -1,7 +1,8 @@
 //! A sweep's figure: a histogram of each metric over its runs, failed runs stacked in red.
 //! Drawn from the run table alone, so a merge of shards draws the same figure.
 
-use super::exec::{RunSeries, METRIC_NAMES};
+use super::bands::RunSeries;
+use super::record::METRIC_NAMES;
 use super::stats::{percentile, ModelTally};
 use crate::models::ModelKind;
 use crate::report::{padded_range, register_font, svg_to_png, FigureError, FONT, SVG_FONTS};

@@ -1,9 +1,9 @@
 //! Statistics over a sweep's runs: metric percentiles, the failure rate with its Wilson
 //! interval, and the parameters' rank correlation with failure; the summary in Markdown.
 
-use super::exec::{RunRecord, METRIC_NAMES};
 use super::failure::FailureKind;
 use super::file::Sweep;
+use super::record::{RunRecord, METRIC_NAMES};
 use crate::models::ModelKind;
 use crate::text::escape_controls;
 

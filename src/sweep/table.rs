@@ -1,8 +1,9 @@
 //! A sweep's run table, one row per run and model: as CSV, and as Parquet (arrow) with the
 //! shard's identity in its key-value metadata, which `sweep merge` reads back exactly.
 
-use super::exec::{RunMetrics, RunRecord, RunSamples, RunSeries, METRIC_NAMES};
+use super::bands::{RunSamples, RunSeries};
 use super::failure::Failure;
+use super::record::{RunMetrics, RunRecord, METRIC_NAMES};
 
 crate::text::message_error!(
     /// Why a run table or series could not be written or read back (Parquet's, Arrow's or

@@ -3,9 +3,10 @@
 //! impulse; the failure rate with its Wilson interval and the parameter most correlated with
 //! failure.
 
-use super::exec::{run_all, Execution, RunRecord};
+use super::exec::{run_all, Execution};
 use super::file::{fingerprint, Distribution, Sweep, Values, MAX_RUNS};
 use super::params::Parameter;
+use super::record::RunRecord;
 use super::stats::{failure_correlations, summary_markdown, wilson_95, Tally};
 use crate::airframe::Airframe;
 use crate::control::LqrDesign;

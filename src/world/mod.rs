@@ -10,131 +10,30 @@
 //! on `rapier` (its body shares the world's solver).
 
 mod contacts;
+mod downwash;
 mod obstacle;
+mod options;
+mod placement;
 mod run;
 
 pub use contacts::ContactEvent;
+pub use downwash::{Downwash, DOWNWASH_MIN_DZ_M, DOWNWASH_RANGE_M};
 pub use obstacle::Obstacle;
+pub use options::{VehicleSpec, WorldError, WorldOptions, MAX_VEHICLES};
 pub use run::{fly, Flight, FlyError, WorldStop};
 
-use crate::airframe::{Airframe, Shape, Throttles};
-use crate::forces::{BodyWrench, Downwash, ForceOptions, Forces, DOWNWASH_RANGE_M};
+use crate::airframe::{Airframe, Throttles};
+use crate::forces::BodyWrench;
 use crate::frames::State;
 use crate::models::{
-    build, collision_shape, insert_ground, new_world, pose_to_rapier, CollisionGeometry, Model,
-    ModelKind, ModelOptions, RapierBody, RapierOptions,
+    build, collision_shape, insert_ground, new_world, pose_to_rapier, Model, ModelKind,
+    ModelOptions, RapierBody,
 };
-use crate::wind::WindField;
 use contacts::{ContactTracker, Part};
+use downwash::downwash_pushes;
 use nalgebra::Vector3;
-use rapier3d::prelude::{
-    ColliderBuilder, Group, InteractionGroups, InteractionTestMode, PhysicsWorld,
-};
-
-/// The most vehicles one world holds.
-pub const MAX_VEHICLES: usize = 10_000;
-
-/// One vehicle of a world as it starts.
-#[derive(Debug, Clone)]
-pub struct VehicleSpec {
-    /// Its name (unique in the world).
-    pub name: String,
-    /// Its airframe.
-    pub airframe: Airframe,
-    /// Its state at t = 0.
-    pub initial: State,
-}
-
-/// How a world is built.
-#[derive(Debug, Clone, PartialEq)]
-pub struct WorldOptions {
-    /// The rapier world: substeps, gyroscopic term, ground plane (`rapier` only; default
-    /// [`RapierOptions::default`], open air).
-    pub rapier: RapierOptions,
-    /// The optional forces of every vehicle's list (default none).
-    pub forces: ForceOptions,
-    /// gym-pybullet-drones' downwash between the vehicles (default off).
-    pub downwash: bool,
-    /// rapier's continuous collision detection on every vehicle, so that a vehicle crossing
-    /// more than its own thickness (or an obstacle's) in one step does not pass through it
-    /// (`rapier` only; default on).
-    pub ccd: bool,
-    /// Whether the vehicles collide with each other (default true). Off, rapier's collision
-    /// groups let each touch the ground and the obstacles only, and vehicles may start inside
-    /// each other: a batch of independent environments sharing one world.
-    pub vehicles_collide: bool,
-    /// The wind every vehicle flies through (default none, still air). It is uniform in
-    /// space: each vehicle sees the same wind at the same time, gusts and turbulence
-    /// included. A vehicle's wake does not change it (the downwash is a force of its own).
-    pub wind: Option<WindField>,
-}
-
-impl Default for WorldOptions {
-    fn default() -> Self {
-        Self {
-            rapier: RapierOptions::default(),
-            forces: ForceOptions::default(),
-            downwash: false,
-            ccd: true,
-            vehicles_collide: true,
-            wind: None,
-        }
-    }
-}
-
-impl WorldOptions {
-    /// A vehicle's force list: its airframe's forces with the options' extras, in the
-    /// world's wind.
-    fn forces(&self, airframe: &Airframe) -> Forces {
-        let forces = Forces::new(airframe, self.forces);
-        match &self.wind {
-            Some(w) => forces.with_wind(w.clone()),
-            None => forces,
-        }
-    }
-}
-
-/// Why a world cannot be built or stepped.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum WorldError {
-    /// No vehicle.
-    #[error("a world needs at least one vehicle")]
-    Empty,
-    /// More than [`MAX_VEHICLES`].
-    #[error("{0} vehicles: a world holds at most {MAX_VEHICLES}")]
-    TooMany(usize),
-    /// Two vehicles or obstacles with one name, or one named `ground`.
-    #[error("two vehicles or obstacles are named '{0}' (and 'ground' is the ground's)")]
-    DuplicateName(String),
-    /// An obstacle that cannot be.
-    #[error("obstacle '{name}': {why}")]
-    Obstacle { name: String, why: String },
-    /// Two vehicles, or a vehicle and an obstacle, overlap at the start.
-    #[error("vehicle '{vehicle}' starts inside {other}")]
-    Overlap { vehicle: String, other: String },
-    /// A model without the vehicles' interactions.
-    #[error(
-        "a world of vehicles runs on rapier or full, not {0} (which flies each vehicle alone)"
-    )]
-    Model(ModelKind),
-    /// The downwash asked for a vehicle whose airframe has no coefficients.
-    #[error("vehicle '{vehicle}': the downwash needs gym-pybullet-drones' dw_coeff_1..3 and prop_radius in its airframe's <properties>, which {airframe} has not")]
-    NoDownwash { vehicle: String, airframe: String },
-    /// A vehicle index past the last.
-    #[error("no vehicle {index}: the world has {vehicles}")]
-    NoVehicle { index: usize, vehicles: usize },
-    /// Throttles for another number of vehicles.
-    #[error("{given} throttle sets for {vehicles} vehicles")]
-    Throttles { given: usize, vehicles: usize },
-    /// A vehicle's throttles outside [0, 1] ([`crate::airframe::throttles_in_range`]).
-    #[error(
-        "vehicle '{vehicle}': throttles {throttles:?}: each must be a finite number in [0, 1]"
-    )]
-    BadThrottles {
-        vehicle: String,
-        throttles: Throttles,
-    },
-}
+use placement::{check_overlaps, keep_apart};
+use rapier3d::prelude::{ColliderBuilder, PhysicsWorld};
 
 enum Engine {
     /// One rapier world, a body each.
@@ -159,165 +58,6 @@ pub struct World {
     engine: Engine,
     /// The contacts that started so far, in time order.
     contacts: Vec<ContactEvent>,
-}
-
-/// Beyond this many wake widths |β| to the side, exp(−½(Δxy/β)²) is exactly 0 in f64
-/// (exp(−748.8) underflows), so the pair adds exactly nothing and need not be evaluated.
-const WAKE_WIDTHS_TO_ZERO: f64 = 38.7;
-
-/// The horizontal distance within which `upper`'s wake can push at height difference `dz_m`,
-/// m: [`DOWNWASH_RANGE_M`], or less where the wake's Gaussian is exactly 0 beyond.
-fn wake_reach_m(upper: &Downwash, dz_m: f64) -> f64 {
-    let [_, c2, c3] = upper.coefficients;
-    (WAKE_WIDTHS_TO_ZERO * (c2 * dz_m + c3).abs()).min(DOWNWASH_RANGE_M)
-}
-
-/// The downwash push on each vehicle at `positions` from every other vehicle above it within
-/// [`DOWNWASH_RANGE_M`] horizontally, each upper vehicle with its own `coefficients`: the
-/// sum over every such pair, in vehicle order, bit for bit, but at the cost of the pairs
-/// within reach. The vehicles go into square cells as wide as the farthest reach any pair of
-/// the world's height range can have, and a vehicle looks for the vehicles above it in its
-/// own and the eight neighbouring cells only; a pair farther apart than the upper wake's
-/// reach at their height difference adds exactly 0 and is skipped.
-fn downwash_pushes(
-    positions: &[Vector3<f64>],
-    coefficients: &[Downwash],
-) -> Vec<Option<BodyWrench>> {
-    let n = positions.len();
-    let (z_lo, z_hi) = positions
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-            (lo.min(p.z), hi.max(p.z))
-        });
-    // |β| is largest at one end of the heights' range (it is affine in Δz).
-    let cell_m = coefficients
-        .iter()
-        .map(|c| wake_reach_m(c, 0.0).max(wake_reach_m(c, (z_hi - z_lo).max(0.0))))
-        .fold(0.0, f64::max)
-        .max(1e-6);
-    let cell = |p: &Vector3<f64>| {
-        // Clamped so that a vehicle far out cannot overflow the cell index.
-        let c = |v: f64| (v / cell_m).floor().clamp(-1e15, 1e15) as i64;
-        (c(p.x), c(p.y))
-    };
-    let mut by_cell: Vec<((i64, i64), usize)> = positions.iter().map(cell).zip(0..n).collect();
-    by_cell.sort_unstable();
-    let mut near: Vec<usize> = Vec::new();
-    positions
-        .iter()
-        .enumerate()
-        .map(|(j, pj)| {
-            let (cx, cy) = cell(pj);
-            near.clear();
-            for x in cx.saturating_sub(1)..=cx.saturating_add(1) {
-                let from = by_cell.partition_point(|(c, _)| *c < (x, cy.saturating_sub(1)));
-                let to = by_cell.partition_point(|(c, _)| *c <= (x, cy.saturating_add(1)));
-                near.extend(by_cell[from..to].iter().map(|(_, i)| *i).filter(|i| {
-                    let pi = positions[*i];
-                    let dz = pi.z - pj.z;
-                    *i != j
-                        && dz > 0.0
-                        && (pi.x - pj.x).hypot(pi.y - pj.y) < wake_reach_m(&coefficients[*i], dz)
-                }));
-            }
-            if near.is_empty() {
-                return None;
-            }
-            // In vehicle order, so that the sum is the same whatever the world's layout.
-            near.sort_unstable();
-            let push_n: f64 = near
-                .iter()
-                .map(|i| {
-                    let pi = positions[*i];
-                    coefficients[*i].force_n(pi.z - pj.z, (pi.x - pj.x).hypot(pi.y - pj.y))
-                })
-                .fold(0.0, |sum, f| sum + f);
-            Some(BodyWrench {
-                force_body_n: Vector3::new(0.0, 0.0, -push_n),
-                torque_body_nm: Vector3::zeros(),
-            })
-        })
-        .collect()
-}
-
-/// The bounding radius of a primitive about its frame's origin, m.
-fn bounding_radius_m(shape: &Shape) -> f64 {
-    match shape {
-        Shape::Box { size_m } => size_m.norm() / 2.0,
-        Shape::Sphere { radius_m } => *radius_m,
-        Shape::Cylinder { radius_m, length_m } => radius_m.hypot(length_m / 2.0),
-        Shape::Capsule { radius_m, length_m } => radius_m + length_m / 2.0,
-    }
-}
-
-/// Refuses vehicles that start overlapping one another or an obstacle. The vehicles are swept
-/// along x by their reach, so only near pairs are tested exactly.
-fn check_overlaps(
-    vehicles: &[VehicleSpec],
-    obstacles: &[Obstacle],
-    vehicles_collide: bool,
-) -> Result<(), WorldError> {
-    let geometry: Vec<CollisionGeometry> = vehicles
-        .iter()
-        .map(|v| CollisionGeometry::new(&v.airframe))
-        .collect();
-    let mut order: Vec<usize> = (0..vehicles.len()).collect();
-    let lo = |i: usize| vehicles[i].initial.position_earth_m.x - geometry[i].reach_m();
-    order.sort_by(|a, b| lo(*a).total_cmp(&lo(*b)).then(a.cmp(b)));
-    for (k, &i) in order.iter().enumerate() {
-        if !vehicles_collide {
-            break;
-        }
-        let (pi, ri) = (vehicles[i].initial.position_earth_m, geometry[i].reach_m());
-        for &j in &order[k + 1..] {
-            if lo(j) > pi.x + ri {
-                break;
-            }
-            let pj = vehicles[j].initial.position_earth_m;
-            if (pi - pj).norm() <= ri + geometry[j].reach_m()
-                && geometry[i].overlaps(&vehicles[i].initial, &geometry[j], &vehicles[j].initial)
-            {
-                let (a, b) = (i.min(j), i.max(j));
-                return Err(WorldError::Overlap {
-                    vehicle: vehicles[b].name.clone(),
-                    other: format!("vehicle '{}'", vehicles[a].name),
-                });
-            }
-        }
-    }
-    for o in obstacles {
-        let (shape, pose) = collision_shape(&o.primitive());
-        let reach = bounding_radius_m(&o.shape);
-        for (v, g) in vehicles.iter().zip(&geometry) {
-            if (v.initial.position_earth_m - o.position_m).norm() <= reach + g.reach_m()
-                && g.overlaps_shape(&v.initial, &shape, &pose)
-            {
-                return Err(WorldError::Overlap {
-                    vehicle: v.name.clone(),
-                    other: format!("obstacle '{}'", o.name),
-                });
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Puts `body`'s colliders in a group of their own that collides with everything else, when
-/// the vehicles are not to collide with each other.
-fn keep_apart(world: &mut PhysicsWorld, body: &RapierBody, vehicles_collide: bool) {
-    if vehicles_collide {
-        return;
-    }
-    let groups = InteractionGroups::new(
-        Group::GROUP_1,
-        Group::ALL.difference(Group::GROUP_1),
-        InteractionTestMode::And,
-    );
-    for c in body.colliders() {
-        if let Some(collider) = world.colliders.get_mut(*c) {
-            collider.set_collision_groups(groups);
-        }
-    }
 }
 
 impl World {
@@ -682,72 +422,5 @@ impl World {
             }
         }
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_downwash_in_cells_is_every_pairs_sum_bit_for_bit() {
-        // 500 vehicles scattered over 60 m x 40 m and 3 m of height (a fixed pseudo-random
-        // pattern), some exactly 10 m apart in x, at the edge of the range, and 25 stacks of
-        // four 1 cm to the side of one another: the cells must find every pair that testing
-        // all N² finds with a push that is not exactly 0, and sum in the same order. A pair
-        // they skip adds exactly 0 (+0 to a sum of non-negative terms), so the pushes must
-        // be equal bit for bit, a vehicle with none counting as 0.
-        let cf2x = Downwash {
-            coefficients: [2267.18, 0.16, -0.11],
-            prop_radius_m: 2.31348e-2,
-        };
-        let mut seed = 12345u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let positions: Vec<Vector3<f64>> = (0..600)
-            .map(|i| {
-                if i >= 500 {
-                    let (stack, level) = ((i - 500) / 4, (i - 500) % 4);
-                    return Vector3::new(
-                        3.0 * stack as f64 + 0.01 * level as f64,
-                        20.0,
-                        1.0 + 0.3 * level as f64,
-                    );
-                }
-                let x = if i % 50 == 0 {
-                    10.0 * (i / 50) as f64
-                } else {
-                    60.0 * next()
-                };
-                Vector3::new(x, 40.0 * next(), 1.0 + 3.0 * next())
-            })
-            .collect();
-        let coefficients = vec![cf2x; positions.len()];
-        let cells = downwash_pushes(&positions, &coefficients);
-        let (mut pairs, mut pushed) = (0, 0);
-        for (j, pj) in positions.iter().enumerate() {
-            let mut sum = 0.0;
-            for (i, pi) in positions.iter().enumerate() {
-                let (dz, dxy) = (pi.z - pj.z, (pi.x - pj.x).hypot(pi.y - pj.y));
-                if i != j && dz > 0.0 && dxy < DOWNWASH_RANGE_M {
-                    sum += cf2x.force_n(dz, dxy);
-                    pairs += 1;
-                }
-            }
-            let got = cells[j].map_or(0.0, |w| -w.force_body_n.z);
-            assert_eq!(got.to_bits(), sum.to_bits(), "vehicle {j}: {got} vs {sum}");
-            pushed += usize::from(sum > 0.0);
-        }
-        // Pairs in range, and vehicles truly pushed (the 75 lower ones of the stacks, and
-        // any of the scattered that happen to be in a wake): a test of vehicles out of each
-        // other's range, or of none in a wake, would prove nothing.
-        assert!(
-            pairs > 10_000 && pushed >= 75,
-            "{pairs} pairs, {pushed} pushed"
-        );
     }
 }

@@ -5,11 +5,11 @@ use crate::common::{cf2x, reference};
 use nalgebra::Vector3;
 use quadsim::airframe::Shape;
 use quadsim::airframe::{Airframe, Throttles};
-use quadsim::forces::Downwash;
 use quadsim::frames::State;
 use quadsim::models::{build, Model, ModelKind, ModelOptions};
 use quadsim::tasks::Physics;
 use quadsim::wind::{Gust, WindField};
+use quadsim::world::Downwash;
 use quadsim::world::{Obstacle, VehicleSpec, World, WorldError, WorldOptions, MAX_VEHICLES};
 
 fn spec(name: &str, airframe: &Airframe, position_m: [f64; 3]) -> VehicleSpec {
