@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Reads the `crate::` and `super::` paths of src/ and checks the layers: no cycle between the
-top-level modules of the library, and none between the files of one module.
+top-level modules of the library, none between the files of one module, and the order that
+docs/architecture.md's table states: every module is in it, and uses only modules of a lower
+layer or those its row names under "uses".
 
 Usage: scripts/check_layers.py [--print]   (exit 1 on a cycle; --print shows the module order)
 
@@ -13,6 +15,43 @@ import sys
 from pathlib import Path
 
 SRC = Path(__file__).resolve().parent.parent / "src"
+ARCHITECTURE = SRC.parent / "docs" / "architecture.md"
+
+
+def stated_layers():
+    """docs/architecture.md's table: each module's layer and the modules its row says it uses."""
+    layers, uses = {}, {}
+    for line in ARCHITECTURE.read_text().splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) != 4 or not cells[0].isdigit():
+            continue
+        names = re.findall(r"`([^`]+)`", cells[1])
+        said = set(re.findall(r"`([a-z_]+)`", cells[3]))
+        for name in names:
+            top = "bin" if name.startswith("bin/") else name
+            layers[top] = int(cells[0])
+            uses.setdefault(top, set()).update(said)
+    return layers, uses
+
+
+def order_errors(modules):
+    """Each use that the stated order does not allow, and each module the table leaves out."""
+    layers, uses = stated_layers()
+    out = []
+    for m in sorted(modules):
+        if m == "lib":  # the crate root declares the modules
+            continue
+        if m not in layers:
+            out.append(f"module {m} is not in {ARCHITECTURE.name}'s table of layers")
+            continue
+        for t in sorted(modules[m]):
+            if t not in layers:
+                continue
+            if not (layers[t] < layers[m] or t in uses[m]):
+                out.append(
+                    f"{m} (layer {layers[m]}) uses {t} (layer {layers[t]}): a module uses only modules below it, or those its row names"
+                )
+    return out
 
 
 def strip(text: str) -> str:
@@ -138,7 +177,10 @@ def main() -> int:
             print(f"{m}: {', '.join(sorted(modules[m])) or '-'}")
     for c in bad:
         print("cycle: " + " <-> ".join(c), file=sys.stderr)
-    return 1 if bad else 0
+    misordered = order_errors(modules)
+    for e in misordered:
+        print(e, file=sys.stderr)
+    return 1 if bad or misordered else 0
 
 
 if __name__ == "__main__":

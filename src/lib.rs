@@ -38,8 +38,6 @@
 //! ```
 
 pub mod airframe;
-#[cfg(feature = "cli")]
-pub mod cli;
 pub mod control;
 pub mod flightlog;
 pub mod forces;

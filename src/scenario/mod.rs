@@ -13,6 +13,8 @@ mod de;
 mod error;
 mod file;
 mod motors;
+mod prepare;
+mod prepared;
 mod pulses;
 mod runner;
 mod sensors;
@@ -26,7 +28,7 @@ pub use controller::{ControllerChoice, ControllerPlan, LqrSpec};
 pub use error::ScenarioError;
 pub use file::{Overrides, Scenario, WorldPlan};
 pub use motors::MotorsSpec;
-pub use runner::{Hooks, ModelRun, Outcome, Prepared, MAX_SAMPLES_HELD};
+pub use prepared::{Hooks, ModelRun, Outcome, Prepared, MAX_SAMPLES_HELD};
 pub use state_values::{IntegralValues, StateValues, STATE_NAMES};
 pub use world::{
     PreparedWorld, Separation, VehicleOutcome, WorldModelRun, WorldOutcome, WorldSink,

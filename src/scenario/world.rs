@@ -5,7 +5,7 @@
 
 use super::error::ScenarioError;
 use super::file::Scenario;
-use super::runner::{Hooks, Prepared, SMALL_ANGLE_LIMIT_DEG};
+use super::prepared::{Hooks, Prepared, SMALL_ANGLE_LIMIT_DEG};
 use crate::control::Controller;
 use crate::frames::State;
 use crate::models::{CollisionGeometry, ModelKind, RapierOptions};
@@ -341,7 +341,7 @@ impl PreparedWorld {
                 )),
             }
             if sc.wind.is_some() && kind.small_angle() {
-                notes.push(super::runner::still_air(*kind));
+                notes.push(super::prepared::still_air(*kind));
             }
             kinds.push(*kind);
         }

@@ -3,9 +3,10 @@
 //! replay of its first runs. The `sweep` command keeps only its arguments, progress bar and
 //! Ctrl-C; everything it writes is decided here.
 
-use super::collect::{Collector, Counts, OutputError, RunSource, REPLAY_RUNS};
+use super::collect::{Collector, Counts, RunSource, REPLAY_RUNS};
 use super::exec::{base_airframe, run_one_keeping};
 use super::file::{fingerprint, Sweep};
+use super::output_error::OutputError;
 use super::table::{TableIdentity, TableReader};
 use crate::report::{OutputSet, ReplayFrames, ReplayInfo};
 use crate::scenario::Scenario;

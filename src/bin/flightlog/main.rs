@@ -1,5 +1,10 @@
 //! `flightlog`: real flight logs brought into quadsim's flight-log table.
 
+// The exit status only: flightlog has no runs to stop cleanly on Ctrl-C.
+#[allow(dead_code)]
+#[path = "../common/cli.rs"]
+mod cli;
+
 mod args;
 mod fit;
 mod predict;
@@ -105,5 +110,5 @@ fn run(args: LowArgs) -> Result<()> {
 }
 
 fn main() -> ExitCode {
-    quadsim::cli::exit_code(run(LowArgs::parse()))
+    crate::cli::exit_code(run(LowArgs::parse()))
 }

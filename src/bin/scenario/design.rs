@@ -292,7 +292,7 @@ pub fn run(args: DesignArgs) -> Result<()> {
             let base = verify_base(&args, &source, period_s)?;
             let exec = Execution {
                 threads: args.threads,
-                cancel: Some(&quadsim::cli::INTERRUPTED),
+                cancel: Some(&crate::cli::INTERRUPTED),
                 ..Execution::default()
             };
             let v = verify_lqr(&base, &airframe, &design, n, args.seed, &exec)?;

@@ -4,6 +4,9 @@
 //! configuration ([`HiArgs`]) once, and every scenario and airframe of the invocation is
 //! loaded and checked before the first run writes anything.
 
+#[path = "../common/cli.rs"]
+mod cli;
+
 mod design;
 mod progress;
 mod world;
@@ -117,8 +120,8 @@ Exit status: 0 on success, 1 on an error (nothing of that scenario is written), 
 Ctrl-C (the files of the interrupted scenario are left as they were).";
 
 fn main() -> ExitCode {
-    quadsim::cli::exit_code(run().map_err(|e| {
-        if quadsim::cli::interrupted() {
+    crate::cli::exit_code(run().map_err(|e| {
+        if crate::cli::interrupted() {
             anyhow::anyhow!("the interrupted scenario's files were left as they were")
         } else {
             e
@@ -244,7 +247,7 @@ fn run() -> Result<()> {
         return Ok(());
     }
     let hi = HiArgs::from_low(low)?;
-    quadsim::cli::catch_interrupts()?;
+    crate::cli::catch_interrupts()?;
     for job in &hi.prepared {
         match job {
             Job::One(p) => run_one(p, &hi)?,
@@ -269,7 +272,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
     let outcome = p.run(
         &mut sink,
         Hooks {
-            cancel: Some(&quadsim::cli::INTERRUPTED),
+            cancel: Some(&crate::cli::INTERRUPTED),
             progress: Some(&mut on_progress),
         },
     );

@@ -79,7 +79,7 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
     let outcome = w.run(
         &mut sink,
         Hooks {
-            cancel: Some(&quadsim::cli::INTERRUPTED),
+            cancel: Some(&crate::cli::INTERRUPTED),
             progress: Some(&mut on_progress),
         },
     );

@@ -1,9 +1,12 @@
 //! `sweep`: Monte Carlo runs and parameter grids over a scenario, on all cores or in shards.
 
+#[path = "../common/cli.rs"]
+mod cli;
+
+use crate::cli::INTERRUPTED;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use quadsim::cli::INTERRUPTED;
 use quadsim::report::OutputSet;
 use quadsim::sweep::{
     base_scenario, identity, merge, replay_page, run_chunked, Destination, Execution, Progress,
@@ -108,7 +111,7 @@ Exit status: 0 on success (failed runs are results, not errors), 1 on an error, 
 Ctrl-C.";
 
 fn main() -> ExitCode {
-    quadsim::cli::exit_code(run())
+    crate::cli::exit_code(run())
 }
 
 fn run() -> Result<()> {
@@ -175,7 +178,7 @@ fn run() -> Result<()> {
         done = kept;
     }
     let indices = shard.unwrap_or(Shard::WHOLE).indices(sweep.runs, &done);
-    quadsim::cli::catch_interrupts()?;
+    crate::cli::catch_interrupts()?;
     let progress = Progress::default();
     let started = Instant::now();
     let show = !low.quiet && std::io::stderr().is_terminal();

@@ -1,5 +1,6 @@
-//! What both commands (`scenario`, `sweep`) share: the Ctrl-C flag and its handler, and the
-//! exit status.
+//! What the commands (`scenario`, `sweep`, `flightlog`) share: the Ctrl-C flag and its
+//! handler, and the exit status. It is the commands' own, not the library's: installing a
+//! signal handler changes the process, which the library never does.
 
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
