@@ -3,7 +3,8 @@
 
 use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
-use super::state_values::{IntegralValues, StateMaxima, StateValues, STATE_NAMES};
+use super::state_values::{IntegralValues, StateMaxima, StateValues};
+use crate::control::BODY_STATE_NAMES;
 use crate::control::{
     integral_axis, DesignModel, LqrDesign, LqrOptions, LqrWeights, PidGains, Reference,
     ReferencePath, ReferenceSchedule, Setpoint, SpeedSource, DEFAULT_INTEGRAL_WEIGHT,
@@ -301,7 +302,7 @@ impl LqrSpec {
             (Some(q), _) => q.fill(d.q_diag),
             (None, Some(m)) => {
                 let maxima = m.fill(d.q_diag.map(|q| 1.0 / q.sqrt()));
-                for (name, v) in STATE_NAMES.iter().zip(maxima) {
+                for (name, v) in BODY_STATE_NAMES.iter().zip(maxima) {
                     if !(v.is_finite() && v > 0.0) {
                         return Err((
                             format!("controller.lqr.max_deviation.{name}"),
@@ -313,7 +314,7 @@ impl LqrSpec {
             }
             (None, None) => d.q_diag,
         };
-        for (name, v) in STATE_NAMES.iter().zip(q_diag) {
+        for (name, v) in BODY_STATE_NAMES.iter().zip(q_diag) {
             if !(v.is_finite() && v >= 0.0) {
                 return Err((
                     format!("controller.lqr.q.{name}"),

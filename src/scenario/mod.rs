@@ -29,7 +29,7 @@ pub use error::ScenarioError;
 pub use file::{Overrides, Scenario, WorldPlan};
 pub use motors::MotorsSpec;
 pub use prepared::{Hooks, ModelRun, Outcome, Prepared, MAX_SAMPLES_HELD};
-pub use state_values::{IntegralValues, StateValues, STATE_NAMES};
+pub use state_values::{IntegralValues, StateValues};
 pub use world::{
     PreparedWorld, Separation, VehicleOutcome, WorldModelRun, WorldOutcome, WorldSink,
 };

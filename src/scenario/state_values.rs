@@ -24,7 +24,7 @@ pub struct StateValues {
 }
 
 impl StateValues {
-    /// Sets the value of the state named `name` (one of [`STATE_NAMES`]), or says that no
+    /// Sets the value of the state named `name` (one of [`BODY_STATE_NAMES`]), or says that no
     /// state has that name: for the command line's and Python's `name=value` pairs, which
     /// then go through [`LqrSpec::options`] like the file's.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
@@ -44,7 +44,7 @@ impl StateValues {
             _ => {
                 return Err(format!(
                     "unknown state '{name}'; states: {}",
-                    STATE_NAMES.join(", ")
+                    BODY_STATE_NAMES.join(", ")
                 ))
             }
         };
@@ -66,9 +66,6 @@ impl StateValues {
         out
     }
 }
-
-/// Names of the 12 states, in the order of [`crate::frames::idx`].
-pub const STATE_NAMES: [&str; 12] = BODY_STATE_NAMES;
 
 /// Weights of the integrated errors by axis (unset: [`crate::control::DEFAULT_INTEGRAL_WEIGHT`]).
 #[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]

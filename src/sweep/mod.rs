@@ -41,7 +41,7 @@ pub use record::{RunMetrics, RunRecord, METRIC_NAMES};
 pub use series_table::TrajectoryWriter;
 pub use stats::{spearman, wilson_95};
 #[cfg(feature = "cli")]
-pub use table::{read_table_parquet, TableError, TableIdentity};
+pub use table::{read_table_parquet, RunTableError, TableIdentity};
 pub use verify::{
     verify_lqr, Verdict, VerifyError, VERIFY_INERTIA, VERIFY_MASS, VERIFY_MOTOR, VERIFY_PULSE,
     VERIFY_WIND_MPS,

@@ -1,7 +1,7 @@
 //! Why a sweep's files could not be written, read back or merged.
 
 use super::file::SweepError;
-use super::table::TableError;
+use super::table::RunTableError;
 use crate::report::{FigureError, ReportError};
 use std::path::{Path, PathBuf};
 
@@ -15,7 +15,7 @@ pub enum OutputError {
     #[error("{}{error}", path.as_ref().map(|p| format!("{}: ", p.display())).unwrap_or_default())]
     Table {
         path: Option<PathBuf>,
-        error: TableError,
+        error: RunTableError,
     },
     #[error(transparent)]
     Figure(#[from] FigureError),
@@ -31,15 +31,15 @@ pub enum OutputError {
     },
 }
 
-impl From<TableError> for OutputError {
-    fn from(error: TableError) -> Self {
+impl From<RunTableError> for OutputError {
+    fn from(error: RunTableError) -> Self {
         OutputError::Table { path: None, error }
     }
 }
 
 impl OutputError {
     /// The error of reading the table or series at `path`.
-    pub(crate) fn read(path: &Path) -> impl Fn(TableError) -> OutputError + '_ {
+    pub(crate) fn read(path: &Path) -> impl Fn(RunTableError) -> OutputError + '_ {
         move |error| OutputError::Table {
             path: Some(path.to_path_buf()),
             error,

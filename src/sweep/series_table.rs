@@ -4,7 +4,7 @@
 
 use super::bands::{RunSamples, RunSeries};
 
-use super::table::{TableError, BATCH_ROWS};
+use super::table::{RunTableError, BATCH_ROWS};
 use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, StringArray, UInt64Array};
 use arrow_schema::{DataType, Field, Schema};
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
@@ -22,7 +22,7 @@ pub struct TrajectoryWriter {
 
 impl TrajectoryWriter {
     /// A writer into a new temporary file of `dir`.
-    pub fn new(dir: &std::path::Path) -> Result<Self, TableError> {
+    pub fn new(dir: &std::path::Path) -> Result<Self, RunTableError> {
         let file = crate::report::output_file_builder()
             .prefix(".quadsim-")
             .suffix(".trajectories.tmp")
@@ -45,7 +45,7 @@ impl TrajectoryWriter {
     }
 
     /// Appends these runs' samples.
-    pub fn write(&mut self, runs: &[RunSamples]) -> Result<(), TableError> {
+    pub fn write(&mut self, runs: &[RunSamples]) -> Result<(), RunTableError> {
         let mut run = Vec::new();
         let mut model = Vec::new();
         let mut cols: Vec<Vec<f64>> = vec![Vec::new(); crate::report::CSV_HEADER.len() - 1];
@@ -78,7 +78,7 @@ impl TrajectoryWriter {
     }
 
     /// Closes the file, ready to stage in an [`OutputSet`](crate::report::OutputSet).
-    pub fn finish(self) -> Result<tempfile::NamedTempFile, TableError> {
+    pub fn finish(self) -> Result<tempfile::NamedTempFile, RunTableError> {
         Ok(self.writer.into_inner().map_err(|e| e.to_string())?)
     }
 }
@@ -97,7 +97,7 @@ const SERIES_NAMES: [&str; 6] = ["roll_deg", "pitch_deg", "yaw_deg", "z_m", "x_m
 
 impl<W: std::io::Write + Send> SeriesWriter<W> {
     /// A series file into `out`.
-    pub fn new(out: W) -> Result<Self, TableError> {
+    pub fn new(out: W) -> Result<Self, RunTableError> {
         let mut fields = vec![
             Field::new("run", DataType::UInt64, false),
             Field::new("t", DataType::Float64, false),
@@ -119,7 +119,7 @@ impl<W: std::io::Write + Send> SeriesWriter<W> {
     }
 
     /// Appends run `s`'s points.
-    pub fn push(&mut self, s: &RunSeries) -> Result<(), TableError> {
+    pub fn push(&mut self, s: &RunSeries) -> Result<(), RunTableError> {
         for (ti, v) in s.times_s.iter().zip(&s.values) {
             self.run.push(s.run);
             self.t.push(*ti);
@@ -133,7 +133,7 @@ impl<W: std::io::Write + Send> SeriesWriter<W> {
         Ok(())
     }
 
-    fn flush(&mut self) -> Result<(), TableError> {
+    fn flush(&mut self) -> Result<(), RunTableError> {
         if self.run.is_empty() {
             return Ok(());
         }
@@ -150,7 +150,7 @@ impl<W: std::io::Write + Send> SeriesWriter<W> {
     }
 
     /// Writes the rest and the footer, and returns the output.
-    pub fn finish(mut self) -> Result<W, TableError> {
+    pub fn finish(mut self) -> Result<W, RunTableError> {
         self.flush()?;
         Ok(self.writer.into_inner().map_err(|e| e.to_string())?)
     }
@@ -171,7 +171,7 @@ pub struct SeriesReader {
 
 impl SeriesReader {
     /// Opens the series at `path`.
-    pub fn open(path: &std::path::Path) -> Result<Self, TableError> {
+    pub fn open(path: &std::path::Path) -> Result<Self, RunTableError> {
         let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
         let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| e.to_string())?;
         let names: Vec<&str> = builder
@@ -192,7 +192,7 @@ impl SeriesReader {
     }
 
     /// The next point: `(run, t, values)`.
-    fn point(&mut self) -> Result<Option<(u64, f64, [f32; 6])>, TableError> {
+    fn point(&mut self) -> Result<Option<(u64, f64, [f32; 6])>, RunTableError> {
         loop {
             if let Some((run, t, cols)) = &self.batch {
                 if self.at < run.len() {
@@ -233,7 +233,7 @@ impl SeriesReader {
     }
 
     /// The next run's series, `None` at the end.
-    fn next_run(&mut self) -> Result<Option<RunSeries>, TableError> {
+    fn next_run(&mut self) -> Result<Option<RunSeries>, RunTableError> {
         let first = match self.held.take() {
             Some(p) => p,
             None => match self.point()? {
@@ -259,7 +259,7 @@ impl SeriesReader {
 }
 
 impl Iterator for SeriesReader {
-    type Item = Result<RunSeries, TableError>;
+    type Item = Result<RunSeries, RunTableError>;
     fn next(&mut self) -> Option<Self::Item> {
         self.next_run().transpose()
     }

@@ -7,7 +7,7 @@ use super::record::{RunMetrics, RunRecord, METRIC_NAMES};
 crate::text::message_error!(
     /// Why a run table or series could not be written or read back (Parquet's, Arrow's or
     /// the CSV writer's message, or what in the file is not what a sweep writes).
-    TableError
+    RunTableError
 );
 use crate::models::ModelKind;
 use crate::text::format_number;
@@ -55,7 +55,7 @@ pub struct CsvTable<W: std::io::Write> {
 
 impl<W: std::io::Write> CsvTable<W> {
     /// Writes the header of `identity`'s table into `out`.
-    pub fn new(out: W, identity: &TableIdentity) -> Result<Self, TableError> {
+    pub fn new(out: W, identity: &TableIdentity) -> Result<Self, RunTableError> {
         let mut writer = csv::Writer::from_writer(out);
         let mut header = vec!["run".to_string(), "model".into(), "seed".into()];
         header.extend(identity.parameters.iter().cloned());
@@ -69,7 +69,7 @@ impl<W: std::io::Write> CsvTable<W> {
     }
 
     /// Appends `r`.
-    pub fn push(&mut self, r: &RunRecord) -> Result<(), TableError> {
+    pub fn push(&mut self, r: &RunRecord) -> Result<(), RunTableError> {
         let cell = |x: f64| {
             if x.is_nan() {
                 String::new()
@@ -90,7 +90,7 @@ impl<W: std::io::Write> CsvTable<W> {
     }
 
     /// Flushes and returns the output.
-    pub fn finish(self) -> Result<W, TableError> {
+    pub fn finish(self) -> Result<W, RunTableError> {
         Ok(self.writer.into_inner().map_err(|e| e.to_string())?)
     }
 }
@@ -129,7 +129,7 @@ pub struct ParquetTable<W: std::io::Write + Send> {
 
 impl<W: std::io::Write + Send> ParquetTable<W> {
     /// A table of `identity`'s sweep into `out`.
-    pub fn new(out: W, identity: &TableIdentity) -> Result<Self, TableError> {
+    pub fn new(out: W, identity: &TableIdentity) -> Result<Self, RunTableError> {
         let schema = Arc::new(schema(identity));
         let kv = |k: &str, v: String| KeyValue::new(format!("quadsim.{k}"), v);
         let props = WriterProperties::builder()
@@ -158,7 +158,7 @@ impl<W: std::io::Write + Send> ParquetTable<W> {
     }
 
     /// Appends `r`.
-    pub fn push(&mut self, r: RunRecord) -> Result<(), TableError> {
+    pub fn push(&mut self, r: RunRecord) -> Result<(), RunTableError> {
         self.rows.push(r);
         if self.rows.len() == BATCH_ROWS {
             self.flush()?;
@@ -166,7 +166,7 @@ impl<W: std::io::Write + Send> ParquetTable<W> {
         Ok(())
     }
 
-    fn flush(&mut self) -> Result<(), TableError> {
+    fn flush(&mut self) -> Result<(), RunTableError> {
         if self.rows.is_empty() {
             return Ok(());
         }
@@ -205,7 +205,7 @@ impl<W: std::io::Write + Send> ParquetTable<W> {
     }
 
     /// Writes the rest and the footer, and returns the output.
-    pub fn finish(mut self) -> Result<W, TableError> {
+    pub fn finish(mut self) -> Result<W, RunTableError> {
         self.flush()?;
         Ok(self.writer.into_inner().map_err(|e| e.to_string())?)
     }
@@ -224,7 +224,7 @@ pub struct TableReader {
 
 impl TableReader {
     /// Opens the table at `path` and reads its identity.
-    pub fn open(path: &std::path::Path) -> Result<Self, TableError> {
+    pub fn open(path: &std::path::Path) -> Result<Self, RunTableError> {
         let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
         let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| e.to_string())?;
         let meta = builder
@@ -328,7 +328,7 @@ impl TableReader {
     }
 
     /// The run column alone, in order (for `--resume`, which skips these runs).
-    pub fn runs(path: &std::path::Path) -> Result<Vec<u64>, TableError> {
+    pub fn runs(path: &std::path::Path) -> Result<Vec<u64>, RunTableError> {
         let mut t = Self::open(path)?;
         let mut runs = Vec::new();
         for batch in t.reader.by_ref() {
@@ -345,7 +345,7 @@ impl TableReader {
 }
 
 impl Iterator for TableReader {
-    type Item = Result<RunRecord, TableError>;
+    type Item = Result<RunRecord, RunTableError>;
     fn next(&mut self) -> Option<Self::Item> {
         while self.rows.is_empty() {
             match self.reader.next()? {
@@ -365,7 +365,7 @@ impl Iterator for TableReader {
 /// `path`: its identity and rows.
 pub fn read_table_parquet(
     path: &std::path::Path,
-) -> Result<(TableIdentity, Vec<RunRecord>), TableError> {
+) -> Result<(TableIdentity, Vec<RunRecord>), RunTableError> {
     let mut t = TableReader::open(path)?;
     let rows = t.by_ref().collect::<Result<Vec<_>, _>>()?;
     Ok((t.identity, rows))
