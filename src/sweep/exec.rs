@@ -2,7 +2,7 @@
 
 use super::bands::{Bands, RunSamples, RunSeries};
 use super::exec_world::run_world;
-use super::failure::{Failure, FLIP_DEG, LOST_M};
+use super::failure::Failure;
 use super::file::Sweep;
 use super::record::{RunMetrics, RunRecord};
 use crate::airframe::Airframe;
@@ -230,17 +230,16 @@ fn run_inner(
                 saturated_s: m.map_or(f64::NAN, |m| m.saturated_s),
                 ..RunMetrics::nan()
             };
-            let failure = if let Some(stop) = &r.summary.stopped {
-                Some(Failure::stopped(kind, stop))
-            } else if tilt > FLIP_DEG {
-                Some(Failure::tipped(kind, tilt))
-            } else if scenario.controller.is_some() && last_e > LOST_M {
-                Some(Failure::lost(kind, last_e, None))
-            } else if !tilt.is_finite() {
-                Some(Failure::no_sample(kind))
-            } else {
-                None
-            };
+            let failure = Failure::judge(
+                kind,
+                r.summary
+                    .stopped
+                    .as_ref()
+                    .map(|s| s as &dyn std::fmt::Display),
+                None,
+                tilt,
+                scenario.controller.is_some().then_some((last_e, None)),
+            );
             RunRecord {
                 run: i,
                 model: kind,

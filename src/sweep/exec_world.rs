@@ -1,7 +1,7 @@
 //! One run of a sweep over a world of vehicles: each model's worst vehicle's metrics.
 
 use super::bands::{Bands, RunSeries};
-use super::failure::{Failure, FLIP_DEG, LOST_M};
+use super::failure::Failure;
 use super::file::Sweep;
 use super::record::{RunMetrics, RunRecord};
 use crate::control::ReferenceSchedule;
@@ -190,24 +190,20 @@ pub(super) fn run_world(
                 .filter(|(_, e)| e.is_finite())
                 .max_by(|a, b| a.1.total_cmp(b.1));
             let first = collisions.as_ref().and_then(|c| c.first().copied());
-            // A collision comes first: what follows it (a tumble) is its consequence.
-            let failure = if let Some(stop) = &r.stopped {
-                Some(Failure::stopped(kind, stop))
-            } else if let (true, Some(c)) = (sweep.fail_on_collision, first) {
-                Some(Failure::collided(kind, &c.vehicle, &c.other, c.t_s))
-            } else if tilt > FLIP_DEG {
-                Some(Failure::tipped(kind, tilt))
-            } else if let (true, Some((v, e))) = (closed_loop, lost.filter(|(_, e)| **e > LOST_M)) {
-                Some(Failure::lost(
-                    kind,
-                    *e,
-                    Some(names.get(v).copied().unwrap_or("?")),
-                ))
-            } else if !tilt.is_finite() {
-                Some(Failure::no_sample(kind))
-            } else {
-                None
-            };
+            // A collision comes before the rest: what follows it (a tumble) is its consequence.
+            let failure = Failure::judge(
+                kind,
+                r.stopped.as_ref().map(|s| s as &dyn std::fmt::Display),
+                first
+                    .as_ref()
+                    .filter(|_| sweep.fail_on_collision)
+                    .map(|c| (&*c.vehicle, &*c.other, c.t_s)),
+                tilt,
+                closed_loop
+                    .then_some(lost)
+                    .flatten()
+                    .map(|(v, e)| (*e, Some(names.get(v).copied().unwrap_or("?")))),
+            );
             RunRecord {
                 run: i,
                 model: kind,

@@ -91,6 +91,34 @@ impl Failure {
         Self::of(FailureKind::Setup, why)
     }
 
+    /// The one verdict on a model's run, for single vehicles and worlds alike, judged in
+    /// this order (what comes first is the cause of what follows): it stopped early; it
+    /// collided (`collision`: vehicle, other, time, where collisions fail a run); it tipped
+    /// past [`FLIP_DEG`] (`tilt_deg`, its largest); it ended beyond [`LOST_M`] (`lost`: the
+    /// error and, in a world, the vehicle, given for closed-loop runs); it gave no sample
+    /// (a tilt that is not finite). `None`: it did not fail.
+    pub(crate) fn judge(
+        model: ModelKind,
+        stopped: Option<&dyn fmt::Display>,
+        collision: Option<(&str, &str, f64)>,
+        tilt_deg: f64,
+        lost: Option<(f64, Option<&str>)>,
+    ) -> Option<Self> {
+        if let Some(why) = stopped {
+            Some(Self::stopped(model, &why))
+        } else if let Some((vehicle, other, t_s)) = collision {
+            Some(Self::collided(model, vehicle, other, t_s))
+        } else if tilt_deg > FLIP_DEG {
+            Some(Self::tipped(model, tilt_deg))
+        } else if let Some((error_m, vehicle)) = lost.filter(|(e, _)| *e > LOST_M) {
+            Some(Self::lost(model, error_m, vehicle))
+        } else if !tilt_deg.is_finite() {
+            Some(Self::no_sample(model))
+        } else {
+            None
+        }
+    }
+
     fn of(kind: FailureKind, reason: String) -> Self {
         Self { kind, reason }
     }
