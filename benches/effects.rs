@@ -92,11 +92,10 @@ fn bench_effects(c: &mut Criterion) {
         ModelKind::Rapier,
         &cf,
         &aloft,
-        &ModelOptions {
-            rapier: RapierOptions::default(),
-            wind: Some(&windy),
-            ..ModelOptions::default()
-        },
+        &ModelOptions::default().with(|o| {
+            o.rapier = RapierOptions::default();
+            o.wind = Some(&windy);
+        }),
     );
     let mut sim = Simulator::new(model, DT_S).expect("dt");
     c.bench_function("effects/rapier_every_effect", |b| {
@@ -156,29 +155,27 @@ fn bench_effects(c: &mut Criterion) {
         ModelKind::Rapier,
         &paper,
         &aloft,
-        &ModelOptions {
-            rapier: RapierOptions::default(),
-            wind: Some(&turbulent),
-            ..ModelOptions::default()
-        },
+        &ModelOptions::default().with(|o| {
+            o.rapier = RapierOptions::default();
+            o.wind = Some(&turbulent);
+        }),
     );
     let mut sim = Simulator::new(model, DT_S).expect("dt");
-    let options = SensorOptions {
-        seed: 7,
-        latency_s: 0.004,
-        imu: ImuNoise {
+    let options = SensorOptions::default().with(|o| {
+        o.seed = 7;
+        o.latency_s = 0.004;
+        o.imu = ImuNoise {
             gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
             accel_noise_density_mps2_per_sqrt_hz: 2.0e-3,
             gyro_bias_random_walk_radps2_per_sqrt_hz: 1.0e-5,
             accel_bias_random_walk_mps3_per_sqrt_hz: 1.0e-4,
-        },
-        pose: PoseNoise {
+        };
+        o.pose = PoseNoise {
             position_noise_std_m: 0.001,
             attitude_noise_std_rad: 0.002,
             velocity_noise_std_mps: 0.0,
-        },
-        ..SensorOptions::default()
-    };
+        };
+    });
     let mut sensors = Sensors::new(options, DT_S).expect("sensors");
     let mut last = None;
     c.bench_function("effects/rapier_turbulence_sensors", |b| {

@@ -70,19 +70,13 @@ fn bench_steps(c: &mut Criterion) {
     });
     let on_feet = State::at_rest(Vector3::new(0.0, 0.0, 0.11));
     let half = trim.map(|d| 0.5 * d);
-    let ground = RapierOptions {
-        ground: Some(GroundOptions::default()),
-        ..RapierOptions::default()
-    };
+    let ground = RapierOptions::default().with(|o| o.ground = Some(GroundOptions::default()));
     let mut rest = Simulator::new(
         build(
             ModelKind::Rapier,
             &af,
             &on_feet,
-            &ModelOptions {
-                rapier: ground,
-                ..ModelOptions::default()
-            },
+            &ModelOptions::default().with(|o| o.rapier = ground),
         ),
         0.001,
     )

@@ -49,10 +49,7 @@ fn bench_worlds(c: &mut Criterion) {
         (ModelKind::Rapier, 1000, true),
     ] {
         let specs = grid(&af, n, downwash);
-        let options = WorldOptions {
-            downwash,
-            ..WorldOptions::default()
-        };
+        let options = WorldOptions::default().with(|o| o.downwash = downwash);
         let build = || World::new(kind, &specs, &[], &options).expect("a world");
         let mut world = build();
         let u = vec![trim; n];

@@ -47,13 +47,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 ModelKind::Rapier,
                 &af,
                 &on_feet,
-                &ModelOptions {
-                    rapier: RapierOptions {
-                        ground: Some(GroundOptions::default()),
-                        ..RapierOptions::default()
-                    },
-                    ..ModelOptions::default()
-                },
+                &ModelOptions::default().with(|o| {
+                    o.rapier =
+                        RapierOptions::default().with(|o| o.ground = Some(GroundOptions::default()))
+                }),
             ),
             trim.map(|d| 0.5 * d),
             on_feet,
@@ -85,11 +82,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 kind,
                 &cf,
                 &aloft,
-                &ModelOptions {
-                    rapier: RapierOptions::default(),
-                    wind: Some(&wind),
-                    ..ModelOptions::default()
-                },
+                &ModelOptions::default().with(|o| {
+                    o.rapier = RapierOptions::default();
+                    o.wind = Some(&wind);
+                }),
             );
             (model, cf.hover_trim(), aloft)
         }
@@ -124,11 +120,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 ModelKind::Rapier,
                 &af,
                 &aloft,
-                &ModelOptions {
-                    rapier: RapierOptions::default(),
-                    wind: Some(&wind),
-                    ..ModelOptions::default()
-                },
+                &ModelOptions::default().with(|o| {
+                    o.rapier = RapierOptions::default();
+                    o.wind = Some(&wind);
+                }),
             );
             (model, trim, aloft)
         }
@@ -163,22 +158,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut sensors = (which == "rapier_turbulence_sensors")
         .then(|| {
             Sensors::new(
-                SensorOptions {
-                    seed: 7,
-                    latency_s: 0.004,
-                    imu: ImuNoise {
+                SensorOptions::default().with(|o| {
+                    o.seed = 7;
+                    o.latency_s = 0.004;
+                    o.imu = ImuNoise {
                         gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
                         accel_noise_density_mps2_per_sqrt_hz: 2.0e-3,
                         gyro_bias_random_walk_radps2_per_sqrt_hz: 1.0e-5,
                         accel_bias_random_walk_mps3_per_sqrt_hz: 1.0e-4,
-                    },
-                    pose: PoseNoise {
+                    };
+                    o.pose = PoseNoise {
                         position_noise_std_m: 0.001,
                         attitude_noise_std_rad: 0.002,
                         velocity_noise_std_mps: 0.0,
-                    },
-                    ..SensorOptions::default()
-                },
+                    };
+                }),
                 0.001,
             )
         })

@@ -34,10 +34,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         })
         .collect();
-    let options = WorldOptions {
-        downwash,
-        ..WorldOptions::default()
-    };
+    let options = WorldOptions::default().with(|o| o.downwash = downwash);
     let mut world = World::new(kind, &vehicles, &[], &options)?;
     let trim = vec![af.hover_trim(); n];
     let dt = 0.001;

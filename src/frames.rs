@@ -65,17 +65,29 @@ pub struct State {
 /// Index of each quantity in [`State::to_vector`]: the CSV column order
 /// `x y z φ θ ψ u v w p q r`.
 pub mod idx {
+    /// Index of x, m in the state vector.
     pub const X: usize = 0;
+    /// Index of y, m in the state vector.
     pub const Y: usize = 1;
+    /// Index of z, m in the state vector.
     pub const Z: usize = 2;
+    /// Index of roll φ, rad in the state vector.
     pub const ROLL: usize = 3;
+    /// Index of pitch θ, rad in the state vector.
     pub const PITCH: usize = 4;
+    /// Index of yaw ψ, rad in the state vector.
     pub const YAW: usize = 5;
+    /// Index of u, m/s in the state vector.
     pub const U: usize = 6;
+    /// Index of v, m/s in the state vector.
     pub const V: usize = 7;
+    /// Index of w, m/s in the state vector.
     pub const W: usize = 8;
+    /// Index of p, rad/s in the state vector.
     pub const P: usize = 9;
+    /// Index of q, rad/s in the state vector.
     pub const Q: usize = 10;
+    /// Index of r, rad/s in the state vector.
     pub const R: usize = 11;
 }
 

@@ -110,18 +110,27 @@ impl Pulse {
 
 /// Why an input was refused.
 #[derive(Debug, thiserror::Error, PartialEq)]
+#[non_exhaustive]
 pub enum InputError {
+    /// The step is not a finite number > 0 s.
     #[error("dt must be a finite number > 0 s, got {0}")]
     BadStep(f64),
+    /// A pulse has a field out of range.
     #[error("pulse {}: {field} must be finite{extra}, got {value}", .index + 1)]
     BadPulse {
+        /// Its index, from 0.
         index: usize,
+        /// The field at fault.
         field: &'static str,
+        /// What else the field must be.
         extra: &'static str,
+        /// The value given.
         value: f64,
     },
+    /// The base throttles are not finite.
     #[error("base throttles must be finite, got {0:?}")]
     BadBase(Throttles),
+    /// The airframe's maneuver matrix cannot be inverted.
     #[error("the maneuver matrix of this airframe is singular")]
     SingularManeuverMatrix,
 }

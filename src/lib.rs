@@ -25,7 +25,7 @@
 //! // Hover trim m g / (4 f_tδ) = 1.2 * 9.81 / 32 on every rotor.
 //! assert!((af.hover_trim()[0] - 0.367875).abs() < 1e-12);
 //!
-//! let options = RunOptions { dt_s: 0.001, duration_s: 1.0, sample_s: 0.01 };
+//! let options = RunOptions::default().with(|o| (o.dt_s, o.duration_s, o.sample_s) = (0.001, 1.0, 0.01));
 //! let pulse = Pulse { channel: Channel::Yaw, start_s: 0.0, duration_s: 0.1, amplitude: 0.02 };
 //! let schedule = InputSchedule::new(&af, &[pulse], options.dt_s)?;
 //! let start = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 10.0));
@@ -36,6 +36,24 @@
 //! assert!((r - 0.128 * 0.02 * 0.1 / 0.026).abs() < 1e-12);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+
+#![warn(missing_docs)]
+
+/// `with` on an option struct, which is `#[non_exhaustive]` (a new option is not a breaking
+/// change) and so cannot be written as a struct literal outside the crate:
+/// `RunOptions::default().with(|o| o.duration_s = 2.0)`.
+macro_rules! with_options {
+    ($name:ident $(<$lt:lifetime>)?) => {
+        impl$(<$lt>)? $name$(<$lt>)? {
+            /// These options, changed by `change`: `Self::default().with(|o| o.field = value)`.
+            #[must_use]
+            pub fn with(mut self, change: impl FnOnce(&mut Self)) -> Self {
+                change(&mut self);
+                self
+            }
+        }
+    };
+}
 
 pub mod airframe;
 pub mod control;

@@ -45,14 +45,18 @@ impl PyFlightLog {
     #[staticmethod]
     #[pyo3(signature = (path, event=None, check_crc=true))]
     fn from_cfusd(path: PathBuf, event: Option<&str>, check_crc: bool) -> PyResult<Self> {
-        import_cfusd(&path, &CfusdOptions { check_crc }, event)
-            .map(|inner| Self { inner })
-            .map_err(|e| match &e {
-                ImportError::Read { path, .. } if !path.exists() => {
-                    PyFileNotFoundError::new_err(e.to_string())
-                }
-                _ => QuadsimError::new_err(e.to_string()),
-            })
+        import_cfusd(
+            &path,
+            &CfusdOptions::default().with(|o| o.check_crc = check_crc),
+            event,
+        )
+        .map(|inner| Self { inner })
+        .map_err(|e| match &e {
+            ImportError::Read { path, .. } if !path.exists() => {
+                PyFileNotFoundError::new_err(e.to_string())
+            }
+            _ => QuadsimError::new_err(e.to_string()),
+        })
     }
 
     /// Imports a PX4 ULog (.ulg): the standard columns, from PX4's frames (NED, FRD) to
@@ -60,14 +64,17 @@ impl PyFlightLog {
     #[staticmethod]
     #[pyo3(signature = (path, keep_partial=false))]
     fn from_ulog(path: PathBuf, keep_partial: bool) -> PyResult<Self> {
-        import_ulog(&path, &UlogOptions { keep_partial })
-            .map(|inner| Self { inner })
-            .map_err(|e| match &e {
-                ImportError::Read { path, .. } if !path.exists() => {
-                    PyFileNotFoundError::new_err(e.to_string())
-                }
-                _ => QuadsimError::new_err(e.to_string()),
-            })
+        import_ulog(
+            &path,
+            &UlogOptions::default().with(|o| o.keep_partial = keep_partial),
+        )
+        .map(|inner| Self { inner })
+        .map_err(|e| match &e {
+            ImportError::Read { path, .. } if !path.exists() => {
+                PyFileNotFoundError::new_err(e.to_string())
+            }
+            _ => QuadsimError::new_err(e.to_string()),
+        })
     }
 
     /// Imports a NanoBench flight (its .csv, or a .parquet with its columns, as in
@@ -172,18 +179,17 @@ pub(crate) fn predict_log<'py>(
     min_height_m: f64,
     command_delay_s: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let defaults = PredictOptions::default();
-    let options = PredictOptions {
-        models: match models {
-            Some(m) => m.iter().map(|k| kind_of(k)).collect::<PyResult<Vec<_>>>()?,
-            None => defaults.models,
-        },
-        horizons_s: horizons_s.unwrap_or(defaults.horizons_s),
-        every_s,
-        dt_s,
-        min_height_m,
-        command_delay_s,
-    };
+    let mut options = PredictOptions::default();
+    if let Some(m) = models {
+        options.models = m.iter().map(|k| kind_of(k)).collect::<PyResult<Vec<_>>>()?;
+    }
+    if let Some(h) = horizons_s {
+        options.horizons_s = h;
+    }
+    options.every_s = every_s;
+    options.dt_s = dt_s;
+    options.min_height_m = min_height_m;
+    options.command_delay_s = command_delay_s;
     // The replay runs without the GIL: other Python threads go on meanwhile.
     let p = py
         .detach(|| predict(&log.inner, &airframe.inner, &options))
@@ -234,22 +240,22 @@ pub(crate) fn fit_logs<'py>(
     min_height_m: f64,
     max_evaluations: usize,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let defaults = FitOptions::default();
-    let options = FitOptions {
-        parameters: match parameters {
-            Some(p) => p
-                .iter()
-                .map(|k| k.parse::<FitParameter>().map_err(QuadsimError::new_err))
-                .collect::<PyResult<Vec<_>>>()?,
-            None => FitParameter::defaults_for(&airframe.inner),
-        },
-        model: kind_of(model)?,
-        horizons_s: horizons_s.unwrap_or(defaults.horizons_s),
-        every_s,
-        dt_s,
-        min_height_m,
-        max_evaluations,
+    let mut options = FitOptions::default();
+    options.parameters = match parameters {
+        Some(p) => p
+            .iter()
+            .map(|k| k.parse::<FitParameter>().map_err(QuadsimError::new_err))
+            .collect::<PyResult<Vec<_>>>()?,
+        None => FitParameter::defaults_for(&airframe.inner),
     };
+    options.model = kind_of(model)?;
+    if let Some(h) = horizons_s {
+        options.horizons_s = h;
+    }
+    options.every_s = every_s;
+    options.dt_s = dt_s;
+    options.min_height_m = min_height_m;
+    options.max_evaluations = max_evaluations;
     let logs: Vec<FlightLog> = logs.iter().map(|l| l.inner.clone()).collect();
     // The fit (seconds to minutes) runs without the GIL.
     let f = py

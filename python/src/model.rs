@@ -11,9 +11,9 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use quadsim::airframe::Throttles;
 use quadsim::frames::{EulerZyx, State, StateVector};
-use quadsim::models::{build, GroundOptions, Model, ModelKind, ModelOptions, RapierOptions};
+use quadsim::models::{build, GroundOptions, ModelKind, ModelOptions, RapierOptions};
 use quadsim::nalgebra::Vector3;
-use quadsim::sim::Simulator;
+use quadsim::sim::{RunError, Simulator};
 use rayon::prelude::*;
 
 /// The largest batch: 2^24 vehicles (2 GiB of state), so that a typo cannot exhaust memory.
@@ -70,10 +70,7 @@ pub(crate) fn options_for(kind: ModelKind, ground: bool) -> PyResult<RapierOptio
             "ground=True needs model 'rapier': the {kind} model has no ground"
         )));
     }
-    Ok(RapierOptions {
-        ground: ground.then(GroundOptions::default),
-        ..RapierOptions::default()
-    })
+    Ok(RapierOptions::default().with(|o| o.ground = ground.then(GroundOptions::default)))
 }
 
 /// A pool of `threads` workers (1 to 1024), or `None` for rayon's own (RAYON_NUM_THREADS or
@@ -142,14 +139,12 @@ impl PyModel {
             Some(s) => state_of(s.as_slice()?)?,
             None => default_state(),
         };
+        let rapier = options_for(kind, ground)?;
         let model = build(
             kind,
             &airframe.inner,
             &start,
-            &ModelOptions {
-                rapier: options_for(kind, ground)?,
-                ..ModelOptions::default()
-            },
+            &ModelOptions::default().with(|o| o.rapier = rapier),
         );
         // The step is the first call's dt ([`Simulator::set_dt_s`]); 1 ms until then.
         let sim = Simulator::new(model, 0.001).map_err(|e| StepError::new_err(e.to_string()))?;
@@ -237,10 +232,11 @@ impl PyModel {
     }
 }
 
-/// N models of one airframe stepped in one call, in parallel, with the GIL released.
+/// N models of one airframe stepped in one call, in parallel, with the GIL released; each
+/// through the library's [`Simulator`], as [`PyModel`] is: its clock and its checks.
 #[pyclass(name = "BatchModel", module = "quadsim")]
 pub struct PyBatchModel {
-    models: Vec<Box<dyn Model>>,
+    sims: Vec<Simulator>,
     kind: ModelKind,
     pool: Option<rayon::ThreadPool>,
     ended: Option<String>,
@@ -283,22 +279,21 @@ impl PyBatchModel {
             None => vec![default_state(); n],
         };
         let pool = pool_of(threads)?;
-        let models = starts
+        let sims = starts
             .iter()
             .map(|s| {
-                build(
+                let model = build(
                     kind,
                     &airframe.inner,
                     s,
-                    &ModelOptions {
-                        rapier: options,
-                        ..ModelOptions::default()
-                    },
-                )
+                    &ModelOptions::default().with(|o| o.rapier = options),
+                );
+                // The step is the first call's dt, as for `Model`; 1 ms until then.
+                Simulator::new(model, 0.001).map_err(|e| StepError::new_err(e.to_string()))
             })
-            .collect();
+            .collect::<PyResult<_>>()?;
         Ok(Self {
-            models,
+            sims,
             kind,
             pool,
             ended: None,
@@ -307,10 +302,11 @@ impl PyBatchModel {
 
     /// How many vehicles.
     fn __len__(&self) -> usize {
-        self.models.len()
+        self.sims.len()
     }
 
-    /// Advances every vehicle by `dt` (s) with its row of `throttles` ((n, 4), in [0, 1]).
+    /// Advances every vehicle by `dt` (s: any before the first step after a start or a reset,
+    /// the same one after it) with its row of `throttles` ((n, 4), in [0, 1]).
     fn step(
         &mut self,
         py: Python<'_>,
@@ -323,7 +319,7 @@ impl PyBatchModel {
                 "the batch ended ({why}): call reset(states) before stepping again"
             )));
         }
-        let n = self.models.len();
+        let n = self.sims.len();
         if throttles.shape() != [n, 4] {
             return Err(StepError::new_err(format!(
                 "throttles must have shape ({n}, 4), got {:?}",
@@ -335,28 +331,32 @@ impl PyBatchModel {
             .chunks_exact(4)
             .map(check_throttles)
             .collect::<PyResult<_>>()?;
-        let models = &mut self.models;
+        let sims = &mut self.sims;
         let pool = &self.pool;
+        // The first vehicle (by index) that could not step, whatever the thread count.
         let bad = py.detach(|| {
             let mut work = || {
-                models
-                    .par_iter_mut()
+                sims.par_iter_mut()
                     .zip(rows.par_iter())
                     .enumerate()
-                    .map(|(i, (m, d))| {
-                        m.step(0.0, d, dt);
-                        (!m.state().is_finite()).then_some(i)
+                    .filter_map(|(i, (sim, d))| {
+                        sim.set_dt_s(dt)
+                            .and_then(|()| sim.step(d))
+                            .err()
+                            .map(|e| (i, e))
                     })
-                    .min_by_key(|i| i.unwrap_or(usize::MAX))
-                    .flatten()
+                    .min_by_key(|(i, _)| *i)
             };
             match pool {
                 Some(p) => p.install(work),
                 None => work(),
             }
         });
-        if let Some(i) = bad {
-            let why = format!("vehicle {i}'s state is no longer finite");
+        if let Some((i, e)) = bad {
+            let why = match e {
+                RunError::Diverged { .. } => format!("vehicle {i}'s state is no longer finite"),
+                e => format!("vehicle {i}: {e}"),
+            };
             self.ended = Some(why.clone());
             return Err(StepError::new_err(format!(
                 "the {} batch: {why}",
@@ -370,10 +370,10 @@ impl PyBatchModel {
     #[getter]
     fn states<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         let mut flat = Vec::new();
-        for m in &self.models {
-            flat.extend_from_slice(m.state().to_vector().as_slice());
+        for sim in &self.sims {
+            flat.extend_from_slice(sim.state().to_vector().as_slice());
         }
-        let n = self.models.len();
+        let n = self.sims.len();
         numpy::PyArray1::from_vec(py, flat)
             .reshape([n, 12])
             .unwrap_or_else(|_| PyArray2::zeros(py, [n, 12], false))
@@ -381,7 +381,7 @@ impl PyBatchModel {
 
     /// Starts every vehicle again from its row of `states` ((n, 12)).
     fn reset(&mut self, states: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
-        let n = self.models.len();
+        let n = self.sims.len();
         if states.shape() != [n, 12] {
             return Err(PyValueError::new_err(format!(
                 "states must have shape ({n}, 12), got {:?}",
@@ -393,8 +393,8 @@ impl PyBatchModel {
             .chunks_exact(12)
             .map(state_of)
             .collect::<PyResult<_>>()?;
-        for (m, s) in self.models.iter_mut().zip(&starts) {
-            m.reset(s);
+        for (sim, s) in self.sims.iter_mut().zip(&starts) {
+            sim.reset(s);
         }
         self.ended = None;
         Ok(())

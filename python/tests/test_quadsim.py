@@ -374,6 +374,29 @@ def test_a_diverged_model_must_be_reset(reference):
     m.step(np.full(4, 0.4), 0.001)
 
 
+def test_a_batch_keeps_the_single_models_clock_and_names_the_diverged_vehicle(reference):
+    # BatchModel steps each vehicle through the library's Simulator, as Model does: the same
+    # clock (a dt that changes within an episode is refused) and the same finiteness check,
+    # which names the first vehicle by index whatever the thread count.
+    starts = np.tile(np.r_[0, 0, 10, np.zeros(9)], (3, 1))
+    starts[2, 9:] = 1e200
+    for threads in [1, 2]:
+        batch = quadsim.BatchModel(3, "full", reference, states=starts, threads=threads)
+        with pytest.raises(quadsim.StepError, match="vehicle 2's state is no longer finite") as e:
+            for _ in range(10):
+                batch.step(np.full((3, 4), 0.4), 0.001)
+        not_a_panic(e)
+        with pytest.raises(quadsim.StepError, match="reset"):
+            batch.step(np.full((3, 4), 0.4), 0.001)
+    batch = quadsim.BatchModel(2, "full", reference)
+    batch.step(np.full((2, 4), 0.4), 0.001)
+    with pytest.raises(quadsim.StepError, match="dt changed") as e:
+        batch.step(np.full((2, 4), 0.4), 0.002)
+    not_a_panic(e)
+    batch.reset(np.tile(np.r_[0, 0, 10, np.zeros(9)], (2, 1)))
+    batch.step(np.full((2, 4), 0.4), 0.002)
+
+
 @pytest.mark.parametrize("example", ["hover_pid.py", "lqr_from_linearize.py"])
 def test_the_examples_run_and_reach_their_targets(example):
     # Each example asserts its own outcome (hover within 1 cm; a stable LQR holding the

@@ -8,9 +8,10 @@ mod pid;
 
 pub use lqr::{
     analyse, dare_residual, eigenvalues, integral_axis, lqr_gain, solve_dare, zero_order_hold,
-    DesignModel, DesignReport, LoopAnalysis, LoopReport, LqrController, LqrDesign, LqrError,
-    LqrOptions, LqrWeights, MarginReport, SpeedSource, StateLayout, BODY_STATE_NAMES,
-    DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES, MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG,
+    Correlated, DesignModel, DesignReport, LoopAnalysis, LoopReport, LqrController, LqrDesign,
+    LqrError, LqrOptions, LqrWeights, MarginReport, Perturbations, Robustness, SpeedSource,
+    StateLayout, BODY_STATE_NAMES, DEFAULT_INTEGRAL_WEIGHT, INPUT_NAMES, INTEGRAL_AXES,
+    MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG,
 };
 pub use margins::{loop_margins, LoopMargins};
 pub use path::{PathPoint, ReferencePath};

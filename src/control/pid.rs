@@ -81,27 +81,92 @@ impl Default for PidGains {
     }
 }
 
+/// What a numeric key of [`PidGains`] may hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// A gain: finite and >= 0.
+    Gain,
+    /// A limit: finite and > 0.
+    Limit,
+    /// The controller period, checked with `[controller]`.
+    Period,
+}
+
+/// A field of [`PidGains`].
+type Field = fn(&mut PidGains) -> &mut f64;
+
+/// Every numeric key of [`PidGains`], by scenario-file key (the field's name), in the file's
+/// order: the one list that the checks and the sweep's `controller.pid.KEY` read.
+const NUMERIC: [(&str, Field, Kind); 16] = [
+    (
+        "altitude_kp_per_s",
+        |g| &mut g.altitude_kp_per_s,
+        Kind::Gain,
+    ),
+    ("climb_kp_per_s", |g| &mut g.climb_kp_per_s, Kind::Gain),
+    ("climb_ki_per_s2", |g| &mut g.climb_ki_per_s2, Kind::Gain),
+    (
+        "max_climb_rate_mps",
+        |g| &mut g.max_climb_rate_mps,
+        Kind::Limit,
+    ),
+    ("landing_rate_mps", |g| &mut g.landing_rate_mps, Kind::Limit),
+    (
+        "position_kp_per_s",
+        |g| &mut g.position_kp_per_s,
+        Kind::Gain,
+    ),
+    ("max_speed_mps", |g| &mut g.max_speed_mps, Kind::Limit),
+    (
+        "velocity_kp_per_s",
+        |g| &mut g.velocity_kp_per_s,
+        Kind::Gain,
+    ),
+    ("max_tilt_deg", |g| &mut g.max_tilt_deg, Kind::Limit),
+    (
+        "attitude_kp_per_s",
+        |g| &mut g.attitude_kp_per_s,
+        Kind::Gain,
+    ),
+    ("rate_kp_per_s", |g| &mut g.rate_kp_per_s, Kind::Gain),
+    ("rate_ki_per_s2", |g| &mut g.rate_ki_per_s2, Kind::Gain),
+    ("yaw_kp_per_s", |g| &mut g.yaw_kp_per_s, Kind::Gain),
+    (
+        "yaw_rate_kp_per_s",
+        |g| &mut g.yaw_rate_kp_per_s,
+        Kind::Gain,
+    ),
+    (
+        "yaw_rate_ki_per_s2",
+        |g| &mut g.yaw_rate_ki_per_s2,
+        Kind::Gain,
+    ),
+    ("period_s", |g| &mut g.period_s, Kind::Period),
+];
+
 impl PidGains {
+    /// Every numeric key (the gains, the limits and `period_s`), in the scenario file's order.
+    pub fn numeric_keys() -> impl Iterator<Item = &'static str> {
+        NUMERIC.iter().map(|(key, _, _)| *key)
+    }
+
+    /// The numeric value at `key` (one of [`PidGains::numeric_keys`]), to read or set.
+    pub fn numeric_mut(&mut self, key: &str) -> Option<&mut f64> {
+        let (_, field, _) = NUMERIC.iter().find(|(k, _, _)| *k == key)?;
+        Some(field(self))
+    }
+
     /// Checks every gain: finite and >= 0, limits > 0. Returns the key at fault.
     pub fn check(&self) -> Result<(), (&'static str, f64)> {
-        for (key, v, positive) in [
-            ("altitude_kp_per_s", self.altitude_kp_per_s, false),
-            ("climb_kp_per_s", self.climb_kp_per_s, false),
-            ("climb_ki_per_s2", self.climb_ki_per_s2, false),
-            ("max_climb_rate_mps", self.max_climb_rate_mps, true),
-            ("landing_rate_mps", self.landing_rate_mps, true),
-            ("position_kp_per_s", self.position_kp_per_s, false),
-            ("max_speed_mps", self.max_speed_mps, true),
-            ("velocity_kp_per_s", self.velocity_kp_per_s, false),
-            ("max_tilt_deg", self.max_tilt_deg, true),
-            ("attitude_kp_per_s", self.attitude_kp_per_s, false),
-            ("rate_kp_per_s", self.rate_kp_per_s, false),
-            ("rate_ki_per_s2", self.rate_ki_per_s2, false),
-            ("yaw_kp_per_s", self.yaw_kp_per_s, false),
-            ("yaw_rate_kp_per_s", self.yaw_rate_kp_per_s, false),
-            ("yaw_rate_ki_per_s2", self.yaw_rate_ki_per_s2, false),
-        ] {
-            if !(v.is_finite() && (v > 0.0 || (!positive && v == 0.0))) {
+        let mut gains = *self;
+        for (key, field, kind) in NUMERIC {
+            let v = *field(&mut gains);
+            let ok = match kind {
+                Kind::Gain => v.is_finite() && v >= 0.0,
+                Kind::Limit => v.is_finite() && v > 0.0,
+                Kind::Period => true,
+            };
+            if !ok {
                 return Err((key, v));
             }
         }
@@ -235,5 +300,27 @@ impl Controller for CascadedPid {
         }
         // A NaN (from a NaN state) passes through clamp and is caught by the run loop.
         [raw[0], raw[1], raw[2], raw[3]].map(|d| d.clamp(0.0, 1.0))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each numeric key is the scenario file's: `KEY = 7.25` in `[controller.pid]` lands in
+    /// the field the key names, and only there. A key misspelt in the list, or pointing at the
+    /// wrong field, fails this (7.25 is no default).
+    #[test]
+    fn each_numeric_key_is_its_scenario_field() {
+        for key in PidGains::numeric_keys().filter(|k| *k != "period_s") {
+            let parsed: PidGains = toml::from_str(&format!("{key} = 7.25")).expect(key);
+            let mut by_key = PidGains::default();
+            *by_key.numeric_mut(key).expect(key) = 7.25;
+            assert_eq!(parsed, by_key, "{key}");
+        }
+        let mut g = PidGains::default();
+        *g.numeric_mut("period_s").expect("period_s") = 0.01;
+        assert_eq!(g.period_s, 0.01);
+        assert!(g.numeric_mut("nope").is_none());
     }
 }

@@ -13,18 +13,28 @@ use super::table::{Column, FlightLog, TableError};
 
 /// Why a uSD log cannot be decoded. Offsets count bytes from the file's start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum CfusdError {
     /// Too short for a header and a CRC.
     #[error("{len} bytes: too short for a uSD log (a header and a 4-byte CRC)")]
-    TooShort { len: usize },
+    TooShort {
+        /// Its length, bytes.
+        len: usize,
+    },
     /// Not a uSD log.
     #[error("byte 0: 0x{found:02X} is not the uSD log's magic byte 0xBC")]
-    Magic { found: u8 },
+    Magic {
+        /// The version byte found.
+        found: u8,
+    },
     /// The CRC does not match the bytes.
     #[error("the CRC-32 of bytes 0..{end} is 0x{computed:08X}, the file's last 4 bytes say 0x{stored:08X}: the file is damaged or truncated")]
     Crc {
+        /// Where the checksummed bytes end.
         end: usize,
+        /// The CRC-32 computed.
         computed: u32,
+        /// The CRC-32 the file stores.
         stored: u32,
     },
     /// A version this decoder does not know.
@@ -32,13 +42,28 @@ pub enum CfusdError {
     Version(u16),
     /// The bytes end inside something.
     #[error("byte {offset}: the log ends inside {what}")]
-    Truncated { offset: usize, what: String },
+    Truncated {
+        /// Byte offset in the file.
+        offset: usize,
+        /// What was being done.
+        what: String,
+    },
     /// A name that is not NUL-terminated UTF-8, or a variable without its `(T)`.
     #[error("byte {offset}: {why}")]
-    BadHeader { offset: usize, why: String },
+    BadHeader {
+        /// Byte offset in the file.
+        offset: usize,
+        /// Why.
+        why: String,
+    },
     /// A record of an event type the header does not declare.
     #[error("byte {offset}: a record of event id {id}, which the header does not declare")]
-    UnknownEvent { offset: usize, id: u16 },
+    UnknownEvent {
+        /// Byte offset in the file.
+        offset: usize,
+        /// The variable id.
+        id: u16,
+    },
 }
 
 /// One variable of an event type and its values (as `cfusdlog.py` gives them, as f64: every
@@ -78,11 +103,14 @@ pub struct CfusdLog {
 
 /// How to decode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct CfusdOptions {
     /// Refuse a log whose CRC does not match (default true). Off, a damaged log decodes as
     /// far as its records are whole, as `cfusdlog.py` does after its warning.
     pub check_crc: bool,
 }
+
+with_options!(CfusdOptions);
 
 impl Default for CfusdOptions {
     fn default() -> Self {

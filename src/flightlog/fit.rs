@@ -22,6 +22,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// How to fit.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct FitOptions {
     /// What to estimate (default thrust, torque, flapping, centre_of_mass, effectiveness:
     /// the set that did best on held-out NanoBench flights, with every estimate identified;
@@ -44,6 +45,8 @@ pub struct FitOptions {
     /// The most evaluations of every residual, per round of the fit (default 400).
     pub max_evaluations: usize,
 }
+
+with_options!(FitOptions);
 
 impl Default for FitOptions {
     fn default() -> Self {
@@ -97,7 +100,7 @@ pub struct Fit {
     pub command_delay_s: f64,
     /// Every estimate, in [`FitParameter::ALL`]'s order.
     pub estimates: Vec<Estimate>,
-    /// The correlations between estimates (clustered), [i][j].
+    /// The correlations between estimates (clustered), \[i\]\[j\].
     pub correlations: Vec<Vec<f64>>,
     /// The start points used, over every log.
     pub starts: usize,

@@ -128,13 +128,19 @@ impl FromStr for FitParameter {
 
 /// Why a fit cannot be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum FitError {
     /// The options or the airframe.
     #[error("{0}")]
     Options(String),
     /// A log, by its index among those given.
     #[error("log {index}: {error}")]
-    Log { index: usize, error: PredictError },
+    Log {
+        /// Which log, from 0.
+        index: usize,
+        /// The underlying error.
+        error: PredictError,
+    },
 }
 
 /// One unknown: which parameter, which component, and its bounds and start.

@@ -9,7 +9,6 @@ mod fit;
 mod fit_held_out;
 mod fit_parameters;
 mod fit_problem;
-mod fit_report;
 mod idsia;
 mod nanobench;
 mod predict;
@@ -17,7 +16,6 @@ mod predicted;
 mod protocol;
 mod replay;
 mod replay_fly;
-mod report;
 mod table;
 mod ulog;
 
@@ -32,7 +30,6 @@ pub use fit::{fit, Estimate, Fit, FitOptions, MAX_IDENTIFIED_CORRELATION};
 pub use fit_held_out::{held_out, HeldOutRow};
 pub use fit_parameters::{FitError, FitParameter};
 pub use fit_problem::FitScore;
-pub use fit_report::{held_out_csv, FitInfo};
 pub use idsia::{from_table as idsia_from_table, ERPM_MISSING, IDSIA_COLUMNS, RADPS_PER_ERPM};
 pub use nanobench::{from_table as nanobench_from_table, NANOBENCH_COLUMNS};
 pub use predict::{
@@ -41,11 +38,10 @@ pub use predict::{
 };
 pub use predicted::{PredictedState, Predictor, UnknownState};
 pub use protocol::{
-    idsia_markdown, idsia_protocol_text, idsia_scores, IdsiaRow, IdsiaScores, IDSIA_HORIZON_STEPS,
-    IDSIA_PUBLISHED, IDSIA_PUBLISHED_BEST_SIMERR, IDSIA_PUBLISHED_SOURCE,
+    idsia_scores, IdsiaRow, IdsiaScores, IDSIA_HORIZON_STEPS, IDSIA_PUBLISHED,
+    IDSIA_PUBLISHED_BEST_SIMERR,
 };
 pub use replay::{PredictError, PredictOptions, MAX_STARTS};
-pub use report::PredictInfo;
 pub use table::{
     standard_names, Column, FlightLog, TableError, MAX_COLUMNS, MAX_FILE_BYTES, MAX_ROWS,
     STANDARD_COLUMNS,
@@ -57,19 +53,40 @@ use std::path::{Path, PathBuf};
 
 /// Why a raw log cannot be imported: the file, and what is wrong where.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum ImportError {
     /// The file cannot be read.
     #[error("{path}: {why}")]
-    Read { path: PathBuf, why: String },
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        why: String,
+    },
     /// A uSD log that does not decode.
     #[error("{path}: {error}")]
-    Cfusd { path: PathBuf, error: CfusdError },
+    Cfusd {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        error: CfusdError,
+    },
     /// A PX4 ULog that does not read or makes no table.
     #[error("{path}: {error}")]
-    Ulog { path: PathBuf, error: UlogError },
+    Ulog {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        error: UlogError,
+    },
     /// A log that decodes but makes no table.
     #[error("{path}: {error}")]
-    Table { path: PathBuf, error: TableError },
+    Table {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        error: TableError,
+    },
 }
 
 /// Reads and decodes a Crazyflie uSD log at `path` (at most [`MAX_FILE_BYTES`]).

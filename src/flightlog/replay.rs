@@ -13,6 +13,7 @@ pub const MAX_STARTS: usize = 100_000;
 
 /// How to predict.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct PredictOptions {
     /// The models (default all four).
     pub models: Vec<ModelKind>,
@@ -31,6 +32,8 @@ pub struct PredictOptions {
     pub command_delay_s: f64,
 }
 
+with_options!(PredictOptions);
+
 impl Default for PredictOptions {
     fn default() -> Self {
         Self {
@@ -46,6 +49,7 @@ impl Default for PredictOptions {
 
 /// Why a log cannot be predicted.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum PredictError {
     /// The options.
     #[error("{0}")]

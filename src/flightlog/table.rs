@@ -132,13 +132,19 @@ pub struct FlightLog {
 
 /// Why a flight log cannot be built, read or written.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum TableError {
     /// A problem with the table itself (its shape, a name, a time).
     #[error("{0}")]
     Invalid(String),
     /// A file's problem, with where.
     #[error("{path}: {why}")]
-    File { path: PathBuf, why: String },
+    File {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        why: String,
+    },
 }
 
 impl FlightLog {

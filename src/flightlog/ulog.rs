@@ -16,14 +16,18 @@ pub const PX4_MOTOR: [usize; 4] = [3, 0, 2, 1];
 
 /// How to read a ULog.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub struct UlogOptions {
     /// Keep the valid part of a log that ends inside a record or holds a malformed one (a
     /// card pulled while writing); without it such a log is refused (default false).
     pub keep_partial: bool,
 }
 
+with_options!(UlogOptions);
+
 /// Why a ULog cannot be imported.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum UlogError {
     /// The file is larger than [`MAX_FILE_BYTES`].
     #[error("larger than {MAX_FILE_BYTES} bytes")]

@@ -195,6 +195,7 @@ pub trait BodyForce: Send + Sync + std::fmt::Debug {
 
 /// Which optional forces to include.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[non_exhaustive]
 pub struct ForceOptions {
     /// Cheeseman-Bennett ground effect on every rotor with a radius (default off).
     pub ground_effect: bool,
@@ -206,6 +207,8 @@ pub struct ForceOptions {
     /// PyBullet's default damping of the body ([`PybulletDamping`], default off).
     pub pybullet_damping: bool,
 }
+
+with_options!(ForceOptions);
 
 /// The forces on one airframe, in the order they are added, and the wind they all see.
 #[derive(Debug, Clone)]

@@ -204,6 +204,7 @@ impl FromStr for ModelKind {
 /// What a model is built with besides its kind, airframe and start; the default is the
 /// paper's setting: open air, still, the rotor forces alone.
 #[derive(Debug, Clone, Default)]
+#[non_exhaustive]
 pub struct ModelOptions<'a> {
     /// The rapier world: substeps, gyroscopic term, ground plane (rapier only; default
     /// [`RapierOptions::default`]).
@@ -219,6 +220,8 @@ pub struct ModelOptions<'a> {
     /// them where the logged commands have driven them.
     pub rotor_speeds_radps: Option<[f64; N_ROTORS]>,
 }
+
+with_options!(ModelOptions<'a>);
 
 /// Builds a model of `kind` for `airframe`, starting from `initial`, with `options`
 /// (`&ModelOptions::default()`: the paper's open air).

@@ -28,6 +28,7 @@ use rapier3d::prelude::{
 
 /// Settings of the rapier world.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct RapierOptions {
     /// Solver substeps per step (`IntegrationParameters::num_solver_iterations`); each substep
     /// integrates velocity and pose with `dt / substeps`, the rotor forces held over the whole
@@ -42,15 +43,20 @@ pub struct RapierOptions {
     pub ground: Option<GroundOptions>,
 }
 
+with_options!(RapierOptions);
+
 /// The ground plane's contact coefficients; the airframe's colliders get the same ones, so
 /// rapier's averaging combine rule yields exactly these.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct GroundOptions {
     /// Coulomb friction coefficient (default 0.8).
     pub friction: f64,
     /// Restitution coefficient e in [0, 1] (default 0: no bounce).
     pub restitution: f64,
 }
+
+with_options!(GroundOptions);
 
 impl Default for GroundOptions {
     fn default() -> Self {

@@ -1,16 +1,16 @@
 //! Scenario outputs: a tidy CSV written as the run goes, figures (SVG and PNG, with the `cli`
-//! feature), and a cross-model summary; one run's files replace the previous set together.
+//! feature), and a cross-model summary; one run's files replace the previous set together;
+//! a flight log's prediction and fit reports (`flightlog`).
 //!
 //! Nothing here knows about scenario files: it takes samples, trajectories and plain run
 //! information, so a library user can write the same outputs from their own runs.
 
 mod csv;
+mod flightlog;
 mod metrics;
 mod output;
 #[cfg(feature = "cli")]
 mod plot;
-#[cfg(feature = "cli")]
-mod predict_plot;
 #[cfg(feature = "cli")]
 mod replay;
 mod summary;
@@ -23,6 +23,11 @@ pub use self::csv::{
     CSV_ROTOR_SPEED_HEADER, CSV_WIND_HEADER,
 };
 pub use crate::text::format_number;
+pub use flightlog::{
+    held_out_csv, idsia_markdown, idsia_protocol_text, FitInfo, PredictInfo, IDSIA_PUBLISHED_SOURCE,
+};
+#[cfg(feature = "cli")]
+pub use flightlog::{predict_png, predict_svg, PredictFigure, PREDICT_FIGURE_SIZE};
 pub use metrics::{Metrics, MetricsBuilder, Step};
 #[cfg(feature = "cli")]
 pub(crate) use output::output_file_builder;
@@ -31,8 +36,6 @@ pub use output::{OutputSet, ReportError};
 pub(crate) use plot::{padded_range, register_font, svg_to_png, FONT, SVG_FONTS};
 #[cfg(feature = "cli")]
 pub use plot::{png, svg, Figure, FigureError, ReferencePoint, FIGURE_SIZE};
-#[cfg(feature = "cli")]
-pub use predict_plot::{predict_png, predict_svg, PredictFigure, PREDICT_FIGURE_SIZE};
 #[cfg(feature = "cli")]
 pub use replay::{
     predict_replay_html, replay_colour, ReplayFrames, ReplayInfo, WorldReplay, MEASURED_COLOUR,

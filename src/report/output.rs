@@ -27,14 +27,24 @@ pub(crate) fn output_file_builder() -> tempfile::Builder<'static, 'static> {
 
 /// Why an output could not be written.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum ReportError {
+    /// A file cannot be written.
     #[error("{path}: cannot write: {error}")]
     Io {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         error: std::io::Error,
     },
+    /// A figure cannot be drawn.
     #[error("{path}: cannot draw the figure: {message}")]
-    Plot { path: PathBuf, message: String },
+    Plot {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message.
+        message: String,
+    },
 }
 
 impl ReportError {

@@ -17,7 +17,7 @@ use std::time::Duration;
 pub(super) const SMALL_ANGLE_LIMIT_DEG: f64 = 30.0;
 
 /// The most samples a run may hold in memory, over its models and vehicles: about 1.2 GB
-/// of [`Sample`]s (the commands stream theirs to disk and hold none).
+/// of [`Sample`](crate::sim::Sample)s (the commands stream theirs to disk and hold none).
 pub const MAX_SAMPLES_HELD: u64 = 4_000_000;
 
 impl Scenario {
@@ -68,7 +68,7 @@ pub struct Prepared {
 #[derive(Default)]
 pub struct Hooks<'a> {
     /// Set (by a Ctrl-C handler, say) to stop at the next sample with
-    /// [`RunError::Interrupted`].
+    /// [`RunError::Interrupted`](crate::sim::RunError::Interrupted).
     pub cancel: Option<&'a AtomicBool>,
     /// Called at every sample round with the fraction of the run done, 0..1.
     pub progress: Option<&'a mut dyn FnMut(f64)>,

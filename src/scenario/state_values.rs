@@ -9,24 +9,36 @@ use serde::Deserialize;
 #[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct StateValues {
+    /// The value of x, the earth-frame position (as a maximum: m).
     pub x: Option<f64>,
+    /// The value of y, the earth-frame position (as a maximum: m).
     pub y: Option<f64>,
+    /// The value of z, the earth-frame height (as a maximum: m).
     pub z: Option<f64>,
+    /// The value of roll φ (as a maximum: rad).
     pub roll: Option<f64>,
+    /// The value of pitch θ (as a maximum: rad).
     pub pitch: Option<f64>,
+    /// The value of yaw ψ (as a maximum: rad).
     pub yaw: Option<f64>,
+    /// The value of u, body-frame velocity (as a maximum: m/s).
     pub u: Option<f64>,
+    /// The value of v, body-frame velocity (as a maximum: m/s).
     pub v: Option<f64>,
+    /// The value of w, body-frame velocity (as a maximum: m/s).
     pub w: Option<f64>,
+    /// The value of p, body-frame roll rate (as a maximum: rad/s).
     pub p: Option<f64>,
+    /// The value of q, body-frame pitch rate (as a maximum: rad/s).
     pub q: Option<f64>,
+    /// The value of r, body-frame yaw rate (as a maximum: rad/s).
     pub r: Option<f64>,
 }
 
 impl StateValues {
     /// Sets the value of the state named `name` (one of [`BODY_STATE_NAMES`]), or says that no
     /// state has that name: for the command line's and Python's `name=value` pairs, which
-    /// then go through [`LqrSpec::options`] like the file's.
+    /// then go through [`LqrSpec::options`](crate::scenario::LqrSpec::options) like the file's.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
         let slot = match name {
             "x" => &mut self.x,
@@ -71,9 +83,13 @@ impl StateValues {
 #[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct IntegralValues {
+    /// The weight of the integrated x position error.
     pub x: Option<f64>,
+    /// The weight of the integrated y position error.
     pub y: Option<f64>,
+    /// The weight of the integrated height error.
     pub z: Option<f64>,
+    /// The weight of the integrated yaw error.
     pub yaw: Option<f64>,
 }
 

@@ -60,6 +60,7 @@ pub struct EscNoise {
 
 /// The sensors of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[non_exhaustive]
 pub struct SensorOptions {
     /// Seed of every noise stream (default 0).
     pub seed: u64,
@@ -73,15 +74,28 @@ pub struct SensorOptions {
     pub esc: EscNoise,
 }
 
+with_options!(SensorOptions);
+
 /// Sensor options that cannot be used.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SensorError {
     /// A noise value is negative or not finite.
     #[error("{key} must be a finite number >= 0, got {value}")]
-    BadNoise { key: &'static str, value: f64 },
+    BadNoise {
+        /// The key at fault.
+        key: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// The latency is not a whole number of steps, or too long.
     #[error("latency_s = {latency_s} s must be a whole number (0 to {MAX_LATENCY_STEPS}) of steps of dt_s = {dt_s} s")]
-    BadLatency { latency_s: f64, dt_s: f64 },
+    BadLatency {
+        /// The latency, s.
+        latency_s: f64,
+        /// The models' step, s.
+        dt_s: f64,
+    },
 }
 
 impl SensorOptions {

@@ -13,6 +13,7 @@ pub const MAX_STEPS: u64 = 1_000_000_000;
 
 /// How long and how finely to run.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct RunOptions {
     /// Integration step, s (default 0.001).
     pub dt_s: f64,
@@ -21,6 +22,8 @@ pub struct RunOptions {
     /// Output period, s; a whole number of steps (default 0.01).
     pub sample_s: f64,
 }
+
+with_options!(RunOptions);
 
 impl Default for RunOptions {
     fn default() -> Self {
@@ -34,50 +37,94 @@ impl Default for RunOptions {
 
 /// Why a run was refused or stopped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum RunError {
+    /// The step is not a finite number > 0 s.
     #[error("dt_s must be a finite number > 0, got {}", num(*.0))]
     BadStep(f64),
+    /// The step changed within a run.
     #[error("dt changed from {} s to {} s within a run: the clock counts steps of one dt; reset to start again with another", num(*.from_s), num(*.to_s))]
-    StepChanged { from_s: f64, to_s: f64 },
+    StepChanged {
+        /// The step before, s.
+        from_s: f64,
+        /// The step asked for, s.
+        to_s: f64,
+    },
+    /// The duration is not a finite number >= 0 s.
     #[error("duration_s must be a finite number >= 0, got {}", num(*.0))]
     BadDuration(f64),
+    /// The sample interval is not a whole multiple of the step.
     #[error("sample_s = {} s is not a whole multiple (>= 1) of dt_s = {} s{hint}", num(*.sample_s), num(*.dt_s))]
     BadSample {
+        /// The sample interval, s.
         sample_s: f64,
+        /// The step, s.
         dt_s: f64,
         /// A suggestion, such as "; dt_s = 0.0025 divides it".
         hint: String,
     },
+    /// The run would take more than [`MAX_STEPS`] steps.
     #[error("duration_s / dt_s = {} / {} is {steps:.3e} steps, more than the limit of {MAX_STEPS} steps per run", num(*.duration_s), num(*.dt_s))]
     TooManySteps {
+        /// The duration, s.
         duration_s: f64,
+        /// The step, s.
         dt_s: f64,
+        /// The steps it would take.
         steps: f64,
     },
+    /// The controller period is not a whole multiple of the step.
     #[error(
         "the controller period must be a whole multiple (>= 1) of dt_s = {dt_s}, got {period_s}"
     )]
-    BadControllerPeriod { period_s: f64, dt_s: f64 },
+    BadControllerPeriod {
+        /// The controller period, s.
+        period_s: f64,
+        /// The step, s.
+        dt_s: f64,
+    },
+    /// The model's state is no longer finite.
     #[error("the {model} model's state is no longer finite at t = {t_s} s")]
-    Diverged { model: ModelKind, t_s: f64 },
+    Diverged {
+        /// The model.
+        model: ModelKind,
+        /// When, s.
+        t_s: f64,
+    },
+    /// The controller returned throttles outside [0, 1] or not finite.
     #[error("the controller returned throttles {throttles:?} at t = {t_s} s on the {model} model: each must be a finite number in [0, 1]")]
     BadControllerOutput {
+        /// The model.
         model: ModelKind,
+        /// When, s.
         t_s: f64,
+        /// The throttles.
         throttles: Throttles,
     },
+    /// Throttles outside [0, 1] or not finite.
     #[error(
         "throttles {throttles:?} at t = {t_s} s on the {model} model: each must be a finite number in [0, 1]"
     )]
     BadThrottles {
+        /// The model.
         model: ModelKind,
+        /// When, s.
         t_s: f64,
+        /// The throttles.
         throttles: Throttles,
     },
+    /// The simulator's step is not the run's.
     #[error("the simulator steps at {} s but the run asks for dt_s = {} s", num(*.simulator_s), num(*.run_s))]
-    StepMismatch { simulator_s: f64, run_s: f64 },
+    StepMismatch {
+        /// The simulator's step, s.
+        simulator_s: f64,
+        /// The run's step, s.
+        run_s: f64,
+    },
+    /// A sample sink could not record a sample.
     #[error("cannot record a sample: {0}")]
     Sink(String),
+    /// The run was interrupted (Ctrl-C, or a cancel flag).
     #[error("interrupted")]
     Interrupted,
 }

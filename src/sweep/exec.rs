@@ -75,8 +75,8 @@ pub fn base_scenario(sweep: &Sweep) -> Result<Scenario, ScenarioError> {
         key,
         problem,
     };
-    for (k, target) in sweep.targets.iter().enumerate() {
-        if let Some(t) = target.as_deref().filter(|t| !vehicles.contains(t)) {
+    for (k, varied) in sweep.vary.iter().enumerate() {
+        if let Some(t) = varied.vehicle.as_deref().filter(|t| !vehicles.contains(t)) {
             return Err(invalid(
                 format!("vary[{}].parameter", k + 1),
                 if vehicles.is_empty() {
@@ -172,11 +172,12 @@ fn run_inner(
         Ok(a) => a.clone(),
         Err(e) => return failed_rows(params, e.clone()),
     };
-    for ((name, p, _), v) in sweep.vary.iter().zip(&params) {
+    for (varied, v) in sweep.vary.iter().zip(&params) {
+        let p = varied.parameter;
         if p.is_airframe() {
             p.apply_to_airframe(&mut airframe, *v);
         } else if let Err(why) = p.apply_to_scenario(&mut scenario, *v) {
-            return failed_rows(params.clone(), format!("{name}: {why}"));
+            return failed_rows(params.clone(), format!("{}: {why}", varied.name));
         }
     }
     let prepared = match scenario.prepare_with(airframe) {

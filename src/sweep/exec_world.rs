@@ -73,10 +73,11 @@ pub(super) fn run_world(
     let mut scenario = base.clone();
     // The world's own parameters first: the wind blows on every vehicle, and vehicle i's
     // sensor noise has the world's seed + i, as in the file.
-    for ((name, p, _), value) in sweep.vary.iter().zip(&params) {
+    for (varied, value) in sweep.vary.iter().zip(&params) {
+        let p = varied.parameter;
         if p.is_world_wide() {
             if let Err(why) = p.apply_to_scenario(&mut scenario, *value) {
-                return Err((params.clone(), format!("{name}: {why}")));
+                return Err((params.clone(), format!("{}: {why}", varied.name)));
             }
         }
     }
@@ -97,7 +98,8 @@ pub(super) fn run_world(
             Err(e) => return Err((params, format!("vehicle '{name}': {e}"))),
         }
     }
-    for (((name, p, _), value), target) in sweep.vary.iter().zip(&params).zip(&sweep.targets) {
+    for (varied, value) in sweep.vary.iter().zip(&params) {
+        let (name, p, target) = (&varied.name, varied.parameter, &varied.vehicle);
         if p.is_world_wide() {
             continue;
         }

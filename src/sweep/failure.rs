@@ -41,7 +41,7 @@ impl fmt::Display for FailureKind {
 
 /// A failed run: its kind, and its words as the run table's `reason` column holds them. Made
 /// only by the constructors below (which write the words) or read back from a table by
-/// [`Failure::from_reason`] (which recognises them): the words and their reading are here
+/// `Failure::from_reason` (which recognises them): the words and their reading are here
 /// and nowhere else.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Failure {

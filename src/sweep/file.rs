@@ -52,16 +52,30 @@ pub struct VarySpec {
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Distribution {
     /// Uniform on [min, max].
-    Uniform { min: f64, max: f64 },
+    Uniform {
+        /// Lower end.
+        min: f64,
+        /// Upper end.
+        max: f64,
+    },
     /// Normal, optionally truncated to [min, max] (by rejection).
     Normal {
+        /// Mean.
         mean: f64,
+        /// Standard deviation (>= 0).
         std: f64,
+        /// Lower end.
         min: Option<f64>,
+        /// Upper end.
         max: Option<f64>,
     },
     /// Log-uniform on [min, max], 0 < min.
-    LogUniform { min: f64, max: f64 },
+    LogUniform {
+        /// Lower end.
+        min: f64,
+        /// Upper end.
+        max: f64,
+    },
     /// One of the values, each equally likely.
     Choice(Vec<f64>),
 }
@@ -81,16 +95,41 @@ pub struct Sweep {
     pub seed: u64,
     /// Models, when the file names them.
     pub models: Option<Vec<ModelKind>>,
-    /// The parameters, in file order: name, what it is, and its values.
-    pub vary: Vec<(String, Parameter, Values)>,
-    /// The vehicle of a world each parameter is set on (`vehicle.NAME.PARAMETER`), in the
-    /// order of `vary`; `None`: every vehicle (or the one vehicle).
-    pub targets: Vec<Option<String>>,
+    /// The parameters varied, in file order.
+    pub vary: Vec<Varied>,
     /// Whether a collision fails a run.
     pub fail_on_collision: bool,
     /// SHA-256 of the file's text, hex, recorded by shards so that a merge refuses shards of
     /// different files.
     pub fingerprint: String,
+}
+
+/// One varied parameter, checked: what the file named, what it is, which vehicle it is set
+/// on, and its values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Varied {
+    /// The name as written (`airframe.mass_scale`, or `vehicle.cf1.airframe.mass_scale`): the
+    /// run table's column.
+    pub name: String,
+    /// The parameter.
+    pub parameter: Parameter,
+    /// The vehicle of a world it is set on (`vehicle.NAME.PARAMETER`); `None`: every vehicle
+    /// (or the one vehicle).
+    pub vehicle: Option<String>,
+    /// Its values.
+    pub values: Values,
+}
+
+impl Varied {
+    /// `parameter`, named `name`, set on every vehicle.
+    pub fn every_vehicle(name: impl Into<String>, parameter: Parameter, values: Values) -> Self {
+        Self {
+            name: name.into(),
+            parameter,
+            vehicle: None,
+            values,
+        }
+    }
 }
 
 /// The checked values of one parameter.
@@ -99,23 +138,42 @@ pub enum Values {
     /// Drawn per run.
     Drawn(Distribution),
     /// A grid axis: its values and the stride of its digit in the run index.
-    Grid { values: Vec<f64>, stride: u64 },
+    Grid {
+        /// The values, in file order.
+        values: Vec<f64>,
+        /// The stride of its digit in the run index.
+        stride: u64,
+    },
 }
 
 /// A sweep file that cannot be used.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum SweepError {
+    /// The file cannot be read.
     #[error("{path}: cannot read: {error}")]
     Io {
+        /// The file.
         path: PathBuf,
+        /// The underlying error.
         error: std::io::Error,
     },
+    /// The file is not valid TOML of a sweep.
     #[error("{path}: {message}")]
-    Parse { path: PathBuf, message: String },
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message.
+        message: String,
+    },
+    /// A key has a value the sweep cannot use.
     #[error("{path}: {key}: {problem}")]
     Invalid {
+        /// The file.
         path: PathBuf,
+        /// The key at fault.
         key: String,
+        /// What is wrong with it.
         problem: String,
     },
 }
@@ -151,8 +209,7 @@ impl Sweep {
             key: key.to_string(),
             problem,
         };
-        let mut vary = Vec::new();
-        let mut targets = Vec::new();
+        let mut vary: Vec<Varied> = Vec::new();
         let mut grid_runs: u64 = 1;
         let mut has_grid = false;
         for (i, v) in file.vary.iter().enumerate() {
@@ -194,10 +251,7 @@ impl Sweep {
                     ),
                 ));
             }
-            if vary
-                .iter()
-                .any(|(n, _, _): &(String, Parameter, Values)| *n == v.parameter)
-            {
+            if vary.iter().any(|w| w.name == v.parameter) {
                 return Err(invalid(
                     &format!("{key}.parameter"),
                     format!("'{}' is varied twice", v.parameter),
@@ -239,8 +293,12 @@ impl Sweep {
                     ))
                 }
             };
-            vary.push((v.parameter.clone(), parameter, values));
-            targets.push(target);
+            vary.push(Varied {
+                name: v.parameter.clone(),
+                parameter,
+                vehicle: target,
+                values,
+            });
         }
         let runs = match (file.runs, has_grid) {
             (Some(_), true) => {
@@ -272,7 +330,6 @@ impl Sweep {
             seed: file.seed,
             models: file.models,
             vary,
-            targets,
             fail_on_collision: file.fail_on_collision,
             fingerprint: fingerprint(text.as_bytes()),
         })
@@ -286,7 +343,7 @@ impl Sweep {
         rng.set_stream(i);
         self.vary
             .iter()
-            .map(|(name, _, v)| match v {
+            .map(|Varied { name, values, .. }| match values {
                 // A library user may build a sweep by hand: what `load` never gives is refused
                 // here, not divided by.
                 Values::Grid { values, stride } if values.is_empty() || *stride == 0 => {

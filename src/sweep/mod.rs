@@ -30,7 +30,7 @@ pub use bands::{RunSamples, RunSeries};
 pub use collect::{Collector, Counts, RunSource, REPLAY_RUNS};
 pub use exec::{base_scenario, run_all, run_chunked, Execution, Progress, CHUNK_RUNS};
 pub use failure::{Failure, FailureKind, FLIP_DEG, LOST_M};
-pub use file::{Distribution, Sweep, SweepError, Values, MAX_RUNS};
+pub use file::{Distribution, Sweep, SweepError, Values, Varied, MAX_RUNS};
 #[cfg(feature = "cli")]
 pub use output_error::OutputError;
 #[cfg(feature = "cli")]
@@ -42,7 +42,4 @@ pub use series_table::TrajectoryWriter;
 pub use stats::{spearman, wilson_95};
 #[cfg(feature = "cli")]
 pub use table::{read_table_parquet, RunTableError, TableIdentity};
-pub use verify::{
-    verify_lqr, Verdict, VerifyError, VERIFY_INERTIA, VERIFY_MASS, VERIFY_MOTOR, VERIFY_PULSE,
-    VERIFY_WIND_MPS,
-};
+pub use verify::{verify_lqr, Verification, VerifyError};

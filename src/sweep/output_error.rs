@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 /// Why a sweep's files could not be written, read back or merged.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum OutputError {
     /// A file that is not what it should be, or a combination that cannot be merged.
     #[error("{0}")]
@@ -14,19 +15,28 @@ pub enum OutputError {
     /// A table or series, with the file it came from when it was read.
     #[error("{}{error}", path.as_ref().map(|p| format!("{}: ", p.display())).unwrap_or_default())]
     Table {
+        /// The file (none: the stream).
         path: Option<PathBuf>,
+        /// The underlying error.
         error: RunTableError,
     },
+    /// A figure cannot be drawn.
     #[error(transparent)]
     Figure(#[from] FigureError),
+    /// An output set cannot be written.
     #[error(transparent)]
     Output(#[from] ReportError),
+    /// The sweep file cannot be used.
     #[error(transparent)]
     Sweep(#[from] SweepError),
+    /// A file cannot be written or read.
     #[error("{path}: {what}: {error}")]
     Io {
+        /// The file (none: the stream).
         path: PathBuf,
+        /// What was being done.
         what: &'static str,
+        /// The underlying error.
         error: std::io::Error,
     },
 }

@@ -195,7 +195,7 @@ pub fn identity(sweep: &Sweep, shard: Shard) -> TableIdentity {
         seed: sweep.seed,
         runs: sweep.runs,
         shard: (shard.k, shard.n),
-        parameters: sweep.vary.iter().map(|(name, _, _)| name.clone()).collect(),
+        parameters: sweep.vary.iter().map(|v| v.name.clone()).collect(),
     }
 }
 

@@ -62,48 +62,6 @@ const BODY_V: [&str; 3] = ["u", "v", "w"];
 const BODY_W: [&str; 3] = ["p", "q", "r"];
 const INERTIA: [&str; 3] = ["xx", "yy", "zz"];
 
-/// The cascaded PID's numeric gains, by scenario-file key.
-const PID_KEYS: [&str; 16] = [
-    "altitude_kp_per_s",
-    "climb_kp_per_s",
-    "climb_ki_per_s2",
-    "max_climb_rate_mps",
-    "landing_rate_mps",
-    "position_kp_per_s",
-    "max_speed_mps",
-    "velocity_kp_per_s",
-    "max_tilt_deg",
-    "attitude_kp_per_s",
-    "rate_kp_per_s",
-    "rate_ki_per_s2",
-    "yaw_kp_per_s",
-    "yaw_rate_kp_per_s",
-    "yaw_rate_ki_per_s2",
-    "period_s",
-];
-
-fn pid_gain<'a>(g: &'a mut PidGains, key: &str) -> Option<&'a mut f64> {
-    Some(match key {
-        "altitude_kp_per_s" => &mut g.altitude_kp_per_s,
-        "climb_kp_per_s" => &mut g.climb_kp_per_s,
-        "climb_ki_per_s2" => &mut g.climb_ki_per_s2,
-        "max_climb_rate_mps" => &mut g.max_climb_rate_mps,
-        "landing_rate_mps" => &mut g.landing_rate_mps,
-        "position_kp_per_s" => &mut g.position_kp_per_s,
-        "max_speed_mps" => &mut g.max_speed_mps,
-        "velocity_kp_per_s" => &mut g.velocity_kp_per_s,
-        "max_tilt_deg" => &mut g.max_tilt_deg,
-        "attitude_kp_per_s" => &mut g.attitude_kp_per_s,
-        "rate_kp_per_s" => &mut g.rate_kp_per_s,
-        "rate_ki_per_s2" => &mut g.rate_ki_per_s2,
-        "yaw_kp_per_s" => &mut g.yaw_kp_per_s,
-        "yaw_rate_kp_per_s" => &mut g.yaw_rate_kp_per_s,
-        "yaw_rate_ki_per_s2" => &mut g.yaw_rate_ki_per_s2,
-        "period_s" => &mut g.period_s,
-        _ => return None,
-    })
-}
-
 impl Parameter {
     /// Every name a sweep file may use (pulses and rotors shown for the first one).
     pub fn known_names() -> Vec<String> {
@@ -123,7 +81,7 @@ impl Parameter {
         v.extend(BODY_V.map(|a| format!("initial.{a}_mps")));
         v.extend(BODY_W.map(|a| format!("initial.{a}_radps")));
         v.push("pulse1...amplitude".into());
-        v.extend(PID_KEYS.map(|k| format!("controller.pid.{k}")));
+        v.extend(PidGains::numeric_keys().map(|k| format!("controller.pid.{k}")));
         v.extend(AXES.map(|a| format!("wind.steady_{a}_mps")));
         v.push("wind.steady_scale".into());
         v.push("wind.steady_rotate_deg".into());
@@ -182,10 +140,9 @@ impl Parameter {
             return Some(Self::WindSteady(i));
         }
         if let Some(key) = name.strip_prefix("controller.pid.") {
-            return PID_KEYS
-                .iter()
-                .find(|k| **k == key)
-                .map(|k| Self::PidGain(k));
+            return PidGains::numeric_keys()
+                .find(|k| *k == key)
+                .map(Self::PidGain);
         }
         if let Some(rest) = name.strip_prefix("rotor") {
             let (n, coeff) = rest.split_once('.')?;
@@ -271,7 +228,7 @@ impl Parameter {
                     )
                     .into());
                 };
-                if let Some(v) = pid_gain(g, key) {
+                if let Some(v) = g.numeric_mut(key) {
                     *v = value;
                 }
                 if key == "period_s" {

@@ -160,7 +160,7 @@ pub(crate) fn failure_correlations(sweep: &Sweep, rows: &ModelTally) -> Vec<(Str
         .vary
         .iter()
         .zip(&rows.params)
-        .map(|((name, _, _), x)| (name.clone(), spearman(x, &failed)))
+        .map(|(varied, x)| (varied.name.clone(), spearman(x, &failed)))
         .collect()
 }
 

@@ -361,7 +361,7 @@ impl Iterator for TableReader {
     }
 }
 
-/// Reads a whole run table written by [`ParquetTable`] (a sweep's or a shard's) from
+/// Reads a whole run table written by `ParquetTable` (a sweep's or a shard's) from
 /// `path`: its identity and rows.
 pub fn read_table_parquet(
     path: &std::path::Path,

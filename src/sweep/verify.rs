@@ -4,85 +4,60 @@
 //! failure.
 
 use super::exec::{run_all, Execution};
-use super::file::{fingerprint, Distribution, Sweep, Values, MAX_RUNS};
+use super::file::{fingerprint, Distribution, Sweep, Values, Varied, MAX_RUNS};
 use super::params::Parameter;
 use super::record::RunRecord;
 use super::stats::{failure_correlations, summary_markdown, wilson_95, Tally};
 use crate::airframe::Airframe;
-use crate::control::LqrDesign;
+use crate::control::{Correlated, LqrDesign, Perturbations, Robustness};
 use crate::input::{Channel, Pulse};
 use crate::models::ModelKind;
 use crate::scenario::{ControllerChoice, Scenario};
 use crate::wind::WindField;
 use nalgebra::Vector3;
 
-/// Mass within ±10% of the design's.
-pub const VERIFY_MASS: (f64, f64) = (0.9, 1.1);
-/// The inertia tensor within ±20%, as a whole (each moment alone would make the
-/// Crazyflie, whose `I_zz` is within 1% of `I_xx + I_yy`, physically impossible in half the
-/// draws).
-pub const VERIFY_INERTIA: (f64, f64) = (0.8, 1.2);
-/// The motor time constant within ±30% (airframes whose rotors lag).
-pub const VERIFY_MOTOR: (f64, f64) = (0.7, 1.3);
-/// A steady horizontal wind of up to this speed, m/s, from a direction drawn uniformly.
-pub const VERIFY_WIND_MPS: f64 = 2.0;
-/// The roll and pitch impulses: this throttle amplitude at most, either sign, for 50 ms.
-pub const VERIFY_PULSE: f64 = 0.01;
-
 /// Why a verification could not run.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum VerifyError {
+    /// The run count is not 1 to [`MAX_RUNS`].
     #[error("--verify: the run count must be 1 to {MAX_RUNS}, got {0}")]
     Runs(u64),
+    /// The scenario has no controller to replace with the design.
     #[error("--verify: the scenario has no controller to replace with the design")]
     NoController,
+    /// The runs could not be made.
     #[error("--verify: {0}")]
     Run(String),
 }
 
-/// The verdict.
+/// A verification flown: the verdict, and the sweep and rows behind it.
 #[derive(Debug, Clone)]
-pub struct Verdict {
+pub struct Verification {
+    /// The verdict.
+    pub verdict: Robustness,
     /// The sweep that ran (its parameters, seed and run count).
     pub sweep: Sweep,
     /// One row per run.
     pub rows: Vec<RunRecord>,
-    /// Failed runs.
-    pub failed: u64,
-    /// The failure rate's Wilson 95% interval.
-    pub wilson_95: (f64, f64),
-    /// The parameter with the largest |Spearman correlation| with failure, and that
-    /// correlation (`None` when no run failed or every run did).
-    pub most_correlated: Option<(String, f64)>,
     /// The sweep's summary (`summary_markdown`).
     pub summary: String,
 }
 
-impl Verdict {
-    /// Runs.
-    pub fn runs(&self) -> u64 {
-        self.rows.len() as u64
-    }
-    /// The failure rate, 0..1.
-    pub fn rate(&self) -> f64 {
-        self.failed as f64 / self.runs().max(1) as f64
-    }
-}
-
 /// Flies `design` as it is in `base` (its controller replaced by the design) on `full`, over
-/// `runs` seeded draws (`seed`): mass ±10%, the inertia ±20%, the motor time constant ±30%
-/// (when the airframe's rotors lag), a steady wind of 0 to 2 m/s from any direction, and
-/// roll and pitch impulses of up to 0.01 throttle for 50 ms at a third of the run. A run
-/// fails as a sweep's run does: diverged, past 90° of tilt, or ending more than 1 m from its
-/// reference.
+/// `runs` seeded draws (`seed`) of the [`Perturbations`] (the motor time constant only when
+/// the airframe's rotors lag; the wind from any direction; the impulses at a third of the
+/// run).
 pub fn verify_lqr(
     base: &Scenario,
     airframe: &Airframe,
     design: &LqrDesign,
+    perturbations: &Perturbations,
     runs: u64,
     seed: u64,
     exec: &Execution<'_>,
-) -> Result<Verdict, VerifyError> {
+) -> Result<Verification, VerifyError> {
+    let p = perturbations;
     if runs == 0 || runs > MAX_RUNS {
         return Err(VerifyError::Runs(runs));
     }
@@ -100,20 +75,20 @@ pub fn verify_lqr(
         sc.pulses.push(Pulse {
             channel,
             start_s: at_s,
-            duration_s: 0.05,
+            duration_s: p.pulse_duration_s,
             amplitude: 0.0,
         });
     }
     let uniform = |(min, max): (f64, f64)| Values::Drawn(Distribution::Uniform { min, max });
-    let mut vary = vec![(
-        "airframe.mass_scale".to_string(),
+    let mut vary = vec![Varied::every_vehicle(
+        "airframe.mass_scale",
         Parameter::MassScale,
-        uniform(VERIFY_MASS),
+        uniform(p.mass_scale),
     )];
-    vary.push((
-        "airframe.inertia_scale".into(),
+    vary.push(Varied::every_vehicle(
+        "airframe.inertia_scale",
         Parameter::InertiaScaleAll,
-        uniform(VERIFY_INERTIA),
+        uniform(p.inertia_scale),
     ));
     let tau = airframe
         .rotors
@@ -121,34 +96,39 @@ pub fn verify_lqr(
         .map(|r| r.motor_time_constant_s)
         .fold(0.0, f64::max);
     if tau > 0.0 {
-        vary.push((
-            "motors.time_constant_s".into(),
+        vary.push(Varied::every_vehicle(
+            "motors.time_constant_s",
             Parameter::MotorTimeConstant,
-            uniform((VERIFY_MOTOR.0 * tau, VERIFY_MOTOR.1 * tau)),
+            uniform((
+                p.motor_time_constant_scale.0 * tau,
+                p.motor_time_constant_scale.1 * tau,
+            )),
         ));
     }
-    vary.push((
-        "wind.steady_scale".into(),
+    vary.push(Varied::every_vehicle(
+        "wind.steady_scale",
         Parameter::WindScale,
-        uniform((0.0, VERIFY_WIND_MPS)),
+        uniform((0.0, p.max_wind_mps)),
     ));
-    vary.push((
-        "wind.steady_rotate_deg".into(),
+    vary.push(Varied::every_vehicle(
+        "wind.steady_rotate_deg",
         Parameter::WindRotate,
         uniform((0.0, 360.0)),
     ));
     for k in 0..2 {
-        vary.push((
+        vary.push(Varied::every_vehicle(
             format!("pulse{}.amplitude", first_pulse + k + 1),
             Parameter::PulseAmplitude(first_pulse + k),
-            uniform((-VERIFY_PULSE, VERIFY_PULSE)),
+            uniform((-p.max_pulse_throttle, p.max_pulse_throttle)),
         ));
     }
     // What identifies the verification in its summary: the scenario, the draws and the gain.
     let identity = format!(
         "{} {runs} {seed} {:?} {:?}",
         sc.name,
-        vary.iter().map(|(n, _, v)| (n, v)).collect::<Vec<_>>(),
+        vary.iter()
+            .map(|v| (&v.name, &v.values))
+            .collect::<Vec<_>>(),
         design.k.as_slice()
     );
     let sweep = Sweep {
@@ -158,7 +138,6 @@ pub fn verify_lqr(
         runs,
         seed,
         models: Some(vec![ModelKind::Full]),
-        targets: vec![None; vary.len()],
         vary,
         fail_on_collision: false,
         fingerprint: fingerprint(identity.as_bytes()),
@@ -179,12 +158,23 @@ pub fn verify_lqr(
         .filter(|(_, c)| c.is_finite())
         .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
     let summary = summary_markdown(&sweep, &tally);
-    Ok(Verdict {
-        wilson_95: wilson_95(failed, rows.len() as u64),
+    let (lo, hi) = wilson_95(failed, rows.len() as u64);
+    Ok(Verification {
+        verdict: Robustness {
+            runs: rows.len() as u64,
+            seed,
+            model: ModelKind::Full.name(),
+            failed,
+            failure_rate: failed as f64 / (rows.len() as u64).max(1) as f64,
+            wilson_95: [lo, hi],
+            most_correlated: most_correlated.map(|(parameter, spearman)| Correlated {
+                parameter,
+                spearman,
+            }),
+            varied: sweep.vary.iter().map(|v| v.name.clone()).collect(),
+        },
         sweep,
         rows,
-        failed,
-        most_correlated,
         summary,
     })
 }

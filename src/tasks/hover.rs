@@ -93,11 +93,14 @@ impl FromStr for HoverAction {
 
 /// Why a hover task could not be made or stepped.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum HoverError {
     /// A setting is refused.
     #[error("{field}: {problem}")]
     Config {
+        /// The field at fault.
         field: &'static str,
+        /// What is wrong with it.
         problem: String,
     },
     /// The airframe could not be loaded.

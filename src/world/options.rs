@@ -23,6 +23,7 @@ pub struct VehicleSpec {
 
 /// How a world is built.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct WorldOptions {
     /// The rapier world: substeps, gyroscopic term, ground plane (`rapier` only; default
     /// [`RapierOptions::default`], open air).
@@ -44,6 +45,8 @@ pub struct WorldOptions {
     /// included. A vehicle's wake does not change it (the downwash is a force of its own).
     pub wind: Option<WindField>,
 }
+
+with_options!(WorldOptions);
 
 impl Default for WorldOptions {
     fn default() -> Self {
@@ -72,6 +75,7 @@ impl WorldOptions {
 
 /// Why a world cannot be built or stepped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum WorldError {
     /// No vehicle.
     #[error("a world needs at least one vehicle")]
@@ -84,10 +88,20 @@ pub enum WorldError {
     DuplicateName(String),
     /// An obstacle that cannot be.
     #[error("obstacle '{name}': {why}")]
-    Obstacle { name: String, why: String },
+    Obstacle {
+        /// The obstacle's or vehicle's name.
+        name: String,
+        /// Why.
+        why: String,
+    },
     /// Two vehicles, or a vehicle and an obstacle, overlap at the start.
     #[error("vehicle '{vehicle}' starts inside {other}")]
-    Overlap { vehicle: String, other: String },
+    Overlap {
+        /// The vehicle's name.
+        vehicle: String,
+        /// The other vehicle's name.
+        other: String,
+    },
     /// A model without the vehicles' interactions.
     #[error(
         "a world of vehicles runs on rapier or full, not {0} (which flies each vehicle alone)"
@@ -95,19 +109,36 @@ pub enum WorldError {
     Model(ModelKind),
     /// The downwash asked for a vehicle whose airframe has no coefficients.
     #[error("vehicle '{vehicle}': the downwash needs gym-pybullet-drones' dw_coeff_1..3 and prop_radius in its airframe's <properties>, which {airframe} has not")]
-    NoDownwash { vehicle: String, airframe: String },
+    NoDownwash {
+        /// The vehicle's name.
+        vehicle: String,
+        /// The airframe's name.
+        airframe: String,
+    },
     /// A vehicle index past the last.
     #[error("no vehicle {index}: the world has {vehicles}")]
-    NoVehicle { index: usize, vehicles: usize },
+    NoVehicle {
+        /// The vehicle's index, from 0.
+        index: usize,
+        /// How many vehicles the world has.
+        vehicles: usize,
+    },
     /// Throttles for another number of vehicles.
     #[error("{given} throttle sets for {vehicles} vehicles")]
-    Throttles { given: usize, vehicles: usize },
+    Throttles {
+        /// How many were given.
+        given: usize,
+        /// How many vehicles the world has.
+        vehicles: usize,
+    },
     /// A vehicle's throttles outside [0, 1] ([`crate::airframe::throttles_in_range`]).
     #[error(
         "vehicle '{vehicle}': throttles {throttles:?}: each must be a finite number in [0, 1]"
     )]
     BadThrottles {
+        /// The vehicle's name.
         vehicle: String,
+        /// The throttles.
         throttles: Throttles,
     },
 }

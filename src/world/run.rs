@@ -14,10 +14,16 @@ use nalgebra::Vector3;
 
 /// Why a world's flight stopped.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum FlyError {
     /// A vehicle's run (a diverged state, a controller's bad output, bad options).
     #[error("vehicle '{vehicle}': {error}")]
-    Run { vehicle: String, error: RunError },
+    Run {
+        /// The vehicle's name.
+        vehicle: String,
+        /// The underlying error.
+        error: RunError,
+    },
     /// The world's own.
     #[error(transparent)]
     World(#[from] WorldError),
@@ -26,7 +32,12 @@ pub enum FlyError {
     Options(RunError),
     /// A pilot for each vehicle is needed.
     #[error("{pilots} pilots for {vehicles} vehicles")]
-    Pilots { pilots: usize, vehicles: usize },
+    Pilots {
+        /// How many pilots were given.
+        pilots: usize,
+        /// How many vehicles the world has.
+        vehicles: usize,
+    },
     /// The caller's sink refused a sample.
     #[error("{0}")]
     Sink(String),

@@ -228,11 +228,11 @@ fn pid_saturates_without_winding_up() {
             reference: Reference::hold(Vector3::new(0.0, 0.0, 10.0), target),
         }],
     );
-    let options = quadsim::sim::RunOptions {
-        dt_s: 0.001,
-        duration_s: 15.0,
-        sample_s: 0.01,
-    };
+    let options = quadsim::sim::RunOptions::default().with(|o| {
+        o.dt_s = 0.001;
+        o.duration_s = 15.0;
+        o.sample_s = 0.01;
+    });
     let mut overshoot = [0.0; 2];
     for (k, anti_windup) in [true, false].into_iter().enumerate() {
         let mut pid = CascadedPid::new(

@@ -397,11 +397,11 @@ fn single_rotor_pulse_agrees_across_models() {
         duration_s: 0.05,
         amplitude: 0.05,
     }];
-    let o = quadsim::sim::RunOptions {
-        dt_s: 0.001,
-        duration_s: 5.0,
-        sample_s: 0.01,
-    };
+    let o = quadsim::sim::RunOptions::default().with(|o| {
+        o.dt_s = 0.001;
+        o.duration_s = 5.0;
+        o.sample_s = 0.01;
+    });
     let full = fly(&af, ModelKind::Full, &pulses, &o);
     let rap = fly(&af, ModelKind::Rapier, &pulses, &o);
     let non = fly(&af, ModelKind::Nonlinear, &pulses, &o);
@@ -440,18 +440,12 @@ fn a_force_of_the_shared_list_is_cross_validated_rapier_against_full() {
     let af = reference();
     let start = State::at_rest(nalgebra::Vector3::new(0.0, 0.0, 0.3));
     let climb = |kind: ModelKind, ground_effect: bool| {
-        let options = ModelOptions {
-            rapier: RapierOptions {
-                ground: Some(GroundOptions::default()),
-                ..RapierOptions::default()
-            },
-            forces: ForceOptions {
-                ground_effect,
-                ..ForceOptions::default()
-            },
-            wind: None,
-            rotor_speeds_radps: None,
-        };
+        let options = ModelOptions::default().with(|o| {
+            o.rapier = RapierOptions::default().with(|o| o.ground = Some(GroundOptions::default()));
+            o.forces = ForceOptions::default().with(|o| o.ground_effect = ground_effect);
+            o.wind = None;
+            o.rotor_speeds_radps = None;
+        });
         let mut sim = Simulator::new(build(kind, &af, &start, &options), 0.001).expect("dt");
         for _ in 0..1000 {
             sim.step(&af.hover_trim()).expect("step");

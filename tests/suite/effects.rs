@@ -38,11 +38,10 @@ fn fly(
         kind,
         af,
         start,
-        &ModelOptions {
-            rapier: RapierOptions::default(),
-            wind,
-            ..ModelOptions::default()
-        },
+        &ModelOptions::default().with(|o| {
+            o.rapier = RapierOptions::default();
+            o.wind = wind;
+        }),
     );
     let mut sim = Simulator::new(model, dt).expect("dt");
     for _ in 0..(seconds / dt).round() as u64 {
@@ -591,10 +590,7 @@ fn the_affine_force_map_equals_the_force_list_at_any_motion() {
         .is_none());
     let gnd = Forces::new(
         &reference(),
-        ForceOptions {
-            ground_effect: true,
-            ..ForceOptions::default()
-        },
+        ForceOptions::default().with(|o| o.ground_effect = true),
     );
     assert!(gnd.affine(&actuators).is_none());
 }

@@ -109,7 +109,7 @@ fn damaged_usd_logs_are_refused_with_where_and_why() {
     // error names its byte (the records are 88 bytes: 10 of id and timestamp, 78 of data).
     let cut = &good[..n - 50];
     assert!(matches!(decode(cut), Err(CfusdError::Crc { .. })));
-    let unchecked = CfusdOptions { check_crc: false };
+    let unchecked = CfusdOptions::default().with(|o| o.check_crc = false);
     match decode_cfusd(cut, &unchecked) {
         Err(CfusdError::Truncated { offset, what }) => {
             assert!(offset < n - 54 && offset + 88 > n - 54, "offset {offset}");
@@ -190,8 +190,9 @@ fn random_corruptions_never_panic_and_a_checked_decode_refuses_each() {
             _ => b.truncate(rng.random_range(0..b.len())),
         }
         let checked = std::panic::catch_unwind(|| decode(&b));
-        let unchecked =
-            std::panic::catch_unwind(|| decode_cfusd(&b, &CfusdOptions { check_crc: false }));
+        let unchecked = std::panic::catch_unwind(|| {
+            decode_cfusd(&b, &CfusdOptions::default().with(|o| o.check_crc = false))
+        });
         let (Ok(checked), Ok(unchecked)) = (checked, unchecked) else {
             panic!("case {case} panicked");
         };

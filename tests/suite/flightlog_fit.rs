@@ -135,16 +135,15 @@ fn the_fit_recovers_a_known_airframe_from_noisy_logs() {
     let truth = truth();
     let nominal = Airframe::builtin("crazyflie").expect("built in");
     let train = [flight(&truth, 20.0, 1), flight(&truth, 20.0, 2)];
-    let options = FitOptions {
-        parameters: vec![
+    let options = FitOptions::default().with(|o| {
+        o.parameters = vec![
             FitParameter::Thrust,
             FitParameter::Inertia,
             FitParameter::MotorLag,
             FitParameter::RotorDrag,
-        ],
-        min_height_m: -10.0,
-        ..FitOptions::default()
-    };
+        ];
+        o.min_height_m = -10.0;
+    });
     let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
     let expected = [
         ("thrust_scale", 0.9),
@@ -172,13 +171,12 @@ fn the_fit_recovers_a_known_airframe_from_noisy_logs() {
     // measured at -0.94): the fitted airframe is offered as trustworthy.
     assert!(f.trustworthy(), "{:?}", f.distrust);
     let held_out = flight(&truth, 20.0, 3);
-    let po = PredictOptions {
-        models: vec![ModelKind::Full],
-        horizons_s: vec![0.1, 0.25],
-        every_s: 0.2,
-        min_height_m: -10.0,
-        ..PredictOptions::default()
-    };
+    let po = PredictOptions::default().with(|o| {
+        o.models = vec![ModelKind::Full];
+        o.horizons_s = vec![0.1, 0.25];
+        o.every_s = 0.2;
+        o.min_height_m = -10.0;
+    });
     let by_truth = predict(&held_out, &truth, &po).expect("predicts");
     let by_fit = predict(&held_out, &f.airframe, &po).expect("predicts");
     let by_nominal = predict(&held_out, &nominal, &po).expect("predicts");
@@ -222,11 +220,10 @@ fn each_rotors_thrust_is_recovered_apart() {
     truth.rotors[1].thrust_per_throttle_n *= 0.95;
     truth.rotors[3].thrust_per_throttle_n *= 0.85;
     let train = [flight(&truth, 20.0, 4)];
-    let options = FitOptions {
-        parameters: vec![FitParameter::RotorThrust],
-        min_height_m: -10.0,
-        ..FitOptions::default()
-    };
+    let options = FitOptions::default().with(|o| {
+        o.parameters = vec![FitParameter::RotorThrust];
+        o.min_height_m = -10.0;
+    });
     let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
     for (e, value) in f.estimates.iter().zip([1.0, 0.95, 1.0, 0.85]) {
         assert!(
@@ -250,11 +247,10 @@ fn an_estimate_at_its_bound_is_a_finding_not_a_result() {
     let mut truth = nominal.clone();
     truth.inertia_body_kgm2 *= 8.0;
     let train = [flight(&truth, 10.0, 9)];
-    let options = FitOptions {
-        parameters: vec![FitParameter::Inertia],
-        min_height_m: -10.0,
-        ..FitOptions::default()
-    };
+    let options = FitOptions::default().with(|o| {
+        o.parameters = vec![FitParameter::Inertia];
+        o.min_height_m = -10.0;
+    });
     let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
     assert!(f.estimates.iter().all(|e| e.at_bound), "{:?}", f.estimates);
     assert!(!f.trustworthy());
@@ -266,7 +262,7 @@ fn an_estimate_at_its_bound_is_a_finding_not_a_result() {
         f.distrust
     );
     let logs = ["train".to_string()];
-    let info = quadsim::flightlog::FitInfo {
+    let info = quadsim::report::FitInfo {
         logs: &logs,
         test_logs: &[],
         airframe: "crazyflie",
@@ -507,11 +503,10 @@ fn thrust_and_inertia_are_recovered_on_every_built_in_airframe() {
             r.thrust_per_throttle_n *= 0.9;
         }
         let train = [flight(&truth, 20.0, 21)];
-        let options = FitOptions {
-            parameters: vec![FitParameter::Thrust, FitParameter::Inertia],
-            min_height_m: -10.0,
-            ..FitOptions::default()
-        };
+        let options = FitOptions::default().with(|o| {
+            o.parameters = vec![FitParameter::Thrust, FitParameter::Inertia];
+            o.min_height_m = -10.0;
+        });
         let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
         for (e, value) in f.estimates.iter().zip([0.9, 1.2, 1.2, 1.2]) {
             assert!(
@@ -541,11 +536,10 @@ fn thrust_and_inertia_are_recovered_on_every_built_in_airframe() {
         let f = fit(
             &[flight(&nominal, 20.0, 22)],
             &nominal,
-            &FitOptions {
-                parameters,
-                min_height_m: -10.0,
-                ..FitOptions::default()
-            },
+            &FitOptions::default().with(|o| {
+                o.parameters = parameters;
+                o.min_height_m = -10.0;
+            }),
             &|_| {},
         )
         .unwrap_or_else(|e| panic!("{}: {e}", b.name));

@@ -52,16 +52,15 @@ fn a_command_delay_flapping_and_the_torque_effectiveness_are_recovered() {
         crate::common::log_of(t_s, &names, cols)
     };
     let train = [delayed(11), delayed(12)];
-    let options = FitOptions {
-        parameters: vec![
+    let options = FitOptions::default().with(|o| {
+        o.parameters = vec![
             FitParameter::Flapping,
             FitParameter::CentreOfMass,
             FitParameter::Effectiveness,
             FitParameter::Delay,
-        ],
-        min_height_m: -10.0,
-        ..FitOptions::default()
-    };
+        ];
+        o.min_height_m = -10.0;
+    });
     let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
     within_three_sigma(
         &f,
@@ -93,11 +92,10 @@ fn the_induced_inflow_is_recovered() {
         let (t_s, names, cols) = flight_columns(&truth, 20.0, 30 + seed);
         crate::common::log_of(t_s, &names, cols)
     });
-    let options = FitOptions {
-        parameters: vec![FitParameter::Inflow],
-        min_height_m: -10.0,
-        ..FitOptions::default()
-    };
+    let options = FitOptions::default().with(|o| {
+        o.parameters = vec![FitParameter::Inflow];
+        o.min_height_m = -10.0;
+    });
     let f = fit(&train, &nominal, &options, &|_| {}).expect("fits");
     within_three_sigma(&f, &[("inflow_coeff_kg_per_rad", 2e-6)]);
 }

@@ -175,14 +175,13 @@ fn measured_rotor_speeds_drive_the_model_as_they_are() {
     for r in &mut lagged.rotors {
         r.motor_time_constant_s = 0.05;
     }
-    let options = PredictOptions {
-        models: vec![ModelKind::Full],
-        horizons_s: vec![0.1, 0.25],
-        every_s: 0.25,
+    let options = PredictOptions::default().with(|o| {
+        o.models = vec![ModelKind::Full];
+        o.horizons_s = vec![0.1, 0.25];
+        o.every_s = 0.25;
         // It starts in the air and sinks and drifts as its stirred rotors turn it.
-        min_height_m: -1e3,
-        ..PredictOptions::default()
-    };
+        o.min_height_m = -1e3;
+    });
     for airframe in [&af, &lagged] {
         let p = predict(&log, airframe, &options).expect("predicts");
         assert!(p.measured_speeds && p.commands.contains("without the motor lag"));
@@ -204,11 +203,10 @@ fn measured_rotor_speeds_drive_the_model_as_they_are() {
     let e = fit(
         &[log],
         &lagged,
-        &FitOptions {
-            parameters: vec![FitParameter::MotorLag],
-            min_height_m: -1e3,
-            ..FitOptions::default()
-        },
+        &FitOptions::default().with(|o| {
+            o.parameters = vec![FitParameter::MotorLag];
+            o.min_height_m = -1e3;
+        }),
         &|_| {},
     )
     .map(|_| ())

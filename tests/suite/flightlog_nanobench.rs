@@ -248,12 +248,11 @@ fn predict_says_when_the_command_map_does_not_describe_the_vehicle() {
     use quadsim::flightlog::{import_cfusd, predict, CfusdOptions, PredictOptions};
     use quadsim::models::ModelKind;
     let af = Airframe::builtin("crazyflie").expect("built in");
-    let options = PredictOptions {
-        models: vec![ModelKind::Full],
-        horizons_s: vec![0.01],
-        every_s: 0.5,
-        ..PredictOptions::default()
-    };
+    let options = PredictOptions::default().with(|o| {
+        o.models = vec![ModelKind::Full];
+        o.horizons_s = vec![0.01];
+        o.every_s = 0.5;
+    });
     for name in [
         "B2_circle_fast_rep1",
         "B3_figure8_medium_rep1",

@@ -61,12 +61,13 @@ fn the_fitted_crazyflie_predicts_a_held_out_fast_flight_better_than_hold() {
         );
     }
     let held_out = flight("B8_star_fast_rep1");
-    let po = |delay: f64| PredictOptions {
-        models: vec![ModelKind::Full],
-        horizons_s: vec![0.01, 0.1],
-        every_s: 0.1,
-        command_delay_s: delay,
-        ..PredictOptions::default()
+    let po = |delay: f64| {
+        PredictOptions::default().with(|o| {
+            o.models = vec![ModelKind::Full];
+            o.horizons_s = vec![0.01, 0.1];
+            o.every_s = 0.1;
+            o.command_delay_s = delay;
+        })
     };
     let by_fit = predict(&held_out, &f.airframe, &po(f.command_delay_s)).expect("predicts");
     let by_nominal = predict(&held_out, &nominal, &po(0.0)).expect("predicts");

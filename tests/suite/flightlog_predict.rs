@@ -91,13 +91,14 @@ fn full_predicts_its_own_log_to_rounding_and_rapier_to_first_order() {
     // 1 and 0.5 ms), and stays under 1 mm at 0.25 s. Holding the start state is far worse.
     let af = reference();
     let log = synthetic_log(&af, 0.02, 7);
-    let options = |dt: f64| PredictOptions {
-        models: vec![ModelKind::Full, ModelKind::Rapier],
-        horizons_s: vec![0.1, 0.25],
-        every_s: 0.25,
-        dt_s: dt,
-        min_height_m: -10.0,
-        ..PredictOptions::default()
+    let options = |dt: f64| {
+        PredictOptions::default().with(|o| {
+            o.models = vec![ModelKind::Full, ModelKind::Rapier];
+            o.horizons_s = vec![0.1, 0.25];
+            o.every_s = 0.25;
+            o.dt_s = dt;
+            o.min_height_m = -10.0;
+        })
     };
     let p = predict(&log, &af, &options(0.001)).expect("predicts");
     assert_eq!(
@@ -161,13 +162,12 @@ fn states_the_log_lacks_are_filled_from_what_it_has_and_said() {
         .cloned()
         .collect();
     let log = FlightLog::new(full.t_s().to_vec(), columns).expect("a log");
-    let options = PredictOptions {
-        models: vec![ModelKind::Full],
-        horizons_s: vec![0.1],
-        every_s: 0.5,
-        min_height_m: -10.0,
-        ..PredictOptions::default()
-    };
+    let options = PredictOptions::default().with(|o| {
+        o.models = vec![ModelKind::Full];
+        o.horizons_s = vec![0.1];
+        o.every_s = 0.5;
+        o.min_height_m = -10.0;
+    });
     let p = predict(&log, &af, &options).expect("predicts");
     assert_eq!(
         p.compared.iter().map(|c| c.name()).collect::<Vec<_>>(),
@@ -239,10 +239,7 @@ fn bad_logs_and_options_are_refused_by_name() {
     let e = err(&with_vbat, &af, &o);
     assert!(e.contains("has no command map"), "{e}");
     // Never above its start: the log starts at 2 m and stays near it.
-    let high = PredictOptions {
-        min_height_m: 5.0,
-        ..PredictOptions::default()
-    };
+    let high = PredictOptions::default().with(|o| o.min_height_m = 5.0);
     let e = err(&log, &af, &high);
     assert!(
         e.contains("no start point: the log is never 5 m above its first height"),
@@ -278,38 +275,23 @@ fn bad_logs_and_options_are_refused_by_name() {
     );
     for (options, needle) in [
         (
-            PredictOptions {
-                horizons_s: vec![0.1005],
-                ..PredictOptions::default()
-            },
+            PredictOptions::default().with(|o| o.horizons_s = vec![0.1005]),
             "a whole number of steps of 0.001 s, got 0.1005",
         ),
         (
-            PredictOptions {
-                horizons_s: vec![],
-                ..PredictOptions::default()
-            },
+            PredictOptions::default().with(|o| o.horizons_s = vec![]),
             "horizons: give 1 to 100",
         ),
         (
-            PredictOptions {
-                dt_s: f64::NAN,
-                ..PredictOptions::default()
-            },
+            PredictOptions::default().with(|o| o.dt_s = f64::NAN),
             "dt: must be > 0 s",
         ),
         (
-            PredictOptions {
-                every_s: 1e-9,
-                ..PredictOptions::default()
-            },
+            PredictOptions::default().with(|o| o.every_s = 1e-9),
             "every: must be > 0 s and give at most 100000 start points",
         ),
         (
-            PredictOptions {
-                models: vec![],
-                ..PredictOptions::default()
-            },
+            PredictOptions::default().with(|o| o.models = vec![]),
             "models: give at least one",
         ),
     ] {
@@ -475,13 +457,12 @@ fn with_motor_lag_the_rotors_start_where_the_commands_drove_them() {
     // commands (a CSV log's blank) is held through, not spread as NaN into every speed.
     let af = Airframe::builtin("crazyflie").expect("built in");
     let log = synthetic_log(&af, 0.02, 11);
-    let options = PredictOptions {
-        models: vec![ModelKind::Full],
-        horizons_s: vec![0.1, 0.25],
-        every_s: 0.25,
-        min_height_m: -10.0,
-        ..PredictOptions::default()
-    };
+    let options = PredictOptions::default().with(|o| {
+        o.models = vec![ModelKind::Full];
+        o.horizons_s = vec![0.1, 0.25];
+        o.every_s = 0.25;
+        o.min_height_m = -10.0;
+    });
     let p = predict(&log, &af, &options).expect("predicts");
     assert!(
         p.filled.iter().any(|f| f.contains("motor lag")),

@@ -194,7 +194,10 @@ fn a_record_the_parser_would_read_past_is_refused_by_its_offset() {
     std::fs::create_dir_all(&dir).expect("mkdir");
     let p = dir.join("bad_key.ulg");
     std::fs::write(&p, &bytes).expect("write");
-    for options in [UlogOptions::default(), UlogOptions { keep_partial: true }] {
+    for options in [
+        UlogOptions::default(),
+        UlogOptions::default().with(|o| o.keep_partial = true),
+    ] {
         let e = import_ulog(&p, &options).expect_err("refused").to_string();
         assert!(
             e.contains("parameter (P) record") && e.contains(&format!("at byte {at}")),

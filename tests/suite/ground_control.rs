@@ -38,13 +38,12 @@ fn on_ground(
     RapierModel::new(
         af,
         start,
-        RapierOptions {
-            ground: Some(GroundOptions {
-                friction,
-                restitution,
-            }),
-            ..RapierOptions::default()
-        },
+        RapierOptions::default().with(|o| {
+            o.ground = Some(GroundOptions::default().with(|o| {
+                o.friction = friction;
+                o.restitution = restitution;
+            }))
+        }),
     )
 }
 

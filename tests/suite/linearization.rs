@@ -239,11 +239,11 @@ fn linear_pulse_response_equals_its_closed_form() {
         duration_s: t1 - t0,
         amplitude: amp,
     }];
-    let o = RunOptions {
-        dt_s: 0.001,
-        duration_s: 20.0,
-        sample_s: 0.01,
-    };
+    let o = RunOptions::default().with(|o| {
+        o.dt_s = 0.001;
+        o.duration_s = 20.0;
+        o.sample_s = 0.01;
+    });
     let traj = fly(&af, ModelKind::Linear, &pulses, &o);
     let (a_mat, _) = linearize(&af);
     let c = -a_mat[(idx::P, idx::P)];

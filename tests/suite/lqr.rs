@@ -134,11 +134,11 @@ fn the_linear_model_follows_the_designed_closed_loop() {
     start.attitude.roll_rad = 0.02;
     start.attitude.yaw_rad = 0.05;
     start.velocity_body_mps = Vector3::new(0.01, 0.0, -0.02);
-    let options = RunOptions {
-        dt_s: 0.001,
-        duration_s: 6.0,
-        sample_s: PERIOD_S,
-    };
+    let options = RunOptions::default().with(|o| {
+        o.dt_s = 0.001;
+        o.duration_s = 6.0;
+        o.sample_s = PERIOD_S;
+    });
     let t = lqr_run(ModelKind::Linear, &d, &start, &hold(hover), &[], &options);
     let closed = MatrixA::from_column_slice(d.closed_loop().as_slice());
     let mut x = start.to_vector() - State::at_rest(hover).to_vector();
@@ -190,11 +190,11 @@ fn rapier_and_full_hold_a_1_m_step_as_the_linear_model_predicts() {
             reference: Reference::hold(Vector3::new(0.0, 0.0, 11.0), 10f64.to_radians()),
         }],
     );
-    let options = RunOptions {
-        dt_s: 0.001,
-        duration_s: 8.0,
-        sample_s: 0.01,
-    };
+    let options = RunOptions::default().with(|o| {
+        o.dt_s = 0.001;
+        o.duration_s = 8.0;
+        o.sample_s = 0.01;
+    });
     let start = paper_start();
     let runs: Vec<(ModelKind, Trajectory)> =
         [ModelKind::Linear, ModelKind::Full, ModelKind::Rapier]
@@ -351,10 +351,7 @@ fn the_design_command_writes_what_reproduces_the_design() {
     weights.q_diag[idx::X] = 50.0;
     weights.q_diag[idx::YAW] = 10.0;
     weights.r_diag = [80.0; 4];
-    let options = LqrOptions {
-        weights,
-        ..LqrOptions::default()
-    };
+    let options = LqrOptions::default().with(|o| o.weights = weights);
     let d = LqrDesign::new(&reference(), &options, PERIOD_S).expect("design");
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("lqr_design.json")).expect("json"))

@@ -33,17 +33,16 @@ pub(crate) fn design_with(
     delay: bool,
     speeds: SpeedSource,
 ) -> LqrDesign {
-    let options = LqrOptions {
-        model,
-        rotor_speeds: speeds,
-        integral: if integral {
+    let options = LqrOptions::default().with(|o| {
+        o.model = model;
+        o.rotor_speeds = speeds;
+        o.integral = if integral {
             [Some(DEFAULT_INTEGRAL_WEIGHT); 4]
         } else {
             [None; 4]
-        },
-        computation_delay: delay,
-        ..LqrOptions::default()
-    };
+        };
+        o.computation_delay = delay;
+    });
     LqrDesign::new(&crazyflie(), &options, PERIOD_S).expect("a design")
 }
 
@@ -208,11 +207,11 @@ fn growth(d: &LqrDesign, j: usize, gain: f64) -> f64 {
     // Small enough that a 30x gain keeps every throttle far inside [0, 1].
     start.attitude.roll_rad = 1e-5;
     start.attitude.yaw_rad = 2e-5;
-    let options = RunOptions {
-        dt_s: 0.001,
-        duration_s: 20.0,
-        sample_s: 0.004,
-    };
+    let options = RunOptions::default().with(|o| {
+        o.dt_s = 0.001;
+        o.duration_s = 20.0;
+        o.sample_s = 0.004;
+    });
     let schedule = InputSchedule::new(&af, &[], options.dt_s).expect("schedule");
     let mut c = Scaled {
         inner: LqrController::new(d.clone()),

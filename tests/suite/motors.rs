@@ -258,11 +258,10 @@ fn rapier_and_full_agree_with_every_effect_on_to_first_order_in_dt() {
             kind,
             &af,
             &start,
-            &ModelOptions {
-                rapier: RapierOptions::default(),
-                wind: Some(&wind),
-                ..ModelOptions::default()
-            },
+            &ModelOptions::default().with(|o| {
+                o.rapier = RapierOptions::default();
+                o.wind = Some(&wind);
+            }),
         );
         let mut sim = Simulator::new(model, dt).expect("dt");
         for _ in 0..(2.0 / dt).round() as u64 {

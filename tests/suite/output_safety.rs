@@ -283,7 +283,7 @@ fn sizes_from_the_user_are_bounded_before_anything_is_held() {
 
     // (3) A sweep built by hand in the library with an empty grid axis, a zero stride or an
     // empty choice is refused by draw (it divided by zero, or indexed an empty list).
-    use quadsim::sweep::{Distribution, Parameter, Sweep, Values};
+    use quadsim::sweep::{Distribution, Parameter, Sweep, Values, Varied};
     let base = Sweep::load(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/hover_step_robustness.toml"),
     )
@@ -300,8 +300,12 @@ fn sizes_from_the_user_are_bounded_before_anything_is_held() {
         Values::Drawn(Distribution::Choice(vec![])),
     ] {
         let mut s = base.clone();
-        s.vary = vec![("airframe.mass_scale".into(), Parameter::MassScale, values)];
-        s.targets = vec![None];
+        s.vary = vec![Varied {
+            name: "airframe.mass_scale".into(),
+            parameter: Parameter::MassScale,
+            vehicle: None,
+            values,
+        }];
         let e = s.draw(3).map(|_| ()).expect_err("refused").to_string();
         assert!(e.contains("airframe.mass_scale"), "{e}");
     }

@@ -24,11 +24,11 @@ fn sensed(
 ) -> Vec<Sample> {
     let dt = 0.001;
     let schedule = InputSchedule::with_base(af, base, pulses, dt).expect("schedule");
-    let options = RunOptions {
-        dt_s: dt,
-        duration_s: seconds,
-        sample_s: dt,
-    };
+    let options = RunOptions::default().with(|o| {
+        o.dt_s = dt;
+        o.duration_s = seconds;
+        o.sample_s = dt;
+    });
     let sim = Simulator::new(build(kind, af, start, &ModelOptions::default()), dt).expect("dt");
     let mut runner = Runner::new(sim, Drive::OpenLoop(&schedule), &options, None)
         .expect("run")
@@ -116,13 +116,9 @@ fn the_accelerometer_of_a_vehicle_resting_on_the_ground_reads_g() {
         ModelKind::Rapier,
         &af,
         &start,
-        &ModelOptions {
-            rapier: RapierOptions {
-                ground: Some(GroundOptions::default()),
-                ..RapierOptions::default()
-            },
-            ..ModelOptions::default()
-        },
+        &ModelOptions::default().with(|o| {
+            o.rapier = RapierOptions::default().with(|o| o.ground = Some(GroundOptions::default()))
+        }),
     );
     let mut sim = Simulator::new(model, dt).expect("dt");
     for _ in 0..2000 {
@@ -149,14 +145,13 @@ fn the_gyro_reads_the_true_rate_in_a_constant_spin() {
     let af = reference();
     let mut start = paper_start();
     start.rates_body_radps = Vector3::new(0.0, 0.0, 2.0);
-    let noisy = SensorOptions {
-        seed: 3,
-        imu: ImuNoise {
+    let noisy = SensorOptions::default().with(|o| {
+        o.seed = 3;
+        o.imu = ImuNoise {
             gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
             ..ImuNoise::default()
-        },
-        ..SensorOptions::default()
-    };
+        };
+    });
     for kind in ModelKind::ALL {
         let perfect = sensed(
             &af,
@@ -207,23 +202,23 @@ fn white_noise_has_the_standard_deviation_of_its_density() {
     // relative 2e-3, so 1.5 % there.
     let dt = 0.001;
     // ESC telemetry (20 rad/s) likewise, over 80,000 draws (4 rotors): 1.0 %.
-    let options = SensorOptions {
-        seed: 11,
-        latency_s: 0.0,
-        imu: ImuNoise {
+    let options = SensorOptions::default().with(|o| {
+        o.seed = 11;
+        o.latency_s = 0.0;
+        o.imu = ImuNoise {
             gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
             accel_noise_density_mps2_per_sqrt_hz: 2.0e-3,
             ..ImuNoise::default()
-        },
-        pose: PoseNoise {
+        };
+        o.pose = PoseNoise {
             position_noise_std_m: 0.001,
             attitude_noise_std_rad: 0.002,
             velocity_noise_std_mps: 0.005,
-        },
-        esc: EscNoise {
+        };
+        o.esc = EscNoise {
             speed_noise_std_radps: 20.0,
-        },
-    };
+        };
+    });
     let mut sensors = Sensors::new(options, dt).expect("sensors");
     let truth = paper_start();
     let g = Vector3::new(0.0, 0.0, 9.81);
@@ -281,14 +276,13 @@ fn the_bias_random_walk_variance_grows_linearly_in_time() {
     // walk would have a variance flat in L, and fail.
     let dt = 0.001;
     let sigma_b = 1e-5;
-    let options = SensorOptions {
-        seed: 5,
-        imu: ImuNoise {
+    let options = SensorOptions::default().with(|o| {
+        o.seed = 5;
+        o.imu = ImuNoise {
             gyro_bias_random_walk_radps2_per_sqrt_hz: sigma_b,
             ..ImuNoise::default()
-        },
-        ..SensorOptions::default()
-    };
+        };
+    });
     let mut sensors = Sensors::new(options, dt).expect("sensors");
     let truth = paper_start();
     let bias: Vec<Vector3<f64>> = (0..2_000_000)
@@ -331,21 +325,22 @@ fn latency_shifts_every_reading_by_exactly_k_steps() {
         duration_s: 0.05,
         amplitude: 0.02,
     };
-    let options = |latency_s| SensorOptions {
-        seed: 9,
-        latency_s,
-        imu: ImuNoise {
-            gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
-            accel_noise_density_mps2_per_sqrt_hz: 2.0e-3,
-            gyro_bias_random_walk_radps2_per_sqrt_hz: 1.0e-5,
-            accel_bias_random_walk_mps3_per_sqrt_hz: 1.0e-4,
-        },
-        pose: PoseNoise {
-            position_noise_std_m: 0.001,
-            attitude_noise_std_rad: 0.002,
-            velocity_noise_std_mps: 0.0,
-        },
-        ..SensorOptions::default()
+    let options = |latency_s| {
+        SensorOptions::default().with(|o| {
+            o.seed = 9;
+            o.latency_s = latency_s;
+            o.imu = ImuNoise {
+                gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
+                accel_noise_density_mps2_per_sqrt_hz: 2.0e-3,
+                gyro_bias_random_walk_radps2_per_sqrt_hz: 1.0e-5,
+                accel_bias_random_walk_mps3_per_sqrt_hz: 1.0e-4,
+            };
+            o.pose = PoseNoise {
+                position_noise_std_m: 0.001,
+                attitude_noise_std_rad: 0.002,
+                velocity_noise_std_mps: 0.0,
+            };
+        })
     };
     for kind in ModelKind::ALL {
         let now = sensed(
@@ -425,13 +420,14 @@ fn perfect_sensors_change_nothing_and_a_latency_changes_the_closed_loop() {
 #[test]
 fn the_same_seed_gives_the_same_noise_and_another_seed_other_noise() {
     let af = reference();
-    let opts = |seed| SensorOptions {
-        seed,
-        pose: PoseNoise {
-            position_noise_std_m: 0.001,
-            ..PoseNoise::default()
-        },
-        ..SensorOptions::default()
+    let opts = |seed| {
+        SensorOptions::default().with(|o| {
+            o.seed = seed;
+            o.pose = PoseNoise {
+                position_noise_std_m: 0.001,
+                ..PoseNoise::default()
+            };
+        })
     };
     let a = sensed(
         &af,

@@ -32,10 +32,7 @@ fn tumble_with(kind: ModelKind, dt: f64, rapier: RapierOptions) -> Tumble {
         kind,
         &af,
         &start,
-        &ModelOptions {
-            rapier,
-            ..ModelOptions::default()
-        },
+        &ModelOptions::default().with(|o| o.rapier = rapier),
     );
     let energy = |w: &Vector3<f64>| 0.5 * w.dot(&(inertia * w));
     let momentum = |s: &State| s.attitude.q_earth_body() * (inertia * s.rates_body_radps);
@@ -152,10 +149,7 @@ fn without_the_gyroscopic_term_rapier_does_not_flip() {
     // The control for the flip checks above: with rapier's gyroscopic term off, nothing turns ω
     // in the body frame, so ω_y stays at its initial 2 rad/s (to rounding, 1e-12) and there is no
     // flip. The flip seen with the term on is the rigid-body dynamics, not a numerical artefact.
-    let off = RapierOptions {
-        gyroscopic: false,
-        ..RapierOptions::default()
-    };
+    let off = RapierOptions::default().with(|o| o.gyroscopic = false);
     let t = tumble_with(ModelKind::Rapier, 0.001, off);
     println!(
         "rapier without gyroscopic term: min ω_y {:.6} rad/s, first flip {:?}",

@@ -115,17 +115,11 @@ fn the_wind_blows_on_every_vehicle_of_a_world_as_on_each_alone() {
         spec("b", &b, [20.0, 0.0, 10.0]),
     ];
     let u = [a.hover_trim(), b.hover_trim()];
-    let options = WorldOptions {
-        wind: Some(wind.clone()),
-        ..WorldOptions::default()
-    };
+    let options = WorldOptions::default().with(|o| o.wind = Some(wind.clone()));
     let dt = 0.001;
     for kind in [ModelKind::Full, ModelKind::Rapier] {
         let mut world = World::new(kind, &specs, &[], &options).expect("a world");
-        let lone_options = ModelOptions {
-            wind: Some(&wind),
-            ..ModelOptions::default()
-        };
+        let lone_options = ModelOptions::default().with(|o| o.wind = Some(&wind));
         let mut alone: Vec<Box<dyn Model>> = specs
             .iter()
             .map(|s| build(kind, &s.airframe, &s.initial, &lone_options))
@@ -201,10 +195,7 @@ fn a_vehicle_under_another_falls_as_the_closed_form_downwash_says() {
         spec("low", &af, [0.0, 0.0, 1.0]),
         spec("high", &af, [0.0, 0.0, 1.5]),
     ];
-    let options = WorldOptions {
-        downwash: true,
-        ..WorldOptions::default()
-    };
+    let options = WorldOptions::default().with(|o| o.downwash = true);
     let duration_s = 0.5;
     let fly = |kind: ModelKind, dt: f64| -> (f64, f64) {
         let mut world = World::new(kind, &specs, &[], &options).expect("a world");
@@ -291,10 +282,7 @@ fn impossible_worlds_are_refused_by_name() {
         spec("cf", &af, [0.0, 0.0, 1.0]),
         spec("ref", &reference(), [5.0, 0.0, 1.0]),
     ];
-    let dw = WorldOptions {
-        downwash: true,
-        ..d.clone()
-    };
+    let dw = d.clone().with(|o| o.downwash = true);
     let e = err(ModelKind::Rapier, &mixed, &dw);
     assert!(e.to_string().contains("vehicle 'ref'"), "{e}");
     let mut world = World::new(ModelKind::Full, &one, &[], &d).expect("one vehicle");
@@ -326,10 +314,7 @@ fn rapier_and_full_agree_on_eight_vehicles_in_each_others_wake_to_first_order() 
         specs.push(spec(&format!("low{c}"), &af, [x, y, 1.0]));
         specs.push(spec(&format!("high{c}"), &af, [x + 0.01, y, 1.5]));
     }
-    let options = WorldOptions {
-        downwash: true,
-        ..WorldOptions::default()
-    };
+    let options = WorldOptions::default().with(|o| o.downwash = true);
     let fly = |kind: ModelKind, dt: f64| -> Vec<State> {
         let mut world = World::new(kind, &specs, &[], &options).expect("a world");
         let steps = (0.5 / dt).round() as u64;
@@ -387,11 +372,11 @@ fn pilots_fly_each_vehicle_of_a_world_as_its_lone_run_does() {
         spec("pid", &a, [0.0, 0.0, 10.0]),
         spec("open", &b, [20.0, 0.0, 10.0]),
     ];
-    let options = RunOptions {
-        dt_s: 0.001,
-        duration_s: 1.5,
-        sample_s: 0.01,
-    };
+    let options = RunOptions::default().with(|o| {
+        o.dt_s = 0.001;
+        o.duration_s = 1.5;
+        o.sample_s = 0.01;
+    });
     let start = Reference::hold(Vector3::new(0.0, 0.0, 10.0), 0.0);
     let reference = ReferenceSchedule::new(
         start,
@@ -410,21 +395,20 @@ fn pilots_fly_each_vehicle_of_a_world_as_its_lone_run_does() {
     let open = InputSchedule::new(&b, &pulse, options.dt_s).expect("a pulse");
     let sensors = || {
         Sensors::new(
-            SensorOptions {
-                seed: 11,
-                latency_s: 0.004,
-                imu: ImuNoise {
+            SensorOptions::default().with(|o| {
+                o.seed = 11;
+                o.latency_s = 0.004;
+                o.imu = ImuNoise {
                     gyro_noise_density_radps_per_sqrt_hz: 1.6e-4,
                     accel_noise_density_mps2_per_sqrt_hz: 2.0e-3,
                     ..ImuNoise::default()
-                },
-                pose: PoseNoise {
+                };
+                o.pose = PoseNoise {
                     position_noise_std_m: 0.001,
                     attitude_noise_std_rad: 0.002,
                     velocity_noise_std_mps: 0.0,
-                },
-                ..SensorOptions::default()
-            },
+                };
+            }),
             options.dt_s,
         )
         .expect("sensors")

@@ -27,10 +27,7 @@ fn strike(speed_mps: f64, dt_s: f64, ccd: bool) -> (f64, Vec<quadsim::world::Con
     let af = cf2x_pyb();
     let mut v = spec("cf", &af, [0.0, 0.0, 1.0]);
     v.initial.velocity_body_mps = Vector3::new(speed_mps, 0.0, 0.0);
-    let options = WorldOptions {
-        ccd,
-        ..WorldOptions::default()
-    };
+    let options = WorldOptions::default().with(|o| o.ccd = ccd);
     let mut world = World::new(ModelKind::Rapier, &[v], &[wall()], &options).expect("a world");
     let trim = af.hover_trim();
     let mut max_x = f64::NEG_INFINITY;

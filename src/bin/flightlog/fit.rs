@@ -5,12 +5,13 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::{Airframe, AirframeSource};
 use quadsim::flightlog::{
-    fit, held_out, held_out_csv, idsia_markdown, idsia_protocol_text, idsia_scores, FitError,
-    FitInfo, FitOptions, FitParameter, FlightLog, IdsiaScores, PredictOptions,
-    IDSIA_PUBLISHED_SOURCE,
+    fit, held_out, idsia_scores, FitError, FitOptions, FitParameter, FlightLog, IdsiaScores,
+    PredictOptions,
 };
 use quadsim::models::ModelKind;
-use quadsim::report::OutputSet;
+use quadsim::report::{
+    held_out_csv, idsia_markdown, idsia_protocol_text, FitInfo, OutputSet, IDSIA_PUBLISHED_SOURCE,
+};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
@@ -37,29 +38,29 @@ pub(crate) fn run_fit(a: FitArgs) -> Result<()> {
         None => FitParameter::defaults_for(&nominal),
     };
     let model: ModelKind = a.model.parse().context("--model")?;
-    let options = FitOptions {
-        parameters,
-        model,
-        horizons_s: a.horizons.clone(),
-        every_s: a.every,
-        dt_s: a.dt,
-        min_height_m: a.min_height,
-        max_evaluations: a.max_evaluations,
-    };
+    let options = FitOptions::default().with(|o| {
+        o.parameters = parameters;
+        o.model = model;
+        o.horizons_s = a.horizons.clone();
+        o.every_s = a.every;
+        o.dt_s = a.dt;
+        o.min_height_m = a.min_height;
+        o.max_evaluations = a.max_evaluations;
+    });
     let test_models = a
         .test_models
         .iter()
         .map(|m| m.parse::<ModelKind>())
         .collect::<Result<Vec<_>, _>>()
         .context("--test-models")?;
-    let test_options = PredictOptions {
-        models: test_models,
-        horizons_s: a.test_horizons.clone(),
-        every_s: 0.1,
-        dt_s: a.dt,
-        min_height_m: a.min_height,
-        command_delay_s: 0.0,
-    };
+    let test_options = PredictOptions::default().with(|o| {
+        o.models = test_models;
+        o.horizons_s = a.test_horizons.clone();
+        o.every_s = 0.1;
+        o.dt_s = a.dt;
+        o.min_height_m = a.min_height;
+        o.command_delay_s = 0.0;
+    });
     let read = |paths: &[PathBuf]| -> Result<Vec<FlightLog>> {
         paths.iter().map(|p| Ok(FlightLog::read(p)?)).collect()
     };

@@ -30,9 +30,7 @@ fn run(args: LowArgs) -> Result<()> {
                     if a.map.is_some() || a.event.is_some() || a.ignore_crc {
                         bail!("--map, --event and --ignore-crc are not for --format ulog, which names its own topics");
                     }
-                    let options = UlogOptions {
-                        keep_partial: a.keep_partial,
-                    };
+                    let options = UlogOptions::default().with(|o| o.keep_partial = a.keep_partial);
                     (import_ulog(&a.file, &options)?, Vec::new())
                 }
                 Format::Cfusd => {
@@ -42,9 +40,7 @@ fn run(args: LowArgs) -> Result<()> {
                     if a.map.is_some() {
                         bail!("--map is for --format csv; a uSD log names its own variables");
                     }
-                    let options = CfusdOptions {
-                        check_crc: !a.ignore_crc,
-                    };
+                    let options = CfusdOptions::default().with(|o| o.check_crc = !a.ignore_crc);
                     (
                         import_cfusd(&a.file, &options, a.event.as_deref())?,
                         Vec::new(),

@@ -4,13 +4,11 @@ use crate::args::{read_log, stem, PredictArgs, Protocol};
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use quadsim::airframe::AirframeSource;
-use quadsim::flightlog::{
-    idsia_markdown, idsia_protocol_text, idsia_scores, predict, predict_tracks, PredictInfo,
-    PredictOptions, IDSIA_PUBLISHED_SOURCE,
-};
+use quadsim::flightlog::{idsia_scores, predict, predict_tracks, PredictOptions};
 use quadsim::models::ModelKind;
 use quadsim::report::{
-    predict_png, predict_replay_html, predict_svg, OutputSet, PredictFigure, REPLAY_FPS,
+    idsia_markdown, idsia_protocol_text, predict_png, predict_replay_html, predict_svg, OutputSet,
+    PredictFigure, PredictInfo, IDSIA_PUBLISHED_SOURCE, REPLAY_FPS,
 };
 use std::io::IsTerminal;
 
@@ -103,14 +101,14 @@ pub(crate) fn run_predict(a: PredictArgs) -> Result<()> {
     if a.protocol == Protocol::Idsia {
         return run_idsia(&a, &airframe, &models);
     }
-    let options = PredictOptions {
-        models,
-        horizons_s: a.horizons.clone(),
-        every_s: a.every,
-        dt_s: a.dt,
-        min_height_m: a.min_height,
-        command_delay_s: a.command_delay,
-    };
+    let options = PredictOptions::default().with(|o| {
+        o.models = models;
+        o.horizons_s = a.horizons.clone();
+        o.every_s = a.every;
+        o.dt_s = a.dt;
+        o.min_height_m = a.min_height;
+        o.command_delay_s = a.command_delay;
+    });
     // Every log's name once: two logs of one name would write the same files.
     let names = a.logs.iter().map(|p| stem(p)).collect::<Result<Vec<_>>>()?;
     for (i, n) in names.iter().enumerate() {

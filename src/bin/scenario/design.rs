@@ -5,6 +5,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use nalgebra::{Complex, DMatrix};
 use quadsim::airframe::AirframeSource;
+use quadsim::control::Perturbations;
 use quadsim::control::{analyse, eigenvalues, DesignReport, LqrDesign, LqrOptions, INPUT_NAMES};
 use quadsim::report::{format_number, OutputSet};
 use quadsim::scenario::{ControllerChoice, LqrSpec, Overrides, Scenario, StateValues};
@@ -295,45 +296,30 @@ pub fn run(args: DesignArgs) -> Result<()> {
                 cancel: Some(&crate::cli::INTERRUPTED),
                 ..Execution::default()
             };
-            let v = verify_lqr(&base, &airframe, &design, n, args.seed, &exec)?;
-            let (lo, hi) = v.wilson_95;
-            println!(
-                "robustness verdict ({} runs on full, seed {}): {} failed, {:.2}% (Wilson 95% {:.2}% to {:.2}%)",
-                v.runs(),
+            let v = verify_lqr(
+                &base,
+                &airframe,
+                &design,
+                &Perturbations::default(),
+                n,
                 args.seed,
-                v.failed,
-                100.0 * v.rate(),
-                100.0 * lo,
-                100.0 * hi
-            );
-            match &v.most_correlated {
-                Some((name, c)) => {
-                    println!("  most correlated with failure: {name} (Spearman {c:+.3})")
-                }
-                None => println!(
-                    "  most correlated with failure: none (no run failed, or every run did)"
-                ),
+                &exec,
+            )?;
+            for line in v.verdict.lines() {
+                println!("{line}");
             }
             Some(v)
         }
         None => None,
     };
     let report = DesignReport::new(&source.to_string(), &design, &analysis);
-    let verify = verdict.as_ref().map(|v| {
-        serde_json::json!({
-            "runs": v.runs(),
-            "seed": args.seed,
-            "model": "full",
-            "failed": v.failed,
-            "failure_rate": v.rate(),
-            "wilson_95": [v.wilson_95.0, v.wilson_95.1],
-            "most_correlated": v.most_correlated.as_ref().map(|(n, c)| serde_json::json!({"parameter": n, "spearman": c})),
-            "varied": v.sweep.vary.iter().map(|(n, _, _)| n.clone()).collect::<Vec<_>>(),
-        })
-    });
+    let verify = match &verdict {
+        Some(v) => serde_json::to_value(&v.verdict).context("JSON")?,
+        None => serde_json::Value::Null,
+    };
     let mut json = serde_json::to_value(&report).context("JSON")?;
     if let Some(object) = json.as_object_mut() {
-        object.insert("verify".into(), verify.unwrap_or(serde_json::Value::Null));
+        object.insert("verify".into(), verify);
     }
     let plant_names: Vec<String> = names[..design.layout.plant()].to_vec();
     let mut set = OutputSet::new(&args.out)?;

@@ -18,23 +18,33 @@ pub const INPUT_NAMES: [&str; N_ROTORS] = ["delta1", "delta2", "delta3", "delta4
 
 /// Why a design failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum LqrError {
+    /// The controller period is not a finite number > 0 s.
     #[error("the controller period must be a finite number > 0 s, got {0}")]
     BadPeriod(f64),
+    /// Q is not symmetric positive semidefinite: its smallest eigenvalue.
     #[error("Q must be symmetric positive semidefinite (smallest eigenvalue {0:e})")]
     BadQ(f64),
+    /// R is not symmetric positive definite: its smallest eigenvalue.
     #[error("R must be symmetric positive definite (smallest eigenvalue {0:e})")]
     BadR(f64),
+    /// The Riccati iteration met a singular matrix.
     #[error("the Riccati iteration met a singular matrix: is (A, B) stabilisable?")]
     Singular,
+    /// The Riccati iteration did not converge in this many doublings.
     #[error("the Riccati iteration did not converge in {0} doublings: is (A, B) stabilisable and (A, Q) detectable?")]
     NoConvergence(usize),
+    /// The 16-state model needs every rotor to lag: which does not.
     #[error("the 16-state model needs every rotor to lag (motor_time_constant_s > 0, and a max_speed_radps); {0}")]
     NoMotorLag(String),
+    /// An integrated error's weight (the axis, the value) is not a finite number > 0.
     #[error("the {0} weight must be a finite number > 0 for an integrated error, got {1}")]
     BadIntegralWeight(&'static str, f64),
+    /// The rotor-speed weight is not a finite number >= 0.
     #[error("the rotor-speed weight must be a finite number >= 0, got {0}")]
     BadSpeedWeight(f64),
+    /// Rotor speeds from telemetry asked of a 12-state design, which has none.
     #[error(
         "rotor speeds from telemetry: a 12-state design (model = 12) has no rotor speeds to read"
     )]
@@ -143,6 +153,7 @@ pub const DEFAULT_INTEGRAL_WEIGHT: f64 = 100.0;
 
 /// Everything a design is made from, beside the airframe and the period.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[non_exhaustive]
 pub struct LqrOptions {
     /// `Q` of the body states and `R` of the throttles (default [`LqrWeights::default`]).
     pub weights: LqrWeights,
@@ -162,6 +173,8 @@ pub struct LqrOptions {
     /// flight as four more states, which the controller knows.
     pub computation_delay: bool,
 }
+
+with_options!(LqrOptions);
 
 /// Where each block of the design's state sits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

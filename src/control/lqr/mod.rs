@@ -6,6 +6,7 @@ mod controller;
 mod design;
 mod report;
 mod riccati;
+mod robustness;
 
 pub use analysis::{analyse, LoopAnalysis, MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG};
 pub use controller::LqrController;
@@ -15,3 +16,4 @@ pub use design::{
 };
 pub use report::{DesignReport, LoopReport, MarginReport};
 pub use riccati::{dare_residual, eigenvalues, lqr_gain, solve_dare, zero_order_hold};
+pub use robustness::{Correlated, Perturbations, Robustness};

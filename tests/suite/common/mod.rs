@@ -71,11 +71,11 @@ pub fn fly(
 
 /// Paper run: 20 s, sampled every 10 ms, at step `dt_s`.
 pub fn paper_options(dt_s: f64) -> RunOptions {
-    RunOptions {
-        dt_s,
-        duration_s: 20.0,
-        sample_s: 0.01,
-    }
+    RunOptions::default().with(|o| {
+        o.dt_s = dt_s;
+        o.duration_s = 20.0;
+        o.sample_s = 0.01;
+    })
 }
 
 /// Largest |a - b| over the common samples, per quantity: roll, pitch, yaw (rad), elevation (m).

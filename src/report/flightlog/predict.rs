@@ -1,7 +1,6 @@
 //! A prediction's report: the summary (Markdown) and the RMSE table (CSV).
 
-use super::predict::Prediction;
-use super::predicted::{PredictedState, Predictor};
+use crate::flightlog::{PredictedState, Prediction, Predictor};
 use crate::text::format_number;
 use std::fmt::Write as _;
 

@@ -1,9 +1,7 @@
 //! A fit's report: the summary (Markdown), the estimates and the held-out errors (CSV).
 
-use super::fit::Fit;
-use super::fit_held_out::HeldOutRow;
-use super::predicted::{PredictedState, Predictor};
-use super::report::sig;
+use super::predict::sig;
+use crate::flightlog::{Fit, HeldOutRow, PredictedState, Predictor};
 use crate::text::format_number;
 use std::fmt::Write as _;
 
@@ -215,7 +213,7 @@ impl Fit {
         }
         for st in states {
             let (unit, f) = st.report_unit();
-            let cell = |score: &super::fit_problem::FitScore, h: f64| {
+            let cell = |score: &crate::flightlog::FitScore, h: f64| {
                 score
                     .rmse
                     .iter()

@@ -1,8 +1,8 @@
 //! The figure of a flight log's prediction: for each compared state, the measured value
 //! against time, and each model's prediction at one horizon as a marker at the horizon's end.
 
-use super::plot::{padded_range, svg_of, svg_to_png, FONT, PALETTE};
 use crate::flightlog::{FlightLog, PredictedState, Prediction, Predictor};
+use crate::report::plot::{padded_range, svg_of, svg_to_png, FONT, PALETTE};
 use crate::text::escape_controls;
 use plotters::prelude::*;
 
@@ -146,11 +146,11 @@ fn draw<DB: DrawingBackend>(
 }
 
 /// The prediction figure as SVG text.
-pub fn predict_svg(fig: &PredictFigure<'_>) -> Result<String, super::FigureError> {
+pub fn predict_svg(fig: &PredictFigure<'_>) -> Result<String, crate::report::FigureError> {
     Ok(svg_of(PREDICT_FIGURE_SIZE, |root| draw(root, fig))?)
 }
 
 /// The prediction figure as PNG bytes.
-pub fn predict_png(fig: &PredictFigure<'_>) -> Result<Vec<u8>, super::FigureError> {
+pub fn predict_png(fig: &PredictFigure<'_>) -> Result<Vec<u8>, crate::report::FigureError> {
     Ok(svg_to_png(&predict_svg(fig)?, PREDICT_FIGURE_SIZE)?)
 }
