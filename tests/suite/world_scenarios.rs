@@ -317,7 +317,12 @@ fn every_airframe_and_controller_flies_in_a_world_as_it_flies_alone() {
     let sensors = |seed: u64| {
         format!("[sensors]\nseed = {seed}\nlatency_s = 0.004\n[sensors.imu]\ngyro_noise_density_radps_per_sqrt_hz = 1.6e-4\naccel_noise_density_mps2_per_sqrt_hz = 2.0e-3\n[sensors.pose]\nposition_noise_std_m = 0.001\nattitude_noise_std_rad = 0.002\n")
     };
-    let mut combos = 0;
+    // Every file of the matrix, written first and run in one invocation (a process per file
+    // costs more than the 0.6 s flights).
+    let dir = scratch("world_matrix");
+    std::fs::create_dir_all(&dir).expect("mkdir");
+    let mut files = Vec::new();
+    let mut tags = Vec::new();
     for b in quadsim::airframe::BUILTIN_AIRFRAMES {
         let af = quadsim::airframe::Airframe::builtin(b.name).expect("built in");
         let motors = if af.steady_speeds_radps(&[0.0; 4]).is_some() {
@@ -350,31 +355,46 @@ fn every_airframe_and_controller_flies_in_a_world_as_it_flies_alone() {
                         .replace("roll", channel)
                 )
             };
-            let tag = format!("{}_{combos}", b.name);
-            let pair = run(&format!("matrix_{tag}"), "pair", &world).join("pair.csv");
-            let a = run(&format!("matrix_{tag}_a"), "a", &lone(0.0, "roll", 7)).join("a.csv");
-            let bb = run(&format!("matrix_{tag}_b"), "b", &lone(20.0, "pitch", 8)).join("b.csv");
-            // The wind blows in the world: its columns are there and not still air.
-            let (header, rows) = read_csv(&pair);
-            let wind_x = column(&header, "wind_x");
-            assert!(
-                rows.iter()
-                    .all(|r| &r[0] != "full" || r[wind_x].parse::<f64>().expect("wind_x") > 0.5),
-                "{tag}: full's wind_x"
-            );
-            for model in ["full", "nonlinear"] {
-                for (vehicle, alone) in [("a", &a), ("b", &bb)] {
-                    let together = rows_of(&pair, model, Some(vehicle));
-                    assert_eq!(together.len(), 61, "{tag} {model} {vehicle}");
-                    assert_eq!(
-                        together,
-                        rows_of(alone, model, None),
-                        "{tag} {model} {vehicle}"
-                    );
-                }
+            let tag = format!("{}_{}", b.name, tags.len());
+            for (name, body) in [
+                ("pair", world),
+                ("a", lone(0.0, "roll", 7)),
+                ("b", lone(20.0, "pitch", 8)),
+            ] {
+                let file = dir.join(format!("{tag}_{name}.toml"));
+                std::fs::write(&file, body).expect("write the scenario");
+                files.push(file.to_str().expect("utf-8").to_string());
             }
-            combos += 1;
+            tags.push(tag);
         }
     }
-    assert_eq!(combos, 3 * quadsim::airframe::BUILTIN_AIRFRAMES.len());
+    assert_eq!(tags.len(), 3 * quadsim::airframe::BUILTIN_AIRFRAMES.len());
+    let out = dir.join("out");
+    let mut args: Vec<&str> = files.iter().map(String::as_str).collect();
+    args.extend(["--out", out.to_str().expect("utf-8"), "--quiet"]);
+    let o = scenario_cmd(&args);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    for tag in &tags {
+        let csv = |name: &str| out.join(format!("{tag}_{name}.csv"));
+        let (pair, a, bb) = (csv("pair"), csv("a"), csv("b"));
+        // The wind blows in the world: its columns are there and not still air.
+        let (header, rows) = read_csv(&pair);
+        let wind_x = column(&header, "wind_x");
+        assert!(
+            rows.iter()
+                .all(|r| &r[0] != "full" || r[wind_x].parse::<f64>().expect("wind_x") > 0.5),
+            "{tag}: full's wind_x"
+        );
+        for model in ["full", "nonlinear"] {
+            for (vehicle, alone) in [("a", &a), ("b", &bb)] {
+                let together = rows_of(&pair, model, Some(vehicle));
+                assert_eq!(together.len(), 61, "{tag} {model} {vehicle}");
+                assert_eq!(
+                    together,
+                    rows_of(alone, model, None),
+                    "{tag} {model} {vehicle}"
+                );
+            }
+        }
+    }
 }
