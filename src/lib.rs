@@ -71,6 +71,7 @@ pub mod sim;
 pub mod sweep;
 pub mod tasks;
 mod text;
+pub mod trajectory;
 pub mod wind;
 pub mod world;
 

@@ -38,6 +38,7 @@ mod sweep;
 mod sweep_world;
 mod tasks;
 mod torque_free;
+mod trajectory;
 mod world;
 mod world_contacts;
 mod world_scenarios;

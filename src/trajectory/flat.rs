@@ -1,0 +1,108 @@
+//! Differential flatness (Mellinger and Kumar 2011): the position's derivatives to snap and
+//! the heading's to its second give the collective thrust, the attitude, the body rates and
+//! the angular accelerations, hence the moments, that fly them exactly. Earth z up, body z
+//! up (quadsim's frames); the body x axis is the heading's direction `x_c = (cos ψ, sin ψ, 0)`
+//! projected into the plane normal to the thrust, as the SE(3) controller builds it (Lee,
+//! Leok and McClamroch 2010; RotorPy's `SE3Control`).
+
+use nalgebra::{Matrix3, Rotation3, Vector3};
+
+/// A trajectory's flat outputs at one time: RotorPy's `flat_output`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FlatOutput {
+    /// Position, earth frame, m (`x`).
+    pub position_m: Vector3<f64>,
+    /// Velocity, earth frame, m/s (`x_dot`).
+    pub velocity_mps: Vector3<f64>,
+    /// Acceleration, earth frame, m/s² (`x_ddot`).
+    pub acceleration_mps2: Vector3<f64>,
+    /// Jerk, earth frame, m/s³ (`x_dddot`).
+    pub jerk_mps3: Vector3<f64>,
+    /// Snap, earth frame, m/s⁴ (`x_ddddot`).
+    pub snap_mps4: Vector3<f64>,
+    /// Heading ψ, rad (`yaw`).
+    pub yaw_rad: f64,
+    /// Its rate, rad/s (`yaw_dot`).
+    pub yaw_rate_radps: f64,
+    /// Its acceleration, rad/s² (`yaw_ddot`).
+    pub yaw_accel_radps2: f64,
+}
+
+/// What flies a flat output exactly: the vehicle's state and inputs along it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlatState {
+    /// Collective thrust along body +z, N.
+    pub thrust_n: f64,
+    /// The attitude: body axes in earth coordinates (its columns are body x, y, z).
+    pub rotation_body_to_earth: Rotation3<f64>,
+    /// Body rates, body frame, rad/s.
+    pub rates_body_radps: Vector3<f64>,
+    /// Angular acceleration, body frame, rad/s².
+    pub angular_accel_body_radps2: Vector3<f64>,
+    /// The moment that gives it, `J ω̇ + ω × J ω`, body frame, N·m.
+    pub moment_body_nm: Vector3<f64>,
+}
+
+impl FlatOutput {
+    /// The state and inputs that fly this flat output, for a rigid body of `mass_kg` and
+    /// inertia `inertia_body_kgm2` (body frame) under gravity `gravity_mps2`; `None` where
+    /// flatness has no answer: the thrust vanishes (free fall: `a = -g`), or the thrust axis
+    /// lies along the heading direction (body x undefined).
+    pub fn state(
+        &self,
+        mass_kg: f64,
+        inertia_body_kgm2: &Matrix3<f64>,
+        gravity_mps2: f64,
+    ) -> Option<FlatState> {
+        // Mass-normalised thrust t = a + g e3 along z_b: c = |t|; its derivatives j and s.
+        let t = self.acceleration_mps2 + Vector3::new(0.0, 0.0, gravity_mps2);
+        let (j, s) = (self.jerk_mps3, self.snap_mps4);
+        let c = t.norm();
+        if c < 1e-9 * gravity_mps2.max(1.0) {
+            return None;
+        }
+        let z_b = t / c;
+        let c_dot = z_b.dot(&j);
+        let z_b_dot = (j - c_dot * z_b) / c;
+        let c_ddot = z_b_dot.dot(&j) + z_b.dot(&s);
+        let z_b_ddot = (s - c_ddot * z_b - 2.0 * c_dot * z_b_dot) / c;
+        // The heading direction and its derivatives.
+        let (sin, cos) = self.yaw_rad.sin_cos();
+        let (psi_dot, psi_ddot) = (self.yaw_rate_radps, self.yaw_accel_radps2);
+        let x_c = Vector3::new(cos, sin, 0.0);
+        let x_c_perp = Vector3::new(-sin, cos, 0.0);
+        let x_c_dot = psi_dot * x_c_perp;
+        let x_c_ddot = psi_ddot * x_c_perp - psi_dot * psi_dot * x_c;
+        // y_b = u / |u| with u = z_b × x_c; x_b = y_b × z_b.
+        let u = z_b.cross(&x_c);
+        let n = u.norm();
+        if n < 1e-9 {
+            return None;
+        }
+        let y_b = u / n;
+        let x_b = y_b.cross(&z_b);
+        // ż_b = ω_y x_b - ω_x y_b; ẏ_b = -ω_z x_b + ω_x z_b (Ṙ = R [ω]×).
+        let omega_x = -y_b.dot(&z_b_dot);
+        let omega_y = x_b.dot(&z_b_dot);
+        let u_dot = z_b_dot.cross(&x_c) + z_b.cross(&x_c_dot);
+        let omega_z = -x_b.dot(&u_dot) / n;
+        let omega = Vector3::new(omega_x, omega_y, omega_z);
+        // Once more: z̈_b = ω̇_y x_b - ω̇_x y_b + ω_x ω_z x_b + ω_y ω_z y_b - (ω_x² + ω_y²) z_b,
+        // and ω_z = -x_b · u̇ / n differentiated, with ẋ_b = ω_z y_b - ω_y z_b, ṅ = y_b · u̇.
+        let alpha_y = x_b.dot(&z_b_ddot) - omega_x * omega_z;
+        let alpha_x = -y_b.dot(&z_b_ddot) + omega_y * omega_z;
+        let u_ddot = z_b_ddot.cross(&x_c) + 2.0 * z_b_dot.cross(&x_c_dot) + z_b.cross(&x_c_ddot);
+        let x_b_dot = omega_z * y_b - omega_y * z_b;
+        let n_dot = y_b.dot(&u_dot);
+        let alpha_z = -(x_b_dot.dot(&u_dot) + x_b.dot(&u_ddot)) / n - omega_z * n_dot / n;
+        let alpha = Vector3::new(alpha_x, alpha_y, alpha_z);
+        let rotation = Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x_b, y_b, z_b]));
+        Some(FlatState {
+            thrust_n: mass_kg * c,
+            rotation_body_to_earth: rotation,
+            rates_body_radps: omega,
+            angular_accel_body_radps2: alpha,
+            moment_body_nm: inertia_body_kgm2 * alpha + omega.cross(&(inertia_body_kgm2 * omega)),
+        })
+    }
+}
