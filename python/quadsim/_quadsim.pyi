@@ -89,6 +89,28 @@ class CascadedPid:
     def update(self, t: float, state: F64, position_earth_m: Sequence[float], yaw_rad: float) -> F64: ...
     def reset(self) -> None: ...
 
+class MinSnap:
+    def __init__(
+        self, waypoints: F64, times: Optional[Sequence[float]] = None, speed: Optional[float] = None,
+        yaw: Optional[Sequence[float]] = None, order: int = 7,
+    ) -> None: ...
+    def sample(self, t: float) -> Dict[str, Any]: ...
+    @property
+    def knots(self) -> F64: ...
+    @property
+    def order(self) -> int: ...
+
+class Se3Controller:
+    def __init__(
+        self, airframe: Airframe, kp_pos: Optional[Sequence[float]] = None,
+        kd_pos: Optional[Sequence[float]] = None, kp_att: Optional[float] = None,
+        kd_att: Optional[float] = None, feed_forward: str = "flatness",
+    ) -> None: ...
+    def wrench(
+        self, position: F64, velocity: F64, quaternion_wxyz: F64, rates_body: F64,
+        flat: Dict[str, Any],
+    ) -> Tuple[float, F64]: ...
+
 class HoverConfig:
     def __init__(
         self, model: str = "rapier", airframe: Optional[Airframe] = None, ground: Optional[bool] = None,

@@ -1,7 +1,8 @@
 //! quadsim for Python: airframes, the linearisation, single and batched models, scenarios, and
 //! the Gymnasium environments' binding. Every entry point checks its input and returns a
 //! Python exception carrying the Rust message; nothing here panics. One file per part: the
-//! exceptions (`errors`), `airframe`, `model`, `control`, `scenario` and `hover`.
+//! exceptions (`errors`), `airframe`, `model`, `control`, `trajectory` (MinSnap and the SE(3)
+//! controller), `scenario` and `hover`.
 
 mod airframe;
 mod control;
@@ -12,6 +13,7 @@ mod hover;
 mod model;
 mod multi_hover;
 mod scenario;
+mod trajectory;
 
 use errors::{AirframeInvalid, QuadsimError, ScenarioInvalid, StepError};
 use pyo3::prelude::*;
@@ -23,6 +25,8 @@ fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyModel>()?;
     m.add_class::<model::PyBatchModel>()?;
     m.add_class::<control::PyPid>()?;
+    m.add_class::<trajectory::PyMinSnap>()?;
+    m.add_class::<trajectory::PySe3>()?;
     m.add_class::<hover::PyHoverConfig>()?;
     m.add_class::<hover::HoverCore>()?;
     m.add_class::<hover::HoverBatch>()?;

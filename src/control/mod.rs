@@ -5,6 +5,7 @@ mod lqr;
 mod margins;
 mod path;
 mod pid;
+mod se3;
 
 pub use lqr::{
     analyse, dare_residual, eigenvalues, integral_axis, lqr_gain, solve_dare, zero_order_hold,
@@ -16,6 +17,7 @@ pub use lqr::{
 pub use margins::{loop_margins, LoopMargins};
 pub use path::{PathPoint, ReferencePath};
 pub use pid::{CascadedPid, PidGains};
+pub use se3::{FeedForward, Se3Command, Se3Controller, Se3Gains};
 
 use crate::airframe::Throttles;
 use crate::frames::State;
@@ -31,8 +33,18 @@ pub struct Reference {
     pub velocity_earth_mps: Vector3<f64>,
     /// Its acceleration, earth frame, m/s² (zero for a setpoint): fed forward as tilt.
     pub acceleration_earth_mps2: Vector3<f64>,
+    /// Its jerk, earth frame, m/s³ (zero but on a trajectory): the SE(3) controller's body
+    /// rates fed forward.
+    pub jerk_earth_mps3: Vector3<f64>,
+    /// Its snap, earth frame, m/s⁴ (zero but on a trajectory): the SE(3) controller's angular
+    /// accelerations fed forward.
+    pub snap_earth_mps4: Vector3<f64>,
     /// Heading, rad.
     pub yaw_rad: f64,
+    /// Heading rate, rad/s (zero but on a trajectory).
+    pub yaw_rate_radps: f64,
+    /// Heading acceleration, rad/s² (zero but on a trajectory).
+    pub yaw_accel_radps2: f64,
     /// Land: descend at the landing rate and cut the motors at touch-down.
     pub land: bool,
 }
@@ -74,6 +86,21 @@ pub struct Setpoint {
 }
 
 impl Reference {
+    /// The flat output this reference holds (position to snap, heading to its second
+    /// derivative), for controllers that fly flatness.
+    pub fn flat(&self) -> crate::trajectory::FlatOutput {
+        crate::trajectory::FlatOutput {
+            position_m: self.position_earth_m,
+            velocity_mps: self.velocity_earth_mps,
+            acceleration_mps2: self.acceleration_earth_mps2,
+            jerk_mps3: self.jerk_earth_mps3,
+            snap_mps4: self.snap_earth_mps4,
+            yaw_rad: self.yaw_rad,
+            yaw_rate_radps: self.yaw_rate_radps,
+            yaw_accel_radps2: self.yaw_accel_radps2,
+        }
+    }
+
     /// Hover at `position_earth_m` with heading `yaw_rad`.
     pub fn hold(position_earth_m: Vector3<f64>, yaw_rad: f64) -> Self {
         Self {

@@ -5,6 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, UnitQuaternion, Vector3, Vector4};
 use quadsim::airframe::Airframe;
+use quadsim::control::{Controller, FeedForward, Measurement, Reference, Se3Controller, Se3Gains};
 use quadsim::frames::{EulerZyx, State};
 use quadsim::models::{build, ModelKind, ModelOptions};
 use quadsim::sim::Simulator;
@@ -433,4 +434,75 @@ fn the_full_model_flown_open_loop_on_the_flat_thrust_and_moments_follows_the_tra
     assert!(traj.end_s() > 7.0, "{}", traj.end_s());
     assert!(worst_m < 5e-3, "position {worst_m} m");
     assert!(worst_deg < 0.01, "attitude {worst_deg} deg");
+}
+
+/// Flies `traj` on `kind` under the SE(3) controller of `gains`, the reference sampled at
+/// each controller update: the RMS and largest position error, m.
+fn fly_se3(af: &Airframe, kind: ModelKind, traj: &MinSnap, gains: Se3Gains) -> (f64, f64) {
+    let dt = 0.001;
+    let mut controller = Se3Controller::new(af, gains);
+    let start = State::at_rest(traj.sample(0.0).position_m);
+    let mut sim =
+        Simulator::new(build(kind, af, &start, &ModelOptions::default()), dt).expect("dt");
+    let every = (controller.period_s() / dt).round() as u64;
+    let steps = ((traj.end_s() + 1.0) / dt).round() as u64;
+    let (mut sum, mut worst, mut held) = (0.0, 0.0f64, [0.0; 4]);
+    for k in 0..steps {
+        let t = k as f64 * dt;
+        if k % every == 0 {
+            let f = traj.sample(t);
+            let reference = Reference {
+                position_earth_m: f.position_m,
+                velocity_earth_mps: f.velocity_mps,
+                acceleration_earth_mps2: f.acceleration_mps2,
+                jerk_earth_mps3: f.jerk_mps3,
+                snap_earth_mps4: f.snap_mps4,
+                yaw_rad: f.yaw_rad,
+                yaw_rate_radps: f.yaw_rate_radps,
+                yaw_accel_radps2: f.yaw_accel_radps2,
+                land: false,
+            };
+            let measured = Measurement {
+                state: sim.state(),
+                specific_force_body_mps2: None,
+                rotor_speeds_radps: None,
+                contact: None,
+            };
+            held = controller.update(t, &measured, &reference);
+        }
+        sim.step(&held).expect("a finite flight");
+        let e = (sim.state().position_earth_m - traj.sample(t + dt).position_m).norm();
+        sum += e * e;
+        worst = worst.max(e);
+    }
+    ((sum / steps as f64).sqrt(), worst)
+}
+
+#[test]
+fn the_se3_controller_tracks_a_minimum_snap_course_and_its_feed_forward_pays() {
+    // A seeded course at 1.5 m/s average (2.9 m/s at its fastest), headings turning by up to
+    // 0.4 rad a waypoint, on the reference airframe, on `full` and `rapier`, under the SE(3)
+    // controller at 500 Hz with RotorPy's gains. With the flatness feed-forward: within 2.5 cm
+    // RMS and 5 cm at worst (measured 1.6 and 3.4 cm on both; the rest is the induced inflow
+    // the controller does not model, and the hold between updates). With RotorPy's
+    // heading-rate feed-forward alone, five times that at least (measured nine: the rate
+    // loop lags the thrust axis it is asked to turn).
+    let af = Airframe::builtin("quadrotor").expect("built in");
+    let (points, yaw) = course(6, 41);
+    let yaw: Vec<f64> = yaw.iter().map(|y| y / 4.0).collect();
+    let traj = MinSnap::new(&points, Some(&yaw), &Timing::Speed(1.5), 7).expect("ok");
+    for kind in [ModelKind::Full, ModelKind::Rapier] {
+        let (rms, worst) = fly_se3(&af, kind, &traj, Se3Gains::default());
+        let (rms_yaw, _) = fly_se3(
+            &af,
+            kind,
+            &traj,
+            Se3Gains::default().with(|g| g.feed_forward = FeedForward::YawRate),
+        );
+        assert!(
+            rms < 0.025 && worst < 0.05,
+            "{kind}: {rms} m RMS, {worst} m at worst"
+        );
+        assert!(rms_yaw > 5.0 * rms, "{kind}: {rms} against {rms_yaw}");
+    }
 }

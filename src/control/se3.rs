@@ -1,0 +1,233 @@
+//! The geometric tracking controller on SE(3) (Lee, Leok and McClamroch 2010), as RotorPy's
+//! `SE3Control` writes it: the thrust vector from the position and velocity errors and the
+//! reference acceleration, the attitude that points body z along it with body x toward the
+//! heading, and the moment from the rotation error `e_R = ½ (R_dᵀ R - Rᵀ R_d)^∨` and the rate
+//! error. Gains are per unit mass and inertia (`F = m (...)`, `M = J (...)`), so one set flies
+//! every airframe whose rotors are fast enough for them. Its feed-forward is the reference's
+//! flatness (body rates and angular accelerations from jerk and snap) or, as RotorPy's, the
+//! heading rate alone. Earth z up, body z up.
+
+use super::{Controller, Measurement, Reference};
+use crate::airframe::{Airframe, Throttles};
+use crate::trajectory::FlatOutput;
+use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3, Vector4};
+
+/// What the rate error is taken against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FeedForward {
+    /// The reference's differential flatness: its body rates `Ω_d` and angular
+    /// accelerations `Ω̇_d` from jerk, snap and the heading's derivatives, with Lee's terms
+    /// `e_Ω = ω - Rᵀ R_d Ω_d` and `- J (ω̂ Rᵀ R_d Ω_d - Rᵀ R_d Ω̇_d)` (the default).
+    #[default]
+    Flatness,
+    /// The heading rate about body z alone, `e_ω = ω - (0, 0, ψ̇)`: RotorPy's `SE3Control`.
+    YawRate,
+}
+
+/// Gains, the `[controller.se3]` table (every key optional; unit in its name). The defaults
+/// are RotorPy's for its Crazyflie: position 6.5, 6.5 and 15 1/s² with damping 4, 4 and 9
+/// 1/s (about 2.5 rad/s horizontally, 3.9 vertically), attitude 310 1/s² and 57 1/s (17.6
+/// rad/s, damping ratio 1.6).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[non_exhaustive]
+pub struct Se3Gains {
+    /// Controller period, s (default 0.002: 500 Hz); `period_s` of `[controller]`.
+    #[serde(skip)]
+    pub period_s: f64,
+    /// Position error → acceleration, per axis (x, y, z), 1/s² (`kp_pos`).
+    pub kp_pos_per_s2: [f64; 3],
+    /// Velocity error → acceleration, per axis, 1/s (`kd_pos`).
+    pub kd_pos_per_s: [f64; 3],
+    /// Rotation error → angular acceleration, 1/s² (`kp_att`).
+    pub kp_att_per_s2: f64,
+    /// Rate error → angular acceleration, 1/s (`kd_att`).
+    pub kd_att_per_s: f64,
+    /// The feed-forward of the rate loop (default `flatness`).
+    pub feed_forward: FeedForward,
+}
+
+impl Default for Se3Gains {
+    fn default() -> Self {
+        Self {
+            period_s: 0.002,
+            kp_pos_per_s2: [6.5, 6.5, 15.0],
+            kd_pos_per_s: [4.0, 4.0, 9.0],
+            kp_att_per_s2: 310.0,
+            kd_att_per_s: 57.0,
+            feed_forward: FeedForward::Flatness,
+        }
+    }
+}
+
+with_options!(Se3Gains);
+
+impl Se3Gains {
+    /// Checks every gain: finite and >= 0. Returns the key at fault.
+    pub fn check(&self) -> Result<(), (&'static str, f64)> {
+        let all = [
+            ("kp_pos_per_s2", self.kp_pos_per_s2[0]),
+            ("kp_pos_per_s2", self.kp_pos_per_s2[1]),
+            ("kp_pos_per_s2", self.kp_pos_per_s2[2]),
+            ("kd_pos_per_s", self.kd_pos_per_s[0]),
+            ("kd_pos_per_s", self.kd_pos_per_s[1]),
+            ("kd_pos_per_s", self.kd_pos_per_s[2]),
+            ("kp_att_per_s2", self.kp_att_per_s2),
+            ("kd_att_per_s", self.kd_att_per_s),
+        ];
+        for (key, v) in all {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err((key, v));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What the SE(3) controller asks of the airframe at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Se3Command {
+    /// Collective thrust along body z, `F_des · b_3`, N.
+    pub thrust_n: f64,
+    /// Moment, body frame, N·m.
+    pub moment_body_nm: Vector3<f64>,
+    /// The attitude asked for: body axes in earth coordinates.
+    pub rotation_desired: Rotation3<f64>,
+}
+
+/// The SE(3) controller of one airframe.
+#[derive(Debug, Clone)]
+pub struct Se3Controller {
+    gains: Se3Gains,
+    mass_kg: f64,
+    gravity_mps2: f64,
+    inertia_kgm2: Matrix3<f64>,
+    allocation_inv: Matrix4<f64>,
+}
+
+fn vee(s: &Matrix3<f64>) -> Vector3<f64> {
+    Vector3::new(-s[(1, 2)], s[(0, 2)], -s[(0, 1)])
+}
+
+impl Se3Controller {
+    /// A controller for `airframe` with `gains`.
+    pub fn new(airframe: &Airframe, gains: Se3Gains) -> Self {
+        Self {
+            gains,
+            mass_kg: airframe.mass_kg,
+            gravity_mps2: airframe.gravity_mps2,
+            inertia_kgm2: airframe.inertia_body_kgm2,
+            // Validated airframes have an invertible allocation matrix.
+            allocation_inv: airframe
+                .allocation_matrix()
+                .try_inverse()
+                .unwrap_or_else(Matrix4::zeros),
+        }
+    }
+
+    /// The gains.
+    pub fn gains(&self) -> &Se3Gains {
+        &self.gains
+    }
+
+    /// The thrust and moment for a vehicle at `position_earth_m` with `velocity_earth_mps`,
+    /// attitude `rotation_body_to_earth` and body rates `rates_body_radps`, asked to fly
+    /// `flat` (RotorPy's `update` with its `state` and `flat_output`).
+    pub fn command(
+        &self,
+        position_earth_m: &Vector3<f64>,
+        velocity_earth_mps: &Vector3<f64>,
+        rotation_body_to_earth: &Rotation3<f64>,
+        rates_body_radps: &Vector3<f64>,
+        flat: &FlatOutput,
+    ) -> Se3Command {
+        let g = &self.gains;
+        let kp = Vector3::from(g.kp_pos_per_s2);
+        let kd = Vector3::from(g.kd_pos_per_s);
+        let e_p = position_earth_m - flat.position_m;
+        let e_v = velocity_earth_mps - flat.velocity_mps;
+        let f_des = self.mass_kg
+            * (-kp.component_mul(&e_p) - kd.component_mul(&e_v)
+                + flat.acceleration_mps2
+                + Vector3::new(0.0, 0.0, self.gravity_mps2));
+        let r = rotation_body_to_earth.matrix();
+        let b3 = r.column(2).into_owned();
+        let thrust_n = f_des.dot(&b3);
+        // The attitude asked for: body z along F_des, body x toward the heading. Where F_des
+        // vanishes, or points along the heading, the body's own axis stands in.
+        let b3_des = if f_des.norm() > 1e-12 {
+            f_des.normalize()
+        } else {
+            b3
+        };
+        let (sin, cos) = flat.yaw_rad.sin_cos();
+        let c1 = Vector3::new(cos, sin, 0.0);
+        let cross = b3_des.cross(&c1);
+        let b2_des = if cross.norm() > 1e-9 {
+            cross.normalize()
+        } else {
+            b3_des.cross(&r.column(0)).normalize()
+        };
+        let b1_des = b2_des.cross(&b3_des);
+        let r_des = Matrix3::from_columns(&[b1_des, b2_des, b3_des]);
+        let e_r = vee(&(0.5 * (r_des.transpose() * r - r.transpose() * r_des)));
+        let w = rates_body_radps;
+        let j = &self.inertia_kgm2;
+        let gyro = w.cross(&(j * w));
+        let moment_body_nm = match g.feed_forward {
+            FeedForward::YawRate => {
+                let e_w = w - Vector3::new(0.0, 0.0, flat.yaw_rate_radps);
+                j * (-g.kp_att_per_s2 * e_r - g.kd_att_per_s * e_w) + gyro
+            }
+            FeedForward::Flatness => {
+                match flat.state(self.mass_kg, j, self.gravity_mps2) {
+                    Some(s) => {
+                        let map = r.transpose() * r_des;
+                        let w_d = map * s.rates_body_radps;
+                        let w_d_dot = map * s.angular_accel_body_radps2;
+                        let e_w = w - w_d;
+                        j * (-g.kp_att_per_s2 * e_r - g.kd_att_per_s * e_w) + gyro
+                            - j * (w.cross(&w_d) - w_d_dot)
+                    }
+                    // A reference in free fall has no flat attitude: the heading rate alone.
+                    None => {
+                        let e_w = w - Vector3::new(0.0, 0.0, flat.yaw_rate_radps);
+                        j * (-g.kp_att_per_s2 * e_r - g.kd_att_per_s * e_w) + gyro
+                    }
+                }
+            }
+        };
+        Se3Command {
+            thrust_n,
+            moment_body_nm,
+            rotation_desired: Rotation3::from_matrix_unchecked(r_des),
+        }
+    }
+}
+
+impl Controller for Se3Controller {
+    fn period_s(&self) -> f64 {
+        self.gains.period_s
+    }
+
+    fn reset(&mut self) {}
+
+    fn update(&mut self, _t_s: f64, measured: &Measurement, reference: &Reference) -> Throttles {
+        let s = &measured.state;
+        let q = s.attitude.q_earth_body();
+        let rotation = q.to_rotation_matrix();
+        let velocity_earth = rotation * s.velocity_body_mps;
+        let c = self.command(
+            &s.position_earth_m,
+            &velocity_earth,
+            &rotation,
+            &s.rates_body_radps,
+            &reference.flat(),
+        );
+        let m = c.moment_body_nm;
+        let raw = self.allocation_inv * Vector4::new(m.x, m.y, m.z, c.thrust_n.max(0.0));
+        // A NaN (from a NaN state) passes through clamp and is caught by the run loop.
+        [raw[0], raw[1], raw[2], raw[3]].map(|d| d.clamp(0.0, 1.0))
+    }
+}
