@@ -117,6 +117,7 @@ pub struct ReferenceSchedule {
     initial: Reference,
     setpoints: Vec<Setpoint>,
     path: Option<ReferencePath>,
+    trajectory: Option<std::sync::Arc<crate::trajectory::MinSnap>>,
 }
 
 impl ReferenceSchedule {
@@ -127,7 +128,21 @@ impl ReferenceSchedule {
             initial,
             setpoints,
             path: None,
+            trajectory: None,
         }
+    }
+
+    /// Follows `trajectory` (position to snap and the heading to its second derivative;
+    /// the first waypoint before it starts, the last after it ends); landing stays the
+    /// setpoints'.
+    pub fn with_trajectory(mut self, trajectory: crate::trajectory::MinSnap) -> Self {
+        self.trajectory = Some(std::sync::Arc::new(trajectory));
+        self
+    }
+
+    /// The trajectory, if any.
+    pub fn trajectory(&self) -> Option<&crate::trajectory::MinSnap> {
+        self.trajectory.as_deref()
     }
 
     /// Follows `path` from its start on (position, velocity and acceleration; the heading and
@@ -160,6 +175,17 @@ impl ReferenceSchedule {
             r.position_earth_m = p.position_m;
             r.velocity_earth_mps = p.velocity_mps;
             r.acceleration_earth_mps2 = p.acceleration_mps2;
+        }
+        if let Some(traj) = &self.trajectory {
+            let f = traj.sample(t_s);
+            r.position_earth_m = f.position_m;
+            r.velocity_earth_mps = f.velocity_mps;
+            r.acceleration_earth_mps2 = f.acceleration_mps2;
+            r.jerk_earth_mps3 = f.jerk_mps3;
+            r.snap_earth_mps4 = f.snap_mps4;
+            r.yaw_rad = f.yaw_rad;
+            r.yaw_rate_radps = f.yaw_rate_radps;
+            r.yaw_accel_radps2 = f.yaw_accel_radps2;
         }
         r
     }

@@ -36,6 +36,8 @@ pub struct Metrics {
     pub peak_throttle: f64,
     /// Time with some rotor at 0 or 1, s (counted in samples).
     pub saturated_s: f64,
+    /// Largest tilt of body z from the vertical over the run, deg.
+    pub peak_tilt_deg: f64,
 }
 
 /// Builds [`Metrics`] from the samples and the reference at each.
@@ -81,6 +83,10 @@ impl MetricsBuilder {
         if s.throttles.iter().any(|d| *d <= 0.0 || *d >= 1.0) {
             self.m.saturated_s += self.sample_s;
         }
+        // Body z's angle from the vertical: cos θ = R₃₃ = cos φ cos θ (Z-Y-X).
+        let a = &st.attitude;
+        let cos_tilt = (a.roll_rad.cos() * a.pitch_rad.cos()).clamp(-1.0, 1.0);
+        self.m.peak_tilt_deg = self.m.peak_tilt_deg.max(cos_tilt.acos().to_degrees());
         let z = st.position_earth_m.z;
         if let Some(step) = self.step.filter(|k| s.t_s >= k.at_s) {
             let span = step.to_m - step.from_m;

@@ -242,13 +242,13 @@ pub fn contact_table(rows: &[(ModelKind, ContactStats, Option<f64>)]) -> String 
 /// the time with a rotor saturated.
 pub fn metrics_table(rows: &[(ModelKind, Metrics)]) -> String {
     let mut s = String::from(
-        "| model | rise time (s) | overshoot (%) | settling 2% (s) | steady-state error (m) | position RMS error (m) | position max error (m) | peak throttle | saturated (s) |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+        "| model | rise time (s) | overshoot (%) | settling 2% (s) | steady-state error (m) | position RMS error (m) | position max error (m) | peak tilt (deg) | peak throttle | saturated (s) |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
     );
     let opt = |v: Option<f64>, prec: usize| v.map_or("-".into(), |x| fixed(x, prec));
     for (model, m) in rows {
         s.push_str(&format!(
-            "| {model} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| {model} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             opt(m.rise_time_s, 3),
             opt(m.overshoot.map(|o| o * 100.0), 2),
             opt(m.settling_time_s, 3),
@@ -256,6 +256,7 @@ pub fn metrics_table(rows: &[(ModelKind, Metrics)]) -> String {
                 .map_or("-".into(), |e| format!("{e:.2e}")),
             opt(m.path_rms_error_m, 4),
             opt(m.path_max_error_m, 4),
+            fixed(m.peak_tilt_deg, 1),
             fixed(m.peak_throttle, 3),
             fixed(m.saturated_s, 2),
         ));

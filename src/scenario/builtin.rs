@@ -73,6 +73,10 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/lqr_impulse_rejection.toml"),
     ),
     (
+        "minsnap_race",
+        include_str!("../../scenarios/minsnap_race.toml"),
+    ),
+    (
         "motor_lag_step",
         include_str!("../../scenarios/motor_lag_step.toml"),
     ),

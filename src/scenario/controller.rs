@@ -4,16 +4,28 @@
 use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
 use super::state_values::{IntegralValues, StateMaxima, StateValues};
+use super::trajectory::TrajectorySpec;
 use crate::control::BODY_STATE_NAMES;
 use crate::control::{
     integral_axis, DesignModel, LqrDesign, LqrOptions, LqrWeights, PidGains, Reference,
-    ReferencePath, ReferenceSchedule, Setpoint, SpeedSource, DEFAULT_INTEGRAL_WEIGHT,
+    ReferencePath, ReferenceSchedule, Se3Gains, Setpoint, SpeedSource, DEFAULT_INTEGRAL_WEIGHT,
     INTEGRAL_AXES,
 };
 use crate::sim::whole_steps;
 use nalgebra::Vector3;
 use serde::Deserialize;
 use std::path::Path;
+
+impl ControllerKind {
+    /// Its name in a scenario file.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ControllerKind::CascadedPid => "cascaded_pid",
+            ControllerKind::Lqr => "lqr",
+            ControllerKind::Se3 => "se3",
+        }
+    }
+}
 
 /// Which controller a `[controller]` table asks for.
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
@@ -23,6 +35,8 @@ pub enum ControllerKind {
     CascadedPid,
     /// Discrete LQR designed on the linear model; its weights in `[controller.lqr]`.
     Lqr,
+    /// The SE(3) geometric controller; its gains in `[controller.se3]`.
+    Se3,
 }
 
 /// The `[controller]` table: which controller, its period and its reference; the gains of
@@ -51,6 +65,8 @@ pub struct ControllerSpec {
     pub pid: Option<PidGains>,
     /// The LQR's weights (kind `lqr`; default [`LqrWeights::default`]).
     pub lqr: Option<LqrSpec>,
+    /// The SE(3) controller's gains (kind `se3`; default [`Se3Gains::default`], RotorPy's).
+    pub se3: Option<Se3Gains>,
     /// A path to follow from its `start_s` on (position, velocity and acceleration).
     pub path: Option<PathSpec>,
 }
@@ -377,6 +393,8 @@ pub enum ControllerChoice {
     /// observer's motor model stay those of the airframe it was designed for (a robustness
     /// check flies a nominal design on perturbed airframes).
     LqrDesigned(Box<LqrDesign>),
+    /// The SE(3) geometric controller with these gains.
+    Se3(Se3Gains),
 }
 
 /// A controller ready to build.
@@ -399,16 +417,28 @@ impl ControllerSpec {
         path: &Path,
         initial_position_m: [f64; 3],
         initial_yaw_deg: f64,
+        trajectory: Option<&TrajectorySpec>,
     ) -> Result<ControllerPlan, ScenarioError> {
         let invalid = |key: &str, problem: String| ScenarioError::invalid(path, key, problem);
+        // Each kind's table belongs to it alone.
+        for (table, given, kind) in [
+            ("pid", self.pid.is_some(), ControllerKind::CascadedPid),
+            ("lqr", self.lqr.is_some(), ControllerKind::Lqr),
+            ("se3", self.se3.is_some(), ControllerKind::Se3),
+        ] {
+            if given && self.kind != kind {
+                return Err(invalid(
+                    &format!("controller.{table}"),
+                    format!(
+                        "belongs to kind = \"{}\"; this controller is {}",
+                        kind.name(),
+                        self.kind.name()
+                    ),
+                ));
+            }
+        }
         let choice = match self.kind {
             ControllerKind::CascadedPid => {
-                if self.lqr.is_some() {
-                    return Err(invalid(
-                        "controller.lqr",
-                        "belongs to kind = \"lqr\"; this controller is cascaded_pid (its gains go in [controller.pid])".into(),
-                    ));
-                }
                 let gains = PidGains {
                     period_s: self.period_s,
                     ..self.pid.unwrap_or_default()
@@ -422,12 +452,6 @@ impl ControllerSpec {
                 ControllerChoice::Pid(gains)
             }
             ControllerKind::Lqr => {
-                if self.pid.is_some() {
-                    return Err(invalid(
-                        "controller.pid",
-                        "belongs to kind = \"cascaded_pid\"; this controller is lqr (its weights go in [controller.lqr])".into(),
-                    ));
-                }
                 if let Some(i) = self.setpoints.iter().position(|s| s.land) {
                     return Err(invalid(
                         &format!("controller.setpoint[{}].land", i + 1),
@@ -441,6 +465,26 @@ impl ControllerSpec {
                     .options()
                     .map_err(|(key, problem)| invalid(&key, problem))?;
                 ControllerChoice::Lqr(options)
+            }
+            ControllerKind::Se3 => {
+                if let Some(i) = self.setpoints.iter().position(|s| s.land) {
+                    return Err(invalid(
+                        &format!("controller.setpoint[{}].land", i + 1),
+                        "landing is the cascaded PID's; the SE(3) controller tracks references"
+                            .into(),
+                    ));
+                }
+                let gains = self
+                    .se3
+                    .unwrap_or_default()
+                    .with(|g| g.period_s = self.period_s);
+                gains.check().map_err(|(key, v)| {
+                    invalid(
+                        &format!("controller.se3.{key}"),
+                        format!("must be finite numbers >= 0, got {v}"),
+                    )
+                })?;
+                ControllerChoice::Se3(gains)
             }
         };
         let p0 = initial_position_m;
@@ -478,6 +522,18 @@ impl ControllerSpec {
                 .path(from)
                 .map_err(|(key, problem)| invalid(&key, problem))?;
             reference = reference.with_path(path);
+        }
+        if let Some(t) = trajectory {
+            if self.path.is_some() {
+                return Err(invalid(
+                    "trajectory",
+                    "a scenario follows [controller.path] or [trajectory], not both".into(),
+                ));
+            }
+            let minsnap = t
+                .minsnap()
+                .map_err(|(key, problem)| invalid(&key, problem))?;
+            reference = reference.with_trajectory(minsnap);
         }
         Ok(ControllerPlan {
             choice,

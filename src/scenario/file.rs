@@ -24,6 +24,7 @@ use super::error::ScenarioError;
 use super::motors::MotorsSpec;
 use super::pulses::{self, PulseSpec};
 use super::sensors::{self, SensorsSpec};
+use super::trajectory::TrajectorySpec;
 use super::vehicles::{self, DownwashSpec, ObstacleTable, VehicleTable, VEHICLE_KEYS};
 use super::wind::{self, WindSpec};
 use crate::airframe::AirframeSource;
@@ -98,6 +99,8 @@ pub struct ScenarioFile {
     pub wind: Option<WindSpec>,
     /// A controller in the loop (default none: open loop).
     pub controller: Option<ControllerSpec>,
+    /// A minimum-snap trajectory for the controller to fly (default none).
+    pub trajectory: Option<TrajectorySpec>,
     /// Motor settings that replace the airframe's on every rotor (default none).
     pub motors: Option<MotorsSpec>,
     /// Sensors between the model and the controller (default none: the controller sees the
@@ -375,8 +378,23 @@ impl Scenario {
         let controller = file
             .controller
             .as_ref()
-            .map(|c| c.plan(path, file.initial_position_m, a.yaw))
+            .map(|c| {
+                c.plan(
+                    path,
+                    file.initial_position_m,
+                    a.yaw,
+                    file.trajectory.as_ref(),
+                )
+            })
             .transpose()?;
+        if file.trajectory.is_some() && controller.is_none() {
+            return Err(ScenarioError::invalid(
+                path,
+                "trajectory",
+                "needs a [controller] to fly it (kind = \"se3\" feeds its flatness forward)"
+                    .to_string(),
+            ));
+        }
         let wind = file
             .wind
             .as_ref()

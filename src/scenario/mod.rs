@@ -19,6 +19,7 @@ mod pulses;
 mod runner;
 mod sensors;
 mod state_values;
+mod trajectory;
 mod vehicles;
 mod wind;
 mod world;
@@ -30,6 +31,7 @@ pub use file::{Overrides, Scenario, WorldPlan};
 pub use motors::MotorsSpec;
 pub use prepared::{Hooks, ModelRun, Outcome, Prepared, MAX_SAMPLES_HELD};
 pub use state_values::{IntegralValues, StateValues};
+pub use trajectory::TrajectorySpec;
 pub use world::{
     PreparedWorld, Separation, VehicleOutcome, WorldModelRun, WorldOutcome, WorldSink,
 };

@@ -211,7 +211,7 @@ impl Scenario {
                         .map_err(|e| self.invalid("controller.lqr", e.to_string()))?,
                 ),
                 ControllerChoice::LqrDesigned(design) => Some((**design).clone()),
-                ControllerChoice::Pid(_) => None,
+                ControllerChoice::Pid(_) | ControllerChoice::Se3(_) => None,
             },
             None => None,
         };

@@ -5,7 +5,7 @@ use super::error::ScenarioError;
 use super::prepared::{still_air, Hooks, ModelRun, Outcome, Prepared, SMALL_ANGLE_LIMIT_DEG};
 use crate::airframe::Throttles;
 use crate::control::ReferenceSchedule;
-use crate::control::{analyse, CascadedPid, Controller, LqrController};
+use crate::control::{analyse, CascadedPid, Controller, LqrController, Se3Controller};
 use crate::frames::State;
 use crate::models::{build, CollisionGeometry, ModelKind, ModelOptions, RapierOptions};
 use crate::report::{Comparison, MetricsBuilder, Settling, Step};
@@ -54,6 +54,9 @@ impl Prepared {
             (ControllerChoice::Pid(gains), _) => {
                 Box::new(CascadedPid::new(&self.airframe, *gains)) as Box<dyn Controller>
             }
+            (ControllerChoice::Se3(gains), _) => {
+                Box::new(Se3Controller::new(&self.airframe, *gains))
+            }
             (ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_), Some(design)) => {
                 Box::new(LqrController::new(design.clone()))
             }
@@ -101,6 +104,10 @@ impl Prepared {
         // Position error along the path, or over the whole run when the reference holds
         // still (a step's transient is measured by the step's figures).
         let window = match (plan.reference.path(), step) {
+            _ if plan.reference.trajectory().is_some() => plan
+                .reference
+                .trajectory()
+                .map(|t| (t.start_s(), t.end_s())),
             (Some(p), _) => Some((p.start_s(), p.start_s() + p.duration_s())),
             (None, None) if plan.reference.setpoints().is_empty() => Some((0.0, sc.run.duration_s)),
             _ => None,

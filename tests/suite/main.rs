@@ -33,6 +33,7 @@ mod motors;
 mod output_safety;
 mod scenario_cli;
 mod scenario_names;
+mod se3_scenarios;
 mod sensors;
 mod sweep;
 mod sweep_world;
