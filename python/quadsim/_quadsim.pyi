@@ -104,7 +104,7 @@ class Se3Controller:
     def __init__(
         self, airframe: Airframe, kp_pos: Optional[Sequence[float]] = None,
         kd_pos: Optional[Sequence[float]] = None, kp_att: Optional[float] = None,
-        kd_att: Optional[float] = None, feed_forward: str = "flatness",
+        kd_att: Optional[float] = None, feed_forward: str = "flatness", rotor_drag: bool = True,
     ) -> None: ...
     def wrench(
         self, position: F64, velocity: F64, quaternion_wxyz: F64, rates_body: F64,

@@ -140,7 +140,8 @@ fn flat_of(flat: &Bound<'_, PyDict>) -> PyResult<FlatOutput> {
 /// `SE3Control`): gains per unit mass and inertia, `kp_pos` and `kd_pos` (3 each, 1/s² and
 /// 1/s), `kp_att` (1/s²) and `kd_att` (1/s), RotorPy's Crazyflie gains by default;
 /// `feed_forward` 'flatness' (body rates and angular accelerations from the reference's jerk
-/// and snap) or 'yaw_rate' (RotorPy's: the heading rate alone).
+/// and snap) or 'yaw_rate' (RotorPy's: the heading rate alone); `rotor_drag`: the rotors' drag
+/// at the reference velocity added to the force asked for (RotorPy's controller has none).
 #[pyclass(name = "Se3Controller", module = "quadsim")]
 pub struct PySe3 {
     inner: Se3Controller,
@@ -149,7 +150,8 @@ pub struct PySe3 {
 #[pymethods]
 impl PySe3 {
     #[new]
-    #[pyo3(signature = (airframe, kp_pos=None, kd_pos=None, kp_att=None, kd_att=None, feed_forward="flatness"))]
+    #[pyo3(signature = (airframe, kp_pos=None, kd_pos=None, kp_att=None, kd_att=None, feed_forward="flatness", rotor_drag=true))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         airframe: &PyAirframe,
         kp_pos: Option<[f64; 3]>,
@@ -157,8 +159,10 @@ impl PySe3 {
         kp_att: Option<f64>,
         kd_att: Option<f64>,
         feed_forward: &str,
+        rotor_drag: bool,
     ) -> PyResult<Self> {
         let mut gains = Se3Gains::default();
+        gains.rotor_drag_feed_forward = rotor_drag;
         if let Some(k) = kp_pos {
             gains.kp_pos_per_s2 = k;
         }

@@ -42,14 +42,16 @@ def test_minsnap_gives_rotorpys_trajectory_to_its_solvers_tolerance():
 
 def test_se3_gives_rotorpys_thrust_and_moments_on_seeded_states():
     # RotorPy's SE3Control and quadsim's Se3Controller with RotorPy's gains, its heading-rate
-    # feed-forward and its Crazyflie (quadsim's I_zz = 2.86e-5 kg m² in both: RotorPy's 2.89e-5
+    # feed-forward, no rotor-drag feed-forward (RotorPy's has none) and its Crazyflie (quadsim's I_zz = 2.86e-5 kg m² in both: RotorPy's 2.89e-5
     # exceeds I_xx + I_yy, which quadsim refuses), on 1,000 seeded states and flat outputs:
     # the same thrust and moments to 1e-12 relative (measured 3e-14: both are a few dozen
     # floating-point operations in double precision from the same inputs, in another order).
     params = dict(quad_params)
     params["Izz"] = 2.86e-5
     theirs = SE3Control(params)
-    ours = quadsim.Se3Controller(quadsim.Airframe.builtin("crazyflie"), feed_forward="yaw_rate")
+    ours = quadsim.Se3Controller(
+        quadsim.Airframe.builtin("crazyflie"), feed_forward="yaw_rate", rotor_drag=False
+    )
     rng = np.random.default_rng(34)
     worst_thrust = worst_moment = 0.0
     for _ in range(1000):

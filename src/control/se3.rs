@@ -46,6 +46,10 @@ pub struct Se3Gains {
     pub kd_att_per_s: f64,
     /// The feed-forward of the rate loop (default `flatness`).
     pub feed_forward: FeedForward,
+    /// Adds the rotors' drag at the reference velocity to the force asked for (Faessler et
+    /// al. 2018's linear drag, `Σ k_d ω_hover` along body x and y; default true, nothing on
+    /// airframes without rotor drag; false: RotorPy's controller, which has none).
+    pub rotor_drag_feed_forward: bool,
 }
 
 impl Default for Se3Gains {
@@ -57,6 +61,7 @@ impl Default for Se3Gains {
             kp_att_per_s2: 310.0,
             kd_att_per_s: 57.0,
             feed_forward: FeedForward::Flatness,
+            rotor_drag_feed_forward: true,
         }
     }
 }
@@ -104,6 +109,8 @@ pub struct Se3Controller {
     gravity_mps2: f64,
     inertia_kgm2: Matrix3<f64>,
     allocation_inv: Matrix4<f64>,
+    /// The rotors' drag per unit of in-plane speed at hover, `Σ k_d ω_hover`, N/(m/s).
+    drag_n_per_mps: f64,
 }
 
 fn vee(s: &Matrix3<f64>) -> Vector3<f64> {
@@ -123,6 +130,16 @@ impl Se3Controller {
                 .allocation_matrix()
                 .try_inverse()
                 .unwrap_or_else(Matrix4::zeros),
+            drag_n_per_mps: airframe
+                .steady_speeds_radps(&airframe.hover_trim())
+                .map_or(0.0, |w| {
+                    airframe
+                        .rotors
+                        .iter()
+                        .zip(w)
+                        .map(|(r, w)| r.rotor_drag_coeff_kg_per_rad * w)
+                        .sum()
+                }),
         }
     }
 
@@ -147,11 +164,17 @@ impl Se3Controller {
         let kd = Vector3::from(g.kd_pos_per_s);
         let e_p = position_earth_m - flat.position_m;
         let e_v = velocity_earth_mps - flat.velocity_mps;
-        let f_des = self.mass_kg
+        let r = rotation_body_to_earth.matrix();
+        let mut f_des = self.mass_kg
             * (-kp.component_mul(&e_p) - kd.component_mul(&e_v)
                 + flat.acceleration_mps2
                 + Vector3::new(0.0, 0.0, self.gravity_mps2));
-        let r = rotation_body_to_earth.matrix();
+        if g.rotor_drag_feed_forward && self.drag_n_per_mps != 0.0 {
+            // The drag the rotors will exert at the reference velocity, -c (v_x, v_y, 0) in
+            // body axes, asked for on top.
+            let v_body = r.transpose() * flat.velocity_mps;
+            f_des += r * Vector3::new(v_body.x, v_body.y, 0.0) * self.drag_n_per_mps;
+        }
         let b3 = r.column(2).into_owned();
         let thrust_n = f_des.dot(&b3);
         // The attitude asked for: body z along F_des, body x toward the heading. Where F_des

@@ -506,3 +506,35 @@ fn the_se3_controller_tracks_a_minimum_snap_course_and_its_feed_forward_pays() {
         assert!(rms_yaw > 5.0 * rms, "{kind}: {rms} against {rms_yaw}");
     }
 }
+
+#[test]
+fn the_rotor_drag_feed_forward_halves_the_crazyflies_error_on_a_figure_8() {
+    // The Crazyflie (RotorPy's, with its rotor drag k_d = 1.0e-6 kg/rad and 72 ms motor lag)
+    // on a figure-8 of waypoints 2 m wide at 1.5 m/s average, on `full`: its rotors' drag at
+    // the reference velocity, Σ k_d ω_hover = 0.0066 N/(m/s) (a quarter of the weight per 10
+    // m/s), asked for on top halves the error at least (measured 5.4 -> 2.3 cm RMS), which a
+    // drag term of the wrong sign doubles instead.
+    let af = Airframe::builtin("crazyflie").expect("built in");
+    let p = |x: f64, y: f64| Vector3::new(x, y, 1.0);
+    let points = [
+        p(0.0, 0.0),
+        p(1.0, 0.5),
+        p(2.0, 0.0),
+        p(1.0, -0.5),
+        p(0.0, 0.0),
+        p(-1.0, 0.5),
+        p(-2.0, 0.0),
+        p(-1.0, -0.5),
+        p(0.0, 0.0),
+    ];
+    let traj = MinSnap::new(&points, None, &Timing::Speed(1.5), 7).expect("ok");
+    let (with, _) = fly_se3(&af, ModelKind::Full, &traj, Se3Gains::default());
+    let (without, _) = fly_se3(
+        &af,
+        ModelKind::Full,
+        &traj,
+        Se3Gains::default().with(|g| g.rotor_drag_feed_forward = false),
+    );
+    assert!(with < 0.5 * without, "{with} against {without} without");
+    assert!(with < 0.03, "{with}");
+}
