@@ -4,7 +4,7 @@
 use super::controller::ControllerChoice;
 use super::error::ScenarioError;
 use super::file::Scenario;
-use super::prepared::{Hooks, Outcome, Prepared};
+use super::prepared::{Hooks, Outcome, Prepared, SMALL_ANGLE_LIMIT_DEG};
 use crate::airframe::Airframe;
 use crate::control::LqrDesign;
 use crate::frames::State;
@@ -18,7 +18,55 @@ fn list(v: &[f64]) -> String {
     v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
 }
 
+/// The largest tilt the reference asks along a trajectory (its flatness every 10 ms) or a
+/// path (`atan(|a_xy| / (g + a_z))`), deg.
+fn reference_tilt_deg(plan: &super::controller::ControllerPlan, airframe: &Airframe) -> f64 {
+    let g = airframe.gravity_mps2;
+    let tilt_of = |a: nalgebra::Vector3<f64>| a.xy().norm().atan2(g + a.z).to_degrees();
+    if let Some(t) = plan.reference.trajectory() {
+        let n = ((t.end_s() - t.start_s()) / 0.01).ceil().min(1e6) as u64;
+        return (0..=n)
+            .map(|k| t.sample(t.start_s() + k as f64 * 0.01))
+            .map(|f| {
+                f.state(airframe.mass_kg, &airframe.inertia_body_kgm2, g)
+                    .map_or(90.0, |s| {
+                        s.rotation_body_to_earth[(2, 2)]
+                            .clamp(-1.0, 1.0)
+                            .acos()
+                            .to_degrees()
+                    })
+            })
+            .fold(0.0, f64::max);
+    }
+    if let Some(p) = plan.reference.path() {
+        let n = (p.duration_s() / 0.01).ceil().min(1e6) as u64;
+        return (0..=n)
+            .filter_map(|k| p.at(p.start_s() + k as f64 * 0.01))
+            .map(|q| tilt_of(q.acceleration_mps2))
+            .fold(0.0, f64::max);
+    }
+    0.0
+}
+
 impl Scenario {
+    /// A warning when an LQR, designed about hover, is asked to follow a reference that
+    /// tilts past the small-angle range its linearisation describes.
+    fn lqr_tilt_warning(&self, airframe: &Airframe) -> Option<String> {
+        let plan = self.controller.as_ref()?;
+        if !matches!(
+            plan.choice,
+            ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_)
+        ) {
+            return None;
+        }
+        let tilt = reference_tilt_deg(plan, airframe);
+        (tilt > SMALL_ANGLE_LIMIT_DEG).then(|| {
+            format!(
+                "the LQR is designed about hover, but its reference asks for {tilt:.1}° of tilt, past the {SMALL_ANGLE_LIMIT_DEG}° its linearisation describes: expect it to track poorly or diverge (kind = \"se3\" has no such limit)"
+            )
+        })
+    }
+
     /// Loads the airframe and checks everything that depends on it, before anything runs.
     /// An LQR's loop is analysed on the airframe's full linear plant: an unstable loop or
     /// thin margins add a warning.
@@ -203,6 +251,9 @@ impl Scenario {
                     ));
                 }
             }
+        }
+        if let Some(w) = self.lqr_tilt_warning(&airframe) {
+            warnings.push(w);
         }
         let lqr = match &self.controller {
             Some(plan) => match &plan.choice {

@@ -43,6 +43,10 @@ pub struct MinSnap {
     /// Per segment, per axis (x, y, z, yaw): the coefficients in the segment's normalised time
     /// `τ = (t - t_i) / T_i`, lowest power first.
     coefficients: Vec<[Vec<f64>; 4]>,
+    /// Per segment, per axis, per derivative k (0 to 4): the coefficients of the k-th
+    /// derivative in real time as a polynomial in τ, `T⁻ᵏ c_j j!/(j-k)!` for the power j - k,
+    /// so that a sample is Horner's rule alone.
+    derivatives: Vec<[[Vec<f64>; 5]; 4]>,
 }
 
 fn factorial_ratio(j: usize, k: usize) -> f64 {
@@ -205,10 +209,25 @@ impl MinSnap {
                 coefficients[segment][axis] = c;
             }
         }
+        let derivatives = coefficients
+            .iter()
+            .zip(&durations)
+            .map(|(axes, &dt)| {
+                axes.each_ref().map(|c| {
+                    std::array::from_fn(|k| {
+                        let scale = dt.powi(-(k as i32));
+                        (k..c.len())
+                            .map(|j| c[j] * factorial_ratio(j, k) * scale)
+                            .collect()
+                    })
+                })
+            })
+            .collect();
         Ok(Self {
             order,
             knots_s,
             coefficients,
+            derivatives,
         })
     }
 
@@ -241,15 +260,11 @@ impl MinSnap {
         let i = i.min(self.coefficients.len() - 1);
         let (t0, dt) = (self.knots_s[i], self.knots_s[i + 1] - self.knots_s[i]);
         let tau = (t - t0) / dt;
-        let eval = |c: &[f64], k: usize| -> f64 {
-            // The k-th derivative in real time: T⁻ᵏ Σ c_j j!/(j-k)! τ^(j-k), by Horner.
-            let mut acc = 0.0;
-            for j in (k..c.len()).rev() {
-                acc = acc * tau + c[j] * factorial_ratio(j, k);
-            }
-            acc * dt.powi(-(k as i32))
+        let eval = |d: &[Vec<f64>; 5], k: usize| -> f64 {
+            // The k-th derivative in real time, its table's polynomial in τ by Horner.
+            d[k].iter().rev().fold(0.0, |acc, c| acc * tau + c)
         };
-        let [cx, cy, cz, cyaw] = &self.coefficients[i];
+        let [cx, cy, cz, cyaw] = &self.derivatives[i];
         let v = |k: usize| Vector3::new(eval(cx, k), eval(cy, k), eval(cz, k));
         let outside = t_s < self.start_s() || t_s > self.end_s();
         let d = |k: usize| if outside { Vector3::zeros() } else { v(k) };

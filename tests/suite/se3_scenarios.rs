@@ -96,3 +96,33 @@ fn bad_trajectory_and_se3_tables_are_refused_by_key() {
     let cases: Vec<(&str, &str)> = cases.iter().map(|(t, n)| (t.as_str(), *n)).collect();
     assert_refused("se3_refused", &cases);
 }
+
+#[test]
+fn the_lqr_warns_when_its_reference_tilts_past_its_linearisation() {
+    // The LQR is designed about hover: a trajectory whose flatness asks for more than the
+    // 30° the small-angle models describe gets a warning naming the tilt; the race (20° at
+    // most) and the SE(3) controller on the fast one get none.
+    let fast = "description = \"fast\"\nduration_s = 0.1\nairframe = \"crazyflie\"\ninitial_position_m = [0.0, 0.0, 1.0]\n[controller]\nkind = \"KIND\"\nperiod_s = 0.002\n[trajectory]\nwaypoints_m = [[0.0, 0.0, 1.0], [1.0, 0.5, 1.0], [2.0, 0.0, 1.0], [1.0, -0.5, 1.0], [0.0, 0.0, 1.0]]\nspeed_mps = 1.5\n";
+    let warned = |text: &str| -> Vec<String> {
+        let sc = Scenario::parse(text, "fast.toml").expect("parses");
+        sc.prepare()
+            .expect("prepares")
+            .warnings
+            .into_iter()
+            .filter(|w| w.contains("designed about hover"))
+            .collect()
+    };
+    let lqr = warned(&fast.replace("KIND", "lqr"));
+    assert_eq!(lqr.len(), 1, "{lqr:?}");
+    assert!(lqr[0].contains("past the 30°"), "{}", lqr[0]);
+    assert!(warned(&fast.replace("KIND", "se3")).is_empty());
+    let mut race = Scenario::builtin("minsnap_race", &Overrides::default()).expect("built in");
+    race.controller.as_mut().expect("a controller").choice =
+        ControllerChoice::Lqr(LqrOptions::default());
+    race.run.duration_s = 0.1;
+    let w = race.prepare().expect("prepares").warnings;
+    assert!(
+        !w.iter().any(|w| w.contains("designed about hover")),
+        "{w:?}"
+    );
+}
