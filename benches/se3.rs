@@ -91,17 +91,7 @@ fn bench_se3(c: &mut Criterion) {
             }
             let t = sim.t_s();
             let f = traj.sample(t);
-            let reference = Reference {
-                position_earth_m: f.position_m,
-                velocity_earth_mps: f.velocity_mps,
-                acceleration_earth_mps2: f.acceleration_mps2,
-                jerk_earth_mps3: f.jerk_mps3,
-                snap_earth_mps4: f.snap_mps4,
-                yaw_rad: f.yaw_rad,
-                yaw_rate_radps: f.yaw_rate_radps,
-                yaw_accel_radps2: f.yaw_accel_radps2,
-                land: false,
-            };
+            let reference = Reference::from_flat(&f);
             let d = se3.update(t, &measured(sim.state()), black_box(&reference));
             sim.step(&d).expect("step");
             // The check, every 100th step (a sample is part of what is timed; the check's

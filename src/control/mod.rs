@@ -101,6 +101,22 @@ impl Reference {
         }
     }
 
+    /// The reference that holds `flat` (position to snap, the heading to its second
+    /// derivative), not landing: what [`Reference::flat`] reads back.
+    pub fn from_flat(flat: &crate::trajectory::FlatOutput) -> Self {
+        Self {
+            position_earth_m: flat.position_m,
+            velocity_earth_mps: flat.velocity_mps,
+            acceleration_earth_mps2: flat.acceleration_mps2,
+            jerk_earth_mps3: flat.jerk_mps3,
+            snap_earth_mps4: flat.snap_mps4,
+            yaw_rad: flat.yaw_rad,
+            yaw_rate_radps: flat.yaw_rate_radps,
+            yaw_accel_radps2: flat.yaw_accel_radps2,
+            land: false,
+        }
+    }
+
     /// Hover at `position_earth_m` with heading `yaw_rad`.
     pub fn hold(position_earth_m: Vector3<f64>, yaw_rad: f64) -> Self {
         Self {
@@ -177,15 +193,10 @@ impl ReferenceSchedule {
             r.acceleration_earth_mps2 = p.acceleration_mps2;
         }
         if let Some(traj) = &self.trajectory {
-            let f = traj.sample(t_s);
-            r.position_earth_m = f.position_m;
-            r.velocity_earth_mps = f.velocity_mps;
-            r.acceleration_earth_mps2 = f.acceleration_mps2;
-            r.jerk_earth_mps3 = f.jerk_mps3;
-            r.snap_earth_mps4 = f.snap_mps4;
-            r.yaw_rad = f.yaw_rad;
-            r.yaw_rate_radps = f.yaw_rate_radps;
-            r.yaw_accel_radps2 = f.yaw_accel_radps2;
+            r = Reference {
+                land: r.land,
+                ..Reference::from_flat(&traj.sample(t_s))
+            };
         }
         r
     }

@@ -1,5 +1,6 @@
-//! The `[controller]` table: which controller (cascaded PID or LQR), its period, gains or
-//! weights, setpoints and path, turned into a [`ControllerPlan`] and checked.
+//! The `[controller]` table: which controller (cascaded PID, LQR or SE(3)), its period, gains
+//! or weights, setpoints and path (or the scenario's `[trajectory]`), turned into a
+//! [`ControllerPlan`] and checked.
 
 use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
@@ -40,12 +41,12 @@ pub enum ControllerKind {
 }
 
 /// The `[controller]` table: which controller, its period and its reference; the gains of
-/// the kind in a sub-table named after it (`[controller.pid]` or `[controller.lqr]`), whose
-/// unknown keys are rejected.
+/// the kind in a sub-table named after it (`[controller.pid]`, `[controller.lqr]` or
+/// `[controller.se3]`), whose unknown keys are rejected.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerSpec {
-    /// `"cascaded_pid"` or `"lqr"`.
+    /// `"cascaded_pid"`, `"lqr"` or `"se3"`.
     pub kind: ControllerKind,
     /// Controller period, s, a whole number of steps (default 0.004: 250 Hz).
     #[serde(default = "default_controller_period")]

@@ -451,17 +451,7 @@ fn fly_se3(af: &Airframe, kind: ModelKind, traj: &MinSnap, gains: Se3Gains) -> (
         let t = k as f64 * dt;
         if k % every == 0 {
             let f = traj.sample(t);
-            let reference = Reference {
-                position_earth_m: f.position_m,
-                velocity_earth_mps: f.velocity_mps,
-                acceleration_earth_mps2: f.acceleration_mps2,
-                jerk_earth_mps3: f.jerk_mps3,
-                snap_earth_mps4: f.snap_mps4,
-                yaw_rad: f.yaw_rad,
-                yaw_rate_radps: f.yaw_rate_radps,
-                yaw_accel_radps2: f.yaw_accel_radps2,
-                land: false,
-            };
+            let reference = Reference::from_flat(&f);
             let measured = Measurement {
                 state: sim.state(),
                 specific_force_body_mps2: None,
