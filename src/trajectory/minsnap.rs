@@ -8,10 +8,11 @@ use super::error::TrajectoryError;
 use super::flat::FlatOutput;
 use nalgebra::{DMatrix, DVector, Vector3};
 
-/// The most waypoints a trajectory may have: the solve is dense in the free derivatives,
-/// (K - 1) per interior waypoint (K = (order + 1) / 2), so 1,000 waypoints of order 11 are a
-/// 5,000 x 5,000 system (200 MB).
-pub const MAX_WAYPOINTS: usize = 1000;
+/// The most waypoints a trajectory may have. The solve is dense: the cost matrix of every
+/// waypoint's K = (order + 1) / 2 derivatives and its free block, (K - 1) per interior
+/// waypoint, so 200 waypoints of order 11 hold 1,200² and 995² numbers (20 MB), and take
+/// milliseconds.
+pub const MAX_WAYPOINTS: usize = 200;
 
 /// The polynomial orders a trajectory may have: odd (each segment is fixed by the same number
 /// of derivatives at both ends), from 7 (the least that minimises snap) to 11.
@@ -292,6 +293,7 @@ fn solve_axis(points: &[f64], durations: &[f64], order: usize) -> Option<Vec<Vec
     // The derivative vector of all knots: knot i's derivative k at i K + k.
     let dim = knots * k_ends;
     let mut cost = DMatrix::<f64>::zeros(dim, dim);
+    // At most MAX_WAYPOINTS - 1 segments (checked by `new`).
     let mut inverse_maps = Vec::with_capacity(segments);
     for (s, &t) in durations.iter().enumerate() {
         let a_inv = end_map(order, t).try_inverse()?;

@@ -79,7 +79,7 @@ fn bad_trajectory_and_se3_tables_are_refused_by_key() {
     let line = "waypoints_m = [[0.0, 0.0, 10.0], [1.0, 0.0, 10.0]]\n";
     let cases: Vec<(String, &str)> = vec![
         (format!("[trajectory]\n{line}speed_mps = 1.0\n"), "trajectory: needs a [controller]"),
-        (format!("{se3}[trajectory]\nwaypoints_m = [[0.0, 0.0, 10.0]]\nspeed_mps = 1.0\n"), "trajectory.waypoints_m: needs 2 to 1000"),
+        (format!("{se3}[trajectory]\nwaypoints_m = [[0.0, 0.0, 10.0]]\nspeed_mps = 1.0\n"), "trajectory.waypoints_m: needs 2 to 200"),
         (format!("{se3}[trajectory]\n{line}times_s = [0.0, 0.0]\n"), "trajectory.times_s[1]: must be after"),
         (format!("{se3}[trajectory]\n{line}"), "give exactly one of times_s"),
         (format!("{se3}[trajectory]\n{line}speed_mps = 1.0\ntimes_s = [0.0, 1.0]\n"), "give exactly one of times_s"),

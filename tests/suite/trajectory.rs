@@ -302,8 +302,8 @@ fn bad_trajectories_are_refused_by_field() {
             "order: must be one of",
         ),
         (
-            MinSnap::new(&vec![p(0.0); 1001], None, &Timing::Speed(1.0), 7),
-            "waypoints_m: needs 2 to 1000",
+            MinSnap::new(&vec![p(0.0); 201], None, &Timing::Speed(1.0), 7),
+            "waypoints_m: needs 2 to 200",
         ),
     ];
     for (result, needle) in cases {
