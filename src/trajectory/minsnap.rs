@@ -41,10 +41,9 @@ pub struct MinSnap {
     order: usize,
     /// The time at each waypoint, s.
     knots_s: Vec<f64>,
-    /// Per segment, per axis (x, y, z, yaw): the coefficients in the segment's normalised time
-    /// `τ = (t - t_i) / T_i`, lowest power first.
-    coefficients: Vec<[Vec<f64>; 4]>,
-    /// Per segment, per axis, per derivative k (0 to 4): the coefficients of the k-th
+    /// Per segment, per axis (x, y, z, yaw), per derivative k (0 to 4): the coefficients of
+    /// the segment's polynomial in its normalised time `τ = (t - t_i) / T_i` (lowest power
+    /// first) made into those of the k-th
     /// derivative in real time as a polynomial in τ, `T⁻ᵏ c_j j!/(j-k)!` for the power j - k,
     /// so that a sample is Horner's rule alone.
     derivatives: Vec<[[Vec<f64>; 5]; 4]>,
@@ -227,7 +226,6 @@ impl MinSnap {
         Ok(Self {
             order,
             knots_s,
-            coefficients,
             derivatives,
         })
     }
@@ -258,7 +256,7 @@ impl MinSnap {
         let t = t_s.clamp(self.start_s(), self.end_s());
         // The segment: the last whose start is at or before t.
         let i = self.knots_s[1..].partition_point(|k| *k < t);
-        let i = i.min(self.coefficients.len() - 1);
+        let i = i.min(self.derivatives.len() - 1);
         let (t0, dt) = (self.knots_s[i], self.knots_s[i + 1] - self.knots_s[i]);
         let tau = (t - t0) / dt;
         let eval = |d: &[Vec<f64>; 5], k: usize| -> f64 {
