@@ -140,8 +140,9 @@ fn flat_of(flat: &Bound<'_, PyDict>) -> PyResult<FlatOutput> {
 /// `SE3Control`): gains per unit mass and inertia, `kp_pos` and `kd_pos` (3 each, 1/s² and
 /// 1/s), `kp_att` (1/s²) and `kd_att` (1/s), RotorPy's Crazyflie gains by default;
 /// `feed_forward` 'flatness' (body rates and angular accelerations from the reference's jerk
-/// and snap) or 'yaw_rate' (RotorPy's: the heading rate alone); `rotor_drag`: the rotors' drag
-/// at the reference velocity added to the force asked for (RotorPy's controller has none).
+/// and snap) or 'yaw_rate' (RotorPy's: the heading rate alone); `rotor_drag`: the rotors' and
+/// the body's drag at the reference velocity fed forward, in the force asked for and in the
+/// flatness of the reference (RotorPy's controller has none).
 #[pyclass(name = "Se3Controller", module = "quadsim")]
 pub struct PySe3 {
     inner: Se3Controller,

@@ -7,9 +7,12 @@
 //! flatness (body rates and angular accelerations from jerk and snap) or, as RotorPy's, the
 //! heading rate alone. Earth z up, body z up.
 
+use super::SpeedSource;
 use super::{Controller, Measurement, Reference};
-use crate::airframe::{Airframe, Throttles};
-use crate::trajectory::FlatOutput;
+use crate::airframe::{Airframe, Throttles, N_ROTORS};
+use crate::forces::{rotor_affine, Actuators};
+use crate::models::{hover_speeds_radps, MotorLag};
+use crate::trajectory::{Drag, FlatOutput};
 use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3, Vector4};
 
 /// What the rate error is taken against.
@@ -46,10 +49,25 @@ pub struct Se3Gains {
     pub kd_att_per_s: f64,
     /// The feed-forward of the rate loop (default `flatness`).
     pub feed_forward: FeedForward,
-    /// Adds the rotors' drag at the reference velocity to the force asked for (Faessler et
-    /// al. 2018's linear drag, `Σ k_d ω_hover` along body x and y; default true, nothing on
-    /// airframes without rotor drag; false: RotorPy's controller, which has none).
+    /// Feeds the drag at the reference velocity forward (default true): the rotors' H-force
+    /// in their plane and the inflow's loss of thrust along their axis, linear in the
+    /// velocity at the hover speeds, and the body's quadratic drag (Faessler et al. 2018,
+    /// [`Drag`]), in the force asked for and in the flatness of the reference. Nothing on
+    /// airframes without drag; false: RotorPy's controller, which has none.
     pub rotor_drag_feed_forward: bool,
+    /// On airframes whose motors lag, drives each rotor's speed through the motor model
+    /// (default true): the throttles that take the estimated speed toward the one asked for as
+    /// a motor of `motor_time_constant_s` would, past it while the motor catches up (as
+    /// issue 20's LQR accounts for the lag in its design). False: the speeds asked for are
+    /// commanded as they are.
+    pub motor_lag_compensation: bool,
+    /// The time constant the compensated motors follow, s (default 0.02, a third of the
+    /// attitude loop's at the default gains); motors already faster get their speed as is.
+    pub motor_time_constant_s: f64,
+    /// Where the compensation gets the rotor speeds (`rotor_speeds`: `"observer"`, the
+    /// default, the motor model run on the controller's own commands; `"telemetry"`, the
+    /// measured speeds where the run has them).
+    pub rotor_speeds: SpeedSource,
 }
 
 impl Default for Se3Gains {
@@ -62,6 +80,9 @@ impl Default for Se3Gains {
             kd_att_per_s: 57.0,
             feed_forward: FeedForward::Flatness,
             rotor_drag_feed_forward: true,
+            motor_lag_compensation: true,
+            motor_time_constant_s: 0.02,
+            rotor_speeds: SpeedSource::Observer,
         }
     }
 }
@@ -86,6 +107,10 @@ impl Se3Gains {
                 return Err((key, v));
             }
         }
+        let tau = self.motor_time_constant_s;
+        if !(tau.is_finite() && tau > 0.0) {
+            return Err(("motor_time_constant_s", tau));
+        }
         Ok(())
     }
 }
@@ -109,8 +134,36 @@ pub struct Se3Controller {
     gravity_mps2: f64,
     inertia_kgm2: Matrix3<f64>,
     allocation_inv: Matrix4<f64>,
-    /// The rotors' drag per unit of in-plane speed at hover, `Σ k_d ω_hover`, N/(m/s).
-    drag_n_per_mps: f64,
+    /// The rotors' drag at hover and the body's.
+    drag: Drag,
+    /// The airframe's motor lag, when it has one and the gains compensate it.
+    motors: Option<MotorLag>,
+    /// The rotor speeds at hover trim, where the observer starts, rad/s.
+    hover_speeds_radps: [f64; N_ROTORS],
+    /// The rotor speeds the observer estimates, rad/s.
+    speeds_radps: [f64; N_ROTORS],
+}
+
+/// The drag the airframe will meet, as [`Drag`] writes it: the rotors' velocity terms at
+/// hover trim (`forces::rotor_affine`'s gradient over the body velocity: the mean of the
+/// in-plane diagonal, and the axial one) and the body drag's coefficients (the mean of x and
+/// y, and z).
+fn hover_drag(airframe: &Airframe) -> Drag {
+    let j = rotor_affine(
+        &airframe.rotors,
+        &Actuators::steady(airframe.hover_trim()),
+        true,
+    )
+    .jacobian;
+    let body = airframe
+        .body_drag_coeff_n_per_mps2
+        .unwrap_or_else(Vector3::zeros);
+    Drag {
+        rotor_in_plane_n_per_mps: -0.5 * (j[(0, 0)] + j[(1, 1)]),
+        rotor_axial_n_per_mps: -j[(2, 2)],
+        body_in_plane_n_per_mps2: 0.5 * (body.x + body.y),
+        body_axial_n_per_mps2: body.z,
+    }
 }
 
 fn vee(s: &Matrix3<f64>) -> Vector3<f64> {
@@ -130,16 +183,10 @@ impl Se3Controller {
                 .allocation_matrix()
                 .try_inverse()
                 .unwrap_or_else(Matrix4::zeros),
-            drag_n_per_mps: airframe
-                .steady_speeds_radps(&airframe.hover_trim())
-                .map_or(0.0, |w| {
-                    airframe
-                        .rotors
-                        .iter()
-                        .zip(w)
-                        .map(|(r, w)| r.rotor_drag_coeff_kg_per_rad * w)
-                        .sum()
-                }),
+            drag: hover_drag(airframe),
+            motors: MotorLag::new(airframe).filter(|_| gains.motor_lag_compensation),
+            hover_speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
+            speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
         }
     }
 
@@ -165,18 +212,21 @@ impl Se3Controller {
         let e_p = position_earth_m - flat.position_m;
         let e_v = velocity_earth_mps - flat.velocity_mps;
         let r = rotation_body_to_earth.matrix();
-        let mut f_des = self.mass_kg
+        let drag = if g.rotor_drag_feed_forward {
+            self.drag
+        } else {
+            Drag::default()
+        };
+        // The drag at the reference velocity asked for on top (Faessler et al.): the thrust
+        // axis along m (...) + k(v) v, the thrust less the axial correction along b_3.
+        let [in_plane_n, ..] = drag.in_plane_n(flat);
+        let f_des = self.mass_kg
             * (-kp.component_mul(&e_p) - kd.component_mul(&e_v)
                 + flat.acceleration_mps2
-                + Vector3::new(0.0, 0.0, self.gravity_mps2));
-        if g.rotor_drag_feed_forward && self.drag_n_per_mps != 0.0 {
-            // The drag the rotors will exert at the reference velocity, -c (v_x, v_y, 0) in
-            // body axes, asked for on top.
-            let v_body = r.transpose() * flat.velocity_mps;
-            f_des += r * Vector3::new(v_body.x, v_body.y, 0.0) * self.drag_n_per_mps;
-        }
+                + Vector3::new(0.0, 0.0, self.gravity_mps2))
+            + in_plane_n;
         let b3 = r.column(2).into_owned();
-        let thrust_n = f_des.dot(&b3);
+        let thrust_n = f_des.dot(&b3) - drag.axial_correction_n(&flat.velocity_mps, &b3);
         // The attitude asked for: body z along F_des, body x toward the heading. Where F_des
         // vanishes, or points along the heading, the body's own axis stands in.
         let b3_des = if f_des.norm() > 1e-12 {
@@ -204,7 +254,7 @@ impl Se3Controller {
                 j * (-g.kp_att_per_s2 * e_r - g.kd_att_per_s * e_w) + gyro
             }
             FeedForward::Flatness => {
-                match flat.state(self.mass_kg, j, self.gravity_mps2) {
+                match flat.state_with_drag(self.mass_kg, j, self.gravity_mps2, &drag) {
                     Some(s) => {
                         let map = r.transpose() * r_des;
                         let w_d = map * s.rates_body_radps;
@@ -234,7 +284,10 @@ impl Controller for Se3Controller {
         self.gains.period_s
     }
 
-    fn reset(&mut self) {}
+    fn reset(&mut self) {
+        // The models start at hover, their rotors at the trim speeds.
+        self.speeds_radps = self.hover_speeds_radps;
+    }
 
     fn update(&mut self, _t_s: f64, measured: &Measurement, reference: &Reference) -> Throttles {
         let s = &measured.state;
@@ -251,6 +304,22 @@ impl Controller for Se3Controller {
         let m = c.moment_body_nm;
         let raw = self.allocation_inv * Vector4::new(m.x, m.y, m.z, c.thrust_n.max(0.0));
         // A NaN (from a NaN state) passes through clamp and is caught by the run loop.
-        [raw[0], raw[1], raw[2], raw[3]].map(|d| d.clamp(0.0, 1.0))
+        let asked = [raw[0], raw[1], raw[2], raw[3]].map(|d| d.clamp(0.0, 1.0));
+        let Some(m) = &self.motors else {
+            return asked;
+        };
+        let period = self.gains.period_s;
+        let speeds = match (self.gains.rotor_speeds, measured.rotor_speeds_radps) {
+            (SpeedSource::Telemetry, Some(w)) => w,
+            _ => self.speeds_radps,
+        };
+        let sent = m.throttles_toward(
+            &speeds,
+            &m.command_radps(&asked),
+            self.gains.motor_time_constant_s,
+            period,
+        );
+        self.speeds_radps = m.step_exact(&self.speeds_radps, &sent, period);
+        sent
     }
 }

@@ -141,6 +141,49 @@ impl MotorLag {
         d
     }
 
+    /// The throttle whose commanded speed is `speed_radps` for motor `i` (the inverse of
+    /// [`Self::command_radps`]), clamped to [0, 1].
+    fn throttle_for_radps(&self, i: usize, speed_radps: f64) -> f64 {
+        let d = match &self.command {
+            Command::Steady => (speed_radps / self.motors[i].max_speed_radps).powi(2),
+            Command::Tangent {
+                trim,
+                speeds0_radps,
+            } => {
+                let w0 = speeds0_radps[i];
+                trim[i] + (speed_radps - w0) * 2.0 * trim[i] / w0
+            }
+        };
+        d.clamp(0.0, 1.0)
+    }
+
+    /// The throttles that take the rotors from `speeds_radps` toward `desired_radps` over
+    /// `dt_s` as motors of time constant `target_s` would: the inverse of
+    /// [`Self::step_exact`], `ω_cmd = ω + (ω_d - ω) (1 - e^(-dt/τ_t)) / (1 - e^(-dt/τ))`,
+    /// held within [0, ω_max]. A motor already as fast as `target_s` gets `ω_d`'s throttle.
+    pub fn throttles_toward(
+        &self,
+        speeds_radps: &[f64; N_ROTORS],
+        desired_radps: &[f64; N_ROTORS],
+        target_s: f64,
+        dt_s: f64,
+    ) -> Throttles {
+        let mut out = [0.0; N_ROTORS];
+        let reach = 1.0 - (-dt_s / target_s).exp();
+        for (i, m) in self.motors.iter().enumerate() {
+            let (w, w_d) = (speeds_radps[i], desired_radps[i]);
+            let tau = if w_d > w { m.up_s } else { m.down_s };
+            let command = if tau > target_s {
+                let gain = reach / (1.0 - (-dt_s / tau).exp());
+                (w + gain * (w_d - w)).clamp(0.0, m.max_speed_radps)
+            } else {
+                w_d
+            };
+            out[i] = self.throttle_for_radps(i, command);
+        }
+        out
+    }
+
     /// The speeds after `dt_s` with `throttles` held: `ω_cmd + (ω - ω_cmd) e^(-dt/τ)`, exact for
     /// a held command (the speed approaches it without crossing, so one constant serves the
     /// whole step).

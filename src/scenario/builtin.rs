@@ -47,6 +47,11 @@ pub const BUILTIN_SCENARIOS: &[(&str, &str)] = &[
         include_str!("../../scenarios/elevation_impulse_closed_loop.toml"),
     ),
     (
+        "figure8_fast",
+        include_str!("../../scenarios/figure8_fast.toml"),
+    ),
+    ("flip", include_str!("../../scenarios/flip.toml")),
+    (
         "ground_idle",
         include_str!("../../scenarios/ground_idle.toml"),
     ),

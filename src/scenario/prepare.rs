@@ -18,53 +18,96 @@ fn list(v: &[f64]) -> String {
     v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
 }
 
-/// The largest tilt the reference asks along a trajectory (its flatness every 10 ms) or a
-/// path (`atan(|a_xy| / (g + a_z))`), deg.
-fn reference_tilt_deg(plan: &super::controller::ControllerPlan, airframe: &Airframe) -> f64 {
+/// What a reference asks of the vehicle at its most: the tilt (deg) and the collective
+/// thrust (N), from a trajectory's flatness or a path's acceleration (`atan(|a_xy| / (g +
+/// a_z))`, `m |a + g e_z|`), every 10 ms; and when the thrust peaks, s.
+#[derive(Debug, Clone, Copy, Default)]
+struct Demands {
+    tilt_deg: f64,
+    thrust_n: f64,
+    thrust_at_s: f64,
+}
+
+fn reference_demands(plan: &super::controller::ControllerPlan, airframe: &Airframe) -> Demands {
     let g = airframe.gravity_mps2;
-    let tilt_of = |a: nalgebra::Vector3<f64>| a.xy().norm().atan2(g + a.z).to_degrees();
+    let m = airframe.mass_kg;
+    let mut d = Demands::default();
+    let mut take = |t_s: f64, tilt_deg: f64, thrust_n: f64| {
+        d.tilt_deg = d.tilt_deg.max(tilt_deg);
+        if thrust_n > d.thrust_n {
+            d.thrust_n = thrust_n;
+            d.thrust_at_s = t_s;
+        }
+    };
+    let gravity = nalgebra::Vector3::new(0.0, 0.0, g);
     if let Some(t) = plan.reference.trajectory() {
         let n = ((t.end_s() - t.start_s()) / 0.01).ceil().min(1e6) as u64;
-        return (0..=n)
-            .map(|k| t.sample(t.start_s() + k as f64 * 0.01))
-            .map(|f| {
-                f.state(airframe.mass_kg, &airframe.inertia_body_kgm2, g)
-                    .map_or(90.0, |s| {
-                        s.rotation_body_to_earth[(2, 2)]
-                            .clamp(-1.0, 1.0)
-                            .acos()
-                            .to_degrees()
-                    })
-            })
-            .fold(0.0, f64::max);
-    }
-    if let Some(p) = plan.reference.path() {
+        for k in 0..=n {
+            let at = t.start_s() + k as f64 * 0.01;
+            let f = t.sample(at);
+            let tilt = f
+                .state(m, &airframe.inertia_body_kgm2, g)
+                .map_or(90.0, |s| {
+                    s.rotation_body_to_earth[(2, 2)]
+                        .clamp(-1.0, 1.0)
+                        .acos()
+                        .to_degrees()
+                });
+            take(at, tilt, m * (f.acceleration_mps2 + gravity).norm());
+        }
+    } else if let Some(p) = plan.reference.path() {
         let n = (p.duration_s() / 0.01).ceil().min(1e6) as u64;
-        return (0..=n)
-            .filter_map(|k| p.at(p.start_s() + k as f64 * 0.01))
-            .map(|q| tilt_of(q.acceleration_mps2))
-            .fold(0.0, f64::max);
+        for k in 0..=n {
+            let at = p.start_s() + k as f64 * 0.01;
+            if let Some(q) = p.at(at) {
+                let a = q.acceleration_mps2;
+                take(
+                    at,
+                    a.xy().norm().atan2(g + a.z).to_degrees(),
+                    m * (a + gravity).norm(),
+                );
+            }
+        }
     }
-    0.0
+    d
 }
 
 impl Scenario {
-    /// A warning when an LQR, designed about hover, is asked to follow a reference that
-    /// tilts past the small-angle range its linearisation describes.
-    fn lqr_tilt_warning(&self, airframe: &Airframe) -> Option<String> {
-        let plan = self.controller.as_ref()?;
-        if !matches!(
-            plan.choice,
+    /// Warnings when the controller is asked for what it cannot fly: an LQR, designed about
+    /// hover, a reference that tilts past the small-angle range its linearisation describes;
+    /// the cascaded PID one past its `max_tilt_deg`; any controller a thrust past what the
+    /// rotors give at full throttle.
+    fn reference_warnings(&self, airframe: &Airframe) -> Vec<String> {
+        let Some(plan) = self.controller.as_ref() else {
+            return Vec::new();
+        };
+        let d = reference_demands(plan, airframe);
+        let tilt = d.tilt_deg;
+        let mut out = Vec::new();
+        match &plan.choice {
             ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_)
-        ) {
-            return None;
+                if tilt > SMALL_ANGLE_LIMIT_DEG =>
+            {
+                out.push(format!(
+                    "the LQR is designed about hover, but its reference asks for {tilt:.1}° of tilt, past the {SMALL_ANGLE_LIMIT_DEG}° its linearisation describes: expect it to track poorly or diverge (kind = \"se3\" has no such limit)"
+                ));
+            }
+            ControllerChoice::Pid(gains) if tilt > gains.max_tilt_deg => {
+                out.push(format!(
+                    "the cascaded PID holds its tilt within max_tilt_deg = {}°, but its reference asks for {tilt:.1}°: expect it to fall behind (kind = \"se3\" has no such limit)",
+                    num(gains.max_tilt_deg)
+                ));
+            }
+            _ => {}
         }
-        let tilt = reference_tilt_deg(plan, airframe);
-        (tilt > SMALL_ANGLE_LIMIT_DEG).then(|| {
-            format!(
-                "the LQR is designed about hover, but its reference asks for {tilt:.1}° of tilt, past the {SMALL_ANGLE_LIMIT_DEG}° its linearisation describes: expect it to track poorly or diverge (kind = \"se3\" has no such limit)"
-            )
-        })
+        let max_thrust_n: f64 = (0..4).map(|j| airframe.allocation_matrix()[(3, j)]).sum();
+        if d.thrust_n > max_thrust_n {
+            out.push(format!(
+                "the reference asks for {:.3} N of thrust at t = {:.2} s, past the {:.3} N the rotors give at full throttle: it cannot be flown as planned",
+                d.thrust_n, d.thrust_at_s, max_thrust_n
+            ));
+        }
+        out
     }
 
     /// Loads the airframe and checks everything that depends on it, before anything runs.
@@ -252,9 +295,7 @@ impl Scenario {
                 }
             }
         }
-        if let Some(w) = self.lqr_tilt_warning(&airframe) {
-            warnings.push(w);
-        }
+        warnings.extend(self.reference_warnings(&airframe));
         let lqr = match &self.controller {
             Some(plan) => match &plan.choice {
                 ControllerChoice::Lqr(options) => Some(

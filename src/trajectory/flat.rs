@@ -28,6 +28,54 @@ pub struct FlatOutput {
     pub yaw_accel_radps2: f64,
 }
 
+/// Drag that keeps the vehicle flat (Faessler, Franchi and Scaramuzza 2018, with equal drag
+/// along body x and y): the rotors' drag, linear in the velocity, `-c_p (v - (v · z_b) z_b)`
+/// in the rotor plane (the H-force) and `-c_a (v · z_b) z_b` along the thrust axis (the
+/// induced inflow's loss of thrust); and the body's, quadratic, the same with `|v| q_p` and
+/// `|v| q_a` (RotorPy's parasitic drag). With `k(v) = c_p + q_p |v|` the thrust axis is along
+/// `m (a + g e_z) + k(v) v` and the thrust is `|m (a + g e_z) + k(v) v| - (k(v) - c_a - q_a
+/// |v|) (v · z_b)`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Drag {
+    /// `c_p`, the rotors' in the rotor plane, N/(m/s).
+    pub rotor_in_plane_n_per_mps: f64,
+    /// `c_a`, the rotors' along the thrust axis, N/(m/s).
+    pub rotor_axial_n_per_mps: f64,
+    /// `q_p`, the body's along body x and y, N/(m/s)².
+    pub body_in_plane_n_per_mps2: f64,
+    /// `q_a`, the body's along body z, N/(m/s)².
+    pub body_axial_n_per_mps2: f64,
+}
+
+impl Drag {
+    /// The in-plane drag `k(v) v` (N), which the thrust axis takes on, and its first and
+    /// second time derivatives along a flat output (its velocity, acceleration and jerk).
+    pub fn in_plane_n(&self, f: &FlatOutput) -> [Vector3<f64>; 3] {
+        let (v, a, j) = (f.velocity_mps, f.acceleration_mps2, f.jerk_mps3);
+        let (c, q) = (self.rotor_in_plane_n_per_mps, self.body_in_plane_n_per_mps2);
+        let mut out = [c * v, c * a, c * j];
+        let speed = v.norm();
+        if q != 0.0 && speed > 1e-9 {
+            // d/dt |v| = v·a/|v|; d²/dt² |v| = (|a|² + v·j)/|v| - (v·a)²/|v|³.
+            let s1 = v.dot(&a) / speed;
+            let s2 = (a.norm_squared() + v.dot(&j)) / speed - s1 * s1 / speed;
+            out[0] += q * speed * v;
+            out[1] += q * (speed * a + s1 * v);
+            out[2] += q * (speed * j + 2.0 * s1 * a + s2 * v);
+        }
+        out
+    }
+
+    /// What the thrust loses to the difference between the in-plane and axial drag along
+    /// `z_b`, `(k(v) - c_a - q_a |v|) (v · z_b)`, N.
+    pub fn axial_correction_n(&self, velocity_mps: &Vector3<f64>, z_b: &Vector3<f64>) -> f64 {
+        let speed = velocity_mps.norm();
+        (self.rotor_in_plane_n_per_mps - self.rotor_axial_n_per_mps
+            + (self.body_in_plane_n_per_mps2 - self.body_axial_n_per_mps2) * speed)
+            * velocity_mps.dot(z_b)
+    }
+}
+
 /// What flies a flat output exactly: the vehicle's state and inputs along it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlatState {
@@ -54,9 +102,25 @@ impl FlatOutput {
         inertia_body_kgm2: &Matrix3<f64>,
         gravity_mps2: f64,
     ) -> Option<FlatState> {
-        // Mass-normalised thrust t = a + g e3 along z_b: c = |t|; its derivatives j and s.
-        let t = self.acceleration_mps2 + Vector3::new(0.0, 0.0, gravity_mps2);
-        let (j, s) = (self.jerk_mps3, self.snap_mps4);
+        self.state_with_drag(mass_kg, inertia_body_kgm2, gravity_mps2, &Drag::default())
+    }
+
+    /// [`Self::state`] for a vehicle under `drag` (Faessler et al. 2018, eqs 11-17 with equal
+    /// drag along body x and y): the thrust axis is along `a + g e_z + k(v) v / m`, and its
+    /// derivatives take those of `k(v) v / m`, exactly; the thrust is less by
+    /// [`Drag::axial_correction_n`].
+    pub fn state_with_drag(
+        &self,
+        mass_kg: f64,
+        inertia_body_kgm2: &Matrix3<f64>,
+        gravity_mps2: f64,
+        drag: &Drag,
+    ) -> Option<FlatState> {
+        // Mass-normalised thrust direction t = a + g e3 + k(v) v / m along z_b: c = |t|; its
+        // derivatives j and s.
+        let [d0, d1, d2] = drag.in_plane_n(self).map(|d| d / mass_kg);
+        let t = self.acceleration_mps2 + Vector3::new(0.0, 0.0, gravity_mps2) + d0;
+        let (j, s) = (self.jerk_mps3 + d1, self.snap_mps4 + d2);
         let c = t.norm();
         if c < 1e-9 * gravity_mps2.max(1.0) {
             return None;
@@ -98,7 +162,7 @@ impl FlatOutput {
         let alpha = Vector3::new(alpha_x, alpha_y, alpha_z);
         let rotation = Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x_b, y_b, z_b]));
         Some(FlatState {
-            thrust_n: mass_kg * c,
+            thrust_n: mass_kg * c - drag.axial_correction_n(&self.velocity_mps, &z_b),
             rotation_body_to_earth: rotation,
             rates_body_radps: omega,
             angular_accel_body_radps2: alpha,

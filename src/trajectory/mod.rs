@@ -5,5 +5,5 @@ mod flat;
 mod minsnap;
 
 pub use error::TrajectoryError;
-pub use flat::{FlatOutput, FlatState};
+pub use flat::{Drag, FlatOutput, FlatState};
 pub use minsnap::{MinSnap, Timing, MAX_WAYPOINTS, ORDERS};

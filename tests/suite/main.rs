@@ -33,6 +33,8 @@ mod motors;
 mod output_safety;
 mod scenario_cli;
 mod scenario_names;
+mod se3_flight;
+mod se3_matrix;
 mod se3_scenarios;
 mod sensors;
 mod sweep;

@@ -35,11 +35,11 @@ fn tracking(sc: &Scenario) -> Vec<(ModelKind, f64, f64, f64)> {
 fn minsnap_race_is_tracked_within_5_cm_at_3_m_per_s_and_better_than_the_pid_and_the_lqr() {
     // The built-in race, seven waypoints on the reference airframe, SE(3) at 500 Hz with its
     // flatness feed-forward: at least 3 m/s at its fastest (measured 3.54), within 5 cm RMS
-    // along the trajectory (issue 34's bound; measured 2.0 cm, 4.5 at worst) on full and
-    // rapier. The PID and the LQR fly the same trajectory (its position, velocity and
-    // acceleration fed forward as they take them) at 250 Hz: three times the error at least
-    // (measured 19.9 and 13.0 cm), since neither feeds the trajectory's jerk and snap forward
-    // and the LQR is designed about hover.
+    // along the trajectory (issue 34's bound; measured 0.18 cm, 0.37 at worst, with the
+    // inflow fed forward) on full and rapier. The PID and the LQR fly the same trajectory
+    // (its position, velocity and acceleration fed forward as they take them) at 250 Hz:
+    // three times the error at least (measured 19.9 and 13.0 cm), since neither feeds the
+    // trajectory's jerk and snap forward and the LQR is designed about hover.
     let overrides = Overrides {
         models: Some(vec![ModelKind::Full, ModelKind::Rapier]),
         ..Overrides::default()

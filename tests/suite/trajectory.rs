@@ -9,7 +9,7 @@ use quadsim::control::{Controller, FeedForward, Measurement, Reference, Se3Contr
 use quadsim::frames::{EulerZyx, State};
 use quadsim::models::{build, ModelKind, ModelOptions};
 use quadsim::sim::Simulator;
-use quadsim::trajectory::{FlatOutput, MinSnap, Timing, TrajectoryError};
+use quadsim::trajectory::{Drag, FlatOutput, MinSnap, Timing, TrajectoryError};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -376,28 +376,19 @@ fn flatness_gives_the_rates_and_angular_accelerations_of_its_own_attitude() {
     assert!(fall.state(m, &j, g).is_none());
 }
 
-#[test]
-fn the_full_model_flown_open_loop_on_the_flat_thrust_and_moments_follows_the_trajectory() {
-    // The reference airframe without its induced inflow (flatness is the rigid body's), flown
-    // on `full` at 1 ms with the throttles of the flat thrust and moments (the allocation
-    // matrix inverted, sampled at mid-step and held), from the flat state at the start, along
-    // a 1 m/s course with turning headings: no feedback, yet over 8 s within 5 mm and 0.01° of
-    // the reference (measured: 1.2 mm and 0.0006°). What remains is the hold's error (the
-    // inputs change within a step), grown by an open loop that nothing stabilises, hence the
-    // margin; a wrong moment term, frame or sign leaves the course by metres in a second.
-    let mut af = Airframe::builtin("quadrotor").expect("built in");
-    for r in af.rotors.iter_mut() {
-        r.inflow_coeff_n_per_mps = 0.0;
-        r.inflow_yaw_torque_coeff_nm_per_mps = 0.0;
-    }
-    // Headings turning by up to 0.4 rad a waypoint: the reference airframe's yaw torque is
-    // small (the throttles must stay in [0, 1] open loop).
+/// Flies `af` on `full` at 1 ms open loop on the throttles of the flat thrust and moments of
+/// `drag` (the allocation matrix inverted, sampled at mid-step and held), from the flat state
+/// at the start, along a 1 m/s course with turning headings (up to 0.4 rad a waypoint: the
+/// reference airframe's yaw torque is small, and the throttles must stay in [0, 1] open
+/// loop). The largest position (m) and attitude (deg) errors.
+fn fly_open_loop(af: &Airframe, drag: &Drag) -> (f64, f64) {
     let (points, yaw) = course(5, 3);
     let yaw: Vec<f64> = yaw.iter().map(|y| y / 4.0).collect();
     let traj = MinSnap::new(&points, Some(&yaw), &Timing::Speed(1.0), 7).expect("ok");
+    assert!(traj.end_s() > 7.0, "{}", traj.end_s());
     let flat = |t: f64| {
         traj.sample(t)
-            .state(af.mass_kg, &af.inertia_body_kgm2, af.gravity_mps2)
+            .state_with_drag(af.mass_kg, &af.inertia_body_kgm2, af.gravity_mps2, drag)
             .expect("a thrust")
     };
     let s0 = flat(0.0);
@@ -411,7 +402,7 @@ fn the_full_model_flown_open_loop_on_the_flat_thrust_and_moments_follows_the_tra
     let alloc_inv = af.allocation_matrix().try_inverse().expect("invertible");
     let dt = 0.001;
     let mut sim = Simulator::new(
-        build(ModelKind::Full, &af, &start, &ModelOptions::default()),
+        build(ModelKind::Full, af, &start, &ModelOptions::default()),
         dt,
     )
     .expect("dt");
@@ -431,9 +422,53 @@ fn the_full_model_flown_open_loop_on_the_flat_thrust_and_moments_follows_the_tra
         let want = UnitQuaternion::from_rotation_matrix(&flat(t).rotation_body_to_earth);
         worst_deg = worst_deg.max(q.angle_to(&want).to_degrees());
     }
-    assert!(traj.end_s() > 7.0, "{}", traj.end_s());
+    (worst_m, worst_deg)
+}
+
+/// `name` without its rotors' induced inflow, whose rate terms (`f_w (p y_i - q x_i)`)
+/// damp roll and pitch, which no flat output carries.
+fn without_inflow(name: &str) -> Airframe {
+    let mut af = Airframe::builtin(name).expect("built in");
+    for r in af.rotors.iter_mut() {
+        r.inflow_coeff_n_per_mps = 0.0;
+        r.inflow_yaw_torque_coeff_nm_per_mps = 0.0;
+    }
+    af
+}
+
+#[test]
+fn the_full_model_flown_open_loop_on_the_flat_thrust_and_moments_follows_the_trajectory() {
+    // The reference airframe without its inflow (flatness is the rigid body's): no feedback,
+    // yet over 8 s within 5 mm and 0.01° of the reference (measured: 1.2 mm and 0.0006°).
+    // What remains is the hold's error (the inputs change within a step), grown by an open
+    // loop that nothing stabilises, hence the margin; a wrong moment term, frame or sign
+    // leaves the course by metres in a second.
+    let (worst_m, worst_deg) = fly_open_loop(&without_inflow("quadrotor"), &Drag::default());
     assert!(worst_m < 5e-3, "position {worst_m} m");
     assert!(worst_deg < 0.01, "attitude {worst_deg} deg");
+}
+
+#[test]
+fn flatness_with_drag_flies_the_dragged_airframe_open_loop() {
+    // The airframe with body drag (-|v| diag(0.05, 0.05, 0.1) v, N, in body axes), without
+    // its inflow: Faessler et al.'s flatness with the body's quadratic drag (equal along x
+    // and y, as here) is exact, so open loop it stays within 5 mm and 0.01° over 8 s, as the
+    // drag-free airframe does (measured 1.0 mm and 0.0006°). The same flight on the
+    // flatness without drag leaves the course by ten times as much at least (measured 0.85
+    // m): 0.05 N at 1 m/s on 1.2 kg, integrated open loop.
+    let af = without_inflow("quadrotor_drag");
+    let c = af.body_drag_coeff_n_per_mps2.expect("body drag");
+    let drag = Drag {
+        body_in_plane_n_per_mps2: c.x,
+        body_axial_n_per_mps2: c.z,
+        ..Drag::default()
+    };
+    assert_eq!(c.x, c.y, "equal along body x and y");
+    let (with_m, with_deg) = fly_open_loop(&af, &drag);
+    let (without_m, _) = fly_open_loop(&af, &Drag::default());
+    assert!(with_m < 5e-3, "position {with_m} m");
+    assert!(with_deg < 0.01, "attitude {with_deg} deg");
+    assert!(without_m > 10.0 * with_m, "{without_m} against {with_m}");
 }
 
 /// Flies `traj` on `kind` under the SE(3) controller of `gains`, the reference sampled at
@@ -472,11 +507,12 @@ fn fly_se3(af: &Airframe, kind: ModelKind, traj: &MinSnap, gains: Se3Gains) -> (
 fn the_se3_controller_tracks_a_minimum_snap_course_and_its_feed_forward_pays() {
     // A seeded course at 1.5 m/s average (2.9 m/s at its fastest), headings turning by up to
     // 0.4 rad a waypoint, on the reference airframe, on `full` and `rapier`, under the SE(3)
-    // controller at 500 Hz with RotorPy's gains. With the flatness feed-forward: within 2.5 cm
-    // RMS and 5 cm at worst (measured 1.6 and 3.4 cm on both; the rest is the induced inflow
-    // the controller does not model, and the hold between updates). With RotorPy's
-    // heading-rate feed-forward alone, five times that at least (measured nine: the rate
-    // loop lags the thrust axis it is asked to turn).
+    // controller at 500 Hz with RotorPy's gains. With the flatness and drag feed-forwards:
+    // within 1 cm RMS and 2 cm at worst (measured 0.32 and 0.80 cm on full, 0.35 and 0.86 on
+    // rapier; the rest is the hold between updates and the inflow's rate terms, which damp
+    // roll and pitch and which no flat output carries). With RotorPy's heading-rate
+    // feed-forward alone, twenty times that at least (measured 46: the rate loop lags the
+    // thrust axis it is asked to turn).
     let af = Airframe::builtin("quadrotor").expect("built in");
     let (points, yaw) = course(6, 41);
     let yaw: Vec<f64> = yaw.iter().map(|y| y / 4.0).collect();
@@ -490,20 +526,22 @@ fn the_se3_controller_tracks_a_minimum_snap_course_and_its_feed_forward_pays() {
             Se3Gains::default().with(|g| g.feed_forward = FeedForward::YawRate),
         );
         assert!(
-            rms < 0.025 && worst < 0.05,
+            rms < 0.01 && worst < 0.02,
             "{kind}: {rms} m RMS, {worst} m at worst"
         );
-        assert!(rms_yaw > 5.0 * rms, "{kind}: {rms} against {rms_yaw}");
+        assert!(rms_yaw > 20.0 * rms, "{kind}: {rms} against {rms_yaw}");
     }
 }
 
 #[test]
-fn the_rotor_drag_feed_forward_halves_the_crazyflies_error_on_a_figure_8() {
-    // The Crazyflie (RotorPy's, with its rotor drag k_d = 1.0e-6 kg/rad and 72 ms motor lag)
-    // on a figure-8 of waypoints 2 m wide at 1.5 m/s average, on `full`: its rotors' drag at
-    // the reference velocity, Σ k_d ω_hover = 0.0066 N/(m/s) (a quarter of the weight per 10
-    // m/s), asked for on top halves the error at least (measured 5.4 -> 2.3 cm RMS), which a
-    // drag term of the wrong sign doubles instead.
+fn the_drag_feed_forward_cuts_the_crazyflies_error_tenfold_on_a_figure_8() {
+    // The Crazyflie (RotorPy's, with its rotor drag k_d = 1.0e-6 kg/rad, inflow and 72 ms
+    // motor lag) on a figure-8 of waypoints 2 m wide at 1.5 m/s average, on `full`: its
+    // rotors' drag at the reference velocity, Σ k_d ω_hover = 0.0066 N/(m/s) (a quarter of
+    // the weight per 10 m/s), asked for on top and carried into the flatness of the
+    // reference (the attitude and rates that fly the dragged vehicle) takes the error down
+    // tenfold at least (measured 5.4 -> 0.36 cm RMS); a drag term of the wrong sign doubles
+    // it instead, and the force alone without the flatness halves it (2.3 cm).
     let af = Airframe::builtin("crazyflie").expect("built in");
     let p = |x: f64, y: f64| Vector3::new(x, y, 1.0);
     let points = [
@@ -525,6 +563,6 @@ fn the_rotor_drag_feed_forward_halves_the_crazyflies_error_on_a_figure_8() {
         &traj,
         Se3Gains::default().with(|g| g.rotor_drag_feed_forward = false),
     );
-    assert!(with < 0.5 * without, "{with} against {without} without");
-    assert!(with < 0.03, "{with}");
+    assert!(with < 0.1 * without, "{with} against {without} without");
+    assert!(with < 0.01, "{with}");
 }

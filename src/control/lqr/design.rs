@@ -120,6 +120,13 @@ impl std::str::FromStr for SpeedSource {
     }
 }
 
+impl<'de> serde::Deserialize<'de> for SpeedSource {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
+    }
+}
+
 impl DesignModel {
     /// The model of `states` states: 12 or 16.
     pub fn from_states(states: u32) -> Result<Self, String> {

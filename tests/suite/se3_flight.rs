@@ -1,0 +1,166 @@
+//! Aggressive flight under the SE(3) controller: `figure8_fast` on the Crazyflie with its
+//! motor lag within 2 cm on full and rapier, what each of its feed-forwards is worth, the PID
+//! and the LQR on the same course; `flip`, a loop that rolls the racer through a full turn and
+//! brings it back to its start; and the warnings when a controller or an airframe cannot fly
+//! the reference asked.
+
+use quadsim::control::{LqrOptions, PidGains};
+use quadsim::models::ModelKind;
+use quadsim::scenario::{ControllerChoice, Overrides, Scenario};
+use quadsim::sim::Trajectory;
+
+fn both_models() -> Overrides {
+    Overrides {
+        models: Some(vec![ModelKind::Full, ModelKind::Rapier]),
+        ..Overrides::default()
+    }
+}
+
+/// Each model's run of `sc`: its RMS position error along the trajectory, m, and its samples.
+fn flown(sc: &Scenario) -> Vec<(ModelKind, f64, Trajectory)> {
+    let out = sc.simulate().expect("runs");
+    out.runs
+        .iter()
+        .zip(out.trajectories)
+        .map(|(r, t)| {
+            let m = r.metrics.expect("closed loop");
+            assert!(t.stopped.is_none(), "{:?}", t.stopped);
+            (
+                r.summary.model,
+                m.path_rms_error_m.expect("a trajectory"),
+                t,
+            )
+        })
+        .collect()
+}
+
+/// `sc` with its SE(3) gains changed by `f`.
+fn with_se3(sc: &Scenario, f: impl Fn(&mut quadsim::control::Se3Gains)) -> Scenario {
+    let mut alt = sc.clone();
+    let plan = alt.controller.as_mut().expect("a controller");
+    if let ControllerChoice::Se3(g) = &mut plan.choice {
+        f(g);
+    }
+    alt
+}
+
+/// `sc` under the PID or the LQR at 250 Hz.
+fn with_other(sc: &Scenario, which: &str) -> Scenario {
+    let mut alt = sc.clone();
+    let plan = alt.controller.as_mut().expect("a controller");
+    plan.period_s = 0.004;
+    plan.choice = match which {
+        "pid" => ControllerChoice::Pid(PidGains {
+            period_s: 0.004,
+            ..PidGains::default()
+        }),
+        _ => ControllerChoice::Lqr(LqrOptions::default()),
+    };
+    alt
+}
+
+#[test]
+fn figure8_fast_holds_the_crazyflie_within_2_cm_through_its_motor_lag() {
+    // The Crazyflie (72 ms motor lag, rotor drag, inflow) on two laps of a 4 m figure-8 at
+    // 2.0 m/s average (3.0 at its fastest): within 2 cm RMS on full and rapier (issue 34's
+    // bound; measured 0.21 cm on both).
+    let sc = Scenario::builtin("figure8_fast", &both_models()).expect("built in");
+    let se3 = flown(&sc);
+    for (model, rms, _) in &se3 {
+        assert!(*rms <= 0.02, "{model}: {rms} m");
+    }
+    let rms_full = se3[0].1;
+    // Each feed-forward is worth its keep. Without the motor-lag compensation the attitude
+    // loop waits on rotors that answer in 72 ms, not 20: more than twice the error (measured
+    // 0.57 cm). Without the drag feed-forward the rotors' drag, 0.0066 N per m/s on a 0.03
+    // kg vehicle, is met by the position loop alone: ten times the error at least (measured
+    // 7.0 cm).
+    let no_lag = flown(&with_se3(&sc, |g| g.motor_lag_compensation = false))[0].1;
+    assert!(no_lag > 2.0 * rms_full, "{no_lag} against {rms_full}");
+    let no_drag = flown(&with_se3(&sc, |g| g.rotor_drag_feed_forward = false))[0].1;
+    assert!(no_drag > 10.0 * rms_full, "{no_drag} against {rms_full}");
+    // The PID (tilt held within 20°) and the LQR (about hover) on the same course, the
+    // trajectory's position, velocity and acceleration fed forward as they take them: ten
+    // times the error at least (measured 33 and 26 cm), and each is warned about it.
+    for which in ["pid", "lqr"] {
+        let alt = with_other(&sc, which);
+        let warnings = alt.prepare().expect("prepares").warnings;
+        assert!(
+            warnings
+                .iter()
+                .any(|w| w.contains("of tilt") || w.contains("max_tilt_deg")),
+            "{which}: {warnings:?}"
+        );
+        for ((model, rms, _), (_, rms_se3, _)) in flown(&alt).iter().zip(&se3) {
+            assert!(
+                *rms > 10.0 * rms_se3,
+                "{which} on {model}: {rms} against {rms_se3}"
+            );
+        }
+    }
+}
+
+#[test]
+fn flip_rolls_the_racer_through_a_full_turn_and_brings_it_back() {
+    // A loop of 1 m radius at 4.4 m/s on the racer: the thrust axis turns once about body x,
+    // so the roll rate integrates to one full turn, 2π (within 2%: the 10 ms samples'
+    // trapezoids over a 1.4 s turn at 4.4 rad/s; measured 1.00001 turns), the vehicle passes
+    // upside down (tilt past 170°; 178° measured, the top of a min-snap circle), and it comes
+    // back to its start within 10 cm (issue 34's bound) on full and rapier, tracked within 2
+    // cm RMS throughout (measured 0.18 and 0.12 cm).
+    let sc = Scenario::builtin("flip", &both_models()).expect("built in");
+    for (model, rms, t) in flown(&sc) {
+        let s = &t.samples;
+        let turns: f64 = s
+            .windows(2)
+            .map(|w| {
+                0.5 * (w[0].state.rates_body_radps.x + w[1].state.rates_body_radps.x)
+                    * (w[1].t_s - w[0].t_s)
+            })
+            .sum::<f64>()
+            / std::f64::consts::TAU;
+        assert!((turns - 1.0).abs() < 0.02, "{model}: {turns} turns");
+        let tilt = s
+            .iter()
+            .map(|x| {
+                let r = x.state.attitude.q_earth_body().to_rotation_matrix();
+                r[(2, 2)].clamp(-1.0, 1.0).acos().to_degrees()
+            })
+            .fold(0.0, f64::max);
+        assert!(tilt > 170.0, "{model}: {tilt}°");
+        let end = s.last().expect("samples").state.position_earth_m;
+        let back = (end - s[0].state.position_earth_m).norm();
+        assert!(back < 0.10, "{model}: {back} m from its start");
+        assert!(rms < 0.02, "{model}: {rms} m");
+    }
+}
+
+#[test]
+fn a_reference_the_controller_or_the_airframe_cannot_fly_is_warned_about() {
+    // The loop asks for 178° of tilt and 2.9 g of thrust: the PID (max_tilt_deg = 20) and the
+    // LQR (30° of small angles) are each warned, the SE(3) controller on the racer (thrust-
+    // to-weight 4.2) not at all; on the Crazyflie (1.95) the thrust it asks is past what its
+    // rotors give, and that is said with when.
+    let sc = Scenario::builtin("flip", &Overrides::default()).expect("built in");
+    let warned = |s: &Scenario| s.prepare().expect("prepares").warnings;
+    assert!(warned(&sc).is_empty(), "{:?}", warned(&sc));
+    let pid = warned(&with_other(&sc, "pid"));
+    assert!(
+        pid.iter().any(|w| w.contains("max_tilt_deg = 20°")),
+        "{pid:?}"
+    );
+    let lqr = warned(&with_other(&sc, "lqr"));
+    assert!(
+        lqr.iter().any(|w| w.contains("designed about hover")),
+        "{lqr:?}"
+    );
+    let text = include_str!("../../scenarios/flip.toml")
+        .replace("airframe = \"racer\"", "airframe = \"crazyflie\"");
+    let cf = Scenario::parse(&text, "flip.toml").expect("parses");
+    let w = warned(&cf);
+    assert!(
+        w.iter()
+            .any(|w| w.contains("N of thrust at t =") && w.contains("0.575 N")),
+        "{w:?}"
+    );
+}
