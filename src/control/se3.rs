@@ -11,7 +11,7 @@ use super::SpeedSource;
 use super::{Controller, Measurement, Reference};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use crate::forces::{rotor_affine, Actuators};
-use crate::models::{hover_speeds_radps, MotorLag};
+use crate::models::{hover_speeds_radps, MotorCompensator, MotorLag};
 use crate::trajectory::{Drag, FlatOutput};
 use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3, Vector4};
 
@@ -136,8 +136,9 @@ pub struct Se3Controller {
     allocation_inv: Matrix4<f64>,
     /// The rotors' drag at hover and the body's.
     drag: Drag,
-    /// The airframe's motor lag, when it has one and the gains compensate it.
-    motors: Option<MotorLag>,
+    /// The airframe's motor lag at the controller's period, when it has one and the gains
+    /// compensate it.
+    motors: Option<MotorCompensator>,
     /// The rotor speeds at hover trim, where the observer starts, rad/s.
     hover_speeds_radps: [f64; N_ROTORS],
     /// The rotor speeds the observer estimates, rad/s.
@@ -184,7 +185,9 @@ impl Se3Controller {
                 .try_inverse()
                 .unwrap_or_else(Matrix4::zeros),
             drag: hover_drag(airframe),
-            motors: MotorLag::new(airframe).filter(|_| gains.motor_lag_compensation),
+            motors: MotorLag::new(airframe)
+                .filter(|_| gains.motor_lag_compensation)
+                .map(|m| MotorCompensator::new(m, gains.motor_time_constant_s, gains.period_s)),
             hover_speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
             speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
         }
@@ -219,7 +222,8 @@ impl Se3Controller {
         };
         // The drag at the reference velocity asked for on top (Faessler et al.): the thrust
         // axis along m (...) + k(v) v, the thrust less the axial correction along b_3.
-        let [in_plane_n, ..] = drag.in_plane_n(flat);
+        let in_plane = drag.in_plane_n(flat);
+        let in_plane_n = in_plane[0];
         let f_des = self.mass_kg
             * (-kp.component_mul(&e_p) - kd.component_mul(&e_v)
                 + flat.acceleration_mps2
@@ -234,7 +238,8 @@ impl Se3Controller {
         } else {
             b3
         };
-        let (sin, cos) = flat.yaw_rad.sin_cos();
+        let heading = flat.yaw_rad.sin_cos();
+        let (sin, cos) = heading;
         let c1 = Vector3::new(cos, sin, 0.0);
         let cross = b3_des.cross(&c1);
         let b2_des = if cross.norm() > 1e-9 {
@@ -244,7 +249,9 @@ impl Se3Controller {
         };
         let b1_des = b2_des.cross(&b3_des);
         let r_des = Matrix3::from_columns(&[b1_des, b2_des, b3_des]);
-        let e_r = vee(&(0.5 * (r_des.transpose() * r - r.transpose() * r_des)));
+        // R_dᵀ R once: e_R = ½ (R_dᵀ R - (R_dᵀ R)ᵀ)^∨, and Rᵀ R_d is its transpose.
+        let error_rotation = r_des.transpose() * r;
+        let e_r = vee(&(0.5 * (error_rotation - error_rotation.transpose())));
         let w = rates_body_radps;
         let j = &self.inertia_kgm2;
         let gyro = w.cross(&(j * w));
@@ -254,9 +261,16 @@ impl Se3Controller {
                 j * (-g.kp_att_per_s2 * e_r - g.kd_att_per_s * e_w) + gyro
             }
             FeedForward::Flatness => {
-                match flat.state_with_drag(self.mass_kg, j, self.gravity_mps2, &drag) {
+                match flat.state_with_heading(
+                    self.mass_kg,
+                    j,
+                    self.gravity_mps2,
+                    &drag,
+                    &in_plane,
+                    heading,
+                ) {
                     Some(s) => {
-                        let map = r.transpose() * r_des;
+                        let map = error_rotation.transpose();
                         let w_d = map * s.rates_body_radps;
                         let w_d_dot = map * s.angular_accel_body_radps2;
                         let e_w = w - w_d;
@@ -291,8 +305,9 @@ impl Controller for Se3Controller {
 
     fn update(&mut self, _t_s: f64, measured: &Measurement, reference: &Reference) -> Throttles {
         let s = &measured.state;
-        let q = s.attitude.q_earth_body();
-        let rotation = q.to_rotation_matrix();
+        // Straight from the Euler angles (three sin_cos), no quaternion between.
+        let a = &s.attitude;
+        let rotation = Rotation3::from_euler_angles(a.roll_rad, a.pitch_rad, a.yaw_rad);
         let velocity_earth = rotation * s.velocity_body_mps;
         let c = self.command(
             &s.position_earth_m,
@@ -308,18 +323,12 @@ impl Controller for Se3Controller {
         let Some(m) = &self.motors else {
             return asked;
         };
-        let period = self.gains.period_s;
         let speeds = match (self.gains.rotor_speeds, measured.rotor_speeds_radps) {
             (SpeedSource::Telemetry, Some(w)) => w,
             _ => self.speeds_radps,
         };
-        let sent = m.throttles_toward(
-            &speeds,
-            &m.command_radps(&asked),
-            self.gains.motor_time_constant_s,
-            period,
-        );
-        self.speeds_radps = m.step_exact(&self.speeds_radps, &sent, period);
+        let sent = m.throttles(&speeds, &m.command_radps(&asked));
+        self.speeds_radps = m.step(&self.speeds_radps, &sent);
         sent
     }
 }

@@ -25,7 +25,7 @@ pub(crate) use glam::{pose_to_rapier, vec_from_rapier};
 pub use linear::{
     linearize, linearize_with_motors, LinearModel, MatrixA, MatrixA16, MatrixB, MatrixB16,
 };
-pub use motors::{hover_speeds_radps, MotorLag, WithMotors, WithSpeeds};
+pub use motors::{hover_speeds_radps, MotorCompensator, MotorLag, WithMotors, WithSpeeds};
 pub use nonlinear::NonlinearModel;
 pub(crate) use rapier::{insert_ground, new_world, RapierBody};
 pub use rapier::{GroundOptions, RapierModel, RapierOptions};

@@ -157,33 +157,6 @@ impl MotorLag {
         d.clamp(0.0, 1.0)
     }
 
-    /// The throttles that take the rotors from `speeds_radps` toward `desired_radps` over
-    /// `dt_s` as motors of time constant `target_s` would: the inverse of
-    /// [`Self::step_exact`], `ω_cmd = ω + (ω_d - ω) (1 - e^(-dt/τ_t)) / (1 - e^(-dt/τ))`,
-    /// held within [0, ω_max]. A motor already as fast as `target_s` gets `ω_d`'s throttle.
-    pub fn throttles_toward(
-        &self,
-        speeds_radps: &[f64; N_ROTORS],
-        desired_radps: &[f64; N_ROTORS],
-        target_s: f64,
-        dt_s: f64,
-    ) -> Throttles {
-        let mut out = [0.0; N_ROTORS];
-        let reach = 1.0 - (-dt_s / target_s).exp();
-        for (i, m) in self.motors.iter().enumerate() {
-            let (w, w_d) = (speeds_radps[i], desired_radps[i]);
-            let tau = if w_d > w { m.up_s } else { m.down_s };
-            let command = if tau > target_s {
-                let gain = reach / (1.0 - (-dt_s / tau).exp());
-                (w + gain * (w_d - w)).clamp(0.0, m.max_speed_radps)
-            } else {
-                w_d
-            };
-            out[i] = self.throttle_for_radps(i, command);
-        }
-        out
-    }
-
     /// The speeds after `dt_s` with `throttles` held: `ω_cmd + (ω - ω_cmd) e^(-dt/τ)`, exact for
     /// a held command (the speed approaches it without crossing, so one constant serves the
     /// whole step).
@@ -207,6 +180,81 @@ impl MotorLag {
             }
         }
         out
+    }
+}
+
+/// A controller's view of the motors at its period `dt_s`: the throttles that take the
+/// rotors toward the speeds it asks for as motors of time constant `target_s` would, and the
+/// speeds they reach, with every `e^(-dt/τ)` computed once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorCompensator {
+    lag: MotorLag,
+    /// Per motor, spinning up then down: `(1 - e^(-dt/τ_t)) / (1 - e^(-dt/τ))`, 1 for a motor
+    /// as fast as the target or faster.
+    gain: [[f64; 2]; N_ROTORS],
+    /// Per motor, up then down: `e^(-dt/τ)` (0 without lag).
+    decay: [[f64; 2]; N_ROTORS],
+}
+
+impl MotorCompensator {
+    /// The compensator of `lag` at period `dt_s`, toward motors of `target_s` (> 0).
+    pub fn new(lag: MotorLag, target_s: f64, dt_s: f64) -> Self {
+        let reach = 1.0 - (-dt_s / target_s).exp();
+        let decay_of = |tau: f64| if tau > 0.0 { (-dt_s / tau).exp() } else { 0.0 };
+        let gain_of = |tau: f64| {
+            if tau > target_s {
+                reach / (1.0 - decay_of(tau))
+            } else {
+                1.0
+            }
+        };
+        Self {
+            gain: lag.motors.map(|m| [gain_of(m.up_s), gain_of(m.down_s)]),
+            decay: lag.motors.map(|m| [decay_of(m.up_s), decay_of(m.down_s)]),
+            lag,
+        }
+    }
+
+    /// The throttles that take the rotors from `speeds_radps` toward `desired_radps` over one
+    /// period as motors of the target time constant would: the inverse of the exact step,
+    /// `ω_cmd = ω + (ω_d - ω) (1 - e^(-dt/τ_t)) / (1 - e^(-dt/τ))`, held within [0, ω_max].
+    pub fn throttles(
+        &self,
+        speeds_radps: &[f64; N_ROTORS],
+        desired_radps: &[f64; N_ROTORS],
+    ) -> Throttles {
+        let mut out = [0.0; N_ROTORS];
+        for (i, m) in self.lag.motors.iter().enumerate() {
+            let (w, w_d) = (speeds_radps[i], desired_radps[i]);
+            let gain = self.gain[i][usize::from(w_d <= w)];
+            let command = if gain == 1.0 {
+                w_d
+            } else {
+                (w + gain * (w_d - w)).clamp(0.0, m.max_speed_radps)
+            };
+            out[i] = self.lag.throttle_for_radps(i, command);
+        }
+        out
+    }
+
+    /// The speeds after one period with `throttles` held: [`MotorLag::step_exact`] with its
+    /// exponentials computed once.
+    pub fn step(&self, speeds_radps: &[f64; N_ROTORS], throttles: &Throttles) -> [f64; N_ROTORS] {
+        let cmd = self.lag.command_radps(throttles);
+        let mut out = cmd;
+        for (i, m) in self.lag.motors.iter().enumerate() {
+            let up = cmd[i] > speeds_radps[i];
+            let tau = if up { m.up_s } else { m.down_s };
+            if tau > 0.0 {
+                out[i] = cmd[i] + (speeds_radps[i] - cmd[i]) * self.decay[i][usize::from(!up)];
+            }
+        }
+        out
+    }
+
+    /// The speeds asked for by `throttles`: the motor model's commanded speeds.
+    pub fn command_radps(&self, throttles: &Throttles) -> [f64; N_ROTORS] {
+        self.lag.command_radps(throttles)
     }
 }
 

@@ -325,6 +325,7 @@ impl Scenario {
             if v.controller.is_some() {
                 one.controller = v.controller.clone();
             }
+            one.trajectory = v.trajectory.clone();
             one.pulses = v.pulses.clone();
             one.base_throttles = v.base_throttles;
             if let Some(s) = one.sensors.as_mut() {

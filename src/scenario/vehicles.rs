@@ -10,6 +10,9 @@
 //! initial_velocity_earth_mps = [0.0, 0.0, 0.0]   # optional
 //! [vehicle.controller]                           # optional; default: the file's [controller]
 //! kind = "cascaded_pid"
+//! [vehicle.trajectory]                           # optional: its own minimum-snap course
+//! waypoints_m = [[0.0, 0.0, 1.0], [2.0, 0.0, 1.0]]
+//! speed_mps = 1.0
 //!
 //! [[obstacle]]
 //! name = "wall"
@@ -25,6 +28,7 @@ use super::controller::ControllerSpec;
 use super::de::{exactly, exactly_opt, AttitudeDeg};
 use super::error::ScenarioError;
 use super::pulses::PulseSpec;
+use super::trajectory::TrajectorySpec;
 use crate::airframe::Shape;
 use crate::world::{Obstacle, MAX_VEHICLES};
 use nalgebra::Vector3;
@@ -52,6 +56,9 @@ pub struct VehicleTable {
     /// Its controller (default: the file's `[controller]`, its reference from this vehicle's
     /// start; none: open loop).
     pub controller: Option<ControllerSpec>,
+    /// Its minimum-snap trajectory, `[vehicle.trajectory]`, as the file's `[trajectory]` (a
+    /// world's file has none: each vehicle flies its own).
+    pub trajectory: Option<TrajectorySpec>,
     /// Its pulses, as the file's `[[pulse]]`.
     #[serde(default, rename = "pulse")]
     pub pulses: Vec<PulseSpec>,
@@ -127,13 +134,14 @@ pub enum DownwashModel {
 
 /// The keys of a single-vehicle file that belong to a vehicle once there are `[[vehicle]]`
 /// tables; `airframe` and `[controller]` stay, as the vehicles' defaults.
-pub(crate) const VEHICLE_KEYS: [&str; 6] = [
+pub(crate) const VEHICLE_KEYS: [&str; 7] = [
     "initial_position_m",
     "initial_attitude_deg",
     "initial_velocity_body_mps",
     "initial_rates_body_radps",
     "pulse",
     "base_throttles",
+    "trajectory",
 ];
 
 /// Checks the vehicles' names (present, unique with the obstacles', not `ground`) and count.

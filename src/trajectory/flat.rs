@@ -116,9 +116,30 @@ impl FlatOutput {
         gravity_mps2: f64,
         drag: &Drag,
     ) -> Option<FlatState> {
+        self.state_with_heading(
+            mass_kg,
+            inertia_body_kgm2,
+            gravity_mps2,
+            drag,
+            &drag.in_plane_n(self),
+            self.yaw_rad.sin_cos(),
+        )
+    }
+
+    /// [`Self::state_with_drag`] with `drag`'s [`Drag::in_plane_n`] and the heading's `(sin
+    /// ψ, cos ψ)` given (the SE(3) controller has them already).
+    pub(crate) fn state_with_heading(
+        &self,
+        mass_kg: f64,
+        inertia_body_kgm2: &Matrix3<f64>,
+        gravity_mps2: f64,
+        drag: &Drag,
+        in_plane_n: &[Vector3<f64>; 3],
+        (sin, cos): (f64, f64),
+    ) -> Option<FlatState> {
         // Mass-normalised thrust direction t = a + g e3 + k(v) v / m along z_b: c = |t|; its
         // derivatives j and s.
-        let [d0, d1, d2] = drag.in_plane_n(self).map(|d| d / mass_kg);
+        let [d0, d1, d2] = in_plane_n.map(|d| d / mass_kg);
         let t = self.acceleration_mps2 + Vector3::new(0.0, 0.0, gravity_mps2) + d0;
         let (j, s) = (self.jerk_mps3 + d1, self.snap_mps4 + d2);
         let c = t.norm();
@@ -131,7 +152,6 @@ impl FlatOutput {
         let c_ddot = z_b_dot.dot(&j) + z_b.dot(&s);
         let z_b_ddot = (s - c_ddot * z_b - 2.0 * c_dot * z_b_dot) / c;
         // The heading direction and its derivatives.
-        let (sin, cos) = self.yaw_rad.sin_cos();
         let (psi_dot, psi_ddot) = (self.yaw_rate_radps, self.yaw_accel_radps2);
         let x_c = Vector3::new(cos, sin, 0.0);
         let x_c_perp = Vector3::new(-sin, cos, 0.0);

@@ -45,9 +45,17 @@ pub struct MinSnap {
     /// the segment's polynomial in its normalised time `τ = (t - t_i) / T_i` (lowest power
     /// first) made into those of the k-th
     /// derivative in real time as a polynomial in τ, `T⁻ᵏ c_j j!/(j-k)!` for the power j - k,
-    /// so that a sample is Horner's rule alone.
-    derivatives: Vec<[[Vec<f64>; 5]; 4]>,
+    /// so that a sample is Horner's rule alone. Fixed-size, zero beyond `order + 1 - k`, the
+    /// four axes side by side in each coefficient (one Horner step for all four, in SIMD
+    /// lanes where the compiler has them; each lane's arithmetic is the axis's own).
+    derivatives: Vec<Table>,
 }
+
+/// The most coefficients a segment's polynomial has (order 11).
+const MAX_COEFFS: usize = 12;
+
+/// One segment: per derivative 0 to 4, per coefficient, the four axes (x, y, z, yaw).
+type Table = [[[f64; 4]; MAX_COEFFS]; 5];
 
 fn factorial_ratio(j: usize, k: usize) -> f64 {
     // j! / (j - k)!, 0 when k > j.
@@ -213,14 +221,16 @@ impl MinSnap {
             .iter()
             .zip(&durations)
             .map(|(axes, &dt)| {
-                axes.each_ref().map(|c| {
-                    std::array::from_fn(|k| {
-                        let scale = dt.powi(-(k as i32));
-                        (k..c.len())
-                            .map(|j| c[j] * factorial_ratio(j, k) * scale)
-                            .collect()
-                    })
-                })
+                let mut table: Table = [[[0.0; 4]; MAX_COEFFS]; 5];
+                for (k, rows) in table.iter_mut().enumerate() {
+                    let scale = dt.powi(-(k as i32));
+                    for (axis, c) in axes.iter().enumerate() {
+                        for j in k..c.len().min(MAX_COEFFS) {
+                            rows[j - k][axis] = c[j] * factorial_ratio(j, k) * scale;
+                        }
+                    }
+                }
+                table
             })
             .collect();
         Ok(Self {
@@ -259,23 +269,32 @@ impl MinSnap {
         let i = i.min(self.derivatives.len() - 1);
         let (t0, dt) = (self.knots_s[i], self.knots_s[i + 1] - self.knots_s[i]);
         let tau = (t - t0) / dt;
-        let eval = |d: &[Vec<f64>; 5], k: usize| -> f64 {
-            // The k-th derivative in real time, its table's polynomial in τ by Horner.
-            d[k].iter().rev().fold(0.0, |acc, c| acc * tau + c)
+        let n = self.order + 1;
+        let table = &self.derivatives[i];
+        // The k-th derivative in real time of the four axes, its table's polynomial in τ by
+        // Horner.
+        let eval = |k: usize| -> [f64; 4] {
+            let mut acc = [0.0; 4];
+            for c in table[k][..(n - k).min(MAX_COEFFS)].iter().rev() {
+                for (a, c) in acc.iter_mut().zip(c) {
+                    *a = *a * tau + c;
+                }
+            }
+            acc
         };
-        let [cx, cy, cz, cyaw] = &self.derivatives[i];
-        let v = |k: usize| Vector3::new(eval(cx, k), eval(cy, k), eval(cz, k));
         let outside = t_s < self.start_s() || t_s > self.end_s();
-        let d = |k: usize| if outside { Vector3::zeros() } else { v(k) };
+        let d = |k: usize| if outside { [0.0; 4] } else { eval(k) };
+        let xyz = |a: [f64; 4]| Vector3::new(a[0], a[1], a[2]);
+        let (p, v, a) = (eval(0), d(1), d(2));
         FlatOutput {
-            position_m: v(0),
-            velocity_mps: d(1),
-            acceleration_mps2: d(2),
-            jerk_mps3: d(3),
-            snap_mps4: d(4),
-            yaw_rad: eval(cyaw, 0),
-            yaw_rate_radps: if outside { 0.0 } else { eval(cyaw, 1) },
-            yaw_accel_radps2: if outside { 0.0 } else { eval(cyaw, 2) },
+            position_m: xyz(p),
+            velocity_mps: xyz(v),
+            acceleration_mps2: xyz(a),
+            jerk_mps3: xyz(d(3)),
+            snap_mps4: xyz(d(4)),
+            yaw_rad: p[3],
+            yaw_rate_radps: v[3],
+            yaw_accel_radps2: a[3],
         }
     }
 }

@@ -164,3 +164,106 @@ fn a_reference_the_controller_or_the_airframe_cannot_fly_is_warned_about() {
         "{w:?}"
     );
 }
+
+/// A sink that keeps nothing: the world's metrics are what the test reads.
+struct Discard;
+
+impl quadsim::scenario::WorldSink for Discard {
+    fn sample(
+        &mut self,
+        _: ModelKind,
+        _: usize,
+        _: &quadsim::sim::Sample,
+    ) -> Result<(), quadsim::sim::RunError> {
+        Ok(())
+    }
+}
+
+/// Three gym-pybullet-drones Crazyflies on figure-8s of waypoints 4 m by 1 m at 1.5 m/s, each
+/// its own `[vehicle.trajectory]` under the SE(3) controller: `a` at 1 m, `b` 2 m beside it,
+/// `c` 0.6 m above `a`; with gym-pybullet-drones' downwash or without.
+fn three_figure_8s(downwash: bool) -> String {
+    let course = |y: f64, z: f64| {
+        let p: Vec<String> = [
+            (0.0, 0.0),
+            (1.0, 0.5),
+            (2.0, 0.0),
+            (1.0, -0.5),
+            (0.0, 0.0),
+            (-1.0, 0.5),
+            (-2.0, 0.0),
+            (-1.0, -0.5),
+            (0.0, 0.0),
+        ]
+        .iter()
+        .map(|(a, b)| format!("[{a:?}, {:?}, {z:?}]", b + y))
+        .collect();
+        format!(
+            "[vehicle.trajectory]\nwaypoints_m = [{}]\nspeed_mps = 1.5\n",
+            p.join(", ")
+        )
+    };
+    let vehicle = |name: &str, airframe: &str, y: f64, z: f64| {
+        format!(
+            "[[vehicle]]\nname = \"{name}\"\nairframe = \"{airframe}\"\ninitial_position_m = [0.0, {y:?}, {z:?}]\n{}",
+            course(y, z)
+        )
+    };
+    format!(
+        "description = \"three figure-8s\"\nduration_s = 9.0\nmodels = [\"rapier\", \"full\"]\n{}[controller]\nkind = \"se3\"\nperiod_s = 0.002\n{}{}{}",
+        if downwash { "[downwash]\nmodel = \"gym-pybullet-drones\"\n" } else { "" },
+        vehicle("a", "cf2p", 0.0, 1.0),
+        vehicle("b", "cf2x", 2.0, 1.0),
+        vehicle("c", "cf2x", 0.0, 1.6),
+    )
+}
+
+#[test]
+fn a_world_of_vehicles_flies_its_own_trajectories_and_the_one_beneath_feels_the_wake() {
+    // Each vehicle flies its own trajectory in one world, on rapier and full. Without the
+    // downwash each is within 2 cm RMS (measured 0.19 to 0.22 cm), as alone. With it, `a`
+    // flies in `c`'s wake 0.6 m above: gym-pybullet-drones' push, about its weight, drives it
+    // down, ten times the error at least (measured 6.5 cm, and 26 cm low at the end); `b`
+    // and `c`, in no one's wake, fly as without it (within 5%: measured the same to 1e-4).
+    let rms = |downwash: bool| -> Vec<Vec<f64>> {
+        let sc = Scenario::parse(&three_figure_8s(downwash), "three.toml").expect("parses");
+        let outcome = sc
+            .prepare_world()
+            .expect("prepares")
+            .run(&mut Discard, quadsim::scenario::Hooks::default())
+            .expect("runs");
+        outcome
+            .vehicles
+            .iter()
+            .map(|v| {
+                v.metrics
+                    .iter()
+                    .map(|(_, m)| m.path_rms_error_m.expect("a trajectory"))
+                    .collect()
+            })
+            .collect()
+    };
+    let (calm, wake) = (rms(false), rms(true));
+    for (name, (calm, wake)) in ["a", "b", "c"].iter().zip(calm.iter().zip(&wake)) {
+        for (c, w) in calm.iter().zip(wake) {
+            assert!(*c <= 0.02, "{name} without downwash: {c} m");
+            if *name == "a" {
+                assert!(*w > 10.0 * c, "{name}: {w} in the wake against {c}");
+            } else {
+                assert!((w - c).abs() <= 0.05 * c, "{name}: {w} against {c}");
+            }
+        }
+    }
+    // A world's file gives no [trajectory] of its own: it would send every vehicle along one
+    // course.
+    let shared = three_figure_8s(false).replace(
+        "[controller]",
+        "[trajectory]\nwaypoints_m = [[0.0, 0.0, 1.0], [1.0, 0.0, 1.0]]\nspeed_mps = 1.0\n[controller]",
+    );
+    let e = Scenario::parse(&shared, "three.toml").expect_err("refused");
+    assert!(
+        e.to_string()
+            .contains("trajectory: belongs in each [[vehicle]] table"),
+        "{e}"
+    );
+}
