@@ -173,6 +173,22 @@ const contacts = (data.contacts || []).map((c) => {
   scene.add(dot);
   return { c, dot };
 });
+// Each reference (a trajectory's or a path's course), dashed: dark green, or in a world its
+// vehicle's first track's colour.
+const references = (data.references || []).map((r) => {
+  const pts = f64(r.points_b64);
+  const geom = new THREE.BufferGeometry();
+  geom.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(pts), 3));
+  const owner = r.vehicle == null ? null : models.find((m) => m.vehicle === r.vehicle);
+  const line = new THREE.Line(geom, new THREE.LineDashedMaterial({
+    color: owner ? owner.color : 0x1b7837,
+    dashSize: armM * 0.8,
+    gapSize: armM * 0.5,
+  }));
+  line.computeLineDistances();
+  scene.add(line);
+  return { vehicle: r.vehicle, points: pts };
+});
 let windArrow = null;
 if (hasWind) {
   windArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, 0x2060c0, armM * 0.6, armM * 0.3);
@@ -305,6 +321,12 @@ if (contacts.length) {
   note.textContent = `${contacts.length} contact${contacts.length === 1 ? '' : 's'} (red markers, from their start)`;
   legend.appendChild(note);
 }
+if (references.length) {
+  const note = document.createElement('div');
+  note.className = 'note';
+  note.textContent = `dashed: the reference${references.length === 1 ? '' : 's'}`;
+  legend.appendChild(note);
+}
 if (allAirframes.some((a) => a.no_collision)) {
   const note = document.createElement('div');
   note.className = 'note';
@@ -417,6 +439,9 @@ window.quadsimReplay = {
   frameTimes: (model) => Array.from((models.find((m) => m.name === model) || models[0]).times),
   /** Shows the replay at `t` (s), synchronously. */
   seek(t) { setPlaying(false); place(Number(t)); render(); return now; },
+  /** The references drawn: each one's vehicle (null for one vehicle) and its points, earth
+   * frame, m, as [x, y, z] triples. */
+  references: references.map((r) => ({ vehicle: r.vehicle, points: Array.from(r.points) })),
   /** A world's vehicles, in its order (empty for one vehicle). */
   vehicles: [...new Set(models.filter((m) => m.vehicle !== undefined).map((m) => m.vehicle))],
   /** The drawn vehicle of `model` (in a world, its `vehicle`; the first if none is named):

@@ -221,6 +221,46 @@ test('attitude_impulse: four models replay from file:// with no errors, no reque
   await page.close();
 });
 
+test('figure8_fast: the page draws the reference dashed, from its first waypoint to its last, and the flight on it', async () => {
+  const r = replay('figure8_fast', ['--models', 'full']);
+  const { page, errors, requests } = await open(r.html);
+  const refs = await page.evaluate(() => window.quadsimReplay.references);
+  assert.equal(refs.length, 1, 'one reference');
+  const pts = refs[0].points;
+  // The trajectory from t = 1 s to 13.588 s every 20 ms, and its end: 631 points or 630 when
+  // the span is a whole number of steps.
+  const n = pts.length / 3;
+  assert.ok(n >= 630 && n <= 632, `${n} points`);
+  // It starts and ends at rest on the first and last waypoint, (0, 0, 1), exactly (the
+  // minimum-snap polynomial passes through them to rounding).
+  for (const p of [pts.slice(0, 3), pts.slice(-3)]) {
+    assert.ok(Math.hypot(p[0], p[1], p[2] - 1) < 1e-9, `end point ${p}`);
+  }
+  // Its widest points are the figure's ends at x = ±2 m.
+  const xs = pts.filter((_, i) => i % 3 === 0);
+  assert.ok(Math.abs(Math.max(...xs) - 2) < 0.05 && Math.abs(Math.min(...xs) + 2) < 0.05, `x from ${Math.min(...xs)} to ${Math.max(...xs)}`);
+  // The vehicle flies on it: at every 50th frame, within 4 cm of the nearest reference point
+  // (the points are at most 6 cm apart at 3 m/s, so 3 cm from the course at worst, and the
+  // tracking error is 0.2 cm RMS).
+  const frames = await page.evaluate(() => window.quadsimReplay.frameTimes('full'));
+  for (const t of frames.filter((_, i) => i % 50 === 0)) {
+    const pose = await page.evaluate((tt) => { window.quadsimReplay.seek(tt); return window.quadsimReplay.pose('full'); }, t);
+    let best = Infinity;
+    for (let i = 0; i < pts.length; i += 3) {
+      best = Math.min(best, Math.hypot(pose.position[0] - pts[i], pose.position[1] - pts[i + 1], pose.position[2] - pts[i + 2]));
+    }
+    assert.ok(best < 0.04, `at t = ${t}: ${best} m from the reference`);
+  }
+  // A run without a moving reference draws none.
+  const hover = replay('hover', ['--models', 'full']);
+  const h = await open(hover.html);
+  assert.equal((await h.page.evaluate(() => window.quadsimReplay.references)).length, 0);
+  await h.page.close();
+  assert.deepEqual(errors, [], 'console errors');
+  assert.deepEqual(requests, [], 'requests besides the page');
+  await page.close();
+});
+
 test('drop: the ground scenario replays, with the ground, a touch-down and the CSV poses', async () => {
   const r = replay('drop');
   const { page, errors, requests } = await open(r.html);

@@ -76,6 +76,9 @@ pub trait Controller: Send {
     fn update(&mut self, t_s: f64, measured: &Measurement, reference: &Reference) -> Throttles;
 }
 
+/// The most points [`ReferenceSchedule::course_m`] gives.
+pub const MAX_COURSE_POINTS: usize = 20_000;
+
 /// One change of the reference, from `at_s` on.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Setpoint {
@@ -171,6 +174,38 @@ impl ReferenceSchedule {
     /// The path, if any.
     pub fn path(&self) -> Option<&ReferencePath> {
         self.path.as_ref()
+    }
+
+    /// The positions of its moving part, a trajectory's or else a path's, every `step_s` over
+    /// its span and at its end, for drawing it: at most [`MAX_COURSE_POINTS`] (the step
+    /// widened to fit); `None` for setpoints alone.
+    pub fn course_m(&self, step_s: f64) -> Option<Vec<Vector3<f64>>> {
+        let (start_s, end_s) = match (&self.trajectory, &self.path) {
+            (Some(t), _) => (t.start_s(), t.end_s()),
+            (None, Some(p)) => (p.start_s(), p.start_s() + p.duration_s()),
+            (None, None) => return None,
+        };
+        let span_s = (end_s - start_s).max(0.0);
+        let step_s = step_s.max(span_s / (MAX_COURSE_POINTS - 2) as f64);
+        let n = if step_s > 0.0 {
+            ((span_s / step_s).floor() as usize).min(MAX_COURSE_POINTS - 2)
+        } else {
+            0
+        };
+        let times = (0..=n)
+            .map(|k| start_s + k as f64 * step_s)
+            .chain((n as f64 * step_s < span_s).then_some(end_s));
+        Some(
+            times
+                .map(|t| match (&self.trajectory, &self.path) {
+                    (Some(traj), _) => traj.sample(t).position_m,
+                    (None, Some(p)) => p
+                        .at(t)
+                        .map_or(self.initial.position_earth_m, |q| q.position_m),
+                    (None, None) => self.initial.position_earth_m,
+                })
+                .collect(),
+        )
     }
 
     /// The changes, in time order.

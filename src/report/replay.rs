@@ -242,6 +242,7 @@ pub fn predict_replay_html(
         ground: false,
         wind: false,
         world: None,
+        courses: &[],
     })
 }
 
@@ -261,6 +262,9 @@ pub struct ReplayInfo<'a> {
     /// A world's vehicles, obstacles and contacts (`None`: one vehicle per track, drawn
     /// with `airframe`).
     pub world: Option<WorldReplay<'a>>,
+    /// The references to draw, dashed: each vehicle's course (its index in a world, 0 for
+    /// one vehicle) as positions, earth frame, m.
+    pub courses: &'a [(usize, Vec<nalgebra::Vector3<f64>>)],
 }
 
 fn b64<T: Copy, const N: usize>(values: &[T], to_bytes: impl Fn(T) -> [u8; N]) -> String {
@@ -387,6 +391,19 @@ impl ReplayFrames {
             "airframe": airframe_json(info.airframe),
             "models": models,
         });
+        if !info.courses.is_empty() {
+            data["references"] = info
+                .courses
+                .iter()
+                .map(|(vehicle, points)| {
+                    let flat: Vec<f64> = points.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
+                    json!({
+                        "vehicle": info.world.as_ref().and_then(|w| w.vehicles.get(*vehicle)),
+                        "points_b64": b64(&flat, f64::to_le_bytes),
+                    })
+                })
+                .collect();
+        }
         if let Some(w) = &info.world {
             data["format"] = json!(2);
             data["airframes"] = airframes.iter().map(|a| airframe_json(a)).collect();
@@ -513,6 +530,7 @@ mod tests {
             ground: false,
             wind: false,
             world: None,
+            courses: &[],
         });
         // Exactly the page's own two scripts open and close; the description is escaped.
         assert_eq!(html.matches("<script").count(), 2);
@@ -546,6 +564,7 @@ mod tests {
                 obstacles: &[],
                 contacts: &[],
             }),
+            courses: &[],
         });
         let start = html.find("application/json\">").ok_or("no data")? + 18;
         let end = start + html[start..].find("</script>").ok_or("no end")?;

@@ -359,5 +359,6 @@ pub fn replay_page(sweep: &Sweep, base: &Scenario, failed: &[u64]) -> Result<Str
         ground: base.ground.is_some(),
         wind: base.wind.is_some(),
         world: None,
+        courses: &[],
     }))
 }

@@ -566,3 +566,30 @@ fn the_drag_feed_forward_cuts_the_crazyflies_error_tenfold_on_a_figure_8() {
     assert!(with < 0.1 * without, "{with} against {without} without");
     assert!(with < 0.01, "{with}");
 }
+
+#[test]
+fn the_course_drawn_is_bounded_and_runs_from_the_first_waypoint_to_the_last() {
+    // The replay draws a reference every 20 ms of its span: from its first point to its last
+    // (the minimum-snap polynomial passes through its waypoints to rounding, 1e-9 m), with no
+    // more than MAX_COURSE_POINTS however long the user made it (here 1e6 s: 5e7 steps of
+    // 20 ms, held to 20,000 points); setpoints alone draw nothing.
+    use quadsim::control::{ReferenceSchedule, MAX_COURSE_POINTS};
+    let a = Vector3::new(0.0, 0.0, 1.0);
+    let b = Vector3::new(3.0, 1.0, 2.0);
+    let hold = ReferenceSchedule::new(Reference::hold(a, 0.0), Vec::new());
+    assert!(hold.course_m(0.02).is_none());
+    for end_s in [2.0, 1e6] {
+        let traj = MinSnap::new(&[a, b], None, &Timing::Times(vec![0.0, end_s]), 7).expect("ok");
+        let course = hold
+            .clone()
+            .with_trajectory(traj)
+            .course_m(0.02)
+            .expect("a course");
+        assert!(course.len() <= MAX_COURSE_POINTS, "{}", course.len());
+        if end_s == 2.0 {
+            assert_eq!(course.len(), 101, "every 20 ms of 2 s and its end");
+        }
+        assert!((course[0] - a).norm() < 1e-9, "{}", course[0]);
+        assert!((course[course.len() - 1] - b).norm() < 1e-9);
+    }
+}

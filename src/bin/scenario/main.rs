@@ -358,6 +358,14 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
                 sc.airframe
             ));
         }
+        // The reference drawn every 20 ms (50 Hz) of its span.
+        let courses: Vec<(usize, Vec<nalgebra::Vector3<f64>>)> = sc
+            .controller
+            .as_ref()
+            .and_then(|c| c.reference.course_m(0.02))
+            .map(|c| (0, c))
+            .into_iter()
+            .collect();
         let html = frames.into_html(&ReplayInfo {
             name: &sc.name,
             description: &sc.description,
@@ -365,6 +373,7 @@ fn run_one(p: &Prepared, hi: &HiArgs) -> Result<()> {
             ground: sc.ground.is_some(),
             wind: sc.wind.is_some(),
             world: None,
+            courses: &courses,
         });
         set.stage_bytes(&format!("{}.html", sc.name), html.as_bytes())?;
     }

@@ -185,6 +185,20 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
             .iter()
             .flat_map(|r| r.contacts.iter().flatten().map(move |c| (r.model, c)))
             .collect();
+        // Each shown vehicle's reference, every 20 ms of its span.
+        let courses: Vec<(usize, Vec<nalgebra::Vector3<f64>>)> = w
+            .vehicles
+            .iter()
+            .take(shown)
+            .enumerate()
+            .filter_map(|(i, (_, p))| {
+                p.scenario
+                    .controller
+                    .as_ref()
+                    .and_then(|c| c.reference.course_m(0.02))
+                    .map(|c| (i, c))
+            })
+            .collect();
         let html = frames.into_html(&ReplayInfo {
             name: &sc.name,
             description: &sc.description,
@@ -197,6 +211,7 @@ pub(crate) fn run_world(w: &PreparedWorld, out: &Path, progress: bool, replay: b
                 obstacles: &w.obstacles,
                 contacts: &contacts,
             }),
+            courses: &courses,
         });
         set.stage_bytes(&file("html"), html.as_bytes())?;
     }
