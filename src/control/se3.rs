@@ -43,6 +43,13 @@ pub struct Se3Gains {
     pub kp_pos_per_s2: [f64; 3],
     /// Velocity error → acceleration, per axis, 1/s (`kd_pos`).
     pub kd_pos_per_s: [f64; 3],
+    /// Integrated position error → acceleration, per axis, 1/s³ (default 0: RotorPy's
+    /// controller has no integral; a steady force the model does not know, a wind's drag,
+    /// then stands as an offset `F / (m k_p)`).
+    pub ki_pos_per_s3: [f64; 3],
+    /// The integral's share of the acceleration is held within ± this per axis, m/s²
+    /// (default 2), and it stops integrating while a throttle saturates (anti-windup).
+    pub integral_limit_mps2: f64,
     /// Rotation error → angular acceleration, 1/s² (`kp_att`).
     pub kp_att_per_s2: f64,
     /// Rate error → angular acceleration, 1/s (`kd_att`).
@@ -76,6 +83,8 @@ impl Default for Se3Gains {
             period_s: 0.002,
             kp_pos_per_s2: [6.5, 6.5, 15.0],
             kd_pos_per_s: [4.0, 4.0, 9.0],
+            ki_pos_per_s3: [0.0; 3],
+            integral_limit_mps2: 2.0,
             kp_att_per_s2: 310.0,
             kd_att_per_s: 57.0,
             feed_forward: FeedForward::Flatness,
@@ -99,6 +108,10 @@ impl Se3Gains {
             ("kd_pos_per_s", self.kd_pos_per_s[0]),
             ("kd_pos_per_s", self.kd_pos_per_s[1]),
             ("kd_pos_per_s", self.kd_pos_per_s[2]),
+            ("ki_pos_per_s3", self.ki_pos_per_s3[0]),
+            ("ki_pos_per_s3", self.ki_pos_per_s3[1]),
+            ("ki_pos_per_s3", self.ki_pos_per_s3[2]),
+            ("integral_limit_mps2", self.integral_limit_mps2),
             ("kp_att_per_s2", self.kp_att_per_s2),
             ("kd_att_per_s", self.kd_att_per_s),
         ];
@@ -143,6 +156,8 @@ pub struct Se3Controller {
     hover_speeds_radps: [f64; N_ROTORS],
     /// The rotor speeds the observer estimates, rad/s.
     speeds_radps: [f64; N_ROTORS],
+    /// The integrated position error, earth frame, m·s.
+    integral_m_s: Vector3<f64>,
 }
 
 /// The drag the airframe will meet, as [`Drag`] writes it: the rotors' velocity terms at
@@ -190,6 +205,7 @@ impl Se3Controller {
                 .map(|m| MotorCompensator::new(m, gains.motor_time_constant_s, gains.period_s)),
             hover_speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
             speeds_radps: hover_speeds_radps(airframe).unwrap_or([0.0; N_ROTORS]),
+            integral_m_s: Vector3::zeros(),
         }
     }
 
@@ -209,6 +225,26 @@ impl Se3Controller {
         rates_body_radps: &Vector3<f64>,
         flat: &FlatOutput,
     ) -> Se3Command {
+        self.command_with(
+            position_earth_m,
+            velocity_earth_mps,
+            rotation_body_to_earth,
+            rates_body_radps,
+            flat,
+            &Vector3::zeros(),
+        )
+    }
+
+    /// [`Self::command`] with `integral_mps2` added to the acceleration asked for.
+    fn command_with(
+        &self,
+        position_earth_m: &Vector3<f64>,
+        velocity_earth_mps: &Vector3<f64>,
+        rotation_body_to_earth: &Rotation3<f64>,
+        rates_body_radps: &Vector3<f64>,
+        flat: &FlatOutput,
+        integral_mps2: &Vector3<f64>,
+    ) -> Se3Command {
         let g = &self.gains;
         let kp = Vector3::from(g.kp_pos_per_s2);
         let kd = Vector3::from(g.kd_pos_per_s);
@@ -226,6 +262,7 @@ impl Se3Controller {
         let in_plane_n = in_plane[0];
         let f_des = self.mass_kg
             * (-kp.component_mul(&e_p) - kd.component_mul(&e_v)
+                + integral_mps2
                 + flat.acceleration_mps2
                 + Vector3::new(0.0, 0.0, self.gravity_mps2))
             + in_plane_n;
@@ -301,6 +338,7 @@ impl Controller for Se3Controller {
     fn reset(&mut self) {
         // The models start at hover, their rotors at the trim speeds.
         self.speeds_radps = self.hover_speeds_radps;
+        self.integral_m_s = Vector3::zeros();
     }
 
     fn update(&mut self, _t_s: f64, measured: &Measurement, reference: &Reference) -> Throttles {
@@ -309,17 +347,32 @@ impl Controller for Se3Controller {
         let a = &s.attitude;
         let rotation = Rotation3::from_euler_angles(a.roll_rad, a.pitch_rad, a.yaw_rad);
         let velocity_earth = rotation * s.velocity_body_mps;
-        let c = self.command(
+        let flat = reference.flat();
+        let ki = Vector3::from(self.gains.ki_pos_per_s3);
+        let limit = self.gains.integral_limit_mps2;
+        let integral_mps2 = (-ki.component_mul(&self.integral_m_s)).map(|a| a.clamp(-limit, limit));
+        let c = self.command_with(
             &s.position_earth_m,
             &velocity_earth,
             &rotation,
             &s.rates_body_radps,
-            &reference.flat(),
+            &flat,
+            &integral_mps2,
         );
         let m = c.moment_body_nm;
         let raw = self.allocation_inv * Vector4::new(m.x, m.y, m.z, c.thrust_n.max(0.0));
         // A NaN (from a NaN state) passes through clamp and is caught by the run loop.
         let asked = [raw[0], raw[1], raw[2], raw[3]].map(|d| d.clamp(0.0, 1.0));
+        // Integrate while nothing saturates (conditional integration, as the LQR's).
+        if ki != Vector3::zeros() && raw.iter().all(|d| (0.0..=1.0).contains(d)) {
+            self.integral_m_s += (s.position_earth_m - flat.position_m) * self.gains.period_s;
+            // Held where its share reaches the limit, so that it unwinds at once.
+            for (x, k) in self.integral_m_s.iter_mut().zip(ki.iter()) {
+                if *k > 0.0 {
+                    *x = x.clamp(-limit / k, limit / k);
+                }
+            }
+        }
         let Some(m) = &self.motors else {
             return asked;
         };

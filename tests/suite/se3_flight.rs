@@ -267,3 +267,43 @@ fn a_world_of_vehicles_flies_its_own_trajectories_and_the_one_beneath_feels_the_
         "{e}"
     );
 }
+
+#[test]
+fn integral_action_takes_out_the_winds_steady_offset() {
+    // figure8_fast in a steady 2 m/s wind along x. Without integral action (RotorPy's gains)
+    // the wind's drag on the rotors, Σ k_d ω_hover · 2 m/s, stands as an offset F / (m k_p):
+    // the RMS error is that prediction within 30% (the course's own error and the drag's
+    // change with the rotor speeds around it; measured 7.7 cm against 6.8 predicted). With
+    // ki_pos_per_s3 = [4, 4, 10] (within the Routh bound k_d k_p > k_i: 26 and 135) a third of
+    // it at most (measured 1.8 cm, most of it before the integral has built up), and in still
+    // air no worse than 1.5 times (measured 0.24 against 0.21 cm).
+    let text = include_str!("../../scenarios/figure8_fast.toml");
+    let windy = text.replace(
+        "[controller]",
+        "[wind]\nvelocity_earth_mps = [2.0, 0.0, 0.0]\n\n[controller]",
+    );
+    let with_ki = |t: &str| {
+        t.replace(
+            "period_s = 0.002\n",
+            "period_s = 0.002\n[controller.se3]\nki_pos_per_s3 = [4.0, 4.0, 10.0]\n",
+        )
+    };
+    let rms = |t: &str| flown(&Scenario::parse(t, "figure8_fast.toml").expect("parses"))[0].1;
+    let af = quadsim::airframe::Airframe::builtin("crazyflie").expect("built in");
+    let hover = af.steady_speeds_radps(&af.hover_trim()).expect("speeds");
+    let drag_n: f64 = af
+        .rotors
+        .iter()
+        .zip(hover)
+        .map(|(r, w)| r.rotor_drag_coeff_kg_per_rad * w * 2.0)
+        .sum();
+    let predicted_m = drag_n / (af.mass_kg * 6.5);
+    let (plain, integral) = (rms(&windy), rms(&with_ki(&windy)));
+    assert!(
+        (plain - predicted_m).abs() < 0.3 * predicted_m,
+        "{plain} m against {predicted_m} predicted"
+    );
+    assert!(integral < plain / 3.0, "{integral} against {plain}");
+    let (calm, calm_ki) = (rms(text), rms(&with_ki(text)));
+    assert!(calm_ki < 1.5 * calm, "{calm_ki} against {calm}");
+}
