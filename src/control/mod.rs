@@ -3,6 +3,7 @@
 
 mod lqr;
 mod margins;
+mod mellinger;
 mod path;
 mod pid;
 mod se3;
@@ -15,6 +16,7 @@ pub use lqr::{
     MIN_GAIN_MARGIN_DB, MIN_PHASE_MARGIN_DEG,
 };
 pub use margins::{loop_margins, LoopMargins};
+pub use mellinger::{MellingerController, MellingerGains};
 pub use path::{PathPoint, ReferencePath};
 pub use pid::{CascadedPid, PidGains};
 pub use se3::{FeedForward, Se3Command, Se3Controller, Se3Gains};

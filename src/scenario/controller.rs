@@ -1,15 +1,15 @@
-//! The `[controller]` table: which controller (cascaded PID, LQR or SE(3)), its period, gains
-//! or weights, setpoints and path (or the scenario's `[trajectory]`), turned into a
-//! [`ControllerPlan`] and checked.
+//! The `[controller]` table: which controller (cascaded PID, LQR, SE(3) or Mellinger), its
+//! period, gains or weights, setpoints and path (`path`; or the scenario's `[trajectory]`),
+//! turned into a [`ControllerPlan`] and checked.
 
-use super::de::{exactly, exactly_opt};
 use super::error::ScenarioError;
+use super::path::PathSpec;
 use super::state_values::{IntegralValues, StateMaxima, StateValues};
 use super::trajectory::TrajectorySpec;
 use crate::control::BODY_STATE_NAMES;
 use crate::control::{
-    integral_axis, DesignModel, LqrDesign, LqrOptions, LqrWeights, PidGains, Reference,
-    ReferencePath, ReferenceSchedule, Se3Gains, Setpoint, SpeedSource, DEFAULT_INTEGRAL_WEIGHT,
+    integral_axis, DesignModel, LqrDesign, LqrOptions, LqrWeights, MellingerGains, PidGains,
+    Reference, ReferenceSchedule, Se3Gains, Setpoint, SpeedSource, DEFAULT_INTEGRAL_WEIGHT,
     INTEGRAL_AXES,
 };
 use crate::sim::whole_steps;
@@ -24,6 +24,7 @@ impl ControllerKind {
             ControllerKind::CascadedPid => "cascaded_pid",
             ControllerKind::Lqr => "lqr",
             ControllerKind::Se3 => "se3",
+            ControllerKind::Mellinger => "mellinger",
         }
     }
 }
@@ -38,15 +39,17 @@ pub enum ControllerKind {
     Lqr,
     /// The SE(3) geometric controller; its gains in `[controller.se3]`.
     Se3,
+    /// The Crazyflie firmware's Mellinger controller; its gains in `[controller.mellinger]`.
+    Mellinger,
 }
 
 /// The `[controller]` table: which controller, its period and its reference; the gains of
-/// the kind in a sub-table named after it (`[controller.pid]`, `[controller.lqr]` or
-/// `[controller.se3]`), whose unknown keys are rejected.
+/// the kind in a sub-table named after it (`[controller.pid]`, `[controller.lqr]`,
+/// `[controller.se3]` or `[controller.mellinger]`), whose unknown keys are rejected.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerSpec {
-    /// `"cascaded_pid"`, `"lqr"` or `"se3"`.
+    /// `"cascaded_pid"`, `"lqr"`, `"se3"` or `"mellinger"`.
     pub kind: ControllerKind,
     /// Controller period, s, a whole number of steps (default 0.004: 250 Hz).
     #[serde(default = "default_controller_period")]
@@ -68,138 +71,11 @@ pub struct ControllerSpec {
     pub lqr: Option<LqrSpec>,
     /// The SE(3) controller's gains (kind `se3`; default [`Se3Gains::default`], RotorPy's).
     pub se3: Option<Se3Gains>,
+    /// The Mellinger controller's gains (kind `mellinger`; default the firmware's,
+    /// [`MellingerGains::default`]).
+    pub mellinger: Option<MellingerGains>,
     /// A path to follow from its `start_s` on (position, velocity and acceleration).
     pub path: Option<PathSpec>,
-}
-
-/// The `[controller.path]` table, by `shape`.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
-#[serde(tag = "shape", rename_all = "snake_case")]
-pub enum PathSpec {
-    /// A straight segment at a given speed.
-    Line(LineSpec),
-    /// A horizontal circle.
-    Circle(LoopSpec),
-    /// A figure-8 (lemniscate of Gerono), width 2 radius_m along x.
-    Figure8(LoopSpec),
-}
-
-/// `shape = "line"`: from the reference position at `start_s` to `to_m`.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct LineSpec {
-    /// When it starts, s.
-    pub start_s: f64,
-    /// End point, earth frame, m.
-    #[serde(deserialize_with = "exactly")]
-    pub to_m: [f64; 3],
-    /// Speed, m/s.
-    pub speed_mps: f64,
-}
-
-/// `shape = "circle"` or `"figure8"`.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct LoopSpec {
-    /// When it starts, s.
-    pub start_s: f64,
-    /// Radius (circle) or half-width along x (figure-8), m.
-    pub radius_m: f64,
-    /// Time per lap, s.
-    pub period_s: f64,
-    /// Laps (default 1).
-    #[serde(default = "one")]
-    pub laps: f64,
-    /// Centre, earth frame, m (default: the reference position before the path; for a
-    /// circle, the start point is the centre plus radius_m along x).
-    #[serde(default, deserialize_with = "exactly_opt")]
-    pub center_m: Option<[f64; 3]>,
-}
-
-fn one() -> f64 {
-    1.0
-}
-
-impl PathSpec {
-    /// When it starts, s.
-    pub fn start_s(&self) -> f64 {
-        match self {
-            PathSpec::Line(l) => l.start_s,
-            PathSpec::Circle(c) | PathSpec::Figure8(c) => c.start_s,
-        }
-    }
-
-    /// The path, starting from `from` (the reference position before it), or the key at
-    /// fault and why.
-    pub fn path(&self, from: Vector3<f64>) -> Result<ReferencePath, (String, String)> {
-        let positive = |key: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err((
-                    format!("controller.path.{key}"),
-                    format!("must be a finite number > 0, got {v}"),
-                ))
-            }
-        };
-        let start = |v: f64| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(v)
-            } else {
-                Err((
-                    "controller.path.start_s".to_string(),
-                    format!("must be a finite number >= 0, got {v}"),
-                ))
-            }
-        };
-        let finite3 = |key: &str, v: [f64; 3]| {
-            if v.iter().all(|x| x.is_finite()) {
-                Ok(Vector3::from(v))
-            } else {
-                Err((
-                    format!("controller.path.{key}"),
-                    format!("must be finite, got {v:?}"),
-                ))
-            }
-        };
-        Ok(match self {
-            PathSpec::Line(l) => ReferencePath::Line {
-                from_m: from,
-                to_m: finite3("to_m", l.to_m)?,
-                speed_mps: positive("speed_mps", l.speed_mps)?,
-                start_s: start(l.start_s)?,
-            },
-            PathSpec::Circle(c) | PathSpec::Figure8(c) => {
-                let center_m = match c.center_m {
-                    Some(v) => finite3("center_m", v)?,
-                    None => from,
-                };
-                let (radius_m, period_s, laps, start_s) = (
-                    positive("radius_m", c.radius_m)?,
-                    positive("period_s", c.period_s)?,
-                    positive("laps", c.laps)?,
-                    start(c.start_s)?,
-                );
-                if matches!(self, PathSpec::Circle(_)) {
-                    ReferencePath::Circle {
-                        center_m,
-                        radius_m,
-                        period_s,
-                        laps,
-                        start_s,
-                    }
-                } else {
-                    ReferencePath::Figure8 {
-                        center_m,
-                        radius_m,
-                        period_s,
-                        laps,
-                        start_s,
-                    }
-                }
-            }
-        })
-    }
 }
 
 fn default_controller_period() -> f64 {
@@ -396,6 +272,9 @@ pub enum ControllerChoice {
     LqrDesigned(Box<LqrDesign>),
     /// The SE(3) geometric controller with these gains.
     Se3(Se3Gains),
+    /// The Crazyflie firmware's Mellinger controller with these gains (`None`: the
+    /// firmware's), at this period (s).
+    Mellinger(Option<MellingerGains>, f64),
 }
 
 /// A controller ready to build.
@@ -426,6 +305,11 @@ impl ControllerSpec {
             ("pid", self.pid.is_some(), ControllerKind::CascadedPid),
             ("lqr", self.lqr.is_some(), ControllerKind::Lqr),
             ("se3", self.se3.is_some(), ControllerKind::Se3),
+            (
+                "mellinger",
+                self.mellinger.is_some(),
+                ControllerKind::Mellinger,
+            ),
         ] {
             if given && self.kind != kind {
                 return Err(invalid(
@@ -486,6 +370,27 @@ impl ControllerSpec {
                     )
                 })?;
                 ControllerChoice::Se3(gains)
+            }
+            ControllerKind::Mellinger => {
+                if let Some(i) = self.setpoints.iter().position(|s| s.land) {
+                    return Err(invalid(
+                        &format!("controller.setpoint[{}].land", i + 1),
+                        "landing is the cascaded PID's; the Mellinger controller tracks references"
+                            .into(),
+                    ));
+                }
+                let gains = self
+                    .mellinger
+                    .map(|g| g.with(|g| g.period_s = self.period_s));
+                if let Some(g) = &gains {
+                    g.check().map_err(|(key, v)| {
+                        invalid(
+                            &format!("controller.mellinger.{key}"),
+                            format!("must be a finite number >= 0, got {v}"),
+                        )
+                    })?;
+                }
+                ControllerChoice::Mellinger(gains, self.period_s)
             }
         };
         let p0 = initial_position_m;

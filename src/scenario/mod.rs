@@ -13,6 +13,7 @@ mod de;
 mod error;
 mod file;
 mod motors;
+mod path;
 mod prepare;
 mod prepared;
 mod pulses;

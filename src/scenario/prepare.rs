@@ -296,6 +296,30 @@ impl Scenario {
             }
         }
         warnings.extend(self.reference_warnings(&airframe));
+        if let Some(ControllerChoice::Mellinger(gains, _)) =
+            self.controller.as_ref().map(|c| &c.choice)
+        {
+            if airframe.rotors.iter().any(|r| r.command_map.is_none()) {
+                return Err(self.invalid(
+                    "controller.kind",
+                    format!(
+                        "\"mellinger\" is the Crazyflie firmware's controller, its gains in PWM counts of a Crazyflie's rotors: airframe {} has no pwm_thrust_coeffs_n (the Crazyflie's PWM map); kind = \"se3\" flies any airframe",
+                        label.display()
+                    ),
+                ));
+            }
+            let g = gains.unwrap_or_default();
+            let added = g.rate_d_inertia_kgm2(&airframe);
+            let own = airframe.inertia_body_kgm2[(0, 0)];
+            if added >= own && !airframe.has_motor_dynamics() {
+                warnings.push(format!(
+                    "the Mellinger controller's kd_omega_rp_pwm_per_radps2 = {} adds {:.3e} kg·m² of apparent inertia to its roll and pitch loops, {:.1} times the airframe's own, and no motor lag filters it: expect its sampled loop to oscillate (0 turns it off)",
+                    num(g.kd_omega_rp_pwm_per_radps2),
+                    added,
+                    added / own
+                ));
+            }
+        }
         let lqr = match &self.controller {
             Some(plan) => match &plan.choice {
                 ControllerChoice::Lqr(options) => Some(
@@ -303,7 +327,9 @@ impl Scenario {
                         .map_err(|e| self.invalid("controller.lqr", e.to_string()))?,
                 ),
                 ControllerChoice::LqrDesigned(design) => Some((**design).clone()),
-                ControllerChoice::Pid(_) | ControllerChoice::Se3(_) => None,
+                ControllerChoice::Pid(_)
+                | ControllerChoice::Se3(_)
+                | ControllerChoice::Mellinger(..) => None,
             },
             None => None,
         };

@@ -5,7 +5,9 @@ use super::error::ScenarioError;
 use super::prepared::{still_air, Hooks, ModelRun, Outcome, Prepared, SMALL_ANGLE_LIMIT_DEG};
 use crate::airframe::Throttles;
 use crate::control::ReferenceSchedule;
-use crate::control::{analyse, CascadedPid, Controller, LqrController, Se3Controller};
+use crate::control::{
+    analyse, CascadedPid, Controller, LqrController, MellingerController, Se3Controller,
+};
 use crate::frames::State;
 use crate::models::{build, CollisionGeometry, ModelKind, ModelOptions, RapierOptions};
 use crate::report::{Comparison, MetricsBuilder, Settling, Step};
@@ -56,6 +58,10 @@ impl Prepared {
             }
             (ControllerChoice::Se3(gains), _) => {
                 Box::new(Se3Controller::new(&self.airframe, *gains))
+            }
+            (ControllerChoice::Mellinger(gains, period_s), _) => {
+                let gains = gains.unwrap_or_default().with(|g| g.period_s = *period_s);
+                Box::new(MellingerController::new(&self.airframe, gains))
             }
             (ControllerChoice::Lqr(_) | ControllerChoice::LqrDesigned(_), Some(design)) => {
                 Box::new(LqrController::new(design.clone()))

@@ -29,6 +29,7 @@ mod linearization;
 mod lqr;
 mod lqr_motors;
 mod lqr_verdict;
+mod mellinger;
 mod motors;
 mod output_safety;
 mod scenario_cli;
