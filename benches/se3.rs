@@ -3,7 +3,8 @@
 //! step, its worst case); `full` with the SE(3) controller on a minimum-snap course, the
 //! trajectory sampled and the controller updated every step. Issue 34 asks that the SE(3)
 //! controller and the sample add at most 20% to a closed-loop `full` step: compare
-//! `se3_course/full` against `pid_hold/full` in one run (the machine is shared; ratios hold).
+//! `se3_course/full` against `pid_hold/full` in one run (the machine is shared; ratios hold),
+//! and against `pid_course/full`, the PID on the same course with its reference sampled.
 //! Each bench checks after its timing loop that the vehicle did what its name says.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -81,6 +82,29 @@ fn bench_se3(c: &mut Criterion) {
     .map(|p| Vector3::from(*p))
     .collect();
     let traj = MinSnap::new(&points, None, &Timing::Speed(1.5), 7).expect("trajectory");
+    // The PID on the same course, its reference sampled every step as the SE(3) one's: what
+    // the SE(3) controller costs over the PID in the same flight.
+    let mut sim = full();
+    let mut pid = CascadedPid::new(&af, PidGains::default());
+    let mut worst_pid = 0.0f64;
+    group.bench_function("pid_course/full", |b| {
+        b.iter(|| {
+            if sim.steps() == EPISODE {
+                sim.reset(&aloft);
+                pid.reset();
+            }
+            let t = sim.t_s();
+            let reference = Reference::from_flat(&traj.sample(t));
+            let d = pid.update(t, &measured(sim.state()), black_box(&reference));
+            sim.step(&d).expect("step");
+            if sim.steps() % 100 == 0 {
+                let e = sim.state().position_earth_m - traj.sample(sim.t_s()).position_m;
+                worst_pid = worst_pid.max(e.norm());
+            }
+        })
+    });
+    // The PID follows it too, more loosely (it feeds no jerk or snap forward): within 50 cm.
+    assert!(worst_pid < 0.5, "the PID left the course by {worst_pid} m");
     let mut sim = full();
     let mut se3 = Se3Controller::new(&af, Se3Gains::default());
     let mut worst = 0.0f64;
