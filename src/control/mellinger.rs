@@ -9,6 +9,7 @@
 //! is the reference's acceleration and, as a full-state setpoint carries them, the body rates
 //! of its flatness.
 
+use super::attitude::{desired_rotation, vee};
 use super::{Controller, Measurement, Reference};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
 use nalgebra::{Matrix3, Rotation3, Vector3};
@@ -162,10 +163,6 @@ pub struct MellingerController {
     last_rate_error_radps: Option<[f64; 2]>,
 }
 
-fn vee(s: &Matrix3<f64>) -> Vector3<f64> {
-    Vector3::new(-s[(1, 2)], s[(0, 2)], -s[(0, 1)])
-}
-
 impl MellingerController {
     /// A controller for `airframe` with `gains`.
     pub fn new(airframe: &Airframe, gains: MellingerGains) -> Self {
@@ -238,20 +235,7 @@ impl Controller for MellingerController {
         let b3 = r.column(2).into_owned();
         let thrust_pwm = self.force_to_pwm * target_n.dot(&b3);
         // The attitude asked for: body z along the force, body x toward the heading.
-        let z_des = if target_n.norm() > 1e-12 {
-            target_n.normalize()
-        } else {
-            b3
-        };
-        let (sin, cos) = reference.yaw_rad.sin_cos();
-        let cross = z_des.cross(&Vector3::new(cos, sin, 0.0));
-        let y_des = if cross.norm() > 1e-9 {
-            cross.normalize()
-        } else {
-            z_des.cross(&r.column(0)).normalize()
-        };
-        let x_des = y_des.cross(&z_des);
-        let r_des = Matrix3::from_columns(&[x_des, y_des, z_des]);
+        let r_des = desired_rotation(&target_n, reference.yaw_rad.sin_cos(), r);
         // e_R = (R_dᵀ R - Rᵀ R_d)^∨, without the paper's ½ (the firmware's).
         let m = r_des.transpose() * r;
         let e_r = vee(&(m - m.transpose()));

@@ -1,6 +1,7 @@
 //! Closed-loop control: a controller sees time, the measured state and a reference, and returns
 //! four throttles; it runs at its own rate (sample and hold) on any of the four models.
 
+mod attitude;
 mod lqr;
 mod margins;
 mod mellinger;

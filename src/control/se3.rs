@@ -7,6 +7,7 @@
 //! flatness (body rates and angular accelerations from jerk and snap) or, as RotorPy's, the
 //! heading rate alone. Earth z up, body z up.
 
+use super::attitude::{desired_rotation, vee};
 use super::SpeedSource;
 use super::{Controller, Measurement, Reference};
 use crate::airframe::{Airframe, Throttles, N_ROTORS};
@@ -182,10 +183,6 @@ fn hover_drag(airframe: &Airframe) -> Drag {
     }
 }
 
-fn vee(s: &Matrix3<f64>) -> Vector3<f64> {
-    Vector3::new(-s[(1, 2)], s[(0, 2)], -s[(0, 1)])
-}
-
 impl Se3Controller {
     /// A controller for `airframe` with `gains`.
     pub fn new(airframe: &Airframe, gains: Se3Gains) -> Self {
@@ -268,24 +265,9 @@ impl Se3Controller {
             + in_plane_n;
         let b3 = r.column(2).into_owned();
         let thrust_n = f_des.dot(&b3) - drag.axial_correction_n(&flat.velocity_mps, &b3);
-        // The attitude asked for: body z along F_des, body x toward the heading. Where F_des
-        // vanishes, or points along the heading, the body's own axis stands in.
-        let b3_des = if f_des.norm() > 1e-12 {
-            f_des.normalize()
-        } else {
-            b3
-        };
+        // The attitude asked for: body z along F_des, body x toward the heading.
         let heading = flat.yaw_rad.sin_cos();
-        let (sin, cos) = heading;
-        let c1 = Vector3::new(cos, sin, 0.0);
-        let cross = b3_des.cross(&c1);
-        let b2_des = if cross.norm() > 1e-9 {
-            cross.normalize()
-        } else {
-            b3_des.cross(&r.column(0)).normalize()
-        };
-        let b1_des = b2_des.cross(&b3_des);
-        let r_des = Matrix3::from_columns(&[b1_des, b2_des, b3_des]);
+        let r_des = desired_rotation(&f_des, heading, r);
         // R_dᵀ R once: e_R = ½ (R_dᵀ R - (R_dᵀ R)ᵀ)^∨, and Rᵀ R_d is its transpose.
         let error_rotation = r_des.transpose() * r;
         let e_r = vee(&(0.5 * (error_rotation - error_rotation.transpose())));

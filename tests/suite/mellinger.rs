@@ -4,7 +4,6 @@
 //! motor lag to filter it; and the refusals.
 
 use crate::common::assert_refused;
-use quadsim::airframe::Airframe;
 use quadsim::scenario::Scenario;
 
 /// `figure8_fast` under the Mellinger controller, with `extra` lines after `[controller]`'s
@@ -43,15 +42,7 @@ fn the_firmwares_mellinger_flies_figure8_fast_within_what_its_gains_predict() {
     // stands against its kp_xy = 0.4 N/m as an offset of 3.3 cm: its RMS error is that
     // within 40% on full and rapier (measured 3.4 cm on both). The SE(3) controller with its
     // feed-forwards is ten times better at least on the same course (0.21 cm).
-    let af = Airframe::builtin("crazyflie").expect("built in");
-    let hover = af.steady_speeds_radps(&af.hover_trim()).expect("speeds");
-    let drag_n: f64 = af
-        .rotors
-        .iter()
-        .zip(hover)
-        .map(|(r, w)| r.rotor_drag_coeff_kg_per_rad * w * 2.0)
-        .sum();
-    let predicted_m = drag_n / 0.4;
+    let predicted_m = crate::common::hover_rotor_drag_n("crazyflie", 2.0) / 0.4;
     let (rms, warnings) = fly(&figure8("", ""));
     assert!(warnings.is_empty(), "{warnings:?}");
     let (se3, _) = fly(include_str!("../../scenarios/figure8_fast.toml"));

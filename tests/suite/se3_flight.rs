@@ -289,15 +289,10 @@ fn integral_action_takes_out_the_winds_steady_offset() {
         )
     };
     let rms = |t: &str| flown(&Scenario::parse(t, "figure8_fast.toml").expect("parses"))[0].1;
-    let af = quadsim::airframe::Airframe::builtin("crazyflie").expect("built in");
-    let hover = af.steady_speeds_radps(&af.hover_trim()).expect("speeds");
-    let drag_n: f64 = af
-        .rotors
-        .iter()
-        .zip(hover)
-        .map(|(r, w)| r.rotor_drag_coeff_kg_per_rad * w * 2.0)
-        .sum();
-    let predicted_m = drag_n / (af.mass_kg * 6.5);
+    let mass_kg = quadsim::airframe::Airframe::builtin("crazyflie")
+        .expect("built in")
+        .mass_kg;
+    let predicted_m = crate::common::hover_rotor_drag_n("crazyflie", 2.0) / (mass_kg * 6.5);
     let (plain, integral) = (rms(&windy), rms(&with_ki(&windy)));
     assert!(
         (plain - predicted_m).abs() < 0.3 * predicted_m,

@@ -289,3 +289,15 @@ pub fn log_of(t_s: Vec<f64>, names: &[&str], cols: Vec<Vec<f64>>) -> quadsim::fl
         .collect();
     quadsim::flightlog::FlightLog::new(t_s, columns).expect("a log")
 }
+
+/// The rotors' in-plane drag at `speed_mps` at the hover speeds, `Σ k_d ω_hover v`, N
+/// (RotorPy's linear rotor drag), of the built-in airframe `name`.
+pub fn hover_rotor_drag_n(name: &str, speed_mps: f64) -> f64 {
+    let af = Airframe::builtin(name).expect("built in");
+    let hover = af.steady_speeds_radps(&af.hover_trim()).expect("speeds");
+    af.rotors
+        .iter()
+        .zip(hover)
+        .map(|(r, w)| r.rotor_drag_coeff_kg_per_rad * w * speed_mps)
+        .sum()
+}
