@@ -4,7 +4,6 @@
 //! brings it back to its start; and the warnings when a controller or an airframe cannot fly
 //! the reference asked.
 
-use quadsim::control::{LqrOptions, PidGains};
 use quadsim::models::ModelKind;
 use quadsim::scenario::{ControllerChoice, Overrides, Scenario};
 use quadsim::sim::Trajectory;
@@ -44,21 +43,6 @@ fn with_se3(sc: &Scenario, f: impl Fn(&mut quadsim::control::Se3Gains)) -> Scena
     alt
 }
 
-/// `sc` under the PID or the LQR at 250 Hz.
-fn with_other(sc: &Scenario, which: &str) -> Scenario {
-    let mut alt = sc.clone();
-    let plan = alt.controller.as_mut().expect("a controller");
-    plan.period_s = 0.004;
-    plan.choice = match which {
-        "pid" => ControllerChoice::Pid(PidGains {
-            period_s: 0.004,
-            ..PidGains::default()
-        }),
-        _ => ControllerChoice::Lqr(LqrOptions::default()),
-    };
-    alt
-}
-
 #[test]
 fn figure8_fast_holds_the_crazyflie_within_2_cm_through_its_motor_lag() {
     // The Crazyflie (72 ms motor lag, rotor drag, inflow) on two laps of a 4 m figure-8 at
@@ -83,7 +67,7 @@ fn figure8_fast_holds_the_crazyflie_within_2_cm_through_its_motor_lag() {
     // trajectory's position, velocity and acceleration fed forward as they take them: ten
     // times the error at least (measured 33 and 26 cm), and each is warned about it.
     for which in ["pid", "lqr"] {
-        let alt = with_other(&sc, which);
+        let alt = crate::common::under_pid_or_lqr(&sc, which);
         let warnings = alt.prepare().expect("prepares").warnings;
         assert!(
             warnings
@@ -144,12 +128,12 @@ fn a_reference_the_controller_or_the_airframe_cannot_fly_is_warned_about() {
     let sc = Scenario::builtin("flip", &Overrides::default()).expect("built in");
     let warned = |s: &Scenario| s.prepare().expect("prepares").warnings;
     assert!(warned(&sc).is_empty(), "{:?}", warned(&sc));
-    let pid = warned(&with_other(&sc, "pid"));
+    let pid = warned(&crate::common::under_pid_or_lqr(&sc, "pid"));
     assert!(
         pid.iter().any(|w| w.contains("max_tilt_deg = 20°")),
         "{pid:?}"
     );
-    let lqr = warned(&with_other(&sc, "lqr"));
+    let lqr = warned(&crate::common::under_pid_or_lqr(&sc, "lqr"));
     assert!(
         lqr.iter().any(|w| w.contains("designed about hover")),
         "{lqr:?}"

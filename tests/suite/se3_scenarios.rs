@@ -3,7 +3,7 @@
 //! the same trajectory, and bad tables refused by key with nothing written.
 
 use crate::common::assert_refused;
-use quadsim::control::{LqrOptions, PidGains};
+use quadsim::control::LqrOptions;
 use quadsim::models::ModelKind;
 use quadsim::scenario::{ControllerChoice, Overrides, Scenario};
 
@@ -38,7 +38,7 @@ fn minsnap_race_is_tracked_within_5_cm_at_3_m_per_s_and_better_than_the_pid_and_
     // along the trajectory (issue 34's bound; measured 0.18 cm, 0.37 at worst, with the
     // inflow fed forward) on full and rapier. The PID and the LQR fly the same trajectory
     // (its position, velocity and acceleration fed forward as they take them) at 250 Hz:
-    // three times the error at least (measured 19.9 and 13.0 cm), since neither feeds the
+    // ten times the error at least (measured 19.9 and 13.0 cm, 70 times), since neither feeds the
     // trajectory's jerk and snap forward and the LQR is designed about hover.
     let overrides = Overrides {
         models: Some(vec![ModelKind::Full, ModelKind::Rapier]),
@@ -54,19 +54,10 @@ fn minsnap_race_is_tracked_within_5_cm_at_3_m_per_s_and_better_than_the_pid_and_
         );
     }
     for other in ["pid", "lqr"] {
-        let mut alt = sc.clone();
-        let plan = alt.controller.as_mut().expect("a controller");
-        plan.period_s = 0.004;
-        plan.choice = match other {
-            "pid" => ControllerChoice::Pid(PidGains {
-                period_s: 0.004,
-                ..PidGains::default()
-            }),
-            _ => ControllerChoice::Lqr(LqrOptions::default()),
-        };
+        let alt = crate::common::under_pid_or_lqr(&sc, other);
         for ((model, rms, ..), (_, rms_se3, ..)) in tracking(&alt).iter().zip(&se3) {
             assert!(
-                *rms > 3.0 * rms_se3,
+                *rms > 10.0 * rms_se3,
                 "{other} on {model}: {rms} against SE(3)'s {rms_se3}"
             );
         }

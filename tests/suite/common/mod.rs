@@ -301,3 +301,24 @@ pub fn hover_rotor_drag_n(name: &str, speed_mps: f64) -> f64 {
         .map(|(r, w)| r.rotor_drag_coeff_kg_per_rad * w * speed_mps)
         .sum()
 }
+
+/// `sc` flown by the cascaded PID (`"pid"`) or the LQR (anything else) at 250 Hz instead of
+/// its own controller, on the same reference.
+pub fn under_pid_or_lqr(
+    sc: &quadsim::scenario::Scenario,
+    which: &str,
+) -> quadsim::scenario::Scenario {
+    use quadsim::control::{LqrOptions, PidGains};
+    use quadsim::scenario::ControllerChoice;
+    let mut alt = sc.clone();
+    let plan = alt.controller.as_mut().expect("a controller");
+    plan.period_s = 0.004;
+    plan.choice = match which {
+        "pid" => ControllerChoice::Pid(PidGains {
+            period_s: 0.004,
+            ..PidGains::default()
+        }),
+        _ => ControllerChoice::Lqr(LqrOptions::default()),
+    };
+    alt
+}
